@@ -1,0 +1,4 @@
+add_subdirectory(wiremesh-cli)
+if(WM_BUILD_GUI)
+  add_subdirectory(wiremesh)
+endif()

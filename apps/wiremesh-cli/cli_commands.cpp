@@ -1,0 +1,327 @@
+#include "cli_commands.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/curvature.h"
+#include "model/commands.h"
+#include "model/document_actions.h"
+#include "model/error.h"
+#include "model/example_guides.h"
+#include "model/project_file.h"
+#include "solvers/net_metrics.h"
+
+namespace wm::cli {
+namespace {
+
+[[noreturn]] void usage(const std::string& msg) { throw WireMeshError(ErrorKind::Usage, msg); }
+
+// A tiny argument parser: positional arguments, "--flag" and "--key value".
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> options;
+  std::vector<std::string> flags;
+
+  bool has(const std::string& f) const {
+    return std::find(flags.begin(), flags.end(), f) != flags.end() || options.count(f);
+  }
+  std::string get(const std::string& key, const std::string& dflt = {}) const {
+    auto it = options.find(key);
+    return it == options.end() ? dflt : it->second;
+  }
+};
+
+Args parse(const std::vector<std::string>& a, const std::string& cmd, const std::vector<std::string>& valued,
+           const std::vector<std::string>& boolean) {
+  Args out;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const std::string& s = a[k];
+    if (s.size() > 1 && s[0] == '-') {
+      if (std::find(valued.begin(), valued.end(), s) != valued.end()) {
+        if (k + 1 >= a.size()) usage(cmd + ": option " + s + " needs a value");
+        out.options[s] = a[++k];
+      } else if (std::find(boolean.begin(), boolean.end(), s) != boolean.end()) {
+        out.flags.push_back(s);
+      } else {
+        usage(cmd + ": unknown option '" + s + "' (see wiremesh-cli " + cmd + " --help)");
+      }
+    } else {
+      out.positional.push_back(s);
+    }
+  }
+  return out;
+}
+
+bool wantsHelp(const std::vector<std::string>& a) {
+  return std::find(a.begin(), a.end(), "--help") != a.end() || std::find(a.begin(), a.end(), "-h") != a.end();
+}
+
+std::string fmt(double x, int prec = 6) {
+  std::ostringstream s;
+  s << std::setprecision(prec) << x;
+  return s.str();
+}
+
+bool isProjectFile(const std::string& path) {
+  return QFileInfo(QString::fromStdString(path)).suffix().toLower() == "wmd";
+}
+
+// ---------------------------------------------------------------- info
+QJsonObject guideInfo(const GuideSurface& g) {
+  const VertexCurvature k = vertexCurvature(g);
+  const CurvatureTotals t = curvatureTotals(g, k);
+  const BoundingBox& b = g.boundingBox();
+  QJsonObject o;
+  o["source"] = QString::fromStdString(g.sourceName());
+  o["unit"] = QString::fromStdString(g.unit());
+  o["vertices"] = g.vertexCount();
+  o["faces"] = g.faceCount();
+  o["edges"] = static_cast<int>(g.mesh().n_edges());
+  o["boundaryLoops"] = g.boundaryLoopCount();
+  o["eulerCharacteristic"] = t.eulerCharacteristic;
+  o["bboxMin"] = QJsonArray{b.min.x(), b.min.y(), b.min.z()};
+  o["bboxMax"] = QJsonArray{b.max.x(), b.max.y(), b.max.z()};
+  o["bboxDiagonal"] = b.diagonal();
+  o["totalGaussianCurvature"] = t.total;
+  o["positiveCurvature"] = t.positive;
+  o["negativeCurvature"] = t.negative;
+  o["absoluteCurvature"] = t.absolute;
+  o["boundaryTurning"] = t.boundaryTurning;
+  // Discrete Gauss–Bonnet: Σ K + Σ κ = 2πχ exactly for any triangle mesh.
+  o["gaussBonnetResidual"] = t.total + t.boundaryTurning - 2 * kPi * t.eulerCharacteristic;
+  o["paintedWeights"] = g.hasPaintedWeights();
+  return o;
+}
+
+void printGuideInfo(const QJsonObject& o, std::ostream& out) {
+  auto arr = [](const QJsonValue& v) {
+    const QJsonArray a = v.toArray();
+    return "(" + fmt(a[0].toDouble()) + ", " + fmt(a[1].toDouble()) + ", " + fmt(a[2].toDouble()) + ")";
+  };
+  const std::string unit = o["unit"].toString().toStdString();
+  out << "guide:               " << o["source"].toString().toStdString() << "\n"
+      << "vertices:            " << o["vertices"].toInt() << "\n"
+      << "faces:               " << o["faces"].toInt() << "\n"
+      << "edges:               " << o["edges"].toInt() << "\n"
+      << "boundary loops:      " << o["boundaryLoops"].toInt() << "\n"
+      << "Euler characteristic: " << o["eulerCharacteristic"].toInt() << "\n"
+      << "bounding box:        " << arr(o["bboxMin"]) << " – " << arr(o["bboxMax"]) << " " << unit
+      << " (diagonal " << fmt(o["bboxDiagonal"].toDouble()) << " " << unit << ")\n"
+      << "total Gaussian curvature (Σ angle defects): " << fmt(o["totalGaussianCurvature"].toDouble(), 10)
+      << " rad = " << fmt(o["totalGaussianCurvature"].toDouble() / kPi, 6) << " π\n"
+      << "  positive:          " << fmt(o["positiveCurvature"].toDouble()) << " rad\n"
+      << "  negative:          " << fmt(o["negativeCurvature"].toDouble()) << " rad\n"
+      << "  absolute:          " << fmt(o["absoluteCurvature"].toDouble()) << " rad\n"
+      << "boundary geodesic turning: " << fmt(o["boundaryTurning"].toDouble()) << " rad\n"
+      << "Gauss–Bonnet residual (ΣK + Σκ − 2πχ): " << fmt(o["gaussBonnetResidual"].toDouble(), 3) << "\n";
+}
+
+QJsonObject netInfo(const NetLayer& layer, double shearLimit) {
+  const NetMetrics m = computeNetMetrics(layer.net, shearLimit);
+  QJsonObject o;
+  o["name"] = QString::fromStdString(layer.name);
+  o["topology"] = layer.net.topology() == NetTopology::Cylinder ? "cylinder" : "disk";
+  o["edgeLength"] = layer.net.edgeLength();
+  o["vertices"] = layer.net.vertexCount();
+  o["cells"] = layer.net.cellCount();
+  o["liveCells"] = m.liveCells;
+  o["wireEdges"] = m.wireEdges;
+  o["maxEdgeError"] = m.maxEdgeError;
+  o["maxAbsShearDeg"] = m.maxAbsShear * 180 / kPi;
+  o["maxShearViolationDeg"] = m.maxShearViolation * 180 / kPi;
+  return o;
+}
+
+int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli info <mesh.obj|.off|.ply|.stl|project.wmd> [--json]\n\n"
+           "Prints vertices, faces, bounding box, boundary loops and the total Gaussian\n"
+           "curvature (sum of angle defects) of a guide mesh; for a project also its nets.\n";
+    return 0;
+  }
+  const Args args = parse(a, "info", {}, {"--json"});
+  if (args.positional.size() != 1) usage("info: expects exactly one mesh or project file");
+  const std::string path = args.positional[0];
+  QJsonObject result;
+  std::vector<std::string> warnings;
+  if (isProjectFile(path)) {
+    const DocumentState s = loadProject(QString::fromStdString(path));
+    result["project"] = QString::fromStdString(path);
+    if (s.guide) result["guide"] = guideInfo(*s.guide);
+    QJsonArray nets;
+    for (const NetLayer& n : s.nets) nets.append(netInfo(n, s.settings.shearLimit));
+    result["nets"] = nets;
+    result["curves"] = static_cast<int>(s.curves.size());
+    result["edgeLength"] = s.settings.edgeLength;
+    result["shearLimitDeg"] = s.settings.shearLimit * 180 / kPi;
+  } else {
+    const GuideSurface g = GuideSurface::fromFile(path, &warnings);
+    result["guide"] = guideInfo(g);
+  }
+  QJsonArray w;
+  for (const auto& s : warnings) w.append(QString::fromStdString(s));
+  result["warnings"] = w;
+
+  if (args.has("--json")) {
+    out << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+    return 0;
+  }
+  for (const auto& s : warnings) out << s << "\n";
+  if (result.contains("project")) out << "project:             " << path << "\n";
+  if (result.contains("guide")) printGuideInfo(result["guide"].toObject(), out);
+  if (result.contains("nets")) {
+    out << "settings:            ℓ = " << fmt(result["edgeLength"].toDouble()) << ", γmax = "
+        << fmt(result["shearLimitDeg"].toDouble()) << "°\n"
+        << "curves:              " << result["curves"].toInt() << "\n";
+    for (const QJsonValue& v : result["nets"].toArray()) {
+      const QJsonObject n = v.toObject();
+      out << "net '" << n["name"].toString().toStdString() << "' (" << n["topology"].toString().toStdString()
+          << "): " << n["vertices"].toInt() << " vertices, " << n["liveCells"].toInt() << "/" << n["cells"].toInt()
+          << " live cells, ℓ = " << fmt(n["edgeLength"].toDouble()) << ", max edge error "
+          << fmt(100 * n["maxEdgeError"].toDouble(), 3) << "%, max |γ| " << fmt(n["maxAbsShearDeg"].toDouble(), 4)
+          << "°, over γmax by " << fmt(n["maxShearViolationDeg"].toDouble(), 3) << "°\n";
+    }
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------- new
+int cmdNew(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli new (--guide FILE | --example NAME) -o project.wmd [--embed]\n"
+           "                        [--edge-length L] [--shear-limit DEG]\n\n"
+           "Creates a project with a guide surface. A guide file is referenced by relative\n"
+           "path and SHA-256 unless --embed copies its geometry into the project.\nExamples:\n";
+    for (const auto& e : exampleGuides()) out << "  " << std::left << std::setw(8) << e.name << e.description << "\n";
+    return 0;
+  }
+  const Args args =
+      parse(a, "new", {"--guide", "--example", "-o", "--output", "--edge-length", "--shear-limit"}, {"--embed"});
+  if (!args.positional.empty()) usage("new: unexpected argument '" + args.positional[0] + "'");
+  const std::string outPath = args.get("-o", args.get("--output"));
+  if (outPath.empty()) usage("new: missing -o project.wmd");
+  if (args.has("--guide") == args.has("--example")) usage("new: give exactly one of --guide FILE or --example NAME");
+  Document doc;
+  if (args.has("--example")) {
+    newDocumentWithExample(doc, args.get("--example"));
+  } else {
+    std::vector<std::string> warnings;
+    importGuide(doc, args.get("--guide"), &warnings, args.has("--embed"));
+    for (const auto& w : warnings) err << w << "\n";
+  }
+  DesignSettings s = doc.settings();
+  auto number = [](const std::string& opt, const std::string& v) {
+    try {
+      size_t used = 0;
+      const double d = std::stod(v, &used);
+      if (used != v.size()) throw std::invalid_argument(v);
+      return d;
+    } catch (const std::exception&) {
+      usage("new: " + opt + " expects a number, got '" + v + "'");
+    }
+  };
+  if (args.has("--edge-length")) s.edgeLength = number("--edge-length", args.get("--edge-length"));
+  if (args.has("--shear-limit")) s.shearLimit = number("--shear-limit", args.get("--shear-limit")) * kPi / 180;
+  if (!(s == doc.settings())) doc.push(new SetSettingsCommand(&doc, s));
+  saveDocument(doc, QString::fromStdString(outPath));
+  out << "wrote " << outPath << "\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- convert
+int cmdConvert(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli convert IN OUT\n\n"
+           "Reads a mesh (.obj .off .ply .stl), validates it, writes it in OUT's format.\n";
+    return 0;
+  }
+  const Args args = parse(a, "convert", {}, {});
+  if (args.positional.size() != 2) usage("convert: expects IN and OUT");
+  std::vector<std::string> warnings;
+  const GuideSurface g = GuideSurface::fromFile(args.positional[0], &warnings);
+  for (const auto& w : warnings) err << w << "\n";
+  g.writeFile(args.positional[1]);
+  out << "wrote " << args.positional[1] << " (" << g.vertexCount() << " vertices, " << g.faceCount() << " faces)\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- demo
+int cmdDemo(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli demo [-o DIR] [--example NAME]\n\n"
+           "The headless demo: builds the example design and writes its guide mesh, the\n"
+           "project file and an info report to DIR (default: wiremesh-demo).\n";
+    return 0;
+  }
+  const Args args = parse(a, "demo", {"-o", "--output", "--example"}, {});
+  const std::string dir = args.get("-o", args.get("--output", "wiremesh-demo"));
+  const std::string example = args.get("--example", "cap");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw WireMeshError(ErrorKind::Io, dir + ": cannot create the output directory (" + ec.message() + ")");
+  Document doc;
+  newDocumentWithExample(doc, example);
+  const std::string meshPath = dir + "/" + example + ".obj";
+  const std::string projectPath = dir + "/" + example + ".wmd";
+  const std::string infoPath = dir + "/" + example + "-info.txt";
+  doc.guide()->writeFile(meshPath);
+  saveDocument(doc, QString::fromStdString(projectPath));
+  {
+    std::ostringstream report;
+    cmdInfo({projectPath}, report);
+    QSaveFile f(QString::fromStdString(infoPath));
+    const std::string text = report.str();
+    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
+      throw WireMeshError(ErrorKind::Io, infoPath + ": cannot be written");
+    out << text;
+  }
+  (void)err;
+  const std::string abs = QDir(QString::fromStdString(dir)).absolutePath().toStdString();
+  out << "\ndemo output written to " << abs << ":\n  " << meshPath << "\n  " << projectPath << "\n  " << infoPath
+      << "\n";
+  return 0;
+}
+
+void printHelp(std::ostream& out) {
+  out << "usage: wiremesh-cli <command> [options]   (wiremesh-cli <command> --help for details)\n\n"
+         "commands:\n"
+         "  info     mesh or project statistics, total Gaussian curvature\n"
+         "  new      create a project from a guide mesh or a built-in example\n"
+         "  convert  convert a mesh between OBJ, OFF, PLY and STL\n"
+         "  demo     headless demo: example design, project and report into a folder\n\n"
+         "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
+         "            6 newer file version, 7 guide changed since saved\n";
+}
+
+}  // namespace
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printHelp(out);
+    return args.empty() ? static_cast<int>(ErrorKind::Usage) : 0;
+  }
+  if (args[0] == "--version") {
+    out << "wiremesh-cli " << WM_VERSION << "\n";
+    return 0;
+  }
+  const std::string cmd = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (cmd == "info") return cmdInfo(rest, out);
+  if (cmd == "new") return cmdNew(rest, out, err);
+  if (cmd == "convert") return cmdConvert(rest, out, err);
+  if (cmd == "demo") return cmdDemo(rest, out, err);
+  usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
+}
+
+}  // namespace wm::cli

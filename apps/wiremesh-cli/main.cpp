@@ -1,0 +1,30 @@
+// wiremesh-cli: the command-line face of WireMesh Workbench. Every subcommand
+// works through the same document commands as the GUI (model/document_actions.h).
+//
+// Exit codes: 0 success, 1 unexpected failure, and for WireMeshError its kind
+// (2 usage, 3 I/O, 4 parse, 5 validation, 6 newer version, 7 guide mismatch,
+// 8 numerical, 9 cancelled) — see model/error.h.
+
+#include <QCoreApplication>
+
+#include <cstdio>
+#include <iostream>
+
+#include "cli_commands.h"
+#include "model/error.h"
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName("wiremesh-cli");
+  QCoreApplication::setOrganizationName("WireMesh");
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    return wm::cli::run(args, std::cout, std::cerr);
+  } catch (const wm::WireMeshError& e) {
+    std::cerr << "wiremesh-cli: error: " << e.what() << "\n";
+    return static_cast<int>(e.kind());
+  } catch (const std::exception& e) {
+    std::cerr << "wiremesh-cli: unexpected error: " << e.what() << "\n";
+    return 1;
+  }
+}

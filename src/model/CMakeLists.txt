@@ -1,0 +1,15 @@
+# wm_model: data (guide, net, curves), the undoable document and its commands,
+# project files. Qt Core/Gui only (QUndoStack lives in QtGui); no widgets, no VTK.
+wm_add_library(wm_model
+  SOURCES
+    chebyshev_net.cpp
+    commands.cpp
+    document_actions.cpp
+    document.cpp
+    example_guides.cpp
+    guide_curve.cpp
+    guide_surface.cpp
+    mesh_io.cpp
+    project_file.cpp
+  PUBLIC_DEPS Eigen3::Eigen OpenMeshCore Qt6::Core Qt6::Gui)
+target_compile_definitions(wm_model PUBLIC _USE_MATH_DEFINES)

@@ -1,0 +1,83 @@
+#pragma once
+// GuideSurface: the target ("guide form", §4) that the wire mesh approximates.
+//
+// A triangle mesh in an OpenMesh TriMesh with double-precision points and
+// per-vertex / per-face normals, validated on construction, plus the per-vertex
+// closeness weights W that the user paints (§4.2.4) and the model's unit.
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "model/geometry.h"
+#include "model/mesh_io.h"
+
+namespace wm {
+
+struct GuideMeshTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  FaceAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+};
+using GuideMesh = OpenMesh::TriMesh_ArrayKernelT<GuideMeshTraits>;
+
+class GuideSurface {
+ public:
+  GuideSurface() = default;
+
+  // Validates and builds a guide from a triangle soup. `sourceName` (a file
+  // path or "example:sphere") starts every message. Errors (throws
+  // WireMeshError(Validation)): no vertices or no faces, NaN/Inf coordinates,
+  // out-of-range indices, an edge shared by more than two faces (non-manifold),
+  // neighbouring faces of opposite orientation. Repaired with a warning:
+  // degenerate faces (repeated corner or zero area), duplicate faces,
+  // vertices no face uses.
+  static GuideSurface fromSoup(TriangleSoup soup, const std::string& sourceName,
+                               std::vector<std::string>* warnings = nullptr);
+
+  // Reads OBJ/OFF/PLY/STL (mesh_io.h) and validates as fromSoup does.
+  static GuideSurface fromFile(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+  // Writes the geometry (not the weights) in the format of the extension.
+  void writeFile(const std::string& path) const;
+  TriangleSoup toSoup() const;
+
+  bool empty() const { return mesh_.n_faces() == 0; }
+  int vertexCount() const { return static_cast<int>(mesh_.n_vertices()); }
+  int faceCount() const { return static_cast<int>(mesh_.n_faces()); }
+  Vec3 position(int v) const;
+  Vec3 vertexNormal(int v) const;
+  Vec3 faceNormal(int f) const;
+  std::array<int, 3> faceVertices(int f) const;
+  const GuideMesh& mesh() const { return mesh_; }
+  const BoundingBox& boundingBox() const { return bbox_; }
+  // Number of closed boundary loops (0 for a closed surface).
+  int boundaryLoopCount() const;
+
+  // §4.2.4 painted closeness weights W, one per vertex, 1 by default.
+  const std::vector<double>& weights() const { return weights_; }
+  void setWeights(std::vector<double> w);  // size must equal vertexCount()
+  // W interpolated linearly across face f at barycentric coordinates (b0, b1, b2).
+  double weightAt(int f, const Vec3& barycentric) const;
+  bool hasPaintedWeights() const;
+
+  // Length unit of the coordinates ("mm" by default).
+  const std::string& unit() const { return unit_; }
+  void setUnit(const std::string& unit) { unit_ = unit; }
+  // Where the geometry came from: a file path or "example:NAME".
+  const std::string& sourceName() const { return sourceName_; }
+  void setSourceName(const std::string& name) { sourceName_ = name; }
+
+ private:
+  GuideMesh mesh_;
+  BoundingBox bbox_;
+  std::vector<double> weights_;
+  std::string unit_ = "mm";
+  std::string sourceName_;
+};
+
+}  // namespace wm

@@ -1,0 +1,38 @@
+# One QtTest executable per module, named after it (tests/<module>/test_<name>.cpp).
+# Labels: unit (fast, headless), cli (runs the executables), gui (needs a GL display:
+# run under xvfb-run -a), slow.
+
+add_library(wm_test_support INTERFACE)
+target_include_directories(wm_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wm_test_support INTERFACE Qt6::Test)
+target_compile_definitions(wm_test_support INTERFACE
+  WM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  WM_CLI_PATH="$<TARGET_FILE:wiremesh-cli>")
+
+function(wm_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS;ENV" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE wm_test_support ${ARG_LIBS})
+  wm_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
+  if(ARG_ENV)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ARG_ENV}")
+  endif()
+endfunction()
+
+wm_add_test(test_mesh_io model/test_mesh_io.cpp LIBS wm_model LABELS unit)
+wm_add_test(test_guide_surface model/test_guide_surface.cpp LIBS wm_model LABELS unit)
+wm_add_test(test_chebyshev_net model/test_chebyshev_net.cpp LIBS wm_model LABELS unit)
+wm_add_test(test_document model/test_document.cpp LIBS wm_model LABELS unit)
+wm_add_test(test_project_file model/test_project_file.cpp LIBS wm_model LABELS unit)
+wm_add_test(test_example_guides model/test_example_guides.cpp LIBS wm_model LABELS unit)
+wm_add_test(test_net_metrics solvers/test_net_metrics.cpp LIBS wm_solvers LABELS unit)
+wm_add_test(test_curvature analysis/test_curvature.cpp LIBS wm_analysis LABELS unit)
+wm_add_test(test_cli cli/test_cli.cpp LIBS wm_model LABELS cli)
+add_dependencies(test_cli wiremesh-cli)
+
+if(WM_BUILD_GUI)
+  wm_add_test(test_layer_model ui/test_layer_model.cpp LIBS wm_ui LABELS unit ENV "QT_QPA_PLATFORM=offscreen")
+  wm_add_test(test_main_window ui/test_main_window.cpp LIBS wm_ui LABELS gui)
+endif()

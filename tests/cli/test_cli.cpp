@@ -1,0 +1,114 @@
+// wiremesh-cli end to end: each subcommand, its help, and distinct exit codes
+// for distinct failures.
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+
+#include "model/example_guides.h"
+#include "test_support.h"
+
+using namespace wm;
+
+namespace {
+struct Run {
+  int code;
+  QString out, err;
+};
+Run cli(const QStringList& args) {
+  QProcess p;
+  p.start(WM_CLI_PATH, args);
+  p.waitForFinished(120000);
+  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+}  // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString path(const QString& n) { return dir_.filePath(n); }
+
+ private slots:
+  void helpForEveryCommand() {
+    for (const char* c : {"info", "new", "convert", "demo"}) {
+      const Run r = cli({c, "--help"});
+      QCOMPARE(r.code, 0);
+      QVERIFY(r.out.contains("usage: wiremesh-cli"));
+    }
+    QCOMPARE(cli({"--help"}).code, 0);
+    QCOMPARE(cli({}).code, 2);
+    QVERIFY(cli({"frobnicate"}).err.contains("unknown command"));
+  }
+
+  void infoReportsTotalCurvature() {
+    const std::string mesh = path("sphere.off").toStdString();
+    makeExampleGuide("sphere", 16).writeFile(mesh);
+    const Run r = cli({"info", QString::fromStdString(mesh), "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject g = QJsonDocument::fromJson(r.out.toUtf8()).object()["guide"].toObject();
+    QVERIFY(std::abs(g["totalGaussianCurvature"].toDouble() - 4 * kPi) < 1e-9);
+    QCOMPARE(g["boundaryLoops"].toInt(), 0);
+    QCOMPARE(g["vertices"].toInt(), makeExampleGuide("sphere", 16).vertexCount());
+    const Run text = cli({"info", QString::fromStdString(mesh)});
+    QVERIFY(text.out.contains("total Gaussian curvature"));
+    QVERIFY(text.out.contains("4 π"));
+  }
+
+  void newThenInfoOnTheProject() {
+    const Run r = cli({"new", "--example", "saddle", "-o", path("s.wmd"), "--edge-length", "12.5"});
+    QCOMPARE(r.code, 0);
+    const Run info = cli({"info", path("s.wmd"), "--json"});
+    QCOMPARE(info.code, 0);
+    const QJsonObject o = QJsonDocument::fromJson(info.out.toUtf8()).object();
+    QCOMPARE(o["edgeLength"].toDouble(), 12.5);
+    QVERIFY(o["guide"].toObject()["totalGaussianCurvature"].toDouble() < 0);  // a saddle
+  }
+
+  void newFromAGuideFileReferencesIt() {
+    const std::string mesh = path("cap.ply").toStdString();
+    makeExampleGuide("cap", 8).writeFile(mesh);
+    QCOMPARE(cli({"new", "--guide", QString::fromStdString(mesh), "-o", path("c.wmd")}).code, 0);
+    QFile f(path("c.wmd"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(f.readAll()).object()["guide"].toObject()["path"].toString(), QString("cap.ply"));
+  }
+
+  void convertBetweenFormats() {
+    const std::string mesh = path("t.obj").toStdString();
+    makeExampleGuide("torus", 8).writeFile(mesh);
+    QCOMPARE(cli({"convert", QString::fromStdString(mesh), path("t.stl")}).code, 0);
+    const Run r = cli({"info", path("t.stl"), "--json"});
+    QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["guide"].toObject()["eulerCharacteristic"].toInt(), 0);
+  }
+
+  void demoWritesItsOutputAndSaysWhere() {
+    const Run r = cli({"demo", "-o", path("demo")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("demo output written to"));
+    QVERIFY(QFile::exists(path("demo/cap.wmd")));
+    QVERIFY(QFile::exists(path("demo/cap.obj")));
+    QVERIFY(QFile::exists(path("demo/cap-info.txt")));
+  }
+
+  void failuresHaveDistinctExitCodesAndNameTheFile() {
+    Run r = cli({"info", path("missing.obj")});
+    QCOMPARE(r.code, 3);
+    QVERIFY(r.err.contains("missing.obj"));
+    const std::string bad = test::writeText(dir_, "bad.off", "OFF\n3 1 0\n0 0 0\n");
+    r = cli({"info", QString::fromStdString(bad)});
+    QCOMPARE(r.code, 4);
+    QVERIFY(r.err.contains("bad.off"));
+    const std::string nan = test::writeNanPly(dir_, "nan.ply");
+    QCOMPARE(cli({"info", QString::fromStdString(nan)}).code, 5);
+    test::writeText(dir_, "newer.wmd", "{\"format\":\"wiremesh-project\",\"version\":42}");
+    r = cli({"info", path("newer.wmd")});
+    QCOMPARE(r.code, 6);
+    QVERIFY(r.err.contains("newer"));
+    QCOMPARE(cli({"new", "--example", "cap"}).code, 2);  // no -o
+    QCOMPARE(cli({"new", "--example", "cap", "-o", path("x.wmd"), "--shear-limit", "abc"}).code, 2);
+    QCOMPARE(cli({"info", "--bogus", "x"}).code, 2);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

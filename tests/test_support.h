@@ -1,0 +1,67 @@
+#pragma once
+// Shared fixtures for every suite: temporary files, bad-input writers and the
+// example guides (closed: sphere, torus; open: cap, saddle, facade;
+// cylindrical: vase).
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "model/error.h"
+
+namespace wm::test {
+
+inline std::string writeText(const QTemporaryDir& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir.filePath(QString::fromStdString(name)).toStdString();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// A binary little-endian PLY with one triangle whose second corner has a NaN
+// x coordinate: parses fine, so it exercises validation rather than the parser.
+inline std::string writeNanPly(const QTemporaryDir& dir, const std::string& name) {
+  std::string bytes =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float nanv = std::numeric_limits<float>::quiet_NaN();
+  const float pts[9] = {0, 0, 0, nanv, 0, 0, 0, 1, 0};
+  bytes.append(reinterpret_cast<const char*>(pts), sizeof pts);
+  bytes.push_back(3);
+  const std::int32_t idx[3] = {0, 1, 2};
+  bytes.append(reinterpret_cast<const char*>(idx), sizeof idx);
+  return writeText(dir, name, bytes);
+}
+
+// Runs f, expects a WireMeshError of `kind` whose message contains every needle.
+template <class F>
+std::string expectError(F&& f, ErrorKind kind, std::initializer_list<std::string> needles) {
+  try {
+    f();
+  } catch (const WireMeshError& e) {
+    const std::string msg = e.what();
+    if (e.kind() != kind) {
+      qWarning("wrong error kind %d for: %s", static_cast<int>(e.kind()), msg.c_str());
+      return "<wrong kind>";
+    }
+    for (const auto& n : needles) {
+      if (msg.find(n) == std::string::npos) {
+        qWarning("message lacks '%s': %s", n.c_str(), msg.c_str());
+        return "<missing text>";
+      }
+    }
+    return msg;
+  }
+  return "<no error>";
+}
+
+#define WM_EXPECT_ERROR(expr, kind, ...)                                                  \
+  do {                                                                                    \
+    const std::string wm_msg_ = ::wm::test::expectError([&] { (void)(expr); }, kind, {__VA_ARGS__}); \
+    QVERIFY2(wm_msg_.rfind("<", 0) != 0, wm_msg_.c_str());                                \
+  } while (0)
+
+}  // namespace wm::test
