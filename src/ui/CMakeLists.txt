@@ -1,1 +1,13 @@
-
+# wm_ui: views and panels. The only module that sees widgets and VTK.
+find_package(Qt6 REQUIRED COMPONENTS Concurrent)
+wm_add_library(wm_ui
+  SOURCES
+    design_scene.cpp
+    layer_model.cpp
+    main_window.cpp
+    reactions.cpp
+    settings_panel.cpp
+    vtk_view.cpp
+  PUBLIC_DEPS wm_analysis Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent ${VTK_LIBRARIES})
+# VTK's object factories (OpenGL2 rendering, FreeType text) must be registered.
+vtk_module_autoinit(TARGETS wm_ui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,47 @@
+// wiremesh: the WireMesh Workbench desktop application.
+//   wiremesh [FILE]   opens a project (.wmd) or imports a guide mesh; with no
+//                     file it starts on the built-in example.
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+
+#include <cstdio>
+
+#include "ui/main_window.h"
+#include "ui/vtk_view.h"
+
+int main(int argc, char** argv) {
+  wm::ui::setupApplicationGraphics();  // before QApplication exists
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("WireMesh Workbench");
+  QApplication::setOrganizationName("WireMesh");
+  QApplication::setApplicationVersion(WM_VERSION);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Design freeform surfaces from woven wire mesh.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("file", "Project (.wmd) or guide mesh (.obj .off .ply .stl) to open.");
+  QCommandLineOption screenshot("screenshot", "Render the window once, save it as PNG to FILE and quit.", "FILE");
+  parser.addOption(screenshot);
+  parser.process(app);
+
+  wm::ui::MainWindow window;
+  window.show();
+  if (!parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
+  if (parser.isSet(screenshot)) {
+    const QString out = parser.value(screenshot);
+    // Wait until a file given on the command line has loaded and a frame was drawn.
+    auto* timer = new QTimer(&window);
+    QObject::connect(timer, &QTimer::timeout, &window, [&window, out, timer] {
+      if (window.isBusy()) return;
+      timer->stop();
+      const bool ok = window.grab().save(out);
+      std::fprintf(ok ? stdout : stderr, ok ? "wrote %s\n" : "could not write %s\n", qPrintable(out));
+      QApplication::exit(ok ? 0 : 3);
+    });
+    timer->start(1500);
+  }
+  return app.exec();
+}

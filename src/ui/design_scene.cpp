@@ -1,0 +1,254 @@
+#include "ui/design_scene.h"
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+
+#include <cmath>
+
+#include "model/document.h"
+#include "ui/vtk_view.h"
+
+namespace wm::ui {
+
+vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(guide.vertexCount());
+  auto normals = vtkSmartPointer<vtkDoubleArray>::New();
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(guide.vertexCount());
+  normals->SetName("Normals");
+  auto weights = vtkSmartPointer<vtkDoubleArray>::New();
+  weights->SetName("weights");
+  weights->SetNumberOfTuples(guide.vertexCount());
+  for (int v = 0; v < guide.vertexCount(); ++v) {
+    const Vec3 p = guide.position(v), n = guide.vertexNormal(v);
+    points->SetPoint(v, p.data());
+    normals->SetTuple(v, n.data());
+    weights->SetValue(v, guide.weights()[v]);
+  }
+  auto tris = vtkSmartPointer<vtkCellArray>::New();
+  tris->AllocateExact(guide.faceCount(), 3 * guide.faceCount());
+  for (int f = 0; f < guide.faceCount(); ++f) {
+    const auto t = guide.faceVertices(f);
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    tris->InsertNextCell(3, ids);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(tris);
+  poly->GetPointData()->SetNormals(normals);
+  poly->GetPointData()->AddArray(weights);
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> netToPolyData(const ChebyshevNet& net) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(net.vertexCount());
+  for (int v = 0; v < net.vertexCount(); ++v) points->SetPoint(v, net.position(v).data());
+
+  std::vector<double> sum(net.vertexCount(), 0.0);
+  std::vector<int> count(net.vertexCount(), 0);
+  for (int c = 0; c < net.cellCount(); ++c) {
+    if (!net.cell(c).live) continue;
+    const auto g = net.cornerShear(c);
+    for (int k = 0; k < 4; ++k) {
+      sum[net.cell(c).v[k]] += std::abs(g[k]) * 180.0 / kPi;
+      ++count[net.cell(c).v[k]];
+    }
+  }
+  auto shear = vtkSmartPointer<vtkDoubleArray>::New();
+  shear->SetName("shear");
+  shear->SetNumberOfTuples(net.vertexCount());
+  for (int v = 0; v < net.vertexCount(); ++v) shear->SetValue(v, count[v] ? sum[v] / count[v] : 0.0);
+
+  const auto wires = net.wireEdges();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->AllocateExact(static_cast<vtkIdType>(wires.size()), 2 * static_cast<vtkIdType>(wires.size()));
+  for (const WireEdge& e : wires) {
+    const vtkIdType ids[2] = {e.a, e.b};
+    lines->InsertNextCell(2, ids);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  poly->GetPointData()->SetScalars(shear);
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> curveToPolyData(const GuideCurve& curve) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  for (const Vec3& p : curve.points) points->InsertNextPoint(p.data());
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType n = static_cast<vtkIdType>(curve.points.size());
+  if (n >= 2) {
+    lines->InsertNextCell(n + (curve.closed ? 1 : 0));
+    for (vtkIdType k = 0; k < n; ++k) lines->InsertCellPoint(k);
+    if (curve.closed) lines->InsertCellPoint(0);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  return poly;
+}
+
+DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
+    : QObject(parent), doc_(doc), view_(view) {
+  // Shear colour map: blue (no shear) to yellow at γmax; red beyond the limit.
+  shearLut_ = vtkSmartPointer<vtkLookupTable>::New();
+  shearLut_->SetHueRange(0.66, 0.15);
+  shearLut_->SetSaturationRange(0.85, 0.85);
+  shearLut_->SetValueRange(0.85, 1.0);
+  shearLut_->SetNumberOfTableValues(64);
+  shearLut_->SetAboveRangeColor(0.85, 0.05, 0.05, 1.0);
+  shearLut_->UseAboveRangeColorOn();
+  shearLut_->Build();
+  shearBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
+  shearBar_->SetLookupTable(shearLut_);
+  shearBar_->SetTitle("shear |γ| (°)");
+  shearBar_->SetNumberOfLabels(4);
+  shearBar_->SetMaximumWidthInPixels(90);
+  shearBar_->SetMaximumHeightInPixels(300);
+  shearBar_->SetPosition(0.88, 0.08);
+  shearBar_->SetWidth(0.1);
+  shearBar_->SetHeight(0.5);
+  shearBar_->DrawAboveRangeSwatchOn();
+  shearBar_->SetAboveRangeAnnotation("> γmax");
+  for (vtkTextProperty* tp : {shearBar_->GetTitleTextProperty(), shearBar_->GetLabelTextProperty(),
+                              shearBar_->GetAnnotationTextProperty()}) {
+    tp->SetColor(0.1, 0.1, 0.15);
+    tp->ShadowOff();
+    tp->BoldOff();
+    tp->ItalicOff();
+    tp->SetFontSize(12);
+  }
+  shearBar_->SetVisibility(false);
+  view_->renderer()->AddActor2D(shearBar_);
+  updateShearRange();
+
+  connect(doc_, &Document::guideChanged, this, [this] {
+    rebuildGuide();
+    view_->resetCamera();
+  });
+  connect(doc_, &Document::weightsChanged, this, &DesignScene::rebuildGuide);
+  connect(doc_, &Document::netsChanged, this, &DesignScene::rebuildNets);
+  connect(doc_, &Document::netChanged, this, &DesignScene::rebuildNet);
+  connect(doc_, &Document::curvesChanged, this, &DesignScene::rebuildCurves);
+  connect(doc_, &Document::layerVisibilityChanged, this, &DesignScene::updateVisibility);
+  connect(doc_, &Document::settingsChanged, this, &DesignScene::updateShearRange);
+  rebuildAll();
+  view_->resetCamera();
+}
+
+DesignScene::~DesignScene() = default;
+
+bool DesignScene::guideShown() const { return guideActor_ && guideActor_->GetVisibility(); }
+
+void DesignScene::render() { view_->update(); }
+
+void DesignScene::rebuildAll() {
+  rebuildGuide();
+  rebuildNets();
+  rebuildCurves();
+}
+
+void DesignScene::rebuildGuide() {
+  if (guideActor_) view_->renderer()->RemoveActor(guideActor_);
+  guideActor_ = nullptr;
+  if (const GuideSurface* g = doc_->guide()) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(guideToPolyData(*g));
+    mapper->ScalarVisibilityOff();
+    guideActor_ = vtkSmartPointer<vtkActor>::New();
+    guideActor_->SetMapper(mapper);
+    vtkProperty* p = guideActor_->GetProperty();
+    p->SetColor(0.78, 0.80, 0.84);
+    p->SetSpecular(0.2);
+    p->SetSpecularPower(20);
+    p->SetOpacity(1.0);
+    guideActor_->SetVisibility(doc_->layerVisible(LayerKind::Guide));
+    view_->renderer()->AddActor(guideActor_);
+  }
+  render();
+}
+
+void DesignScene::clearActors(std::vector<vtkSmartPointer<vtkActor>>& actors) {
+  for (auto& a : actors) view_->renderer()->RemoveActor(a);
+  actors.clear();
+}
+
+void DesignScene::rebuildNets() {
+  clearActors(netActors_);
+  for (int k = 0; k < static_cast<int>(doc_->nets().size()); ++k) {
+    netActors_.push_back(vtkSmartPointer<vtkActor>::New());
+    view_->renderer()->AddActor(netActors_.back());
+    rebuildNet(k);
+  }
+  updateVisibility();
+}
+
+void DesignScene::rebuildNet(int index) {
+  if (index < 0 || index >= static_cast<int>(netActors_.size())) return;
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(netToPolyData(doc_->nets()[index].net));
+  mapper->SetLookupTable(shearLut_);
+  mapper->UseLookupTableScalarRangeOn();
+  mapper->ScalarVisibilityOn();
+  vtkActor* a = netActors_[index];
+  a->SetMapper(mapper);
+  a->GetProperty()->SetLineWidth(2.0);
+  a->GetProperty()->SetLighting(false);
+  a->SetVisibility(doc_->layerVisible(LayerKind::Net, index));
+  render();
+}
+
+void DesignScene::rebuildCurves() {
+  clearActors(curveActors_);
+  for (const CurveLayer& c : doc_->curves()) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(curveToPolyData(c.curve));
+    auto a = vtkSmartPointer<vtkActor>::New();
+    a->SetMapper(mapper);
+    a->GetProperty()->SetColor(0.95, 0.45, 0.05);
+    a->GetProperty()->SetLineWidth(3.0);
+    a->GetProperty()->SetLighting(false);
+    a->SetVisibility(c.visible);
+    view_->renderer()->AddActor(a);
+    curveActors_.push_back(a);
+  }
+  render();
+}
+
+void DesignScene::updateVisibility() {
+  if (guideActor_) guideActor_->SetVisibility(doc_->layerVisible(LayerKind::Guide));
+  bool anyNet = false;
+  for (int k = 0; k < static_cast<int>(netActors_.size()); ++k) {
+    const bool vis = doc_->layerVisible(LayerKind::Net, k);
+    netActors_[k]->SetVisibility(vis);
+    anyNet = anyNet || vis;
+  }
+  for (int k = 0; k < static_cast<int>(curveActors_.size()); ++k)
+    curveActors_[k]->SetVisibility(doc_->layerVisible(LayerKind::Curve, k));
+  shearBar_->SetVisibility(anyNet);
+  render();
+}
+
+void DesignScene::updateShearRange() {
+  shearLut_->SetTableRange(0.0, doc_->settings().shearLimit * 180.0 / kPi);
+  shearLut_->Build();
+  render();
+}
+
+}  // namespace wm::ui

@@ -1,0 +1,68 @@
+#pragma once
+// DesignScene: the VTK pipeline that shows a Document in a VtkView — the guide
+// shaded, each net as wires coloured by shear |γ| with a scalar bar, curves as
+// thick polylines. It observes the document's change signals and rebuilds only
+// what changed; it never edits the document.
+
+#include <QObject>
+
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
+class vtkActor;
+class vtkScalarBarActor;
+class vtkLookupTable;
+class vtkPolyData;
+
+namespace wm {
+class Document;
+class GuideSurface;
+class ChebyshevNet;
+struct GuideCurve;
+}  // namespace wm
+
+namespace wm::ui {
+
+class VtkView;
+
+// Conversions used by the scene (and by tests): geometry → VTK poly data.
+vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide);
+// Wires as lines; point scalars "shear" = mean |γ| in degrees over the live
+// cell corners at each vertex.
+vtkSmartPointer<vtkPolyData> netToPolyData(const ChebyshevNet& net);
+vtkSmartPointer<vtkPolyData> curveToPolyData(const GuideCurve& curve);
+
+class DesignScene : public QObject {
+  Q_OBJECT
+ public:
+  DesignScene(Document* doc, VtkView* view, QObject* parent = nullptr);
+  ~DesignScene() override;
+
+  int netActorCount() const { return static_cast<int>(netActors_.size()); }
+  int curveActorCount() const { return static_cast<int>(curveActors_.size()); }
+  bool guideShown() const;
+
+ public slots:
+  void rebuildAll();
+  void rebuildGuide();
+  void rebuildNets();
+  void rebuildNet(int index);
+  void rebuildCurves();
+  void updateVisibility();
+  void updateShearRange();
+
+ private:
+  void clearActors(std::vector<vtkSmartPointer<vtkActor>>& actors);
+  void render();
+
+  Document* doc_;
+  VtkView* view_;
+  vtkSmartPointer<vtkActor> guideActor_;
+  std::vector<vtkSmartPointer<vtkActor>> netActors_;
+  std::vector<vtkSmartPointer<vtkActor>> curveActors_;
+  vtkSmartPointer<vtkLookupTable> shearLut_;
+  vtkSmartPointer<vtkScalarBarActor> shearBar_;
+};
+
+}  // namespace wm::ui

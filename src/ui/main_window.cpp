@@ -1,0 +1,399 @@
+#include "ui/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QTreeView>
+#include <QUndoView>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "model/example_guides.h"
+#include "ui/design_scene.h"
+#include "ui/layer_model.h"
+#include "ui/settings_panel.h"
+#include "ui/vtk_view.h"
+
+namespace wm::ui {
+namespace {
+constexpr int kMaxRecentFiles = 8;
+const char* kMeshFilter = "Meshes (*.obj *.off *.ply *.stl)";
+const char* kProjectFilter = "WireMesh projects (*.wmd)";
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName("MainWindow");
+  setAcceptDrops(true);
+  resize(1280, 800);
+
+  // Default hooks: real dialogs.
+  chooseFile_ = [this](FileDialog kind) {
+    switch (kind) {
+      case FileDialog::Open:
+        return QFileDialog::getOpenFileName(this, tr("Open"), {},
+                                            QString("%1;;%2;;All files (*)").arg(kProjectFilter, kMeshFilter));
+      case FileDialog::Save: return QFileDialog::getSaveFileName(this, tr("Save project"), doc_.filePath(), kProjectFilter);
+      case FileDialog::ImportGuide: return QFileDialog::getOpenFileName(this, tr("Import guide"), {}, kMeshFilter);
+      case FileDialog::ExportGuide: return QFileDialog::getSaveFileName(this, tr("Export guide"), {}, kMeshFilter);
+    }
+    return QString();
+  };
+  showError_ = [this](const QString& title, const QString& text) { QMessageBox::critical(this, title, text); };
+  confirmDiscard_ = [this]() {
+    return QMessageBox::question(this, tr("Unsaved changes"), tr("The design has unsaved changes. Discard them?"),
+                                 QMessageBox::Discard | QMessageBox::Cancel) == QMessageBox::Discard;
+  };
+
+  view_ = new VtkView(this);
+  setCentralWidget(view_);
+  scene_ = new DesignScene(&doc_, view_, this);
+  layerModel_ = new LayerModel(&doc_, this);
+
+  createActions();
+  createDocks();
+
+  statusGuide_ = new QLabel(this);
+  statusBar()->addPermanentWidget(statusGuide_);
+  connect(&doc_, &Document::guideChanged, this, [this] {
+    const GuideSurface* g = doc_.guide();
+    statusGuide_->setText(g ? tr("guide: %1 faces").arg(g->faceCount()) : tr("no guide"));
+  });
+  connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(&doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
+  connect(&loader_, &QFutureWatcher<LoadedFile>::finished, this, &MainWindow::fileLoaded);
+
+  newFromExampleReaction(doc_, "cap");
+  exampleBox_->setCurrentText("cap");
+  defaultState_ = saveState();
+  restoreWindowState();
+  updateTitle();
+  statusBar()->showMessage(tr("Ready: example guide 'cap'. Drag a mesh or project here, or use File › Open."));
+}
+
+MainWindow::~MainWindow() {
+  loader_.waitForFinished();
+  // Views, models and docks read the document: destroy them while it still
+  // exists (members die before QWidget's destructor deletes the children).
+  delete scene_;
+  qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));
+  delete layerModel_;
+}
+
+QAction* MainWindow::action(const QString& objectName) const { return findChild<QAction*>(objectName); }
+
+void MainWindow::createActions() {
+  auto make = [this](const QString& name, const QString& text, QKeySequence key = {}) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!key.isEmpty()) a->setShortcut(key);
+    return a;
+  };
+
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* actNew = make("actionNew", tr("&New"), QKeySequence::New);
+  connect(actNew, &QAction::triggered, this, [this] {
+    if (!maybeDiscard()) return;
+    const QString err = newFromExampleReaction(doc_, exampleBox_ ? exampleBox_->currentText() : "cap");
+    if (!err.isEmpty()) reportError(err);
+  });
+  file->addAction(actNew);
+  QMenu* newFrom = file->addMenu(tr("New from &example"));
+  for (const auto& e : exampleGuides()) {
+    QAction* a = newFrom->addAction(QString::fromStdString(e.name) + " — " + QString::fromStdString(e.description));
+    a->setObjectName("actionNewExample_" + QString::fromStdString(e.name));
+    const QString name = QString::fromStdString(e.name);
+    connect(a, &QAction::triggered, this, [this, name] {
+      if (!maybeDiscard()) return;
+      const QString err = newFromExampleReaction(doc_, name);
+      if (!err.isEmpty()) reportError(err);
+    });
+  }
+  QAction* actOpen = make("actionOpen", tr("&Open…"), QKeySequence::Open);
+  connect(actOpen, &QAction::triggered, this, [this] {
+    const QString p = chooseFile_(FileDialog::Open);
+    if (!p.isEmpty()) openFile(p);
+  });
+  file->addAction(actOpen);
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  recentMenu_->setObjectName("menuRecent");
+  QAction* actSave = make("actionSave", tr("&Save"), QKeySequence::Save);
+  connect(actSave, &QAction::triggered, this, [this] {
+    QString p = doc_.filePath();
+    if (p.isEmpty()) p = chooseFile_(FileDialog::Save);
+    if (!p.isEmpty()) saveTo(p);
+  });
+  QAction* actSaveAs = make("actionSaveAs", tr("Save &as…"), QKeySequence::SaveAs);
+  connect(actSaveAs, &QAction::triggered, this, [this] {
+    const QString p = chooseFile_(FileDialog::Save);
+    if (!p.isEmpty()) saveTo(p);
+  });
+  file->addAction(actSave);
+  file->addAction(actSaveAs);
+  file->addSeparator();
+  QAction* actImport = make("actionImportGuide", tr("&Import guide…"), QKeySequence(tr("Ctrl+I")));
+  connect(actImport, &QAction::triggered, this, [this] {
+    const QString p = chooseFile_(FileDialog::ImportGuide);
+    if (!p.isEmpty()) openFile(p);
+  });
+  file->addAction(actImport);
+  QMenu* exportMenu = file->addMenu(tr("&Export"));
+  QAction* actExportGuide = make("actionExportGuide", tr("Guide mesh…"));
+  connect(actExportGuide, &QAction::triggered, this, [this] {
+    const QString p = chooseFile_(FileDialog::ExportGuide);
+    if (p.isEmpty()) return;
+    const QString err = exportGuideReaction(doc_, p);
+    if (!err.isEmpty()) reportError(err);
+    else statusBar()->showMessage(tr("Exported guide to %1").arg(p), 5000);
+  });
+  exportMenu->addAction(actExportGuide);
+  file->addSeparator();
+  QAction* actQuit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
+  connect(actQuit, &QAction::triggered, this, &QWidget::close);
+  file->addAction(actQuit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = doc_.undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setObjectName("actionUndo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = doc_.undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setObjectName("actionRedo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  QAction* actReset = make("actionResetCamera", tr("Reset &camera"), QKeySequence(tr("Ctrl+R")));
+  connect(actReset, &QAction::triggered, view_, &VtkView::resetCamera);
+  viewMenu_->addAction(actReset);
+  QAction* showGuide = make("actionShowGuide", tr("Show &guide"), QKeySequence(tr("Ctrl+G")));
+  showGuide->setCheckable(true);
+  showGuide->setChecked(true);
+  connect(showGuide, &QAction::toggled, this, [this](bool on) { doc_.setLayerVisible(LayerKind::Guide, 0, on); });
+  connect(&doc_, &Document::layerVisibilityChanged, showGuide,
+          [this, showGuide] { showGuide->setChecked(doc_.layerVisible(LayerKind::Guide)); });
+  viewMenu_->addAction(showGuide);
+  QAction* showNets = make("actionShowNets", tr("Show all &nets"));
+  connect(showNets, &QAction::triggered, this, [this] {
+    for (int k = 0; k < static_cast<int>(doc_.nets().size()); ++k) doc_.setLayerVisible(LayerKind::Net, k, true);
+  });
+  QAction* hideNets = make("actionHideNets", tr("&Hide all nets"));
+  connect(hideNets, &QAction::triggered, this, [this] {
+    for (int k = 0; k < static_cast<int>(doc_.nets().size()); ++k) doc_.setLayerVisible(LayerKind::Net, k, false);
+  });
+  viewMenu_->addAction(showNets);
+  viewMenu_->addAction(hideNets);
+  viewMenu_->addSeparator();
+  QAction* actLayout = make("actionResetLayout", tr("Reset &layout"));
+  connect(actLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+  viewMenu_->addAction(actLayout);
+  viewMenu_->addSeparator();
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* about = make("actionAbout", tr("&About"));
+  connect(about, &QAction::triggered, this, [this] {
+    QMessageBox::about(this, tr("About WireMesh Workbench"),
+                       tr("<b>WireMesh Workbench</b> %1<br>Design freeform surfaces from woven wire mesh, after "
+                          "Garg et al., <i>Wire Mesh Design</i>, SIGGRAPH 2014.")
+                           .arg(QApplication::applicationVersion()));
+  });
+  help->addAction(about);
+
+  QToolBar* tb = addToolBar(tr("Main"));
+  tb->setObjectName("toolbarMain");
+  tb->addAction(actOpen);
+  tb->addAction(actSave);
+  tb->addAction(undo);
+  tb->addAction(redo);
+  tb->addAction(actReset);
+  updateRecentMenu();
+}
+
+void MainWindow::createDocks() {
+  auto dock = [this](const QString& name, const QString& title, QWidget* w, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    addDockWidget(area, d);
+    viewMenu_->addAction(d->toggleViewAction());
+    return d;
+  };
+
+  layerTree_ = new QTreeView(this);
+  layerTree_->setObjectName("layerTree");
+  layerTree_->setModel(layerModel_);
+  layerTree_->setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
+  layerTree_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+  layerTree_->expandAll();
+  connect(layerModel_, &QAbstractItemModel::modelReset, layerTree_, &QTreeView::expandAll);
+  dock("dockLayers", tr("Layers"), layerTree_, Qt::LeftDockWidgetArea);
+
+  auto* tools = new QWidget(this);
+  auto* tl = new QVBoxLayout(tools);
+  tl->addWidget(new QLabel(tr("Guide surface"), tools));
+  exampleBox_ = new QComboBox(tools);
+  exampleBox_->setObjectName("exampleBox");
+  for (const auto& e : exampleGuides()) {
+    exampleBox_->addItem(QString::fromStdString(e.name));
+    exampleBox_->setItemData(exampleBox_->count() - 1, QString::fromStdString(e.description), Qt::ToolTipRole);
+  }
+  auto* useExample = new QPushButton(tr("Use example as guide"), tools);
+  useExample->setObjectName("useExampleButton");
+  connect(useExample, &QPushButton::clicked, this, [this] {
+    const QString err = useExampleGuideReaction(doc_, exampleBox_->currentText());
+    if (!err.isEmpty()) reportError(err);
+  });
+  auto* importButton = new QPushButton(tr("Import guide…"), tools);
+  connect(importButton, &QPushButton::clicked, action("actionImportGuide"), &QAction::trigger);
+  tl->addWidget(exampleBox_);
+  tl->addWidget(useExample);
+  tl->addWidget(importButton);
+  tl->addStretch(1);
+  dock("dockTools", tr("Tools"), tools, Qt::LeftDockWidgetArea);
+
+  settingsPanel_ = new SettingsPanel(&doc_, this);
+  dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);
+
+  undoView_ = new QUndoView(doc_.undoStack(), this);
+  undoView_->setObjectName("undoView");
+  undoView_->setEmptyLabel(tr("<opened>"));
+  dock("dockHistory", tr("History"), undoView_, Qt::RightDockWidgetArea);
+}
+
+void MainWindow::openFile(const QString& path) {
+  if (isBusy()) {
+    statusBar()->showMessage(tr("Still loading the previous file…"), 3000);
+    return;
+  }
+  if (isProjectPath(path) && !maybeDiscard()) return;
+  statusBar()->showMessage(tr("Loading %1…").arg(path));
+  QApplication::setOverrideCursor(Qt::BusyCursor);
+  loader_.setFuture(QtConcurrent::run(readFileForOpening, path));
+}
+
+bool MainWindow::isBusy() const { return loader_.isRunning(); }
+
+void MainWindow::fileLoaded() {
+  QApplication::restoreOverrideCursor();
+  LoadedFile f = loader_.result();
+  if (!f.ok()) {
+    statusBar()->showMessage(tr("Could not open %1").arg(f.path), 5000);
+    reportError(f.error);
+    return;
+  }
+  const QString msg = applyLoadedFile(doc_, f);
+  addRecentFile(f.path);
+  statusBar()->showMessage(f.warnings.isEmpty() ? msg : msg + " — " + f.warnings.join("; "), 8000);
+}
+
+bool MainWindow::saveTo(const QString& path) {
+  QString p = path;
+  if (QFileInfo(p).suffix().isEmpty()) p += ".wmd";
+  const QString err = saveProjectReaction(doc_, p);
+  if (!err.isEmpty()) {
+    reportError(err);
+    return false;
+  }
+  addRecentFile(p);
+  statusBar()->showMessage(tr("Saved %1").arg(p), 5000);
+  return true;
+}
+
+void MainWindow::reportError(const QString& text) { showError_(tr("WireMesh Workbench"), text); }
+
+bool MainWindow::maybeDiscard() { return !doc_.isModified() || confirmDiscard_(); }
+
+void MainWindow::updateTitle() {
+  const QString name = doc_.filePath().isEmpty() ? tr("untitled") : QFileInfo(doc_.filePath()).fileName();
+  setWindowTitle(tr("%1[*] — WireMesh Workbench").arg(name));
+  setWindowModified(doc_.isModified());
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
+
+void MainWindow::addRecentFile(const QString& path) {
+  QStringList list = recentFiles();
+  const QString abs = QFileInfo(path).absoluteFilePath();
+  list.removeAll(abs);
+  list.prepend(abs);
+  while (list.size() > kMaxRecentFiles) list.removeLast();
+  QSettings().setValue("recentFiles", list);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  recentMenu_->clear();
+  const QStringList list = recentFiles();
+  for (const QString& p : list) {
+    QAction* a = recentMenu_->addAction(QFileInfo(p).fileName());
+    a->setToolTip(p);
+    connect(a, &QAction::triggered, this, [this, p] { openFile(p); });
+  }
+  recentMenu_->setEnabled(!list.isEmpty());
+}
+
+void MainWindow::restoreWindowState() {
+  QSettings s;
+  if (s.contains("window/geometry")) restoreGeometry(s.value("window/geometry").toByteArray());
+  if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+}
+
+void MainWindow::saveWindowState() {
+  QSettings s;
+  s.setValue("window/geometry", saveGeometry());
+  s.setValue("window/state", saveState());
+}
+
+void MainWindow::resetLayout() {
+  restoreState(defaultState_);
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
+    d->setFloating(false);
+    d->show();
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybeDiscard()) {
+    e->ignore();
+    return;
+  }
+  saveWindowState();
+  e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (!e->mimeData()->hasUrls()) return;
+  for (const QUrl& u : e->mimeData()->urls()) {
+    const QString p = u.toLocalFile();
+    if (isProjectPath(p) || isMeshPath(p)) {
+      e->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  for (const QUrl& u : e->mimeData()->urls()) {
+    const QString p = u.toLocalFile();
+    if (isProjectPath(p) || isMeshPath(p)) {
+      openFile(p);
+      e->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+}  // namespace wm::ui

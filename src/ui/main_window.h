@@ -1,0 +1,91 @@
+#pragma once
+// MainWindow: wiring only. Menus and docks connect actions to reactions
+// (reactions.h) and views to the Document; no design logic lives here.
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+
+#include <functional>
+
+#include "model/document.h"
+#include "ui/reactions.h"
+
+class QTreeView;
+class QUndoView;
+class QMenu;
+class QLabel;
+class QComboBox;
+
+namespace wm::ui {
+
+class VtkView;
+class DesignScene;
+class LayerModel;
+class SettingsPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Document* document() { return &doc_; }
+  VtkView* view() const { return view_; }
+  DesignScene* scene() const { return scene_; }
+  LayerModel* layerModel() const { return layerModel_; }
+
+  // Hooks that tests replace so no modal dialog ever blocks them.
+  enum class FileDialog { Open, Save, ImportGuide, ExportGuide };
+  using FileChooser = std::function<QString(FileDialog)>;
+  using MessageSink = std::function<void(const QString& title, const QString& text)>;
+  using DiscardQuestion = std::function<bool()>;  // true: discard unsaved changes
+  void setFileChooser(FileChooser f) { chooseFile_ = std::move(f); }
+  void setMessageSink(MessageSink f) { showError_ = std::move(f); }
+  void setDiscardQuestion(DiscardQuestion f) { confirmDiscard_ = std::move(f); }
+
+  // Opens a project or imports a mesh in the background; returns at once.
+  void openFile(const QString& path);
+  bool isBusy() const;
+  QStringList recentFiles() const;
+
+  QAction* action(const QString& objectName) const;
+
+ protected:
+  void closeEvent(QCloseEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+
+ private:
+  void createActions();
+  void createDocks();
+  void restoreWindowState();
+  void saveWindowState();
+  void resetLayout();
+  void updateTitle();
+  void updateRecentMenu();
+  void addRecentFile(const QString& path);
+  void fileLoaded();
+  bool maybeDiscard();
+  bool saveTo(const QString& path);
+  void reportError(const QString& text);
+
+  Document doc_;
+  VtkView* view_ = nullptr;
+  DesignScene* scene_ = nullptr;
+  LayerModel* layerModel_ = nullptr;
+  QTreeView* layerTree_ = nullptr;
+  QUndoView* undoView_ = nullptr;
+  SettingsPanel* settingsPanel_ = nullptr;
+  QComboBox* exampleBox_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QLabel* statusGuide_ = nullptr;
+  QFutureWatcher<LoadedFile> loader_;
+  QByteArray defaultState_;
+
+  FileChooser chooseFile_;
+  MessageSink showError_;
+  DiscardQuestion confirmDiscard_;
+};
+
+}  // namespace wm::ui

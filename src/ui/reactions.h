@@ -1,0 +1,48 @@
+#pragma once
+// Reactions: the work behind each File-menu action, as free functions a test
+// can call without a window (ParaView's pqReaction pattern). The QAction
+// handlers in MainWindow only pick a path and call these.
+//
+// Opening is split in two so the GUI never freezes: readFileForOpening()
+// parses and validates in a worker thread and touches no document;
+// applyLoadedFile() runs on the UI thread and changes the document only
+// through its commands (or reset, for a project).
+
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+
+#include "model/document.h"
+
+namespace wm::ui {
+
+struct LoadedFile {
+  enum class Kind { Project, Guide };
+  QString path;
+  Kind kind = Kind::Guide;
+  std::shared_ptr<DocumentState> project;
+  std::shared_ptr<GuideSurface> guide;
+  QStringList warnings;
+  QString error;  // non-empty when reading failed; nothing is applied then
+  bool ok() const { return error.isEmpty(); }
+};
+
+bool isProjectPath(const QString& path);
+bool isMeshPath(const QString& path);
+
+// Thread-safe: reads a project (.wmd) or a mesh (.obj .off .ply .stl).
+LoadedFile readFileForOpening(const QString& path);
+
+// UI thread: a project replaces the document (undo cleared); a mesh becomes
+// the guide through an undoable SetGuideCommand. Returns a status message.
+QString applyLoadedFile(Document& doc, LoadedFile& file);
+
+// Each returns an empty string on success or the error message (the document
+// and the files on disk are unchanged on failure).
+QString saveProjectReaction(Document& doc, const QString& path);
+QString exportGuideReaction(const Document& doc, const QString& path);
+QString newFromExampleReaction(Document& doc, const QString& exampleName);
+QString useExampleGuideReaction(Document& doc, const QString& exampleName);
+
+}  // namespace wm::ui

@@ -1,0 +1,86 @@
+#include "ui/settings_panel.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSpinBox>
+
+#include <cmath>
+
+#include "model/commands.h"
+
+namespace wm::ui {
+
+SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
+  auto* form = new QFormLayout(this);
+  edgeLength_ = new QDoubleSpinBox(this);
+  edgeLength_->setDecimals(4);
+  edgeLength_->setRange(1e-4, 1e6);
+  edgeLength_->setToolTip(tr("ℓ: the length of every wire segment (model units)"));
+  shearLimit_ = new QDoubleSpinBox(this);
+  shearLimit_->setDecimals(2);
+  shearLimit_->setRange(0.5, 89.5);
+  shearLimit_->setSuffix(QStringLiteral("°"));
+  shearLimit_->setToolTip(tr("γmax: largest allowed deviation of a cell angle from 90° (§3.2)"));
+  respectShear_ = new QCheckBox(tr("stop integration at γmax"), this);
+  fairness_ = new QDoubleSpinBox(this);
+  fairness_->setDecimals(4);
+  fairness_->setRange(0, 1e6);
+  fairness_->setToolTip(tr("w_fair: weight of the fairness term against closeness (§4.2.4)"));
+  iterations_ = new QSpinBox(this);
+  iterations_->setRange(0, 1000000);
+  guideInfo_ = new QLabel(this);
+  guideInfo_->setWordWrap(true);
+  form->addRow(tr("Edge length ℓ"), edgeLength_);
+  form->addRow(tr("Shear limit γmax"), shearLimit_);
+  form->addRow(QString(), respectShear_);
+  form->addRow(tr("Fairness w_fair"), fairness_);
+  form->addRow(tr("Iterations"), iterations_);
+  form->addRow(tr("Guide"), guideInfo_);
+
+  connect(edgeLength_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
+  connect(shearLimit_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
+  connect(fairness_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
+  connect(iterations_, &QSpinBox::editingFinished, this, &SettingsPanel::commit);
+  connect(respectShear_, &QCheckBox::toggled, this, &SettingsPanel::commit);
+  connect(doc_, &Document::settingsChanged, this, &SettingsPanel::refresh);
+  connect(doc_, &Document::guideChanged, this, &SettingsPanel::refresh);
+  refresh();
+}
+
+void SettingsPanel::refresh() {
+  const DesignSettings& s = doc_->settings();
+  const QSignalBlocker b1(edgeLength_), b2(shearLimit_), b3(respectShear_), b4(fairness_), b5(iterations_);
+  edgeLength_->setValue(s.edgeLength);
+  shearLimit_->setValue(s.shearLimit * 180.0 / kPi);
+  respectShear_->setChecked(s.respectShearLimit);
+  fairness_->setValue(s.fairnessWeight);
+  iterations_->setValue(s.iterations);
+  const GuideSurface* g = doc_->guide();
+  const QString unit = g ? QString::fromStdString(g->unit()) : QStringLiteral("mm");
+  edgeLength_->setSuffix(" " + unit);
+  guideInfo_->setText(g ? tr("%1\n%2 vertices, %3 faces, diagonal %4 %5")
+                              .arg(QString::fromStdString(g->sourceName()))
+                              .arg(g->vertexCount())
+                              .arg(g->faceCount())
+                              .arg(g->boundingBox().diagonal(), 0, 'g', 5)
+                              .arg(unit)
+                        : tr("none"));
+}
+
+void SettingsPanel::commit() {
+  DesignSettings s = doc_->settings();
+  // Spin boxes round to their decimals: keep the stored value unless the user
+  // really changed it, so focus changes never push a phantom command.
+  if (std::abs(edgeLength_->value() - s.edgeLength) > 0.5e-4) s.edgeLength = edgeLength_->value();
+  if (std::abs(shearLimit_->value() - s.shearLimit * 180.0 / kPi) > 0.5e-2) s.shearLimit = shearLimit_->value() * kPi / 180.0;
+  s.respectShearLimit = respectShear_->isChecked();
+  if (std::abs(fairness_->value() - s.fairnessWeight) > 0.5e-4) s.fairnessWeight = fairness_->value();
+  s.iterations = iterations_->value();
+  if (s == doc_->settings()) return;
+  doc_->push(new SetSettingsCommand(doc_, s));
+}
+
+}  // namespace wm::ui

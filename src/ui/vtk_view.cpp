@@ -1,0 +1,277 @@
+#include "ui/vtk_view.h"
+
+#include <QCoreApplication>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLState.h>
+#include <vtkRenderer.h>
+
+namespace wm::ui {
+namespace {
+
+// Trackball camera without the keys that would quit, go stereo or pick through
+// VTK's defaults; 'r' resets the camera, 'w'/'s' toggle wireframe/surface.
+class WorkbenchInteractorStyle : public vtkInteractorStyleTrackballCamera {
+ public:
+  static WorkbenchInteractorStyle* New();
+  vtkTypeMacro(WorkbenchInteractorStyle, vtkInteractorStyleTrackballCamera)
+  void OnChar() override {
+    switch (this->Interactor->GetKeyCode()) {
+      case 'r':
+      case 'R':
+      case 'w':
+      case 'W':
+      case 's':
+      case 'S':
+        vtkInteractorStyleTrackballCamera::OnChar();
+        break;
+      default:
+        break;
+    }
+  }
+};
+vtkStandardNewMacro(WorkbenchInteractorStyle);
+
+}  // namespace
+
+void VtkView::setDefaultSurfaceFormat() {
+  QSurfaceFormat fmt;
+  fmt.setRenderableType(QSurfaceFormat::OpenGL);
+  fmt.setVersion(3, 2);
+  fmt.setProfile(QSurfaceFormat::CoreProfile);
+  fmt.setSwapBehavior(QSurfaceFormat::DoubleBuffer);
+  fmt.setRedBufferSize(8);
+  fmt.setGreenBufferSize(8);
+  fmt.setBlueBufferSize(8);
+  fmt.setAlphaBufferSize(8);
+  fmt.setDepthBufferSize(24);
+  fmt.setStencilBufferSize(8);
+  fmt.setSamples(0);  // VTK does its own FXAA-free rendering into an offscreen FBO
+  QSurfaceFormat::setDefaultFormat(fmt);
+}
+
+void setupApplicationGraphics() {
+  // Docks may float and re-parent GL widgets; shared contexts keep VTK's
+  // resources valid across that.
+  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+  VtkView::setDefaultSurfaceFormat();
+}
+
+VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMouseTracking(true);
+  setMinimumSize(200, 150);
+
+  window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  interactor_ = vtkSmartPointer<vtkGenericRenderWindowInteractor>::New();
+
+  window_->SetOwnContext(false);
+  window_->SetFrameBlitModeToBlitToCurrent();
+  window_->SetReadyForRendering(false);
+  window_->SetMultiSamples(0);
+  window_->AddRenderer(renderer_);
+  window_->SetInteractor(interactor_);
+  interactor_->SetRenderWindow(window_);
+  // The interactor must not render by itself: it asks us (RenderEvent → update()).
+  interactor_->EnableRenderOff();
+  vtkNew<WorkbenchInteractorStyle> style;
+  style->SetDefaultRenderer(renderer_);
+  interactor_->SetInteractorStyle(style);
+
+  renderer_->SetBackground(0.93, 0.94, 0.96);
+  renderer_->SetBackground2(0.70, 0.74, 0.80);
+  renderer_->GradientBackgroundOn();
+
+  auto observe = [this](vtkObject* obj, unsigned long event) {
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetClientData(this);
+    cb->SetCallback(&VtkView::onWindowEvent);
+    obj->AddObserver(event, cb);
+  };
+  observe(window_, vtkCommand::WindowMakeCurrentEvent);
+  observe(window_, vtkCommand::WindowIsCurrentEvent);
+  observe(interactor_, vtkCommand::RenderEvent);
+}
+
+VtkView::~VtkView() {
+  if (glReady_ && context()) {
+    makeCurrent();
+    releaseGraphics();
+    doneCurrent();
+  }
+}
+
+vtkRenderer* VtkView::renderer() const { return renderer_; }
+vtkGenericOpenGLRenderWindow* VtkView::renderWindow() const { return window_; }
+vtkGenericRenderWindowInteractor* VtkView::interactor() const { return interactor_; }
+
+void VtkView::onWindowEvent(vtkObject*, unsigned long eventId, void* clientData, void* callData) {
+  auto* self = static_cast<VtkView*>(clientData);
+  switch (eventId) {
+    case vtkCommand::WindowMakeCurrentEvent:
+      if (self->context() && QOpenGLContext::currentContext() != self->context()) self->makeCurrent();
+      break;
+    case vtkCommand::WindowIsCurrentEvent:
+      *static_cast<bool*>(callData) =
+          self->context() != nullptr && QOpenGLContext::currentContext() == self->context();
+      break;
+    case vtkCommand::RenderEvent:
+      self->update();
+      break;
+    default:
+      break;
+  }
+}
+
+void VtkView::initializeGL() {
+  // Called again with a new context after re-parenting (a floating dock):
+  // release what belonged to the old context first.
+  if (glReady_) releaseGraphics();
+  window_->SetReadyForRendering(true);
+  window_->InitializeFromCurrentContext();
+  window_->SetReadyForRendering(false);
+  glReady_ = true;
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &VtkView::contextAboutToBeDestroyed,
+          Qt::UniqueConnection);
+}
+
+void VtkView::contextAboutToBeDestroyed() {
+  makeCurrent();
+  releaseGraphics();
+  doneCurrent();
+}
+
+void VtkView::releaseGraphics() {
+  if (!glReady_) return;
+  window_->SetReadyForRendering(true);
+  renderer_->ReleaseGraphicsResources(window_);
+  window_->Finalize();
+  window_->SetReadyForRendering(false);
+  glReady_ = false;
+}
+
+void VtkView::resizeGL(int w, int h) {
+  const double dpr = devicePixelRatioF();
+  const int pw = static_cast<int>(w * dpr + 0.5), ph = static_cast<int>(h * dpr + 0.5);
+  window_->SetSize(pw, ph);
+  interactor_->SetSize(pw, ph);
+}
+
+void VtkView::paintGL() {
+  if (!glReady_) return;
+  const double dpr = devicePixelRatioF();
+  const int pw = static_cast<int>(width() * dpr + 0.5), ph = static_cast<int>(height() * dpr + 0.5);
+  int* size = window_->GetSize();
+  if (size[0] != pw || size[1] != ph) {
+    window_->SetSize(pw, ph);
+    interactor_->SetSize(pw, ph);
+  }
+  window_->SetReadyForRendering(true);
+  // Qt touches GL state between our frames; VTK caches state, so resync it.
+  window_->GetState()->Reset();
+  window_->GetState()->Push();
+  window_->Render();
+  window_->GetState()->Pop();
+  window_->SetReadyForRendering(false);
+}
+
+void VtkView::resetCamera() {
+  // An oblique view from the front-right, z up: shows relief better than a
+  // view straight down an axis. ResetCamera keeps the direction, fits bounds.
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetPosition(1.0, -1.6, 1.1);
+  cam->SetViewUp(0, 0, 1);
+  renderer_->ResetCamera();
+  update();
+}
+
+void VtkView::setEventPosition(const QPointF& pos, Qt::KeyboardModifiers mods, int repeat) {
+  const double dpr = devicePixelRatioF();
+  interactor_->SetEventInformationFlipY(static_cast<int>(pos.x() * dpr + 0.5), static_cast<int>(pos.y() * dpr + 0.5),
+                                        (mods & Qt::ControlModifier) ? 1 : 0, (mods & Qt::ShiftModifier) ? 1 : 0,
+                                        0, repeat);
+  interactor_->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
+}
+
+void VtkView::mousePressEvent(QMouseEvent* e) {
+  setEventPosition(e->position(), e->modifiers());
+  switch (e->button()) {
+    case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent, e); break;
+    case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonPressEvent, e); break;
+    case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonPressEvent, e); break;
+    default: break;
+  }
+}
+
+void VtkView::mouseDoubleClickEvent(QMouseEvent* e) {
+  setEventPosition(e->position(), e->modifiers(), 1);
+  if (e->button() == Qt::LeftButton) interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent, e);
+}
+
+void VtkView::mouseReleaseEvent(QMouseEvent* e) {
+  setEventPosition(e->position(), e->modifiers());
+  switch (e->button()) {
+    case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, e); break;
+    case Qt::MiddleButton: interactor_->InvokeEvent(vtkCommand::MiddleButtonReleaseEvent, e); break;
+    case Qt::RightButton: interactor_->InvokeEvent(vtkCommand::RightButtonReleaseEvent, e); break;
+    default: break;
+  }
+}
+
+void VtkView::mouseMoveEvent(QMouseEvent* e) {
+  setEventPosition(e->position(), e->modifiers());
+  interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, e);
+}
+
+void VtkView::wheelEvent(QWheelEvent* e) {
+  setEventPosition(e->position(), e->modifiers());
+  const int dy = e->angleDelta().y();
+  if (dy > 0) interactor_->InvokeEvent(vtkCommand::MouseWheelForwardEvent, e);
+  if (dy < 0) interactor_->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, e);
+  e->accept();
+}
+
+void VtkView::keyPressEvent(QKeyEvent* e) {
+  const QString text = e->text();
+  const char ascii = text.isEmpty() ? 0 : text.at(0).toLatin1();
+  const QByteArray sym = text.toLatin1();
+  interactor_->SetKeyEventInformation((e->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                      (e->modifiers() & Qt::ShiftModifier) ? 1 : 0, ascii,
+                                      e->isAutoRepeat() ? 1 : 0, sym.isEmpty() ? nullptr : sym.constData());
+  interactor_->InvokeEvent(vtkCommand::KeyPressEvent, e);
+  if (ascii) interactor_->InvokeEvent(vtkCommand::CharEvent, e);
+  QOpenGLWidget::keyPressEvent(e);
+}
+
+void VtkView::keyReleaseEvent(QKeyEvent* e) {
+  const QString text = e->text();
+  const char ascii = text.isEmpty() ? 0 : text.at(0).toLatin1();
+  interactor_->SetKeyEventInformation((e->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                      (e->modifiers() & Qt::ShiftModifier) ? 1 : 0, ascii, 0, nullptr);
+  interactor_->InvokeEvent(vtkCommand::KeyReleaseEvent, e);
+  QOpenGLWidget::keyReleaseEvent(e);
+}
+
+void VtkView::enterEvent(QEnterEvent* e) {
+  interactor_->InvokeEvent(vtkCommand::EnterEvent, e);
+  QOpenGLWidget::enterEvent(e);
+}
+
+void VtkView::leaveEvent(QEvent* e) {
+  interactor_->InvokeEvent(vtkCommand::LeaveEvent, e);
+  QOpenGLWidget::leaveEvent(e);
+}
+
+}  // namespace wm::ui

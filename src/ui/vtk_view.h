@@ -1,0 +1,71 @@
+#pragma once
+// VtkView: a VTK render window hosted in a Qt6 QOpenGLWidget.
+//
+// Debian's VTK Qt module is built against Qt5, so we do not use
+// QVTKOpenGLNativeWidget: a vtkGenericOpenGLRenderWindow renders into the
+// widget's framebuffer inside paintGL (blit-to-current), and Qt mouse, wheel
+// and key events are forwarded to a vtkGenericRenderWindowInteractor with a
+// trackball-camera style. VTK's own render requests become update() calls, so
+// all GL work happens in paintGL with the widget's context current.
+
+#include <QOpenGLWidget>
+
+#include <vtkSmartPointer.h>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkRenderer;
+class vtkObject;
+
+namespace wm::ui {
+
+class VtkView : public QOpenGLWidget {
+  Q_OBJECT
+ public:
+  explicit VtkView(QWidget* parent = nullptr);
+  ~VtkView() override;
+
+  vtkRenderer* renderer() const;
+  vtkGenericOpenGLRenderWindow* renderWindow() const;
+  vtkGenericRenderWindowInteractor* interactor() const;
+
+  // The surface format VTK needs (OpenGL 3.2 core, depth, multisampling).
+  // Call before the QApplication exists (see setupApplicationGraphics()).
+  static void setDefaultSurfaceFormat();
+
+  void resetCamera();
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+  void keyPressEvent(QKeyEvent* e) override;
+  void keyReleaseEvent(QKeyEvent* e) override;
+  void enterEvent(QEnterEvent* e) override;
+  void leaveEvent(QEvent* e) override;
+
+ private slots:
+  void contextAboutToBeDestroyed();
+
+ private:
+  void releaseGraphics();  // while our context is current (context about to die)
+  void setEventPosition(const QPointF& pos, Qt::KeyboardModifiers mods, int repeat = 0);
+  static void onWindowEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
+
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  bool glReady_ = false;
+};
+
+// Sets the application attributes and default surface format the VTK views
+// need. Must run before QApplication is constructed.
+void setupApplicationGraphics();
+
+}  // namespace wm::ui

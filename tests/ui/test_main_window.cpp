@@ -1,0 +1,210 @@
+// The workbench window under Xvfb: it opens on the example and really draws
+// the guide, opens and saves projects through its actions, shows errors for
+// bad files without changing the design, and never loads Qt5.
+
+#include <QAction>
+#include <QDockWidget>
+#include <QFile>
+#include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSettings>
+
+#include "model/commands.h"
+#include "model/example_guides.h"
+#include "model/project_file.h"
+#include "test_support.h"
+#include "ui/design_scene.h"
+#include "ui/main_window.h"
+#include "ui/vtk_view.h"
+
+using namespace wm;
+using namespace wm::ui;
+
+namespace {
+// Fraction of pixels that differ clearly from the background gradient's colour
+// at the same row (the background is a vertical gradient).
+double foregroundFraction(const QImage& img) {
+  int differing = 0;
+  for (int y = 0; y < img.height(); ++y) {
+    const QRgb bg = img.pixel(1, y);
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      if (std::abs(qRed(p) - qRed(bg)) + std::abs(qGreen(p) - qGreen(bg)) + std::abs(qBlue(p) - qBlue(bg)) > 30)
+        ++differing;
+    }
+  }
+  return double(differing) / (img.width() * img.height());
+}
+}  // namespace
+
+class TestMainWindow : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  std::unique_ptr<MainWindow> w_;
+  QStringList errors_;
+  QString nextFile_;
+
+ private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName("WireMeshTest");
+    QSettings().clear();
+    w_ = std::make_unique<MainWindow>();
+    w_->setFileChooser([this](MainWindow::FileDialog) { return nextFile_; });
+    w_->setMessageSink([this](const QString&, const QString& text) { errors_ << text; });
+    w_->setDiscardQuestion([] { return true; });
+    w_->resize(1000, 700);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+  }
+  void cleanupTestCase() { w_.reset(); }
+
+  void noQt5LibraryIsLoaded() {
+    QFile maps("/proc/self/maps");
+    QVERIFY(maps.open(QIODevice::ReadOnly));
+    const QByteArray all = maps.readAll();
+    QVERIFY2(!all.contains("libQt5"), "a Qt5 library is mapped into the process");
+    QVERIFY(all.contains("libQt6Widgets"));
+    QVERIFY(all.contains("libvtkRenderingOpenGL2"));
+  }
+
+  void opensOnTheExampleAndDrawsTheGuide() {
+    QVERIFY(w_->document()->guide() != nullptr);
+    QCOMPARE(w_->document()->guide()->sourceName(), std::string("example:cap"));
+    QVERIFY(w_->scene()->guideShown());
+    QTest::qWait(200);
+    const QImage frame = w_->view()->grabFramebuffer();
+    QVERIFY(!frame.isNull());
+    const double withGuide = foregroundFraction(frame);
+    QVERIFY2(withGuide > 0.05, qPrintable(QString("only %1 of the view is drawn").arg(withGuide)));
+    frame.save(dir_.filePath("with-guide.png"));
+
+    // Hiding the guide empties the view: what we saw really was the guide.
+    w_->action("actionShowGuide")->trigger();
+    QTest::qWait(100);
+    const double without = foregroundFraction(w_->view()->grabFramebuffer());
+    QVERIFY2(without < 0.01, qPrintable(QString("%1 still drawn").arg(without)));
+    w_->action("actionShowGuide")->trigger();
+    QVERIFY(w_->document()->layerVisible(LayerKind::Guide));
+  }
+
+  void netsAreDrawnAsWires() {
+    Document* doc = w_->document();
+    // A flat net in front of the cap's apex (z = 100), large enough to see.
+    ChebyshevNet net = makePlanarRhombicNet(12, 12, 12.0, 1.2);
+    for (int v = 0; v < net.vertexCount(); ++v) net.setPosition(v, net.position(v) + Vec3(-90, -60, 105));
+    doc->push(new AddNetCommand(doc, {"flat", net, true}));
+    QCOMPARE(w_->scene()->netActorCount(), 1);
+    w_->action("actionShowGuide")->trigger();  // guide off: only the net remains
+    QTest::qWait(100);
+    const double netOnly = foregroundFraction(w_->view()->grabFramebuffer());
+    QVERIFY2(netOnly > 0.002, qPrintable(QString("net covers %1").arg(netOnly)));
+    w_->action("actionShowGuide")->trigger();
+    doc->undoStack()->undo();
+    QCOMPARE(w_->scene()->netActorCount(), 0);
+  }
+
+  void savesAndOpensThroughTheRealActions() {
+    Document* doc = w_->document();
+    doc->push(new AddNetCommand(doc, {"saved net", makePlanarRhombicNet(3, 3, 5.0, 1.3), true}));
+    QVERIFY(doc->isModified());
+    nextFile_ = dir_.filePath("design.wmd");
+    w_->action("actionSaveAs")->trigger();
+    QVERIFY(errors_.isEmpty());
+    QVERIFY(QFile::exists(nextFile_));
+    QVERIFY(!doc->isModified());
+    QVERIFY(w_->windowTitle().contains("design.wmd"));
+    const DocumentState saved = loadProject(nextFile_);
+    QCOMPARE(saved.nets.size(), size_t(1));
+
+    // Start over, then open the saved file through File › Open.
+    w_->action("actionNewExample_saddle")->trigger();
+    QCOMPARE(doc->nets().size(), size_t(0));
+    w_->action("actionOpen")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(doc->nets().size(), size_t(1));
+    QCOMPARE(doc->nets()[0].name, std::string("saved net"));
+    QVERIFY(doc->nets()[0].net == saved.nets[0].net);
+    QCOMPARE(w_->scene()->netActorCount(), 1);
+    QVERIFY(w_->recentFiles().contains(QFileInfo(nextFile_).absoluteFilePath()));
+  }
+
+  void importsAGuideUndoably() {
+    Document* doc = w_->document();
+    const std::string mesh = dir_.filePath("torus.off").toStdString();
+    makeExampleGuide("torus", 10).writeFile(mesh);
+    nextFile_ = QString::fromStdString(mesh);
+    const int steps = doc->undoStack()->count();
+    w_->action("actionImportGuide")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(doc->undoStack()->count(), steps + 1);
+    QCOMPARE(doc->guide()->boundaryLoopCount(), 0);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->guide()->boundaryLoopCount(), 1);  // back to the cap
+  }
+
+  void badFilesShowAnErrorAndChangeNothing() {
+    Document* doc = w_->document();
+    const QByteArray before = QJsonDocument(projectToJson(doc->state(), dir_.path())).toJson();
+    const std::string bad = test::writeText(dir_, "broken.ply", "ply\nformat ascii 1.0\nelement vertex 3\nend_header\n1 2");
+    errors_.clear();
+    w_->openFile(QString::fromStdString(bad));
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(errors_.size(), 1);
+    QVERIFY(errors_[0].contains("broken.ply"));
+    test::writeText(dir_, "corrupt.wmd", "{ not json");
+    w_->openFile(dir_.filePath("corrupt.wmd"));
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(errors_.size(), 2);
+    QVERIFY(errors_[1].contains("corrupt.wmd"));
+    QCOMPARE(QJsonDocument(projectToJson(doc->state(), dir_.path())).toJson(), before);
+  }
+
+  void undoAndRedoActionsDriveTheStack() {
+    Document* doc = w_->document();
+    doc->push(new AddCurveCommand(doc, {"c", GuideCurve{CurveKind::Polyline, {Vec3(0, 0, 100), Vec3(10, 0, 99)}, false, {}}, true}));
+    QCOMPARE(doc->curves().size(), size_t(1));
+    QCOMPARE(w_->scene()->curveActorCount(), 1);
+    w_->action("actionUndo")->trigger();
+    QCOMPARE(doc->curves().size(), size_t(0));
+    w_->action("actionRedo")->trigger();
+    QCOMPARE(doc->curves().size(), size_t(1));
+  }
+
+  void resetLayoutBringsBackClosedDocks() {
+    auto* dock = w_->findChild<QDockWidget*>("dockHistory");
+    QVERIFY(dock);
+    dock->close();
+    QVERIFY(!dock->isVisible());
+    w_->action("actionResetLayout")->trigger();
+    QVERIFY(dock->isVisible());
+  }
+
+  void floatingTheViewKeepsRendering() {
+    // Re-parenting a QOpenGLWidget destroys its context; the view must recover.
+    auto* holder = new QWidget;
+    holder->resize(400, 300);
+    VtkView* view = w_->view();
+    QWidget* oldParent = view->parentWidget();
+    view->setParent(holder);
+    holder->show();
+    QVERIFY(QTest::qWaitForWindowExposed(holder));
+    view->resize(400, 300);
+    view->show();
+    QTest::qWait(100);
+    QVERIFY(foregroundFraction(view->grabFramebuffer()) > 0.02);
+    w_->setCentralWidget(view);
+    delete holder;
+    Q_UNUSED(oldParent);
+    QTest::qWait(100);
+    QVERIFY(foregroundFraction(view->grabFramebuffer()) > 0.02);
+  }
+};
+
+int main(int argc, char** argv) {
+  wm::ui::setupApplicationGraphics();
+  QApplication app(argc, argv);
+  TestMainWindow t;
+  return QTest::qExec(&t, argc, argv);
+}
+#include "test_main_window.moc"
