@@ -12,6 +12,8 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLightKit.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLState.h>
 #include <vtkRenderer.h>
@@ -92,6 +94,10 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   renderer_->SetBackground(0.93, 0.94, 0.96);
   renderer_->SetBackground2(0.70, 0.74, 0.80);
   renderer_->GradientBackgroundOn();
+  // Key, fill and back lights: relief reads better than under a lone headlight.
+  vtkNew<vtkLightKit> lights;
+  lights->SetKeyLightIntensity(0.85);
+  lights->AddLightsToRenderer(renderer_);
 
   auto observe = [this](vtkObject* obj, unsigned long event) {
     vtkNew<vtkCallbackCommand> cb;
