@@ -49,14 +49,24 @@ WireEdge toWire(std::uint64_t k, WireDirection d) {
 
 }  // namespace
 
-ChebyshevNet::ChebyshevNet(double edgeLength, NetTopology topology, int periodI)
-    : edgeLength_(edgeLength), topology_(topology), periodI_(periodI) {
+ChebyshevNet::ChebyshevNet(double edgeLength, NetTopology topology, Period period)
+    : edgeLength_(edgeLength), topology_(topology), period_(period) {
   if (!(edgeLength > 0) || !std::isfinite(edgeLength))
     throw WireMeshError(ErrorKind::Usage, "edge length ℓ must be a positive finite number, got " +
                                               std::to_string(edgeLength));
-  if (topology == NetTopology::Cylinder && periodI <= 0)
-    throw WireMeshError(ErrorKind::Usage, "a cylindrical net needs a positive period (cells around)");
-  if (topology == NetTopology::Disk) periodI_ = 0;
+  if (topology == NetTopology::Cylinder && (period[0] < 0 || period[1] < 0 || period[0] + period[1] == 0))
+    throw WireMeshError(ErrorKind::Usage, "a cylindrical net needs a non-zero, non-negative period vector");
+  if (topology == NetTopology::Disk) period_ = {0, 0};
+}
+
+std::array<int, 2> ChebyshevNet::canonicalParams(int i, int j) const {
+  if (topology_ != NetTopology::Cylinder) return {i, j};
+  // Shift by whole periods so the leading non-zero period component lands in [0, p).
+  const int lead = period_[0] > 0 ? 0 : 1;
+  const int p = period_[lead];
+  const int c = lead == 0 ? i : j;
+  const int m = (c >= 0 ? c / p : -((-c + p - 1) / p));
+  return {i - m * period_[0], j - m * period_[1]};
 }
 
 void ChebyshevNet::setEdgeLength(double ell) {
@@ -144,7 +154,7 @@ double ChebyshevNet::edgeLengthError(const WireEdge& e) const {
 }
 
 bool ChebyshevNet::operator==(const ChebyshevNet& o) const {
-  return edgeLength_ == o.edgeLength_ && topology_ == o.topology_ && periodI_ == o.periodI_ &&
+  return edgeLength_ == o.edgeLength_ && topology_ == o.topology_ && period_ == o.period_ &&
          vertices_ == o.vertices_ && cells_ == o.cells_;
 }
 

@@ -28,7 +28,7 @@ namespace wm {
 
 enum class NetTopology {
   Disk,      // open parameter domain
-  Cylinder,  // i is periodic with period periodI() cells (§3.3, Fig. 7)
+  Cylinder,  // the parameter domain is glued along period(): (i, j) ~ (i, j) + period (§3.3, Fig. 7)
 };
 
 enum class WireDirection : std::uint8_t { AlongI = 0, AlongJ = 1 };
@@ -55,13 +55,19 @@ struct WireEdge {
 
 class ChebyshevNet {
  public:
-  // ℓ > 0 in model units; for a cylinder, periodI > 0 cells around.
-  explicit ChebyshevNet(double edgeLength = 1.0, NetTopology topology = NetTopology::Disk, int periodI = 0);
+  // ℓ > 0 in model units. A cylinder needs a non-zero period vector: (n, 0)
+  // for n cells around along i, or (n, n) for a zig-zag net from a closed
+  // diagonal loop of n rhombi (the loop runs along the parameter diagonal).
+  using Period = std::array<int, 2>;
+  explicit ChebyshevNet(double edgeLength = 1.0, NetTopology topology = NetTopology::Disk, Period period = {0, 0});
 
   double edgeLength() const { return edgeLength_; }  // ℓ
   void setEdgeLength(double ell);
   NetTopology topology() const { return topology_; }
-  int periodI() const { return periodI_; }
+  const Period& period() const { return period_; }
+  // Parameter coordinates reduced modulo the period, so that two cells that
+  // meet after going around a cylinder compare equal (identity for a disk).
+  std::array<int, 2> canonicalParams(int i, int j) const;
 
   int addVertex(const Vec3& position, int i, int j);
   // Corner vertices in the order documented above; they must exist and differ.
@@ -107,7 +113,7 @@ class ChebyshevNet {
  private:
   double edgeLength_;
   NetTopology topology_;
-  int periodI_;
+  Period period_;
   std::vector<NetVertex> vertices_;
   std::vector<NetCell> cells_;
 };

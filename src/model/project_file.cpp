@@ -42,7 +42,7 @@ QJsonObject netToJson(const NetLayer& layer) {
   o["visible"] = layer.visible;
   o["edgeLength"] = net.edgeLength();
   o["topology"] = topologyName(net.topology());
-  o["periodI"] = net.periodI();
+  o["period"] = QJsonArray{net.period()[0], net.period()[1]};
   QJsonArray pos, params, cells;
   for (const NetVertex& v : net.vertices()) {
     pos.append(v.position.x());
@@ -225,9 +225,15 @@ NetLayer readNet(const Reader& r, const QJsonObject& o, const QString& where) {
   const QString topo = r.string(o, where, "topology", "disk");
   if (topo != "disk" && topo != "cylinder") r.fail(where + ".topology", "expected \"disk\" or \"cylinder\"");
   const double ell = r.number(o, where, "edgeLength");
-  const int period = o.contains("periodI") ? r.integer(o, where, "periodI") : 0;
+  ChebyshevNet::Period period{0, 0};
+  if (o.contains("period")) {
+    const std::vector<int> pv = r.ints(r.array(o, where, "period"), where + ".period");
+    if (pv.size() != 2) r.fail(where + ".period", "expected two integers");
+    period = {pv[0], pv[1]};
+  }
   if (!(ell > 0)) r.fail(where + ".edgeLength", "must be positive");
-  if (topo == "cylinder" && period <= 0) r.fail(where + ".periodI", "a cylinder needs a positive period");
+  if (topo == "cylinder" && (period[0] < 0 || period[1] < 0 || period[0] + period[1] == 0))
+    r.fail(where + ".period", "a cylinder needs a non-zero, non-negative period");
   NetLayer layer{r.string(o, where, "name", "net").toStdString(),
                  ChebyshevNet(ell, topo == "cylinder" ? NetTopology::Cylinder : NetTopology::Disk, period),
                  r.boolean(o, where, "visible", true)};

@@ -7,7 +7,7 @@
 //                  -- or -- "path": "relative/to/project.obj", "sha256": "..." },
 //     "settings": { "edgeLength": ℓ, "shearLimit": γmax (rad), ... },
 //     "curves":  [ { "name", "kind", "closed", "visible", "points": [...], "angles": [...] } ],
-//     "nets":    [ { "name", "visible", "edgeLength", "topology", "periodI",
+//     "nets":    [ { "name", "visible", "edgeLength", "topology", "period": [pi, pj],
 //                    "positions": [x,y,z,...], "params": [i,j,...],
 //                    "cells": [v0,v1,v2,v3,i,j,live, ...] } ] }
 //

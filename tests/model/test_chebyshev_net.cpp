@@ -101,14 +101,14 @@ class TestChebyshevNet : public QObject {
     WM_EXPECT_ERROR(net.addCell({0, 0, 0, 0}, 0, 0), ErrorKind::Validation, "distinct");
     WM_EXPECT_ERROR(net.addCell({0, 1, 2, 3}, 0, 0), ErrorKind::Validation, "not a vertex");
     WM_EXPECT_ERROR(ChebyshevNet(-1.0), ErrorKind::Usage, "edge length");
-    WM_EXPECT_ERROR(ChebyshevNet(1.0, NetTopology::Cylinder, 0), ErrorKind::Usage, "period");
+    WM_EXPECT_ERROR(ChebyshevNet(1.0, NetTopology::Cylinder, {0, 0}), ErrorKind::Usage, "period");
     WM_EXPECT_ERROR(makePlanarRhombicNet(2, 2, 1, 0.0), ErrorKind::Usage, "angle");
   }
 
   void cylinderWrapsAroundI() {
     // A ring of P cells: vertex columns 0..P-1, the last cell reuses column 0.
     const int P = 6;
-    ChebyshevNet net(1.0, NetTopology::Cylinder, P);
+    ChebyshevNet net(1.0, NetTopology::Cylinder, {P, 0});
     std::vector<int> bottom, top;
     const double R = 0.5 / std::sin(kPi / P);  // chord between neighbours = 1
     for (int i = 0; i < P; ++i) {
@@ -123,6 +123,17 @@ class TestChebyshevNet : public QObject {
     for (const WireEdge& e : net.wireEdges()) QVERIFY(std::abs(net.edgeLengthError(e)) < 1e-12);
     for (int c = 0; c < P; ++c)
       for (double g : net.cornerShear(c)) QVERIFY(std::abs(g) < 1e-12);
+  }
+
+  void canonicalParamsReduceModuloThePeriod() {
+    const ChebyshevNet ring(1.0, NetTopology::Cylinder, {6, 0});
+    QVERIFY((ring.canonicalParams(7, 3) == std::array<int, 2>{1, 3}));
+    QVERIFY((ring.canonicalParams(-1, 3) == std::array<int, 2>{5, 3}));
+    const ChebyshevNet zigzag(1.0, NetTopology::Cylinder, {5, 5});
+    QVERIFY((zigzag.canonicalParams(6, 2) == std::array<int, 2>{1, -3}));
+    QVERIFY((zigzag.canonicalParams(1, -3) == std::array<int, 2>{1, -3}));
+    const ChebyshevNet disk(1.0);
+    QVERIFY((disk.canonicalParams(-7, 9) == std::array<int, 2>{-7, 9}));
   }
 
   void equalityIsExact() {

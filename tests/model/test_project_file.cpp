@@ -34,7 +34,7 @@ DocumentState sampleState() {
   net.net.setCellLive(5, false);
   net.net.addCell(net.net.cellCorners(0), 0, 0);
   s.nets.push_back(net);
-  s.nets.push_back({"cyl", ChebyshevNet(2.0, NetTopology::Cylinder, 12), true});
+  s.nets.push_back({"cyl", ChebyshevNet(2.0, NetTopology::Cylinder, {12, 12}), true});
   CurveLayer c;
   c.name = "loop";
   c.curve.kind = CurveKind::PlaneSection;
