@@ -3,6 +3,12 @@
 wm_add_library(wm_model
   SOURCES
     chebyshev_net.cpp
+    curve_tools.cpp
+    distance_field.cpp
+    guide_bvh.cpp
+    guide_queries.cpp
+    integration.cpp
+    triangle_hash.cpp
     commands.cpp
     document_actions.cpp
     document.cpp
@@ -13,3 +19,5 @@ wm_add_library(wm_model
     project_file.cpp
   PUBLIC_DEPS Eigen3::Eigen OpenMeshCore Qt6::Core Qt6::Gui)
 target_compile_definitions(wm_model PUBLIC _USE_MATH_DEFINES)
+find_package(OpenMP REQUIRED)
+target_link_libraries(wm_model PUBLIC OpenMP::OpenMP_CXX)
