@@ -16,7 +16,9 @@
 
 #include "analysis/curvature.h"
 #include "model/commands.h"
+#include "model/design_tools.h"
 #include "model/document_actions.h"
+#include "model/recipe.h"
 #include "model/error.h"
 #include "model/example_guides.h"
 #include "model/project_file.h"
@@ -260,8 +262,9 @@ int cmdConvert(const std::vector<std::string>& a, std::ostream& out, std::ostrea
 int cmdDemo(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli demo [-o DIR] [--example NAME]\n\n"
-           "The headless demo: builds the example design and writes its guide mesh, the\n"
-           "project file and an info report to DIR (default: wiremesh-demo).\n";
+           "The headless demo: opens an example guide, draws two curves, integrates a\n"
+           "Chebyshev net from them (Cauchy tool; zig-zag around the vase) and writes the\n"
+           "guide mesh, the project and an info report to DIR (default: wiremesh-demo).\n";
     return 0;
   }
   const Args args = parse(a, "demo", {"-o", "--output", "--example"}, {});
@@ -272,6 +275,38 @@ int cmdDemo(const std::vector<std::string>& a, std::ostream& out, std::ostream& 
   if (ec) throw WireMeshError(ErrorKind::Io, dir + ": cannot create the output directory (" + ec.message() + ")");
   Document doc;
   newDocumentWithExample(doc, example);
+  // Phase I on the example: two plane sections through the guide's centre
+  // (or, on the vase, a horizontal loop for the zig-zag tool).
+  {
+    const auto ctx = guideContext(doc.state());
+    const BoundingBox& box = doc.guide()->boundingBox();
+    const Vec3 centre = ctx->queries->closestPoint(box.center() + Vec3(0, 0, box.size().z())).point;
+    IntegrationRequest req;
+    req.options = integrationOptionsFrom(doc.settings());
+    req.options.edgeLength = doc.settings().edgeLength / 2;
+    CurveRequest c;
+    c.kind = CurveRequest::Kind::PlaneSection;
+    if (example == "vase") {
+      c.origin = box.center();
+      c.normal = Vec3::UnitZ();
+      c.near = box.center() + Vec3(box.size().x(), 0, 0);
+      addCurve(doc, buildCurve(*ctx->queries, c, req.options.edgeLength), "loop");
+      req.method = IntegrationMethod::ZigZag;
+      req.curveA = 0;
+      req.options.angle = 80 * kPi / 180;
+    } else {
+      c.origin = centre;
+      c.near = centre;
+      c.normal = Vec3(1, -1, 0);
+      addCurve(doc, buildCurve(*ctx->queries, c, req.options.edgeLength), "curve a");
+      c.normal = Vec3(1, 1, 0);
+      addCurve(doc, buildCurve(*ctx->queries, c, req.options.edgeLength), "curve b");
+      req.method = IntegrationMethod::Cauchy;
+    }
+    const IntegrationResult res = runIntegration(doc.state(), ctx.get(), req);
+    out << "integrated: " << res.summary() << "\n";
+    addIntegratedNet(doc, res, "demo net");
+  }
   const std::string meshPath = dir + "/" + example + ".obj";
   const std::string projectPath = dir + "/" + example + ".wmd";
   const std::string infoPath = dir + "/" + example + "-info.txt";
@@ -293,12 +328,168 @@ int cmdDemo(const std::vector<std::string>& a, std::ostream& out, std::ostream& 
   return 0;
 }
 
+// ---------------------------------------------------------------- curve
+std::vector<double> numbers(const Args& args, const std::string& opt, size_t count, const std::string& cmd) {
+  std::vector<double> v;
+  std::istringstream in(args.get(opt));
+  std::string tok;
+  while (in >> tok) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      usage(cmd + ": " + opt + " expects numbers, got '" + tok + "'");
+    }
+  }
+  if (count && v.size() != count) usage(cmd + ": " + opt + " expects " + std::to_string(count) + " numbers");
+  return v;
+}
+
+int cmdCurve(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli curve project.wmd -o out.wmd [--name N] [--angles \"DEG ...\"]\n"
+           "         (--plane \"OX OY OZ NX NY NZ\" [--near \"X Y Z\"]\n"
+           "          | --geodesic \"SX SY SZ DX DY DZ LENGTH\"\n"
+           "          | --polyline \"X Y Z X Y Z ...\" [--closed])\n\n"
+           "Draws a curve on the guide (paper 4.1): a plane section (the component nearest\n"
+           "--near, default the plane's origin), a geodesic, or picked points projected onto\n"
+           "the guide. --angles gives diagonal data for the zig-zag tool (one angle per\n"
+           "segment, or one for all).\n";
+    return 0;
+  }
+  const Args args = parse(a, "curve", {"-o", "--output", "--name", "--plane", "--near", "--geodesic", "--polyline", "--angles"},
+                          {"--closed"});
+  if (args.positional.size() != 1) usage("curve: expects one project file");
+  const std::string outPath = args.get("-o", args.get("--output"));
+  if (outPath.empty()) usage("curve: missing -o out.wmd");
+  Document doc;
+  openProject(doc, QString::fromStdString(args.positional[0]));
+  CurveRequest req;
+  const int given = args.has("--plane") + args.has("--geodesic") + args.has("--polyline");
+  if (given != 1) usage("curve: give exactly one of --plane, --geodesic or --polyline");
+  if (args.has("--plane")) {
+    const auto v = numbers(args, "--plane", 6, "curve");
+    req.kind = CurveRequest::Kind::PlaneSection;
+    req.origin = Vec3(v[0], v[1], v[2]);
+    req.normal = Vec3(v[3], v[4], v[5]);
+    req.near = req.origin;
+    if (args.has("--near")) {
+      const auto n = numbers(args, "--near", 3, "curve");
+      req.near = Vec3(n[0], n[1], n[2]);
+    }
+  } else if (args.has("--geodesic")) {
+    const auto v = numbers(args, "--geodesic", 7, "curve");
+    req.kind = CurveRequest::Kind::Geodesic;
+    req.origin = Vec3(v[0], v[1], v[2]);
+    req.direction = Vec3(v[3], v[4], v[5]);
+    req.length = v[6];
+  } else {
+    const auto v = numbers(args, "--polyline", 0, "curve");
+    if (v.size() < 6 || v.size() % 3) usage("curve: --polyline expects at least two points (x y z each)");
+    req.kind = CurveRequest::Kind::Polyline;
+    for (size_t k = 0; k < v.size(); k += 3) req.points.emplace_back(v[k], v[k + 1], v[k + 2]);
+    req.closed = args.has("--closed");
+  }
+  if (args.has("--angles"))
+    for (double d : numbers(args, "--angles", 0, "curve")) req.angles.push_back(d * kPi / 180);
+  const auto ctx = guideContext(doc.state());
+  GuideCurve c = buildCurve(*ctx->queries, req, doc.settings().edgeLength);
+  const std::string name = args.get("--name", "curve " + std::to_string(doc.curves().size() + 1));
+  out << "curve '" << name << "' (" << curveKindName(c.kind) << "): " << c.points.size() << " points, length "
+      << fmt(c.length()) << (c.closed ? ", closed" : "") << "\n";
+  addCurve(doc, std::move(c), name);
+  saveDocument(doc, QString::fromStdString(outPath));
+  out << "wrote " << outPath << "\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- integrate
+int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli integrate project.wmd -o out.wmd\n"
+           "         (--cauchy A B | --zigzag C | --translation A B)   curve indices, from 0\n"
+           "         [--edge-length L] [--angle DEG] [--no-shear-limit] [--max-extent N] [--name N]\n\n"
+           "Phase I integration (paper 3.3): an interpolating net from two crossing curves\n"
+           "(Cauchy) or a diagonal curve with angles (zig-zag; a closed loop gives a\n"
+           "cylinder), or planar rhombi (translation surface). Prints the cells made and\n"
+           "why each front stopped.\n";
+    return 0;
+  }
+  const Args args = parse(a, "integrate",
+                          {"-o", "--output", "--cauchy", "--zigzag", "--translation", "--edge-length", "--angle",
+                           "--max-extent", "--name"},
+                          {"--no-shear-limit"});
+  if (args.positional.empty()) usage("integrate: expects a project file");
+  const std::string outPath = args.get("-o", args.get("--output"));
+  if (outPath.empty()) usage("integrate: missing -o out.wmd");
+  Document doc;
+  openProject(doc, QString::fromStdString(args.positional[0]));
+  IntegrationRequest req;
+  req.options = integrationOptionsFrom(doc.settings());
+  auto index = [&](const std::string& s) {
+    try {
+      size_t used = 0;
+      const int v = std::stoi(s, &used);
+      if (used != s.size()) throw std::invalid_argument(s);
+      return v;
+    } catch (const std::exception&) {
+      usage("integrate: curve index expected, got '" + s + "'");
+    }
+  };
+  // --cauchy and --translation take two indices: the second arrives as a positional.
+  const int methods = args.has("--cauchy") + args.has("--zigzag") + args.has("--translation");
+  if (methods != 1) usage("integrate: give exactly one of --cauchy A B, --zigzag C, --translation A B");
+  if (args.has("--zigzag")) {
+    req.method = IntegrationMethod::ZigZag;
+    req.curveA = index(args.get("--zigzag"));
+  } else {
+    req.method = args.has("--cauchy") ? IntegrationMethod::Cauchy : IntegrationMethod::Translation;
+    if (args.positional.size() != 2) usage("integrate: --cauchy and --translation take two curve indices");
+    req.curveA = index(args.get(args.has("--cauchy") ? "--cauchy" : "--translation"));
+    req.curveB = index(args.positional[1]);
+  }
+  if (args.has("--edge-length")) req.options.edgeLength = numbers(args, "--edge-length", 1, "integrate")[0];
+  if (args.has("--angle")) req.options.angle = numbers(args, "--angle", 1, "integrate")[0] * kPi / 180;
+  if (args.has("--max-extent")) req.options.maxExtent = static_cast<int>(numbers(args, "--max-extent", 1, "integrate")[0]);
+  if (args.has("--no-shear-limit")) req.options.respectShearLimit = false;
+  const auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(doc.state());
+  const IntegrationResult res = runIntegration(doc.state(), ctx.get(), req);
+  const std::string name = args.get("--name", "net " + std::to_string(doc.nets().size() + 1));
+  out << res.summary() << "\n";
+  for (const auto& n : res.notes) out << "note: " << n << "\n";
+  addIntegratedNet(doc, res, name);
+  saveDocument(doc, QString::fromStdString(outPath));
+  out << "wrote " << outPath << " (net '" << name << "')\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- run
+int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli run recipe.json [-o out.wmd]\n\n"
+           "Replays a design recipe (see data/recipes/) through the document commands the\n"
+           "GUI uses and saves the project (to -o, or to the recipe's \"output\").\n";
+    return 0;
+  }
+  const Args args = parse(a, "run", {"-o", "--output"}, {});
+  if (args.positional.size() != 1) usage("run: expects one recipe file");
+  Document doc;
+  const QString saved = runRecipeFile(doc, QString::fromStdString(args.positional[0]), out,
+                                      QString::fromStdString(args.get("-o", args.get("--output"))));
+  if (saved.isEmpty()) out << "(the recipe saved nothing: add an \"output\" or a \"save\" operation, or -o)\n";
+  return 0;
+}
+
 void printHelp(std::ostream& out) {
   out << "usage: wiremesh-cli <command> [options]   (wiremesh-cli <command> --help for details)\n\n"
          "commands:\n"
          "  info     mesh or project statistics, total Gaussian curvature\n"
          "  new      create a project from a guide mesh or a built-in example\n"
          "  convert  convert a mesh between OBJ, OFF, PLY and STL\n"
+         "  curve    draw a curve on the guide (plane section, geodesic, polyline)\n"
+         "  integrate  Phase I integration: Cauchy, zig-zag or translation surface\n"
+         "  run      replay a design recipe (JSON) and save the project\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
          "            6 newer file version, 7 guide changed since saved\n";
@@ -321,6 +512,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "new") return cmdNew(rest, out, err);
   if (cmd == "convert") return cmdConvert(rest, out, err);
   if (cmd == "demo") return cmdDemo(rest, out, err);
+  if (cmd == "curve") return cmdCurve(rest, out);
+  if (cmd == "integrate") return cmdIntegrate(rest, out);
+  if (cmd == "run") return cmdRun(rest, out);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

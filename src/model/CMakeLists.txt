@@ -10,7 +10,9 @@ wm_add_library(wm_model
     integration.cpp
     triangle_hash.cpp
     commands.cpp
+    design_tools.cpp
     document_actions.cpp
+    recipe.cpp
     document.cpp
     example_guides.cpp
     guide_curve.cpp

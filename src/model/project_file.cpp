@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "model/error.h"
+#include "model/json_reader.h"
 
 namespace wm {
 namespace {
@@ -77,95 +78,13 @@ void checkFinite(const DocumentState& s) {
 
 // ---------- reading ----------
 
-// A cursor into the JSON that knows its path ("nets[2].cells") for messages.
-class Reader {
- public:
-  Reader(QString file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const QString& where, const QString& problem) const {
-    throw WireMeshError(ErrorKind::Parse, (file_ + ": " + (where.isEmpty() ? QString() : where + ": ") + problem).toStdString());
-  }
-
-  QJsonValue require(const QJsonObject& o, const QString& where, const char* key) const {
-    if (!o.contains(key)) fail(where, QStringLiteral("missing field '%1'").arg(key));
-    return o.value(key);
-  }
-  QJsonObject object(const QJsonObject& o, const QString& where, const char* key) const {
-    QJsonValue v = require(o, where, key);
-    if (!v.isObject()) fail(join(where, key), "expected an object");
-    return v.toObject();
-  }
-  QJsonArray array(const QJsonObject& o, const QString& where, const char* key, bool optional = false) const {
-    if (optional && !o.contains(key)) return {};
-    QJsonValue v = require(o, where, key);
-    if (!v.isArray()) fail(join(where, key), "expected an array");
-    return v.toArray();
-  }
-  double number(const QJsonObject& o, const QString& where, const char* key) const {
-    QJsonValue v = require(o, where, key);
-    if (!v.isDouble()) fail(join(where, key), "expected a number");
-    return v.toDouble();
-  }
-  double numberOr(const QJsonObject& o, const QString& where, const char* key, double dflt) const {
-    return o.contains(key) ? number(o, where, key) : dflt;
-  }
-  int integer(const QJsonObject& o, const QString& where, const char* key) const {
-    const double d = number(o, where, key);
-    if (d != std::floor(d) || std::abs(d) > 2e9) fail(join(where, key), "expected an integer");
-    return static_cast<int>(d);
-  }
-  bool boolean(const QJsonObject& o, const QString& where, const char* key, bool dflt) const {
-    if (!o.contains(key)) return dflt;
-    QJsonValue v = o.value(key);
-    if (!v.isBool()) fail(join(where, key), "expected true or false");
-    return v.toBool();
-  }
-  QString string(const QJsonObject& o, const QString& where, const char* key, const QString& dflt = {}) const {
-    if (!o.contains(key)) return dflt;
-    QJsonValue v = o.value(key);
-    if (!v.isString()) fail(join(where, key), "expected a string");
-    return v.toString();
-  }
-  std::vector<double> doubles(const QJsonArray& a, const QString& where, size_t multipleOf = 1) const {
-    if (a.size() % multipleOf != 0)
-      fail(where, QStringLiteral("expected a multiple of %1 numbers, got %2").arg(multipleOf).arg(a.size()));
-    std::vector<double> out;
-    out.reserve(a.size());
-    for (qsizetype k = 0; k < a.size(); ++k) {
-      if (!a[k].isDouble()) fail(QStringLiteral("%1[%2]").arg(where).arg(k), "expected a number");
-      const double d = a[k].toDouble();
-      if (!std::isfinite(d)) fail(QStringLiteral("%1[%2]").arg(where).arg(k), "not a finite number");
-      out.push_back(d);
-    }
-    return out;
-  }
-  std::vector<int> ints(const QJsonArray& a, const QString& where, size_t multipleOf = 1) const {
-    std::vector<double> d = doubles(a, where, multipleOf);
-    std::vector<int> out;
-    out.reserve(d.size());
-    for (size_t k = 0; k < d.size(); ++k) {
-      if (d[k] != std::floor(d[k]) || std::abs(d[k]) > 2e9)
-        fail(QStringLiteral("%1[%2]").arg(where).arg(k), "expected an integer");
-      out.push_back(static_cast<int>(d[k]));
-    }
-    return out;
-  }
-  static QString join(const QString& where, const char* key) {
-    return where.isEmpty() ? QString(key) : where + "." + key;
-  }
-  const QString& file() const { return file_; }
-
- private:
-  QString file_;
-};
-
 std::vector<Vec3> toPoints(const std::vector<double>& flat) {
   std::vector<Vec3> pts(flat.size() / 3);
   for (size_t k = 0; k < pts.size(); ++k) pts[k] = Vec3(flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]);
   return pts;
 }
 
-std::shared_ptr<GuideSurface> readGuide(const Reader& r, const QJsonObject& g, const QString& projectDir,
+std::shared_ptr<GuideSurface> readGuide(const JsonReader& r, const QJsonObject& g, const QString& projectDir,
                                         GuideSource* source) {
   const QString where = "guide";
   std::shared_ptr<GuideSurface> guide;
@@ -221,7 +140,7 @@ std::shared_ptr<GuideSurface> readGuide(const Reader& r, const QJsonObject& g, c
   return guide;
 }
 
-NetLayer readNet(const Reader& r, const QJsonObject& o, const QString& where) {
+NetLayer readNet(const JsonReader& r, const QJsonObject& o, const QString& where) {
   const QString topo = r.string(o, where, "topology", "disk");
   if (topo != "disk" && topo != "cylinder") r.fail(where + ".topology", "expected \"disk\" or \"cylinder\"");
   const double ell = r.number(o, where, "edgeLength");
@@ -256,7 +175,7 @@ NetLayer readNet(const Reader& r, const QJsonObject& o, const QString& where) {
   return layer;
 }
 
-CurveLayer readCurve(const Reader& r, const QJsonObject& o, const QString& where) {
+CurveLayer readCurve(const JsonReader& r, const QJsonObject& o, const QString& where) {
   CurveLayer layer;
   layer.name = r.string(o, where, "name", "curve").toStdString();
   layer.visible = r.boolean(o, where, "visible", true);
@@ -334,7 +253,7 @@ QJsonObject projectToJson(const DocumentState& s, const QString& projectDir) {
 }
 
 DocumentState projectFromJson(const QJsonObject& root, const QString& fileName, const QString& projectDir) {
-  Reader r(fileName);
+  JsonReader r(fileName);
   if (root.value("format").toString() != kProjectFormatName)
     r.fail({}, QStringLiteral("not a WireMesh project (the 'format' field is not \"%1\")").arg(kProjectFormatName));
   const int version = r.integer(root, {}, "version");

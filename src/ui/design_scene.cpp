@@ -117,7 +117,8 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
   shearLut_->Build();
   shearBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
   shearBar_->SetLookupTable(shearLut_);
-  shearBar_->SetTitle("shear |γ| (°)");
+  // VTK's built-in font has no Greek glyphs: plain words on the bar.
+  shearBar_->SetTitle("shear (deg)");
   shearBar_->SetNumberOfLabels(4);
   shearBar_->SetMaximumWidthInPixels(90);
   shearBar_->SetMaximumHeightInPixels(300);
@@ -125,7 +126,7 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
   shearBar_->SetWidth(0.1);
   shearBar_->SetHeight(0.5);
   shearBar_->DrawAboveRangeSwatchOn();
-  shearBar_->SetAboveRangeAnnotation("> γmax");
+  shearBar_->SetAboveRangeAnnotation("over limit");
   for (vtkTextProperty* tp : {shearBar_->GetTitleTextProperty(), shearBar_->GetLabelTextProperty(),
                               shearBar_->GetAnnotationTextProperty()}) {
     tp->SetColor(0.1, 0.1, 0.15);
@@ -171,6 +172,10 @@ void DesignScene::rebuildGuide() {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     mapper->SetInputData(guideToPolyData(*g));
     mapper->ScalarVisibilityOff();
+    // Interpolating nets lie exactly on the guide: push the surface back in
+    // depth so the wires on it are not half hidden (z-fighting).
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
     guideActor_ = vtkSmartPointer<vtkActor>::New();
     guideActor_->SetMapper(mapper);
     vtkProperty* p = guideActor_->GetProperty();

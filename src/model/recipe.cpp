@@ -1,0 +1,163 @@
+#include "model/recipe.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+
+#include <ostream>
+
+#include "model/commands.h"
+#include "model/design_tools.h"
+#include "model/document_actions.h"
+#include "model/json_reader.h"
+#include "model/project_file.h"
+
+namespace wm {
+namespace {
+
+Vec3 vec3(const JsonReader& r, const QJsonObject& o, const QString& where, const char* key) {
+  const std::vector<double> v = r.doubles(r.array(o, where, key), JsonReader::join(where, key));
+  if (v.size() != 3) r.fail(JsonReader::join(where, key), "expected 3 numbers [x, y, z]");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+int curveIndex(const JsonReader& r, const Document& doc, const QString& where, const QString& name) {
+  for (size_t k = 0; k < doc.curves().size(); ++k)
+    if (doc.curves()[k].name == name.toStdString()) return static_cast<int>(k);
+  r.fail(where, "no curve named '" + name + "' (define it with a \"curve\" operation first)");
+}
+
+}  // namespace
+
+QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipePath, std::ostream& log) {
+  const JsonReader r(recipePath);
+  if (root.value("format").toString() != kRecipeFormatName)
+    r.fail({}, QStringLiteral("not a recipe (the 'format' field is not \"%1\")").arg(kRecipeFormatName));
+  if (r.integer(root, {}, "version") > 1) throw WireMeshError(ErrorKind::Version, (recipePath + ": written for a newer WireMesh Workbench").toStdString());
+  const QDir base = QFileInfo(recipePath).absoluteDir();
+  const QJsonArray ops = r.array(root, {}, "operations");
+  QString saved;
+  for (qsizetype k = 0; k < ops.size(); ++k) {
+    if (!ops[k].isObject()) r.fail(QStringLiteral("operations[%1]").arg(k), "expected an object");
+    const QJsonObject o = ops[k].toObject();
+    const QString op = r.string(o, QStringLiteral("operations[%1]").arg(k), "op");
+    const QString where = QStringLiteral("operations[%1] (%2)").arg(k).arg(op);
+    try {
+      if (op == "example") {
+        newDocumentWithExample(doc, r.string(o, where, "name").toStdString());
+        log << "example " << r.string(o, where, "name").toStdString() << "\n";
+      } else if (op == "open-guide") {
+        const QString path = QDir::cleanPath(base.absoluteFilePath(r.string(o, where, "path")));
+        std::vector<std::string> warnings;
+        importGuide(doc, path.toStdString(), &warnings, r.boolean(o, where, "embed", false));
+        for (const auto& w : warnings) log << w << "\n";
+        log << "guide " << path.toStdString() << "\n";
+      } else if (op == "settings") {
+        DesignSettings s = doc.settings();
+        s.edgeLength = r.numberOr(o, where, "edgeLength", s.edgeLength);
+        if (o.contains("shearLimitDeg")) s.shearLimit = r.number(o, where, "shearLimitDeg") * kPi / 180;
+        s.respectShearLimit = r.boolean(o, where, "respectShearLimit", s.respectShearLimit);
+        s.fairnessWeight = r.numberOr(o, where, "fairnessWeight", s.fairnessWeight);
+        if (o.contains("iterations")) s.iterations = r.integer(o, where, "iterations");
+        doc.push(new SetSettingsCommand(&doc, s));
+        log << "settings: ℓ = " << s.edgeLength << ", γmax = " << s.shearLimit * 180 / kPi << "°\n";
+      } else if (op == "curve") {
+        const auto ctx = guideContext(doc.state());
+        CurveRequest req;
+        if (o.contains("plane")) {
+          const QJsonObject p = r.object(o, where, "plane");
+          req.kind = CurveRequest::Kind::PlaneSection;
+          req.origin = vec3(r, p, where + ".plane", "origin");
+          req.normal = vec3(r, p, where + ".plane", "normal");
+          req.near = p.contains("near") ? vec3(r, p, where + ".plane", "near") : req.origin;
+        } else if (o.contains("geodesic")) {
+          const QJsonObject p = r.object(o, where, "geodesic");
+          req.kind = CurveRequest::Kind::Geodesic;
+          req.origin = vec3(r, p, where + ".geodesic", "start");
+          req.direction = vec3(r, p, where + ".geodesic", "direction");
+          req.length = r.number(p, where + ".geodesic", "length");
+        } else if (o.contains("polyline")) {
+          const QJsonObject p = r.object(o, where, "polyline");
+          req.kind = CurveRequest::Kind::Polyline;
+          const QJsonArray pts = r.array(p, where + ".polyline", "points");
+          for (qsizetype m = 0; m < pts.size(); ++m) {
+            if (!pts[m].isArray()) r.fail(QStringLiteral("%1.polyline.points[%2]").arg(where).arg(m), "expected [x, y, z]");
+            const std::vector<double> v = r.doubles(pts[m].toArray(), QStringLiteral("%1.polyline.points[%2]").arg(where).arg(m));
+            if (v.size() != 3) r.fail(QStringLiteral("%1.polyline.points[%2]").arg(where).arg(m), "expected 3 numbers");
+            req.points.emplace_back(v[0], v[1], v[2]);
+          }
+          req.closed = r.boolean(p, where + ".polyline", "closed", false);
+        } else {
+          r.fail(where, "needs one of 'plane', 'geodesic' or 'polyline'");
+        }
+        for (double d : r.doubles(r.array(o, where, "anglesDeg", true), where + ".anglesDeg")) req.angles.push_back(d * kPi / 180);
+        const std::string name = r.string(o, where, "name", QStringLiteral("curve %1").arg(doc.curves().size() + 1)).toStdString();
+        GuideCurve c = buildCurve(*ctx->queries, req, doc.settings().edgeLength);
+        log << "curve '" << name << "': " << curveKindName(c.kind) << ", " << c.points.size() << " points, length "
+            << c.length() << (c.closed ? ", closed" : "") << "\n";
+        addCurve(doc, std::move(c), name);
+      } else if (op == "integrate") {
+        IntegrationRequest req;
+        const QString method = r.string(o, where, "method", "cauchy");
+        if (!integrationMethodFromName(method.toStdString(), &req.method))
+          r.fail(where + ".method", "expected \"cauchy\", \"zigzag\" or \"translation\", got '" + method + "'");
+        if (req.method == IntegrationMethod::ZigZag) {
+          req.curveA = curveIndex(r, doc, where + ".curve", r.string(o, where, "curve"));
+        } else {
+          const QJsonArray cs = r.array(o, where, "curves");
+          if (cs.size() != 2 || !cs[0].isString() || !cs[1].isString()) r.fail(where + ".curves", "expected two curve names");
+          req.curveA = curveIndex(r, doc, where + ".curves[0]", cs[0].toString());
+          req.curveB = curveIndex(r, doc, where + ".curves[1]", cs[1].toString());
+        }
+        req.options = integrationOptionsFrom(doc.settings());
+        req.options.edgeLength = r.numberOr(o, where, "edgeLength", req.options.edgeLength);
+        req.options.respectShearLimit = r.boolean(o, where, "respectShearLimit", req.options.respectShearLimit);
+        if (o.contains("maxExtent")) req.options.maxExtent = r.integer(o, where, "maxExtent");
+        if (o.contains("angleDeg")) req.options.angle = r.number(o, where, "angleDeg") * kPi / 180;
+        for (double d : r.doubles(r.array(o, where, "anglesDeg", true), where + ".anglesDeg")) req.options.angles.push_back(d * kPi / 180);
+        const auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(doc.state());
+        const IntegrationResult res = runIntegration(doc.state(), ctx.get(), req);
+        const std::string name = r.string(o, where, "name", QStringLiteral("net %1").arg(doc.nets().size() + 1)).toStdString();
+        addIntegratedNet(doc, res, name);
+        log << "integrate (" << method.toStdString() << ") → net '" << name << "': " << res.summary() << "\n";
+        for (const auto& note : res.notes) log << "  note: " << note << "\n";
+      } else if (op == "save") {
+        saved = QDir::cleanPath(base.absoluteFilePath(r.string(o, where, "path")));
+        saveDocument(doc, saved);
+        log << "saved " << saved.toStdString() << "\n";
+      } else {
+        r.fail(where, "unknown operation '" + op + "' (known: example, open-guide, settings, curve, integrate, save)");
+      }
+    } catch (const WireMeshError& e) {
+      const std::string msg = e.what();
+      // Errors from the JSON reader already carry the recipe and field; others get the operation.
+      if (msg.rfind(recipePath.toStdString(), 0) == 0) throw;
+      throw WireMeshError(e.kind(), (recipePath + ": " + where + ": ").toStdString() + msg);
+    }
+  }
+  if (root.contains("output")) {
+    saved = QDir::cleanPath(base.absoluteFilePath(r.string(root, {}, "output")));
+    saveDocument(doc, saved);
+    log << "saved " << saved.toStdString() << "\n";
+  }
+  return saved;
+}
+
+QString runRecipeFile(Document& doc, const QString& path, std::ostream& log, const QString& outputOverride) {
+  QFile f(path);
+  if (!f.exists()) throw WireMeshError(ErrorKind::Io, (path + ": no such file").toStdString());
+  if (!f.open(QIODevice::ReadOnly)) throw WireMeshError(ErrorKind::Io, (path + ": cannot be read").toStdString());
+  QJsonParseError err;
+  const QJsonDocument json = QJsonDocument::fromJson(f.readAll(), &err);
+  if (err.error != QJsonParseError::NoError || !json.isObject())
+    throw WireMeshError(ErrorKind::Parse, (path + QStringLiteral(": not a valid JSON recipe (%1 at byte %2)")
+                                                      .arg(err.error != QJsonParseError::NoError ? err.errorString() : "top level is not an object")
+                                                      .arg(err.offset))
+                                              .toStdString());
+  QJsonObject root = json.object();
+  if (!outputOverride.isEmpty()) root["output"] = QDir(QFileInfo(path).absolutePath()).relativeFilePath(QFileInfo(outputOverride).absoluteFilePath());
+  return runRecipe(doc, root, path, log);
+}
+
+}  // namespace wm
