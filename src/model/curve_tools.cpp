@@ -206,7 +206,9 @@ GuideCurve traceGeodesic(const GuideQueries& q, const Vec3& start, const Vec3& d
       int nfIdx;
       Vec3 nn;
       if (!locate(x, d, &nfIdx, &nn, &nd)) break;
-      if ((q.closestPoint(x + 1e3 * eps * d).point - (x + 1e3 * eps * d)).norm() > 1e2 * eps) break;  // off the guide
+      // Past the guide's edge the point ahead is far from the surface; across a
+      // crease it is only a fraction of the step away.
+      if ((q.closestPoint(x + 1e3 * eps * d).point - (x + 1e3 * eps * d)).norm() > 0.5e3 * eps) break;
       f = nfIdx;
       nf = nn;
       d = nd.normalized();

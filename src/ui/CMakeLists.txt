@@ -5,6 +5,7 @@ wm_add_library(wm_ui
     design_scene.cpp
     layer_model.cpp
     main_window.cpp
+    phase_one_panel.cpp
     reactions.cpp
     settings_panel.cpp
     vtk_view.cpp

@@ -12,6 +12,9 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -139,7 +142,9 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
   view_->renderer()->AddActor2D(shearBar_);
   updateShearRange();
 
+  connect(doc_, &Document::documentReset, this, &DesignScene::clearStopMarkers);
   connect(doc_, &Document::guideChanged, this, [this] {
+    clearStopMarkers();
     rebuildGuide();
     view_->resetCamera();
   });
@@ -247,6 +252,45 @@ void DesignScene::updateVisibility() {
   for (int k = 0; k < static_cast<int>(curveActors_.size()); ++k)
     curveActors_[k]->SetVisibility(doc_->layerVisible(LayerKind::Curve, k));
   shearBar_->SetVisibility(anyNet);
+  render();
+}
+
+void DesignScene::setStopMarkers(const std::vector<std::pair<Vec3, int>>& markers) {
+  clearStopMarkers();
+  if (markers.empty()) return;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetNumberOfComponents(3);
+  colors->SetName("reason");
+  const unsigned char palette[5][3] = {{200, 0, 200}, {230, 20, 20}, {255, 140, 0}, {120, 120, 120}, {90, 90, 90}};
+  for (const auto& [p, reason] : markers) {
+    const vtkIdType id = points->InsertNextPoint(p.data());
+    verts->InsertNextCell(1, &id);
+    const int r = std::clamp(reason, 0, 4);
+    colors->InsertNextTypedTuple(palette[r]);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  poly->GetPointData()->SetScalars(colors);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->SetColorModeToDirectScalars();
+  markerActor_ = vtkSmartPointer<vtkActor>::New();
+  markerActor_->SetMapper(mapper);
+  markerActor_->GetProperty()->SetPointSize(7);
+  markerActor_->GetProperty()->SetRenderPointsAsSpheres(true);
+  markerActor_->GetProperty()->SetLighting(false);
+  view_->renderer()->AddActor(markerActor_);
+  markerCount_ = static_cast<int>(markers.size());
+  render();
+}
+
+void DesignScene::clearStopMarkers() {
+  if (markerActor_) view_->renderer()->RemoveActor(markerActor_);
+  markerActor_ = nullptr;
+  markerCount_ = 0;
   render();
 }
 

@@ -8,7 +8,10 @@
 
 #include <vtkSmartPointer.h>
 
+#include <utility>
 #include <vector>
+
+#include "model/geometry.h"
 
 class vtkActor;
 class vtkScalarBarActor;
@@ -43,6 +46,13 @@ class DesignScene : public QObject {
   int curveActorCount() const { return static_cast<int>(curveActors_.size()); }
   bool guideShown() const;
 
+  // Where integration fronts stopped (§3.3 failure modes), drawn as points
+  // coloured by reason: red shear limit, orange guide boundary, magenta no
+  // second intersection, grey extent or seam. Cleared by clearStopMarkers().
+  void setStopMarkers(const std::vector<std::pair<Vec3, int>>& positionsAndReasons);
+  void clearStopMarkers();
+  int stopMarkerCount() const { return markerCount_; }
+
  public slots:
   void rebuildAll();
   void rebuildGuide();
@@ -63,6 +73,8 @@ class DesignScene : public QObject {
   std::vector<vtkSmartPointer<vtkActor>> curveActors_;
   vtkSmartPointer<vtkLookupTable> shearLut_;
   vtkSmartPointer<vtkScalarBarActor> shearBar_;
+  vtkSmartPointer<vtkActor> markerActor_;
+  int markerCount_ = 0;
 };
 
 }  // namespace wm::ui

@@ -25,6 +25,7 @@
 #include "model/example_guides.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
+#include "ui/phase_one_panel.h"
 #include "ui/settings_panel.h"
 #include "ui/vtk_view.h"
 
@@ -88,6 +89,7 @@ MainWindow::~MainWindow() {
   loader_.waitForFinished();
   // Views, models and docks read the document: destroy them while it still
   // exists (members die before QWidget's destructor deletes the children).
+  qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));  // panels first: they use the scene
   delete scene_;
   qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));
   delete layerModel_;
@@ -263,6 +265,14 @@ void MainWindow::createDocks() {
   tl->addWidget(importButton);
   tl->addStretch(1);
   dock("dockTools", tr("Tools"), tools, Qt::LeftDockWidgetArea);
+
+  phaseOne_ = new PhaseOnePanel(&doc_, view_, scene_, this);
+  phaseOne_->setObjectName("phaseOnePanel");
+  connect(phaseOne_, &PhaseOnePanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
+  connect(phaseOne_, &PhaseOnePanel::failed, this, &MainWindow::reportError);
+  auto* phaseDock = dock("dockPhaseOne", tr("Curves && integration"), phaseOne_, Qt::LeftDockWidgetArea);
+  tabifyDockWidget(findChild<QDockWidget*>("dockTools"), phaseDock);
+  phaseDock->raise();
 
   settingsPanel_ = new SettingsPanel(&doc_, this);
   dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);

@@ -22,6 +22,7 @@ class VtkView;
 class DesignScene;
 class LayerModel;
 class SettingsPanel;
+class PhaseOnePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -33,6 +34,7 @@ class MainWindow : public QMainWindow {
   VtkView* view() const { return view_; }
   DesignScene* scene() const { return scene_; }
   LayerModel* layerModel() const { return layerModel_; }
+  PhaseOnePanel* phaseOnePanel() const { return phaseOne_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
   enum class FileDialog { Open, Save, ImportGuide, ExportGuide };
@@ -76,6 +78,7 @@ class MainWindow : public QMainWindow {
   QTreeView* layerTree_ = nullptr;
   QUndoView* undoView_ = nullptr;
   SettingsPanel* settingsPanel_ = nullptr;
+  PhaseOnePanel* phaseOne_ = nullptr;
   QComboBox* exampleBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

@@ -9,6 +9,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCellPicker.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -211,7 +212,23 @@ void VtkView::setEventPosition(const QPointF& pos, Qt::KeyboardModifiers mods, i
   interactor_->SetAltKey((mods & Qt::AltModifier) ? 1 : 0);
 }
 
+bool VtkView::pickAt(const QPointF& pos, double world[3]) const {
+  const double dpr = devicePixelRatioF();
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0.0005);
+  // VTK's display origin is the bottom-left corner.
+  const double x = pos.x() * dpr, y = (height() - pos.y()) * dpr;
+  if (!picker->Pick(x, y, 0, renderer_)) return false;
+  picker->GetPickPosition(world);
+  return true;
+}
+
 void VtkView::mousePressEvent(QMouseEvent* e) {
+  if (pickMode_ && e->button() == Qt::LeftButton) {
+    double w[3];
+    if (pickAt(e->position(), w)) emit pointPicked(w[0], w[1], w[2]);
+    return;
+  }
   setEventPosition(e->position(), e->modifiers());
   switch (e->button()) {
     case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent, e); break;

@@ -35,6 +35,16 @@ class VtkView : public QOpenGLWidget {
 
   void resetCamera();
 
+  // While pick mode is on, a left click picks the visible surface under the
+  // cursor and emits pointPicked (in world coordinates) instead of rotating.
+  void setPickMode(bool on) { pickMode_ = on; }
+  bool pickMode() const { return pickMode_; }
+  // Picks at a widget position (logical pixels); false when nothing is there.
+  bool pickAt(const QPointF& pos, double world[3]) const;
+
+ signals:
+  void pointPicked(double x, double y, double z);
+
  protected:
   void initializeGL() override;
   void resizeGL(int w, int h) override;
@@ -62,6 +72,7 @@ class VtkView : public QOpenGLWidget {
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
   bool glReady_ = false;
+  bool pickMode_ = false;
 };
 
 // Sets the application attributes and default surface format the VTK views

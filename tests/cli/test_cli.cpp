@@ -2,6 +2,7 @@
 // for distinct failures.
 
 #include <QJsonDocument>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QProcess>
 
@@ -30,7 +31,7 @@ class TestCli : public QObject {
 
  private slots:
   void helpForEveryCommand() {
-    for (const char* c : {"info", "new", "convert", "demo"}) {
+    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run"}) {
       const Run r = cli({c, "--help"});
       QCOMPARE(r.code, 0);
       QVERIFY(r.out.contains("usage: wiremesh-cli"));
@@ -88,6 +89,33 @@ class TestCli : public QObject {
     QVERIFY(QFile::exists(path("demo/cap.wmd")));
     QVERIFY(QFile::exists(path("demo/cap.obj")));
     QVERIFY(QFile::exists(path("demo/cap-info.txt")));
+  }
+
+  void curveThenIntegrateThroughTheCommandLine() {
+    QCOMPARE(cli({"new", "--example", "saddle", "-o", path("p0.wmd"), "--edge-length", "10"}).code, 0);
+    Run r = cli({"curve", path("p0.wmd"), "--plane", "0 0 0 1 -1 0", "--name", "a", "-o", path("p1.wmd")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("plane-section"));
+    r = cli({"curve", path("p1.wmd"), "--geodesic", "0 0 0 1 -1 0 120", "--name", "b", "-o", path("p2.wmd")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("geodesic"));
+    r = cli({"integrate", path("p2.wmd"), "--cauchy", "0", "1", "-o", path("p3.wmd")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("quadrant I"));
+    QVERIFY(r.out.contains("stopped"));
+    const Run info = cli({"info", path("p3.wmd"), "--json"});
+    const QJsonObject o = QJsonDocument::fromJson(info.out.toUtf8()).object();
+    QCOMPARE(o["nets"].toArray().size(), 1);
+    QVERIFY(o["nets"].toArray()[0].toObject()["maxEdgeError"].toDouble() < 1e-9);
+    QCOMPARE(cli({"integrate", path("p2.wmd"), "--cauchy", "0", "7", "-o", path("x.wmd")}).code, 2);  // no curve 7
+    QCOMPARE(cli({"curve", path("p0.wmd"), "--plane", "0 0 1e6 0 0 1", "-o", path("x.wmd")}).code, 2);  // misses
+  }
+
+  void runReplaysARecipe() {
+    const Run r = cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", "-o", path("vase.wmd")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("closed the loop"));
+    QVERIFY(QFile::exists(path("vase.wmd")));
   }
 
   void failuresHaveDistinctExitCodesAndNameTheFile() {

@@ -72,6 +72,14 @@ class TestCurveTools : public QObject {
     for (const Vec3& p : c.points) QVERIFY(q.closestPoint(p).distance < 1e-9);
   }
 
+  void geodesicThroughVerticesKeepsItsLength() {
+    // Along the saddle grid's diagonal the path passes vertex after vertex.
+    const GuideSurface g = makeExampleGuide("saddle", 20);
+    const GuideQueries q(g);
+    const GuideCurve c = traceGeodesic(q, Vec3(0, 0, 0), Vec3(1, 1, 0), 120);
+    QVERIFY2(std::abs(c.length() - 120) < 1e-6, qPrintable(QString::number(c.length())));
+  }
+
   void geodesicStopsAtTheBoundary() {
     const GuideSurface g = makeExampleGuide("saddle", 20);
     const GuideQueries q(g);

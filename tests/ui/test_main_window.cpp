@@ -9,12 +9,15 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSettings>
+#include <QStatusBar>
 
 #include "model/commands.h"
 #include "model/example_guides.h"
 #include "model/project_file.h"
 #include "test_support.h"
+#include "model/guide_bvh.h"
 #include "ui/design_scene.h"
+#include "ui/phase_one_panel.h"
 #include "ui/main_window.h"
 #include "ui/vtk_view.h"
 
@@ -169,6 +172,47 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->curves().size(), size_t(0));
     w_->action("actionRedo")->trigger();
     QCOMPARE(doc->curves().size(), size_t(1));
+  }
+
+  void phaseOnePanelDrawsCurvesAndIntegratesANet() {
+    w_->action("actionNewExample_cap")->trigger();
+    Document* doc = w_->document();
+    PhaseOnePanel* panel = w_->phaseOnePanel();
+    QVERIFY(panel);
+    panel->setCurveKind(CurveRequest::Kind::PlaneSection);
+    panel->setPointText("0 0 100");
+    panel->setVectorText("0 1 0");
+    panel->addCurve();
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 20000);
+    QTRY_COMPARE(doc->curves().size(), size_t(1));
+    panel->setVectorText("1 0 0");
+    panel->addCurve();
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 20000);
+    QTRY_COMPARE(doc->curves().size(), size_t(2));
+    const int steps = doc->undoStack()->count();
+    panel->setMethod(IntegrationMethod::Cauchy);
+    panel->setCurves(0, 1);
+    panel->integrate();
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 20000);
+    QTRY_COMPARE(doc->nets().size(), size_t(1));
+    QCOMPARE(doc->undoStack()->count(), steps + 1);  // one undoable command
+    QVERIFY(doc->nets()[0].net.cellCount() > 100);
+    QVERIFY(w_->scene()->stopMarkerCount() > 0);
+    QVERIFY(panel->lastMessage().contains("guide boundary"));
+    QVERIFY(w_->statusBar()->currentMessage().contains("cells"));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->nets().size(), size_t(0));
+  }
+
+  void pickingFindsTheGuideUnderTheCursor() {
+    w_->action("actionResetCamera")->trigger();
+    QTest::qWait(100);
+    double p[3];
+    VtkView* v = w_->view();
+    QVERIFY(v->pickAt(QPointF(v->width() / 2.0, v->height() / 2.0), p));
+    const SurfacePoint sp = GuideBvh(*w_->document()->guide()).closestPoint(Vec3(p[0], p[1], p[2]));
+    QVERIFY2(sp.distance < 1e-3 * w_->document()->guide()->boundingBox().diagonal(), qPrintable(QString::number(sp.distance)));
+    QVERIFY(!v->pickAt(QPointF(2, 2), p));  // the corner shows background only
   }
 
   void resetLayoutBringsBackClosedDocks() {

@@ -1,0 +1,286 @@
+#include "ui/phase_one_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <QPointer>
+#include <QRegularExpression>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <sstream>
+
+#include "model/error.h"
+#include "ui/design_scene.h"
+#include "ui/vtk_view.h"
+
+namespace wm::ui {
+namespace {
+
+std::vector<double> parseNumbers(const QString& text) {
+  std::vector<double> v;
+  for (const QString& tok : text.split(QRegularExpression("[\\s,;]+"), Qt::SkipEmptyParts)) {
+    bool ok = false;
+    const double d = tok.toDouble(&ok);
+    if (!ok) throw WireMeshError(ErrorKind::Usage, "not a number: '" + tok.toStdString() + "'");
+    v.push_back(d);
+  }
+  return v;
+}
+
+Vec3 parseVec3(const QString& text, const char* what) {
+  const auto v = parseNumbers(text);
+  if (v.size() != 3) throw WireMeshError(ErrorKind::Usage, std::string(what) + ": expected three numbers \"x y z\"");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+QString formatVec3(const Vec3& p) {
+  return QString("%1 %2 %3").arg(p.x(), 0, 'g', 6).arg(p.y(), 0, 'g', 6).arg(p.z(), 0, 'g', 6);
+}
+
+}  // namespace
+
+PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, QWidget* parent)
+    : QWidget(parent), doc_(doc), view_(view), scene_(scene) {
+  auto* layout = new QVBoxLayout(this);
+
+  auto* curveBox = new QGroupBox(tr("Curve on the guide"), this);
+  auto* cf = new QFormLayout(curveBox);
+  curveKind_ = new QComboBox(curveBox);
+  curveKind_->addItems({tr("Plane section"), tr("Geodesic"), tr("Polyline (picked points)")});
+  point_ = new QLineEdit(curveBox);
+  point_->setObjectName("curvePoint");
+  point_->setToolTip(tr("Plane section: a point of the plane (the nearest component is kept). Geodesic: the start."));
+  vector_ = new QLineEdit("1 0 0", curveBox);
+  vector_->setObjectName("curveVector");
+  vector_->setToolTip(tr("Plane section: the plane's normal. Geodesic: the direction."));
+  length_ = new QDoubleSpinBox(curveBox);
+  length_->setRange(0, 1e7);
+  length_->setValue(100);
+  polyline_ = new QLineEdit(curveBox);
+  polyline_->setPlaceholderText(tr("x y z; x y z; … (or pick on the guide)"));
+  closed_ = new QCheckBox(tr("closed loop"), curveBox);
+  angles_ = new QLineEdit(curveBox);
+  angles_->setPlaceholderText(tr("zig-zag angles in degrees (optional)"));
+  pick_ = new QPushButton(tr("Pick on the guide"), curveBox);
+  pick_->setCheckable(true);
+  pick_->setToolTip(tr("While on, a click on the guide sets the point (or adds a polyline point)."));
+  addCurveButton_ = new QPushButton(tr("Add curve"), curveBox);
+  addCurveButton_->setObjectName("addCurveButton");
+  cf->addRow(tr("Kind"), curveKind_);
+  cf->addRow(tr("Point"), point_);
+  cf->addRow(tr("Normal / direction"), vector_);
+  cf->addRow(tr("Length"), length_);
+  cf->addRow(tr("Points"), polyline_);
+  cf->addRow(QString(), closed_);
+  cf->addRow(tr("Angles"), angles_);
+  cf->addRow(pick_, addCurveButton_);
+  layout->addWidget(curveBox);
+
+  auto* intBox = new QGroupBox(tr("Integrate a net (§3.3)"), this);
+  auto* inf = new QFormLayout(intBox);
+  method_ = new QComboBox(intBox);
+  method_->addItems({tr("Cauchy (two crossing curves)"), tr("Zig-zag (diagonal curve)"), tr("Translation surface")});
+  curveA_ = new QComboBox(intBox);
+  curveB_ = new QComboBox(intBox);
+  angle_ = new QDoubleSpinBox(intBox);
+  angle_->setRange(1, 179);
+  angle_->setValue(90);
+  angle_->setSuffix("°");
+  angle_->setToolTip(tr("Zig-zag: the rhombus angle opposite each diagonal segment (90° = no shear)"));
+  extent_ = new QSpinBox(intBox);
+  extent_->setRange(1, 100000);
+  extent_->setValue(1000);
+  extent_->setToolTip(tr("Maximum number of wavefronts outward from the initial data"));
+  integrateButton_ = new QPushButton(tr("Integrate"), intBox);
+  integrateButton_->setObjectName("integrateButton");
+  result_ = new QLabel(intBox);
+  result_->setWordWrap(true);
+  inf->addRow(tr("Method"), method_);
+  inf->addRow(tr("Curve A / diagonal"), curveA_);
+  inf->addRow(tr("Curve B"), curveB_);
+  inf->addRow(tr("Zig-zag angle"), angle_);
+  inf->addRow(tr("Max. extent"), extent_);
+  inf->addRow(QString(), integrateButton_);
+  inf->addRow(result_);
+  layout->addWidget(intBox);
+  layout->addStretch(1);
+
+  connect(curveKind_, &QComboBox::currentIndexChanged, this, &PhaseOnePanel::updateCurveFields);
+  connect(method_, &QComboBox::currentIndexChanged, this, &PhaseOnePanel::updateCurveFields);
+  connect(addCurveButton_, &QPushButton::clicked, this, &PhaseOnePanel::addCurve);
+  connect(integrateButton_, &QPushButton::clicked, this, &PhaseOnePanel::integrate);
+  connect(pick_, &QPushButton::toggled, view_, &VtkView::setPickMode);
+  connect(view_, &VtkView::pointPicked, this, &PhaseOnePanel::pointPicked);
+  connect(doc_, &Document::curvesChanged, this, &PhaseOnePanel::refreshCurveLists);
+  connect(doc_, &Document::documentReset, this, &PhaseOnePanel::refreshCurveLists);
+  connect(doc_, &Document::guideChanged, this, [this] {
+    if (const GuideSurface* g = doc_->guide()) point_->setText(formatVec3(g->boundingBox().center()));
+  });
+  connect(&watcher_, &QFutureWatcher<void>::finished, this, [this] {
+    setEnabled(true);
+    if (!error_->isEmpty()) {
+      finish(*error_);
+      emit failed(*error_);
+      return;
+    }
+    (*apply_)();
+  });
+  if (const GuideSurface* g = doc_->guide()) point_->setText(formatVec3(g->boundingBox().center()));
+  refreshCurveLists();
+  updateCurveFields();
+}
+
+PhaseOnePanel::~PhaseOnePanel() { watcher_.waitForFinished(); }
+
+void PhaseOnePanel::setCurveKind(CurveRequest::Kind k) { curveKind_->setCurrentIndex(static_cast<int>(k)); }
+void PhaseOnePanel::setPointText(const QString& t) { point_->setText(t); }
+void PhaseOnePanel::setVectorText(const QString& t) { vector_->setText(t); }
+void PhaseOnePanel::setPolylineText(const QString& t) { polyline_->setText(t); }
+void PhaseOnePanel::setLength(double l) { length_->setValue(l); }
+void PhaseOnePanel::setMethod(IntegrationMethod m) { method_->setCurrentIndex(static_cast<int>(m)); }
+void PhaseOnePanel::setCurves(int a, int b) {
+  curveA_->setCurrentIndex(a);
+  curveB_->setCurrentIndex(b);
+}
+void PhaseOnePanel::setAngleDegrees(double deg) { angle_->setValue(deg); }
+bool PhaseOnePanel::isBusy() const { return watcher_.isRunning(); }
+
+void PhaseOnePanel::refreshCurveLists() {
+  for (QComboBox* box : {curveA_, curveB_}) {
+    const int keep = box->currentIndex();
+    box->clear();
+    for (const CurveLayer& c : doc_->curves()) box->addItem(QString::fromStdString(c.name));
+    box->setCurrentIndex(std::min(std::max(keep, 0), box->count() - 1));
+  }
+  if (curveB_->count() > 1 && curveB_->currentIndex() == curveA_->currentIndex()) curveB_->setCurrentIndex(1);
+}
+
+void PhaseOnePanel::updateCurveFields() {
+  const auto k = static_cast<CurveRequest::Kind>(curveKind_->currentIndex());
+  point_->setEnabled(k != CurveRequest::Kind::Polyline);
+  vector_->setEnabled(k != CurveRequest::Kind::Polyline);
+  length_->setEnabled(k == CurveRequest::Kind::Geodesic);
+  polyline_->setEnabled(k == CurveRequest::Kind::Polyline);
+  closed_->setEnabled(k == CurveRequest::Kind::Polyline);
+  const auto m = static_cast<IntegrationMethod>(method_->currentIndex());
+  curveB_->setEnabled(m != IntegrationMethod::ZigZag);
+  angle_->setEnabled(m == IntegrationMethod::ZigZag);
+}
+
+void PhaseOnePanel::pointPicked(double x, double y, double z) {
+  const QString p = formatVec3(Vec3(x, y, z));
+  if (static_cast<CurveRequest::Kind>(curveKind_->currentIndex()) == CurveRequest::Kind::Polyline) {
+    polyline_->setText(polyline_->text().isEmpty() ? p : polyline_->text() + "; " + p);
+  } else {
+    point_->setText(p);
+  }
+  emit message(tr("Picked %1").arg(p));
+}
+
+void PhaseOnePanel::finish(const QString& text) {
+  lastMessage_ = text;
+  result_->setText(text);
+  emit message(text);
+}
+
+void PhaseOnePanel::runJob(std::function<std::function<void()>()> work) {
+  apply_ = std::make_shared<std::function<void()>>([] {});
+  error_ = std::make_shared<QString>();
+  auto apply = apply_;
+  auto error = error_;
+  setEnabled(false);
+  emit message(tr("Working…"));
+  watcher_.setFuture(QtConcurrent::run([work, apply, error] {
+    try {
+      *apply = work();
+    } catch (const std::exception& e) {
+      *error = QString::fromStdString(e.what());
+    }
+  }));
+}
+
+void PhaseOnePanel::addCurve() {
+  if (isBusy()) return;
+  CurveRequest req;
+  try {
+    req.kind = static_cast<CurveRequest::Kind>(curveKind_->currentIndex());
+    if (req.kind == CurveRequest::Kind::Polyline) {
+      const auto v = parseNumbers(polyline_->text());
+      if (v.size() < 6 || v.size() % 3) throw WireMeshError(ErrorKind::Usage, "a polyline needs at least two points \"x y z; x y z\"");
+      for (size_t k = 0; k < v.size(); k += 3) req.points.emplace_back(v[k], v[k + 1], v[k + 2]);
+      req.closed = closed_->isChecked();
+    } else {
+      req.origin = req.near = parseVec3(point_->text(), "point");
+      (req.kind == CurveRequest::Kind::PlaneSection ? req.normal : req.direction) = parseVec3(vector_->text(), "vector");
+      req.length = length_->value();
+    }
+    for (double d : parseNumbers(angles_->text())) req.angles.push_back(d * kPi / 180);
+  } catch (const std::exception& e) {
+    finish(QString::fromStdString(e.what()));
+    emit failed(lastMessage_);
+    return;
+  }
+  const DocumentState snapshot{doc_->state().guide, {}, true, {}, {}, doc_->settings()};
+  const double ell = doc_->settings().edgeLength;
+  Document* doc = doc_;
+  QPointer<PhaseOnePanel> self(this);
+  runJob([snapshot, req, ell, doc, self]() -> std::function<void()> {
+    auto ctx = guideContext(snapshot);
+    GuideCurve curve = buildCurve(*ctx->queries, req, ell);
+    return [curve, doc, self]() mutable {
+      const std::string name = "curve " + std::to_string(doc->curves().size() + 1);
+      const QString text = tr("Added %1: %2, %3 points, length %4%5")
+                               .arg(QString::fromStdString(name))
+                               .arg(curveKindName(curve.kind))
+                               .arg(curve.points.size())
+                               .arg(curve.length(), 0, 'g', 5)
+                               .arg(curve.closed ? tr(", closed") : QString());
+      wm::addCurve(*doc, std::move(curve), name);
+      if (self) self->finish(text);
+    };
+  });
+}
+
+void PhaseOnePanel::integrate() {
+  if (isBusy()) return;
+  IntegrationRequest req;
+  req.method = static_cast<IntegrationMethod>(method_->currentIndex());
+  req.curveA = curveA_->currentIndex();
+  req.curveB = curveB_->currentIndex();
+  req.options = integrationOptionsFrom(doc_->settings());
+  req.options.angle = angle_->value() * kPi / 180;
+  req.options.maxExtent = extent_->value();
+  DocumentState snapshot{doc_->state().guide, {}, true, {}, doc_->curves(), doc_->settings()};
+  Document* doc = doc_;
+  QPointer<PhaseOnePanel> self(this);
+  runJob([snapshot, req, doc, self]() -> std::function<void()> {
+    auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(snapshot);
+    auto result = std::make_shared<IntegrationResult>(runIntegration(snapshot, ctx.get(), req));
+    return [result, doc, self]() {
+      if (!self) return;
+      const std::string name = "net " + std::to_string(doc->nets().size() + 1);
+      try {
+        addIntegratedNet(*doc, *result, name);
+      } catch (const std::exception& e) {
+        self->finish(QString::fromStdString(e.what()));
+        emit self->failed(self->lastMessage());
+        return;
+      }
+      std::vector<std::pair<Vec3, int>> markers;
+      for (const StopMarker& m : result->markers) markers.push_back({m.position, static_cast<int>(m.reason)});
+      self->scene_->setStopMarkers(markers);
+      QString text = QString::fromStdString(name + ": " + result->summary());
+      for (const auto& n : result->notes) text += "\n" + QString::fromStdString(n);
+      self->finish(text);
+    };
+  });
+}
+
+}  // namespace wm::ui

@@ -1,0 +1,88 @@
+#pragma once
+// PhaseOnePanel: the Phase I tools (§4.1) — draw curves on the guide (plane
+// section, geodesic, picked polyline) and integrate a net from them (Cauchy,
+// zig-zag, translation surface). The computation runs in a worker thread; the
+// result enters the document as one undoable command, and the fronts' stop
+// points appear as markers in the 3D view.
+
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include <functional>
+#include <memory>
+
+#include "model/design_tools.h"
+
+class QComboBox;
+class QLineEdit;
+class QDoubleSpinBox;
+class QSpinBox;
+class QCheckBox;
+class QPushButton;
+class QLabel;
+
+namespace wm::ui {
+
+class VtkView;
+class DesignScene;
+
+class PhaseOnePanel : public QWidget {
+  Q_OBJECT
+ public:
+  PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, QWidget* parent = nullptr);
+  ~PhaseOnePanel() override;
+
+  // The curve editor's fields, for tests and scripting of the panel.
+  void setCurveKind(CurveRequest::Kind kind);
+  void setPointText(const QString& xyz);
+  void setVectorText(const QString& xyz);
+  void setPolylineText(const QString& text);
+  void setLength(double length);
+  void setMethod(IntegrationMethod m);
+  void setCurves(int a, int b);
+  void setAngleDegrees(double deg);
+
+  bool isBusy() const;
+  const QString& lastMessage() const { return lastMessage_; }
+
+ public slots:
+  void addCurve();       // starts the job; returns at once
+  void integrate();      // starts the job; returns at once
+
+ signals:
+  void message(const QString& text);  // for the status bar
+  void failed(const QString& text);   // for an error dialog
+
+ private:
+  void refreshCurveLists();
+  void updateCurveFields();
+  void pointPicked(double x, double y, double z);
+  void runJob(std::function<std::function<void()>()> work);
+  void finish(const QString& text);
+
+  Document* doc_;
+  VtkView* view_;
+  DesignScene* scene_;
+  QComboBox* curveKind_;
+  QLineEdit* point_;
+  QLineEdit* vector_;
+  QLineEdit* polyline_;
+  QDoubleSpinBox* length_;
+  QCheckBox* closed_;
+  QLineEdit* angles_;
+  QPushButton* pick_;
+  QComboBox* method_;
+  QComboBox* curveA_;
+  QComboBox* curveB_;
+  QDoubleSpinBox* angle_;
+  QSpinBox* extent_;
+  QPushButton* addCurveButton_;
+  QPushButton* integrateButton_;
+  QLabel* result_;
+  QFutureWatcher<void> watcher_;
+  std::shared_ptr<std::function<void()>> apply_;  // what the finished job does on the UI thread
+  std::shared_ptr<QString> error_;
+  QString lastMessage_;
+};
+
+}  // namespace wm::ui
