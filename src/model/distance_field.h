@@ -25,7 +25,6 @@
 namespace wm {
 
 class GuideSurface;
-class GuideBvh;
 
 struct DistanceFieldOptions {
   int resolution = 128;   // cells along the longest axis, 8 … 512
@@ -34,10 +33,11 @@ struct DistanceFieldOptions {
 
 class GuideDistanceField {
  public:
-  // Exact closest point (through the BVH) at every node, in parallel.
+  // Closest-point transform: exact within two cells of the surface,
+  // propagated from neighbours elsewhere (see the .cpp), in parallel.
   // Throws WireMeshError(Usage) for a resolution outside 8…512, (Cancelled).
-  GuideDistanceField(const GuideSurface& guide, const GuideBvh& bvh, const DistanceFieldOptions& options = {},
-                     const ProgressCallback& progress = {});
+  explicit GuideDistanceField(const GuideSurface& guide, const DistanceFieldOptions& options = {},
+                              const ProgressCallback& progress = {});
 
   double distance(const Vec3& x) const;    // unsigned d(x)
   Vec3 gradient(const Vec3& x) const;      // ∇d = D/|D| (zero on the surface)

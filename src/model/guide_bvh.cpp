@@ -8,7 +8,7 @@
 namespace wm {
 namespace {
 
-constexpr int kLeafSize = 4;
+constexpr int kLeafSize = 8;
 
 double boxDistanceSquared(const Vec3& q, const Vec3& lo, const Vec3& hi) {
   const Vec3 d = (lo - q).cwiseMax(q - hi).cwiseMax(0.0);
@@ -104,24 +104,95 @@ void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids,
     nodes_[self].count = end - begin;
     return;
   }
-  // Median split along the longest axis of the centroid box.
-  int axis = 0;
+  // Binned surface-area heuristic: of 16 candidate planes per axis, split
+  // where (area × count) summed over both sides is least. It keeps boxes
+  // tight around thin or uneven triangles (the poles of a UV sphere), which
+  // is what closest-point pruning lives on. Falls back to the median.
+  constexpr int kBins = 16;
+  auto area = [](const BoundingBox& bb) {
+    if (bb.empty()) return 0.0;
+    const Vec3 e = bb.size();
+    return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+  };
+  int bestAxis = -1, bestBin = -1;
+  double bestCost = std::numeric_limits<double>::infinity();
   const Vec3 ext = cbox.size();
-  if (ext[1] > ext[axis]) axis = 1;
-  if (ext[2] > ext[axis]) axis = 2;
-  const int mid = (begin + end) / 2;
-  std::vector<int> idx(end - begin);
-  std::iota(idx.begin(), idx.end(), begin);
-  std::nth_element(idx.begin(), idx.begin() + (mid - begin), idx.end(),
-                   [&](int x, int y) { return centroids[x][axis] < centroids[y][axis]; });
-  std::vector<Tri> t(end - begin);
-  std::vector<Vec3> c(end - begin);
-  for (int k = 0; k < end - begin; ++k) {
-    t[k] = tris_[idx[k]];
-    c[k] = centroids[idx[k]];
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(ext[axis] > 0)) continue;
+    BoundingBox binBox[kBins];
+    int binCount[kBins] = {0};
+    for (int k = begin; k < end; ++k) {
+      const int bi = std::min(kBins - 1, static_cast<int>(kBins * (centroids[k][axis] - cbox.min[axis]) / ext[axis]));
+      ++binCount[bi];
+      binBox[bi].extend(tris_[k].a);
+      binBox[bi].extend(tris_[k].b);
+      binBox[bi].extend(tris_[k].c);
+    }
+    double rightArea[kBins];
+    int rightCount[kBins];
+    BoundingBox acc;
+    int cnt = 0;
+    for (int bi = kBins - 1; bi > 0; --bi) {
+      if (!binBox[bi].empty()) {
+        acc.extend(binBox[bi].min);
+        acc.extend(binBox[bi].max);
+      }
+      cnt += binCount[bi];
+      rightArea[bi] = area(acc);
+      rightCount[bi] = cnt;
+    }
+    acc = BoundingBox();
+    cnt = 0;
+    for (int bi = 0; bi < kBins - 1; ++bi) {
+      if (!binBox[bi].empty()) {
+        acc.extend(binBox[bi].min);
+        acc.extend(binBox[bi].max);
+      }
+      cnt += binCount[bi];
+      if (cnt == 0 || rightCount[bi + 1] == 0) continue;
+      const double cost = area(acc) * cnt + rightArea[bi + 1] * rightCount[bi + 1];
+      if (cost < bestCost) {
+        bestCost = cost;
+        bestAxis = axis;
+        bestBin = bi;
+      }
+    }
   }
-  std::copy(t.begin(), t.end(), tris_.begin() + begin);
-  std::copy(c.begin(), c.end(), centroids.begin() + begin);
+  int mid;
+  if (bestAxis >= 0) {
+    const double split = cbox.min[bestAxis] + ext[bestAxis] * (bestBin + 1) / kBins;
+    std::vector<Tri> t(tris_.begin() + begin, tris_.begin() + end);
+    std::vector<Vec3> c(centroids.begin() + begin, centroids.begin() + end);
+    // Stable partition into [begin, mid) left of the plane and [mid, end).
+    std::vector<int> order(end - begin);
+    std::iota(order.begin(), order.end(), 0);
+    auto it = std::stable_partition(order.begin(), order.end(), [&](int x) { return c[x][bestAxis] < split; });
+    mid = begin + static_cast<int>(it - order.begin());
+    for (int k = 0; k < end - begin; ++k) {
+      tris_[begin + k] = t[order[k]];
+      centroids[begin + k] = c[order[k]];
+    }
+  } else {
+    mid = begin;
+  }
+  if (mid == begin || mid == end) {
+    int axis = 0;
+    if (ext[1] > ext[axis]) axis = 1;
+    if (ext[2] > ext[axis]) axis = 2;
+    mid = (begin + end) / 2;
+    std::vector<int> idx(end - begin);
+    std::iota(idx.begin(), idx.end(), begin);
+    std::nth_element(idx.begin(), idx.begin() + (mid - begin), idx.end(),
+                     [&](int x, int y) { return centroids[x][axis] < centroids[y][axis]; });
+    std::vector<Tri> t(end - begin);
+    std::vector<Vec3> c(end - begin);
+    for (int k = 0; k < end - begin; ++k) {
+      t[k] = tris_[idx[k]];
+      c[k] = centroids[idx[k]];
+    }
+    std::copy(t.begin(), t.end(), tris_.begin() + begin);
+    std::copy(c.begin(), c.end(), centroids.begin() + begin);
+  }
 
   const int left = static_cast<int>(nodes_.size());
   nodes_.push_back({});

@@ -130,7 +130,7 @@ class TestGuideBvh : public QObject {
     QFETCH(QString, example);
     const GuideSurface g = makeExampleGuide(example.toStdString(), 16);
     const GuideBvh bvh(g);
-    const GuideDistanceField field(g, bvh, {48, 0.2});
+    const GuideDistanceField field(g, {48, 0.2});
     QRandomGenerator rng(21);
     double worst = 0;
     for (int k = 0; k < 500; ++k) {
@@ -150,7 +150,7 @@ class TestGuideBvh : public QObject {
     s.faces = {{0, 1, 2}, {0, 2, 3}};
     const GuideSurface g = GuideSurface::fromSoup(s, "plane");
     const GuideBvh bvh(g);
-    const GuideDistanceField field(g, bvh, {32, 0.2});
+    const GuideDistanceField field(g, {32, 0.2});
     for (const Vec3& x : {Vec3(3.3, 4.1, 0.37), Vec3(7.7, 2.2, -0.61), Vec3(5, 5, 0)}) {
       QVERIFY((field.project(x) - Vec3(x.x(), x.y(), 0)).norm() < 1e-5);
       QVERIFY(std::abs(field.distance(x) - std::abs(x.z())) < 1e-5);
@@ -162,9 +162,9 @@ class TestGuideBvh : public QObject {
   void distanceFieldRejectsImpossibleResolutionsAndCancels() {
     const GuideSurface g = makeExampleGuide("cap", 6);
     const GuideBvh bvh(g);
-    WM_EXPECT_ERROR(GuideDistanceField(g, bvh, {4, 0.2}), ErrorKind::Usage, "resolution");
-    WM_EXPECT_ERROR(GuideDistanceField(g, bvh, {1024, 0.2}), ErrorKind::Usage, "resolution");
-    WM_EXPECT_ERROR(GuideDistanceField(g, bvh, {64, 0.2}, [](double) { return false; }), ErrorKind::Cancelled, "cancelled");
+    WM_EXPECT_ERROR(GuideDistanceField(g, {4, 0.2}), ErrorKind::Usage, "resolution");
+    WM_EXPECT_ERROR(GuideDistanceField(g, {1024, 0.2}), ErrorKind::Usage, "resolution");
+    WM_EXPECT_ERROR(GuideDistanceField(g, {64, 0.2}, [](double) { return false; }), ErrorKind::Cancelled, "cancelled");
   }
 };
 
