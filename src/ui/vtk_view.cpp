@@ -112,6 +112,9 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 VtkView::~VtkView() {
+  // QOpenGLWidget's destructor destroys the context after ours has run: stop
+  // listening first, or the context's signal would call into a half-destroyed view.
+  if (context()) disconnect(context(), nullptr, this, nullptr);
   if (glReady_ && context()) {
     makeCurrent();
     releaseGraphics();
