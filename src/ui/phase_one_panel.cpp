@@ -14,6 +14,13 @@
 #include <QRegularExpression>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <vtkCallbackCommand.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkCommand.h>
+#include <vtkImplicitPlaneRepresentation.h>
+#include <vtkImplicitPlaneWidget2.h>
+#include <vtkNew.h>
+
 #include <sstream>
 
 #include "model/error.h"
@@ -68,6 +75,8 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   closed_ = new QCheckBox(tr("closed loop"), curveBox);
   angles_ = new QLineEdit(curveBox);
   angles_->setPlaceholderText(tr("zig-zag angles in degrees (optional)"));
+  planeWidgetToggle_ = new QCheckBox(tr("show plane widget (drag to place the plane)"), curveBox);
+  planeWidgetToggle_->setObjectName("planeWidgetToggle");
   pick_ = new QPushButton(tr("Pick on the guide"), curveBox);
   pick_->setCheckable(true);
   pick_->setToolTip(tr("While on, a click on the guide sets the point (or adds a polyline point)."));
@@ -80,6 +89,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   cf->addRow(tr("Points"), polyline_);
   cf->addRow(QString(), closed_);
   cf->addRow(tr("Angles"), angles_);
+  cf->addRow(QString(), planeWidgetToggle_);
   cf->addRow(pick_, addCurveButton_);
   layout->addWidget(curveBox);
 
@@ -117,6 +127,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   connect(addCurveButton_, &QPushButton::clicked, this, &PhaseOnePanel::addCurve);
   connect(integrateButton_, &QPushButton::clicked, this, &PhaseOnePanel::integrate);
   connect(pick_, &QPushButton::toggled, view_, &VtkView::setPickMode);
+  connect(planeWidgetToggle_, &QCheckBox::toggled, this, &PhaseOnePanel::setPlaneWidgetVisible);
   connect(view_, &VtkView::pointPicked, this, &PhaseOnePanel::pointPicked);
   connect(doc_, &Document::curvesChanged, this, &PhaseOnePanel::refreshCurveLists);
   connect(doc_, &Document::documentReset, this, &PhaseOnePanel::refreshCurveLists);
@@ -137,7 +148,67 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   updateCurveFields();
 }
 
-PhaseOnePanel::~PhaseOnePanel() { watcher_.waitForFinished(); }
+PhaseOnePanel::~PhaseOnePanel() {
+  watcher_.waitForFinished();
+  if (planeWidget_) planeWidget_->Off();
+}
+
+void PhaseOnePanel::setPlaneWidgetVisible(bool on) {
+  if (on && !planeWidget_) {
+    planeRep_ = vtkSmartPointer<vtkImplicitPlaneRepresentation>::New();
+    planeRep_->SetPlaceFactor(1.05);
+    planeRep_->OutlineTranslationOff();
+    planeRep_->ScaleEnabledOff();
+    planeRep_->SetDrawOutline(true);
+    planeWidget_ = vtkSmartPointer<vtkImplicitPlaneWidget2>::New();
+    planeWidget_->SetInteractor(view_->interactor());
+    planeWidget_->SetRepresentation(planeRep_);
+    vtkNew<vtkCallbackCommand> cb;
+    cb->SetClientData(this);
+    cb->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      static_cast<PhaseOnePanel*>(self)->syncFromPlaneWidget();
+    });
+    planeWidget_->AddObserver(vtkCommand::InteractionEvent, cb);
+  }
+  if (!planeWidget_) return;
+  if (on) {
+    setCurveKind(CurveRequest::Kind::PlaneSection);
+    if (const GuideSurface* g = doc_->guide()) {
+      const BoundingBox& b = g->boundingBox();
+      double bounds[6] = {b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z()};
+      planeRep_->PlaceWidget(bounds);
+    }
+    try {
+      const Vec3 o = parseVec3(point_->text(), "point"), n = parseVec3(vector_->text(), "normal");
+      planeRep_->SetOrigin(o.x(), o.y(), o.z());
+      planeRep_->SetNormal(n.x(), n.y(), n.z());
+    } catch (const std::exception&) {
+    }
+    planeWidget_->On();
+  } else {
+    planeWidget_->Off();
+  }
+  if (planeWidgetToggle_->isChecked() != on) planeWidgetToggle_->setChecked(on);
+  view_->update();
+}
+
+bool PhaseOnePanel::planeWidgetVisible() const { return planeWidget_ && planeWidget_->GetEnabled(); }
+
+void PhaseOnePanel::setWidgetPlane(const Vec3& origin, const Vec3& normal) {
+  if (!planeRep_) return;
+  planeRep_->SetOrigin(origin.x(), origin.y(), origin.z());
+  planeRep_->SetNormal(normal.x(), normal.y(), normal.z());
+  syncFromPlaneWidget();
+  view_->update();
+}
+
+void PhaseOnePanel::syncFromPlaneWidget() {
+  double o[3], n[3];
+  planeRep_->GetOrigin(o);
+  planeRep_->GetNormal(n);
+  point_->setText(formatVec3(Vec3(o[0], o[1], o[2])));
+  vector_->setText(formatVec3(Vec3(n[0], n[1], n[2])));
+}
 
 void PhaseOnePanel::setCurveKind(CurveRequest::Kind k) { curveKind_->setCurrentIndex(static_cast<int>(k)); }
 void PhaseOnePanel::setPointText(const QString& t) { point_->setText(t); }

@@ -11,6 +11,8 @@
 #include <functional>
 #include <memory>
 
+#include <vtkSmartPointer.h>
+
 #include "model/design_tools.h"
 
 class QComboBox;
@@ -20,6 +22,8 @@ class QSpinBox;
 class QCheckBox;
 class QPushButton;
 class QLabel;
+class vtkImplicitPlaneWidget2;
+class vtkImplicitPlaneRepresentation;
 
 namespace wm::ui {
 
@@ -43,6 +47,11 @@ class PhaseOnePanel : public QWidget {
   void setAngleDegrees(double deg);
 
   bool isBusy() const;
+  // The interactive plane widget for plane sections (§4.1 (i)).
+  void setPlaneWidgetVisible(bool on);
+  bool planeWidgetVisible() const;
+  // Moves the widget's plane (as a drag would) and syncs the fields.
+  void setWidgetPlane(const Vec3& origin, const Vec3& normal);
   const QString& lastMessage() const { return lastMessage_; }
 
  public slots:
@@ -71,6 +80,7 @@ class PhaseOnePanel : public QWidget {
   QCheckBox* closed_;
   QLineEdit* angles_;
   QPushButton* pick_;
+  QCheckBox* planeWidgetToggle_;
   QComboBox* method_;
   QComboBox* curveA_;
   QComboBox* curveB_;
@@ -83,6 +93,9 @@ class PhaseOnePanel : public QWidget {
   std::shared_ptr<std::function<void()>> apply_;  // what the finished job does on the UI thread
   std::shared_ptr<QString> error_;
   QString lastMessage_;
+  vtkSmartPointer<vtkImplicitPlaneWidget2> planeWidget_;
+  vtkSmartPointer<vtkImplicitPlaneRepresentation> planeRep_;
+  void syncFromPlaneWidget();
 };
 
 }  // namespace wm::ui
