@@ -79,6 +79,8 @@ bool isProjectFile(const std::string& path) {
   return QFileInfo(QString::fromStdString(path)).suffix().toLower() == "wmd";
 }
 
+std::vector<double> numbers(const Args& args, const std::string& opt, size_t count, const std::string& cmd);
+
 // ---------------------------------------------------------------- info
 QJsonObject guideInfo(const GuideSurface& g) {
   const VertexCurvature k = vertexCurvature(g);
@@ -147,12 +149,15 @@ QJsonObject netInfo(const NetLayer& layer, double shearLimit) {
 
 int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli info <mesh.obj|.off|.ply|.stl|project.wmd> [--json]\n\n"
+    out << "usage: wiremesh-cli info <mesh.obj|.off|.ply|.stl|project.wmd> [--json]\n"
+           "                         [--box \"X0 Y0 Z0 X1 Y1 Z1\"]\n\n"
            "Prints vertices, faces, bounding box, boundary loops and the total Gaussian\n"
-           "curvature (sum of angle defects) of a guide mesh; for a project also its nets.\n";
+           "curvature (sum of angle defects: positive, negative, absolute) of a guide mesh;\n"
+           "--box adds the same totals over the guide vertices inside a box. For a project\n"
+           "also its nets.\n";
     return 0;
   }
-  const Args args = parse(a, "info", {}, {"--json"});
+  const Args args = parse(a, "info", {"--box"}, {"--json"});
   if (args.positional.size() != 1) usage("info: expects exactly one mesh or project file");
   const std::string path = args.positional[0];
   QJsonObject result;
@@ -171,6 +176,38 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
     const GuideSurface g = GuideSurface::fromFile(path, &warnings);
     result["guide"] = guideInfo(g);
   }
+  if (args.has("--box")) {
+    const auto v = numbers(args, "--box", 6, "info");
+    const GuideSurface* g = nullptr;
+    std::unique_ptr<GuideSurface> own;
+    DocumentState st;
+    if (isProjectFile(path)) {
+      st = loadProject(QString::fromStdString(path));
+      g = st.guide.get();
+    } else {
+      own = std::make_unique<GuideSurface>(GuideSurface::fromFile(path));
+      g = own.get();
+    }
+    if (!g) usage("info: --box needs a guide");
+    BoundingBox box;
+    box.extend(Vec3(v[0], v[1], v[2]));
+    box.extend(Vec3(v[3], v[4], v[5]));
+    std::vector<char> mask(g->vertexCount(), 0);
+    int inside = 0;
+    for (int k = 0; k < g->vertexCount(); ++k) {
+      const Vec3 p = g->position(k);
+      mask[k] = (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
+      inside += mask[k];
+    }
+    const CurvatureTotals t = curvatureTotals(*g, vertexCurvature(*g), mask);
+    QJsonObject region;
+    region["vertices"] = inside;
+    region["totalGaussianCurvature"] = t.total;
+    region["positiveCurvature"] = t.positive;
+    region["negativeCurvature"] = t.negative;
+    region["absoluteCurvature"] = t.absolute;
+    result["region"] = region;
+  }
   QJsonArray w;
   for (const auto& s : warnings) w.append(QString::fromStdString(s));
   result["warnings"] = w;
@@ -182,6 +219,13 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
   for (const auto& s : warnings) out << s << "\n";
   if (result.contains("project")) out << "project:             " << path << "\n";
   if (result.contains("guide")) printGuideInfo(result["guide"].toObject(), out);
+  if (result.contains("region")) {
+    const QJsonObject r = result["region"].toObject();
+    out << "region (box): " << r["vertices"].toInt() << " vertices, total curvature "
+        << fmt(r["totalGaussianCurvature"].toDouble()) << " rad (positive " << fmt(r["positiveCurvature"].toDouble())
+        << ", negative " << fmt(r["negativeCurvature"].toDouble()) << ", absolute "
+        << fmt(r["absoluteCurvature"].toDouble()) << ")\n";
+  }
   if (result.contains("nets")) {
     out << "settings:            ℓ = " << fmt(result["edgeLength"].toDouble()) << ", γmax = "
         << fmt(result["shearLimitDeg"].toDouble()) << "°\n"

@@ -50,6 +50,10 @@ class TestCli : public QObject {
     QVERIFY(std::abs(g["totalGaussianCurvature"].toDouble() - 4 * kPi) < 1e-9);
     QCOMPARE(g["boundaryLoops"].toInt(), 0);
     QCOMPARE(g["vertices"].toInt(), makeExampleGuide("sphere", 16).vertexCount());
+    // The northern half of the sphere carries half of 4π (to the equator band's share).
+    const Run half = cli({"info", QString::fromStdString(mesh), "--json", "--box", "-200 -200 1 200 200 200"});
+    const double north = QJsonDocument::fromJson(half.out.toUtf8()).object()["region"].toObject()["totalGaussianCurvature"].toDouble();
+    QVERIFY2(north > 1.6 * kPi && north < 2.0 * kPi, qPrintable(QString::number(north)));
     const Run text = cli({"info", QString::fromStdString(mesh)});
     QVERIFY(text.out.contains("total Gaussian curvature"));
     QVERIFY(text.out.contains("4 π"));
