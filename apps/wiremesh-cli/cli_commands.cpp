@@ -267,18 +267,8 @@ int cmdNew(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
     for (const auto& w : warnings) err << w << "\n";
   }
   DesignSettings s = doc.settings();
-  auto number = [](const std::string& opt, const std::string& v) {
-    try {
-      size_t used = 0;
-      const double d = std::stod(v, &used);
-      if (used != v.size()) throw std::invalid_argument(v);
-      return d;
-    } catch (const std::exception&) {
-      usage("new: " + opt + " expects a number, got '" + v + "'");
-    }
-  };
-  if (args.has("--edge-length")) s.edgeLength = number("--edge-length", args.get("--edge-length"));
-  if (args.has("--shear-limit")) s.shearLimit = number("--shear-limit", args.get("--shear-limit")) * kPi / 180;
+  if (args.has("--edge-length")) s.edgeLength = numbers(args, "--edge-length", 1, "new")[0];
+  if (args.has("--shear-limit")) s.shearLimit = numbers(args, "--shear-limit", 1, "new")[0] * kPi / 180;
   if (!(s == doc.settings())) doc.push(new SetSettingsCommand(&doc, s));
   saveDocument(doc, QString::fromStdString(outPath));
   out << "wrote " << outPath << "\n";
