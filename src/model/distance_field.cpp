@@ -139,6 +139,7 @@ GuideDistanceField::GuideDistanceField(const GuideSurface& guide, const Distance
 }
 
 Vec3 GuideDistanceField::displacement(const Vec3& xq) const {
+  if (!isFinite(xq)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   // Clamp to the grid; outside, P(x) = P(clamped x), so D grows by the offset.
   const Vec3 maxCorner = origin_ + h_ * Vec3(nx_ - 1, ny_ - 1, nz_ - 1);
   const Vec3 x = xq.cwiseMax(origin_).cwiseMin(maxCorner);

@@ -157,6 +157,7 @@ class TestGuideBvh : public QObject {
     }
     QVERIFY((field.gradient(Vec3(3, 3, 0.5)) - Vec3(0, 0, 1)).norm() < 1e-5);
     QVERIFY((field.gradient(Vec3(3, 3, -0.5)) - Vec3(0, 0, -1)).norm() < 1e-5);
+    QVERIFY(!isFinite(field.project(Vec3(std::nan(""), 0, 0))));  // no out-of-grid read
   }
 
   void distanceFieldRejectsImpossibleResolutionsAndCancels() {

@@ -1,0 +1,310 @@
+#include "solvers/admm_solver.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+#include <omp.h>
+
+#include "model/distance_field.h"
+#include "model/error.h"
+#include "model/guide_bvh.h"
+#include "model/guide_surface.h"
+#include "solvers/projections.h"
+
+namespace wm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+using Rows3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+}  // namespace
+
+AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& settings) : p_(problem), s_(settings) {
+  if (p_.vertexOf.empty() && p_.edges.empty()) throw WireMeshError(ErrorKind::Usage, "optimize: the problem is not built");
+  if (s_.maxIterations < 0) throw WireMeshError(ErrorKind::Usage, "optimize: the iteration count must be ≥ 0");
+  if (!(p_.settings.shearLimit > 0 && p_.settings.shearLimit < kPi / 2))
+    throw WireMeshError(ErrorKind::Usage, "optimize: γmax must lie in (0°, 90°)");
+  if (!(p_.settings.fairnessWeight >= 0) || !(p_.settings.closenessWeight >= 0))
+    throw WireMeshError(ErrorKind::Usage, "optimize: weights must be ≥ 0");
+  mu_ = s_.penalty > 0 ? s_.penalty : 10.0 * (p_.settings.closenessWeight + p_.settings.fairnessWeight);
+  n_ = static_cast<int>(p_.vertexOf.size());
+  assemble();
+}
+
+void AdmmSolver::assemble() {
+  const auto t0 = Clock::now();
+  // W_i: the global closeness weight times the painted weight at the vertex's
+  // projection (refreshed per solve for the start positions; W changes only
+  // when the user paints, which rebuilds the solver).
+  closeW_.assign(n_, p_.settings.closenessWeight);
+  if (p_.guide && p_.bvh && p_.guide->hasPaintedWeights()) {
+    for (int a = 0; a < n_; ++a) {
+      const SurfacePoint sp = p_.bvh->closestPoint(p_.net->position(p_.vertexOf[a]));
+      closeW_[a] *= p_.guide->weightAt(sp.face, sp.barycentric);
+    }
+  }
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(static_cast<size_t>(n_) + 9 * p_.triples.size() + 4 * (p_.edges.size() + 2 * p_.corners.size()));
+  for (int a = 0; a < n_; ++a) t.emplace_back(a, a, 2 * closeW_[a] + 1e-12 * mu_);
+  auto addRow = [&](std::initializer_list<std::pair<int, double>> row, double w) {
+    for (auto [va, ca] : row) {
+      const int a = p_.variableOf[va];
+      if (a < 0) continue;
+      for (auto [vb, cb] : row) {
+        const int b = p_.variableOf[vb];
+        if (b >= 0) t.emplace_back(a, b, w * ca * cb);
+      }
+    }
+  };
+  const double wf = 2 * p_.settings.fairnessWeight;
+  for (const auto& f : p_.triples) addRow({{f[0], 1.0}, {f[1], -2.0}, {f[2], 1.0}}, wf);
+  for (const auto& e : p_.edges) addRow({{e[0], 1.0}, {e[1], -1.0}}, mu_);
+  for (const auto& c : p_.corners) {
+    addRow({{c[0], 1.0}, {c[1], -1.0}}, mu_);
+    addRow({{c[2], 1.0}, {c[1], -1.0}}, mu_);
+  }
+  system_.resize(n_, n_);
+  system_.setFromTriplets(t.begin(), t.end());
+  llt_.compute(system_);
+  if (llt_.info() != Eigen::Success)
+    throw WireMeshError(ErrorKind::Numerical, "optimize: the system matrix could not be factored (is every vertex tied to the guide?)");
+  factorSeconds_ = since(t0);
+}
+
+AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCallback& callback) {
+  const auto tStart = Clock::now();
+  if (static_cast<int>(start.size()) != p_.net->vertexCount())
+    throw WireMeshError(ErrorKind::Usage, "optimize: one start position per net vertex is needed");
+  for (const Vec3& v : start)
+    if (!isFinite(v))
+      throw WireMeshError(ErrorKind::Numerical, "optimize: the start positions contain NaN or infinite coordinates; the net is unchanged");
+  const int threads = s_.threads > 0 ? s_.threads : omp_get_max_threads();
+  const double ell = p_.net->edgeLength();
+  const double thetaMin = kPi / 2 - p_.settings.shearLimit, thetaMax = kPi / 2 + p_.settings.shearLimit;
+
+  // Constraint rows: r < |E| edges; then two rows per corner.
+  const int ne = static_cast<int>(p_.edges.size()), nc = static_cast<int>(p_.corners.size());
+  const int R = ne + 2 * nc;
+  std::vector<std::array<int, 2>> rows(R);  // (plus, minus) net vertices
+  for (int k = 0; k < ne; ++k) rows[k] = p_.edges[k];
+  for (int k = 0; k < nc; ++k) {
+    rows[ne + 2 * k] = {p_.corners[k][0], p_.corners[k][1]};
+    rows[ne + 2 * k + 1] = {p_.corners[k][2], p_.corners[k][1]};
+  }
+  // Bᵀ (variables × rows, row-major so the product runs in parallel) and the
+  // constant pinned contributions.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Bt(n_, R);
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(2 * static_cast<size_t>(R));
+    for (int r = 0; r < R; ++r) {
+      if (p_.variableOf[rows[r][0]] >= 0) t.emplace_back(p_.variableOf[rows[r][0]], r, mu_);
+      if (p_.variableOf[rows[r][1]] >= 0) t.emplace_back(p_.variableOf[rows[r][1]], r, -mu_);
+    }
+    Bt.setFromTriplets(t.begin(), t.end());
+  }
+  std::vector<Vec3> x = start;
+  Rows3 pinnedRow = Rows3::Zero(R, 3);  // Σ_pinned c_k x_k per row
+  for (int r = 0; r < R; ++r) {
+    if (p_.variableOf[rows[r][0]] < 0) pinnedRow.row(r) += x[rows[r][0]].transpose();
+    if (p_.variableOf[rows[r][1]] < 0) pinnedRow.row(r) -= x[rows[r][1]].transpose();
+  }
+  Rows3 fairPinned = Rows3::Zero(n_, 3);
+  for (const auto& f : p_.triples) {
+    const int v[3] = {f[0], f[1], f[2]};
+    const double c[3] = {1, -2, 1};
+    Vec3 q = Vec3::Zero();
+    for (int k = 0; k < 3; ++k)
+      if (p_.variableOf[v[k]] < 0) q += c[k] * x[v[k]];
+    if (q.isZero()) continue;
+    for (int k = 0; k < 3; ++k)
+      if (p_.variableOf[v[k]] >= 0) fairPinned.row(p_.variableOf[v[k]]) -= 2 * p_.settings.fairnessWeight * c[k] * q.transpose();
+  }
+
+  auto rowValue = [&](const std::vector<Vec3>& xs, int r) -> Vec3 { return xs[rows[r][0]] - xs[rows[r][1]]; };
+  Rows3 z(R, 3), u = Rows3::Zero(R, 3), zPrev(R, 3);
+  auto project = [&](const std::vector<Vec3>& xs, const Rows3& uIn, Rows3& zOut) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (int k = 0; k < ne; ++k) {
+      const Vec3 v = rowValue(xs, k) + uIn.row(k).transpose();
+      zOut.row(k) = projectToLength(v, ell).transpose();
+    }
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (int k = 0; k < nc; ++k) {
+      const int r1 = ne + 2 * k, r2 = r1 + 1;
+      const auto w = projectCorner(rowValue(xs, r1) + uIn.row(r1).transpose(), rowValue(xs, r2) + uIn.row(r2).transpose(),
+                                   ell, thetaMin, thetaMax);
+      zOut.row(r1) = w.first.transpose();
+      zOut.row(r2) = w.second.transpose();
+    }
+  };
+  project(x, u, z);
+
+  // One ADMM step from (x, u): z ← Proj(Ax + u), u ← u + Ax − z, p ← P(x),
+  // x ← solve. Returns the combined residual ‖Ax − z‖² + ‖z − z_prev‖².
+  Rows3 rhs(n_, 3), sol(n_, 3), T(R, 3);
+  auto step = [&](std::vector<Vec3>& xs, Rows3& us, double* primal, double* dual) {
+    zPrev = z;
+    project(xs, us, z);
+    double pr = 0, du = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : pr, du)
+    for (int r = 0; r < R; ++r) {
+      const Eigen::RowVector3d ax = rowValue(xs, r).transpose();
+      us.row(r) += ax - z.row(r);
+      pr += (ax - z.row(r)).squaredNorm();
+      du += (z.row(r) - zPrev.row(r)).squaredNorm();
+      T.row(r) = z.row(r) - us.row(r) - pinnedRow.row(r);
+    }
+    rhs.noalias() = Bt * T;
+    rhs += fairPinned;
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (int a = 0; a < n_; ++a) {
+      const Vec3 target = p_.field ? p_.field->project(xs[p_.vertexOf[a]]) : xs[p_.vertexOf[a]];
+      rhs.row(a) += 2 * closeW_[a] * target.transpose();
+    }
+    sol = llt_.solve(rhs);
+    for (int a = 0; a < n_; ++a) xs[p_.vertexOf[a]] = sol.row(a).transpose();
+    *primal = std::sqrt(pr);
+    *dual = mu_ * std::sqrt(du);
+    return pr + du;
+  };
+
+  AdmmResult result;
+  result.factorSeconds = factorSeconds_;
+  result.setupSeconds = since(tStart);
+  const auto tSolve = Clock::now();
+  std::vector<Vec3> best = x;
+  double bestMerit = std::numeric_limits<double>::infinity();
+  auto merit = [&](const SolverMetrics& m) {
+    return std::max(m.maxEdgeError / s_.edgeTolerance, m.maxShearViolationDeg / s_.shearToleranceDeg);
+  };
+
+  // Anderson acceleration on the state (x, u) (Zhang et al. 2019, safeguarded).
+  const int nx = 3 * static_cast<int>(x.size()), nu = 3 * R;
+  auto pack = [&](const std::vector<Vec3>& xs, const Rows3& us) {
+    Eigen::VectorXd s(nx + nu);
+    for (size_t v = 0; v < xs.size(); ++v) s.segment<3>(3 * v) = xs[v];
+    s.tail(nu) = Eigen::Map<const Eigen::VectorXd>(us.data(), nu);
+    return s;
+  };
+  auto unpack = [&](const Eigen::VectorXd& s, std::vector<Vec3>& xs, Rows3& us) {
+    for (size_t v = 0; v < xs.size(); ++v) xs[v] = s.segment<3>(3 * v);
+    Eigen::Map<Eigen::VectorXd>(us.data(), nu) = s.tail(nu);
+  };
+  std::deque<Eigen::VectorXd> dG, dF;
+  Eigen::VectorXd prevG, prevF;
+  double lastResidual = std::numeric_limits<double>::infinity();
+  std::vector<Vec3> xPlain;  // G(s) of the last step: where the safeguard falls back to
+  Rows3 uPlain;
+  bool extrapolated = false;
+  int rejected = 0;
+  std::vector<Vec3> lastReported = x;
+
+  for (int it = 1; it <= s_.maxIterations; ++it) {
+    double primal = 0, dual = 0;
+    std::vector<Vec3> xNew = x;
+    Rows3 uNew = u;
+    double residual = step(xNew, uNew, &primal, &dual);
+    if (s_.anderson) residual = (pack(xNew, uNew) - pack(x, u)).squaredNorm();  // ‖G(s) − s‖²
+    if (s_.anderson && extrapolated && residual > lastResidual) {
+      // The extrapolated state is worse than the last accepted one: discard
+      // the acceleration and continue from the plain step (the safeguard).
+      ++rejected;
+      x = xPlain;
+      u = uPlain;
+      dG.clear();
+      dF.clear();
+      prevG.resize(0);
+      xNew = x;
+      uNew = u;
+      residual = step(xNew, uNew, &primal, &dual);
+      residual = (pack(xNew, uNew) - pack(x, u)).squaredNorm();
+    }
+    lastResidual = residual;
+    if (s_.anderson) {
+      const Eigen::VectorXd s0 = pack(x, u), g = pack(xNew, uNew), f = g - s0;
+      if (prevG.size() == g.size()) {
+        dG.push_back(g - prevG);
+        dF.push_back(f - prevF);
+        if (static_cast<int>(dG.size()) > s_.andersonMemory) {
+          dG.pop_front();
+          dF.pop_front();
+        }
+      }
+      prevG = g;
+      prevF = f;
+      Eigen::VectorXd next = g;
+      extrapolated = false;
+      if (!dF.empty()) {
+        const int m = static_cast<int>(dF.size());
+        Eigen::MatrixXd DtD(m, m);
+        Eigen::VectorXd Dtf(m);
+        for (int i = 0; i < m; ++i) {
+          Dtf[i] = dF[i].dot(f);
+          for (int j = 0; j <= i; ++j) DtD(i, j) = DtD(j, i) = dF[i].dot(dF[j]);
+        }
+        DtD.diagonal().array() += 1e-10 * std::max(1e-300, DtD.diagonal().maxCoeff());
+        const Eigen::VectorXd theta = DtD.ldlt().solve(Dtf);
+        if (theta.allFinite()) {
+          for (int i = 0; i < m; ++i) next -= theta[i] * dG[i];
+          extrapolated = true;
+        }
+      } else {
+        extrapolated = false;
+      }
+      xPlain = xNew;
+      uPlain = uNew;
+      unpack(next, x, u);
+    } else {
+      x = xNew;
+      u = uNew;
+    }
+    for (const Vec3& v : xNew)
+      if (!isFinite(v))
+        throw WireMeshError(ErrorKind::Numerical, "optimize: the iteration produced NaN or infinite positions (iteration " +
+                                                      std::to_string(it) + "); the net is unchanged");
+    const bool exact = (it % std::max(1, s_.reportEvery)) == 0 || it == s_.maxIterations;
+    SolverMetrics m = measure(p_, xNew, exact);
+    m.iteration = it;
+    m.seconds = since(tSolve);
+    m.primalResidual = primal;
+    m.dualResidual = dual;
+    result.history.push_back(m);
+    result.iterations = it;
+    if (m.maxEdgeError > 10)
+      throw WireMeshError(ErrorKind::Numerical, "optimize: diverging (edge error " + std::to_string(m.maxEdgeError * 100) +
+                                                    "% at iteration " + std::to_string(it) + "); the net is unchanged");
+    const double mm = merit(m);
+    if (mm <= bestMerit) {
+      bestMerit = mm;
+      best = xNew;
+    }
+    double moved = 0;
+    for (size_t v = 0; v < xNew.size(); ++v) moved = std::max(moved, (xNew[v] - lastReported[v]).norm());
+    lastReported = xNew;
+    if (m.maxEdgeError <= s_.edgeTolerance && m.maxShearViolationDeg <= s_.shearToleranceDeg &&
+        moved <= s_.stepTolerance * ell) {
+      result.converged = true;
+      result.stopReason = "tolerances met";
+      best = xNew;
+      break;
+    }
+    if (callback && !callback(m, xNew)) {
+      result.stopReason = "cancelled";
+      break;
+    }
+  }
+  result.andersonRejected = rejected;
+  if (result.stopReason.empty()) result.stopReason = s_.maxIterations == 0 ? "no iterations requested" : "iteration budget spent";
+  result.positions = best;
+  result.solveSeconds = since(tSolve);
+  return result;
+}
+
+}  // namespace wm

@@ -1,0 +1,78 @@
+#pragma once
+// AdmmSolver: the local–global augmented-Lagrangian solver of §4.2.4
+// (Bouaziz et al. 2012, Deng et al. 2013), with Anderson acceleration of the
+// ADMM fixed-point iteration (Zhang, Peng, Ouyang, Deng 2019) and a safeguard
+// that falls back to the plain step when the combined residual grows.
+//
+// Each constraint c (edge or corner) has an auxiliary z_c in its feasible set
+// and a scaled dual u_c. One iteration:
+//   local:  z_c ← Proj_c(A_c x + u_c)               (closed form, in parallel)
+//           p_i ← P(x_i)                               (distance grid)
+//   global: (w_fair·2FᵀF + 2W + μ·AᵀA) x = 2W p + μ·Aᵀ(z − u)   (one 3-column solve)
+//   dual:   u_c ← u_c + A_c x − z_c
+// The matrix is constant for a topology, weights and penalty μ, so it is
+// factored once (sparse Cholesky) and kept across runs.
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/progress.h"
+#include "solvers/wire_mesh_problem.h"
+
+namespace wm {
+
+struct AdmmSettings {
+  int maxIterations = 200;
+  double edgeTolerance = 1e-3;        // stop when max relative edge error ≤ this …
+  double shearToleranceDeg = 0.1;     // … and shear violation ≤ this (degrees) …
+  double stepTolerance = 1e-4;        // … and no vertex moved more than this × ℓ in the last iteration
+  double penalty = 0;                 // μ; ≤ 0: 10 × (closeness weight + w_fair)
+  bool anderson = true;
+  int andersonMemory = 5;
+  int reportEvery = 10;               // exact metrics every N iterations (and at the end)
+  int threads = 0;                    // ≤ 0: OpenMP's default
+};
+
+struct AdmmResult {
+  std::vector<Vec3> positions;        // per net vertex (non-variables unchanged)
+  std::vector<SolverMetrics> history; // one entry per iteration
+  int iterations = 0;
+  bool converged = false;
+  std::string stopReason;             // "tolerances met", "iteration budget spent", "cancelled", …
+  double setupSeconds = 0, factorSeconds = 0, solveSeconds = 0;
+  int andersonRejected = 0;           // accelerated steps the safeguard discarded
+};
+
+// Called after each iteration with its metrics and the current positions;
+// returning false stops the run (the best iterate so far is kept).
+using IterationCallback = std::function<bool(const SolverMetrics&, const std::vector<Vec3>&)>;
+
+class AdmmSolver {
+ public:
+  // `problem` must outlive the solver and be built.
+  AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& settings);
+
+  // Runs from `start` (per net vertex). Throws WireMeshError(Numerical) when the
+  // iteration produces NaN/Inf or diverges; nothing is changed then.
+  AdmmResult solve(const std::vector<Vec3>& start, const IterationCallback& callback = {});
+
+  double penalty() const { return mu_; }
+
+ private:
+  void assemble();
+
+  const WireMeshProblem& p_;
+  AdmmSettings s_;
+  double mu_ = 1;
+  int n_ = 0;                                  // variables
+  Eigen::SparseMatrix<double> system_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
+  std::vector<double> closeW_;                 // per variable: W_i (global × painted)
+  double factorSeconds_ = 0;
+};
+
+}  // namespace wm

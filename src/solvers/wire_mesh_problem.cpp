@@ -1,0 +1,101 @@
+#include "solvers/wire_mesh_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "model/distance_field.h"
+#include "model/error.h"
+#include "model/guide_bvh.h"
+#include "model/guide_surface.h"
+
+namespace wm {
+
+void WireMeshProblem::build() {
+  if (!net || net->liveCellCount() == 0) throw WireMeshError(ErrorKind::Usage, "optimize: the net has no live cells");
+  const int nv = net->vertexCount();
+  const auto live = net->liveVertexMask();
+  isPinned.assign(nv, 0);
+  for (int v : settings.pinned) {
+    if (v < 0 || v >= nv) throw WireMeshError(ErrorKind::Usage, "optimize: pinned vertex " + std::to_string(v) + " is not in the net");
+    isPinned[v] = 1;
+  }
+  variableOf.assign(nv, -1);
+  vertexOf.clear();
+  for (int v = 0; v < nv; ++v)
+    if (live[v] && !isPinned[v]) {
+      variableOf[v] = static_cast<int>(vertexOf.size());
+      vertexOf.push_back(v);
+    }
+  edges.clear();
+  for (const WireEdge& e : net->wireEdges()) edges.push_back({e.a, e.b});
+  corners.clear();
+  for (const NetCell& c : net->cells()) {
+    if (!c.live) continue;
+    for (int k = 0; k < 4; ++k) corners.push_back({c.v[(k + 1) % 4], c.v[k], c.v[(k + 3) % 4]});
+  }
+  // Consecutive triples along wires: at every vertex, the two wire
+  // neighbours of the same direction on opposite sides. A cell edge's
+  // direction and side are known from the cell's corner order.
+  struct Arms {
+    int iPrev = -1, iNext = -1, jPrev = -1, jNext = -1;
+  };
+  std::vector<Arms> arms(nv);
+  for (const NetCell& c : net->cells()) {
+    if (!c.live) continue;
+    const auto& v = c.v;
+    arms[v[0]].iNext = v[1]; arms[v[1]].iPrev = v[0];
+    arms[v[3]].iNext = v[2]; arms[v[2]].iPrev = v[3];
+    arms[v[0]].jNext = v[3]; arms[v[3]].jPrev = v[0];
+    arms[v[1]].jNext = v[2]; arms[v[2]].jPrev = v[1];
+  }
+  triples.clear();
+  for (int v = 0; v < nv; ++v) {
+    if (arms[v].iPrev >= 0 && arms[v].iNext >= 0) triples.push_back({arms[v].iPrev, v, arms[v].iNext});
+    if (arms[v].jPrev >= 0 && arms[v].jNext >= 0) triples.push_back({arms[v].jPrev, v, arms[v].jNext});
+  }
+}
+
+SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool exact) {
+  SolverMetrics m;
+  const double ell = p.net->edgeLength();
+  double sum = 0;
+  for (const auto& e : p.edges) {
+    const double err = std::abs((x[e[0]] - x[e[1]]).norm() - ell) / ell;
+    m.maxEdgeError = std::max(m.maxEdgeError, err);
+    sum += err;
+  }
+  if (!p.edges.empty()) m.meanEdgeError = sum / p.edges.size();
+  double worst = 0;
+  for (const auto& c : p.corners) {
+    const double g = std::abs(kPi / 2 - angleBetween(x[c[0]] - x[c[1]], x[c[2]] - x[c[1]]));
+    worst = std::max(worst, g - p.settings.shearLimit);
+  }
+  m.maxShearViolationDeg = std::max(0.0, worst) * 180 / kPi;
+  for (const auto& t : p.triples) m.fairness += (x[t[0]] - 2 * x[t[1]] + x[t[2]]).squaredNorm();
+  m.fairness *= p.settings.fairnessWeight;
+  double dsum = 0;
+  int count = 0;
+  for (int v = 0; v < p.net->vertexCount(); ++v) {
+    if (p.variableOf[v] < 0 && !p.isPinned[v]) continue;
+    double d;
+    double w = p.settings.closenessWeight;
+    if (exact && p.bvh) {
+      const SurfacePoint sp = p.bvh->closestPoint(x[v]);
+      d = sp.distance;
+      w *= p.guide->weightAt(sp.face, sp.barycentric);
+    } else {
+      d = p.field->distance(x[v]);
+    }
+    m.closeness += w * d * d;
+    dsum += d;
+    m.maxDeviation = std::max(m.maxDeviation, d);
+    ++count;
+  }
+  if (count) m.meanDeviation = dsum / count;
+  m.exactDeviation = exact && p.bvh;
+  return m;
+}
+
+}  // namespace wm

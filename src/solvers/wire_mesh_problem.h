@@ -1,0 +1,66 @@
+#pragma once
+// The global optimization problem of §4.2.4, shared by every solver backend:
+//
+//   min_x  w_fair·F_fair(x) + F_close(x)
+//   s.t.   ‖xi − xj‖ = ℓ                    for every wire edge (i, j)
+//          |π/2 − ∠(xi − xj, xk − xj)| ≤ γmax for every corner (i, j, k) of a live cell
+//
+//   F_fair  = Σ ‖xi − 2xj + xk‖² over consecutive triples along each wire
+//   F_close = Σ W(P(xi))·‖xi − P(xi)‖², P the projection onto the guide,
+//             W the painted weights interpolated at P(xi).
+//
+// Variables are the vertices of live cells; pinned vertices stay fixed.
+
+#include <array>
+#include <vector>
+
+#include "model/chebyshev_net.h"
+
+namespace wm {
+
+class GuideSurface;
+class GuideBvh;
+class GuideDistanceField;
+
+struct WireMeshProblemSettings {
+  double fairnessWeight = 0.1;   // w_fair
+  double closenessWeight = 1.0;  // scales W (W = this × painted weight)
+  double shearLimit = kPi / 4;   // γmax (radians)
+  std::vector<int> pinned;       // net vertex indices held fixed (hard pins)
+};
+
+struct WireMeshProblem {
+  const ChebyshevNet* net = nullptr;
+  const GuideSurface* guide = nullptr;
+  const GuideDistanceField* field = nullptr;  // P(x) for the closeness term
+  const GuideBvh* bvh = nullptr;              // exact distances for reporting (optional)
+  WireMeshProblemSettings settings;
+
+  // Derived, built by build(): the variables and the index sets E, A, F.
+  std::vector<int> variableOf;                // net vertex → variable (−1: not a variable)
+  std::vector<int> vertexOf;                  // variable → net vertex
+  std::vector<char> isPinned;                 // per net vertex
+  std::vector<std::array<int, 2>> edges;      // E: wire edges (net vertex indices)
+  std::vector<std::array<int, 3>> corners;    // A: (i, j, k), j the corner vertex
+  std::vector<std::array<int, 3>> triples;    // F: consecutive (i, j, k) along a wire
+
+  // Throws WireMeshError(Usage) for an empty net or inconsistent input.
+  void build();
+};
+
+// Per-iteration (cheap) and reporting-interval (exact) measurements.
+struct SolverMetrics {
+  int iteration = 0;
+  double seconds = 0;
+  double maxEdgeError = 0, meanEdgeError = 0;  // relative to ℓ
+  double maxShearViolationDeg = 0;             // max(|γ| − γmax, 0) in degrees
+  double meanDeviation = 0, maxDeviation = 0;  // distance to the guide (model units)
+  bool exactDeviation = false;                 // from exact closest points (else the grid)
+  double fairness = 0, closeness = 0;          // objective terms (fairness already × w_fair)
+  double primalResidual = 0, dualResidual = 0;
+};
+
+// Constraint and objective measurements of positions x (one per net vertex).
+SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool exact);
+
+}  // namespace wm

@@ -1,0 +1,227 @@
+// The ADMM projection solver (§4.2.4): each projection against brute force,
+// and the solver against exact nets, pins, weights and cancellation.
+
+#include <QRandomGenerator>
+
+#include "model/curve_tools.h"
+#include "model/distance_field.h"
+#include "model/example_guides.h"
+#include "model/guide_queries.h"
+#include "model/integration.h"
+#include "solvers/admm_solver.h"
+#include "solvers/projections.h"
+#include "test_support.h"
+
+using namespace wm;
+
+namespace {
+
+struct Fixture {
+  GuideSurface guide;
+  std::unique_ptr<GuideQueries> q;
+  std::unique_ptr<GuideDistanceField> field;
+  ChebyshevNet net;
+};
+
+// An exact interpolating net on the cap (Cauchy data on two meridians).
+Fixture capFixture(double ell = 10) {
+  Fixture f;
+  f.guide = makeExampleGuide("cap", 32);
+  f.q = std::make_unique<GuideQueries>(f.guide);
+  f.field = std::make_unique<GuideDistanceField>(f.guide, DistanceFieldOptions{96, 0.2});
+  const GuideCurve a = planeSectionNear(f.guide, Vec3::Zero(), Vec3(0, 1, 0), Vec3(0, 0, 100));
+  const GuideCurve b = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, 0, 0), Vec3(0, 0, 100));
+  IntegrationOptions o;
+  o.edgeLength = ell;
+  f.net = integrateCauchy(*f.q, a, b, o).net;
+  return f;
+}
+
+WireMeshProblem problemFor(const Fixture& f, const WireMeshProblemSettings& s = {}) {
+  WireMeshProblem p;
+  p.net = &f.net;
+  p.guide = &f.guide;
+  p.field = f.field.get();
+  p.bvh = &f.q->bvh();
+  p.settings = s;
+  p.build();
+  return p;
+}
+
+std::vector<Vec3> positions(const ChebyshevNet& net) {
+  std::vector<Vec3> x;
+  for (const NetVertex& v : net.vertices()) x.push_back(v.position);
+  return x;
+}
+
+std::vector<Vec3> perturbed(const ChebyshevNet& net, double amount, int seed) {
+  QRandomGenerator rng(seed);
+  std::vector<Vec3> x = positions(net);
+  for (Vec3& p : x) p += amount * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
+  return x;
+}
+
+double cornerObjective(const Vec3& v1, const Vec3& v2, const Vec3& w1, const Vec3& w2) {
+  return (w1 - v1).squaredNorm() + (w2 - v2).squaredNorm();
+}
+
+}  // namespace
+
+class TestAdmmSolver : public QObject {
+  Q_OBJECT
+ private slots:
+  void edgeProjectionIsTheNearestVectorOfLengthEll() {
+    QRandomGenerator rng(1);
+    for (int k = 0; k < 100; ++k) {
+      const Vec3 v(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
+      const Vec3 w = projectToLength(v, 2.0);
+      QVERIFY(std::abs(w.norm() - 2.0) < 1e-12);
+      // Brute force over directions: no vector of length 2 is nearer.
+      for (int s = 0; s < 200; ++s) {
+        const Vec3 d = Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5).normalized() * 2.0;
+        QVERIFY((w - v).norm() <= (d - v).norm() + 1e-12);
+      }
+    }
+  }
+
+  void cornerProjectionBeatsBruteForce() {
+    QRandomGenerator rng(2);
+    const double ell = 1.5, gmax = kPi / 4, tmin = kPi / 2 - gmax, tmax = kPi / 2 + gmax;
+    for (int k = 0; k < 60; ++k) {
+      auto rnd = [&]() -> Vec3 { return 4 * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5); };
+      const Vec3 v1 = rnd(), v2 = rnd();
+      const auto [w1, w2] = projectCorner(v1, v2, ell, tmin, tmax);
+      QVERIFY(std::abs(w1.norm() - ell) < 1e-12);
+      QVERIFY(std::abs(w2.norm() - ell) < 1e-12);
+      const double angle = angleBetween(w1, w2);
+      QVERIFY(angle >= tmin - 1e-12 && angle <= tmax + 1e-12);
+      const double ours = cornerObjective(v1, v2, w1, w2);
+      // Brute force: random feasible pairs, refined by random local moves.
+      double best = 1e300;
+      for (int s = 0; s < 4000; ++s) {
+        const Vec3 r1 = rnd(), r2 = rnd();
+        const Vec3 d1 = r1.normalized();
+        const Vec3 axis = r2.cross(d1).normalized();
+        const Vec3 side = axis.cross(d1);
+        const double a = tmin + (tmax - tmin) * rng.generateDouble();
+        const Vec3 d2 = std::cos(a) * d1 + std::sin(a) * side;
+        best = std::min(best, cornerObjective(v1, v2, ell * d1, ell * d2));
+      }
+      QVERIFY2(ours <= best + 1e-9, qPrintable(QString("ours %1, brute force %2").arg(ours).arg(best)));
+    }
+  }
+
+  void cornerInsideTheLimitOnlyNormalizesLengths() {
+    const Vec3 v1(2, 0, 0), v2(0.3, 1.7, 0.2);
+    const auto [w1, w2] = projectCorner(v1, v2, 1.0, kPi / 4, 3 * kPi / 4);
+    QVERIFY((w1 - v1.normalized()).norm() < 1e-12);
+    QVERIFY((w2 - v2.normalized()).norm() < 1e-12);
+  }
+
+  void exactNetIsAFixedPoint() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.0, 1.0, kPi / 4, {}});
+    AdmmSettings s;
+    s.maxIterations = 20;
+    s.edgeTolerance = 1e-9;
+    s.shearToleranceDeg = 1e-6;
+    AdmmSolver solver(p, s);
+    const AdmmResult r = solver.solve(positions(f.net));
+    const SolverMetrics last = r.history.back();
+    QVERIFY2(last.maxEdgeError < 1e-3, qPrintable(QString::number(last.maxEdgeError)));
+    QVERIFY(last.maxDeviation < 0.05);
+  }
+
+  // An exact net perturbed by noise returns to a Chebyshev net: edge error
+  // < 0.1% and shear violation < 0.1° (and the iterates settle), and Anderson
+  // acceleration reaches the same solution in fewer iterations.
+  void perturbedNetReturnsToAChebyshevNet() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    AdmmResult results[2];
+    for (bool anderson : {false, true}) {
+      AdmmSettings s;
+      s.maxIterations = 3000;
+      s.anderson = anderson;
+      s.edgeTolerance = 1e-4;
+      s.shearToleranceDeg = 0.01;
+      s.stepTolerance = 3e-5;
+      AdmmSolver solver(p, s);
+      results[anderson] = solver.solve(perturbed(f.net, 1.0, 3));
+      const AdmmResult& r = results[anderson];
+      qInfo("anderson %d: %d iterations (%d rejected), edge %g, shear %g°, mean deviation %g, %s", anderson, r.iterations,
+            r.andersonRejected, r.history.back().maxEdgeError, r.history.back().maxShearViolationDeg,
+            r.history.back().meanDeviation, r.stopReason.c_str());
+      QVERIFY(r.converged);
+      QVERIFY(r.history.back().maxEdgeError < 1e-3);
+      QVERIFY(r.history.back().maxShearViolationDeg < 0.1);
+    }
+    QVERIFY2(results[1].iterations < results[0].iterations,
+             qPrintable(QString("%1 vs %2").arg(results[1].iterations).arg(results[0].iterations)));
+    double apart = 0;
+    for (size_t v = 0; v < results[0].positions.size(); ++v)
+      apart = std::max(apart, (results[0].positions[v] - results[1].positions[v]).norm());
+    QVERIFY2(apart < 0.05 * f.net.edgeLength(), qPrintable(QString::number(apart)));
+  }
+
+  void flatNetOnAPlaneStaysFlatAndExact() {
+    Fixture f;
+    TriangleSoup s;
+    s.vertices = {Vec3(-100, -100, 0), Vec3(100, -100, 0), Vec3(100, 100, 0), Vec3(-100, 100, 0)};
+    s.faces = {{0, 1, 2}, {0, 2, 3}};
+    f.guide = GuideSurface::fromSoup(s, "plane");
+    f.q = std::make_unique<GuideQueries>(f.guide);
+    f.field = std::make_unique<GuideDistanceField>(f.guide, DistanceFieldOptions{32, 0.2});
+    f.net = makePlanarRhombicNet(10, 10, 5.0, 1.2);
+    for (int v = 0; v < f.net.vertexCount(); ++v) f.net.setPosition(v, f.net.position(v) - Vec3(25, 20, 0));
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    AdmmSettings st;
+    st.maxIterations = 50;
+    AdmmSolver solver(p, st);
+    const AdmmResult r = solver.solve(positions(f.net));
+    for (const Vec3& x : r.positions) QVERIFY(std::abs(x.z()) < 1e-6);
+    QVERIFY(r.history.back().maxEdgeError < 1e-6);
+  }
+
+  void pinsHoldExactly() {
+    const Fixture f = capFixture();
+    const std::vector<int> pins{0, 5, 17};
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, pins});
+    AdmmSettings s;
+    s.maxIterations = 50;
+    AdmmSolver solver(p, s);
+    const std::vector<Vec3> start = perturbed(f.net, 1.0, 9);
+    const AdmmResult r = solver.solve(start);
+    for (int v : pins) QVERIFY(r.positions[v] == start[v]);
+  }
+
+  void cancellationStopsAtOnceAndKeepsTheBestIterate() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    AdmmSettings s;
+    s.maxIterations = 500;
+    AdmmSolver solver(p, s);
+    int calls = 0;
+    const AdmmResult r = solver.solve(perturbed(f.net, 1.0, 4), [&](const SolverMetrics&, const std::vector<Vec3>&) {
+      return ++calls < 7;
+    });
+    QCOMPARE(r.iterations, 7);
+    QCOMPARE(r.stopReason, std::string("cancelled"));
+    const SolverMetrics kept = measure(p, r.positions, false);
+    double best = 1e300;
+    for (const auto& m : r.history) best = std::min(best, std::max(m.maxEdgeError / s.edgeTolerance, m.maxShearViolationDeg / s.shearToleranceDeg));
+    QVERIFY(std::abs(std::max(kept.maxEdgeError / s.edgeTolerance, kept.maxShearViolationDeg / s.shearToleranceDeg) - best) < 1e-9);
+  }
+
+  void nanStartIsRejectedWithAClearMessage() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    AdmmSolver solver(p, {});
+    std::vector<Vec3> start = positions(f.net);
+    start[3] = Vec3(std::nan(""), 0, 0);
+    WM_EXPECT_ERROR(solver.solve(start), ErrorKind::Numerical, "NaN");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestAdmmSolver)
+#include "test_admm_solver.moc"
