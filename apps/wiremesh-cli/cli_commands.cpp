@@ -23,6 +23,9 @@
 #include "model/example_guides.h"
 #include "model/project_file.h"
 #include "solvers/net_metrics.h"
+#include "solvers/optimize_net.h"
+
+#include <unistd.h>
 
 namespace wm::cli {
 namespace {
@@ -498,6 +501,69 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
   return 0;
 }
 
+// ---------------------------------------------------------------- optimize
+int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--iterations N] [--wfair W]\n"
+           "         [--shear-limit DEG] [--tolerance E] [--no-anderson] [--threads T] [--log convergence.csv]\n\n"
+           "Global optimization (paper 4.2.4): ADMM with Anderson acceleration. Keeps edges at\n"
+           "length l and shear within the limit while pulling the net to the guide (painted\n"
+           "weights W) and keeping wires fair. Stops when the edge error is below E (default\n"
+           "1e-3) and the shear violation below 0.1 degrees, or after N iterations. --log writes\n"
+           "one CSV row per iteration.\n";
+    return 0;
+  }
+  const Args args = parse(a, "optimize",
+                          {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads", "--log"},
+                          {"--no-anderson"});
+  if (args.positional.size() != 1) usage("optimize: expects one project file");
+  const std::string outPath = args.get("-o", args.get("--output"));
+  if (outPath.empty()) usage("optimize: missing -o out.wmd");
+  Document doc;
+  openProject(doc, QString::fromStdString(args.positional[0]));
+  OptimizeRequest req = optimizeRequestFrom(doc.settings());
+  if (args.has("--net")) req.net = static_cast<int>(numbers(args, "--net", 1, "optimize")[0]);
+  if (args.has("--iterations")) req.solver.maxIterations = static_cast<int>(numbers(args, "--iterations", 1, "optimize")[0]);
+  if (args.has("--wfair")) req.problem.fairnessWeight = numbers(args, "--wfair", 1, "optimize")[0];
+  if (args.has("--shear-limit")) req.problem.shearLimit = numbers(args, "--shear-limit", 1, "optimize")[0] * kPi / 180;
+  if (args.has("--tolerance")) req.solver.edgeTolerance = numbers(args, "--tolerance", 1, "optimize")[0];
+  if (args.has("--threads")) req.solver.threads = static_cast<int>(numbers(args, "--threads", 1, "optimize")[0]);
+  req.solver.anderson = !args.has("--no-anderson");
+  const bool terminal = isatty(fileno(stdout));
+  const int total = std::max(1, req.solver.maxIterations);
+  const OptimizeOutcome res = runOptimization(doc.state(), req, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
+    if (terminal && (m.iteration % 5 == 0 || m.iteration == total)) {
+      const int width = 30, filled = width * m.iteration / total;
+      out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << m.iteration << "/" << total
+          << "  edge " << fmt(100 * m.maxEdgeError, 3) << "%  shear +" << fmt(m.maxShearViolationDeg, 3) << "°" << std::flush;
+    }
+    return true;
+  });
+  if (terminal) out << "\n";
+  if (args.has("--log")) {
+    std::ostringstream csv;
+    csv << "iteration,seconds,max_edge_error,mean_edge_error,max_shear_violation_deg,mean_deviation,max_deviation,"
+           "exact_deviation,fairness,closeness,primal_residual,dual_residual\n";
+    csv.precision(10);
+    for (const SolverMetrics& m : res.result.history)
+      csv << m.iteration << "," << m.seconds << "," << m.maxEdgeError << "," << m.meanEdgeError << ","
+          << m.maxShearViolationDeg << "," << m.meanDeviation << "," << m.maxDeviation << "," << (m.exactDeviation ? 1 : 0)
+          << "," << m.fairness << "," << m.closeness << "," << m.primalResidual << "," << m.dualResidual << "\n";
+    const std::string text = csv.str();
+    QSaveFile f(QString::fromStdString(args.get("--log")));
+    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
+      throw WireMeshError(ErrorKind::Io, args.get("--log") + ": cannot be written");
+  }
+  applyOptimization(doc, req.net, res);
+  saveDocument(doc, QString::fromStdString(outPath));
+  const SolverMetrics& m = res.result.history.back();
+  out << "optimized net " << req.net << ": " << res.result.iterations << " iterations in " << fmt(res.result.solveSeconds, 3)
+      << " s (" << res.result.stopReason << "); max edge error " << fmt(100 * m.maxEdgeError, 3) << "%, shear violation "
+      << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
+      << fmt(m.maxDeviation, 4) << "; wrote " << outPath << "\n";
+  return 0;
+}
+
 // ---------------------------------------------------------------- run
 int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
@@ -509,8 +575,10 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
   const Args args = parse(a, "run", {"-o", "--output"}, {});
   if (args.positional.size() != 1) usage("run: expects one recipe file");
   Document doc;
+  RecipeOperations ops;
+  addOptimizeRecipeOperation(ops);
   const QString saved = runRecipeFile(doc, QString::fromStdString(args.positional[0]), out,
-                                      QString::fromStdString(args.get("-o", args.get("--output"))));
+                                      QString::fromStdString(args.get("-o", args.get("--output"))), ops);
   if (saved.isEmpty()) out << "(the recipe saved nothing: add an \"output\" or a \"save\" operation, or -o)\n";
   return 0;
 }
@@ -523,10 +591,11 @@ void printHelp(std::ostream& out) {
          "  convert  convert a mesh between OBJ, OFF, PLY and STL\n"
          "  curve    draw a curve on the guide (plane section, geodesic, polyline)\n"
          "  integrate  Phase I integration: Cauchy, zig-zag or translation surface\n"
+         "  optimize global optimization of a net (ADMM, Anderson-accelerated)\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
-         "            6 newer file version, 7 guide changed since saved\n";
+         "            6 newer file version, 7 guide changed since saved, 8 numerical failure\n";
 }
 
 }  // namespace
@@ -549,6 +618,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "curve") return cmdCurve(rest, out);
   if (cmd == "integrate") return cmdIntegrate(rest, out);
   if (cmd == "run") return cmdRun(rest, out);
+  if (cmd == "optimize") return cmdOptimize(rest, out);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

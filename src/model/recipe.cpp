@@ -30,7 +30,8 @@ int curveIndex(const JsonReader& r, const Document& doc, const QString& where, c
 
 }  // namespace
 
-QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipePath, std::ostream& log) {
+QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipePath, std::ostream& log,
+                  const RecipeOperations& extra) {
   const JsonReader r(recipePath);
   if (root.value("format").toString() != kRecipeFormatName)
     r.fail({}, QStringLiteral("not a recipe (the 'format' field is not \"%1\")").arg(kRecipeFormatName));
@@ -126,8 +127,12 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         saved = QDir::cleanPath(base.absoluteFilePath(r.string(o, where, "path")));
         saveDocument(doc, saved);
         log << "saved " << saved.toStdString() << "\n";
+      } else if (auto it = extra.find(op.toStdString()); it != extra.end()) {
+        it->second(RecipeContext{doc, r, o, where, base, log});
       } else {
-        r.fail(where, "unknown operation '" + op + "' (known: example, open-guide, settings, curve, integrate, save)");
+        std::string known = "example, open-guide, settings, curve, integrate, save";
+        for (const auto& [name, handler] : extra) known += ", " + name;
+        r.fail(where, "unknown operation '" + op + "' (known: " + QString::fromStdString(known) + ")");
       }
     } catch (const WireMeshError& e) {
       const std::string msg = e.what();
@@ -144,7 +149,8 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
   return saved;
 }
 
-QString runRecipeFile(Document& doc, const QString& path, std::ostream& log, const QString& outputOverride) {
+QString runRecipeFile(Document& doc, const QString& path, std::ostream& log, const QString& outputOverride,
+                      const RecipeOperations& extra) {
   QFile f(path);
   if (!f.exists()) throw WireMeshError(ErrorKind::Io, (path + ": no such file").toStdString());
   if (!f.open(QIODevice::ReadOnly)) throw WireMeshError(ErrorKind::Io, (path + ": cannot be read").toStdString());
@@ -157,7 +163,7 @@ QString runRecipeFile(Document& doc, const QString& path, std::ostream& log, con
                                               .toStdString());
   QJsonObject root = json.object();
   if (!outputOverride.isEmpty()) root["output"] = QDir(QFileInfo(path).absolutePath()).relativeFilePath(QFileInfo(outputOverride).absoluteFilePath());
-  return runRecipe(doc, root, path, log);
+  return runRecipe(doc, root, path, log, extra);
 }
 
 }  // namespace wm

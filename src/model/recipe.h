@@ -16,21 +16,41 @@
 // Paths are relative to the recipe file. Every error names the recipe, the
 // operation's index and kind, and the field.
 
+#include <QDir>
 #include <QJsonObject>
 #include <QString>
 
+#include <functional>
 #include <iosfwd>
+#include <map>
+#include <string>
 
 #include "model/document.h"
+#include "model/json_reader.h"
 
 namespace wm {
 
 inline constexpr const char* kRecipeFormatName = "wiremesh-recipe";
 
+// Operations that layers above the model add (the optimizer's "optimize",
+// analysis' "report", …): name → handler. The handler reads its fields with
+// `r` (messages then name the recipe and `where`), changes `doc` through
+// document commands, and logs one line.
+struct RecipeContext {
+  Document& doc;
+  const JsonReader& r;
+  const QJsonObject& op;
+  const QString& where;
+  const QDir& base;
+  std::ostream& log;
+};
+using RecipeOperations = std::map<std::string, std::function<void(const RecipeContext&)>>;
+
 // Runs every operation; writes one line per operation to `log`. Returns the
 // path the design was last saved to (empty if no save and no "output").
-QString runRecipe(Document& doc, const QJsonObject& recipe, const QString& recipePath, std::ostream& log);
+QString runRecipe(Document& doc, const QJsonObject& recipe, const QString& recipePath, std::ostream& log,
+                  const RecipeOperations& extra = {});
 QString runRecipeFile(Document& doc, const QString& recipePath, std::ostream& log,
-                      const QString& outputOverride = {});
+                      const QString& outputOverride = {}, const RecipeOperations& extra = {});
 
 }  // namespace wm

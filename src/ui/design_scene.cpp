@@ -287,6 +287,20 @@ void DesignScene::setStopMarkers(const std::vector<std::pair<Vec3, int>>& marker
   render();
 }
 
+void DesignScene::showNetPreview(int index, const std::vector<Vec3>& positions) {
+  if (index < 0 || index >= static_cast<int>(netActors_.size())) return;
+  ChebyshevNet preview = doc_->nets()[index].net;
+  if (static_cast<int>(positions.size()) != preview.vertexCount()) return;
+  for (int v = 0; v < preview.vertexCount(); ++v) preview.setPosition(v, positions[v]);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(netToPolyData(preview));
+  mapper->SetLookupTable(shearLut_);
+  mapper->UseLookupTableScalarRangeOn();
+  mapper->ScalarVisibilityOn();
+  netActors_[index]->SetMapper(mapper);
+  render();
+}
+
 void DesignScene::clearStopMarkers() {
   if (markerActor_) view_->renderer()->RemoveActor(markerActor_);
   markerActor_ = nullptr;

@@ -51,6 +51,10 @@ class DesignScene : public QObject {
   // second intersection, grey extent or seam. Cleared by clearStopMarkers().
   void setStopMarkers(const std::vector<std::pair<Vec3, int>>& positionsAndReasons);
   void clearStopMarkers();
+
+  // Live preview while a solver runs: draw net `index` at `positions`
+  // (one per net vertex) without touching the document.
+  void showNetPreview(int index, const std::vector<Vec3>& positions);
   int stopMarkerCount() const { return markerCount_; }
 
  public slots:

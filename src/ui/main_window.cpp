@@ -26,6 +26,7 @@
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
 #include "ui/phase_one_panel.h"
+#include "ui/solver_panel.h"
 #include "ui/settings_panel.h"
 #include "ui/vtk_view.h"
 
@@ -273,6 +274,12 @@ void MainWindow::createDocks() {
   auto* phaseDock = dock("dockPhaseOne", tr("Curves && integration"), phaseOne_, Qt::LeftDockWidgetArea);
   tabifyDockWidget(findChild<QDockWidget*>("dockTools"), phaseDock);
   phaseDock->raise();
+
+  solverPanel_ = new SolverPanel(&doc_, scene_, this);
+  solverPanel_->setObjectName("solverPanel");
+  connect(solverPanel_, &SolverPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
+  connect(solverPanel_, &SolverPanel::failed, this, &MainWindow::reportError);
+  dock("dockSolver", tr("Optimizer"), solverPanel_, Qt::RightDockWidgetArea);
 
   settingsPanel_ = new SettingsPanel(&doc_, this);
   dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);

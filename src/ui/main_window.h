@@ -23,6 +23,7 @@ class DesignScene;
 class LayerModel;
 class SettingsPanel;
 class PhaseOnePanel;
+class SolverPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -35,6 +36,7 @@ class MainWindow : public QMainWindow {
   DesignScene* scene() const { return scene_; }
   LayerModel* layerModel() const { return layerModel_; }
   PhaseOnePanel* phaseOnePanel() const { return phaseOne_; }
+  SolverPanel* solverPanel() const { return solverPanel_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
   enum class FileDialog { Open, Save, ImportGuide, ExportGuide };
@@ -79,6 +81,7 @@ class MainWindow : public QMainWindow {
   QUndoView* undoView_ = nullptr;
   SettingsPanel* settingsPanel_ = nullptr;
   PhaseOnePanel* phaseOne_ = nullptr;
+  SolverPanel* solverPanel_ = nullptr;
   QComboBox* exampleBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

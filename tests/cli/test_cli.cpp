@@ -115,6 +115,20 @@ class TestCli : public QObject {
     QCOMPARE(cli({"curve", path("p0.wmd"), "--plane", "0 0 1e6 0 0 1", "-o", path("x.wmd")}).code, 2);  // misses
   }
 
+  void optimizeWritesTheNetAndAConvergenceLog() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("cap.wmd")}).code, 0);
+    const Run r = cli({"optimize", path("cap.wmd"), "--iterations", "200", "--log", path("conv.csv"), "-o", path("capo.wmd")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("optimized net 0"));
+    QFile log(path("conv.csv"));
+    QVERIFY(log.open(QIODevice::ReadOnly));
+    const QStringList lines = QString(log.readAll()).split('\n', Qt::SkipEmptyParts);
+    QVERIFY(lines.size() >= 2);
+    QVERIFY(lines[0].startsWith("iteration,seconds,max_edge_error"));
+    QCOMPARE(cli({"optimize", path("cap.wmd"), "--net", "3", "-o", path("x.wmd")}).code, 2);
+    QCOMPARE(cli({"optimize", path("cap.wmd"), "--shear-limit", "95", "-o", path("x.wmd")}).code, 2);
+  }
+
   void runReplaysARecipe() {
     const Run r = cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", "-o", path("vase.wmd")});
     QCOMPARE(r.code, 0);

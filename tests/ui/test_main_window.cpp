@@ -18,6 +18,8 @@
 #include "model/guide_bvh.h"
 #include "ui/design_scene.h"
 #include "ui/phase_one_panel.h"
+#include "ui/solver_panel.h"
+#include "solvers/net_metrics.h"
 #include "ui/main_window.h"
 #include "ui/vtk_view.h"
 
@@ -218,6 +220,35 @@ class TestMainWindow : public QObject {
     for (const Vec3& p : doc->curves().back().curve.points) QVERIFY(std::abs(p.y() - 20) < 1e-9);
     panel->setPlaneWidgetVisible(false);
     QVERIFY(!panel->planeWidgetVisible());
+  }
+
+  void optimizerRunsInTheBackgroundAndIsOneUndoStep() {
+    Document* doc = w_->document();
+    PhaseOnePanel* phase = w_->phaseOnePanel();
+    phase->setMethod(IntegrationMethod::Cauchy);
+    phase->setCurves(0, 1);
+    phase->integrate();
+    QTRY_VERIFY_WITH_TIMEOUT(!phase->isBusy(), 20000);
+    QTRY_VERIFY(!doc->nets().empty());
+    const int netIndex = static_cast<int>(doc->nets().size()) - 1;
+    // Perturb the net so there is something to optimize.
+    ChebyshevNet noisy = doc->nets()[netIndex].net;
+    for (int v = 0; v < noisy.vertexCount(); ++v) noisy.setPosition(v, noisy.position(v) + Vec3(0.3 * std::sin(v), 0.3 * std::cos(v), 0.2));
+    doc->push(new ReplaceNetCommand(doc, netIndex, noisy, "perturb"));
+    const ChebyshevNet before = doc->nets()[netIndex].net;
+    const int steps = doc->undoStack()->count();
+    SolverPanel* solver = w_->solverPanel();
+    solver->setIterations(300);
+    solver->run();
+    QVERIFY(solver->isRunning() || doc->undoStack()->count() == steps + 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!solver->isRunning(), 60000);
+    QTRY_COMPARE(doc->undoStack()->count(), steps + 1);
+    QVERIFY(doc->nets()[netIndex].net != before);
+    QVERIFY(solver->plottedPoints() > 0);
+    QVERIFY2(solver->lastMessage().contains("Optimized"), qPrintable(solver->lastMessage()));
+    QVERIFY(computeNetMetrics(doc->nets()[netIndex].net, kPi / 4).maxEdgeError < 0.01);
+    doc->undoStack()->undo();
+    QVERIFY(doc->nets()[netIndex].net == before);
   }
 
   void pickingFindsTheGuideUnderTheCursor() {

@@ -1,0 +1,116 @@
+// bench_admm: the optimizer's standard problem (docs/performance.md), so that
+// results compare with other solvers: an N×N grid over (u, v) ∈ [−0.69, 0.69]²
+// lifted onto the unit sphere z = √(1 − u² − v²), ℓ = the mean starting edge
+// length, γmax = π/4, the guide a triangulated unit sphere, w_fair = 0.1,
+// closeness weight 1.
+//
+//   build/release/bin/bench_admm [N ...]        (default: 122 245 480)
+//
+// Reports per-iteration time with 1 and 2 threads, set-up and factorization,
+// iterations and wall time to max edge error < 1% and < 0.1% with shear
+// violation < 1°, with and without Anderson acceleration, and peak memory.
+
+#include <QCoreApplication>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "model/distance_field.h"
+#include "model/example_guides.h"
+#include "model/guide_bvh.h"
+#include "solvers/admm_solver.h"
+
+using namespace wm;
+
+namespace {
+
+ChebyshevNet sphereGridNet(int n) {
+  std::vector<Vec3> pos;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double u = -0.69 + 1.38 * i / (n - 1), v = -0.69 + 1.38 * j / (n - 1);
+      pos.emplace_back(u, v, std::sqrt(1 - u * u - v * v));
+    }
+  double sum = 0;
+  int count = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (i + 1 < n) sum += (pos[j * n + i + 1] - pos[j * n + i]).norm(), ++count;
+      if (j + 1 < n) sum += (pos[(j + 1) * n + i] - pos[j * n + i]).norm(), ++count;
+    }
+  ChebyshevNet net(sum / count);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) net.addVertex(pos[j * n + i], i, j);
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) net.addCell({j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i}, i, j);
+  return net;
+}
+
+double peakMiB() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss / 1024.0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  std::vector<int> sizes;
+  for (int k = 1; k < argc; ++k) sizes.push_back(std::stoi(argv[k]));
+  if (sizes.empty()) sizes = {122, 245, 480};
+
+  TriangleSoup soup = makeExampleGuide("sphere", 200).toSoup();
+  for (Vec3& p : soup.vertices) p /= kExampleSphereRadius;
+  const GuideSurface guide = GuideSurface::fromSoup(soup, "unit sphere");
+  const GuideBvh bvh(guide);
+  const GuideDistanceField field(guide, {256, 0.2});
+  std::printf("guide: unit sphere, %d triangles; distance grid 256 (cell %.4f)\n\n", guide.faceCount(), field.cellSize());
+  std::printf("| N | vertices | threads | Anderson | setup+factor (s) | ms / iteration | iters to 1%% | s to 1%% | iters to 0.1%% | s to 0.1%% | peak MiB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int n : sizes) {
+    const ChebyshevNet net = sphereGridNet(n);
+    WireMeshProblem p;
+    p.net = &net;
+    p.guide = &guide;
+    p.field = &field;
+    p.bvh = &bvh;
+    p.settings.fairnessWeight = 0.1;
+    p.settings.closenessWeight = 1.0;
+    p.build();
+    std::vector<Vec3> start;
+    for (const NetVertex& v : net.vertices()) start.push_back(v.position);
+    for (int threads : {1, 2}) {
+      for (bool anderson : {true, false}) {
+        if (threads == 1 && !anderson) continue;
+        AdmmSettings s;
+        s.threads = threads;
+        s.anderson = anderson;
+        s.maxIterations = 1000;
+        s.edgeTolerance = 1e-3;
+        s.shearToleranceDeg = 1.0;
+        s.stepTolerance = 1e9;  // stop on the constraint tolerances alone
+        s.reportEvery = 1000000;
+        const auto t0 = std::chrono::steady_clock::now();
+        AdmmSolver solver(p, s);
+        const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        int it1 = -1, it01 = -1;
+        double s1 = 0, s01 = 0;
+        const AdmmResult r = solver.solve(start, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
+          if (it1 < 0 && m.maxEdgeError < 1e-2 && m.maxShearViolationDeg < 1) it1 = m.iteration, s1 = m.seconds;
+          if (it01 < 0 && m.maxEdgeError < 1e-3 && m.maxShearViolationDeg < 1) it01 = m.iteration, s01 = m.seconds;
+          return true;
+        });
+        if (it01 < 0 && r.converged) it01 = r.iterations, s01 = r.solveSeconds;
+        const double perIt = 1e3 * r.solveSeconds / std::max(1, r.iterations);
+        std::printf("| %d | %d | %d | %s | %.2f | %.2f | %d | %.3f | %d | %.3f | %.0f |\n", n, net.vertexCount(), threads,
+                    anderson ? "yes" : "no", setup + r.setupSeconds, perIt, it1, s1, it01, s01, peakMiB());
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,110 @@
+// "Optimize" as a document operation: one undoable command, recipes can call it,
+// painted weights pull the net toward the painted region, bad requests are refused.
+
+#include <QJsonDocument>
+
+#include <sstream>
+
+#include "model/commands.h"
+#include "model/design_tools.h"
+#include "model/document_actions.h"
+#include "model/recipe.h"
+#include "solvers/net_metrics.h"
+#include "solvers/optimize_net.h"
+#include "test_support.h"
+
+using namespace wm;
+
+namespace {
+// The cap with a Cauchy net, as the shipped recipe builds it.
+void capDesign(Document& doc) {
+  std::ostringstream log;
+  runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", log);
+}
+}  // namespace
+
+class TestOptimizeNet : public QObject {
+  Q_OBJECT
+ private slots:
+  void optimizeIsOneUndoableCommand() {
+    Document doc;
+    capDesign(doc);
+    ChebyshevNet noisy = doc.nets()[0].net;
+    for (int v = 0; v < noisy.vertexCount(); ++v) noisy.setPosition(v, noisy.position(v) + Vec3(0.5 * std::sin(3.0 * v), 0, 0.3));
+    doc.push(new ReplaceNetCommand(&doc, 0, noisy, "perturb"));
+    const int steps = doc.undoStack()->count();
+    OptimizeRequest req = optimizeRequestFrom(doc.settings());
+    req.solver.maxIterations = 400;
+    const OptimizeOutcome out = runOptimization(doc.state(), req);
+    QVERIFY(out.result.converged);
+    applyOptimization(doc, 0, out);
+    QCOMPARE(doc.undoStack()->count(), steps + 1);
+    QVERIFY(computeNetMetrics(doc.nets()[0].net, kPi / 4).maxEdgeError <= 1e-3 + 1e-12);
+    doc.undoStack()->undo();
+    QVERIFY(doc.nets()[0].net == noisy);
+  }
+
+  void paintedWeightsPullTheNetTowardThePaintedRegion() {
+    // Start off the guide (lifted 3 mm); optimize briefly with W = 20 on the
+    // +x half and W = 0.05 elsewhere: the painted half must end nearer.
+    Document doc;
+    capDesign(doc);
+    std::map<int, double> paint;
+    for (int v = 0; v < doc.guide()->vertexCount(); ++v) paint[v] = doc.guide()->position(v).x() > 0 ? 20.0 : 0.05;
+    doc.push(new PaintWeightsCommand(&doc, 1, paint));
+    ChebyshevNet lifted = doc.nets()[0].net;
+    for (int v = 0; v < lifted.vertexCount(); ++v) lifted.setPosition(v, lifted.position(v) * 1.03);
+    doc.push(new ReplaceNetCommand(&doc, 0, lifted, "lift"));
+    OptimizeRequest req = optimizeRequestFrom(doc.settings());
+    req.solver.maxIterations = 40;
+    req.solver.edgeTolerance = 1e-9;  // run the whole budget
+    const OptimizeOutcome out = runOptimization(doc.state(), req);
+    const auto ctx = guideContext(doc.state());
+    double painted = 0, other = 0;
+    int np = 0, no = 0;
+    for (const NetVertex& v : out.net.vertices()) {
+      const double d = ctx->queries->closestPoint(v.position).distance;
+      if (v.position.x() > 10) painted += d, ++np;
+      if (v.position.x() < -10) other += d, ++no;
+    }
+    QVERIFY(np > 10 && no > 10);
+    qInfo("mean distance: painted %g, unpainted %g", painted / np, other / no);
+    QVERIFY(painted / np < 0.5 * (other / no));
+  }
+
+  void recipesCanOptimize() {
+    QTemporaryDir dir;
+    const std::string recipe = test::writeText(dir, "r.json", R"({"format":"wiremesh-recipe","version":1,"operations":[
+      {"op":"example","name":"saddle"},
+      {"op":"settings","edgeLength":10},
+      {"op":"curve","name":"a","plane":{"origin":[0,0,0],"normal":[1,-1,0]}},
+      {"op":"curve","name":"b","plane":{"origin":[0,0,0],"normal":[1,1,0]}},
+      {"op":"integrate","method":"cauchy","curves":["a","b"]},
+      {"op":"optimize","iterations":50,"wfair":0.5}]})");
+    Document doc;
+    std::ostringstream log;
+    RecipeOperations ops;
+    addOptimizeRecipeOperation(ops);
+    runRecipeFile(doc, QString::fromStdString(recipe), log, {}, ops);
+    QVERIFY(log.str().find("optimize net 0") != std::string::npos);
+    QVERIFY(doc.undoStack()->text(doc.undoStack()->count() - 1).startsWith("Optimize"));
+    // Without the solvers' operations the same recipe names the unknown operation.
+    Document other;
+    std::ostringstream log2;
+    WM_EXPECT_ERROR(runRecipeFile(other, QString::fromStdString(recipe), log2), ErrorKind::Parse, "operations[5] (optimize)",
+                    "unknown operation");
+  }
+
+  void badRequestsAreRefused() {
+    Document doc;
+    capDesign(doc);
+    OptimizeRequest req = optimizeRequestFrom(doc.settings(), 4);
+    WM_EXPECT_ERROR(runOptimization(doc.state(), req), ErrorKind::Usage, "no net 4");
+    req = optimizeRequestFrom(doc.settings());
+    req.problem.shearLimit = 2.0;
+    WM_EXPECT_ERROR(runOptimization(doc.state(), req), ErrorKind::Usage, "γmax");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestOptimizeNet)
+#include "test_optimize_net.moc"
