@@ -149,9 +149,13 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // One ADMM step from (x, u): z ← Proj(Ax + u), u ← u + Ax − z, p ← P(x),
   // x ← solve. Returns the combined residual ‖Ax − z‖² + ‖z − z_prev‖².
   Rows3 rhs(n_, 3), sol(n_, 3), T(R, 3);
+  AdmmResult result;
   auto step = [&](std::vector<Vec3>& xs, Rows3& us, double* primal, double* dual) {
+    auto tp = Clock::now();
     zPrev = z;
     project(xs, us, z);
+    result.tProject += since(tp);
+    tp = Clock::now();
     double pr = 0, du = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : pr, du)
     for (int r = 0; r < R; ++r) {
@@ -161,21 +165,27 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       du += (z.row(r) - zPrev.row(r)).squaredNorm();
       T.row(r) = z.row(r) - us.row(r) - pinnedRow.row(r);
     }
+    result.tDual += since(tp);
+    tp = Clock::now();
     rhs.noalias() = Bt * T;
     rhs += fairPinned;
+    result.tRhs += since(tp);
+    tp = Clock::now();
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (int a = 0; a < n_; ++a) {
       const Vec3 target = p_.field ? p_.field->project(xs[p_.vertexOf[a]]) : xs[p_.vertexOf[a]];
       rhs.row(a) += 2 * closeW_[a] * target.transpose();
     }
+    result.tTargets += since(tp);
+    tp = Clock::now();
     sol = llt_.solve(rhs);
     for (int a = 0; a < n_; ++a) xs[p_.vertexOf[a]] = sol.row(a).transpose();
+    result.tBacksolve += since(tp);
     *primal = std::sqrt(pr);
     *dual = mu_ * std::sqrt(du);
     return pr + du;
   };
 
-  AdmmResult result;
   result.factorSeconds = factorSeconds_;
   result.setupSeconds = since(tStart);
   const auto tSolve = Clock::now();
@@ -227,6 +237,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       residual = (pack(xNew, uNew) - pack(x, u)).squaredNorm();
     }
     lastResidual = residual;
+    const auto tAA = Clock::now();
     if (s_.anderson) {
       const Eigen::VectorXd s0 = pack(x, u), g = pack(xNew, uNew), f = g - s0;
       if (prevG.size() == g.size()) {
@@ -265,12 +276,15 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       x = xNew;
       u = uNew;
     }
+    result.tAnderson += since(tAA);
     for (const Vec3& v : xNew)
       if (!isFinite(v))
         throw WireMeshError(ErrorKind::Numerical, "optimize: the iteration produced NaN or infinite positions (iteration " +
                                                       std::to_string(it) + "); the net is unchanged");
     const bool exact = (it % std::max(1, s_.reportEvery)) == 0 || it == s_.maxIterations;
+    const auto tM = Clock::now();
     SolverMetrics m = measure(p_, xNew, exact);
+    result.tMeasure += since(tM);
     m.iteration = it;
     m.seconds = since(tSolve);
     m.primalResidual = primal;

@@ -70,6 +70,10 @@ class AdmmSolver {
   double mu_ = 1;
   int n_ = 0;                                  // variables
   Eigen::SparseMatrix<double> system_;
+  // Eigen's simplicial LLT with AMD ordering. SuiteSparse CHOLMOD supernodal
+  // was measured on the 15k standard problem and was no faster (6–7 ms per
+  // 3-column back-substitution either way: the fill, not the kernel, is the
+  // cost); docs/performance.md.
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
   std::vector<double> closeW_;                 // per variable: W_i (global × painted)
   double factorSeconds_ = 0;

@@ -60,41 +60,61 @@ void WireMeshProblem::build() {
 SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool exact) {
   SolverMetrics m;
   const double ell = p.net->edgeLength();
-  double sum = 0;
-  for (const auto& e : p.edges) {
+  const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
+  double sum = 0, maxErr = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sum) reduction(max : maxErr)
+  for (int k = 0; k < ne; ++k) {
+    const auto& e = p.edges[k];
     const double err = std::abs((x[e[0]] - x[e[1]]).norm() - ell) / ell;
-    m.maxEdgeError = std::max(m.maxEdgeError, err);
+    maxErr = std::max(maxErr, err);
     sum += err;
   }
-  if (!p.edges.empty()) m.meanEdgeError = sum / p.edges.size();
-  double worst = 0;
-  for (const auto& c : p.corners) {
-    const double g = std::abs(kPi / 2 - angleBetween(x[c[0]] - x[c[1]], x[c[2]] - x[c[1]]));
-    worst = std::max(worst, g - p.settings.shearLimit);
+  m.maxEdgeError = maxErr;
+  if (ne) m.meanEdgeError = sum / ne;
+  // |π/2 − θ| > γmax ⟺ |cos θ| > sin γmax: compare cosines, take one acos at the end.
+  double worstCos = 0;
+#pragma omp parallel for schedule(static) reduction(max : worstCos)
+  for (int k = 0; k < nc; ++k) {
+    const auto& c = p.corners[k];
+    const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
+    const double den = a.norm() * b.norm();
+    if (den > 0) worstCos = std::max(worstCos, std::abs(a.dot(b)) / den);
   }
-  m.maxShearViolationDeg = std::max(0.0, worst) * 180 / kPi;
-  for (const auto& t : p.triples) m.fairness += (x[t[0]] - 2 * x[t[1]] + x[t[2]]).squaredNorm();
-  m.fairness *= p.settings.fairnessWeight;
-  double dsum = 0;
+  const double worstShear = std::asin(std::min(1.0, worstCos));
+  m.maxShearViolationDeg = std::max(0.0, worstShear - p.settings.shearLimit) * 180 / kPi;
+  double fair = 0;
+  const int nt = static_cast<int>(p.triples.size());
+#pragma omp parallel for schedule(static) reduction(+ : fair)
+  for (int k = 0; k < nt; ++k) {
+    const auto& t = p.triples[k];
+    fair += (x[t[0]] - 2 * x[t[1]] + x[t[2]]).squaredNorm();
+  }
+  m.fairness = fair * p.settings.fairnessWeight;
+  double dsum = 0, dmax = 0, close = 0;
   int count = 0;
-  for (int v = 0; v < p.net->vertexCount(); ++v) {
+  const int nv = p.net->vertexCount();
+  const bool useExact = exact && p.bvh;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : dsum, close, count) reduction(max : dmax)
+  for (int v = 0; v < nv; ++v) {
     if (p.variableOf[v] < 0 && !p.isPinned[v]) continue;
     double d;
     double w = p.settings.closenessWeight;
-    if (exact && p.bvh) {
+    if (useExact) {
       const SurfacePoint sp = p.bvh->closestPoint(x[v]);
       d = sp.distance;
       w *= p.guide->weightAt(sp.face, sp.barycentric);
     } else {
       d = p.field->distance(x[v]);
     }
-    m.closeness += w * d * d;
+    close += w * d * d;
     dsum += d;
-    m.maxDeviation = std::max(m.maxDeviation, d);
+    dmax = std::max(dmax, d);
     ++count;
   }
+  m.closeness = close;
+  m.maxDeviation = dmax;
   if (count) m.meanDeviation = dsum / count;
-  m.exactDeviation = exact && p.bvh;
+  m.exactDeviation = useExact;
   return m;
 }
 
