@@ -45,6 +45,8 @@ struct AdmmResult {
   std::string stopReason;             // "tolerances met", "iteration budget spent", "cancelled", …
   double setupSeconds = 0, factorSeconds = 0, solveSeconds = 0;
   int andersonRejected = 0;           // accelerated steps the safeguard discarded
+  // Where the time went (seconds over the whole run), for benchmarks.
+  double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0;
 };
 
 // Called after each iteration with its metrics and the current positions;
