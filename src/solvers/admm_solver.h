@@ -76,6 +76,10 @@ class AdmmSolver {
   // was measured on the 15k standard problem and was no faster (6–7 ms per
   // 3-column back-substitution either way: the fill, not the kernel, is the
   // cost); docs/performance.md.
+  // Eigen's simplicial LLT with AMD ordering. SuiteSparse CHOLMOD supernodal
+  // was measured on the 15k standard problem and was no faster (6–7 ms per
+  // 3-column back-substitution either way: the fill, not the kernel, is the
+  // cost); docs/performance.md.
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
   std::vector<double> closeW_;                 // per variable: W_i (global × painted)
   double factorSeconds_ = 0;
