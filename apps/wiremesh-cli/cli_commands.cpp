@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "analysis/curvature.h"
+#include "analysis/self_intersections.h"
 #include "model/commands.h"
 #include "model/design_tools.h"
 #include "model/document_actions.h"
@@ -560,7 +561,8 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
   out << "optimized net " << req.net << ": " << res.result.iterations << " iterations in " << fmt(res.result.solveSeconds, 3)
       << " s (" << res.result.stopReason << "); max edge error " << fmt(100 * m.maxEdgeError, 3) << "%, shear violation "
       << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
-      << fmt(m.maxDeviation, 4) << "; wrote " << outPath << "\n";
+      << fmt(m.maxDeviation, 4) << "; " << findSelfIntersections(res.net).size() << " self-intersections; wrote " << outPath
+      << "\n";
   return 0;
 }
 

@@ -19,6 +19,7 @@
 
 #include <cmath>
 
+#include "analysis/self_intersections.h"
 #include "ui/design_scene.h"
 
 namespace wm::ui {
@@ -218,6 +219,16 @@ void SolverPanel::finished() {
   if (r.history.empty()) return;
   for (const SolverMetrics& m : {r.history.back()}) addPoint(m);
   applyOptimization(*doc_, runningNet_, *outcome_);  // redraws the net from the document
+  // Fig. 15: where the optimized net passes through itself, mark the cells.
+  const auto crossings = findSelfIntersections(outcome_->net);
+  std::vector<std::pair<Vec3, int>> marks;
+  for (int c : selfIntersectingCells(crossings)) {
+    Vec3 centre = Vec3::Zero();
+    for (int v : outcome_->net.cell(c).v) centre += 0.25 * outcome_->net.position(v);
+    marks.push_back({centre, 1});
+  }
+  scene_->setStopMarkers(marks);
+  lastSelfIntersections_ = static_cast<int>(crossings.size());
   const SolverMetrics& m = r.history.back();
   lastMessage_ = tr("Optimized in %1 iterations (%2, %3 s): edge error %4%, shear +%5°, mean deviation %6")
                      .arg(r.iterations)
@@ -226,6 +237,7 @@ void SolverPanel::finished() {
                      .arg(100 * m.maxEdgeError, 0, 'g', 3)
                      .arg(m.maxShearViolationDeg, 0, 'g', 3)
                      .arg(m.meanDeviation, 0, 'g', 3);
+  lastMessage_ += tr("; %n self-intersection(s)", nullptr, lastSelfIntersections_);
   status_->setText(lastMessage_);
   emit message(lastMessage_);
 }

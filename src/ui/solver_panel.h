@@ -39,6 +39,7 @@ class SolverPanel : public QWidget {
   void setIterations(int n);
   const QString& lastMessage() const { return lastMessage_; }
   int plottedPoints() const;
+  int lastSelfIntersections() const { return lastSelfIntersections_; }
 
  public slots:
   void run();
@@ -77,6 +78,7 @@ class SolverPanel : public QWidget {
   std::shared_ptr<OptimizeOutcome> outcome_;
   std::shared_ptr<QString> error_;
   int runningNet_ = -1;
+  int lastSelfIntersections_ = 0;
   QString lastMessage_;
 };
 

@@ -246,6 +246,8 @@ class TestMainWindow : public QObject {
     QVERIFY(doc->nets()[netIndex].net != before);
     QVERIFY(solver->plottedPoints() > 0);
     QVERIFY2(solver->lastMessage().contains("Optimized"), qPrintable(solver->lastMessage()));
+    QVERIFY(solver->lastMessage().contains("self-intersection"));
+    QCOMPARE(solver->lastSelfIntersections(), 0);  // a cap does not fold
     QVERIFY(computeNetMetrics(doc->nets()[netIndex].net, kPi / 4).maxEdgeError < 0.01);
     doc->undoStack()->undo();
     QVERIFY(doc->nets()[netIndex].net == before);

@@ -1,0 +1,19 @@
+#pragma once
+// Self-intersections of a net (§4.2.4 Fig. 15: an optimized net may pass
+// through itself where the guide folds). Live cells are split into two
+// triangles; pairs of cells that share no vertex are tested for crossing.
+
+#include <utility>
+#include <vector>
+
+#include "model/chebyshev_net.h"
+
+namespace wm {
+
+// Pairs (c1 < c2) of live cells whose surfaces cross.
+std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net);
+
+// The cells taking part in any self-intersection, sorted.
+std::vector<int> selfIntersectingCells(const std::vector<std::pair<int, int>>& pairs);
+
+}  // namespace wm
