@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 
 #include <omp.h>
 
@@ -74,7 +73,53 @@ void AdmmSolver::assemble() {
   llt_.compute(system_);
   if (llt_.info() != Eigen::Success)
     throw WireMeshError(ErrorKind::Numerical, "optimize: the system matrix could not be factored (is every vertex tied to the guide?)");
+  const auto& L = llt_.matrixL().nestedExpression();
+  lOuter_.assign(L.outerIndexPtr(), L.outerIndexPtr() + n_ + 1);
+  lInner_.assign(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros());
+  lValues_.assign(L.valuePtr(), L.valuePtr() + L.nonZeros());
+  perm_.resize(n_);
+  for (int a = 0; a < n_; ++a) perm_[a] = llt_.permutationP().indices()[a];
   factorSeconds_ = since(t0);
+}
+
+void AdmmSolver::solveInPlace(double* rhs) const {
+  // M = Pᵀ L Lᵀ P: y = P b; L w = y; Lᵀ v = w; x = Pᵀ v. Three coordinates at
+  // a time, so the factor is read once per triangular solve.
+  std::vector<double> y(3 * static_cast<size_t>(n_));
+  for (int a = 0; a < n_; ++a)
+    for (int d = 0; d < 3; ++d) y[3 * perm_[a] + d] = rhs[3 * a + d];
+  for (int j = 0; j < n_; ++j) {  // forward: column j of L, diagonal first
+    const int begin = lOuter_[j], end = lOuter_[j + 1];
+    const double inv = 1.0 / lValues_[begin];
+    double* yj = &y[3 * j];
+    yj[0] *= inv;
+    yj[1] *= inv;
+    yj[2] *= inv;
+    for (int k = begin + 1; k < end; ++k) {
+      double* yi = &y[3 * lInner_[k]];
+      const double l = lValues_[k];
+      yi[0] -= l * yj[0];
+      yi[1] -= l * yj[1];
+      yi[2] -= l * yj[2];
+    }
+  }
+  for (int j = n_ - 1; j >= 0; --j) {  // backward with Lᵀ: a dot product down column j
+    const int begin = lOuter_[j], end = lOuter_[j + 1];
+    double s0 = y[3 * j], s1 = y[3 * j + 1], s2 = y[3 * j + 2];
+    for (int k = begin + 1; k < end; ++k) {
+      const double* xi = &y[3 * lInner_[k]];
+      const double l = lValues_[k];
+      s0 -= l * xi[0];
+      s1 -= l * xi[1];
+      s2 -= l * xi[2];
+    }
+    const double inv = 1.0 / lValues_[begin];
+    y[3 * j] = s0 * inv;
+    y[3 * j + 1] = s1 * inv;
+    y[3 * j + 2] = s2 * inv;
+  }
+  for (int a = 0; a < n_; ++a)
+    for (int d = 0; d < 3; ++d) rhs[3 * a + d] = y[3 * perm_[a] + d];
 }
 
 AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCallback& callback) {
@@ -148,7 +193,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
 
   // One ADMM step from (x, u): z ← Proj(Ax + u), u ← u + Ax − z, p ← P(x),
   // x ← solve. Returns the combined residual ‖Ax − z‖² + ‖z − z_prev‖².
-  Rows3 rhs(n_, 3), sol(n_, 3), T(R, 3);
+  Rows3 rhs(n_, 3), T(R, 3);
   AdmmResult result;
   auto step = [&](std::vector<Vec3>& xs, Rows3& us, double* primal, double* dual) {
     auto tp = Clock::now();
@@ -178,8 +223,8 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     }
     result.tTargets += since(tp);
     tp = Clock::now();
-    sol = llt_.solve(rhs);
-    for (int a = 0; a < n_; ++a) xs[p_.vertexOf[a]] = sol.row(a).transpose();
+    solveInPlace(rhs.data());  // rhs is row-major n × 3
+    for (int a = 0; a < n_; ++a) xs[p_.vertexOf[a]] = rhs.row(a).transpose();
     result.tBacksolve += since(tp);
     *primal = std::sqrt(pr);
     *dual = mu_ * std::sqrt(du);
@@ -207,83 +252,57 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     for (size_t v = 0; v < xs.size(); ++v) xs[v] = s.segment<3>(3 * v);
     Eigen::Map<Eigen::VectorXd>(us.data(), nu) = s.tail(nu);
   };
-  std::deque<Eigen::VectorXd> dG, dF;
-  Eigen::VectorXd prevG, prevF;
+  // Anderson state: a ring of the last m differences of G and of f = G(s) − s,
+  // with their Gram matrix updated one row per iteration.
+  const int mem = std::max(1, s_.andersonMemory);
+  const Eigen::Index dim = nx + nu;
+  std::vector<Eigen::VectorXd> dG, dF;
+  if (s_.anderson) {
+    dG.assign(mem, Eigen::VectorXd(dim));
+    dF.assign(mem, Eigen::VectorXd(dim));
+  }
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(mem, mem);
+  int stored = 0, head = 0;
+  Eigen::VectorXd sCur, g, f, prevG, prevF;
+  if (s_.anderson) sCur = pack(x, u);
   double lastResidual = std::numeric_limits<double>::infinity();
-  std::vector<Vec3> xPlain;  // G(s) of the last step: where the safeguard falls back to
-  Rows3 uPlain;
   bool extrapolated = false;
   int rejected = 0;
   std::vector<Vec3> lastReported = x;
 
   for (int it = 1; it <= s_.maxIterations; ++it) {
     double primal = 0, dual = 0;
-    std::vector<Vec3> xNew = x;
-    Rows3 uNew = u;
-    double residual = step(xNew, uNew, &primal, &dual);
-    if (s_.anderson) residual = (pack(xNew, uNew) - pack(x, u)).squaredNorm();  // ‖G(s) − s‖²
-    if (s_.anderson && extrapolated && residual > lastResidual) {
-      // The extrapolated state is worse than the last accepted one: discard
-      // the acceleration and continue from the plain step (the safeguard).
-      ++rejected;
-      x = xPlain;
-      u = uPlain;
-      dG.clear();
-      dF.clear();
-      prevG.resize(0);
-      xNew = x;
-      uNew = u;
-      residual = step(xNew, uNew, &primal, &dual);
-      residual = (pack(xNew, uNew) - pack(x, u)).squaredNorm();
+    double residual = step(x, u, &primal, &dual);
+    auto tAA = Clock::now();
+    if (s_.anderson) {
+      g = pack(x, u);
+      f = g - sCur;
+      residual = f.squaredNorm();  // ‖G(s) − s‖²
+      if (extrapolated && residual > lastResidual) {
+        // The extrapolated state is worse than the last accepted one: discard
+        // the acceleration and continue from the plain step (the safeguard).
+        ++rejected;
+        unpack(prevG, x, u);
+        sCur = prevG;
+        stored = 0;
+        prevG.resize(0);
+        result.tAnderson += since(tAA);
+        residual = step(x, u, &primal, &dual);
+        tAA = Clock::now();
+        g = pack(x, u);
+        f = g - sCur;
+        residual = f.squaredNorm();
+      }
     }
     lastResidual = residual;
-    const auto tAA = Clock::now();
-    if (s_.anderson) {
-      const Eigen::VectorXd s0 = pack(x, u), g = pack(xNew, uNew), f = g - s0;
-      if (prevG.size() == g.size()) {
-        dG.push_back(g - prevG);
-        dF.push_back(f - prevF);
-        if (static_cast<int>(dG.size()) > s_.andersonMemory) {
-          dG.pop_front();
-          dF.pop_front();
-        }
-      }
-      prevG = g;
-      prevF = f;
-      Eigen::VectorXd next = g;
-      extrapolated = false;
-      if (!dF.empty()) {
-        const int m = static_cast<int>(dF.size());
-        Eigen::MatrixXd DtD(m, m);
-        Eigen::VectorXd Dtf(m);
-        for (int i = 0; i < m; ++i) {
-          Dtf[i] = dF[i].dot(f);
-          for (int j = 0; j <= i; ++j) DtD(i, j) = DtD(j, i) = dF[i].dot(dF[j]);
-        }
-        DtD.diagonal().array() += 1e-10 * std::max(1e-300, DtD.diagonal().maxCoeff());
-        const Eigen::VectorXd theta = DtD.ldlt().solve(Dtf);
-        if (theta.allFinite()) {
-          for (int i = 0; i < m; ++i) next -= theta[i] * dG[i];
-          extrapolated = true;
-        }
-      } else {
-        extrapolated = false;
-      }
-      xPlain = xNew;
-      uPlain = uNew;
-      unpack(next, x, u);
-    } else {
-      x = xNew;
-      u = uNew;
-    }
     result.tAnderson += since(tAA);
-    for (const Vec3& v : xNew)
+    for (const Vec3& v : x)
       if (!isFinite(v))
         throw WireMeshError(ErrorKind::Numerical, "optimize: the iteration produced NaN or infinite positions (iteration " +
                                                       std::to_string(it) + "); the net is unchanged");
     const bool exact = (it % std::max(1, s_.reportEvery)) == 0 || it == s_.maxIterations;
     const auto tM = Clock::now();
-    SolverMetrics m = measure(p_, xNew, exact);
+    SolverMetrics m = measure(p_, x, exact);
     result.tMeasure += since(tM);
     m.iteration = it;
     m.seconds = since(tSolve);
@@ -297,22 +316,49 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     const double mm = merit(m);
     if (mm <= bestMerit) {
       bestMerit = mm;
-      best = xNew;
+      best = x;
     }
     double moved = 0;
-    for (size_t v = 0; v < xNew.size(); ++v) moved = std::max(moved, (xNew[v] - lastReported[v]).norm());
-    lastReported = xNew;
+    for (size_t v = 0; v < x.size(); ++v) moved = std::max(moved, (x[v] - lastReported[v]).norm());
+    lastReported = x;
     if (m.maxEdgeError <= s_.edgeTolerance && m.maxShearViolationDeg <= s_.shearToleranceDeg &&
         moved <= s_.stepTolerance * ell) {
       result.converged = true;
       result.stopReason = "tolerances met";
-      best = xNew;
+      best = x;
       break;
     }
-    if (callback && !callback(m, xNew)) {
+    if (callback && !callback(m, x)) {
       result.stopReason = "cancelled";
       break;
     }
+    if (!s_.anderson) continue;
+    tAA = Clock::now();
+    extrapolated = false;
+    if (prevG.size() == dim) {
+      dG[head].noalias() = g - prevG;
+      dF[head].noalias() = f - prevF;
+      stored = std::min(stored + 1, mem);
+      for (int j = 0; j < stored; ++j) gram(head, j) = gram(j, head) = dF[head].dot(dF[j]);
+      head = (head + 1) % mem;
+    }
+    prevG = g;
+    prevF = f;
+    if (stored > 0) {
+      Eigen::MatrixXd G = gram.topLeftCorner(stored, stored);
+      Eigen::VectorXd Dtf(stored);
+      for (int i = 0; i < stored; ++i) Dtf[i] = dF[i].dot(f);
+      G.diagonal().array() += 1e-10 * std::max(1e-300, G.diagonal().maxCoeff());
+      const Eigen::VectorXd theta = G.ldlt().solve(Dtf);
+      if (theta.allFinite()) {
+        sCur = g;
+        for (int i = 0; i < stored; ++i) sCur.noalias() -= theta[i] * dG[i];
+        extrapolated = true;
+      }
+    }
+    if (!extrapolated) sCur = g;
+    unpack(sCur, x, u);
+    result.tAnderson += since(tAA);
   }
   result.andersonRejected = rejected;
   if (result.stopReason.empty()) result.stopReason = s_.maxIterations == 0 ? "no iterations requested" : "iteration budget spent";

@@ -82,6 +82,16 @@ class AdmmSolver {
   // cost); docs/performance.md.
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
   std::vector<double> closeW_;                 // per variable: W_i (global × painted)
+  // The factor L (CSC, diagonal first in each column) and the fill-reducing
+  // permutation, for a blocked solve of all three coordinates in one pass
+  // over L (Eigen's solve streams the factor once per column).
+  std::vector<int> lOuter_, lInner_, perm_;
+  std::vector<double> lValues_;
+ public:
+  // Solves the global system for an n × 3 right-hand side (row-major), in place.
+  void solveInPlace(double* rhs) const;
+  const Eigen::SparseMatrix<double>& systemMatrix() const { return system_; }
+ private:
   double factorSeconds_ = 0;
 };
 

@@ -118,6 +118,17 @@ class TestAdmmSolver : public QObject {
     QVERIFY((w2 - v2.normalized()).norm() < 1e-12);
   }
 
+  void blockedSolveSolvesTheGlobalSystem() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    const AdmmSolver solver(p, {});
+    const int n = static_cast<int>(p.vertexOf.size());
+    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> b = Eigen::MatrixXd::Random(n, 3), x = b;
+    solver.solveInPlace(x.data());
+    const Eigen::MatrixXd r = solver.systemMatrix() * Eigen::MatrixXd(x) - Eigen::MatrixXd(b);
+    QVERIFY2(r.norm() < 1e-9 * b.norm(), qPrintable(QString::number(r.norm())));
+  }
+
   void exactNetIsAFixedPoint() {
     const Fixture f = capFixture();
     const WireMeshProblem p = problemFor(f, {0.0, 1.0, kPi / 4, {}});
