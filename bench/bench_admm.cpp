@@ -4,7 +4,7 @@
 // length, γmax = π/4, the guide a triangulated unit sphere, w_fair = 0.1,
 // closeness weight 1.
 //
-//   build/release/bin/bench_admm [N ...]        (default: 122 245 480)
+//   build/release/bin/bench_admm [--mu M] [N ...]   (default: 122 245 480)
 //
 // Reports per-iteration time with 1 and 2 threads, set-up and factorization,
 // iterations and wall time to max edge error < 1% and < 0.1% with shear
@@ -60,7 +60,11 @@ double peakMiB() {
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   std::vector<int> sizes;
-  for (int k = 1; k < argc; ++k) sizes.push_back(std::stoi(argv[k]));
+  double penalty = 0;  // --mu M: override the ADMM penalty (default: the solver's)
+  for (int k = 1; k < argc; ++k) {
+    if (std::string(argv[k]) == "--mu" && k + 1 < argc) penalty = std::stod(argv[++k]);
+    else sizes.push_back(std::stoi(argv[k]));
+  }
   if (sizes.empty()) sizes = {122, 245, 480};
 
   TriangleSoup soup = makeExampleGuide("sphere", 200).toSoup();
@@ -94,6 +98,7 @@ int main(int argc, char** argv) {
         s.shearToleranceDeg = 1.0;
         s.stepTolerance = 1e9;  // stop on the constraint tolerances alone
         s.reportEvery = 1000000;
+        s.penalty = penalty;
         const auto t0 = std::chrono::steady_clock::now();
         AdmmSolver solver(p, s);
         const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -506,16 +506,20 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
 int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--iterations N] [--wfair W]\n"
-           "         [--shear-limit DEG] [--tolerance E] [--no-anderson] [--threads T] [--log convergence.csv]\n\n"
+           "         [--shear-limit DEG] [--tolerance E] [--penalty MU] [--no-anderson] [--threads T]\n"
+           "         [--log convergence.csv]\n\n"
            "Global optimization (paper 4.2.4): ADMM with Anderson acceleration. Keeps edges at\n"
            "length l and shear within the limit while pulling the net to the guide (painted\n"
            "weights W) and keeping wires fair. Stops when the edge error is below E (default\n"
            "1e-3) and the shear violation below 0.1 degrees, or after N iterations. --log writes\n"
-           "one CSV row per iteration.\n";
+           "one CSV row per iteration. --penalty sets the ADMM penalty mu (default 10 x the\n"
+           "closeness + fairness weights; larger meets the constraints in fewer iterations and\n"
+           "approaches the guide more slowly).\n";
     return 0;
   }
   const Args args = parse(a, "optimize",
-                          {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads", "--log"},
+                          {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads",
+                           "--log", "--penalty"},
                           {"--no-anderson"});
   if (args.positional.size() != 1) usage("optimize: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
@@ -529,6 +533,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
   if (args.has("--shear-limit")) req.problem.shearLimit = numbers(args, "--shear-limit", 1, "optimize")[0] * kPi / 180;
   if (args.has("--tolerance")) req.solver.edgeTolerance = numbers(args, "--tolerance", 1, "optimize")[0];
   if (args.has("--threads")) req.solver.threads = static_cast<int>(numbers(args, "--threads", 1, "optimize")[0]);
+  if (args.has("--penalty")) req.solver.penalty = numbers(args, "--penalty", 1, "optimize")[0];
   req.solver.anderson = !args.has("--no-anderson");
   const bool terminal = isatty(fileno(stdout));
   const int total = std::max(1, req.solver.maxIterations);
