@@ -161,6 +161,110 @@ class CapturedOpenMeshLog {
   std::ostringstream buffer_;
 };
 
+// OpenMesh's OFF and PLY readers trust the counts in the header: a file cut
+// short still yields that many vertices, read from a failed stream (garbage).
+// Check that the data can hold what the header promises before reading.
+// Returns an empty string when the file is long enough, else the problem.
+std::string truncationProblem(const std::string& path, const std::string& ext) {
+  std::ifstream in(path, std::ios::binary);
+  if (ext == ".off") {
+    std::string magic;
+    in >> magic;
+    if (magic.find("OFF") == std::string::npos || magic.find("BINARY") != std::string::npos) return {};
+    std::string next;
+    auto token = [&](std::string& t) {
+      while (in >> t) {
+        if (t[0] == '#') {
+          std::string rest;
+          std::getline(in, rest);
+          continue;
+        }
+        return true;
+      }
+      return false;
+    };
+    if (!token(next)) return "the header has no vertex count";
+    if (next == "BINARY") return {};
+    long long nv = 0, nf = 0;
+    try {
+      nv = std::stoll(next);
+      if (!token(next)) return "the header has no face count";
+      nf = std::stoll(next);
+    } catch (const std::exception&) {
+      return "the header's counts are not numbers";
+    }
+    if (nv < 0 || nf < 0) return "the header's counts are negative";
+    std::string edges;
+    token(edges);
+    long long tokens = 0;
+    for (std::string t; token(t);) ++tokens;
+    const long long needed = 3 * nv + 4 * nf;  // x y z per vertex; "3 a b c" per face at least
+    if (tokens < needed)
+      return "truncated: the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+             " faces, but the file ends early";
+    return {};
+  }
+  if (ext == ".ply") {
+    std::string line, format;
+    long long headerBytes = 0, minBytes = 0, minTokens = 0;
+    struct Element {
+      long long count = 0;
+      int scalarBytes = 0, scalars = 0, lists = 0, listCountBytes = 0, listItemBytes = 0;
+    };
+    std::vector<Element> elements;
+    auto typeSize = [](const std::string& t) {
+      if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+      if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+      if (t == "double" || t == "float64") return 8;
+      return 4;
+    };
+    while (std::getline(in, line)) {
+      headerBytes += static_cast<long long>(line.size()) + 1;
+      std::istringstream ls(line);
+      std::string word;
+      ls >> word;
+      if (word == "format") ls >> format;
+      else if (word == "element") {
+        Element e;
+        std::string name;
+        ls >> name >> e.count;
+        if (e.count < 0) return "an element count is negative";
+        elements.push_back(e);
+      } else if (word == "property" && !elements.empty()) {
+        std::string type;
+        ls >> type;
+        if (type == "list") {
+          std::string ct, it;
+          ls >> ct >> it;
+          ++elements.back().lists;
+          elements.back().listCountBytes += typeSize(ct);
+          elements.back().listItemBytes += 3 * typeSize(it);  // at least a triangle
+        } else {
+          ++elements.back().scalars;
+          elements.back().scalarBytes += typeSize(type);
+        }
+      } else if (word == "end_header") {
+        break;
+      }
+    }
+    for (const Element& e : elements) {
+      minTokens += e.count * (e.scalars + 4LL * e.lists);
+      minBytes += e.count * (e.scalarBytes + e.listCountBytes + e.listItemBytes);
+    }
+    if (format == "ascii") {
+      long long tokens = 0;
+      for (std::string t; in >> t;) ++tokens;
+      if (tokens < minTokens) return "truncated: the header announces more data than the file holds";
+    } else {
+      std::error_code ec;
+      const auto size = static_cast<long long>(std::filesystem::file_size(path, ec));
+      if (!ec && size - headerBytes < minBytes) return "truncated: the header announces more data than the file holds";
+    }
+    return {};
+  }
+  return {};
+}
+
 }  // namespace
 
 const std::vector<std::string>& supportedMeshExtensions() {
@@ -186,6 +290,9 @@ TriangleSoup readTriangleSoup(const std::string& path, std::vector<std::string>*
     if (!probe) throwFileError(ErrorKind::Io, path, "cannot be opened for reading");
   }
   if (fs::file_size(path, ec) == 0) throwFileError(ErrorKind::Parse, path, "file is empty");
+
+  if (const std::string problem = truncationProblem(path, lowerExtension(path)); !problem.empty())
+    throwFileError(ErrorKind::Parse, path, problem);
 
   TriangleSoup soup;
   SoupImporter importer(soup);

@@ -118,6 +118,26 @@ class TestMeshIo : public QObject {
     }
   }
 
+  // The counts in an OFF or PLY header are checked against the data, so a file
+  // cut short never yields vertices read from a failed stream.
+  void truncatedFilesAreCaughtBeforeReading() {
+    const auto off = test::writeText(dir_, "cut.off", "OFF\n3 1 0\n0 0 0\n");
+    WM_EXPECT_ERROR(readTriangleSoup(off), ErrorKind::Parse, "cut.off", "truncated");
+    const auto ply = test::writeText(dir_, "cut.ply",
+                                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                     "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n");
+    WM_EXPECT_ERROR(readTriangleSoup(ply), ErrorKind::Parse, "cut.ply", "truncated");
+    std::string bin = test::writeNanPly(dir_, "whole.ply");
+    std::ifstream in(bin, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto cutBin = test::writeText(dir_, "cutbin.ply", bytes.substr(0, bytes.size() - 6));
+    WM_EXPECT_ERROR(readTriangleSoup(cutBin), ErrorKind::Parse, "cutbin.ply", "truncated");
+    // A complete file still passes.
+    const auto ok = test::writeText(dir_, "ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    QCOMPARE(readTriangleSoup(ok).faces.size(), size_t(1));
+  }
+
   void nanCoordinatesAreRejected() {
     const auto p = test::writeNanPly(dir_, "nan.ply");
     WM_EXPECT_ERROR(GuideSurface::fromFile(p), ErrorKind::Validation, "nan.ply", "NaN");
