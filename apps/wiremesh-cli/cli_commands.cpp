@@ -166,8 +166,10 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
   const std::string path = args.positional[0];
   QJsonObject result;
   std::vector<std::string> warnings;
+  std::shared_ptr<GuideSurface> guide;  // read once, used for the totals and --box
   if (isProjectFile(path)) {
     const DocumentState s = loadProject(QString::fromStdString(path));
+    guide = s.guide;
     result["project"] = QString::fromStdString(path);
     if (s.guide) result["guide"] = guideInfo(*s.guide);
     QJsonArray nets;
@@ -177,21 +179,12 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
     result["edgeLength"] = s.settings.edgeLength;
     result["shearLimitDeg"] = s.settings.shearLimit * 180 / kPi;
   } else {
-    const GuideSurface g = GuideSurface::fromFile(path, &warnings);
-    result["guide"] = guideInfo(g);
+    guide = std::make_shared<GuideSurface>(GuideSurface::fromFile(path, &warnings));
+    result["guide"] = guideInfo(*guide);
   }
   if (args.has("--box")) {
     const auto v = numbers(args, "--box", 6, "info");
-    const GuideSurface* g = nullptr;
-    std::unique_ptr<GuideSurface> own;
-    DocumentState st;
-    if (isProjectFile(path)) {
-      st = loadProject(QString::fromStdString(path));
-      g = st.guide.get();
-    } else {
-      own = std::make_unique<GuideSurface>(GuideSurface::fromFile(path));
-      g = own.get();
-    }
+    const GuideSurface* g = guide.get();
     if (!g) usage("info: --box needs a guide");
     BoundingBox box;
     box.extend(Vec3(v[0], v[1], v[2]));

@@ -51,41 +51,34 @@ QString applyLoadedFile(Document& doc, LoadedFile& file) {
       .arg(file.guide->faceCount());
 }
 
-QString saveProjectReaction(Document& doc, const QString& path) {
+namespace {
+// Runs an operation that reports failure by throwing; returns its message.
+template <class F>
+QString errorOf(F&& f) {
   try {
-    saveDocument(doc, path);
+    f();
     return {};
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());
   }
+}
+}  // namespace
+
+QString saveProjectReaction(Document& doc, const QString& path) {
+  return errorOf([&] { saveDocument(doc, path); });
 }
 
 QString exportGuideReaction(const Document& doc, const QString& path) {
   if (!doc.guide()) return QObject::tr("There is no guide surface to export.");
-  try {
-    doc.guide()->writeFile(path.toStdString());
-    return {};
-  } catch (const std::exception& e) {
-    return QString::fromStdString(e.what());
-  }
+  return errorOf([&] { doc.guide()->writeFile(path.toStdString()); });
 }
 
 QString newFromExampleReaction(Document& doc, const QString& exampleName) {
-  try {
-    newDocumentWithExample(doc, exampleName.toStdString());
-    return {};
-  } catch (const std::exception& e) {
-    return QString::fromStdString(e.what());
-  }
+  return errorOf([&] { newDocumentWithExample(doc, exampleName.toStdString()); });
 }
 
 QString useExampleGuideReaction(Document& doc, const QString& exampleName) {
-  try {
-    useExampleGuide(doc, exampleName.toStdString());
-    return {};
-  } catch (const std::exception& e) {
-    return QString::fromStdString(e.what());
-  }
+  return errorOf([&] { useExampleGuide(doc, exampleName.toStdString()); });
 }
 
 }  // namespace wm::ui

@@ -138,14 +138,14 @@ void SolverPanel::addPoint(const SolverMetrics& m) {
   shearSeries_->append(m.iteration, pos(m.maxShearViolationDeg));
   deviationSeries_->append(m.iteration, pos(m.meanDeviation));
   xAxis_->setRange(0, std::max(10, m.iteration));
-  double lo = 1e300, hi = 0;
-  for (QLineSeries* s : {edgeSeries_, shearSeries_, deviationSeries_})
-    for (const QPointF& p : s->points())
-      if (p.y() > 1e-12) {
-        lo = std::min(lo, p.y());
-        hi = std::max(hi, p.y());
-      }
-  if (hi > 0) yAxis_->setRange(std::pow(10, std::floor(std::log10(lo))), std::pow(10, std::ceil(std::log10(hi))));
+  // Running range of the plotted values: O(1) per point on the UI thread.
+  for (double y : {100 * m.maxEdgeError, m.maxShearViolationDeg, m.meanDeviation})
+    if (y > 1e-12) {
+      plotLo_ = std::min(plotLo_, y);
+      plotHi_ = std::max(plotHi_, y);
+    }
+  if (plotHi_ > 0)
+    yAxis_->setRange(std::pow(10, std::floor(std::log10(plotLo_))), std::pow(10, std::ceil(std::log10(plotHi_))));
   status_->setText(tr("iteration %1: edge error %2%, shear +%3°, mean deviation %4")
                        .arg(m.iteration)
                        .arg(100 * m.maxEdgeError, 0, 'g', 3)
@@ -163,6 +163,8 @@ void SolverPanel::run() {
   req.solver.anderson = anderson_->isChecked();
   req.solver.threads = threads_->value();
   for (QLineSeries* s : {edgeSeries_, shearSeries_, deviationSeries_}) s->clear();
+  plotLo_ = 1e300;
+  plotHi_ = 0;
   // The worker gets a copy of the design (the guide is shared, immutable).
   auto state = std::make_shared<DocumentState>(doc_->state());
   stopFlag_ = std::make_shared<std::atomic<bool>>(false);

@@ -79,6 +79,7 @@ class SolverPanel : public QWidget {
   std::shared_ptr<QString> error_;
   int runningNet_ = -1;
   int lastSelfIntersections_ = 0;
+  double plotLo_ = 1e300, plotHi_ = 0;  // range of the plotted values (log axis)
   QString lastMessage_;
 };
 
