@@ -72,20 +72,18 @@ class AdmmSolver {
   double mu_ = 1;
   int n_ = 0;                                  // variables
   Eigen::SparseMatrix<double> system_;
-  // Eigen's simplicial LLT with AMD ordering. SuiteSparse CHOLMOD supernodal
-  // was measured on the 15k standard problem and was no faster (6–7 ms per
+  // Eigen's simplicial LLT over our own ordering (one level of nested
+  // dissection, AMD inside each part). SuiteSparse CHOLMOD supernodal was
+  // measured on the 15k standard problem and was no faster (6–7 ms per
   // 3-column back-substitution either way: the fill, not the kernel, is the
   // cost); docs/performance.md.
-  // Eigen's simplicial LLT with AMD ordering. SuiteSparse CHOLMOD supernodal
-  // was measured on the 15k standard problem and was no faster (6–7 ms per
-  // 3-column back-substitution either way: the fill, not the kernel, is the
-  // cost); docs/performance.md.
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt_;
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_;
   std::vector<double> closeW_;                 // per variable: W_i (global × painted)
   // The factor L (CSC, diagonal first in each column) and the fill-reducing
   // permutation, for a blocked solve of all three coordinates in one pass
   // over L (Eigen's solve streams the factor once per column).
-  std::vector<int> lOuter_, lInner_, perm_;
+  std::vector<int> lOuter_, lInner_, perm_;  // perm_[variable] = its row in L
+  int splitA_ = 0, splitB_ = 0;               // ends of the dissection parts A and B
   std::vector<double> lValues_;
  public:
   // Solves the global system for an n × 3 right-hand side (row-major), in place.

@@ -12,13 +12,23 @@ Vec3 projectToLength(const Vec3& v, double ell, const Vec3& fallback) {
   return fallback.normalized() * ell;
 }
 
+CornerAngleRange CornerAngleRange::fromShearLimit(double gammaMax) {
+  const double lo = kPi / 2 - gammaMax, hi = kPi / 2 + gammaMax;
+  return {lo, hi, std::cos(lo), std::cos(hi)};
+}
+
 std::pair<Vec3, Vec3> projectCorner(const Vec3& v1, const Vec3& v2, double ell, double thetaMin, double thetaMax) {
+  return projectCorner(v1, v2, ell, CornerAngleRange{thetaMin, thetaMax, std::cos(thetaMin), std::cos(thetaMax)});
+}
+
+std::pair<Vec3, Vec3> projectCorner(const Vec3& v1, const Vec3& v2, double ell, const CornerAngleRange& range) {
+  const double thetaMin = range.thetaMin, thetaMax = range.thetaMax;
   const double a = v1.norm(), b = v2.norm();
   // Fast path (most corners in practice): the angle is already admissible, so
   // only the lengths change. cos is decreasing on [0, π].
   if (a > 1e-300 && b > 1e-300) {
     const double c = v1.dot(v2) / (a * b);
-    if (c <= std::cos(thetaMin) && c >= std::cos(thetaMax)) return {v1 * (ell / a), v2 * (ell / b)};
+    if (c <= range.cosMin && c >= range.cosMax) return {v1 * (ell / a), v2 * (ell / b)};
   }
   // An orthonormal basis (e1, e2) of the plane of v1, v2, with v1 along e1.
   Vec3 e1 = a > 1e-300 ? Vec3(v1 / a) : (b > 1e-300 ? Vec3(v2 / b) : Vec3::UnitX());

@@ -19,4 +19,14 @@ Vec3 projectToLength(const Vec3& v, double ell, const Vec3& fallback = Vec3::Uni
 // over the rotation δ of the pair gives δ = −arg(|v1| + |v2|·e^{i(θ*−θ)}).
 std::pair<Vec3, Vec3> projectCorner(const Vec3& v1, const Vec3& v2, double ell, double thetaMin, double thetaMax);
 
+// The admissible corner angles [θmin, θmax] with their cosines, computed once
+// per solve: the local step projects every corner each iteration, and two
+// cosines per call were 7% of a whole optimization's profile.
+struct CornerAngleRange {
+  double thetaMin, thetaMax;
+  double cosMin, cosMax;  // cos θmin ≥ cos θmax
+  static CornerAngleRange fromShearLimit(double gammaMax);
+};
+std::pair<Vec3, Vec3> projectCorner(const Vec3& v1, const Vec3& v2, double ell, const CornerAngleRange& range);
+
 }  // namespace wm

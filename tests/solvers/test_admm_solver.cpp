@@ -119,14 +119,24 @@ class TestAdmmSolver : public QObject {
   }
 
   void blockedSolveSolvesTheGlobalSystem() {
-    const Fixture f = capFixture();
-    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
-    const AdmmSolver solver(p, {});
-    const int n = static_cast<int>(p.vertexOf.size());
-    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> b = Eigen::MatrixXd::Random(n, 3), x = b;
-    solver.solveInPlace(x.data());
-    const Eigen::MatrixXd r = solver.systemMatrix() * Eigen::MatrixXd(x) - Eigen::MatrixXd(b);
-    QVERIFY2(r.norm() < 1e-9 * b.norm(), qPrintable(QString::number(r.norm())));
+    // ℓ = 10 gives one part (a small system); ℓ = 3 is large enough for the
+    // dissection into two parts and a separator solved on two threads.
+    for (double ell : {10.0, 3.0}) {
+      const Fixture f = capFixture(ell);
+      const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+      const int n = static_cast<int>(p.vertexOf.size());
+      Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> b = Eigen::MatrixXd::Random(n, 3), x2 = b, x1 = b;
+      AdmmSettings two, one;
+      two.threads = 2;
+      one.threads = 1;
+      const AdmmSolver solver(p, two);
+      solver.solveInPlace(x2.data());
+      const Eigen::MatrixXd r = solver.systemMatrix() * Eigen::MatrixXd(x2) - Eigen::MatrixXd(b);
+      QVERIFY2(r.norm() < 1e-9 * b.norm(), qPrintable(QString("n = %1: residual %2").arg(n).arg(r.norm())));
+      AdmmSolver(p, one).solveInPlace(x1.data());
+      QVERIFY2(x1 == x2, "the solve does not depend on the thread count");
+      if (ell < 5) QVERIFY2(n > 256, qPrintable(QString::number(n)));
+    }
   }
 
   void exactNetIsAFixedPoint() {
