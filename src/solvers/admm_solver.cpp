@@ -6,6 +6,7 @@
 #include <chrono>
 #include <climits>
 #include <cmath>
+#include <optional>
 
 #include <omp.h>
 
@@ -13,6 +14,7 @@
 #include "model/error.h"
 #include "model/guide_bvh.h"
 #include "model/guide_surface.h"
+#include "solvers/anderson.h"
 #include "solvers/projections.h"
 
 namespace wm {
@@ -272,8 +274,15 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   }
 
   auto rowValue = [&](const std::vector<Vec3>& xs, int r) -> Vec3 { return xs[rows[r][0]] - xs[rows[r][1]]; };
-  Rows3 z(R, 3), u = Rows3::Zero(R, 3), zPrev(R, 3);
-  auto project = [&](const std::vector<Vec3>& xs, const Rows3& uIn, Rows3& zOut) {
+  // The state of the fixed-point iteration, [x (every net vertex), u], kept in
+  // one vector so Anderson acceleration works on it in place.
+  const Eigen::Index nx = 3 * static_cast<Eigen::Index>(x.size()), nu = 3 * static_cast<Eigen::Index>(R);
+  Eigen::VectorXd state = Eigen::VectorXd::Zero(nx + nu);
+  Eigen::Map<Rows3> u(state.data() + nx, R, 3);
+  auto storeX = [&] { std::copy(x.front().data(), x.front().data() + nx, state.data()); };
+  auto loadX = [&] { std::copy(state.data(), state.data() + nx, x.front().data()); };
+  Rows3 z(R, 3), zPrev(R, 3);
+  auto project = [&](const std::vector<Vec3>& xs, const Eigen::Map<Rows3>& uIn, Rows3& zOut) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (int k = 0; k < ne; ++k) {
       const Vec3 v = rowValue(xs, k) + uIn.row(k).transpose();
@@ -294,9 +303,9 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // x ← solve. Returns the combined residual ‖Ax − z‖² + ‖z − z_prev‖².
   Rows3 rhs(n_, 3), T(R, 3);
   AdmmResult result;
-  auto step = [&](std::vector<Vec3>& xs, Rows3& us, double* primal, double* dual) {
+  auto step = [&](std::vector<Vec3>& xs, Eigen::Map<Rows3>& us, double* primal, double* dual) {
     auto tp = Clock::now();
-    zPrev = z;
+    z.swap(zPrev);  // project() writes every row of z
     project(xs, us, z);
     result.tProject += since(tp);
     tp = Clock::now();
@@ -340,30 +349,12 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   };
 
   // Anderson acceleration on the state (x, u) (Zhang et al. 2019, safeguarded).
-  const int nx = 3 * static_cast<int>(x.size()), nu = 3 * R;
-  auto pack = [&](const std::vector<Vec3>& xs, const Rows3& us) {
-    Eigen::VectorXd s(nx + nu);
-    for (size_t v = 0; v < xs.size(); ++v) s.segment<3>(3 * v) = xs[v];
-    s.tail(nu) = Eigen::Map<const Eigen::VectorXd>(us.data(), nu);
-    return s;
-  };
-  auto unpack = [&](const Eigen::VectorXd& s, std::vector<Vec3>& xs, Rows3& us) {
-    for (size_t v = 0; v < xs.size(); ++v) xs[v] = s.segment<3>(3 * v);
-    Eigen::Map<Eigen::VectorXd>(us.data(), nu) = s.tail(nu);
-  };
-  // Anderson state: a ring of the last m differences of G and of f = G(s) − s,
-  // with their Gram matrix updated one row per iteration.
-  const int mem = std::max(1, s_.andersonMemory);
-  const Eigen::Index dim = nx + nu;
-  std::vector<Eigen::VectorXd> dG, dF;
+  std::optional<AndersonAcceleration> aa;
   if (s_.anderson) {
-    dG.assign(mem, Eigen::VectorXd(dim));
-    dF.assign(mem, Eigen::VectorXd(dim));
+    aa.emplace(nx + nu, std::clamp(s_.andersonMemory, 1, AndersonAcceleration::kMaxMemory), threads);
+    storeX();
+    aa->restart(state);
   }
-  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(mem, mem);
-  int stored = 0, head = 0;
-  Eigen::VectorXd sCur, g, f, prevG, prevF;
-  if (s_.anderson) sCur = pack(x, u);
   double lastResidual = std::numeric_limits<double>::infinity();
   bool extrapolated = false;
   int rejected = 0;
@@ -373,24 +364,21 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     double primal = 0, dual = 0;
     double residual = step(x, u, &primal, &dual);
     auto tAA = Clock::now();
-    if (s_.anderson) {
-      g = pack(x, u);
-      f = g - sCur;
-      residual = f.squaredNorm();  // ‖G(s) − s‖²
+    if (aa) {
+      storeX();
+      residual = aa->residualSquared(state);  // ‖G(s) − s‖²
       if (extrapolated && residual > lastResidual) {
         // The extrapolated state is worse than the last accepted one: discard
         // the acceleration and continue from the plain step (the safeguard).
         ++rejected;
-        unpack(prevG, x, u);
-        sCur = prevG;
-        stored = 0;
-        prevG.resize(0);
+        state = aa->lastPlainStep();
+        loadX();
+        aa->restart(state);
         result.tAnderson += since(tAA);
-        residual = step(x, u, &primal, &dual);
+        step(x, u, &primal, &dual);
         tAA = Clock::now();
-        g = pack(x, u);
-        f = g - sCur;
-        residual = f.squaredNorm();
+        storeX();
+        residual = aa->residualSquared(state);
       }
     }
     lastResidual = residual;
@@ -431,32 +419,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason = "cancelled";
       break;
     }
-    if (!s_.anderson) continue;
+    if (!aa) continue;
     tAA = Clock::now();
-    extrapolated = false;
-    if (prevG.size() == dim) {
-      dG[head].noalias() = g - prevG;
-      dF[head].noalias() = f - prevF;
-      stored = std::min(stored + 1, mem);
-      for (int j = 0; j < stored; ++j) gram(head, j) = gram(j, head) = dF[head].dot(dF[j]);
-      head = (head + 1) % mem;
-    }
-    prevG = g;
-    prevF = f;
-    if (stored > 0) {
-      Eigen::MatrixXd G = gram.topLeftCorner(stored, stored);
-      Eigen::VectorXd Dtf(stored);
-      for (int i = 0; i < stored; ++i) Dtf[i] = dF[i].dot(f);
-      G.diagonal().array() += 1e-10 * std::max(1e-300, G.diagonal().maxCoeff());
-      const Eigen::VectorXd theta = G.ldlt().solve(Dtf);
-      if (theta.allFinite()) {
-        sCur = g;
-        for (int i = 0; i < stored; ++i) sCur.noalias() -= theta[i] * dG[i];
-        extrapolated = true;
-      }
-    }
-    if (!extrapolated) sCur = g;
-    unpack(sCur, x, u);
+    extrapolated = aa->step(state);
+    loadX();
     result.tAnderson += since(tAA);
   }
   result.andersonRejected = rejected;

@@ -1,0 +1,103 @@
+#include "solvers/anderson.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+
+#include <omp.h>
+
+#include "model/error.h"
+
+namespace wm {
+
+AndersonAcceleration::AndersonAcceleration(Eigen::Index dim, int memory, int threads)
+    : dim_(dim), memory_(memory), threads_(threads > 0 ? threads : omp_get_max_threads()) {
+  if (memory < 1 || memory > kMaxMemory)
+    throw WireMeshError(ErrorKind::Usage, "optimize: the Anderson memory must lie in [1, " + std::to_string(kMaxMemory) + "]");
+  dG_.assign(memory_, Eigen::VectorXd(dim_));
+  dF_.assign(memory_, Eigen::VectorXd(dim_));
+  prevG_.resize(dim_);
+  prevF_.resize(dim_);
+  gram_ = Eigen::MatrixXd::Zero(memory_, memory_);
+}
+
+void AndersonAcceleration::restart(const Eigen::VectorXd& s) {
+  current_ = s;
+  havePrev_ = false;
+  stored_ = 0;
+  head_ = 0;
+}
+
+double AndersonAcceleration::residualSquared(const Eigen::VectorXd& g) const {
+  const double* gp = g.data();
+  const double* sp = current_.data();
+  double sum = 0;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(+ : sum)
+  for (Eigen::Index i = 0; i < dim_; ++i) {
+    const double f = gp[i] - sp[i];
+    sum += f * f;
+  }
+  return sum;
+}
+
+bool AndersonAcceleration::step(Eigen::VectorXd& g) {
+  double* gp = g.data();
+  double* sp = current_.data();
+  double* pg = prevG_.data();
+  double* pf = prevF_.data();
+  if (!havePrev_) {
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (Eigen::Index i = 0; i < dim_; ++i) {
+      pf[i] = gp[i] - sp[i];
+      pg[i] = gp[i];
+      sp[i] = gp[i];
+    }
+    havePrev_ = true;
+    return false;
+  }
+  // One fused pass: the new differences into slot `head`, the new f and G
+  // into prev*, and the dot products the Gram row and ΔFᵀf need.
+  const int head = head_;
+  const int stored = std::min(stored_ + 1, memory_);
+  std::array<double*, kMaxMemory> dfp{}, dgp{};
+  for (int j = 0; j < memory_; ++j) dfp[j] = dF_[j].data(), dgp[j] = dG_[j].data();
+  double gramRow[kMaxMemory] = {}, dtf[kMaxMemory] = {};
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(+ : gramRow[:kMaxMemory], dtf[:kMaxMemory])
+  for (Eigen::Index i = 0; i < dim_; ++i) {
+    const double f = gp[i] - sp[i];
+    const double df = f - pf[i];
+    dfp[head][i] = df;
+    dgp[head][i] = gp[i] - pg[i];
+    pf[i] = f;
+    pg[i] = gp[i];
+    for (int j = 0; j < stored; ++j) {
+      const double dfj = dfp[j][i];  // slot head holds df by now
+      gramRow[j] += df * dfj;
+      dtf[j] += dfj * f;
+    }
+  }
+  for (int j = 0; j < stored; ++j) gram_(head, j) = gram_(j, head) = gramRow[j];
+  stored_ = stored;
+  head_ = (head + 1) % memory_;
+
+  Eigen::MatrixXd G = gram_.topLeftCorner(stored, stored);
+  G.diagonal().array() += 1e-10 * std::max(1e-300, G.diagonal().maxCoeff());
+  const Eigen::VectorXd theta = G.ldlt().solve(Eigen::Map<const Eigen::VectorXd>(dtf, stored));
+  if (!theta.allFinite()) {
+    current_ = g;
+    return false;
+  }
+  std::array<double, kMaxMemory> th{};
+  for (int j = 0; j < stored; ++j) th[j] = theta[j];
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (Eigen::Index i = 0; i < dim_; ++i) {
+    double v = gp[i];
+    for (int j = 0; j < stored; ++j) v -= th[j] * dgp[j][i];
+    gp[i] = v;
+    sp[i] = v;
+  }
+  return true;
+}
+
+}  // namespace wm

@@ -1,0 +1,57 @@
+#pragma once
+// AndersonAcceleration: type-II Anderson acceleration of a fixed-point
+// iteration s ← G(s) (Walker & Ni 2011), as used for ADMM by Zhang, Peng,
+// Ouyang and Deng, "Accelerating ADMM for Efficient Simulation and
+// Optimization" (2019). Beyond the paper's solver (§4.2.4).
+//
+// With f_k = G(s_k) − s_k and the last m differences ΔG, ΔF, the next state is
+//   s_{k+1} = G(s_k) − ΔG·θ,   θ = argmin ‖f_k − ΔF·θ‖.
+// The differences live in a ring buffer and their Gram matrix gains one row
+// per step, so a step streams the history once: for the state of an ADMM
+// iteration (positions and duals, ~0.5M doubles at 15k vertices) the vector
+// kernels, not the m × m solve, are the cost, and they run in parallel.
+//
+// The safeguard (fall back to the plain step when the residual grows) is the
+// caller's: it needs to rerun G.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace wm {
+
+class AndersonAcceleration {
+ public:
+  static constexpr int kMaxMemory = 8;
+
+  // dim: the state's size; memory m in [1, kMaxMemory]; threads ≤ 0: OpenMP's default.
+  AndersonAcceleration(Eigen::Index dim, int memory, int threads = 0);
+
+  // Forgets the history and takes s as the current state s_k.
+  void restart(const Eigen::VectorXd& s);
+
+  // ‖G(s_k) − s_k‖² for g = G(s_k).
+  double residualSquared(const Eigen::VectorXd& g) const;
+
+  // Records g = G(s_k) and overwrites it with s_{k+1} (accelerated when there
+  // is history and the least-squares problem is well posed; else g itself,
+  // the plain step). Returns whether it extrapolated.
+  bool step(Eigen::VectorXd& g);
+
+  // G(s) of the last step: the plain step the safeguard returns to.
+  const Eigen::VectorXd& lastPlainStep() const { return prevG_; }
+  bool hasLastPlainStep() const { return havePrev_; }
+  int stored() const { return stored_; }
+
+ private:
+  Eigen::Index dim_;
+  int memory_, threads_;
+  Eigen::VectorXd current_;            // s_k (the state last handed out)
+  Eigen::VectorXd prevG_, prevF_;      // G(s_{k−1}), f_{k−1}
+  bool havePrev_ = false;
+  std::vector<Eigen::VectorXd> dG_, dF_;
+  Eigen::MatrixXd gram_;               // ΔFᵀΔF over the stored columns
+  int stored_ = 0, head_ = 0;
+};
+
+}  // namespace wm
