@@ -4,7 +4,8 @@
 // length, γmax = π/4, the guide a triangulated unit sphere, w_fair = 0.1,
 // closeness weight 1.
 //
-//   build/release/bin/bench_admm [--mu M] [N ...]   (default: 122 245 480)
+//   build/release/bin/bench_admm [--mu M] [--max-iterations K] [--fairness-in-matrix] [N ...]
+//   (default sizes: 122 245 480)
 //
 // Reports per-iteration time with 1 and 2 threads, set-up and factorization,
 // iterations and wall time to max edge error < 1% and < 0.1% with shear
@@ -60,9 +61,13 @@ double peakMiB() {
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   std::vector<int> sizes;
-  double penalty = 0;  // --mu M: override the ADMM penalty (default: the solver's)
+  double penalty = 0;    // --mu M: override the ADMM penalty (default: the solver's)
+  int maxIterations = 1000;  // --max-iterations K: cap each run (per-iteration timing at large N)
+  bool inMatrix = false;     // --fairness-in-matrix: the paper's global step (w_fair·FᵀF in the matrix)
   for (int k = 1; k < argc; ++k) {
     if (std::string(argv[k]) == "--mu" && k + 1 < argc) penalty = std::stod(argv[++k]);
+    else if (std::string(argv[k]) == "--max-iterations" && k + 1 < argc) maxIterations = std::stoi(argv[++k]);
+    else if (std::string(argv[k]) == "--fairness-in-matrix") inMatrix = true;
     else sizes.push_back(std::stoi(argv[k]));
   }
   if (sizes.empty()) sizes = {122, 245, 480};
@@ -93,7 +98,8 @@ int main(int argc, char** argv) {
         AdmmSettings s;
         s.threads = threads;
         s.anderson = anderson;
-        s.maxIterations = 1000;
+        s.maxIterations = maxIterations;
+        s.fairnessInMatrix = inMatrix;
         s.edgeTolerance = 1e-3;
         s.shearToleranceDeg = 1.0;
         s.stepTolerance = 1e9;  // stop on the constraint tolerances alone

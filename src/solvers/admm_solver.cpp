@@ -126,7 +126,23 @@ void AdmmSolver::assemble() {
     }
   };
   const double wf = 2 * p_.settings.fairnessWeight;
-  for (const auto& f : p_.triples) addRow({{f[0], 1.0}, {f[1], -2.0}, {f[2], 1.0}}, wf);
+  if (s_.fairnessInMatrix) {
+    for (const auto& f : p_.triples) addRow({{f[0], 1.0}, {f[1], -2.0}, {f[2], 1.0}}, wf);
+  } else {
+    // The linearized fairness term. Per triple, |a − 2b + c|² ≤ 2|a − b|² +
+    // 2|b − c|², so 2w·FᵀF ⪯ 2w·L with L a Laplacian on the wire edges: the
+    // matrix keeps the wire graph's 5-point stencil instead of FᵀF's reach of
+    // two vertices along each wire, which tripled the factor's fill. (A
+    // diagonal majorizer was tried too: it over-damps the smooth modes left
+    // once the constraints hold and needed 50% more iterations.)
+    const size_t before = t.size();
+    for (const auto& f : p_.triples) {
+      addRow({{f[0], 1.0}, {f[1], -1.0}}, 2 * wf);
+      addRow({{f[1], 1.0}, {f[2], -1.0}}, 2 * wf);
+    }
+    fairMajorizer_.resize(n_, n_);
+    fairMajorizer_.setFromTriplets(t.begin() + static_cast<std::ptrdiff_t>(before), t.end());
+  }
   for (const auto& e : p_.edges) addRow({{e[0], 1.0}, {e[1], -1.0}}, mu_);
   for (const auto& c : p_.corners) {
     addRow({{c[0], 1.0}, {c[1], -1.0}}, mu_);
@@ -262,7 +278,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     if (p_.variableOf[rows[r][1]] < 0) pinnedRow.row(r) -= x[rows[r][1]].transpose();
   }
   Rows3 fairPinned = Rows3::Zero(n_, 3);
-  for (const auto& f : p_.triples) {
+  for (const auto& f : s_.fairnessInMatrix ? p_.triples : std::vector<std::array<int, 3>>{}) {
     const int v[3] = {f[0], f[1], f[2]};
     const double c[3] = {1, -2, 1};
     Vec3 q = Vec3::Zero();
@@ -272,6 +288,31 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     for (int k = 0; k < 3; ++k)
       if (p_.variableOf[v[k]] >= 0) fairPinned.row(p_.variableOf[v[k]]) -= 2 * p_.settings.fairnessWeight * c[k] * q.transpose();
   }
+
+  // For the linearized fairness term: per variable, the triples it is in and
+  // its coefficient there, so the gradient 2w·F_Vᵀ(F x) is a parallel gather.
+  const int nt = static_cast<int>(p_.triples.size());
+  std::vector<int> fairOuter(n_ + 1, 0), fairTriple;
+  std::vector<double> fairCoef;
+  Rows3 fairResidual;
+  if (!s_.fairnessInMatrix && p_.settings.fairnessWeight > 0) {
+    for (const auto& f : p_.triples)
+      for (int k = 0; k < 3; ++k)
+        if (const int a = p_.variableOf[f[k]]; a >= 0) ++fairOuter[a + 1];
+    for (int a = 0; a < n_; ++a) fairOuter[a + 1] += fairOuter[a];
+    fairTriple.resize(fairOuter[n_]);
+    fairCoef.resize(fairOuter[n_]);
+    std::vector<int> fill(fairOuter.begin(), fairOuter.end() - 1);
+    for (int t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        if (const int a = p_.variableOf[p_.triples[t][k]]; a >= 0) {
+          fairTriple[fill[a]] = t;
+          fairCoef[fill[a]++] = k == 1 ? -2.0 : 1.0;
+        }
+    fairResidual.resize(nt, 3);
+  }
+  const bool linearizedFairness = !fairTriple.empty();
+  const double twoW = 2 * p_.settings.fairnessWeight;
 
   auto rowValue = [&](const std::vector<Vec3>& xs, int r) -> Vec3 { return xs[rows[r][0]] - xs[rows[r][1]]; };
   // The state of the fixed-point iteration, [x (every net vertex), u], kept in
@@ -328,6 +369,23 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     for (int a = 0; a < n_; ++a) {
       const Vec3 target = p_.field ? p_.field->project(xs[p_.vertexOf[a]]) : xs[p_.vertexOf[a]];
       rhs.row(a) += 2 * closeW_[a] * target.transpose();
+    }
+    if (linearizedFairness) {
+      // rhs += 2w·(L x − F_Vᵀ F x) at the current x: at a fixed point this is
+      // the exact fairness term, so the solution is unchanged.
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (int t = 0; t < nt; ++t) {
+        const auto& f = p_.triples[t];
+        fairResidual.row(t) = (xs[f[0]] - 2 * xs[f[1]] + xs[f[2]]).transpose();
+      }
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (int a = 0; a < n_; ++a) {
+        Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
+        for (int k = fairOuter[a]; k < fairOuter[a + 1]; ++k) g -= twoW * fairCoef[k] * fairResidual.row(fairTriple[k]);
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(fairMajorizer_, a); it; ++it)
+          g += it.value() * xs[p_.vertexOf[it.col()]].transpose();
+        rhs.row(a) += g;
+      }
     }
     result.tTargets += since(tp);
     tp = Clock::now();

@@ -35,6 +35,11 @@ struct AdmmSettings {
   int andersonMemory = 5;
   int reportEvery = 10;               // exact metrics every N iterations (and at the end)
   int threads = 0;                    // ≤ 0: OpenMP's default
+  // false (default): the fairness term is linearized in the global step
+  // (its Hessian majorized by a diagonal), which keeps the factor's fill that
+  // of the wire graph; true: w_fair·FᵀF in the matrix, as in the paper. Both
+  // have the same fixed points.
+  bool fairnessInMatrix = false;
 };
 
 struct AdmmResult {
@@ -79,6 +84,7 @@ class AdmmSolver {
   // cost); docs/performance.md.
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_;
   std::vector<double> closeW_;                 // per variable: W_i (global × painted)
+  Eigen::SparseMatrix<double, Eigen::RowMajor> fairMajorizer_;  // 2w·L (linearized fairness)
   // The factor L (CSC, diagonal first in each column) and the fill-reducing
   // permutation, for a blocked solve of all three coordinates in one pass
   // over L (Eigen's solve streams the factor once per column).

@@ -185,6 +185,34 @@ class TestAdmmSolver : public QObject {
     QVERIFY2(apart < 0.05 * f.net.edgeLength(), qPrintable(QString::number(apart)));
   }
 
+  // The linearized fairness term (the default) and the paper's global step
+  // with w_fair·FᵀF in the matrix have the same fixed points: with fairness
+  // strong enough to shape the result, both reach the same net.
+  void linearizedFairnessReachesThePapersSolution() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {1.0, 1.0, kPi / 4, {}});
+    AdmmResult results[2];
+    for (bool inMatrix : {false, true}) {
+      AdmmSettings s;
+      s.maxIterations = 3000;
+      s.fairnessInMatrix = inMatrix;
+      s.edgeTolerance = 1e-4;
+      s.shearToleranceDeg = 0.01;
+      s.stepTolerance = 1e-6;
+      results[inMatrix] = AdmmSolver(p, s).solve(perturbed(f.net, 1.0, 5));
+      const AdmmResult& r = results[inMatrix];
+      qInfo("fairness in matrix %d: %d iterations, edge %g, fairness %g, closeness %g, %s", inMatrix, r.iterations,
+            r.history.back().maxEdgeError, r.history.back().fairness, r.history.back().closeness, r.stopReason.c_str());
+      QVERIFY(r.converged);
+    }
+    double apart = 0;
+    for (size_t v = 0; v < results[0].positions.size(); ++v)
+      apart = std::max(apart, (results[0].positions[v] - results[1].positions[v]).norm());
+    QVERIFY2(apart < 0.01 * f.net.edgeLength(), qPrintable(QString::number(apart)));
+    const double f0 = results[0].history.back().fairness, f1 = results[1].history.back().fairness;
+    QVERIFY2(std::abs(f0 - f1) < 0.01 * f1, qPrintable(QString("%1 vs %2").arg(f0).arg(f1)));
+  }
+
   void flatNetOnAPlaneStaysFlatAndExact() {
     Fixture f;
     TriangleSoup s;
