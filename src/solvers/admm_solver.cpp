@@ -170,10 +170,12 @@ void AdmmSolver::assemble() {
   for (int a = 0; a < n_; ++a) P.indices()[a] = perm_[a];
   Eigen::SparseMatrix<double> permuted(n_, n_);
   permuted = system_.twistedBy(P);
-  llt_.compute(permuted);
-  if (llt_.info() != Eigen::Success)
+  // The factor is copied into our own arrays for the blocked solve; Eigen's
+  // copy goes out of scope here (at 230k vertices it was 110 MB).
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt(permuted);
+  if (llt.info() != Eigen::Success)
     throw WireMeshError(ErrorKind::Numerical, "optimize: the system matrix could not be factored (is every vertex tied to the guide?)");
-  const auto& L = llt_.matrixL().nestedExpression();
+  const auto& L = llt.matrixL().nestedExpression();
   lOuter_.assign(L.outerIndexPtr(), L.outerIndexPtr() + n_ + 1);
   lInner_.assign(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros());
   lValues_.assign(L.valuePtr(), L.valuePtr() + L.nonZeros());

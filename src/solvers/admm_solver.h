@@ -69,6 +69,10 @@ class AdmmSolver {
 
   double penalty() const { return mu_; }
 
+  // Solves the global system for an n × 3 right-hand side (row-major), in place.
+  void solveInPlace(double* rhs) const;
+  const Eigen::SparseMatrix<double>& systemMatrix() const { return system_; }
+
  private:
   void assemble();
 
@@ -77,25 +81,19 @@ class AdmmSolver {
   double mu_ = 1;
   int n_ = 0;                                  // variables
   Eigen::SparseMatrix<double> system_;
-  // Eigen's simplicial LLT over our own ordering (one level of nested
-  // dissection, AMD inside each part). SuiteSparse CHOLMOD supernodal was
-  // measured on the 15k standard problem and was no faster (6–7 ms per
-  // 3-column back-substitution either way: the fill, not the kernel, is the
-  // cost); docs/performance.md.
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt_;
   std::vector<double> closeW_;                 // per variable: W_i (global × painted)
   Eigen::SparseMatrix<double, Eigen::RowMajor> fairMajorizer_;  // 2w·L (linearized fairness)
-  // The factor L (CSC, diagonal first in each column) and the fill-reducing
-  // permutation, for a blocked solve of all three coordinates in one pass
-  // over L (Eigen's solve streams the factor once per column).
-  std::vector<int> lOuter_, lInner_, perm_;  // perm_[variable] = its row in L
-  int splitA_ = 0, splitB_ = 0;               // ends of the dissection parts A and B
+  // The factor L (CSC, diagonal first in each column) from Eigen's simplicial
+  // LLT over our own ordering (one level of nested dissection, AMD inside each
+  // part), kept in plain arrays for a blocked solve of all three coordinates
+  // in one pass over L (Eigen's solve streams the factor once per column).
+  // SuiteSparse CHOLMOD supernodal was measured on the 15k standard problem
+  // and was no faster (the fill, not the kernel, is the cost);
+  // docs/performance.md.
+  std::vector<int> lOuter_, lInner_;
   std::vector<double> lValues_;
- public:
-  // Solves the global system for an n × 3 right-hand side (row-major), in place.
-  void solveInPlace(double* rhs) const;
-  const Eigen::SparseMatrix<double>& systemMatrix() const { return system_; }
- private:
+  std::vector<int> perm_;                      // perm_[variable] = its row in L
+  int splitA_ = 0, splitB_ = 0;                // ends of the dissection parts A and B
   double factorSeconds_ = 0;
 };
 
