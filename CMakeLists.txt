@@ -39,6 +39,20 @@ if(WM_BUILD_TESTS)
 endif()
 
 set(CMAKE_AUTOMOC ON)
+# Our static libraries are linked into the solver plugins (shared modules) too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+# The Ceres reference backend (plugins/ceres_backend), when Ceres is there.
+find_package(Ceres 2.1 QUIET)
+option(WM_BUILD_CERES_BACKEND "Build the Ceres reference solver plugin" ${Ceres_FOUND})
+set(WM_EXPECTED_SOLVER_PLUGINS "")
+if(WM_BUILD_CERES_BACKEND)
+  find_package(Ceres 2.1 REQUIRED)
+  set(WM_EXPECTED_SOLVER_PLUGINS "ceres")
+endif()
+# Plugins go where the executables look for them: <bin>/../lib/wiremesh/plugins,
+# the same relative place in the build tree and in the install tree.
+set(WM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/wiremesh/plugins)
 
 add_subdirectory(src/model)
 add_subdirectory(src/solvers)

@@ -15,10 +15,10 @@ function(wm_add_test name source)
   target_link_libraries(${name} PRIVATE wm_test_support ${ARG_LIBS})
   wm_set_warnings(${name})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300)
-  if(ARG_ENV)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${ARG_ENV}")
-  endif()
+  # ctest -j2 runs two test processes on two cores: OpenMP threads that spin
+  # while waiting would starve each other (the unit suite took 53 s instead of 10).
+  set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 300
+    ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;${ARG_ENV}")
 endfunction()
 
 wm_add_test(test_mesh_io model/test_mesh_io.cpp LIBS wm_model LABELS unit)

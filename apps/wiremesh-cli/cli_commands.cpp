@@ -496,23 +496,111 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
 }
 
 // ---------------------------------------------------------------- optimize
-int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
+// The registry with its plugins; problems with plugins are reported once.
+const SolverRegistry& solverRegistry(std::ostream& err) {
+  static bool reported = false;
+  const SolverRegistry& r = SolverRegistry::global();
+  if (!reported)
+    for (const std::string& p : r.pluginProblems()) err << "wiremesh-cli: warning: " << p << "\n";
+  reported = true;
+  return r;
+}
+
+// "key=value,key=value" into backend options.
+void parseBackendOptions(const std::string& text, const std::string& cmd, SolverOptions* o) {
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) usage(cmd + ": --set expects KEY=VALUE[,KEY=VALUE...], got '" + item + "'");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(v)) usage(cmd + ": --set " + key + ": '" + value + "' is not a number");
+    o->backendOptions[key] = v;
+  }
+}
+
+// ---------------------------------------------------------------- backends
+int cmdBackends(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--iterations N] [--wfair W]\n"
-           "         [--shear-limit DEG] [--tolerance E] [--penalty MU] [--no-anderson] [--threads T]\n"
-           "         [--log convergence.csv]\n\n"
-           "Global optimization (paper 4.2.4): ADMM with Anderson acceleration. Keeps edges at\n"
-           "length l and shear within the limit while pulling the net to the guide (painted\n"
-           "weights W) and keeping wires fair. Stops when the edge error is below E (default\n"
-           "1e-3) and the shear violation below 0.1 degrees, or after N iterations. --log writes\n"
-           "one CSV row per iteration. --penalty sets the ADMM penalty mu (default 10 x the\n"
-           "closeness + fairness weights; larger meets the constraints in fewer iterations and\n"
-           "approaches the guide more slowly).\n";
+    out << "usage: wiremesh-cli backends [--json]\n\n"
+           "Lists the solver backends (built in and loaded from plugins), their versions,\n"
+           "capabilities and options, and every plugin that did not load, with the reason.\n"
+           "Plugins are looked for in $WIREMESH_PLUGIN_PATH (colon-separated) if set, else\n"
+           "in <bin>/../lib/wiremesh/plugins.\n";
+    return 0;
+  }
+  const Args args = parse(a, "backends", {}, {"--json"});
+  const SolverRegistry& r = solverRegistry(err);
+  QJsonArray list;
+  for (const std::string& name : r.names()) {
+    const auto b = r.get(name);
+    const BackendCapabilities c = b->capabilities();
+    QJsonObject o{{"name", QString::fromStdString(name)},
+                  {"title", QString::fromStdString(b->title())},
+                  {"version", QString::fromStdString(b->version())},
+                  {"hardPins", c.hardPins},
+                  {"shearLimit", c.shearLimitIsInequality ? "inequality" : "penalty"},
+                  {"edgeLength", c.edgeLengthIsConstraint ? "constraint" : "penalty"},
+                  {"multiThreaded", c.multiThreaded},
+                  {"timeLimit", c.timeLimit}};
+    QJsonArray opts;
+    for (const BackendOption& bo : c.options)
+      opts.append(QJsonObject{{"key", QString::fromStdString(bo.key)},
+                              {"label", QString::fromStdString(bo.label)},
+                              {"default", bo.defaultValue},
+                              {"help", QString::fromStdString(bo.help)}});
+    o["options"] = opts;
+    list.append(o);
+  }
+  QJsonArray plugins;
+  for (const PluginReport& p : r.pluginReports())
+    plugins.append(QJsonObject{{"file", QString::fromStdString(p.file)},
+                               {"loaded", p.loaded},
+                               {"backend", QString::fromStdString(p.backend)},
+                               {"reason", QString::fromStdString(p.reason)}});
+  if (args.has("--json")) {
+    out << QJsonDocument(QJsonObject{{"backends", list}, {"plugins", plugins}}).toJson().toStdString();
+    return 0;
+  }
+  for (const auto& v : list) {
+    const QJsonObject o = v.toObject();
+    out << o["name"].toString().toStdString() << "  " << o["title"].toString().toStdString() << ", version "
+        << o["version"].toString().toStdString() << "\n    edge length as " << o["edgeLength"].toString().toStdString()
+        << ", shear limit as " << o["shearLimit"].toString().toStdString() << (o["hardPins"].toBool() ? ", hard pins" : "")
+        << (o["multiThreaded"].toBool() ? ", multi-threaded" : "") << "\n";
+    for (const auto& ov : o["options"].toArray()) {
+      const QJsonObject op = ov.toObject();
+      out << "    --set " << op["key"].toString().toStdString() << "=" << fmt(op["default"].toDouble()) << "  "
+          << op["label"].toString().toStdString() << ": " << op["help"].toString().toStdString() << "\n";
+    }
+  }
+  for (const PluginReport& p : r.pluginReports())
+    out << (p.loaded ? "plugin loaded: " : "plugin not loaded: ") << p.file
+        << (p.loaded ? " (" + p.backend + ")" : ": " + p.reason) << "\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- optimize
+int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--backend NAME] [--iterations N]\n"
+           "         [--wfair W] [--shear-limit DEG] [--tolerance E] [--time-limit S] [--penalty MU]\n"
+           "         [--no-anderson] [--set KEY=VALUE,...] [--threads T] [--log convergence.csv]\n\n"
+           "Global optimization (paper 4.2.4), by default with the built-in ADMM solver and\n"
+           "Anderson acceleration (--backend ceres: the Ceres reference; wiremesh-cli backends\n"
+           "lists what is there). Keeps edges at length l and shear within the limit while\n"
+           "pulling the net to the guide (painted weights W) and keeping wires fair. Stops when\n"
+           "the edge error is below E (default 1e-3) and the shear violation below 0.1 degrees,\n"
+           "after N iterations, or after S seconds. --log writes one CSV row per iteration.\n"
+           "--penalty sets the ADMM penalty mu (default 10 x the closeness + fairness weights;\n"
+           "larger meets the constraints in fewer iterations and approaches the guide more\n"
+           "slowly). --set passes backend options by key (see wiremesh-cli backends).\n";
     return 0;
   }
   const Args args = parse(a, "optimize",
                           {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads",
-                           "--log", "--penalty"},
+                           "--log", "--penalty", "--backend", "--time-limit", "--set"},
                           {"--no-anderson"});
   if (args.positional.size() != 1) usage("optimize: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
@@ -526,8 +614,14 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
   if (args.has("--shear-limit")) req.problem.shearLimit = numbers(args, "--shear-limit", 1, "optimize")[0] * kPi / 180;
   if (args.has("--tolerance")) req.solver.edgeTolerance = numbers(args, "--tolerance", 1, "optimize")[0];
   if (args.has("--threads")) req.solver.threads = static_cast<int>(numbers(args, "--threads", 1, "optimize")[0]);
-  if (args.has("--penalty")) req.solver.penalty = numbers(args, "--penalty", 1, "optimize")[0];
-  req.solver.anderson = !args.has("--no-anderson");
+  if (args.has("--penalty")) req.solver.backendOptions["penalty"] = numbers(args, "--penalty", 1, "optimize")[0];
+  if (args.has("--no-anderson")) req.solver.backendOptions["anderson"] = 0;
+  if (args.has("--time-limit")) req.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "optimize")[0];
+  if (args.has("--set")) parseBackendOptions(args.get("--set"), "optimize", &req.solver);
+  req.backend = args.get("--backend", "admm");
+  const SolverRegistry& registry = solverRegistry(err);
+  for (const std::string& o : optionsNotHonoured(*registry.get(req.backend), req.solver))
+    err << "wiremesh-cli: note: the " << req.backend << " backend does not use '" << o << "'\n";
   const bool terminal = isatty(fileno(stdout));
   const int total = std::max(1, req.solver.maxIterations);
   const OptimizeOutcome res = runOptimization(doc.state(), req, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
@@ -537,7 +631,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
           << "  edge " << fmt(100 * m.maxEdgeError, 3) << "%  shear +" << fmt(m.maxShearViolationDeg, 3) << "°" << std::flush;
     }
     return true;
-  });
+  }, &registry);
   if (terminal) out << "\n";
   if (args.has("--log")) {
     std::ostringstream csv;
@@ -556,7 +650,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out) {
   applyOptimization(doc, req.net, res);
   saveDocument(doc, QString::fromStdString(outPath));
   const SolverMetrics& m = res.result.history.back();
-  out << "optimized net " << req.net << ": " << res.result.iterations << " iterations in " << fmt(res.result.solveSeconds, 3)
+  out << "optimized net " << req.net << " (" << req.backend << "): " << res.result.iterations << " iterations in " << fmt(res.result.solveSeconds, 3)
       << " s (" << res.result.stopReason << "); max edge error " << fmt(100 * m.maxEdgeError, 3) << "%, shear violation "
       << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
       << fmt(m.maxDeviation, 4) << "; " << findSelfIntersections(res.net).size() << " self-intersections; wrote " << outPath
@@ -591,7 +685,8 @@ void printHelp(std::ostream& out) {
          "  convert  convert a mesh between OBJ, OFF, PLY and STL\n"
          "  curve    draw a curve on the guide (plane section, geodesic, polyline)\n"
          "  integrate  Phase I integration: Cauchy, zig-zag or translation surface\n"
-         "  optimize global optimization of a net (ADMM, Anderson-accelerated)\n"
+         "  optimize global optimization of a net (ADMM, Anderson-accelerated, or a plugin backend)\n"
+         "  backends list the solver backends and plugins\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
@@ -618,7 +713,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "curve") return cmdCurve(rest, out);
   if (cmd == "integrate") return cmdIntegrate(rest, out);
   if (cmd == "run") return cmdRun(rest, out);
-  if (cmd == "optimize") return cmdOptimize(rest, out);
+  if (cmd == "optimize") return cmdOptimize(rest, out, err);
+  if (cmd == "backends") return cmdBackends(rest, out, err);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

@@ -158,6 +158,44 @@ Vec3 GuideDistanceField::displacement(const Vec3& xq) const {
   return d + (xq - x);
 }
 
+Vec3 GuideDistanceField::displacement(const Vec3& xq, Eigen::Matrix3d* jacobian) const {
+  if (!jacobian) return displacement(xq);
+  if (!isFinite(xq)) {
+    jacobian->setConstant(std::numeric_limits<double>::quiet_NaN());
+    return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
+  const Vec3 maxCorner = origin_ + h_ * Vec3(nx_ - 1, ny_ - 1, nz_ - 1);
+  const Vec3 x = xq.cwiseMax(origin_).cwiseMin(maxCorner);
+  const Vec3 g = (x - origin_) / h_;
+  const int i = std::min(static_cast<int>(g.x()), nx_ - 2);
+  const int j = std::min(static_cast<int>(g.y()), ny_ - 2);
+  const int k = std::min(static_cast<int>(g.z()), nz_ - 2);
+  const double f[3] = {g.x() - i, g.y() - j, g.z() - k};
+  Vec3 d = Vec3::Zero();
+  jacobian->setZero();
+  for (int c = 0; c < 8; ++c) {
+    const int b[3] = {c & 1, (c >> 1) & 1, (c >> 2) & 1};
+    double w[3], dw[3];  // the three 1D weights and their derivatives in grid units
+    for (int a = 0; a < 3; ++a) {
+      w[a] = b[a] ? f[a] : 1 - f[a];
+      dw[a] = b[a] ? 1.0 : -1.0;
+    }
+    const float* v = &disp_[3 * ((static_cast<size_t>(k + b[2]) * ny_ + (j + b[1])) * nx_ + (i + b[0]))];
+    const Vec3 node(v[0], v[1], v[2]);
+    d += w[0] * w[1] * w[2] * node;
+    const Vec3 grad(dw[0] * w[1] * w[2], w[0] * dw[1] * w[2], w[0] * w[1] * dw[2]);
+    *jacobian += node * (grad / h_).transpose();
+  }
+  // Outside the grid, D(x) = D(clamped x) + (x − clamped x): the clamped
+  // directions' columns are those of the identity.
+  for (int a = 0; a < 3; ++a)
+    if (xq[a] != x[a]) {
+      jacobian->col(a).setZero();
+      (*jacobian)(a, a) = 1;
+    }
+  return d + (xq - x);
+}
+
 Vec3 GuideDistanceField::project(const Vec3& x) const { return x - displacement(x); }
 double GuideDistanceField::distance(const Vec3& x) const { return displacement(x).norm(); }
 Vec3 GuideDistanceField::gradient(const Vec3& x) const {

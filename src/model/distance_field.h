@@ -43,6 +43,9 @@ class GuideDistanceField {
   Vec3 gradient(const Vec3& x) const;      // ∇d = D/|D| (zero on the surface)
   Vec3 project(const Vec3& x) const;       // P(x) = x − D(x)
   Vec3 displacement(const Vec3& x) const;  // D(x) = d∇d
+  // D(x) and its Jacobian ∂D/∂x, exact for the trilinear interpolant (for
+  // solvers that need derivatives of the closeness term, e.g. Ceres).
+  Vec3 displacement(const Vec3& x, Eigen::Matrix3d* jacobian) const;
 
   double cellSize() const { return h_; }
   std::array<int, 3> nodeCounts() const { return {nx_, ny_, nz_}; }

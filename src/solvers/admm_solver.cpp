@@ -479,6 +479,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason = "cancelled";
       break;
     }
+    if (s_.timeLimitSeconds > 0 && m.seconds >= s_.timeLimitSeconds) {
+      result.stopReason = "time limit reached";
+      break;
+    }
     if (!aa) continue;
     tAA = Clock::now();
     extrapolated = aa->step(state);

@@ -8,7 +8,8 @@
 // and a scaled dual u_c. One iteration:
 //   local:  z_c ← Proj_c(A_c x + u_c)               (closed form, in parallel)
 //           p_i ← P(x_i)                               (distance grid)
-//   global: (w_fair·2FᵀF + 2W + μ·AᵀA) x = 2W p + μ·Aᵀ(z − u)   (one 3-column solve)
+//   global: (2w_fair·L + 2W + μ·AᵀA) x = 2W p + μ·Aᵀ(z − u) + 2w_fair·(L − FᵀF) x_k
+//           (one 3-column solve; L majorizes FᵀF, see fairnessInMatrix)
 //   dual:   u_c ← u_c + A_c x − z_c
 // The matrix is constant for a topology, weights and penalty μ, so it is
 // factored once (sparse Cholesky) and kept across runs.
@@ -21,7 +22,7 @@
 #include <vector>
 
 #include "model/progress.h"
-#include "solvers/wire_mesh_problem.h"
+#include "solvers/solver_backend.h"
 
 namespace wm {
 
@@ -35,9 +36,10 @@ struct AdmmSettings {
   int andersonMemory = 5;
   int reportEvery = 10;               // exact metrics every N iterations (and at the end)
   int threads = 0;                    // ≤ 0: OpenMP's default
+  double timeLimitSeconds = 0;        // ≤ 0: none
   // false (default): the fairness term is linearized in the global step
-  // (its Hessian majorized by a diagonal), which keeps the factor's fill that
-  // of the wire graph; true: w_fair·FᵀF in the matrix, as in the paper. Both
+  // (its Hessian majorized by a Laplacian on the wire edges), which keeps the
+  // factor's fill that of the wire graph; true: w_fair·FᵀF in the matrix, as in the paper. Both
   // have the same fixed points.
   bool fairnessInMatrix = false;
 };
@@ -53,10 +55,6 @@ struct AdmmResult {
   // Where the time went (seconds over the whole run), for benchmarks.
   double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0;
 };
-
-// Called after each iteration with its metrics and the current positions;
-// returning false stops the run (the best iterate so far is kept).
-using IterationCallback = std::function<bool(const SolverMetrics&, const std::vector<Vec3>&)>;
 
 class AdmmSolver {
  public:

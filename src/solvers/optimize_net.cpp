@@ -32,26 +32,32 @@ std::shared_ptr<const GuideDistanceField> distanceFieldFor(const std::shared_ptr
   return cachedField;
 }
 
-OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& req, const IterationCallback& callback) {
+PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest& req) {
   if (!state.guide) throw WireMeshError(ErrorKind::Usage, "optimize: there is no guide surface");
   if (req.net < 0 || req.net >= static_cast<int>(state.nets.size()))
     throw WireMeshError(ErrorKind::Usage, "optimize: there is no net " + std::to_string(req.net) + " (the design has " +
                                               std::to_string(state.nets.size()) + ")");
-  const auto ctx = guideContext(state);
-  const auto field = distanceFieldFor(state.guide, req.fieldResolution);
+  auto ctx = guideContext(state);
+  auto field = distanceFieldFor(state.guide, req.fieldResolution);
   const ChebyshevNet& net = state.nets[req.net].net;
-  WireMeshProblem p;
-  p.net = &net;
-  p.guide = state.guide.get();
-  p.field = field.get();
-  p.bvh = &ctx->queries->bvh();
-  p.settings = req.problem;
-  p.build();
-  AdmmSolver solver(p, req.solver);
-  std::vector<Vec3> start;
-  start.reserve(net.vertexCount());
-  for (const NetVertex& v : net.vertices()) start.push_back(v.position);
-  OptimizeOutcome out{net, solver.solve(start, callback)};
+  PreparedProblem out;
+  out.keepAlive = std::make_shared<std::pair<decltype(ctx), decltype(field)>>(ctx, field);
+  out.problem.net = &net;
+  out.problem.guide = state.guide.get();
+  out.problem.field = field.get();
+  out.problem.bvh = &ctx->queries->bvh();
+  out.problem.settings = req.problem;
+  out.problem.build();
+  out.start.reserve(net.vertexCount());
+  for (const NetVertex& v : net.vertices()) out.start.push_back(v.position);
+  return out;
+}
+
+OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& req, const IterationCallback& callback,
+                                const SolverRegistry* registry) {
+  const auto backend = (registry ? *registry : SolverRegistry::global()).get(req.backend);
+  const PreparedProblem prepared = prepareProblem(state, req);
+  OptimizeOutcome out{state.nets[req.net].net, backend->solve(prepared.problem, prepared.start, req.solver, callback)};
   for (int v = 0; v < out.net.vertexCount(); ++v) out.net.setPosition(v, out.result.positions[v]);
   return out;
 }
@@ -59,7 +65,8 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
 void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome) {
   const SolverMetrics& m = outcome.result.history.empty() ? SolverMetrics{} : outcome.result.history.back();
   doc.push(new ReplaceNetCommand(&doc, net, outcome.net,
-                                 QStringLiteral("Optimize (%1 iterations, edge error %2%)")
+                                 QStringLiteral("Optimize (%1, %2 iterations, edge error %3%)")
+                                     .arg(QString::fromStdString(outcome.result.backend))
                                      .arg(outcome.result.iterations)
                                      .arg(100 * m.maxEdgeError, 0, 'g', 3)));
 }
@@ -71,12 +78,13 @@ void addOptimizeRecipeOperation(RecipeOperations& ops) {
     if (c.op.contains("iterations")) req.solver.maxIterations = c.r.integer(c.op, c.where, "iterations");
     req.problem.fairnessWeight = c.r.numberOr(c.op, c.where, "wfair", req.problem.fairnessWeight);
     if (c.op.contains("shearLimitDeg")) req.problem.shearLimit = c.r.number(c.op, c.where, "shearLimitDeg") * kPi / 180;
-    req.solver.anderson = c.r.boolean(c.op, c.where, "anderson", true);
+    if (c.op.contains("backend")) req.backend = c.r.string(c.op, c.where, "backend").toStdString();
+    req.solver.backendOptions["anderson"] = c.r.boolean(c.op, c.where, "anderson", true) ? 1 : 0;
     req.solver.edgeTolerance = c.r.numberOr(c.op, c.where, "edgeTolerance", req.solver.edgeTolerance);
     const OptimizeOutcome out = runOptimization(c.doc.state(), req);
     applyOptimization(c.doc, req.net, out);
     const SolverMetrics& m = out.result.history.back();
-    c.log << "optimize net " << req.net << ": " << out.result.iterations << " iterations (" << out.result.stopReason
+    c.log << "optimize net " << req.net << " (" << req.backend << "): " << out.result.iterations << " iterations (" << out.result.stopReason
           << "), max edge error " << 100 * m.maxEdgeError << "%, shear violation " << m.maxShearViolationDeg
           << "°, mean deviation " << m.meanDeviation << "\n";
   };

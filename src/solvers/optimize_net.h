@@ -1,6 +1,7 @@
 #pragma once
-// "Optimize" as a document operation (§4.2.4): run the ADMM solver on one of
-// the design's nets and replace it through one undoable ReplaceNetCommand.
+// "Optimize" as a document operation (§4.2.4): run a solver backend (ADMM by
+// default) on one of the design's nets and replace it through one undoable
+// ReplaceNetCommand.
 // The run itself is a pure function of the design, so the GUI runs it in a
 // worker thread; a failed or cancelled run leaves the document unchanged.
 
@@ -8,7 +9,7 @@
 
 #include "model/document.h"
 #include "model/recipe.h"
-#include "solvers/admm_solver.h"
+#include "solvers/solver_backend.h"
 
 namespace wm {
 
@@ -17,7 +18,8 @@ class GuideDistanceField;
 struct OptimizeRequest {
   int net = 0;
   WireMeshProblemSettings problem;  // w_fair, W scale, γmax, pins
-  AdmmSettings solver;
+  std::string backend = "admm";     // a name in the SolverRegistry
+  SolverOptions solver;
   int fieldResolution = 128;        // distance grid cells along the longest axis
 };
 
@@ -29,16 +31,27 @@ std::shared_ptr<const GuideDistanceField> distanceFieldFor(const std::shared_ptr
 
 struct OptimizeOutcome {
   ChebyshevNet net;        // the optimized net (same topology)
-  AdmmResult result;
+  SolveResult result;
 };
 
+// The problem a request poses on a design, with what it points into kept
+// alive: the same problem for every backend (the comparison relies on it).
+struct PreparedProblem {
+  std::shared_ptr<const void> keepAlive;  // guide context and distance field
+  WireMeshProblem problem;
+  std::vector<Vec3> start;
+};
+// Throws WireMeshError(Usage): no guide, no such net.
+PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest& request);
+
 // Throws WireMeshError: Usage (no guide, no such net, bad settings), Numerical (diverged).
+// The backend is looked up in `registry` (the global one when null).
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& request,
-                                const IterationCallback& callback = {});
+                                const IterationCallback& callback = {}, const SolverRegistry* registry = nullptr);
 void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome);
 
-// The recipe operation {"op": "optimize", "net": 0, "iterations": 500, "wfair": 0.1,
-// "shearLimitDeg": 45, "anderson": true, "edgeTolerance": 1e-3}.
+// The recipe operation {"op": "optimize", "net": 0, "backend": "admm", "iterations": 500,
+// "wfair": 0.1, "shearLimitDeg": 45, "anderson": true, "edgeTolerance": 1e-3}.
 void addOptimizeRecipeOperation(RecipeOperations& ops);
 
 }  // namespace wm

@@ -160,7 +160,7 @@ void SolverPanel::run() {
   req.problem.shearLimit = shear_->value() * kPi / 180;
   req.solver.maxIterations = iterations_->value();
   req.solver.edgeTolerance = tolerance_->value();
-  req.solver.anderson = anderson_->isChecked();
+  req.solver.backendOptions["anderson"] = anderson_->isChecked() ? 1 : 0;
   req.solver.threads = threads_->value();
   for (QLineSeries* s : {edgeSeries_, shearSeries_, deviationSeries_}) s->clear();
   plotLo_ = 1e300;
@@ -217,7 +217,7 @@ void SolverPanel::finished() {
     emit failed(lastMessage_);
     return;
   }
-  const AdmmResult& r = outcome_->result;
+  const SolveResult& r = outcome_->result;
   if (r.history.empty()) return;
   for (const SolverMetrics& m : {r.history.back()}) addPoint(m);
   applyOptimization(*doc_, runningNet_, *outcome_);  // redraws the net from the document

@@ -160,6 +160,39 @@ class TestGuideBvh : public QObject {
     QVERIFY(!isFinite(field.project(Vec3(std::nan(""), 0, 0))));  // no out-of-grid read
   }
 
+  // The analytic Jacobian of D against central differences, inside the grid
+  // (away from cell faces, where the trilinear interpolant is smooth) and
+  // outside it (where D grows like the identity). On a plane D = (0, 0, z),
+  // so ∂D/∂x = e_z e_zᵀ.
+  void distanceFieldJacobianMatchesFiniteDifferences() {
+    const GuideSurface g = makeExampleGuide("cap", 12);
+    const GuideDistanceField field(g, {48, 0.2});
+    const double h = 1e-4 * field.cellSize();
+    const Vec3 lo = field.origin();
+    const auto n = field.nodeCounts();
+    const Vec3 hi = lo + field.cellSize() * Vec3(n[0] - 1, n[1] - 1, n[2] - 1);
+    for (const Vec3& x : {Vec3(lo + 0.37 * (hi - lo)), Vec3(lo + Vec3(0.61, 0.23, 0.52).cwiseProduct(hi - lo)),
+                          Vec3(hi + Vec3(1.3, 0.2, 0.7) * field.cellSize())}) {
+      Eigen::Matrix3d J;
+      const Vec3 d = field.displacement(x, &J);
+      QVERIFY((d - field.displacement(x)).norm() < 1e-12);
+      for (int a = 0; a < 3; ++a) {
+        const Vec3 e = Vec3::Unit(a) * h;
+        const Vec3 fd = (field.displacement(x + e) - field.displacement(x - e)) / (2 * h);
+        QVERIFY2((J.col(a) - fd).norm() < 1e-6, qPrintable(QString("column %1: %2").arg(a).arg((J.col(a) - fd).norm())));
+      }
+    }
+    TriangleSoup s;
+    s.vertices = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(10, 10, 0), Vec3(0, 10, 0)};
+    s.faces = {{0, 1, 2}, {0, 2, 3}};
+    const GuideDistanceField plane(GuideSurface::fromSoup(s, "plane"), {32, 0.2});
+    Eigen::Matrix3d J;
+    plane.displacement(Vec3(3.3, 4.1, 0.37), &J);
+    Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+    expected(2, 2) = 1;
+    QVERIFY2((J - expected).norm() < 1e-5, qPrintable(QString::number((J - expected).norm())));
+  }
+
   void distanceFieldRejectsImpossibleResolutionsAndCancels() {
     const GuideSurface g = makeExampleGuide("cap", 6);
     const GuideBvh bvh(g);

@@ -1,0 +1,147 @@
+#include "solvers/solver_backend.h"
+
+#include <QCoreApplication>
+#include <QDir>
+
+#include <algorithm>
+#include <cstdlib>
+#include <mutex>
+#include <sstream>
+
+#include "model/error.h"
+#include "solvers/admm_solver.h"
+
+namespace wm {
+namespace {
+
+// The built-in backend: the ADMM projection solver of §4.2.4 with Anderson
+// acceleration (solvers/admm_solver.h).
+class AdmmBackend final : public SolverBackend {
+ public:
+  std::string name() const override { return "admm"; }
+  std::string title() const override { return "ADMM projection solver"; }
+  std::string version() const override { return "1.1"; }
+  BackendCapabilities capabilities() const override {
+    BackendCapabilities c;
+    c.hardPins = true;
+    c.shearLimitIsInequality = true;
+    c.edgeLengthIsConstraint = true;
+    c.multiThreaded = true;
+    c.timeLimit = true;
+    c.options = {
+        {"anderson", "Anderson acceleration", 1, 0, 1, true, "accelerate the fixed-point iteration (Zhang et al. 2019)"},
+        {"andersonMemory", "Anderson memory", 5, 1, 8, false, "how many past steps the extrapolation uses"},
+        {"penalty", "Penalty μ", 0, 0, 1e6, false, "ADMM penalty; 0: 10 × (closeness weight + w_fair)"},
+        {"fairnessInMatrix", "Fairness in the matrix", 0, 0, 1, true,
+         "the paper's global step (w_fair·FᵀF factored) instead of the linearized one"},
+    };
+    return c;
+  }
+  SolveResult solve(const WireMeshProblem& problem, const std::vector<Vec3>& start, const SolverOptions& o,
+                    const IterationCallback& callback) const override {
+    AdmmSettings s;
+    s.maxIterations = o.maxIterations;
+    s.edgeTolerance = o.edgeTolerance;
+    s.shearToleranceDeg = o.shearToleranceDeg;
+    s.stepTolerance = o.stepTolerance;
+    s.timeLimitSeconds = o.timeLimitSeconds;
+    s.threads = o.threads;
+    s.reportEvery = o.reportEvery;
+    s.anderson = o.option("anderson", 1) != 0;
+    s.andersonMemory = static_cast<int>(o.option("andersonMemory", s.andersonMemory));
+    s.penalty = o.option("penalty", 0);
+    s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
+    AdmmSolver solver(problem, s);
+    AdmmResult r = solver.solve(start, callback);
+    SolveResult out;
+    out.backend = name();
+    out.positions = std::move(r.positions);
+    out.history = std::move(r.history);
+    out.iterations = r.iterations;
+    out.converged = r.converged;
+    out.stopReason = r.stopReason;
+    out.setupSeconds = r.setupSeconds;
+    out.solveSeconds = r.solveSeconds;
+    out.details = {{"penalty μ", solver.penalty()},
+                   {"factorization (s)", r.factorSeconds},
+                   {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};
+    return out;
+  }
+};
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> optionsNotHonoured(const SolverBackend& backend, const SolverOptions& options) {
+  const BackendCapabilities c = backend.capabilities();
+  std::vector<std::string> out;
+  if (options.timeLimitSeconds > 0 && !c.timeLimit) out.push_back("time limit");
+  if (options.threads > 1 && !c.multiThreaded) out.push_back("threads");
+  for (const auto& [key, value] : options.backendOptions) {
+    const bool known = std::any_of(c.options.begin(), c.options.end(), [&](const BackendOption& b) { return b.key == key; });
+    if (!known) out.push_back(key);
+  }
+  return out;
+}
+
+SolverRegistry::SolverRegistry() { add(std::make_shared<AdmmBackend>()); }
+
+SolverRegistry& SolverRegistry::global() {
+  static SolverRegistry registry;
+  static std::once_flag loaded;
+  std::call_once(loaded, [] { registry.loadPlugins(defaultPluginDirectories()); });
+  return registry;
+}
+
+void SolverRegistry::add(std::shared_ptr<const SolverBackend> backend) {
+  const std::string n = backend->name();
+  backends_.erase(std::remove_if(backends_.begin(), backends_.end(), [&](const auto& b) { return b->name() == n; }),
+                  backends_.end());
+  backends_.push_back(std::move(backend));
+}
+
+std::vector<std::string> SolverRegistry::names() const {
+  std::vector<std::string> n;
+  for (const auto& b : backends_) n.push_back(b->name());
+  return n;
+}
+
+std::shared_ptr<const SolverBackend> SolverRegistry::find(const std::string& name) const {
+  for (const auto& b : backends_)
+    if (b->name() == name) return b;
+  return nullptr;
+}
+
+std::shared_ptr<const SolverBackend> SolverRegistry::get(const std::string& name) const {
+  if (auto b = find(name)) return b;
+  std::string msg = "no solver backend '" + name + "' (available: " + joined(names()) + ")";
+  for (const PluginReport& r : reports_)
+    if (!r.loaded) msg += "; " + r.file + ": " + r.reason;
+  throw WireMeshError(ErrorKind::Usage, msg);
+}
+
+std::vector<std::string> SolverRegistry::pluginProblems() const {
+  std::vector<std::string> out;
+  for (const PluginReport& r : reports_)
+    if (!r.loaded) out.push_back("plugin " + r.file + ": " + r.reason);
+  return out;
+}
+
+std::vector<std::string> defaultPluginDirectories() {
+  if (const char* env = std::getenv("WIREMESH_PLUGIN_PATH")) {
+    std::vector<std::string> dirs;
+    std::stringstream ss(env);
+    for (std::string d; std::getline(ss, d, ':');)
+      if (!d.empty()) dirs.push_back(d);
+    return dirs;
+  }
+  const QString appDir = QCoreApplication::instance() ? QCoreApplication::applicationDirPath() : QDir::currentPath();
+  return {QDir::cleanPath(appDir + "/../lib/wiremesh/plugins").toStdString()};
+}
+
+}  // namespace wm

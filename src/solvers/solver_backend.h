@@ -1,0 +1,131 @@
+#pragma once
+// Solver backends (§4.2.4's problem, solved different ways): the interface
+// every backend implements, the options and result they share, and the
+// registry that finds them by name — built like Ceres' linear-solver factory:
+// asking for a backend that is not there is an error that lists what is.
+//
+// Every backend solves the same WireMeshProblem and reports the same
+// SolverMetrics per iteration, so runs compare term by term
+// (analysis/solver_comparison.h, docs/solvers.md).
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solvers/wire_mesh_problem.h"
+
+namespace wm {
+
+// An option a backend reads beyond the common ones, for the GUI to offer and
+// for `optimize`/`compare` to pass through by key.
+struct BackendOption {
+  std::string key;       // e.g. "anderson"
+  std::string label;     // e.g. "Anderson acceleration"
+  double defaultValue = 0;
+  double minimum = 0, maximum = 1;
+  bool isSwitch = false;  // 0/1
+  std::string help;
+};
+
+struct BackendCapabilities {
+  bool hardPins = false;              // pinned vertices stay exactly put
+  bool shearLimitIsInequality = false;  // |γ| ≤ γmax exactly (else a penalty)
+  bool edgeLengthIsConstraint = false;  // ‖xi − xj‖ = ℓ exactly at a fixed point (else a penalty)
+  bool multiThreaded = false;
+  bool timeLimit = false;             // honours SolverOptions::timeLimitSeconds
+  std::vector<BackendOption> options;  // backend-specific keys it reads
+};
+
+// What every backend understands; backend-specific keys in `backendOptions`.
+struct SolverOptions {
+  int maxIterations = 200;
+  double edgeTolerance = 1e-3;     // stop when max relative edge error ≤ this …
+  double shearToleranceDeg = 0.1;  // … and shear violation ≤ this (degrees) …
+  double stepTolerance = 1e-4;     // … and no vertex moved more than this × ℓ in the last iteration
+  double timeLimitSeconds = 0;     // ≤ 0: none
+  int threads = 0;                 // ≤ 0: every core
+  int reportEvery = 10;            // exact metrics (closest points) every N iterations and at the end
+  std::map<std::string, double> backendOptions;
+
+  double option(const std::string& key, double fallback) const {
+    const auto it = backendOptions.find(key);
+    return it == backendOptions.end() ? fallback : it->second;
+  }
+};
+
+struct SolveResult {
+  std::string backend;                 // the name it was registered under
+  std::vector<Vec3> positions;         // per net vertex (non-variables unchanged)
+  std::vector<SolverMetrics> history;  // one entry per iteration, seconds since the solve began
+  int iterations = 0;
+  bool converged = false;
+  std::string stopReason;              // "tolerances met", "iteration budget spent", "cancelled", …
+  double setupSeconds = 0, solveSeconds = 0;
+  // Backend-specific facts worth a line in a report ("Anderson steps
+  // rejected", "penalty stages"), in order.
+  std::vector<std::pair<std::string, double>> details;
+};
+
+// Called after each iteration with its metrics and the current positions;
+// returning false stops the run (the best iterate so far is kept).
+using IterationCallback = std::function<bool(const SolverMetrics&, const std::vector<Vec3>&)>;
+
+class SolverBackend {
+ public:
+  virtual ~SolverBackend() = default;
+  virtual std::string name() const = 0;     // registry key, lower case: "admm", "ceres"
+  virtual std::string title() const = 0;    // for people: "ADMM projection solver"
+  virtual std::string version() const = 0;
+  virtual BackendCapabilities capabilities() const = 0;
+  // Runs from `start` (one position per net vertex). Throws WireMeshError:
+  // Usage for bad options, Numerical when the run fails (nothing changes then).
+  virtual SolveResult solve(const WireMeshProblem& problem, const std::vector<Vec3>& start, const SolverOptions& options,
+                            const IterationCallback& callback) const = 0;
+};
+
+// The options set in `options` (common or backend-specific) that `backend`
+// cannot honour, as labels for a message: e.g. a time limit for a backend
+// without one, or "Anderson acceleration" for Ceres.
+std::vector<std::string> optionsNotHonoured(const SolverBackend& backend, const SolverOptions& options);
+
+// Why a plugin did or did not load, reported once.
+struct PluginReport {
+  std::string file;     // the plugin file, or the expected plugin's name when it is missing
+  bool loaded = false;
+  std::string backend;  // the backend it registered (when loaded)
+  std::string reason;   // why not (when not loaded)
+};
+
+class SolverRegistry {
+ public:
+  SolverRegistry();  // ADMM is built in
+
+  // The process-wide registry; plugins are loaded into it once, on first use,
+  // from defaultPluginDirectories().
+  static SolverRegistry& global();
+
+  void add(std::shared_ptr<const SolverBackend> backend);  // replaces one of the same name
+  std::vector<std::string> names() const;
+  std::shared_ptr<const SolverBackend> find(const std::string& name) const;  // null if absent
+  // Throws WireMeshError(Usage): "no solver backend 'x' (available: admm, ceres)".
+  std::shared_ptr<const SolverBackend> get(const std::string& name) const;
+
+  // Loads every solver plugin in `directories` (plugins/solver_plugins.cpp)
+  // and records a report per file, and one per expected plugin not found.
+  void loadPlugins(const std::vector<std::string>& directories);
+  const std::vector<PluginReport>& pluginReports() const { return reports_; }
+  // The reports that describe a problem, one line each, for a log.
+  std::vector<std::string> pluginProblems() const;
+
+ private:
+  std::vector<std::shared_ptr<const SolverBackend>> backends_;
+  std::vector<PluginReport> reports_;
+};
+
+// Where plugins are looked for: $WIREMESH_PLUGIN_PATH (colon-separated; set
+// but empty means nowhere) if set, else <executable>/../lib/wiremesh/plugins,
+// which is the plugin folder both in the build tree and in the install tree.
+std::vector<std::string> defaultPluginDirectories();
+
+}  // namespace wm
