@@ -44,3 +44,16 @@ if(WM_BUILD_GUI)
   wm_add_test(test_layer_model ui/test_layer_model.cpp LIBS wm_ui LABELS unit ENV "QT_QPA_PLATFORM=offscreen")
   wm_add_test(test_main_window ui/test_main_window.cpp LIBS wm_ui LABELS gui)
 endif()
+
+wm_add_test(test_solver_backend solvers/test_solver_backend.cpp LIBS wm_solvers LABELS unit)
+if(WM_BUILD_CERES_BACKEND)
+  # A plugin for another interface version, for the loader's reports.
+  add_library(wm_test_wrong_interface_plugin MODULE plugins/wrong_interface_plugin.cpp plugins/wrong_interface_plugin.json)
+  target_link_libraries(wm_test_wrong_interface_plugin PRIVATE Qt6::Core)
+  set_target_properties(wm_test_wrong_interface_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/test-plugins)
+  wm_add_test(test_ceres_backend plugins/test_ceres_backend.cpp LIBS wm_solvers LABELS unit)
+  add_dependencies(test_ceres_backend wm_ceres_backend wm_test_wrong_interface_plugin)
+  target_compile_definitions(test_ceres_backend PRIVATE
+    WM_PLUGIN_DIR="${WM_PLUGIN_OUTPUT_DIR}"
+    WM_WRONG_INTERFACE_PLUGIN="$<TARGET_FILE:wm_test_wrong_interface_plugin>")
+endif()

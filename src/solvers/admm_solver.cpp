@@ -492,6 +492,17 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   result.andersonRejected = rejected;
   if (result.stopReason.empty()) result.stopReason = s_.maxIterations == 0 ? "no iterations requested" : "iteration budget spent";
   result.positions = best;
+  // The last entry describes the kept positions with exact distances, so
+  // every run ends on a measurement that compares across backends.
+  if (!result.history.empty()) {
+    SolverMetrics last = measure(p_, best, true);
+    const SolverMetrics& prev = result.history.back();
+    last.iteration = prev.iteration;
+    last.seconds = prev.seconds;
+    last.primalResidual = prev.primalResidual;
+    last.dualResidual = prev.dualResidual;
+    result.history.back() = last;
+  }
   result.solveSeconds = since(tSolve);
   return result;
 }

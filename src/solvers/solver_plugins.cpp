@@ -56,8 +56,9 @@ void SolverRegistry::loadPlugins(const std::vector<std::string>& directories) {
   const QStringList expected = QString(WM_EXPECTED_SOLVER_PLUGINS).split(';', Qt::SkipEmptyParts);
   for (const QString& name : expected) {
     if (find(name.toStdString())) continue;
+    // A file of that name that failed to load was reported already.
     const bool alreadyReported = std::any_of(reports_.begin(), reports_.end(), [&](const PluginReport& r) {
-      return !r.loaded && r.file.find(name.toStdString()) != std::string::npos;
+      return !r.loaded && QFileInfo(QString::fromStdString(r.file)).fileName().contains(name);
     });
     if (alreadyReported) continue;
     PluginReport report;

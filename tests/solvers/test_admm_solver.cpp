@@ -3,11 +3,7 @@
 
 #include <QRandomGenerator>
 
-#include "model/curve_tools.h"
-#include "model/distance_field.h"
-#include "model/example_guides.h"
-#include "model/guide_queries.h"
-#include "model/integration.h"
+#include "solver_fixtures.h"
 #include "solvers/admm_solver.h"
 #include "solvers/projections.h"
 #include "test_support.h"
@@ -16,50 +12,7 @@ using namespace wm;
 
 namespace {
 
-struct Fixture {
-  GuideSurface guide;
-  std::unique_ptr<GuideQueries> q;
-  std::unique_ptr<GuideDistanceField> field;
-  ChebyshevNet net;
-};
-
-// An exact interpolating net on the cap (Cauchy data on two meridians).
-Fixture capFixture(double ell = 10) {
-  Fixture f;
-  f.guide = makeExampleGuide("cap", 32);
-  f.q = std::make_unique<GuideQueries>(f.guide);
-  f.field = std::make_unique<GuideDistanceField>(f.guide, DistanceFieldOptions{96, 0.2});
-  const GuideCurve a = planeSectionNear(f.guide, Vec3::Zero(), Vec3(0, 1, 0), Vec3(0, 0, 100));
-  const GuideCurve b = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, 0, 0), Vec3(0, 0, 100));
-  IntegrationOptions o;
-  o.edgeLength = ell;
-  f.net = integrateCauchy(*f.q, a, b, o).net;
-  return f;
-}
-
-WireMeshProblem problemFor(const Fixture& f, const WireMeshProblemSettings& s = {}) {
-  WireMeshProblem p;
-  p.net = &f.net;
-  p.guide = &f.guide;
-  p.field = f.field.get();
-  p.bvh = &f.q->bvh();
-  p.settings = s;
-  p.build();
-  return p;
-}
-
-std::vector<Vec3> positions(const ChebyshevNet& net) {
-  std::vector<Vec3> x;
-  for (const NetVertex& v : net.vertices()) x.push_back(v.position);
-  return x;
-}
-
-std::vector<Vec3> perturbed(const ChebyshevNet& net, double amount, int seed) {
-  QRandomGenerator rng(seed);
-  std::vector<Vec3> x = positions(net);
-  for (Vec3& p : x) p += amount * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
-  return x;
-}
+using namespace wm::test;
 
 double cornerObjective(const Vec3& v1, const Vec3& v2, const Vec3& w1, const Vec3& w2) {
   return (w1 - v1).squaredNorm() + (w2 - v2).squaredNorm();

@@ -1,0 +1,112 @@
+#pragma once
+// Problems shared by the solver tests: exact nets on example guides (so the
+// optimum is known to be a Chebyshev net near the start), perturbed starts,
+// and a planar net whose Cauchy data are pinned (so the optimum is unique).
+
+#include <QRandomGenerator>
+
+#include <memory>
+
+#include "model/curve_tools.h"
+#include "model/distance_field.h"
+#include "model/example_guides.h"
+#include "model/guide_queries.h"
+#include "model/integration.h"
+#include "solvers/wire_mesh_problem.h"
+
+namespace wm::test {
+
+struct Fixture {
+  GuideSurface guide;
+  std::unique_ptr<GuideQueries> q;
+  std::unique_ptr<GuideDistanceField> field;
+  ChebyshevNet net;
+};
+
+inline void attachGuide(Fixture& f, GuideSurface guide, int fieldResolution = 96) {
+  f.guide = std::move(guide);
+  f.q = std::make_unique<GuideQueries>(f.guide);
+  f.field = std::make_unique<GuideDistanceField>(f.guide, DistanceFieldOptions{fieldResolution, 0.2});
+}
+
+// An exact interpolating net on the cap (Cauchy data on two meridians).
+inline Fixture capFixture(double ell = 10, int fieldResolution = 96) {
+  Fixture f;
+  attachGuide(f, makeExampleGuide("cap", 32), fieldResolution);
+  const GuideCurve a = planeSectionNear(f.guide, Vec3::Zero(), Vec3(0, 1, 0), Vec3(0, 0, 100));
+  const GuideCurve b = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, 0, 0), Vec3(0, 0, 100));
+  IntegrationOptions o;
+  o.edgeLength = ell;
+  f.net = integrateCauchy(*f.q, a, b, o).net;
+  return f;
+}
+
+// An exact interpolating net on the saddle (Cauchy data on the diagonals, as
+// data/recipes/saddle.json).
+inline Fixture saddleFixture(double ell = 12, int fieldResolution = 96) {
+  Fixture f;
+  attachGuide(f, makeExampleGuide("saddle", 40), fieldResolution);
+  const GuideCurve a = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, -1, 0), Vec3::Zero());
+  const GuideCurve b = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, 1, 0), Vec3::Zero());
+  IntegrationOptions o;
+  o.edgeLength = ell;
+  f.net = integrateCauchy(*f.q, a, b, o).net;
+  return f;
+}
+
+// A planar rhombic net on a plane guide with its Cauchy data (the wires i = 0
+// and j = 0) pinned: the discrete Cauchy problem has one solution, the net
+// itself, so every solver must find exactly it (§3.3).
+inline Fixture pinnedPlaneFixture(int n = 14, double ell = 5, double angle = kPi / 2 - 0.3) {
+  Fixture f;
+  TriangleSoup s;
+  const double size = 2.5 * n * ell;
+  s.vertices = {Vec3(-size, -size, 0), Vec3(size, -size, 0), Vec3(size, size, 0), Vec3(-size, size, 0)};
+  s.faces = {{0, 1, 2}, {0, 2, 3}};
+  attachGuide(f, GuideSurface::fromSoup(s, "plane"), 32);
+  f.net = makePlanarRhombicNet(n, n, ell, angle);
+  return f;
+}
+
+inline std::vector<int> cauchyPins(const ChebyshevNet& net) {
+  std::vector<int> pins;
+  int iMin = INT_MAX, jMin = INT_MAX;
+  for (const NetVertex& v : net.vertices()) iMin = std::min(iMin, v.i), jMin = std::min(jMin, v.j);
+  for (int v = 0; v < net.vertexCount(); ++v)
+    if (net.vertices()[v].i == iMin || net.vertices()[v].j == jMin) pins.push_back(v);
+  return pins;
+}
+
+inline WireMeshProblem problemFor(const Fixture& f, const WireMeshProblemSettings& s = {}) {
+  WireMeshProblem p;
+  p.net = &f.net;
+  p.guide = &f.guide;
+  p.field = f.field.get();
+  p.bvh = &f.q->bvh();
+  p.settings = s;
+  p.build();
+  return p;
+}
+
+inline std::vector<Vec3> positions(const ChebyshevNet& net) {
+  std::vector<Vec3> x;
+  for (const NetVertex& v : net.vertices()) x.push_back(v.position);
+  return x;
+}
+
+// Positions moved by uniform noise in [−amount/2, amount/2]³; `keep` stay put.
+inline std::vector<Vec3> perturbed(const ChebyshevNet& net, double amount, int seed, const std::vector<int>& keep = {}) {
+  QRandomGenerator rng(seed);
+  std::vector<Vec3> x = positions(net);
+  for (Vec3& p : x) p += amount * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
+  for (int v : keep) x[v] = net.position(v);
+  return x;
+}
+
+inline double maxDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  double d = 0;
+  for (size_t v = 0; v < a.size(); ++v) d = std::max(d, (a[v] - b[v]).norm());
+  return d;
+}
+
+}  // namespace wm::test

@@ -1,0 +1,84 @@
+// Solver backends: the registry names what it has, the built-in ADMM backend
+// is the ADMM solver, and options a backend cannot honour are named.
+
+#include "solver_fixtures.h"
+#include "solvers/admm_solver.h"
+#include "solvers/solver_backend.h"
+#include "test_support.h"
+
+using namespace wm;
+using namespace wm::test;
+
+class TestSolverBackend : public QObject {
+  Q_OBJECT
+ private slots:
+  void admmIsBuiltIn() {
+    const SolverRegistry r;
+    QVERIFY(r.find("admm") != nullptr);
+    const auto admm = r.get("admm");
+    QCOMPARE(QString::fromStdString(admm->name()), QString("admm"));
+    QVERIFY(!admm->version().empty());
+    const BackendCapabilities c = admm->capabilities();
+    QVERIFY(c.hardPins && c.shearLimitIsInequality && c.edgeLengthIsConstraint && c.multiThreaded);
+  }
+
+  void askingForAMissingBackendListsWhatIsThere() {
+    const SolverRegistry r;
+    QVERIFY(r.find("simplex") == nullptr);
+    WM_EXPECT_ERROR(r.get("simplex"), ErrorKind::Usage, "no solver backend 'simplex'", "available: admm");
+  }
+
+  void theAdmmBackendIsTheAdmmSolver() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    const std::vector<Vec3> start = perturbed(f.net, 1.0, 3);
+    SolverOptions o;
+    o.maxIterations = 60;
+    o.threads = 1;
+    o.backendOptions["anderson"] = 0;
+    const SolveResult viaBackend = SolverRegistry().get("admm")->solve(p, start, o, {});
+    AdmmSettings s;
+    s.maxIterations = 60;
+    s.threads = 1;
+    s.anderson = false;
+    const AdmmResult direct = AdmmSolver(p, s).solve(start);
+    QCOMPARE(viaBackend.iterations, direct.iterations);
+    QCOMPARE(viaBackend.positions, direct.positions);
+    QCOMPARE(QString::fromStdString(viaBackend.backend), QString("admm"));
+    QCOMPARE(viaBackend.history.size(), direct.history.size());
+  }
+
+  void optionsABackendCannotHonourAreNamed() {
+    const SolverRegistry r;
+    const auto admm = r.get("admm");
+    SolverOptions o;
+    o.backendOptions["anderson"] = 0;
+    o.backendOptions["penalty"] = 20;
+    QVERIFY(optionsNotHonoured(*admm, o).empty());
+    o.backendOptions["initialPenalty"] = 5;  // a Ceres option
+    const auto missing = optionsNotHonoured(*admm, o);
+    QCOMPARE(missing.size(), size_t(1));
+    QCOMPARE(QString::fromStdString(missing[0]), QString("initialPenalty"));
+  }
+
+  void aTimeLimitStopsTheRun() {
+    const Fixture f = capFixture(5);
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    SolverOptions o;
+    o.maxIterations = 100000;
+    o.edgeTolerance = 1e-12;  // never met
+    o.timeLimitSeconds = 0.2;
+    const SolveResult r = SolverRegistry().get("admm")->solve(p, perturbed(f.net, 1.0, 3), o, {});
+    QCOMPARE(QString::fromStdString(r.stopReason), QString("time limit reached"));
+    QVERIFY2(r.solveSeconds < 2.0, qPrintable(QString::number(r.solveSeconds)));
+  }
+
+  void aReplacedBackendKeepsOneEntry() {
+    SolverRegistry r;
+    r.add(r.get("admm"));
+    QCOMPARE(r.names().size(), size_t(1));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSolverBackend)
+#include "test_solver_backend.moc"
