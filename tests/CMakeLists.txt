@@ -39,6 +39,10 @@ wm_add_test(test_self_intersections analysis/test_self_intersections.cpp LIBS wm
 wm_add_test(test_curvature analysis/test_curvature.cpp LIBS wm_analysis LABELS unit)
 wm_add_test(test_cli cli/test_cli.cpp LIBS wm_model LABELS cli)
 add_dependencies(test_cli wiremesh-cli)
+if(WM_BUILD_CERES_BACKEND AND WM_BUILD_GUI)
+  add_dependencies(test_cli wm_ceres_backend)
+  target_compile_definitions(test_cli PRIVATE WM_HAVE_CERES_PLUGIN)
+endif()
 
 if(WM_BUILD_GUI)
   wm_add_test(test_layer_model ui/test_layer_model.cpp LIBS wm_ui LABELS unit ENV "QT_QPA_PLATFORM=offscreen")

@@ -16,6 +16,10 @@
 
 #include "analysis/curvature.h"
 #include "analysis/self_intersections.h"
+#include "analysis/solver_comparison.h"
+#ifdef WM_HAVE_PLOTS
+#include "ui/plots/comparison_plots.h"
+#endif
 #include "model/commands.h"
 #include "model/design_tools.h"
 #include "model/document_actions.h"
@@ -658,6 +662,63 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   return 0;
 }
 
+// ---------------------------------------------------------------- compare
+int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli compare project.wmd --report DIR [--solvers admm,ceres] [--net K]\n"
+           "         [--iterations N] [--time-limit S] [--tolerance E] [--wfair W] [--shear-limit DEG]\n"
+           "         [--threads T] [--set KEY=VALUE,...]\n\n"
+           "Runs every chosen solver backend on the identical problem (same net, guide, distance\n"
+           "grid, weights and start) and writes into DIR: summary.txt/.csv (final objective\n"
+           "terms, max edge error, max shear violation, mean and max deviation, wall time,\n"
+           "iterations, peak memory, time to edge error < 1% and shear violation < 1 degree),\n"
+           "distances.csv (largest and mean vertex distance between the results), history.csv\n"
+           "and comparison.json (every iteration), and convergence plots against iteration and\n"
+           "wall time (convergence_by_*.png/.svg, log scale). No display is needed.\n";
+    return 0;
+  }
+  const Args args = parse(a, "compare",
+                          {"--report", "--solvers", "--net", "--iterations", "--time-limit", "--tolerance", "--wfair",
+                           "--shear-limit", "--threads", "--set"},
+                          {});
+  if (args.positional.size() != 1) usage("compare: expects one project file");
+  const std::string dir = args.get("--report");
+  if (dir.empty()) usage("compare: missing --report DIR");
+  Document doc;
+  openProject(doc, QString::fromStdString(args.positional[0]));
+  ComparisonRequest req;
+  req.base = optimizeRequestFrom(doc.settings());
+  std::stringstream names(args.get("--solvers", "admm,ceres"));
+  for (std::string n; std::getline(names, n, ',');)
+    if (!n.empty()) req.backends.push_back(n);
+  if (args.has("--net")) req.base.net = static_cast<int>(numbers(args, "--net", 1, "compare")[0]);
+  if (args.has("--iterations")) req.base.solver.maxIterations = static_cast<int>(numbers(args, "--iterations", 1, "compare")[0]);
+  if (args.has("--time-limit")) req.base.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "compare")[0];
+  if (args.has("--tolerance")) req.base.solver.edgeTolerance = numbers(args, "--tolerance", 1, "compare")[0];
+  if (args.has("--wfair")) req.base.problem.fairnessWeight = numbers(args, "--wfair", 1, "compare")[0];
+  if (args.has("--shear-limit")) req.base.problem.shearLimit = numbers(args, "--shear-limit", 1, "compare")[0] * kPi / 180;
+  if (args.has("--threads")) req.base.solver.threads = static_cast<int>(numbers(args, "--threads", 1, "compare")[0]);
+  if (args.has("--set")) parseBackendOptions(args.get("--set"), "compare", &req.base.solver);
+  const bool terminal = isatty(fileno(stdout));
+  const SolverComparison c = compareBackends(doc.state(), req, solverRegistry(err), [&](const std::string& b, const SolverMetrics& m) {
+    if (terminal && m.iteration % 10 == 0)
+      out << "\r" << b << ": iteration " << m.iteration << "  edge " << fmt(100 * m.maxEdgeError, 3) << "%    " << std::flush;
+    return true;
+  });
+  if (terminal) out << "\r" << std::string(60, ' ') << "\r";
+  const QString qdir = QString::fromStdString(dir);
+  writeComparisonData(c, qdir);
+  out << comparisonTable(c);
+#ifdef WM_HAVE_PLOTS
+  const QStringList plots = ui::writeComparisonPlots(c, qdir);
+  out << "wrote " << dir << ": summary.txt, summary.csv, distances.csv, history.csv, comparison.json and " << plots.size()
+      << " plots\n";
+#else
+  out << "wrote " << dir << ": summary.txt, summary.csv, distances.csv, history.csv, comparison.json (this build has no plots: WM_BUILD_GUI=OFF)\n";
+#endif
+  return 0;
+}
+
 // ---------------------------------------------------------------- run
 int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
@@ -687,6 +748,7 @@ void printHelp(std::ostream& out) {
          "  integrate  Phase I integration: Cauchy, zig-zag or translation surface\n"
          "  optimize global optimization of a net (ADMM, Anderson-accelerated, or a plugin backend)\n"
          "  backends list the solver backends and plugins\n"
+         "  compare  run several solver backends on one problem; report table, data and plots\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
@@ -715,6 +777,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "run") return cmdRun(rest, out);
   if (cmd == "optimize") return cmdOptimize(rest, out, err);
   if (cmd == "backends") return cmdBackends(rest, out, err);
+  if (cmd == "compare") return cmdCompare(rest, out, err);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

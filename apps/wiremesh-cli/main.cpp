@@ -6,15 +6,29 @@
 // 8 numerical, 9 cancelled) — see model/error.h.
 
 #include <QCoreApplication>
+#ifdef WM_HAVE_PLOTS
+#include <QApplication>
+#endif
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <string>
 
 #include "cli_commands.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  // Commands that draw plots (Qt Charts) need a QApplication; the CLI never
+  // shows a window, so it renders offscreen unless told otherwise.
+  std::unique_ptr<QCoreApplication> app;
+#ifdef WM_HAVE_PLOTS
+  if (argc > 1 && std::string(argv[1]) == "compare") {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    app = std::make_unique<QApplication>(argc, argv);
+  }
+#endif
+  if (!app) app = std::make_unique<QCoreApplication>(argc, argv);
   QCoreApplication::setApplicationName("wiremesh-cli");
   QCoreApplication::setOrganizationName("WireMesh");
   std::vector<std::string> args(argv + 1, argv + argc);

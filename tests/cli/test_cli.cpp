@@ -4,7 +4,9 @@
 #include <QJsonDocument>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QImage>
 #include <QProcess>
+#include <QXmlStreamReader>
 
 #include "model/example_guides.h"
 #include "test_support.h"
@@ -16,8 +18,9 @@ struct Run {
   int code;
   QString out, err;
 };
-Run cli(const QStringList& args) {
+Run cli(const QStringList& args, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
   QProcess p;
+  p.setProcessEnvironment(env);
   p.start(WM_CLI_PATH, args);
   p.waitForFinished(120000);
   return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
@@ -31,7 +34,7 @@ class TestCli : public QObject {
 
  private slots:
   void helpForEveryCommand() {
-    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run"}) {
+    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare"}) {
       const Run r = cli({c, "--help"});
       QCOMPARE(r.code, 0);
       QVERIFY(r.out.contains("usage: wiremesh-cli"));
@@ -128,6 +131,70 @@ class TestCli : public QObject {
     QCOMPARE(cli({"optimize", path("cap.wmd"), "--net", "3", "-o", path("x.wmd")}).code, 2);
     QCOMPARE(cli({"optimize", path("cap.wmd"), "--shear-limit", "95", "-o", path("x.wmd")}).code, 2);
   }
+
+#ifdef WM_HAVE_CERES_PLUGIN
+  // The comparison report: a table on stdout, and files that exist, decode
+  // and hold both backends.
+  void compareWritesTheTableDataAndPlots() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("cmp.wmd")}).code, 0);
+    const Run r = cli({"compare", path("cmp.wmd"), "--solvers", "admm,ceres", "--iterations", "300", "--report", path("rep")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains("admm") && r.out.contains("ceres") && r.out.contains("distance admm - ceres"));
+    const QDir rep(path("rep"));
+    for (const char* f : {"summary.txt", "summary.csv", "distances.csv", "history.csv", "comparison.json"})
+      QVERIFY2(rep.exists(f), f);
+    for (const char* stem : {"convergence_by_iteration", "convergence_by_time"}) {
+      const QImage png(rep.filePath(QString(stem) + ".png"));
+      QCOMPARE(png.size(), QSize(1600, 1200));
+      int coloured = 0;  // not blank: the plotted lines are coloured, the page white and grey
+      for (int y = 0; y < png.height(); y += 2)
+        for (int x = 0; x < png.width(); x += 2) {
+          const QColor c = png.pixelColor(x, y);
+          coloured += std::abs(c.red() - c.blue()) > 60;
+        }
+      QVERIFY2(coloured > 200, qPrintable(QString("%1: %2 coloured pixels").arg(stem).arg(coloured)));
+      QFile svg(rep.filePath(QString(stem) + ".svg"));
+      QVERIFY(svg.open(QIODevice::ReadOnly));
+      QXmlStreamReader xml(&svg);
+      int elements = 0;
+      while (!xml.atEnd())
+        if (xml.readNext() == QXmlStreamReader::StartElement) ++elements;
+      QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+      QVERIFY(elements > 20);
+    }
+    QFile json(rep.filePath("comparison.json"));
+    QVERIFY(json.open(QIODevice::ReadOnly));
+    const QJsonObject root = QJsonDocument::fromJson(json.readAll()).object();
+    const QJsonArray runs = root["runs"].toArray();
+    QCOMPARE(runs.size(), 2);
+    QCOMPARE(runs[0].toObject()["backend"].toString(), QString("admm"));
+    QCOMPARE(runs[1].toObject()["backend"].toString(), QString("ceres"));
+    for (const auto& run : runs) {
+      const QJsonObject o = run.toObject();
+      QCOMPARE(o["history"].toArray().size(), o["iterations"].toInt());
+      QVERIFY(o["final"].toObject()["maxEdgeError"].toDouble() < 0.01);
+    }
+    QCOMPARE(root["distances"].toArray().size(), 1);
+  }
+
+  void withoutThePluginPathAdmmWorksAndTheMissingPluginIsSaid() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("np.wmd")}).code, 0);
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("WIREMESH_PLUGIN_PATH", "");
+    Run r = cli({"backends"}, env);
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("admm") && !r.out.contains("ceres  Ceres"));
+    QVERIFY2(r.err.contains("ceres backend: not found"), qPrintable(r.err));
+    r = cli({"optimize", path("np.wmd"), "--backend", "ceres", "-o", path("np2.wmd")}, env);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("no solver backend 'ceres' (available: admm)"), qPrintable(r.err));
+    r = cli({"optimize", path("np.wmd"), "--iterations", "50", "-o", path("np3.wmd")}, env);
+    QCOMPARE(r.code, 0);
+    r = cli({"compare", path("np.wmd"), "--solvers", "admm,simplex", "--report", path("x")});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("no solver backend 'simplex' (available: admm, ceres)"), qPrintable(r.err));
+  }
+#endif
 
   void runReplaysARecipe() {
     const Run r = cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", "-o", path("vase.wmd")});
