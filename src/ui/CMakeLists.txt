@@ -3,9 +3,11 @@ add_subdirectory(plots)
 find_package(Qt6 REQUIRED COMPONENTS Concurrent Charts)
 wm_add_library(wm_ui
   SOURCES
+    compare_panel.cpp
     design_scene.cpp
     layer_model.cpp
     main_window.cpp
+    net_choice.cpp
     phase_one_panel.cpp
     reactions.cpp
     settings_panel.cpp

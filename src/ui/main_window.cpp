@@ -23,6 +23,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "model/example_guides.h"
+#include "ui/compare_panel.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
 #include "ui/phase_one_panel.h"
@@ -67,6 +68,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   createActions();
   createDocks();
+  // Plugins that did not load are said once, with the reason; the workbench
+  // goes on with the backends it has.
+  const auto pluginProblems = SolverRegistry::global().pluginProblems();
+  for (const std::string& p : pluginProblems) qWarning("wiremesh: %s", p.c_str());
+  if (!pluginProblems.empty())
+    statusBar()->showMessage(QString::fromStdString(pluginProblems.front()) +
+                                 (pluginProblems.size() > 1 ? tr(" (and %1 more)").arg(pluginProblems.size() - 1) : QString()),
+                             20000);
 
   statusGuide_ = new QLabel(this);
   statusBar()->addPermanentWidget(statusGuide_);
@@ -279,7 +288,15 @@ void MainWindow::createDocks() {
   solverPanel_->setObjectName("solverPanel");
   connect(solverPanel_, &SolverPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
   connect(solverPanel_, &SolverPanel::failed, this, &MainWindow::reportError);
-  dock("dockSolver", tr("Optimizer"), solverPanel_, Qt::RightDockWidgetArea);
+  auto* solverDock = dock("dockSolver", tr("Optimizer"), solverPanel_, Qt::RightDockWidgetArea);
+
+  comparePanel_ = new ComparePanel(&doc_, this);
+  comparePanel_->setObjectName("comparePanel");
+  connect(comparePanel_, &ComparePanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
+  connect(comparePanel_, &ComparePanel::failed, this, &MainWindow::reportError);
+  auto* compareDock = dock("dockCompare", tr("Compare backends"), comparePanel_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(solverDock, compareDock);
+  solverDock->raise();
 
   settingsPanel_ = new SettingsPanel(&doc_, this);
   dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);

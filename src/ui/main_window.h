@@ -24,6 +24,7 @@ class LayerModel;
 class SettingsPanel;
 class PhaseOnePanel;
 class SolverPanel;
+class ComparePanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -37,6 +38,7 @@ class MainWindow : public QMainWindow {
   LayerModel* layerModel() const { return layerModel_; }
   PhaseOnePanel* phaseOnePanel() const { return phaseOne_; }
   SolverPanel* solverPanel() const { return solverPanel_; }
+  ComparePanel* comparePanel() const { return comparePanel_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
   enum class FileDialog { Open, Save, ImportGuide, ExportGuide };
@@ -82,6 +84,7 @@ class MainWindow : public QMainWindow {
   SettingsPanel* settingsPanel_ = nullptr;
   PhaseOnePanel* phaseOne_ = nullptr;
   SolverPanel* solverPanel_ = nullptr;
+  ComparePanel* comparePanel_ = nullptr;
   QComboBox* exampleBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

@@ -1,4 +1,5 @@
 #include "ui/solver_panel.h"
+#include "ui/net_choice.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -28,9 +29,25 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
     : QWidget(parent), doc_(doc), scene_(scene) {
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout();
-  net_ = new QComboBox(this);
-  backend_ = new QLabel(tr("ADMM projection solver (built in), Anderson-accelerated"), this);
-  backend_->setWordWrap(true);
+  net_ = new NetChoice(doc_, this);
+  backend_ = new QComboBox(this);
+  backend_->setObjectName("solverBackend");
+  const SolverRegistry& registry = SolverRegistry::global();
+  for (const std::string& name : registry.names()) {
+    const auto b = registry.get(name);
+    backend_->addItem(QString::fromStdString(b->title()), QString::fromStdString(name));
+    backend_->setItemData(backend_->count() - 1, QString::fromStdString(name + " " + b->version()), Qt::ToolTipRole);
+  }
+  backendInfo_ = new QLabel(this);
+  backendInfo_->setWordWrap(true);
+  optionsBox_ = new QWidget(this);
+  optionsForm_ = new QFormLayout(optionsBox_);
+  optionsForm_->setContentsMargins(0, 0, 0, 0);
+  timeLimit_ = new QDoubleSpinBox(this);
+  timeLimit_->setRange(0, 1e6);
+  timeLimit_->setDecimals(1);
+  timeLimit_->setSuffix(tr(" s"));
+  timeLimit_->setSpecialValueText(tr("none"));
   fairness_ = new QDoubleSpinBox(this);
   fairness_->setDecimals(4);
   fairness_->setRange(0, 1e6);
@@ -44,20 +61,20 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   tolerance_->setRange(1e-5, 0.5);
   tolerance_->setValue(1e-3);
   tolerance_->setToolTip(tr("Stop when every wire is within this fraction of ℓ and the shear limit holds within 0.1°"));
-  anderson_ = new QCheckBox(tr("Anderson acceleration"), this);
-  anderson_->setChecked(true);
   threads_ = new QSpinBox(this);
   threads_->setRange(0, 64);
   threads_->setSpecialValueText(tr("all cores"));
   form->addRow(tr("Net"), net_);
   form->addRow(tr("Backend"), backend_);
+  form->addRow(QString(), backendInfo_);
   form->addRow(tr("Fairness w_fair"), fairness_);
   form->addRow(tr("Shear limit γmax"), shear_);
   form->addRow(tr("Iterations"), iterations_);
   form->addRow(tr("Edge tolerance"), tolerance_);
-  form->addRow(QString(), anderson_);
+  form->addRow(tr("Time limit"), timeLimit_);
   form->addRow(tr("Threads"), threads_);
   layout->addLayout(form);
+  layout->addWidget(optionsBox_);
   auto* buttons = new QHBoxLayout();
   runButton_ = new QPushButton(tr("Run"), this);
   runButton_->setObjectName("optimizeRunButton");
@@ -98,12 +115,12 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   chartView_->setRenderHint(QPainter::Antialiasing);
   layout->addWidget(chartView_, 1);
 
+  connect(backend_, &QComboBox::currentIndexChanged, this, &SolverPanel::rebuildBackendOptions);
+  rebuildBackendOptions();
   connect(runButton_, &QPushButton::clicked, this, &SolverPanel::run);
   connect(stopButton_, &QPushButton::clicked, this, &SolverPanel::stop);
   connect(&watcher_, &QFutureWatcher<void>::finished, this, &SolverPanel::finished);
-  connect(doc_, &Document::netsChanged, this, &SolverPanel::refreshNets);
-  connect(doc_, &Document::documentReset, this, &SolverPanel::refreshNets);
-  connect(doc_, &Document::layerRenamed, this, &SolverPanel::refreshNets);
+  connect(net_, &NetChoice::refreshed, this, [this] { runButton_->setEnabled(net_->count() > 0 && !isRunning()); });
   auto syncSettings = [this] {
     fairness_->setValue(doc_->settings().fairnessWeight);
     shear_->setValue(doc_->settings().shearLimit * 180 / kPi);
@@ -111,7 +128,7 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   };
   connect(doc_, &Document::settingsChanged, this, syncSettings);
   syncSettings();
-  refreshNets();
+  runButton_->setEnabled(net_->count() > 0);
 }
 
 SolverPanel::~SolverPanel() {
@@ -120,16 +137,81 @@ SolverPanel::~SolverPanel() {
 }
 
 bool SolverPanel::isRunning() const { return watcher_.isRunning(); }
+
+QString SolverPanel::backend() const { return backend_->currentData().toString(); }
+
+bool SolverPanel::setBackend(const QString& name) {
+  const int k = backend_->findData(name);
+  if (k < 0) return false;
+  backend_->setCurrentIndex(k);
+  return true;
+}
+
+double SolverPanel::backendOption(const std::string& key) const {
+  if (const auto it = optionValues_.find(key); it != optionValues_.end()) return it->second;
+  for (const std::string& name : SolverRegistry::global().names())
+    for (const BackendOption& o : SolverRegistry::global().get(name)->capabilities().options)
+      if (o.key == key) return o.defaultValue;
+  return 0;
+}
+
+void SolverPanel::setBackendOption(const std::string& key, double value) {
+  optionValues_[key] = value;
+  rebuildBackendOptions();
+}
+
+// The chosen backend's own options as widgets; values live in optionValues_
+// by key, so a switch and a switch back keep them. The note says which of
+// the previous backend's settings the new one cannot honour.
+void SolverPanel::rebuildBackendOptions() {
+  const SolverRegistry& registry = SolverRegistry::global();
+  const auto chosen = registry.find(backend().toStdString());
+  if (!chosen) return;
+  while (optionsForm_->rowCount() > 0) optionsForm_->removeRow(0);
+  const BackendCapabilities caps = chosen->capabilities();
+  for (const BackendOption& o : caps.options) {
+    const double value = backendOption(o.key);
+    if (o.isSwitch) {
+      auto* box = new QCheckBox(QString::fromStdString(o.label), optionsBox_);
+      box->setObjectName(QString::fromStdString("option_" + o.key));
+      box->setChecked(value != 0);
+      box->setToolTip(QString::fromStdString(o.help));
+      connect(box, &QCheckBox::toggled, this, [this, key = o.key](bool on) { optionValues_[key] = on ? 1 : 0; });
+      optionsForm_->addRow(QString(), box);
+    } else {
+      auto* spin = new QDoubleSpinBox(optionsBox_);
+      spin->setObjectName(QString::fromStdString("option_" + o.key));
+      spin->setRange(o.minimum, o.maximum);
+      spin->setDecimals(o.maximum - o.minimum > 100 ? 2 : 3);
+      spin->setValue(value);
+      spin->setToolTip(QString::fromStdString(o.help));
+      if (o.defaultValue == 0 && o.minimum == 0) spin->setSpecialValueText(tr("automatic"));
+      connect(spin, &QDoubleSpinBox::valueChanged, this, [this, key = o.key](double v) { optionValues_[key] = v; });
+      optionsForm_->addRow(QString::fromStdString(o.label), spin);
+    }
+  }
+  QStringList ignored;
+  if (const auto previous = registry.find(previousBackend_.toStdString()); previous && previous != chosen) {
+    for (const BackendOption& o : previous->capabilities().options) {
+      const bool shared = std::any_of(caps.options.begin(), caps.options.end(), [&](const BackendOption& b) { return b.key == o.key; });
+      if (!shared) ignored << QString::fromStdString(o.label);
+    }
+  }
+  const QString form = tr("edge length as %1, shear limit as %2%3")
+                           .arg(caps.edgeLengthIsConstraint ? tr("a constraint") : tr("a penalty"))
+                           .arg(caps.shearLimitIsInequality ? tr("an inequality") : tr("a penalty"))
+                           .arg(caps.hardPins ? tr(", hard pins") : QString());
+  backendNote_ = ignored.isEmpty() ? QString()
+                                   : tr("%1 does not use: %2 (kept for %3)")
+                                         .arg(backend_->currentText(), ignored.join(", "),
+                                              QString::fromStdString(registry.get(previousBackend_.toStdString())->title()));
+  backendInfo_->setText(QString::fromStdString(chosen->version()) + " — " + form +
+                        (backendNote_.isEmpty() ? QString() : "\n" + backendNote_));
+  previousBackend_ = backend();
+}
 void SolverPanel::setIterations(int n) { iterations_->setValue(n); }
 int SolverPanel::plottedPoints() const { return static_cast<int>(edgeSeries_->count()); }
 
-void SolverPanel::refreshNets() {
-  const int keep = net_->currentIndex();
-  net_->clear();
-  for (const NetLayer& n : doc_->nets()) net_->addItem(QString::fromStdString(n.name));
-  net_->setCurrentIndex(std::clamp(keep, 0, net_->count() - 1));
-  runButton_->setEnabled(net_->count() > 0 && !isRunning());
-}
 
 void SolverPanel::addPoint(const SolverMetrics& m) {
   // Log axes need positive values: clamp at a floor below any meaningful level.
@@ -160,8 +242,12 @@ void SolverPanel::run() {
   req.problem.shearLimit = shear_->value() * kPi / 180;
   req.solver.maxIterations = iterations_->value();
   req.solver.edgeTolerance = tolerance_->value();
-  req.solver.backendOptions["anderson"] = anderson_->isChecked() ? 1 : 0;
   req.solver.threads = threads_->value();
+  req.solver.timeLimitSeconds = timeLimit_->value();
+  req.backend = backend().toStdString();
+  // Only the chosen backend's own options: the others' values stay in the panel.
+  for (const BackendOption& o : SolverRegistry::global().get(req.backend)->capabilities().options)
+    req.solver.backendOptions[o.key] = backendOption(o.key);
   for (QLineSeries* s : {edgeSeries_, shearSeries_, deviationSeries_}) s->clear();
   plotLo_ = 1e300;
   plotHi_ = 0;
@@ -173,7 +259,7 @@ void SolverPanel::run() {
   runningNet_ = req.net;
   runButton_->setEnabled(false);
   stopButton_->setEnabled(true);
-  emit message(tr("Optimizing net %1…").arg(net_->currentText()));
+  emit message(tr("Optimizing net %1 with %2…").arg(net_->currentText(), backend_->currentText()));
   QPointer<SolverPanel> self(this);
   auto stopFlag = stopFlag_;
   auto outcome = outcome_;
@@ -232,7 +318,8 @@ void SolverPanel::finished() {
   scene_->setStopMarkers(marks);
   lastSelfIntersections_ = static_cast<int>(crossings.size());
   const SolverMetrics& m = r.history.back();
-  lastMessage_ = tr("Optimized in %1 iterations (%2, %3 s): edge error %4%, shear +%5°, mean deviation %6")
+  lastMessage_ = tr("Optimized with %1 in %2 iterations (%3, %4 s): edge error %5%, shear +%6°, mean deviation %7")
+                     .arg(QString::fromStdString(r.backend))
                      .arg(r.iterations)
                      .arg(QString::fromStdString(r.stopReason))
                      .arg(r.solveSeconds, 0, 'g', 3)

@@ -1,6 +1,8 @@
 #pragma once
 // SolverPanel: the global optimizer in the workbench (§4.2.4). Parameters,
-// Run and Stop, the backend in use; the run is off the UI thread, the net
+// Run and Stop, the backend (any registered SolverBackend: switching keeps the
+// parameters both understand, offers the new backend's own options, and says
+// which settings it cannot honour); the run is off the UI thread, the net
 // redraws every few iterations, a live convergence plot (edge error, shear
 // violation, deviation against iteration, log scale). Stop keeps the best
 // iterate so far; the result enters the document as one "Optimize" command.
@@ -9,6 +11,7 @@
 #include <QWidget>
 
 #include <atomic>
+#include <map>
 #include <memory>
 
 #include "solvers/optimize_net.h"
@@ -19,6 +22,7 @@ class QSpinBox;
 class QCheckBox;
 class QPushButton;
 class QLabel;
+class QFormLayout;
 class QChart;
 class QLineSeries;
 class QLogValueAxis;
@@ -26,6 +30,8 @@ class QValueAxis;
 class QChartView;
 
 namespace wm::ui {
+
+class NetChoice;
 
 class DesignScene;
 
@@ -37,6 +43,13 @@ class SolverPanel : public QWidget {
 
   bool isRunning() const;
   void setIterations(int n);
+  // The backend the next run uses (a registry name), and choosing one.
+  QString backend() const;
+  bool setBackend(const QString& name);
+  const QString& backendNote() const { return backendNote_; }
+  // A backend option's value (its default when never set).
+  double backendOption(const std::string& key) const;
+  void setBackendOption(const std::string& key, double value);
   const QString& lastMessage() const { return lastMessage_; }
   int plottedPoints() const;
   int lastSelfIntersections() const { return lastSelfIntersections_; }
@@ -50,19 +63,24 @@ class SolverPanel : public QWidget {
   void failed(const QString& text);
 
  private:
-  void refreshNets();
+  void rebuildBackendOptions();
   void addPoint(const SolverMetrics& m);
   void finished();
 
   Document* doc_;
   DesignScene* scene_;
-  QComboBox* net_;
-  QLabel* backend_;
+  NetChoice* net_;
+  QComboBox* backend_;
+  QLabel* backendInfo_;
+  QWidget* optionsBox_;
+  QFormLayout* optionsForm_;
+  QDoubleSpinBox* timeLimit_;
+  std::map<std::string, double> optionValues_;  // by key, kept across switches
+  QString previousBackend_, backendNote_;
   QDoubleSpinBox* fairness_;
   QDoubleSpinBox* shear_;
   QSpinBox* iterations_;
   QDoubleSpinBox* tolerance_;
-  QCheckBox* anderson_;
   QSpinBox* threads_;
   QPushButton* runButton_;
   QPushButton* stopButton_;

@@ -18,7 +18,9 @@
 #include "model/guide_bvh.h"
 #include "ui/design_scene.h"
 #include "ui/phase_one_panel.h"
+#include "ui/compare_panel.h"
 #include "ui/solver_panel.h"
+#include <QTableWidget>
 #include "solvers/net_metrics.h"
 #include "ui/main_window.h"
 #include "ui/vtk_view.h"
@@ -251,6 +253,68 @@ class TestMainWindow : public QObject {
     QVERIFY(computeNetMetrics(doc->nets()[netIndex].net, kPi / 4).maxEdgeError < 0.01);
     doc->undoStack()->undo();
     QVERIFY(doc->nets()[netIndex].net == before);
+  }
+
+  // Switching backends keeps what both understand and says what the new one
+  // cannot honour; a Ceres run is one undo step like an ADMM run.
+  void switchingBackendsKeepsSharedParametersAndSaysWhatIsIgnored() {
+    SolverPanel* solver = w_->solverPanel();
+    QVERIFY2(solver->setBackend("ceres"), "the Ceres plugin is not registered in the workbench");
+    QVERIFY(solver->setBackend("admm"));
+    solver->setBackendOption("anderson", 0);
+    solver->setIterations(123);
+    QVERIFY(solver->setBackend("ceres"));
+    QVERIFY2(solver->backendNote().contains("Anderson acceleration"), qPrintable(solver->backendNote()));
+    QVERIFY(solver->findChild<QWidget*>("option_initialPenalty"));
+    QVERIFY(!solver->findChild<QWidget*>("option_anderson"));
+    QVERIFY(solver->setBackend("admm"));
+    QCOMPARE(solver->backendOption("anderson"), 0.0);  // kept across the switch
+    solver->setBackendOption("anderson", 1);
+
+    Document* doc = w_->document();
+    QVERIFY2(!doc->nets().empty(), "runs after optimizerRunsInTheBackgroundAndIsOneUndoStep, which makes a net");
+    const int steps = doc->undoStack()->index();
+    QVERIFY(solver->setBackend("ceres"));
+    solver->setIterations(100);
+    solver->run();
+    QTRY_VERIFY_WITH_TIMEOUT(!solver->isRunning(), 60000);
+    // finished() arrives through the event loop after the worker ends.
+    QTRY_VERIFY2_WITH_TIMEOUT(solver->lastMessage().contains("Optimized with ceres"), qPrintable(solver->lastMessage()), 10000);
+    QCOMPARE(doc->undoStack()->index(), steps + 1);
+    doc->undoStack()->undo();
+    QVERIFY(solver->setBackend("admm"));
+  }
+
+  // The comparison runs in the background, fills the table, exports the
+  // report, and keeping a result is one undoable step.
+  void compareBackendsPanelRunsKeepsAndExports() {
+    Document* doc = w_->document();
+    QVERIFY2(!doc->nets().empty(), "runs after optimizerRunsInTheBackgroundAndIsOneUndoStep, which makes a net");
+    ComparePanel* cmp = w_->comparePanel();
+    cmp->setBackends({"admm", "ceres"});
+    cmp->setIterations(150);
+    cmp->run();
+    QTRY_VERIFY_WITH_TIMEOUT(!cmp->isRunning(), 60000);
+    QTRY_VERIFY2_WITH_TIMEOUT(cmp->comparison(), qPrintable(cmp->lastMessage()), 10000);
+    QCOMPARE(cmp->table()->rowCount(), 2);
+    QCOMPARE(cmp->table()->item(1, 0)->text(), QString("ceres"));
+    const int steps = doc->undoStack()->index();
+    const int net = cmp->comparison()->net;
+    QVERIFY(cmp->keep("ceres"));
+    QCOMPARE(doc->undoStack()->index(), steps + 1);
+    QVERIFY(doc->nets()[net].net == cmp->comparison()->runs[1].net);
+    doc->undoStack()->undo();
+    QTemporaryDir dir;
+    cmp->setFolderChooser([&] { return dir.path(); });
+    QVERIFY2(cmp->exportReport(), qPrintable(cmp->lastMessage()));
+    QVERIFY(QFile::exists(dir.filePath("comparison.json")));
+    QVERIFY(!QImage(dir.filePath("convergence_by_time.png")).isNull());
+    // A net edited after the comparison is not overwritten by a stale result.
+    ChebyshevNet moved = doc->nets()[net].net;
+    moved.setPosition(0, moved.position(0) + Vec3(1, 0, 0));
+    doc->push(new ReplaceNetCommand(doc, net, moved, "move a vertex"));
+    QVERIFY(!cmp->keep("admm"));
+    doc->undoStack()->undo();
   }
 
   void pickingFindsTheGuideUnderTheCursor() {
