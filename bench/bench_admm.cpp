@@ -23,32 +23,12 @@
 #include "model/example_guides.h"
 #include "model/guide_bvh.h"
 #include "solvers/admm_solver.h"
+#include "standard_problem.h"
 
 using namespace wm;
+using namespace wm::bench;
 
 namespace {
-
-ChebyshevNet sphereGridNet(int n) {
-  std::vector<Vec3> pos;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const double u = -0.69 + 1.38 * i / (n - 1), v = -0.69 + 1.38 * j / (n - 1);
-      pos.emplace_back(u, v, std::sqrt(1 - u * u - v * v));
-    }
-  double sum = 0;
-  int count = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      if (i + 1 < n) sum += (pos[j * n + i + 1] - pos[j * n + i]).norm(), ++count;
-      if (j + 1 < n) sum += (pos[(j + 1) * n + i] - pos[j * n + i]).norm(), ++count;
-    }
-  ChebyshevNet net(sum / count);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) net.addVertex(pos[j * n + i], i, j);
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) net.addCell({j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i}, i, j);
-  return net;
-}
 
 double peakMiB() {
   rusage ru{};
@@ -72,9 +52,7 @@ int main(int argc, char** argv) {
   }
   if (sizes.empty()) sizes = {122, 245, 480};
 
-  TriangleSoup soup = makeExampleGuide("sphere", 200).toSoup();
-  for (Vec3& p : soup.vertices) p /= kExampleSphereRadius;
-  const GuideSurface guide = GuideSurface::fromSoup(soup, "unit sphere");
+  const GuideSurface guide = unitSphereGuide();
   const GuideBvh bvh(guide);
   const GuideDistanceField field(guide, {256, 0.2});
   std::printf("guide: unit sphere, %d triangles; distance grid 256 (cell %.4f)\n\n", guide.faceCount(), field.cellSize());

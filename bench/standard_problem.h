@@ -1,0 +1,43 @@
+#pragma once
+// The optimizer's standard problem (docs/performance.md), shared by the
+// benchmarks so their results compare: an N×N grid over (u, v) ∈ [−0.69,
+// 0.69]² lifted onto the unit sphere z = √(1 − u² − v²), ℓ = the mean
+// starting edge length, the guide a triangulated unit sphere.
+
+#include <cmath>
+
+#include "model/chebyshev_net.h"
+#include "model/example_guides.h"
+#include "model/guide_surface.h"
+
+namespace wm::bench {
+
+inline GuideSurface unitSphereGuide() {
+  TriangleSoup soup = makeExampleGuide("sphere", 200).toSoup();
+  for (Vec3& p : soup.vertices) p /= kExampleSphereRadius;
+  return GuideSurface::fromSoup(soup, "unit sphere");
+}
+
+inline ChebyshevNet sphereGridNet(int n) {
+  std::vector<Vec3> pos;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double u = -0.69 + 1.38 * i / (n - 1), v = -0.69 + 1.38 * j / (n - 1);
+      pos.emplace_back(u, v, std::sqrt(1 - u * u - v * v));
+    }
+  double sum = 0;
+  int count = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (i + 1 < n) sum += (pos[j * n + i + 1] - pos[j * n + i]).norm(), ++count;
+      if (j + 1 < n) sum += (pos[(j + 1) * n + i] - pos[j * n + i]).norm(), ++count;
+    }
+  ChebyshevNet net(sum / count);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) net.addVertex(pos[j * n + i], i, j);
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) net.addCell({j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i}, i, j);
+  return net;
+}
+
+}  // namespace wm::bench
