@@ -42,6 +42,10 @@ add_dependencies(test_cli wiremesh-cli)
 if(WM_BUILD_CERES_BACKEND AND WM_BUILD_GUI)
   add_dependencies(test_cli wm_ceres_backend)
   target_compile_definitions(test_cli PRIVATE WM_HAVE_CERES_PLUGIN)
+  # The install tree finds its plugins as the build tree does.
+  add_test(NAME test_install_tree COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+           -DPREFIX=${CMAKE_BINARY_DIR}/install-tree-test -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_tree.cmake)
+  set_tests_properties(test_install_tree PROPERTIES LABELS cli TIMEOUT 300)
 endif()
 
 if(WM_BUILD_GUI)

@@ -26,6 +26,16 @@ void capDesign(Document& doc) {
 class TestOptimizeNet : public QObject {
   Q_OBJECT
  private slots:
+  void anUnknownBackendIsRefusedWithTheListOfBackends() {
+    Document doc;
+    capDesign(doc);
+    OptimizeRequest req = optimizeRequestFrom(doc.settings());
+    req.backend = "gradient-descent";
+    const ChebyshevNet before = doc.nets()[0].net;
+    WM_EXPECT_ERROR(runOptimization(doc.state(), req), ErrorKind::Usage, "no solver backend 'gradient-descent'", "admm");
+    QVERIFY(doc.nets()[0].net == before);
+  }
+
   void optimizeIsOneUndoableCommand() {
     Document doc;
     capDesign(doc);
