@@ -7,6 +7,7 @@
 #include <QJsonObject>
 #include <QSaveFile>
 
+#include <climits>
 #include <filesystem>
 #include <functional>
 #include <iomanip>
@@ -15,6 +16,8 @@
 #include <sstream>
 
 #include "analysis/curvature.h"
+#include "analysis/curvature_budget.h"
+#include "analysis/hazzidakis.h"
 #include "analysis/self_intersections.h"
 #include "analysis/solver_comparison.h"
 #ifdef WM_HAVE_PLOTS
@@ -662,6 +665,140 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   return 0;
 }
 
+// ---------------------------------------------------------------- analyze
+QJsonObject totalsJson(const CurvatureTotals& t) {
+  return {{"total", t.total}, {"positive", t.positive}, {"negative", t.negative}, {"absolute", t.absolute}};
+}
+
+std::string radDeg(double rad) { return fmt(rad, 5) + " rad (" + fmt(rad * 180 / kPi, 4) + "°)"; }
+
+int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli analyze project.wmd [--net K] [--rect \"I0 J0 I1 J1\"] [--scan \"I J\"] [--json]\n\n"
+           "Realizability analysis (paper 3.1, 5). The curvature budget: the guide's total\n"
+           "Gaussian curvature (sum of angle defects; positive, negative, absolute) over the whole\n"
+           "guide and under the net, the net's own K (sum of its vertex angle defects, as Table 1\n"
+           "reports), against 2*pi (Hazzidakis) and 4*gamma_max (within the shear limit).\n"
+           "--rect checks Hazzidakis' formula on the cells I0 <= i < I1, J0 <= j < J1: the corner\n"
+           "angles, 2*pi - sum(alpha), the net's curvature and the exact discrete identity's skew\n"
+           "term and residual, the guide's curvature under it, and the verdict in words. Without\n"
+           "--rect the net's whole parameter rectangle is checked when all its cells are live.\n"
+           "--scan finds the largest rectangle around cell (I, J) within the shear budget.\n";
+    return 0;
+  }
+  const Args args = parse(a, "analyze", {"--net", "--rect", "--scan"}, {"--json"});
+  if (args.positional.size() != 1) usage("analyze: expects one project file");
+  const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
+  if (!s.guide) usage("analyze: " + args.positional[0] + " has no guide surface");
+  const int netIndex = args.has("--net") ? static_cast<int>(numbers(args, "--net", 1, "analyze")[0]) : 0;
+  const ChebyshevNet* net = nullptr;
+  if (!s.nets.empty()) {
+    if (netIndex < 0 || netIndex >= static_cast<int>(s.nets.size()))
+      usage("analyze: there is no net " + std::to_string(netIndex) + " (the design has " + std::to_string(s.nets.size()) + ")");
+    net = &s.nets[netIndex].net;
+  } else if (args.has("--rect") || args.has("--scan")) {
+    usage("analyze: the design has no net for --rect or --scan");
+  }
+  const double gammaMax = s.settings.shearLimit;
+  const CurvatureBudget b = curvatureBudget(*s.guide, net, gammaMax);
+  QJsonObject result{{"project", QString::fromStdString(args.positional[0])}, {"shearLimitDeg", gammaMax * 180 / kPi}};
+  QJsonObject budget{{"guide", totalsJson(b.guide)},
+                     {"hazzidakisBudget", b.hazzidakisBudget},
+                     {"shearBudget", b.shearBudget},
+                     {"fractionOfHazzidakis", b.fractionOfHazzidakis},
+                     {"fractionOfShearBudget", b.fractionOfShearBudget}};
+  if (b.covered) budget["underTheNet"] = totalsJson(*b.covered);
+  if (b.net)
+    budget["net"] = QJsonObject{{"total", b.net->total},
+                                {"positive", b.net->positive},
+                                {"negative", b.net->negative},
+                                {"interiorVertices", b.net->interiorVertices},
+                                {"cellDeficit", b.net->cellDeficit}};
+  result["curvatureBudget"] = budget;
+  std::optional<HazzidakisCheck> h;
+  std::string hazzidakisNote;
+  if (net) {
+    ParamRect r;
+    if (args.has("--rect")) {
+      const auto v = numbers(args, "--rect", 4, "analyze");
+      r = {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
+      h = checkHazzidakis(*net, r, gammaMax, s.guide.get());
+    } else {
+      r = {INT_MAX, INT_MAX, INT_MIN, INT_MIN};
+      for (const NetCell& c : net->cells())
+        if (c.live) r.i0 = std::min(r.i0, c.i), r.j0 = std::min(r.j0, c.j), r.i1 = std::max(r.i1, c.i + 1), r.j1 = std::max(r.j1, c.j + 1);
+      try {
+        h = checkHazzidakis(*net, r, gammaMax, s.guide.get());
+      } catch (const WireMeshError& e) {
+        hazzidakisNote = std::string("the net's parameter rectangle is not complete (") + e.what() + "); give --rect";
+      }
+    }
+  }
+  if (h) {
+    QJsonArray corners;
+    for (double c : h->cornerAngles) corners.append(c * 180 / kPi);
+    QJsonObject o{{"rect", QJsonArray{h->rect.i0, h->rect.j0, h->rect.i1, h->rect.j1}},
+                  {"cornerAnglesDeg", corners},
+                  {"hazzidakis", h->hazzidakis},
+                  {"netCurvature", h->netCurvature},
+                  {"skewTerm", h->skewTerm},
+                  {"identityResidual", h->identityResidual},
+                  {"realizable", h->realizable},
+                  {"realizableWithinShearLimit", h->realizableWithinShearLimit},
+                  {"verdict", QString::fromStdString(h->verdict)}};
+    if (h->guideCurvatureDual) {
+      o["guideCurvatureDual"] = *h->guideCurvatureDual;
+      o["guideCurvatureCells"] = *h->guideCurvatureCells;
+      o["guideResidual"] = h->guideResidual;
+    }
+    result["hazzidakis"] = o;
+  } else if (!hazzidakisNote.empty()) {
+    result["hazzidakisNote"] = QString::fromStdString(hazzidakisNote);
+  }
+  std::optional<ParamRect> scanned;
+  if (args.has("--scan")) {
+    const auto v = numbers(args, "--scan", 2, "analyze");
+    scanned = largestRealizableRectangle(*net, static_cast<int>(v[0]), static_cast<int>(v[1]), gammaMax);
+    result["scan"] = scanned ? QJsonValue(QJsonArray{scanned->i0, scanned->j0, scanned->i1, scanned->j1}) : QJsonValue();
+  }
+  if (args.has("--json")) {
+    out << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+    return 0;
+  }
+  out << "curvature budget (γmax = " << fmt(gammaMax * 180 / kPi, 4) << "°)\n"
+      << "  guide:            K = " << radDeg(b.guide.total) << "; positive " << fmt(b.guide.positive, 5) << ", negative "
+      << fmt(b.guide.negative, 5) << ", absolute " << fmt(b.guide.absolute, 5) << "\n";
+  if (b.covered)
+    out << "  under the net:    K = " << radDeg(b.covered->total) << "; positive " << fmt(b.covered->positive, 5)
+        << ", negative " << fmt(b.covered->negative, 5) << ", absolute " << fmt(b.covered->absolute, 5) << "\n";
+  if (b.net)
+    out << "  the net's own K:  " << radDeg(b.net->total) << " (vertex angle defects, " << b.net->interiorVertices
+        << " interior vertices); the cells' angle deficit " << fmt(b.net->cellDeficit, 5) << " (curvature held in skew cells)\n";
+  out << "  budgets:          2π (Hazzidakis) " << fmt(100 * b.fractionOfHazzidakis, 3) << "% used; 4γmax = "
+      << radDeg(b.shearBudget) << ", " << fmt(100 * b.fractionOfShearBudget, 3) << "% used\n";
+  if (h) {
+    out << "Hazzidakis check, cells [" << h->rect.i0 << ", " << h->rect.i1 << ") × [" << h->rect.j0 << ", " << h->rect.j1
+        << ")\n  corner angles:    " << fmt(h->cornerAngles[0] * 180 / kPi, 5) << "°, " << fmt(h->cornerAngles[1] * 180 / kPi, 5)
+        << "°, " << fmt(h->cornerAngles[2] * 180 / kPi, 5) << "°, " << fmt(h->cornerAngles[3] * 180 / kPi, 5) << "°\n"
+        << "  2π − Σα:          " << radDeg(h->hazzidakis) << "\n"
+        << "  net Σ K_v:        " << radDeg(h->netCurvature) << " = 2π − Σα + skew term " << fmt(h->skewTerm, 4)
+        << " (identity residual " << fmt(h->identityResidual, 2) << ")\n";
+    if (h->guideCurvatureDual)
+      out << "  guide under it:   " << radDeg(*h->guideCurvatureDual) << " (dual rectangle; all its cells: "
+          << fmt(*h->guideCurvatureCells, 5) << "), residual against 2π − Σα " << fmt(h->guideResidual, 3) << "\n";
+    out << "  verdict:          " << h->verdict << "\n";
+  } else if (!hazzidakisNote.empty()) {
+    out << "Hazzidakis check: " << hazzidakisNote << "\n";
+  }
+  if (args.has("--scan"))
+    out << "largest rectangle within the shear budget: "
+        << (scanned ? "[" + std::to_string(scanned->i0) + ", " + std::to_string(scanned->i1) + ") × [" +
+                          std::to_string(scanned->j0) + ", " + std::to_string(scanned->j1) + ")"
+                    : std::string("none (the cell is missing or already over budget)"))
+        << "\n";
+  return 0;
+}
+
 // ---------------------------------------------------------------- compare
 int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
@@ -749,6 +886,7 @@ void printHelp(std::ostream& out) {
          "  optimize global optimization of a net (ADMM, Anderson-accelerated, or a plugin backend)\n"
          "  backends list the solver backends and plugins\n"
          "  compare  run several solver backends on one problem; report table, data and plots\n"
+         "  analyze  realizability: curvature budget, Hazzidakis check, largest realizable rectangle\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
@@ -778,6 +916,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "optimize") return cmdOptimize(rest, out, err);
   if (cmd == "backends") return cmdBackends(rest, out, err);
   if (cmd == "compare") return cmdCompare(rest, out, err);
+  if (cmd == "analyze") return cmdAnalyze(rest, out);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

@@ -34,7 +34,7 @@ class TestCli : public QObject {
 
  private slots:
   void helpForEveryCommand() {
-    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare"}) {
+    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze"}) {
       const Run r = cli({c, "--help"});
       QCOMPARE(r.code, 0);
       QVERIFY(r.out.contains("usage: wiremesh-cli"));
@@ -195,6 +195,26 @@ class TestCli : public QObject {
     QVERIFY2(r.err.contains("no solver backend 'simplex' (available: admm, ceres)"), qPrintable(r.err));
   }
 #endif
+
+  void analyzeReportsTheBudgetAndTheHazzidakisCheck() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("an.wmd")}).code, 0);
+    Run r = cli({"analyze", path("an.wmd"), "--rect", "0 0 5 5", "--scan", "0 0"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains("curvature budget") && r.out.contains("Hazzidakis check") && r.out.contains("verdict:"));
+    r = cli({"analyze", path("an.wmd"), "--rect", "0 0 5 5", "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const QJsonObject h = o["hazzidakis"].toObject();
+    // The exact discrete identity, and the budget's 4γmax for γmax = 45°.
+    QVERIFY(std::abs(h["identityResidual"].toDouble()) < 1e-9);
+    QVERIFY(std::abs(h["netCurvature"].toDouble() - h["hazzidakis"].toDouble() - h["skewTerm"].toDouble()) < 1e-9);
+    QVERIFY(std::abs(o["curvatureBudget"].toObject()["shearBudget"].toDouble() - kPi) < 1e-12);
+    QVERIFY(h["realizableWithinShearLimit"].toBool());
+    // A rectangle reaching past the net is refused by name, with the usage exit code.
+    r = cli({"analyze", path("an.wmd"), "--rect", "0 0 500 5"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("missing or cut"), qPrintable(r.err));
+  }
 
   void runReplaysARecipe() {
     const Run r = cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", "-o", path("vase.wmd")});

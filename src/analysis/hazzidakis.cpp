@@ -1,0 +1,220 @@
+#include "analysis/hazzidakis.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "model/error.h"
+#include "model/guide_bvh.h"
+
+namespace wm {
+namespace {
+
+// Interior angle at corner k of cell c: between the edges to its neighbours
+// k − 1 and k + 1 in the corner order.
+double cornerAngle(const ChebyshevNet& net, const NetCell& cell, int k) {
+  const Vec3 p = net.position(cell.v[k]);
+  return angleBetween(net.position(cell.v[(k + 1) % 4]) - p, net.position(cell.v[(k + 3) % 4]) - p);
+}
+
+// The live cells of a rectangle by parameter coordinates; throws when one is
+// missing or cut.
+std::map<std::pair<int, int>, int> rectangleCells(const ChebyshevNet& net, const ParamRect& r) {
+  if (r.width() < 1 || r.height() < 1)
+    throw WireMeshError(ErrorKind::Usage, "hazzidakis: the rectangle [" + std::to_string(r.i0) + ", " + std::to_string(r.i1) +
+                                              ") × [" + std::to_string(r.j0) + ", " + std::to_string(r.j1) + ") has no cells");
+  std::map<std::pair<int, int>, int> cells;
+  for (int c = 0; c < net.cellCount(); ++c) {
+    const NetCell& cell = net.cell(c);
+    if (cell.i >= r.i0 && cell.i < r.i1 && cell.j >= r.j0 && cell.j < r.j1 && cell.live) cells[{cell.i, cell.j}] = c;
+  }
+  for (int i = r.i0; i < r.i1; ++i)
+    for (int j = r.j0; j < r.j1; ++j)
+      if (!cells.count({i, j}))
+        throw WireMeshError(ErrorKind::Usage, "hazzidakis: cell (" + std::to_string(i) + ", " + std::to_string(j) +
+                                                  ") of the rectangle is missing or cut; choose a rectangle of live cells");
+  return cells;
+}
+
+// Σ interior K_v and the identity's pieces, from the cells of a rectangle.
+struct IdentityParts {
+  double netCurvature = 0, hazzidakis = 0, skew = 0, maxGap = 0;
+  std::array<double, 4> corners{};
+};
+
+IdentityParts identityParts(const ChebyshevNet& net, const ParamRect& r, const std::map<std::pair<int, int>, int>& cells) {
+  IdentityParts out;
+  auto at = [&](int i, int j) -> const NetCell& { return net.cell(cells.at({i, j})); };
+  auto deficit = [&](const NetCell& c) {
+    double s = 0;
+    for (int k = 0; k < 4; ++k) s += cornerAngle(net, c, k);
+    return 2 * kPi - s;
+  };
+  for (const auto& [ij, c] : cells) {
+    const NetCell& cell = net.cell(c);
+    const double t0 = cornerAngle(net, cell, 0), t1 = cornerAngle(net, cell, 1), t2 = cornerAngle(net, cell, 2),
+                 t3 = cornerAngle(net, cell, 3);
+    out.maxGap = std::max({out.maxGap, std::abs(t0 - t2), std::abs(t1 - t3)});
+  }
+  // Interior vertices (i, j), i0 < i < i1, j0 < j < j1: the cells around.
+  for (int i = r.i0 + 1; i < r.i1; ++i)
+    for (int j = r.j0 + 1; j < r.j1; ++j) {
+      const NetCell &sw = at(i - 1, j - 1), &se = at(i, j - 1), &ne = at(i, j), &nw = at(i - 1, j);
+      out.netCurvature += 2 * kPi - cornerAngle(net, sw, 2) - cornerAngle(net, se, 3) - cornerAngle(net, ne, 0) -
+                          cornerAngle(net, nw, 1);
+      out.skew += 0.5 * (deficit(se) + deficit(nw));
+    }
+  const NetCell &cSW = at(r.i0, r.j0), &cSE = at(r.i1 - 1, r.j0), &cNE = at(r.i1 - 1, r.j1 - 1), &cNW = at(r.i0, r.j1 - 1);
+  out.skew -= 0.5 * (deficit(cSE) + deficit(cNW));
+  out.corners = {cornerAngle(net, cSW, 0), cornerAngle(net, cSE, 1), cornerAngle(net, cNE, 2), cornerAngle(net, cNW, 3)};
+  out.hazzidakis = 2 * kPi - (out.corners[0] + out.corners[1] + out.corners[2] + out.corners[3]);
+  return out;
+}
+
+std::string degrees(double rad) {
+  std::ostringstream o;
+  o.precision(4);
+  o << rad * 180 / kPi << "°";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide) {
+  const double ell = net.edgeLength();
+  // Live cells hashed by centroid on a grid of 2ℓ.
+  const double h = 2 * ell;
+  auto key = [&](const Vec3& p) {
+    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / h)), static_cast<long long>(std::floor(p.y() / h)),
+                                    static_cast<long long>(std::floor(p.z() / h))};
+  };
+  struct KeyHash {
+    size_t operator()(const std::array<long long, 3>& k) const {
+      return static_cast<size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+    }
+  };
+  std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;
+  for (int c = 0; c < net.cellCount(); ++c) {
+    if (!net.cell(c).live) continue;
+    Vec3 centre = Vec3::Zero();
+    for (int v : net.cell(c).v) centre += 0.25 * net.position(v);
+    grid[key(centre)].push_back(c);
+  }
+  std::vector<int> nearest(guide.vertexCount(), -1);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int g = 0; g < guide.vertexCount(); ++g) {
+    const Vec3 q = guide.position(g);
+    const auto k = key(q);
+    double best = ell;
+    int bestCell = -1;
+    Vec3 bestOffset = Vec3::Zero(), bestNormal = Vec3::Zero();
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto it = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+          if (it == grid.end()) continue;
+          for (int c : it->second) {
+            const auto& v = net.cell(c).v;
+            for (const auto& tri : {std::array<int, 3>{v[0], v[1], v[2]}, std::array<int, 3>{v[0], v[2], v[3]}}) {
+              Vec3 bary;
+              const Vec3 a = net.position(tri[0]), b = net.position(tri[1]), cc = net.position(tri[2]);
+              const Vec3 offset = q - closestPointOnTriangle(q, a, b, cc, &bary);
+              if (offset.norm() < best) {
+                best = offset.norm(), bestCell = c, bestOffset = offset;
+                bestNormal = (b - a).cross(cc - a).normalized();
+              }
+            }
+          }
+        }
+    // A vertex beyond the net's edge is nearest to a boundary edge, with an
+    // offset along the surface; one under the net is offset along the normal.
+    if (bestCell >= 0 && (bestOffset - bestOffset.dot(bestNormal) * bestNormal).norm() > 0.1 * ell) bestCell = -1;
+    nearest[g] = bestCell;
+  }
+  return nearest;
+}
+
+HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, double shearLimit, const GuideSurface* guide,
+                                const VertexCurvature* guideCurvature) {
+  const auto cells = rectangleCells(net, rect);
+  const IdentityParts parts = identityParts(net, rect, cells);
+  HazzidakisCheck h;
+  h.rect = rect;
+  h.cornerAngles = parts.corners;
+  h.hazzidakis = parts.hazzidakis;
+  h.netCurvature = parts.netCurvature;
+  h.skewTerm = parts.skew;
+  h.identityResidual = parts.netCurvature - (parts.hazzidakis + parts.skew);
+  h.maxOppositeAngleGap = parts.maxGap;
+  h.shearLimit = shearLimit;
+  if (guide) {
+    const VertexCurvature k = guideCurvature ? *guideCurvature : vertexCurvature(*guide);
+    const std::vector<int> nearest = nearestCells(net, *guide);
+    // The dual rectangle runs between the corner cells' centres: along each
+    // direction the first and last cells count half (a one-cell-wide side, nothing).
+    auto weight = [](int k, int k0, int k1) { return k1 - k0 == 1 ? 0.0 : (k == k0 || k == k1 - 1 ? 0.5 : 1.0); };
+    double dual = 0, cellsSum = 0;
+    for (int g = 0; g < guide->vertexCount(); ++g) {
+      if (nearest[g] < 0 || k.onBoundary[g]) continue;
+      const NetCell& c = net.cell(nearest[g]);
+      if (c.i < rect.i0 || c.i >= rect.i1 || c.j < rect.j0 || c.j >= rect.j1) continue;
+      ++h.guideVertices;
+      cellsSum += k.angleDefect[g];
+      dual += weight(c.i, rect.i0, rect.i1) * weight(c.j, rect.j0, rect.j1) * k.angleDefect[g];
+    }
+    h.guideCurvatureDual = dual;
+    h.guideCurvatureCells = cellsSum;
+    h.guideResidual = dual - h.hazzidakis;
+  }
+  h.curvatureUsed = h.guideCurvatureDual ? *h.guideCurvatureDual : h.hazzidakis;
+  const double K = std::abs(h.curvatureUsed);
+  h.realizable = K < 2 * kPi;
+  h.realizableWithinShearLimit = K <= 4 * shearLimit;
+  std::ostringstream v;
+  v << "|∫K| = " << degrees(K) << " (" << (h.guideCurvatureDual ? "the guide's" : "2π − Σα, the net's") << "): ";
+  if (!h.realizable)
+    v << "no net whose boundary runs along these parameter lines can cover it (Hazzidakis: |∫K| < 360° is needed)";
+  else if (!h.realizableWithinShearLimit)
+    v << "a net with these parameter-line boundaries can exist, but not within the shear limit (it needs corner angles "
+         "beyond γmax: |∫K| ≤ 4γmax = "
+      << degrees(4 * shearLimit) << ")";
+  else
+    v << "a net with these parameter-line boundaries can exist within the shear limit (|∫K| ≤ 4γmax = " << degrees(4 * shearLimit)
+      << ", " << static_cast<int>(std::round(100 * K / (4 * shearLimit))) << "% of that budget)";
+  h.verdict = v.str();
+  return h;
+}
+
+std::optional<ParamRect> largestRealizableRectangle(const ChebyshevNet& net, int i, int j, double shearLimit) {
+  auto fits = [&](const ParamRect& r) {
+    try {
+      const auto cells = rectangleCells(net, r);
+      return std::abs(identityParts(net, r, cells).netCurvature) <= 4 * shearLimit;
+    } catch (const WireMeshError&) {
+      return false;
+    }
+  };
+  ParamRect r{i, j, i + 1, j + 1};
+  if (!fits(r)) return std::nullopt;
+  // Grow one side at a time while the rectangle stays live and within budget:
+  // of the sides that can grow, the one giving the larger area, ties going to
+  // the squarer rectangle (so the scan does not run off along one wire).
+  for (;;) {
+    const ParamRect options[4] = {{r.i0 - 1, r.j0, r.i1, r.j1}, {r.i0, r.j0 - 1, r.i1, r.j1}, {r.i0, r.j0, r.i1 + 1, r.j1},
+                                  {r.i0, r.j0, r.i1, r.j1 + 1}};
+    const ParamRect* best = nullptr;
+    auto better = [](const ParamRect& a, const ParamRect& b) {
+      const int areaA = a.width() * a.height(), areaB = b.width() * b.height();
+      if (areaA != areaB) return areaA > areaB;
+      return std::abs(a.width() - a.height()) < std::abs(b.width() - b.height());
+    };
+    for (const ParamRect& o : options)
+      if ((!best || better(o, *best)) && fits(o)) best = &o;
+    if (!best) break;
+    r = *best;
+  }
+  return r;
+}
+
+}  // namespace wm

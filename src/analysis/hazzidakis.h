@@ -1,0 +1,77 @@
+#pragma once
+// The Hazzidakis check (§3.1, Eq. 2): for an axis-aligned rectangle D of the
+// net's parameter domain, ∫_D K dA = 2π − Σ αᵢ, with αᵢ the interior angles
+// at the four corners of D's image. It bounds what a net whose boundary runs
+// along parameter lines can cover: |∫K| < 2π at all, and — since every αᵢ lies
+// in [π/2 − γmax, π/2 + γmax] — |∫K| ≤ 4γmax within the shear limit.
+//
+// The discrete identity (derivation in docs/analysis.md). In a discrete
+// Chebyshev net every cell c is a rhombus, possibly skew, whose opposite
+// corners have equal angles: A_c at corners 0 and 2, B_c at 1 and 3, and
+// D_c = 2π − 2A_c − 2B_c ≥ 0 is its angle deficit (zero when planar). With
+// K_v = 2π − Σθ the net's angle defect at a vertex, for an m × n rectangle
+//
+//   Σ_{v interior} K_v = (2π − Σ αᵢ) + ½ [ Σ_{v interior} (D_SE(v) + D_NW(v)) − D_SE-corner − D_NW-corner ],
+//
+// where SE(v), NW(v) are the cells south-east and north-west of v and the
+// last two are the cells at the rectangle's SE and NW corners. For planar
+// rhombi (translation surfaces) the bracket vanishes and Eq. 2 holds exactly.
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "analysis/curvature.h"
+#include "model/chebyshev_net.h"
+
+namespace wm {
+
+// Cells (i, j) with i0 ≤ i < i1 and j0 ≤ j < j1 (cell coordinates are those
+// of the cell's corner v[0]).
+struct ParamRect {
+  int i0 = 0, j0 = 0, i1 = 0, j1 = 0;
+  int width() const { return i1 - i0; }
+  int height() const { return j1 - j0; }
+};
+
+struct HazzidakisCheck {
+  ParamRect rect;
+  // Interior angles of the image at the corners (i0, j0), (i1, j0), (i1, j1), (i0, j1).
+  std::array<double, 4> cornerAngles{};
+  double hazzidakis = 0;        // 2π − Σ αᵢ
+  double netCurvature = 0;      // Σ K_v over the rectangle's interior vertices (the net's own)
+  double skewTerm = 0;          // the bracket above, ½[…] (0 for planar cells)
+  double identityResidual = 0;  // netCurvature − (hazzidakis + skewTerm): rounding for a Chebyshev net
+  double maxOppositeAngleGap = 0;  // max |θ₀ − θ₂|, |θ₁ − θ₃| over the cells (0 for rhombi)
+  // The guide's angle defects under the rectangle. Eq. 2's discrete corner
+  // angles belong to the corner *cells*, and Σ K_v runs over interior
+  // vertices, so the region the identity measures is the dual rectangle
+  // between the centres of the corner cells: boundary cells count half,
+  // corner cells a quarter (guideCurvatureDual). guideCurvatureCells counts
+  // every cell of the rectangle fully.
+  std::optional<double> guideCurvatureDual, guideCurvatureCells;
+  int guideVertices = 0;        // guide vertices under the rectangle's cells
+  double guideResidual = 0;     // guideCurvatureDual − hazzidakis (discretization)
+  double shearLimit = 0;        // γmax
+  double curvatureUsed = 0;     // the ∫K the verdict judges (the guide's dual-region value when measured, else 2π − Σα)
+  bool realizable = false;      // |∫K| < 2π
+  bool realizableWithinShearLimit = false;  // |∫K| ≤ 4 γmax
+  std::string verdict;          // the two answers in words
+};
+
+// Throws WireMeshError(Usage) when the rectangle is empty or not every cell
+// of it is present and live ("cell (i, j) is missing / cut").
+HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, double shearLimit,
+                                const GuideSurface* guide = nullptr, const VertexCurvature* guideCurvature = nullptr);
+
+// For every guide vertex, the live net cell nearest to it (distance to the
+// cell's two triangles, within ℓ), or −1.
+std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide);
+
+// The largest rectangle (by cell count) containing cell (i, j) whose cells
+// are all live and whose |∫K| (the net's own, by the identity) stays within
+// 4 γmax — an automatic scan by growing sides greedily. Empty when the cell
+// itself is missing.
+std::optional<ParamRect> largestRealizableRectangle(const ChebyshevNet& net, int i, int j, double shearLimit);
+
+}  // namespace wm
