@@ -17,6 +17,7 @@
 
 #include "analysis/curvature.h"
 #include "analysis/curvature_budget.h"
+#include "analysis/distributions.h"
 #include "analysis/hazzidakis.h"
 #include "analysis/self_intersections.h"
 #include "analysis/solver_comparison.h"
@@ -755,6 +756,31 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   } else if (!hazzidakisNote.empty()) {
     result["hazzidakisNote"] = QString::fromStdString(hazzidakisNote);
   }
+  std::optional<NetDistributions> dist;
+  std::optional<Table1Row> row;
+  if (net) {
+    const auto ctx = guideContext(s);
+    dist = netDistributions(*net, gammaMax, &ctx->queries->bvh());
+    row = table1Row(*net, gammaMax);
+    auto histogramJson = [](const Histogram& h) {
+      QJsonArray counts, pct;
+      for (int c : h.counts) counts.append(c);
+      for (double p : h.percentiles) pct.append(p);
+      return QJsonObject{{"lo", h.lo}, {"hi", h.hi}, {"counts", counts}, {"total", h.total}, {"mean", h.mean},
+                         {"min", h.min}, {"max", h.max}, {"percentiles50_90_95_99", pct}};
+    };
+    result["distributions"] = QJsonObject{{"shearDeg", histogramJson(dist->shear)},
+                                          {"deviation", histogramJson(dist->deviationHistogram)},
+                                          {"maxEdgeError", dist->maxEdgeError},
+                                          {"meanEdgeError", dist->meanEdgeError},
+                                          {"cornersOverLimit", dist->cornersOverLimit},
+                                          {"corners", dist->corners},
+                                          {"maxShearViolationDeg", dist->maxShearViolationDeg}};
+    result["table1"] = QJsonObject{{"vertices", row->vertices},   {"K", row->curvature},
+                                   {"shearLimitDeg", row->shearLimitDeg}, {"edgeLength", row->edgeLength},
+                                   {"cells", row->cells},          {"sheetWidth", row->sheetWidth},
+                                   {"sheetHeight", row->sheetHeight}};
+  }
   std::optional<ParamRect> scanned;
   if (args.has("--scan")) {
     const auto v = numbers(args, "--scan", 2, "analyze");
@@ -789,6 +815,22 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     out << "  verdict:          " << h->verdict << "\n";
   } else if (!hazzidakisNote.empty()) {
     out << "Hazzidakis check: " << hazzidakisNote << "\n";
+  }
+  if (dist) {
+    auto line = [&](const char* what, const Histogram& hh, const char* unit) {
+      out << "  " << what << "mean " << fmt(hh.mean, 4) << unit << ", median " << fmt(hh.percentiles[0], 4) << unit << ", 95% "
+          << fmt(hh.percentiles[2], 4) << unit << ", 99% " << fmt(hh.percentiles[3], 4) << unit << ", max " << fmt(hh.max, 4)
+          << unit << " (" << hh.total << " vertices)\n";
+    };
+    out << "distributions\n";
+    line("shear |γ|:        ", dist->shear, "°");
+    line("deviation:        ", dist->deviationHistogram, "");
+    out << "  constraints:      max edge error " << fmt(100 * dist->maxEdgeError, 3) << "% (mean " << fmt(100 * dist->meanEdgeError, 3)
+        << "%), " << dist->cornersOverLimit << " of " << dist->corners << " corners beyond γmax (by up to "
+        << fmt(dist->maxShearViolationDeg, 3) << "°)\n";
+    out << "Table 1:            N = " << row->vertices << ", K = " << fmt(row->curvature, 4) << ", γmax = " << fmt(row->shearLimitDeg, 3)
+        << "°, ℓ = " << fmt(row->edgeLength, 4) << ", " << row->cells << " cells, sheet " << fmt(row->sheetWidth, 5) << " × "
+        << fmt(row->sheetHeight, 5) << "\n";
   }
   if (args.has("--scan"))
     out << "largest rectangle within the shear budget: "

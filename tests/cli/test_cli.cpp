@@ -210,6 +210,12 @@ class TestCli : public QObject {
     QVERIFY(std::abs(h["netCurvature"].toDouble() - h["hazzidakis"].toDouble() - h["skewTerm"].toDouble()) < 1e-9);
     QVERIFY(std::abs(o["curvatureBudget"].toObject()["shearBudget"].toDouble() - kPi) < 1e-12);
     QVERIFY(h["realizableWithinShearLimit"].toBool());
+    // Histograms count every live vertex; Table 1 states the same vertex count.
+    const QJsonObject shear = o["distributions"].toObject()["shearDeg"].toObject();
+    int sum = 0;
+    for (const auto& c : shear["counts"].toArray()) sum += c.toInt();
+    QCOMPARE(sum, shear["total"].toInt());
+    QCOMPARE(sum, o["table1"].toObject()["vertices"].toInt());
     // A rectangle reaching past the net is refused by name, with the usage exit code.
     r = cli({"analyze", path("an.wmd"), "--rect", "0 0 500 5"});
     QCOMPARE(r.code, 2);
