@@ -3,6 +3,7 @@ add_subdirectory(plots)
 find_package(Qt6 REQUIRED COMPONENTS Concurrent Charts)
 wm_add_library(wm_ui
   SOURCES
+    analysis_panel.cpp
     compare_panel.cpp
     design_scene.cpp
     layer_model.cpp

@@ -130,8 +130,27 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
   shearBar_->SetHeight(0.5);
   shearBar_->DrawAboveRangeSwatchOn();
   shearBar_->SetAboveRangeAnnotation("over limit");
+  // Guide colouring (curvature): blue negative, white zero, red positive.
+  guideLut_ = vtkSmartPointer<vtkLookupTable>::New();
+  guideLut_->SetNumberOfTableValues(65);
+  for (int k = 0; k < 65; ++k) {
+    const double t = (k - 32) / 32.0;  // −1 … 1
+    guideLut_->SetTableValue(k, t < 0 ? 1 + t : 1.0, 1 - std::abs(t), t > 0 ? 1 - t : 1.0, 1.0);
+  }
+  guideLut_->Build();
+  guideBar_ = vtkSmartPointer<vtkScalarBarActor>::New();
+  guideBar_->SetLookupTable(guideLut_);
+  guideBar_->SetNumberOfLabels(5);
+  guideBar_->SetMaximumWidthInPixels(90);
+  guideBar_->SetMaximumHeightInPixels(300);
+  guideBar_->SetPosition(0.02, 0.08);
+  guideBar_->SetWidth(0.1);
+  guideBar_->SetHeight(0.5);
+  guideBar_->SetVisibility(false);
+  view_->renderer()->AddViewProp(guideBar_);
   for (vtkTextProperty* tp : {shearBar_->GetTitleTextProperty(), shearBar_->GetLabelTextProperty(),
-                              shearBar_->GetAnnotationTextProperty()}) {
+                              shearBar_->GetAnnotationTextProperty(), guideBar_->GetTitleTextProperty(),
+                              guideBar_->GetLabelTextProperty()}) {
     tp->SetColor(0.1, 0.1, 0.15);
     tp->ShadowOff();
     tp->BoldOff();
@@ -170,13 +189,40 @@ void DesignScene::rebuildAll() {
   rebuildCurves();
 }
 
+void DesignScene::setGuideColouring(std::vector<double> values, const std::string& title) {
+  guideValues_ = std::move(values);
+  guideBar_->SetTitle(title.c_str());
+  rebuildGuide();
+}
+
 void DesignScene::rebuildGuide() {
   if (guideActor_) view_->renderer()->RemoveActor(guideActor_);
   guideActor_ = nullptr;
   if (const GuideSurface* g = doc_->guide()) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    mapper->SetInputData(guideToPolyData(*g));
-    mapper->ScalarVisibilityOff();
+    vtkSmartPointer<vtkPolyData> poly = guideToPolyData(*g);
+    const bool coloured = static_cast<int>(guideValues_.size()) == g->vertexCount();
+    if (coloured) {
+      auto values = vtkSmartPointer<vtkDoubleArray>::New();
+      values->SetName("value");
+      values->SetNumberOfValues(g->vertexCount());
+      for (int v = 0; v < g->vertexCount(); ++v) values->SetValue(v, guideValues_[v]);
+      poly->GetPointData()->SetScalars(values);
+      // Symmetric about 0 so the sign reads as colour; the 98th percentile of
+      // |value| so a few spikes do not wash the map out.
+      std::vector<double> mags;
+      for (double x : guideValues_) mags.push_back(std::abs(x));
+      std::sort(mags.begin(), mags.end());
+      const double top = std::max(1e-300, mags[static_cast<size_t>(0.98 * static_cast<double>(mags.size() - 1))]);
+      guideLut_->SetTableRange(-top, top);
+      mapper->SetLookupTable(guideLut_);
+      mapper->SetScalarRange(-top, top);
+      mapper->ScalarVisibilityOn();
+    } else {
+      mapper->ScalarVisibilityOff();
+    }
+    guideBar_->SetVisibility(coloured);
+    mapper->SetInputData(poly);
     // Interpolating nets lie exactly on the guide: push the surface back in
     // depth so the wires on it are not half hidden (z-fighting).
     mapper->SetResolveCoincidentTopologyToPolygonOffset();

@@ -57,6 +57,12 @@ class DesignScene : public QObject {
   void showNetPreview(int index, const std::vector<Vec3>& positions);
   int stopMarkerCount() const { return markerCount_; }
 
+  // Colour the guide by one value per vertex (e.g. Gaussian curvature), on a
+  // diverging map symmetric about zero with a scalar bar titled `title`;
+  // empty values: the plain surface again.
+  void setGuideColouring(std::vector<double> values, const std::string& title);
+  bool guideColoured() const { return !guideValues_.empty(); }
+
  public slots:
   void rebuildAll();
   void rebuildGuide();
@@ -78,6 +84,9 @@ class DesignScene : public QObject {
   vtkSmartPointer<vtkLookupTable> shearLut_;
   vtkSmartPointer<vtkScalarBarActor> shearBar_;
   vtkSmartPointer<vtkActor> markerActor_;
+  std::vector<double> guideValues_;
+  vtkSmartPointer<vtkLookupTable> guideLut_;
+  vtkSmartPointer<vtkScalarBarActor> guideBar_;
   int markerCount_ = 0;
 };
 

@@ -23,6 +23,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "model/example_guides.h"
+#include "ui/analysis_panel.h"
 #include "ui/compare_panel.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
@@ -296,6 +297,13 @@ void MainWindow::createDocks() {
   connect(comparePanel_, &ComparePanel::failed, this, &MainWindow::reportError);
   auto* compareDock = dock("dockCompare", tr("Compare backends"), comparePanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(solverDock, compareDock);
+  solverDock->raise();
+
+  analysisPanel_ = new AnalysisPanel(&doc_, scene_, this);
+  analysisPanel_->setObjectName("analysisPanel");
+  connect(analysisPanel_, &AnalysisPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
+  auto* analysisDock = dock("dockAnalysis", tr("Realizability"), analysisPanel_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(compareDock, analysisDock);
   solverDock->raise();
 
   settingsPanel_ = new SettingsPanel(&doc_, this);

@@ -25,6 +25,7 @@ class SettingsPanel;
 class PhaseOnePanel;
 class SolverPanel;
 class ComparePanel;
+class AnalysisPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -39,6 +40,7 @@ class MainWindow : public QMainWindow {
   PhaseOnePanel* phaseOnePanel() const { return phaseOne_; }
   SolverPanel* solverPanel() const { return solverPanel_; }
   ComparePanel* comparePanel() const { return comparePanel_; }
+  AnalysisPanel* analysisPanel() const { return analysisPanel_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
   enum class FileDialog { Open, Save, ImportGuide, ExportGuide };
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   PhaseOnePanel* phaseOne_ = nullptr;
   SolverPanel* solverPanel_ = nullptr;
   ComparePanel* comparePanel_ = nullptr;
+  AnalysisPanel* analysisPanel_ = nullptr;
   QComboBox* exampleBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

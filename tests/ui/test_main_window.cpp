@@ -18,7 +18,10 @@
 #include "model/guide_bvh.h"
 #include "ui/design_scene.h"
 #include "ui/phase_one_panel.h"
+#include "ui/analysis_panel.h"
 #include "ui/compare_panel.h"
+#include <QLabel>
+#include <QProgressBar>
 #include "ui/solver_panel.h"
 #include <QTableWidget>
 #include "solvers/net_metrics.h"
@@ -314,6 +317,41 @@ class TestMainWindow : public QObject {
     moved.setPosition(0, moved.position(0) + Vec3(1, 0, 0));
     doc->push(new ReplaceNetCommand(doc, net, moved, "move a vertex"));
     QVERIFY(!cmp->keep("admm"));
+    doc->undoStack()->undo();
+  }
+
+  // The realizability dock recomputes in the background after edits: budget,
+  // Hazzidakis check of the whole net, histograms of every vertex, and the
+  // curvature colour map on the guide.
+  void realizabilityDockFollowsTheDesign() {
+    Document* doc = w_->document();
+    QVERIFY2(!doc->nets().empty(), "runs after the optimizer test, which makes a net");
+    AnalysisPanel* a = w_->analysisPanel();
+    a->wholeNet();
+    QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy() && a->result(), 20000);
+    const AnalysisResult* r = a->result();
+    QVERIFY(r->distributions.has_value());
+    const int live = r->table1->vertices;
+    QCOMPARE(a->histogramCount(0), live);
+    QCOMPARE(a->histogramCount(1), live);
+    if (r->hazzidakis) QVERIFY(std::abs(r->hazzidakis->identityResidual) < 1e-9);
+    auto* verdict = a->findChild<QLabel*>("hazzidakisVerdict");
+    QVERIFY(verdict && !verdict->text().isEmpty());
+    auto* bar = a->findChild<QProgressBar*>("budgetBar");
+    QVERIFY(bar && bar->value() >= 0 && bar->value() <= 100);
+    a->setCurvatureColouring(true);
+    QTRY_VERIFY(w_->scene()->guideColoured());
+    a->setCurvatureColouring(false);
+    QVERIFY(!w_->scene()->guideColoured());
+    // An edit reaches the dock without a button press.
+    const double deviationBefore = r->distributions->deviationHistogram.max;
+    const ChebyshevNet before = doc->nets()[0].net;
+    ChebyshevNet moved = before;
+    for (int v = 0; v < moved.vertexCount(); ++v) moved.setPosition(v, moved.position(v) * 1.01);
+    doc->push(new ReplaceNetCommand(doc, 0, moved, "scale"));
+    QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy() && a->result() && a->result()->table1 &&
+                                 std::abs(a->result()->distributions->deviationHistogram.max - deviationBefore) > 0,
+                             20000);
     doc->undoStack()->undo();
   }
 

@@ -1,0 +1,317 @@
+#include "ui/analysis_panel.h"
+
+#include <QCheckBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtCharts/QBarCategoryAxis>
+#include <QtCharts/QBarSeries>
+#include <QtCharts/QBarSet>
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtCharts/QValueAxis>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <climits>
+#include <cmath>
+
+#include "model/design_tools.h"
+#include "model/error.h"
+#include "model/guide_bvh.h"
+#include "model/guide_queries.h"
+#include "ui/design_scene.h"
+#include "ui/net_choice.h"
+
+namespace wm::ui {
+
+AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std::optional<ParamRect>& rect) {
+  AnalysisResult r;
+  if (!state.guide) {
+    r.hazzidakisError = "no guide surface";
+    return r;
+  }
+  const GuideSurface& g = *state.guide;
+  const double gammaMax = state.settings.shearLimit;
+  const ChebyshevNet* net =
+      netIndex >= 0 && netIndex < static_cast<int>(state.nets.size()) ? &state.nets[netIndex].net : nullptr;
+  r.budget = curvatureBudget(g, net, gammaMax);
+  const VertexCurvature k = vertexCurvature(g);
+  std::vector<double> area(g.vertexCount(), 0);
+  for (int f = 0; f < g.faceCount(); ++f) {
+    const auto v = g.faceVertices(f);
+    const double a = 0.5 * (g.position(v[1]) - g.position(v[0])).cross(g.position(v[2]) - g.position(v[0])).norm();
+    for (int c : v) area[c] += a / 3;
+  }
+  r.curvatureDensity.resize(g.vertexCount());
+  for (int v = 0; v < g.vertexCount(); ++v) r.curvatureDensity[v] = area[v] > 0 ? k.angleDefect[v] / area[v] : 0;
+  if (!net) {
+    r.hazzidakisError = "no net";
+    return r;
+  }
+  const auto ctx = guideContext(state);
+  r.distributions = netDistributions(*net, gammaMax, &ctx->queries->bvh());
+  r.table1 = table1Row(*net, gammaMax);
+  if (rect) {
+    try {
+      r.hazzidakis = checkHazzidakis(*net, *rect, gammaMax, &g, &k);
+    } catch (const WireMeshError& e) {
+      r.hazzidakisError = e.what();
+    }
+  }
+  return r;
+}
+
+namespace {
+
+QChart* histogramChart(const Histogram& h, const QString& title, const QString& unit) {
+  auto* chart = new QChart;
+  chart->setTitle(title);
+  chart->legend()->hide();
+  auto* set = new QBarSet(title);
+  for (int c : h.counts) *set << c;
+  auto* series = new QBarSeries;
+  series->append(set);
+  series->setBarWidth(1.0);
+  chart->addSeries(series);
+  auto* x = new QBarCategoryAxis;
+  QStringList labels;
+  for (size_t b = 0; b < h.counts.size(); ++b)
+    labels << (b % 5 == 0 ? QString::number(h.lo + b * h.binWidth(), 'g', 3) : QString(" ").repeated(static_cast<int>(b) + 1));
+  x->append(labels);
+  x->setTitleText(unit);
+  auto* y = new QValueAxis;
+  y->setTitleText(QObject::tr("vertices"));
+  y->setLabelFormat("%d");
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  series->attachAxis(x);
+  series->attachAxis(y);
+  int top = 1;
+  for (int c : h.counts) top = std::max(top, c);
+  y->setRange(0, top);
+  return chart;
+}
+
+}  // namespace
+
+AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent) : QWidget(parent), doc_(doc), scene_(scene) {
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout();
+  net_ = new NetChoice(doc_, this);
+  form->addRow(tr("Net"), net_);
+  auto* rectRow = new QHBoxLayout();
+  for (QSpinBox** s : {&i0_, &j0_, &i1_, &j1_}) {
+    *s = new QSpinBox(this);
+    (*s)->setRange(-100000, 100000);
+    rectRow->addWidget(*s);
+  }
+  i0_->setToolTip(tr("i0: first cell column"));
+  j0_->setToolTip(tr("j0: first cell row"));
+  i1_->setToolTip(tr("i1: one past the last cell column"));
+  j1_->setToolTip(tr("j1: one past the last cell row"));
+  form->addRow(tr("Rectangle i0 j0 i1 j1"), rectRow);
+  auto* buttons = new QHBoxLayout();
+  auto* whole = new QPushButton(tr("Whole net"), this);
+  auto* scan = new QPushButton(tr("Largest around (i0, j0)"), this);
+  scan->setToolTip(tr("Grow a rectangle around cell (i0, j0) while it stays live and within 4γmax"));
+  buttons->addWidget(whole);
+  buttons->addWidget(scan);
+  form->addRow(QString(), buttons);
+  colourMap_ = new QCheckBox(tr("Colour the guide by Gaussian curvature"), this);
+  colourMap_->setObjectName("curvatureColourMap");
+  form->addRow(QString(), colourMap_);
+  layout->addLayout(form);
+
+  budgetText_ = new QLabel(this);
+  budgetText_->setWordWrap(true);
+  budgetText_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(budgetText_);
+  budgetBar_ = new QProgressBar(this);
+  budgetBar_->setObjectName("budgetBar");
+  budgetBar_->setRange(0, 100);
+  budgetBar_->setFormat(tr("%p% of the shear budget 4γmax"));
+  layout->addWidget(budgetBar_);
+  hazzidakis_ = new QTableWidget(0, 2, this);
+  hazzidakis_->setObjectName("hazzidakisTable");
+  hazzidakis_->setHorizontalHeaderLabels({tr("Hazzidakis check"), tr("value")});
+  hazzidakis_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  hazzidakis_->verticalHeader()->hide();
+  hazzidakis_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  hazzidakis_->setMinimumHeight(150);
+  layout->addWidget(hazzidakis_);
+  verdict_ = new QLabel(this);
+  verdict_->setObjectName("hazzidakisVerdict");
+  verdict_->setWordWrap(true);
+  layout->addWidget(verdict_);
+  table1_ = new QLabel(this);
+  table1_->setWordWrap(true);
+  layout->addWidget(table1_);
+  auto* charts = new QHBoxLayout();
+  shearChart_ = new QChartView(this);
+  deviationChart_ = new QChartView(this);
+  for (QChartView* v : {shearChart_, deviationChart_}) {
+    v->setMinimumHeight(180);
+    v->setRenderHint(QPainter::Antialiasing);
+    charts->addWidget(v);
+  }
+  layout->addLayout(charts, 1);
+
+  debounce_ = new QTimer(this);
+  debounce_->setSingleShot(true);
+  debounce_->setInterval(300);
+  connect(debounce_, &QTimer::timeout, this, &AnalysisPanel::refresh);
+  connect(&watcher_, &QFutureWatcher<AnalysisResult>::finished, this, &AnalysisPanel::finished);
+  for (auto signal : {&Document::guideChanged, &Document::netsChanged, &Document::settingsChanged, &Document::documentReset})
+    connect(doc_, signal, this, &AnalysisPanel::schedule);
+  connect(doc_, &Document::netChanged, this, &AnalysisPanel::schedule);
+  connect(net_, &NetChoice::currentIndexChanged, this, &AnalysisPanel::schedule);
+  for (QSpinBox* s : {i0_, j0_, i1_, j1_}) connect(s, &QSpinBox::valueChanged, this, &AnalysisPanel::schedule);
+  connect(whole, &QPushButton::clicked, this, &AnalysisPanel::wholeNet);
+  connect(scan, &QPushButton::clicked, this, &AnalysisPanel::scanAroundCorner);
+  connect(colourMap_, &QCheckBox::toggled, this, [this](bool on) {
+    if (!on) scene_->setGuideColouring({}, "");
+    else if (result_) scene_->setGuideColouring(result_->curvatureDensity, "K (1/area)");
+  });
+  schedule();
+}
+
+AnalysisPanel::~AnalysisPanel() { watcher_.waitForFinished(); }
+
+bool AnalysisPanel::isBusy() const { return watcher_.isRunning() || debounce_->isActive(); }
+
+void AnalysisPanel::setRectangle(const ParamRect& r) {
+  for (auto [s, v] : {std::pair{i0_, r.i0}, std::pair{j0_, r.j0}, std::pair{i1_, r.i1}, std::pair{j1_, r.j1}}) {
+    const QSignalBlocker block(s);
+    s->setValue(v);
+  }
+  schedule();
+}
+
+ParamRect AnalysisPanel::rectangle() const { return {i0_->value(), j0_->value(), i1_->value(), j1_->value()}; }
+
+void AnalysisPanel::setCurvatureColouring(bool on) { colourMap_->setChecked(on); }
+
+int AnalysisPanel::histogramCount(int which) const {
+  if (!result_ || !result_->distributions) return 0;
+  return which == 0 ? result_->distributions->shear.total : result_->distributions->deviationHistogram.total;
+}
+
+void AnalysisPanel::schedule() { debounce_->start(); }
+
+void AnalysisPanel::refresh() {
+  debounce_->stop();
+  if (watcher_.isRunning()) {
+    again_ = true;  // one more pass with the newest design when this one ends
+    return;
+  }
+  const ParamRect r = rectangle();
+  const std::optional<ParamRect> rect = r.width() > 0 && r.height() > 0 ? std::optional<ParamRect>(r) : std::nullopt;
+  auto state = std::make_shared<DocumentState>(doc_->state());
+  const int net = net_->currentIndex();
+  watcher_.setFuture(QtConcurrent::run([state, net, rect] { return analyzeDesign(*state, net, rect); }));
+}
+
+void AnalysisPanel::wholeNet() {
+  const int k = net_->currentIndex();
+  if (k < 0 || k >= static_cast<int>(doc_->nets().size())) return;
+  ParamRect r{INT_MAX, INT_MAX, INT_MIN, INT_MIN};
+  for (const NetCell& c : doc_->nets()[k].net.cells())
+    if (c.live) r.i0 = std::min(r.i0, c.i), r.j0 = std::min(r.j0, c.j), r.i1 = std::max(r.i1, c.i + 1), r.j1 = std::max(r.j1, c.j + 1);
+  if (r.i0 <= r.i1) setRectangle(r);
+}
+
+void AnalysisPanel::scanAroundCorner() {
+  const int k = net_->currentIndex();
+  if (k < 0 || k >= static_cast<int>(doc_->nets().size())) return;
+  const auto r = largestRealizableRectangle(doc_->nets()[k].net, i0_->value(), j0_->value(), doc_->settings().shearLimit);
+  if (!r) {
+    emit message(tr("Cell (%1, %2) is missing, cut, or over the shear budget by itself").arg(i0_->value()).arg(j0_->value()));
+    return;
+  }
+  setRectangle(*r);
+  emit message(tr("Largest rectangle within 4γmax around (%1, %2): [%3, %4) × [%5, %6)")
+                   .arg(i0_->value()).arg(j0_->value()).arg(r->i0).arg(r->i1).arg(r->j0).arg(r->j1));
+}
+
+void AnalysisPanel::finished() {
+  result_ = watcher_.result();
+  show(*result_);
+  if (colourMap_->isChecked()) scene_->setGuideColouring(result_->curvatureDensity, "K (1/area)");
+  if (again_) {
+    again_ = false;
+    refresh();
+  }
+}
+
+void AnalysisPanel::show(const AnalysisResult& r) {
+  const CurvatureBudget& b = r.budget;
+  auto deg = [](double rad) { return QString::number(rad * 180 / kPi, 'f', 1) + "°"; };
+  QString text = tr("Guide: ∫K = %1 (positive %2, negative %3).").arg(deg(b.guide.total), deg(b.guide.positive), deg(b.guide.negative));
+  if (b.covered) text += tr(" Under the net: %1.").arg(deg(b.covered->total));
+  if (b.net) text += tr(" The net's own K: %1 (its skew cells hold %2 more).").arg(deg(b.net->total), deg(b.net->cellDeficit));
+  text += tr(" Budgets: 2π = 360°, 4γmax = %1.").arg(deg(b.shearBudget));
+  budgetText_->setText(text);
+  budgetBar_->setValue(static_cast<int>(std::min(100.0, std::round(100 * b.fractionOfShearBudget))));
+  budgetBar_->setStyleSheet(b.fractionOfShearBudget > 1 ? "QProgressBar::chunk { background: #d62728; }" : QString());
+  if (b.fractionOfShearBudget > 1)
+    budgetBar_->setFormat(tr("%1% of the shear budget 4γmax (over)").arg(std::round(100 * b.fractionOfShearBudget)));
+  else
+    budgetBar_->setFormat(tr("%p% of the shear budget 4γmax"));
+
+  hazzidakis_->setRowCount(0);
+  if (r.hazzidakis) {
+    const HazzidakisCheck& h = *r.hazzidakis;
+    auto row = [&](const QString& what, const QString& value) {
+      const int n = hazzidakis_->rowCount();
+      hazzidakis_->insertRow(n);
+      hazzidakis_->setItem(n, 0, new QTableWidgetItem(what));
+      hazzidakis_->setItem(n, 1, new QTableWidgetItem(value));
+    };
+    row(tr("corner angles α"), QString("%1, %2, %3, %4").arg(deg(h.cornerAngles[0]), deg(h.cornerAngles[1]), deg(h.cornerAngles[2]), deg(h.cornerAngles[3])));
+    row(tr("2π − Σα"), QString("%1 (%2 rad)").arg(deg(h.hazzidakis)).arg(h.hazzidakis, 0, 'g', 5));
+    row(tr("net Σ K_v"), QString("%1 (%2 rad)").arg(deg(h.netCurvature)).arg(h.netCurvature, 0, 'g', 5));
+    row(tr("skew term"), QString::number(h.skewTerm, 'g', 4));
+    row(tr("identity residual"), QString::number(h.identityResidual, 'g', 2));
+    if (h.guideCurvatureDual) {
+      row(tr("guide under it (dual)"), QString("%1 (%2 rad)").arg(deg(*h.guideCurvatureDual)).arg(*h.guideCurvatureDual, 0, 'g', 5));
+      row(tr("guide − (2π − Σα)"), QString::number(h.guideResidual, 'g', 3));
+    }
+    verdict_->setText(QString::fromStdString(h.verdict));
+  } else {
+    verdict_->setText(r.hazzidakisError.empty() ? tr("Choose a rectangle of live cells (or Whole net).")
+                                                : QString::fromStdString(r.hazzidakisError));
+  }
+  if (r.table1)
+    table1_->setText(tr("Table 1: N = %1, K = %2, γmax = %3°, ℓ = %4, %5 cells, sheet %6 × %7")
+                         .arg(r.table1->vertices)
+                         .arg(r.table1->curvature, 0, 'g', 4)
+                         .arg(r.table1->shearLimitDeg, 0, 'g', 3)
+                         .arg(r.table1->edgeLength, 0, 'g', 4)
+                         .arg(r.table1->cells)
+                         .arg(r.table1->sheetWidth, 0, 'g', 5)
+                         .arg(r.table1->sheetHeight, 0, 'g', 5));
+  else
+    table1_->clear();
+  for (QChartView* v : {shearChart_, deviationChart_}) {
+    QChart* old = v->chart();
+    v->setChart(new QChart);
+    delete old;
+  }
+  if (r.distributions) {
+    QChart* old = shearChart_->chart();
+    shearChart_->setChart(histogramChart(r.distributions->shear, tr("shear |γ| per vertex"), tr("degrees")));
+    delete old;
+    old = deviationChart_->chart();
+    deviationChart_->setChart(histogramChart(r.distributions->deviationHistogram, tr("distance to the guide"), tr("model units")));
+    delete old;
+  }
+}
+
+}  // namespace wm::ui

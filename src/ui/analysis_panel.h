@@ -1,0 +1,90 @@
+#pragma once
+// AnalysisPanel: realizability at a glance (§3.1, §5, Fig. 10) — the
+// curvature budget with a budget bar and a curvature colour map on the
+// guide, the Hazzidakis check of a parameter rectangle with its verdict, and
+// the shear and deviation histograms. It recomputes off the UI thread a
+// moment after every edit or optimization (analysis/curvature_budget.h,
+// hazzidakis.h, distributions.h).
+
+#include <QFutureWatcher>
+#include <QWidget>
+
+#include <optional>
+#include <string>
+
+#include "analysis/curvature_budget.h"
+#include "analysis/distributions.h"
+#include "analysis/hazzidakis.h"
+#include "model/document.h"
+
+class QCheckBox;
+class QChartView;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+
+namespace wm::ui {
+
+class DesignScene;
+class NetChoice;
+
+struct AnalysisResult {
+  CurvatureBudget budget;
+  std::optional<HazzidakisCheck> hazzidakis;
+  std::string hazzidakisError;          // why there is no check (a missing cell, no net)
+  std::optional<NetDistributions> distributions;
+  std::optional<Table1Row> table1;
+  std::vector<double> curvatureDensity;  // per guide vertex: K_v / (its third of the incident area)
+};
+
+// The whole analysis of one design (thread-safe: reads only `state`).
+AnalysisResult analyzeDesign(const DocumentState& state, int net, const std::optional<ParamRect>& rect);
+
+class AnalysisPanel : public QWidget {
+  Q_OBJECT
+ public:
+  AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent = nullptr);
+  ~AnalysisPanel() override;
+
+  bool isBusy() const;
+  const AnalysisResult* result() const { return result_ ? &*result_ : nullptr; }
+  void setRectangle(const ParamRect& r);
+  ParamRect rectangle() const;
+  void setCurvatureColouring(bool on);
+  int histogramCount(int which) const;  // 0 shear, 1 deviation: the vertices plotted
+
+ public slots:
+  void refresh();       // recompute now (or as soon as the running one ends)
+  void wholeNet();      // the rectangle: the net's parameter bounding box
+  void scanAroundCorner();  // the largest realizable rectangle around (i0, j0)
+
+ signals:
+  void message(const QString& text);
+
+ private:
+  void schedule();
+  void finished();
+  void show(const AnalysisResult& r);
+
+  Document* doc_;
+  DesignScene* scene_;
+  NetChoice* net_;
+  QSpinBox *i0_, *j0_, *i1_, *j1_;
+  QCheckBox* colourMap_;
+  QLabel* budgetText_;
+  QProgressBar* budgetBar_;
+  QTableWidget* hazzidakis_;
+  QLabel* verdict_;
+  QLabel* table1_;
+  QChartView* shearChart_;
+  QChartView* deviationChart_;
+  QTimer* debounce_;
+  QFutureWatcher<AnalysisResult> watcher_;
+  bool again_ = false;
+  std::optional<AnalysisResult> result_;
+};
+
+}  // namespace wm::ui
