@@ -17,11 +17,13 @@
 
 #include "analysis/curvature.h"
 #include "analysis/curvature_budget.h"
+#include "analysis/design_analysis.h"
 #include "analysis/distributions.h"
 #include "analysis/hazzidakis.h"
 #include "analysis/self_intersections.h"
 #include "analysis/solver_comparison.h"
 #ifdef WM_HAVE_PLOTS
+#include "ui/plots/analysis_report.h"
 #include "ui/plots/comparison_plots.h"
 #endif
 #include "model/commands.h"
@@ -724,10 +726,8 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
       const auto v = numbers(args, "--rect", 4, "analyze");
       r = {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
       h = checkHazzidakis(*net, r, gammaMax, s.guide.get());
-    } else {
-      r = {INT_MAX, INT_MAX, INT_MIN, INT_MIN};
-      for (const NetCell& c : net->cells())
-        if (c.live) r.i0 = std::min(r.i0, c.i), r.j0 = std::min(r.j0, c.j), r.i1 = std::max(r.i1, c.i + 1), r.j1 = std::max(r.j1, c.j + 1);
+    } else if (const auto bounds = liveCellBounds(*net)) {
+      r = *bounds;
       try {
         h = checkHazzidakis(*net, r, gammaMax, s.guide.get());
       } catch (const WireMeshError& e) {
@@ -841,6 +841,46 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   return 0;
 }
 
+// ---------------------------------------------------------------- report
+int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli report project.wmd -o DIR [--net K] [--rect \"I0 J0 I1 J1\"]\n\n"
+           "Writes the realizability report into DIR with no display needed: the plots\n"
+           "(curvature budget, shear and deviation histograms) as PNG and SVG and all of them\n"
+           "in report.pdf, a self-contained report.html, and the data as CSV and analysis.json.\n"
+           "The Hazzidakis check covers --rect, or the net's whole parameter rectangle.\n";
+    return 0;
+  }
+  const Args args = parse(a, "report", {"-o", "--output", "--net", "--rect"}, {});
+  if (args.positional.size() != 1) usage("report: expects one project file");
+  const std::string dir = args.get("-o", args.get("--output"));
+  if (dir.empty()) usage("report: missing -o DIR");
+  const QString path = QString::fromStdString(args.positional[0]);
+  const DocumentState s = loadProject(path);
+  const int net = args.has("--net") ? static_cast<int>(numbers(args, "--net", 1, "report")[0]) : 0;
+  if (!s.nets.empty() && (net < 0 || net >= static_cast<int>(s.nets.size())))
+    usage("report: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
+  std::optional<ParamRect> rect;
+  if (args.has("--rect")) {
+    const auto v = numbers(args, "--rect", 4, "report");
+    rect = ParamRect{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
+  } else if (!s.nets.empty()) {
+    rect = liveCellBounds(s.nets[net].net);
+  }
+  const AnalysisResult result = analyzeDesign(s, s.nets.empty() ? -1 : net, rect);
+#ifdef WM_HAVE_PLOTS
+  const QStringList files = ui::writeAnalysisReport(
+      result, {QFileInfo(path).fileName(), s.nets.empty() ? QString() : QString::fromStdString(s.nets[net].name)},
+      QString::fromStdString(dir));
+  out << "wrote " << files.size() << " files to " << dir << " (open " << dir << "/report.html)\n";
+  if (!result.hazzidakisError.empty()) out << "note: Hazzidakis check: " << result.hazzidakisError << "\n";
+  return 0;
+#else
+  (void)result;
+  usage("report: this build has no plots (WM_BUILD_GUI=OFF)");
+#endif
+}
+
 // ---------------------------------------------------------------- compare
 int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
@@ -929,6 +969,7 @@ void printHelp(std::ostream& out) {
          "  backends list the solver backends and plugins\n"
          "  compare  run several solver backends on one problem; report table, data and plots\n"
          "  analyze  realizability: curvature budget, Hazzidakis check, largest realizable rectangle\n"
+         "  report   the realizability report: PNG/SVG/PDF plots, HTML, CSV and JSON\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
@@ -959,6 +1000,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "backends") return cmdBackends(rest, out, err);
   if (cmd == "compare") return cmdCompare(rest, out, err);
   if (cmd == "analyze") return cmdAnalyze(rest, out);
+  if (cmd == "report") return cmdReport(rest, out);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

@@ -81,6 +81,17 @@ std::string degrees(double rad) {
 
 }  // namespace
 
+std::optional<ParamRect> liveCellBounds(const ChebyshevNet& net) {
+  std::optional<ParamRect> r;
+  for (const NetCell& c : net.cells()) {
+    if (!c.live) continue;
+    if (!r) r = ParamRect{c.i, c.j, c.i + 1, c.j + 1};
+    r->i0 = std::min(r->i0, c.i), r->j0 = std::min(r->j0, c.j);
+    r->i1 = std::max(r->i1, c.i + 1), r->j1 = std::max(r->j1, c.j + 1);
+  }
+  return r;
+}
+
 std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide) {
   const double ell = net.edgeLength();
   // Live cells hashed by centroid on a grid of 2ℓ.

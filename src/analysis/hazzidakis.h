@@ -34,6 +34,9 @@ struct ParamRect {
   int height() const { return j1 - j0; }
 };
 
+// The smallest rectangle holding every live cell (empty when there is none).
+std::optional<ParamRect> liveCellBounds(const ChebyshevNet& net);
+
 struct HazzidakisCheck {
   ParamRect rect;
   // Interior angles of the image at the corners (i0, j0), (i1, j0), (i1, j1), (i0, j1).

@@ -28,78 +28,9 @@
 #include "model/guide_queries.h"
 #include "ui/design_scene.h"
 #include "ui/net_choice.h"
+#include "ui/plots/analysis_report.h"
 
 namespace wm::ui {
-
-AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std::optional<ParamRect>& rect) {
-  AnalysisResult r;
-  if (!state.guide) {
-    r.hazzidakisError = "no guide surface";
-    return r;
-  }
-  const GuideSurface& g = *state.guide;
-  const double gammaMax = state.settings.shearLimit;
-  const ChebyshevNet* net =
-      netIndex >= 0 && netIndex < static_cast<int>(state.nets.size()) ? &state.nets[netIndex].net : nullptr;
-  r.budget = curvatureBudget(g, net, gammaMax);
-  const VertexCurvature k = vertexCurvature(g);
-  std::vector<double> area(g.vertexCount(), 0);
-  for (int f = 0; f < g.faceCount(); ++f) {
-    const auto v = g.faceVertices(f);
-    const double a = 0.5 * (g.position(v[1]) - g.position(v[0])).cross(g.position(v[2]) - g.position(v[0])).norm();
-    for (int c : v) area[c] += a / 3;
-  }
-  r.curvatureDensity.resize(g.vertexCount());
-  for (int v = 0; v < g.vertexCount(); ++v) r.curvatureDensity[v] = area[v] > 0 ? k.angleDefect[v] / area[v] : 0;
-  if (!net) {
-    r.hazzidakisError = "no net";
-    return r;
-  }
-  const auto ctx = guideContext(state);
-  r.distributions = netDistributions(*net, gammaMax, &ctx->queries->bvh());
-  r.table1 = table1Row(*net, gammaMax);
-  if (rect) {
-    try {
-      r.hazzidakis = checkHazzidakis(*net, *rect, gammaMax, &g, &k);
-    } catch (const WireMeshError& e) {
-      r.hazzidakisError = e.what();
-    }
-  }
-  return r;
-}
-
-namespace {
-
-QChart* histogramChart(const Histogram& h, const QString& title, const QString& unit) {
-  auto* chart = new QChart;
-  chart->setTitle(title);
-  chart->legend()->hide();
-  auto* set = new QBarSet(title);
-  for (int c : h.counts) *set << c;
-  auto* series = new QBarSeries;
-  series->append(set);
-  series->setBarWidth(1.0);
-  chart->addSeries(series);
-  auto* x = new QBarCategoryAxis;
-  QStringList labels;
-  for (size_t b = 0; b < h.counts.size(); ++b)
-    labels << (b % 5 == 0 ? QString::number(h.lo + b * h.binWidth(), 'g', 3) : QString(" ").repeated(static_cast<int>(b) + 1));
-  x->append(labels);
-  x->setTitleText(unit);
-  auto* y = new QValueAxis;
-  y->setTitleText(QObject::tr("vertices"));
-  y->setLabelFormat("%d");
-  chart->addAxis(x, Qt::AlignBottom);
-  chart->addAxis(y, Qt::AlignLeft);
-  series->attachAxis(x);
-  series->attachAxis(y);
-  int top = 1;
-  for (int c : h.counts) top = std::max(top, c);
-  y->setRange(0, top);
-  return chart;
-}
-
-}  // namespace
 
 AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent) : QWidget(parent), doc_(doc), scene_(scene) {
   auto* layout = new QVBoxLayout(this);
@@ -215,16 +146,14 @@ void AnalysisPanel::refresh() {
   const std::optional<ParamRect> rect = r.width() > 0 && r.height() > 0 ? std::optional<ParamRect>(r) : std::nullopt;
   auto state = std::make_shared<DocumentState>(doc_->state());
   const int net = net_->currentIndex();
+  runningNet_ = net;
   watcher_.setFuture(QtConcurrent::run([state, net, rect] { return analyzeDesign(*state, net, rect); }));
 }
 
 void AnalysisPanel::wholeNet() {
   const int k = net_->currentIndex();
   if (k < 0 || k >= static_cast<int>(doc_->nets().size())) return;
-  ParamRect r{INT_MAX, INT_MAX, INT_MIN, INT_MIN};
-  for (const NetCell& c : doc_->nets()[k].net.cells())
-    if (c.live) r.i0 = std::min(r.i0, c.i), r.j0 = std::min(r.j0, c.j), r.i1 = std::max(r.i1, c.i + 1), r.j1 = std::max(r.j1, c.j + 1);
-  if (r.i0 <= r.i1) setRectangle(r);
+  if (const auto r = liveCellBounds(doc_->nets()[k].net)) setRectangle(*r);
 }
 
 void AnalysisPanel::scanAroundCorner() {
@@ -242,6 +171,7 @@ void AnalysisPanel::scanAroundCorner() {
 
 void AnalysisPanel::finished() {
   result_ = watcher_.result();
+  resultNet_ = runningNet_;
   show(*result_);
   if (colourMap_->isChecked()) scene_->setGuideColouring(result_->curvatureDensity, "K (1/area)");
   if (again_) {
@@ -306,10 +236,10 @@ void AnalysisPanel::show(const AnalysisResult& r) {
   }
   if (r.distributions) {
     QChart* old = shearChart_->chart();
-    shearChart_->setChart(histogramChart(r.distributions->shear, tr("shear |γ| per vertex"), tr("degrees")));
+    shearChart_->setChart(makeHistogramChart(r.distributions->shear, tr("shear |γ| per vertex"), tr("degrees")));
     delete old;
     old = deviationChart_->chart();
-    deviationChart_->setChart(histogramChart(r.distributions->deviationHistogram, tr("distance to the guide"), tr("model units")));
+    deviationChart_->setChart(makeHistogramChart(r.distributions->deviationHistogram, tr("distance to the guide"), tr("model units")));
     delete old;
   }
 }

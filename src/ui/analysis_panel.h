@@ -12,10 +12,7 @@
 #include <optional>
 #include <string>
 
-#include "analysis/curvature_budget.h"
-#include "analysis/distributions.h"
-#include "analysis/hazzidakis.h"
-#include "model/document.h"
+#include "analysis/design_analysis.h"
 
 class QCheckBox;
 class QChartView;
@@ -31,18 +28,6 @@ namespace wm::ui {
 class DesignScene;
 class NetChoice;
 
-struct AnalysisResult {
-  CurvatureBudget budget;
-  std::optional<HazzidakisCheck> hazzidakis;
-  std::string hazzidakisError;          // why there is no check (a missing cell, no net)
-  std::optional<NetDistributions> distributions;
-  std::optional<Table1Row> table1;
-  std::vector<double> curvatureDensity;  // per guide vertex: K_v / (its third of the incident area)
-};
-
-// The whole analysis of one design (thread-safe: reads only `state`).
-AnalysisResult analyzeDesign(const DocumentState& state, int net, const std::optional<ParamRect>& rect);
-
 class AnalysisPanel : public QWidget {
   Q_OBJECT
  public:
@@ -51,6 +36,7 @@ class AnalysisPanel : public QWidget {
 
   bool isBusy() const;
   const AnalysisResult* result() const { return result_ ? &*result_ : nullptr; }
+  int resultNet() const { return resultNet_; }  // the net the result describes (−1: none)
   void setRectangle(const ParamRect& r);
   ParamRect rectangle() const;
   void setCurvatureColouring(bool on);
@@ -85,6 +71,7 @@ class AnalysisPanel : public QWidget {
   QFutureWatcher<AnalysisResult> watcher_;
   bool again_ = false;
   std::optional<AnalysisResult> result_;
+  int resultNet_ = -1, runningNet_ = -1;
 };
 
 }  // namespace wm::ui

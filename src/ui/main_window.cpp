@@ -24,6 +24,7 @@
 
 #include "model/example_guides.h"
 #include "ui/analysis_panel.h"
+#include "ui/plots/analysis_report.h"
 #include "ui/compare_panel.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
@@ -53,6 +54,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       case FileDialog::Save: return QFileDialog::getSaveFileName(this, tr("Save project"), doc_.filePath(), kProjectFilter);
       case FileDialog::ImportGuide: return QFileDialog::getOpenFileName(this, tr("Import guide"), {}, kMeshFilter);
       case FileDialog::ExportGuide: return QFileDialog::getSaveFileName(this, tr("Export guide"), {}, kMeshFilter);
+      case FileDialog::ExportReport: return QFileDialog::getExistingDirectory(this, tr("Export the realizability report to"));
     }
     return QString();
   };
@@ -173,6 +175,29 @@ void MainWindow::createActions() {
     else statusBar()->showMessage(tr("Exported guide to %1").arg(p), 5000);
   });
   exportMenu->addAction(actExportGuide);
+  // The report is written from the Realizability dock's latest analysis, which
+  // it keeps current in the background; drawing the plots is quick.
+  QAction* actExportReport = make("actionExportReport", tr("Realizability report…"));
+  connect(actExportReport, &QAction::triggered, this, [this] {
+    if (!analysisPanel_->result() || analysisPanel_->isBusy()) {
+      statusBar()->showMessage(tr("The analysis is still being computed; try again in a moment."), 5000);
+      return;
+    }
+    const QString dir = chooseFile_(FileDialog::ExportReport);
+    if (dir.isEmpty()) return;
+    try {
+      const int net = analysisPanel_->resultNet();
+      const QStringList files = writeAnalysisReport(
+          *analysisPanel_->result(),
+          {QFileInfo(doc_.filePath()).fileName().isEmpty() ? tr("untitled design") : QFileInfo(doc_.filePath()).fileName(),
+           net >= 0 && net < static_cast<int>(doc_.nets().size()) ? QString::fromStdString(doc_.nets()[net].name) : QString()},
+          dir);
+      statusBar()->showMessage(tr("Wrote the realizability report (%1 files) to %2").arg(files.size()).arg(dir), 10000);
+    } catch (const std::exception& e) {
+      reportError(QString::fromStdString(e.what()));
+    }
+  });
+  exportMenu->addAction(actExportReport);
   file->addSeparator();
   QAction* actQuit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
   connect(actQuit, &QAction::triggered, this, &QWidget::close);

@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QXmlStreamReader>
 
 #include "model/example_guides.h"
@@ -34,7 +35,7 @@ class TestCli : public QObject {
 
  private slots:
   void helpForEveryCommand() {
-    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze"}) {
+    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze", "report"}) {
       const Run r = cli({c, "--help"});
       QCOMPARE(r.code, 0);
       QVERIFY(r.out.contains("usage: wiremesh-cli"));
@@ -221,6 +222,56 @@ class TestCli : public QObject {
     QCOMPARE(r.code, 2);
     QVERIFY2(r.err.contains("missing or cut"), qPrintable(r.err));
   }
+
+#ifdef WM_HAVE_CERES_PLUGIN
+  // The realizability report: files exist, PNGs decode to the stated size and
+  // are not blank, SVGs parse as XML, the PDF has a page per figure, and the
+  // HTML references only files that exist.
+  void reportWritesPlotsPdfHtmlAndData() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/saddle.json", "-o", path("rep.wmd")}).code, 0);
+    const Run r = cli({"report", path("rep.wmd"), "--rect", "-3 -3 3 3", "-o", path("report")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QDir d(path("report"));
+    const QStringList figures = {"curvature_budget", "shear_histogram", "deviation_histogram"};
+    for (const QString& f : figures) {
+      const QImage png(d.filePath(f + ".png"));
+      QCOMPARE(png.size(), QSize(1200, 800));
+      int coloured = 0;
+      for (int y = 0; y < png.height(); y += 4)
+        for (int x = 0; x < png.width(); x += 4) {
+          const QColor c = png.pixelColor(x, y);
+          coloured += std::abs(c.red() - c.blue()) > 60;
+        }
+      QVERIFY2(coloured > 100, qPrintable(f));
+      QFile svg(d.filePath(f + ".svg"));
+      QVERIFY(svg.open(QIODevice::ReadOnly));
+      QXmlStreamReader xml(&svg);
+      while (!xml.atEnd()) xml.readNext();
+      QVERIFY2(!xml.hasError(), qPrintable(f + ": " + xml.errorString()));
+      QVERIFY(d.exists(f == "curvature_budget" ? "curvature_budget.csv" : f + ".csv"));
+    }
+    QFile pdf(d.filePath("report.pdf"));
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    const QByteArray bytes = pdf.readAll();
+    QVERIFY(bytes.startsWith("%PDF-"));
+    QCOMPARE(bytes.count("/Type /Page\n") + bytes.count("/Type /Page\r") + bytes.count("/Type /Page "), qsizetype(figures.size()));
+    QFile html(d.filePath("report.html"));
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString page = QString::fromUtf8(html.readAll());
+    QVERIFY(page.contains("Hazzidakis check") && page.contains("Table 1"));
+    const QRegularExpression ref("(?:src|href)=\"([^\"]+)\"");
+    int refs = 0;
+    for (auto it = ref.globalMatch(page); it.hasNext(); ++refs) {
+      const QString target = it.next().captured(1);
+      QVERIFY2(!target.contains('/') && d.exists(target), qPrintable(target));
+    }
+    QVERIFY(refs >= 5);
+    QFile json(d.filePath("analysis.json"));
+    QVERIFY(json.open(QIODevice::ReadOnly));
+    const QJsonObject o = QJsonDocument::fromJson(json.readAll()).object();
+    QVERIFY(std::abs(o["hazzidakis"].toObject()["identityResidual"].toDouble()) < 1e-9);
+  }
+#endif
 
   void runReplaysARecipe() {
     const Run r = cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", "-o", path("vase.wmd")});

@@ -353,6 +353,14 @@ class TestMainWindow : public QObject {
                                  std::abs(a->result()->distributions->deviationHistogram.max - deviationBefore) > 0,
                              20000);
     doc->undoStack()->undo();
+    QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy(), 20000);
+    // File › Export › Realizability report writes the same files the CLI does.
+    QTemporaryDir dir;
+    w_->setFileChooser([&](MainWindow::FileDialog) { return dir.path(); });
+    w_->action("actionExportReport")->trigger();
+    QVERIFY(QFile::exists(dir.filePath("report.html")));
+    QVERIFY(QFile::exists(dir.filePath("report.pdf")));
+    QVERIFY(!QImage(dir.filePath("shear_histogram.png")).isNull());
   }
 
   void pickingFindsTheGuideUnderTheCursor() {
