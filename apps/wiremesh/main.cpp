@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QTimer>
 
 #include <cstdio>
@@ -25,11 +26,21 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("file", "Project (.wmd) or guide mesh (.obj .off .ply .stl) to open.");
   QCommandLineOption screenshot("screenshot", "Render the window once, save it as PNG to FILE and quit.", "FILE");
   parser.addOption(screenshot);
+  QCommandLineOption raiseDock("raise-dock", "Bring the dock NAME to the front (e.g. dockAnalysis, dockCompare).", "NAME");
+  parser.addOption(raiseDock);
   parser.process(app);
 
   wm::ui::MainWindow window;
   window.show();
   if (!parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
+  if (parser.isSet(raiseDock)) {
+    if (auto* dock = window.findChild<QDockWidget*>(parser.value(raiseDock))) {
+      dock->show();
+      dock->raise();
+    } else {
+      std::fprintf(stderr, "no dock named %s\n", qPrintable(parser.value(raiseDock)));
+    }
+  }
   if (parser.isSet(screenshot)) {
     const QString out = parser.value(screenshot);
     // Wait until a file given on the command line has loaded and a frame was drawn.

@@ -28,6 +28,7 @@
 #include "model/guide_queries.h"
 #include "ui/design_scene.h"
 #include "ui/net_choice.h"
+#include "ui/param_domain_view.h"
 #include "ui/plots/analysis_report.h"
 
 namespace wm::ui {
@@ -48,6 +49,10 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   i1_->setToolTip(tr("i1: one past the last cell column"));
   j1_->setToolTip(tr("j1: one past the last cell row"));
   form->addRow(tr("Rectangle i0 j0 i1 j1"), rectRow);
+  domain_ = new ParamDomainView(doc_, this);
+  domain_->setObjectName("paramDomainView");
+  domain_->setMinimumHeight(160);
+  form->addRow(domain_);
   auto* buttons = new QHBoxLayout();
   auto* whole = new QPushButton(tr("Whole net"), this);
   auto* scan = new QPushButton(tr("Largest around (i0, j0)"), this);
@@ -103,7 +108,12 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
     connect(doc_, signal, this, &AnalysisPanel::schedule);
   connect(doc_, &Document::netChanged, this, &AnalysisPanel::schedule);
   connect(net_, &NetChoice::currentIndexChanged, this, &AnalysisPanel::schedule);
-  for (QSpinBox* s : {i0_, j0_, i1_, j1_}) connect(s, &QSpinBox::valueChanged, this, &AnalysisPanel::schedule);
+  connect(net_, &NetChoice::currentIndexChanged, domain_, &ParamDomainView::setNet);
+  connect(domain_, &ParamDomainView::rectangleSelected, this, &AnalysisPanel::setRectangle);
+  for (QSpinBox* s : {i0_, j0_, i1_, j1_}) {
+    connect(s, &QSpinBox::valueChanged, this, &AnalysisPanel::schedule);
+    connect(s, &QSpinBox::valueChanged, this, [this] { domain_->setSelection(rectangle()); });
+  }
   connect(whole, &QPushButton::clicked, this, &AnalysisPanel::wholeNet);
   connect(scan, &QPushButton::clicked, this, &AnalysisPanel::scanAroundCorner);
   connect(colourMap_, &QCheckBox::toggled, this, [this](bool on) {
@@ -118,6 +128,7 @@ AnalysisPanel::~AnalysisPanel() { watcher_.waitForFinished(); }
 bool AnalysisPanel::isBusy() const { return watcher_.isRunning() || debounce_->isActive(); }
 
 void AnalysisPanel::setRectangle(const ParamRect& r) {
+  domain_->setSelection(r);
   for (auto [s, v] : {std::pair{i0_, r.i0}, std::pair{j0_, r.j0}, std::pair{i1_, r.i1}, std::pair{j1_, r.j1}}) {
     const QSignalBlocker block(s);
     s->setValue(v);

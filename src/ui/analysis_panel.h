@@ -27,6 +27,7 @@ namespace wm::ui {
 
 class DesignScene;
 class NetChoice;
+class ParamDomainView;
 
 class AnalysisPanel : public QWidget {
   Q_OBJECT
@@ -41,6 +42,7 @@ class AnalysisPanel : public QWidget {
   ParamRect rectangle() const;
   void setCurvatureColouring(bool on);
   int histogramCount(int which) const;  // 0 shear, 1 deviation: the vertices plotted
+  ParamDomainView* domainView() const { return domain_; }
 
  public slots:
   void refresh();       // recompute now (or as soon as the running one ends)
@@ -58,6 +60,7 @@ class AnalysisPanel : public QWidget {
   Document* doc_;
   DesignScene* scene_;
   NetChoice* net_;
+  ParamDomainView* domain_;
   QSpinBox *i0_, *j0_, *i1_, *j1_;
   QCheckBox* colourMap_;
   QLabel* budgetText_;

@@ -20,6 +20,7 @@
 #include "ui/phase_one_panel.h"
 #include "ui/analysis_panel.h"
 #include "ui/compare_panel.h"
+#include "ui/param_domain_view.h"
 #include <QLabel>
 #include <QProgressBar>
 #include "ui/solver_panel.h"
@@ -339,6 +340,22 @@ class TestMainWindow : public QObject {
     QVERIFY(verdict && !verdict->text().isEmpty());
     auto* bar = a->findChild<QProgressBar*>("budgetBar");
     QVERIFY(bar && bar->value() >= 0 && bar->value() <= 100);
+    // A rubber band in the parameter-domain view selects whole cells.
+    ParamDomainView* domain = a->domainView();
+    w_->findChild<QDockWidget*>("dockAnalysis")->show();
+    w_->findChild<QDockWidget*>("dockAnalysis")->raise();
+    QTRY_VERIFY(domain->isVisible() && domain->width() > 50);
+    const ParamRect whole = a->rectangle();
+    const ParamRect want{whole.i0 + 1, whole.j0 + 1, whole.i0 + 4, whole.j0 + 3};
+    QTest::mousePress(domain, Qt::LeftButton, {}, domain->cellCentre(want.i0, want.j0).toPoint());
+    QTest::mouseMove(domain, domain->cellCentre(want.i1 - 1, want.j1 - 1).toPoint());
+    QTest::mouseRelease(domain, Qt::LeftButton, {}, domain->cellCentre(want.i1 - 1, want.j1 - 1).toPoint());
+    const ParamRect got = a->rectangle();
+    QVERIFY2(got.i0 == want.i0 && got.j0 == want.j0 && got.i1 == want.i1 && got.j1 == want.j1,
+             qPrintable(QString("%1 %2 %3 %4").arg(got.i0).arg(got.j0).arg(got.i1).arg(got.j1)));
+    QVERIFY(!domain->grab().isNull());
+    a->wholeNet();
+    QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy(), 20000);
     a->setCurvatureColouring(true);
     QTRY_VERIFY(w_->scene()->guideColoured());
     a->setCurvatureColouring(false);

@@ -1,0 +1,56 @@
+#pragma once
+// ParamDomainView: the net's parameter domain drawn flat (the flattened net
+// of Fig. 10, column 1): one square per cell at its (i, j), coloured by the
+// cell's mean |γ| (blue → yellow at γmax, red beyond), deleted cells as grey
+// outlines, cells that share their (i, j) with another (parametric overlap,
+// §4.2.3) crossed in red. A rubber band selects an axis-aligned rectangle of
+// cells (snapped to whole cells), which the Hazzidakis check uses.
+
+#include <QWidget>
+
+#include <optional>
+
+#include "analysis/hazzidakis.h"
+#include "model/document.h"
+
+namespace wm::ui {
+
+class ParamDomainView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParamDomainView(Document* doc, QWidget* parent = nullptr);
+
+  void setNet(int index);
+  int net() const { return net_; }
+  void setSelection(const std::optional<ParamRect>& r);
+  const std::optional<ParamRect>& selection() const { return selection_; }
+  // Widget position of the centre of cell (i, j) (for tests and tooltips).
+  QPointF cellCentre(int i, int j) const;
+  QSize sizeHint() const override { return {320, 240}; }
+
+ signals:
+  void rectangleSelected(const wm::ParamRect& r);
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+
+ private:
+  struct Frame {
+    double scale = 1, x0 = 0, y0 = 0;  // widget = (i − iMin)·scale + x0, y flipped
+    int iMin = 0, jMin = 0, iMax = 0, jMax = 0;
+    bool valid = false;
+  };
+  Frame frame() const;
+  std::pair<int, int> cellAt(const QPointF& p) const;
+
+  Document* doc_;
+  int net_ = 0;
+  std::optional<ParamRect> selection_;
+  std::optional<QPointF> dragFrom_;
+  QPointF dragTo_;
+};
+
+}  // namespace wm::ui
