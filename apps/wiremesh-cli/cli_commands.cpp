@@ -677,7 +677,8 @@ std::string radDeg(double rad) { return fmt(rad, 5) + " rad (" + fmt(rad * 180 /
 
 int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli analyze project.wmd [--net K] [--rect \"I0 J0 I1 J1\"] [--scan \"I J\"] [--json]\n\n"
+    out << "usage: wiremesh-cli analyze project.wmd [--net K] [--rect \"I0 J0 I1 J1\"] [--scan \"I J\"]\n"
+           "         [--box \"X0 Y0 Z0 X1 Y1 Z1\"] [--json]\n\n"
            "Realizability analysis (paper 3.1, 5). The curvature budget: the guide's total\n"
            "Gaussian curvature (sum of angle defects; positive, negative, absolute) over the whole\n"
            "guide and under the net, the net's own K (sum of its vertex angle defects, as Table 1\n"
@@ -686,10 +687,11 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
            "angles, 2*pi - sum(alpha), the net's curvature and the exact discrete identity's skew\n"
            "term and residual, the guide's curvature under it, and the verdict in words. Without\n"
            "--rect the net's whole parameter rectangle is checked when all its cells are live.\n"
-           "--scan finds the largest rectangle around cell (I, J) within the shear budget.\n";
+           "--scan finds the largest rectangle around cell (I, J) within the shear budget;\n"
+           "--box adds the guide's totals over the vertices inside a box.\n";
     return 0;
   }
-  const Args args = parse(a, "analyze", {"--net", "--rect", "--scan"}, {"--json"});
+  const Args args = parse(a, "analyze", {"--net", "--rect", "--scan", "--box"}, {"--json"});
   if (args.positional.size() != 1) usage("analyze: expects one project file");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
   if (!s.guide) usage("analyze: " + args.positional[0] + " has no guide surface");
@@ -703,7 +705,19 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     usage("analyze: the design has no net for --rect or --scan");
   }
   const double gammaMax = s.settings.shearLimit;
-  const CurvatureBudget b = curvatureBudget(*s.guide, net, gammaMax);
+  std::vector<char> region;  // --box: the guide vertices inside it
+  if (args.has("--box")) {
+    const auto v = numbers(args, "--box", 6, "analyze");
+    BoundingBox box;
+    box.extend(Vec3(v[0], v[1], v[2]));
+    box.extend(Vec3(v[3], v[4], v[5]));
+    region.resize(s.guide->vertexCount());
+    for (int k = 0; k < s.guide->vertexCount(); ++k) {
+      const Vec3 p = s.guide->position(k);
+      region[k] = (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
+    }
+  }
+  const CurvatureBudget b = curvatureBudget(*s.guide, net, gammaMax, region);
   QJsonObject result{{"project", QString::fromStdString(args.positional[0])}, {"shearLimitDeg", gammaMax * 180 / kPi}};
   QJsonObject budget{{"guide", totalsJson(b.guide)},
                      {"hazzidakisBudget", b.hazzidakisBudget},
@@ -711,6 +725,7 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
                      {"fractionOfHazzidakis", b.fractionOfHazzidakis},
                      {"fractionOfShearBudget", b.fractionOfShearBudget}};
   if (b.covered) budget["underTheNet"] = totalsJson(*b.covered);
+  if (b.region) budget["region"] = totalsJson(*b.region);
   if (b.net)
     budget["net"] = QJsonObject{{"total", b.net->total},
                                 {"positive", b.net->positive},
@@ -797,6 +812,9 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   if (b.covered)
     out << "  under the net:    K = " << radDeg(b.covered->total) << "; positive " << fmt(b.covered->positive, 5)
         << ", negative " << fmt(b.covered->negative, 5) << ", absolute " << fmt(b.covered->absolute, 5) << "\n";
+  if (b.region)
+    out << "  in the box:       K = " << radDeg(b.region->total) << "; positive " << fmt(b.region->positive, 5) << ", negative "
+        << fmt(b.region->negative, 5) << ", absolute " << fmt(b.region->absolute, 5) << "\n";
   if (b.net)
     out << "  the net's own K:  " << radDeg(b.net->total) << " (vertex angle defects, " << b.net->interiorVertices
         << " interior vertices); the cells' angle deficit " << fmt(b.net->cellDeficit, 5) << " (curvature held in skew cells)\n";

@@ -1,5 +1,7 @@
 // Angle-defect curvature against Gauss–Bonnet and closed forms.
 
+#include <QRandomGenerator>
+
 #include "analysis/curvature.h"
 #include "model/example_guides.h"
 #include "test_support.h"
@@ -31,6 +33,19 @@ class TestCurvature : public QObject {
     const CurvatureTotals tt = curvatureTotals(t, vertexCurvature(t));
     QVERIFY(std::abs(tt.total) < 1e-9);
     QVERIFY(tt.positive > 1.0 && tt.negative < -1.0);  // both signs present, cancelling
+  }
+
+  // Gauss–Bonnet is topological: any closed genus-0 mesh, however its vertices
+  // are moved, has total angle defect 4π.
+  void anyClosedGenusZeroMeshHasFourPi() {
+    for (quint32 seed : {1u, 2u, 3u}) {
+      TriangleSoup soup = makeExampleGuide("sphere", 24).toSoup();
+      QRandomGenerator rng(seed);
+      for (Vec3& p : soup.vertices)
+        p += 0.15 * kExampleSphereRadius * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
+      const GuideSurface g = GuideSurface::fromSoup(soup, "jittered sphere");
+      QVERIFY2(std::abs(curvatureTotals(g, vertexCurvature(g)).total - 4 * kPi) < 1e-9, qPrintable(QString::number(seed)));
+    }
   }
 
   // A cap of half-angle θ carries 2π(1 − cos θ); the error shrinks with refinement.

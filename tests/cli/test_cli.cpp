@@ -211,6 +211,10 @@ class TestCli : public QObject {
     QVERIFY(std::abs(h["netCurvature"].toDouble() - h["hazzidakis"].toDouble() - h["skewTerm"].toDouble()) < 1e-9);
     QVERIFY(std::abs(o["curvatureBudget"].toObject()["shearBudget"].toDouble() - kPi) < 1e-12);
     QVERIFY(h["realizableWithinShearLimit"].toBool());
+    // A box around everything holds the whole guide's curvature.
+    const QJsonObject boxed = QJsonDocument::fromJson(
+        cli({"analyze", path("an.wmd"), "--box", "-1e4 -1e4 -1e4 1e4 1e4 1e4", "--json"}).out.toUtf8()).object()["curvatureBudget"].toObject();
+    QVERIFY(std::abs(boxed["region"].toObject()["total"].toDouble() - boxed["guide"].toObject()["total"].toDouble()) < 1e-12);
     // Histograms count every live vertex; Table 1 states the same vertex count.
     const QJsonObject shear = o["distributions"].toObject()["shearDeg"].toObject();
     int sum = 0;
