@@ -29,6 +29,7 @@ wm_add_test(test_project_file model/test_project_file.cpp LIBS wm_model LABELS u
 wm_add_test(test_guide_bvh model/test_guide_bvh.cpp LIBS wm_model LABELS unit)
 wm_add_test(test_curve_tools model/test_curve_tools.cpp LIBS wm_model LABELS unit)
 wm_add_test(test_integration model/test_integration.cpp LIBS wm_analysis LABELS unit)
+wm_add_test(test_net_edits model/test_net_edits.cpp LIBS wm_model LABELS unit)
 wm_add_test(test_recipe model/test_recipe.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_example_guides model/test_example_guides.cpp LIBS wm_model LABELS unit)
 wm_add_test(test_net_metrics solvers/test_net_metrics.cpp LIBS wm_solvers LABELS unit)

@@ -31,6 +31,7 @@
 #include "model/document_actions.h"
 #include "model/recipe.h"
 #include "model/error.h"
+#include "model/net_edits.h"
 #include "model/example_guides.h"
 #include "model/project_file.h"
 #include "solvers/net_metrics.h"
@@ -791,6 +792,7 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
                                           {"cornersOverLimit", dist->cornersOverLimit},
                                           {"corners", dist->corners},
                                           {"maxShearViolationDeg", dist->maxShearViolationDeg}};
+    result["parametricOverlapCells"] = static_cast<int>(overlappingCells(*net).size());
     result["table1"] = QJsonObject{{"vertices", row->vertices},   {"K", row->curvature},
                                    {"shearLimitDeg", row->shearLimitDeg}, {"edgeLength", row->edgeLength},
                                    {"cells", row->cells},          {"sheetWidth", row->sheetWidth},
@@ -846,6 +848,8 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     out << "  constraints:      max edge error " << fmt(100 * dist->maxEdgeError, 3) << "% (mean " << fmt(100 * dist->meanEdgeError, 3)
         << "%), " << dist->cornersOverLimit << " of " << dist->corners << " corners beyond γmax (by up to "
         << fmt(dist->maxShearViolationDeg, 3) << "°)\n";
+    out << "overlaps:           " << result["parametricOverlapCells"].toInt()
+        << " live cells share their (i, j) with another (parametric overlap; cut either side)\n";
     out << "Table 1:            N = " << row->vertices << ", K = " << fmt(row->curvature, 4) << ", γmax = " << fmt(row->shearLimitDeg, 3)
         << "°, ℓ = " << fmt(row->edgeLength, 4) << ", " << row->cells << " cells, sheet " << fmt(row->sheetWidth, 5) << " × "
         << fmt(row->sheetHeight, 5) << "\n";

@@ -8,6 +8,7 @@ wm_add_library(wm_model
     guide_bvh.cpp
     guide_queries.cpp
     integration.cpp
+    net_edits.cpp
     triangle_hash.cpp
     commands.cpp
     design_tools.cpp

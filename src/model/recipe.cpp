@@ -1,5 +1,7 @@
 #include "model/recipe.h"
 
+#include "model/net_edits.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -123,6 +125,26 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         addIntegratedNet(doc, res, name);
         log << "integrate (" << method.toStdString() << ") → net '" << name << "': " << res.summary() << "\n";
         for (const auto& note : res.notes) log << "  note: " << note << "\n";
+      } else if (op == "cut") {
+        // {"op": "cut", "net": 0, "cells": [[i, j], …]} (§4.2.2)
+        const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
+        const QJsonArray cells = r.array(o, where, "cells");
+        std::vector<std::array<int, 2>> ij;
+        for (int k = 0; k < cells.size(); ++k) {
+          const QJsonArray c = cells[k].toArray();
+          if (!cells[k].isArray() || c.size() != 2 || !c[0].isDouble() || !c[1].isDouble())
+            r.fail(where + QStringLiteral(".cells[%1]").arg(k), "expected [i, j]");
+          ij.push_back({c[0].toInt(), c[1].toInt()});
+        }
+        const int n = cutCellsInDocument(doc, net, ij);
+        log << "cut " << n << " of " << ij.size() << " cells of net " << net << "; " << overlappingCells(doc.nets()[net].net).size()
+            << " cells in parametric overlaps\n";
+      } else if (op == "subdivide") {
+        // {"op": "subdivide", "net": 0} (§4.2.5)
+        const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
+        subdivideInDocument(doc, net);
+        log << "subdivide net " << net << ": ℓ = " << doc.nets()[net].net.edgeLength() << ", " << doc.nets()[net].net.liveCellCount()
+            << " live cells\n";
       } else if (op == "save") {
         saved = QDir::cleanPath(base.absoluteFilePath(r.string(o, where, "path")));
         saveDocument(doc, saved);
@@ -130,7 +152,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
       } else if (auto it = extra.find(op.toStdString()); it != extra.end()) {
         it->second(RecipeContext{doc, r, o, where, base, log});
       } else {
-        std::string known = "example, open-guide, settings, curve, integrate, save";
+        std::string known = "example, open-guide, settings, curve, integrate, cut, subdivide, save";
         for (const auto& [name, handler] : extra) known += ", " + name;
         r.fail(where, "unknown operation '" + op + "' (known: " + QString::fromStdString(known) + ")");
       }

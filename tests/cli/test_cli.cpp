@@ -221,6 +221,7 @@ class TestCli : public QObject {
     for (const auto& c : shear["counts"].toArray()) sum += c.toInt();
     QCOMPARE(sum, shear["total"].toInt());
     QCOMPARE(sum, o["table1"].toObject()["vertices"].toInt());
+    QCOMPARE(o["parametricOverlapCells"].toInt(), 0);  // a Cauchy net on a cap does not overlap itself
     // A rectangle reaching past the net is refused by name, with the usage exit code.
     r = cli({"analyze", path("an.wmd"), "--rect", "0 0 500 5"});
     QCOMPARE(r.code, 2);
