@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <sstream>
 #include <set>
 
 #include "model/commands.h"
@@ -65,6 +66,155 @@ ChebyshevNet subdivideNet(const ChebyshevNet& net) {
 }
 
 namespace {
+
+// Vertices of live cells by canonical parameter coordinates.
+std::map<std::array<int, 2>, int> liveVertexAt(const ChebyshevNet& net) {
+  std::map<std::array<int, 2>, int> at;
+  const std::vector<char> live = net.liveVertexMask();
+  for (int v = 0; v < net.vertexCount(); ++v)
+    if (live[v]) at[net.canonicalParams(net.vertex(v).i, net.vertex(v).j)] = v;
+  return at;
+}
+
+// p rotated by π about the line through a and b.
+Vec3 rotateAboutEdge(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 u = (b - a).normalized();
+  const Vec3 foot = a + (p - a).dot(u) * u;
+  return 2 * foot - p;
+}
+
+std::string degreesText(double rad) {
+  std::ostringstream o;
+  o.precision(3);
+  o << rad * 180 / kPi << "°";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net) {
+  std::set<std::array<int, 2>> live, targets;
+  for (const NetCell& c : net.cells())
+    if (c.live) live.insert(net.canonicalParams(c.i, c.j));
+  for (const auto& ij : live)
+    for (int di = -1; di <= 1; ++di)
+      for (int dj = -1; dj <= 1; ++dj) {
+        const auto s = net.canonicalParams(ij[0] + di, ij[1] + dj);
+        if (!live.count(s)) targets.insert(s);
+      }
+  return {targets.begin(), targets.end()};
+}
+
+ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<int, 2>>& targets, const ReflectionOptions& o) {
+  ReflectionResult result;
+  auto at = liveVertexAt(net);
+  std::set<std::array<int, 2>> liveCells;
+  for (const NetCell& c : net.cells())
+    if (c.live) liveCells.insert(net.canonicalParams(c.i, c.j));
+  const double limit = o.variant == ReflectionVariant::Strict ? o.shearLimit : o.shearLimit * (1 + o.relaxFraction);
+  auto refuse = [&](const std::array<int, 2>& s, const std::string& why) {
+    result.refused.push_back("(" + std::to_string(s[0]) + ", " + std::to_string(s[1]) + "): " + why);
+    result.refusedCells.push_back(s);
+  };
+  // 0: made; 1: refused; 2: not next to the net yet (retried after the others).
+  auto fill = [&](const std::array<int, 2>& slot, bool last) -> int {
+    const int i = slot[0], j = slot[1];
+    if (liveCells.count(net.canonicalParams(i, j))) {
+      refuse(slot, "already a cell");
+      return 1;
+    }
+    // Corners in cell order: (i, j), (i+1, j), (i+1, j+1), (i, j+1).
+    const std::array<std::array<int, 2>, 4> corner = {{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+    std::array<int, 4> id{-1, -1, -1, -1};
+    std::array<Vec3, 4> pos;
+    int known = 0;
+    for (int k = 0; k < 4; ++k)
+      if (auto it = at.find(net.canonicalParams(corner[k][0], corner[k][1])); it != at.end()) {
+        id[k] = it->second;
+        pos[k] = net.position(it->second);
+        ++known;
+      }
+    if (known == 3) {
+      const int m = static_cast<int>(std::find(id.begin(), id.end(), -1) - id.begin());
+      pos[m] = pos[(m + 1) % 4] + pos[(m + 3) % 4] - pos[(m + 2) % 4];  // p1 + p2 − p
+    } else if (known == 2 && ((id[0] >= 0) == (id[2] < 0))) {
+      // Two adjacent corners a, b: the edge. The cell across it, by the slot
+      // the edge borders on the other side.
+      int ka = -1;
+      for (int k = 0; k < 4; ++k)
+        if (id[k] >= 0 && id[(k + 1) % 4] >= 0) ka = k;
+      const int kb = (ka + 1) % 4;
+      // Offset from the slot to its neighbour across edge ka–kb.
+      static constexpr int kStep[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};  // edge k → direction out of the slot
+      const int ni = i + kStep[ka][0], nj = j + kStep[ka][1];
+      const auto c0 = net.canonicalParams(ni, nj), c1 = net.canonicalParams(ni + 1, nj), c2 = net.canonicalParams(ni + 1, nj + 1),
+                 c3 = net.canonicalParams(ni, nj + 1);
+      std::map<std::array<int, 2>, Vec3> across;
+      for (const auto& cc : {c0, c1, c2, c3})
+        if (auto it = at.find(cc); it != at.end()) across[cc] = net.position(it->second);
+      if (across.size() != 4 || !liveCells.count(net.canonicalParams(ni, nj))) {
+        refuse(slot, "no live cell across the edge to reflect");
+        return 1;
+      }
+      // The far corner of the neighbour next to a (resp. b): one step further out.
+      auto farOf = [&](int k) {
+        const auto& ck = corner[k];
+        return across.at(net.canonicalParams(ck[0] + kStep[ka][0], ck[1] + kStep[ka][1]));
+      };
+      const int kc = (kb + 1) % 4, kd = (ka + 3) % 4;  // the missing corners next to b and to a
+      pos[kc] = rotateAboutEdge(farOf(kb), pos[ka], pos[kb]);
+      pos[kd] = rotateAboutEdge(farOf(ka), pos[ka], pos[kb]);
+    } else if (known == 4) {
+      // A hole whose four corners are all there (a cut interior cell): the
+      // cell is made again when they still form a rhombus of side ℓ.
+      for (int k = 0; k < 4; ++k)
+        if (std::abs((pos[(k + 1) % 4] - pos[k]).norm() - net.edgeLength()) > 1e-9 * net.edgeLength()) {
+          refuse(slot, "its four corners exist but no longer form a rhombus of side ℓ");
+          return 1;
+        }
+    } else {
+      if (known < 2 && !last) return 2;
+      refuse(slot, "not next to the net");
+      return 1;
+    }
+    // The shear limit, on the cell as it would be.
+    double worst = 0;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 e1 = pos[(k + 1) % 4] - pos[k], e2 = pos[(k + 3) % 4] - pos[k];
+      worst = std::max(worst, std::abs(kPi / 2 - angleBetween(e1, e2)));
+    }
+    if (worst > limit + 1e-12) {
+      refuse(slot, "shear " + degreesText(worst) + " beyond the limit " + degreesText(limit));
+      return 1;
+    }
+    for (int k = 0; k < 4; ++k)
+      if (id[k] < 0) {
+        id[k] = net.addVertex(pos[k], corner[k][0], corner[k][1]);
+        at[net.canonicalParams(corner[k][0], corner[k][1])] = id[k];
+      }
+    net.addCell(id, i, j);
+    liveCells.insert(net.canonicalParams(i, j));
+    ++result.made;
+    return 0;
+  };
+  // A slot touching the net only at a corner waits until its neighbours are
+  // filled (then it is a corner inclusion); passes repeat while they help.
+  std::vector<std::array<int, 2>> pending = targets;
+  for (bool progress = true; !pending.empty() && progress;) {
+    progress = false;
+    std::vector<std::array<int, 2>> later;
+    for (const auto& s : pending) {
+      const int status = fill(s, false);
+      if (status == 0) progress = true;
+      if (status == 2) later.push_back(s);
+    }
+    pending.swap(later);
+  }
+  for (const auto& s : pending) fill(s, true);
+  return result;
+}
+
+namespace {
 void checkNet(const Document& doc, int net, const char* what) {
   if (net < 0 || net >= static_cast<int>(doc.nets().size()))
     throw WireMeshError(ErrorKind::Usage, std::string(what) + ": there is no net " + std::to_string(net) + " (the design has " +
@@ -78,6 +228,19 @@ int cutCellsInDocument(Document& doc, int net, const std::vector<std::array<int,
   const int n = cutCells(edited, cells);
   if (n > 0) doc.push(new ReplaceNetCommand(&doc, net, std::move(edited), QStringLiteral("Cut %1 cell(s)").arg(n)));
   return n;
+}
+
+ReflectionResult reflectInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& targets,
+                                   const ReflectionOptions& options) {
+  checkNet(doc, net, "reflect");
+  ChebyshevNet edited = doc.nets()[net].net;
+  ReflectionResult r = reflectCells(edited, targets, options);
+  if (r.made > 0)
+    doc.push(new ReplaceNetCommand(&doc, net, std::move(edited),
+                                   QStringLiteral("Reflect (%1, %2 cells)")
+                                       .arg(options.variant == ReflectionVariant::Strict ? "strict" : "relaxed")
+                                       .arg(r.made)));
+  return r;
 }
 
 void subdivideInDocument(Document& doc, int net) {

@@ -4,6 +4,7 @@
 // so undo restores the identical net.
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "model/chebyshev_net.h"
@@ -35,9 +36,43 @@ std::vector<int> overlappingCells(const ChebyshevNet& net);
 // inserted into them.
 ChebyshevNet subdivideNet(const ChebyshevNet& net);
 
+// §4.2.1 reflection: extend the net by one cell at each given empty cell
+// slot (i, j) next to it. Where three of the slot's corners exist (a corner
+// inclusion) the fourth is the planar-rhombus completion p1 + p2 − p; where
+// two adjacent ones do (a boundary edge) the two new vertices are the
+// neighbouring cell's far corners rotated by π about that edge, so the new
+// cell mirrors it. Slots are filled in the order given and new vertices are
+// shared by parameter coordinates, so adjacent extensions stay compatible:
+// the second of two neighbours finds three corners and completes its rhombus.
+// A hole whose four corners all exist (a cut interior cell) is closed again
+// when they still form a rhombus of side ℓ. Every new cell has edges of
+// exactly ℓ and equal opposite angles.
+enum class ReflectionVariant {
+  Strict,   // a cell whose |γ| would exceed γmax is not made
+  Relaxed,  // … may exceed γmax by at most `relaxFraction` of it
+};
+struct ReflectionOptions {
+  ReflectionVariant variant = ReflectionVariant::Strict;
+  double shearLimit = kPi / 4;  // γmax
+  double relaxFraction = 0.1;   // relaxed: up to (1 + this)·γmax
+};
+struct ReflectionResult {
+  int made = 0;
+  // Slots left unfilled and why: "(i, j): shear 52.1° beyond the limit 45°",
+  // "(i, j): not next to the net", "(i, j): already a cell".
+  std::vector<std::string> refused;
+  std::vector<std::array<int, 2>> refusedCells;
+};
+ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<int, 2>>& targets, const ReflectionOptions& options);
+// The empty targets sharing an edge or a corner with a live cell: the ring the
+// reflection tool extends into when the user asks for the whole boundary.
+std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net);
+
 // Document operations (one undo step each). Throw WireMeshError(Usage) for a
 // net that does not exist.
 int cutCellsInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& cells);
 void subdivideInDocument(Document& doc, int net);
+ReflectionResult reflectInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& targets,
+                                   const ReflectionOptions& options);
 
 }  // namespace wm

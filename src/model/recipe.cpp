@@ -139,6 +139,33 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         const int n = cutCellsInDocument(doc, net, ij);
         log << "cut " << n << " of " << ij.size() << " cells of net " << net << "; " << overlappingCells(doc.nets()[net].net).size()
             << " cells in parametric overlaps\n";
+      } else if (op == "reflect") {
+        // {"op": "reflect", "net": 0, "cells": [[i, j], …] | "boundary": true,
+        //  "variant": "strict" | "relaxed", "relax": 0.1} (§4.2.1)
+        const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
+        if (net < 0 || net >= static_cast<int>(doc.nets().size())) r.fail(where + ".net", "there is no such net");
+        std::vector<std::array<int, 2>> ij;
+        if (r.boolean(o, where, "boundary", false)) {
+          ij = boundarySlots(doc.nets()[net].net);
+        } else {
+          const QJsonArray cells = r.array(o, where, "cells");
+          for (int k = 0; k < cells.size(); ++k) {
+            const QJsonArray c = cells[k].toArray();
+            if (!cells[k].isArray() || c.size() != 2 || !c[0].isDouble() || !c[1].isDouble())
+              r.fail(where + QStringLiteral(".cells[%1]").arg(k), "expected [i, j]");
+            ij.push_back({c[0].toInt(), c[1].toInt()});
+          }
+        }
+        ReflectionOptions ro;
+        ro.shearLimit = doc.settings().shearLimit;
+        const QString variant = r.string(o, where, "variant", "strict");
+        if (variant == "relaxed") ro.variant = ReflectionVariant::Relaxed;
+        else if (variant != "strict") r.fail(where + ".variant", "expected \"strict\" or \"relaxed\", got '" + variant + "'");
+        ro.relaxFraction = r.numberOr(o, where, "relax", ro.relaxFraction);
+        const ReflectionResult res = reflectInDocument(doc, net, ij, ro);
+        log << "reflect (" << variant.toStdString() << ") net " << net << ": " << res.made << " cells made, " << res.refused.size()
+            << " refused\n";
+        for (size_t k = 0; k < std::min<size_t>(res.refused.size(), 5); ++k) log << "  refused " << res.refused[k] << "\n";
       } else if (op == "subdivide") {
         // {"op": "subdivide", "net": 0} (§4.2.5)
         const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
@@ -152,7 +179,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
       } else if (auto it = extra.find(op.toStdString()); it != extra.end()) {
         it->second(RecipeContext{doc, r, o, where, base, log});
       } else {
-        std::string known = "example, open-guide, settings, curve, integrate, cut, subdivide, save";
+        std::string known = "example, open-guide, settings, curve, integrate, cut, reflect, subdivide, save";
         for (const auto& [name, handler] : extra) known += ", " + name;
         r.fail(where, "unknown operation '" + op + "' (known: " + QString::fromStdString(known) + ")");
       }

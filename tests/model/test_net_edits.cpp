@@ -5,6 +5,8 @@
 
 #include <QJsonDocument>
 
+#include <map>
+
 #include <sstream>
 
 #include "model/commands.h"
@@ -25,6 +27,17 @@ int cellAt(const ChebyshevNet& net, int i, int j) {
 int wiresAfterCutting(ChebyshevNet net, const std::vector<std::array<int, 2>>& cells) {
   cutCells(net, cells);
   return static_cast<int>(net.wireEdges().size());
+}
+
+// Every cell of the net has edges of ℓ (to 1e-12 relative) and equal
+// opposite angles: an exact discrete Chebyshev net.
+void checkExactRhombi(const ChebyshevNet& net) {
+  for (const WireEdge& e : net.wireEdges()) QVERIFY2(std::abs(net.edgeLengthError(e)) < 1e-12, qPrintable(QString::number(net.edgeLengthError(e))));
+  for (int c = 0; c < net.cellCount(); ++c) {
+    if (!net.cell(c).live) continue;
+    const auto g = net.cornerShear(c);
+    QVERIFY(std::abs(std::abs(g[0]) - std::abs(g[2])) < 1e-12 && std::abs(std::abs(g[1]) - std::abs(g[3])) < 1e-12);
+  }
 }
 
 }  // namespace
@@ -146,6 +159,75 @@ class TestNetEdits : public QObject {
     QVERIFY(found);
   }
 
+  // §4.2.1: a corner inclusion is completed by p1 + p2 − p.
+  void reflectionCompletesACornerInclusion() {
+    ChebyshevNet net = makePlanarRhombicNet(4, 4, 1.5, kPi / 2 - 0.2);
+    const Vec3 corner = net.position(net.cell(cellAt(net, 3, 3)).v[2]);
+    cutCells(net, {{3, 3}});
+    const ReflectionResult r = reflectCells(net, {{3, 3}}, {});
+    QCOMPARE(r.made, 1);
+    const NetCell& made = net.cell(net.cellCount() - 1);
+    QVERIFY(made.live && made.i == 3 && made.j == 3);
+    QVERIFY((net.position(made.v[2]) - corner).norm() < 1e-12);  // the lattice point itself
+    checkExactRhombi(net);
+  }
+
+  // §4.2.1: at a boundary edge the cell is mirrored across it.
+  void reflectionMirrorsTheCellAcrossABoundaryEdge() {
+    ChebyshevNet net = makePlanarRhombicNet(3, 3, 1.0, kPi / 2 - 0.3);
+    const ReflectionResult r = reflectCells(net, {{1, 3}}, {});
+    QCOMPARE(r.made, 1);
+    checkExactRhombi(net);
+    const int made = net.cellCount() - 1, below = cellAt(net, 1, 2);
+    // Mirrored: the same |γ|, the opposite sense, in the same plane.
+    QVERIFY(std::abs(std::abs(net.cornerShear(made)[0]) - 0.3) < 1e-12);
+    QVERIFY(std::abs(net.cornerShear(made)[0] + net.cornerShear(below)[0]) < 1e-12);
+    for (int v : net.cell(made).v) QVERIFY(std::abs(net.position(v).z()) < 1e-12);
+  }
+
+  // Extending the whole boundary ring: adjacent extensions share their new
+  // vertices, and corner slots wait for their neighbours.
+  void reflectingTheWholeBoundaryKeepsAdjacentExtensionsCompatible() {
+    ChebyshevNet net = makePlanarRhombicNet(3, 2, 1.0, kPi / 2 - 0.1);
+    const auto ring = boundarySlots(net);
+    QCOMPARE(ring.size(), size_t(5 * 4 - 3 * 2));
+    const ReflectionResult r = reflectCells(net, ring, {});
+    QVERIFY2(r.refused.empty(), r.refused.empty() ? "" : r.refused.front().c_str());
+    QCOMPARE(r.made, static_cast<int>(ring.size()));
+    checkExactRhombi(net);
+    std::map<std::pair<int, int>, int> perParam;
+    for (const NetVertex& v : net.vertices()) ++perParam[{v.i, v.j}];
+    for (const auto& [ij, n] : perParam) QCOMPARE(n, 1);  // one vertex per (i, j): nothing duplicated
+    QCOMPARE(static_cast<int>(net.vertices().size()), 6 * 5);
+  }
+
+  void theStrictVariantNeverExceedsTheLimitAndTheRelaxedOneOnlyByItsFraction() {
+    const double gamma = 0.3, gammaMax = 0.25;
+    const ChebyshevNet base = makePlanarRhombicNet(3, 3, 1.0, kPi / 2 - gamma);
+    ReflectionOptions strict;
+    strict.shearLimit = gammaMax;
+    ChebyshevNet a = base;
+    const ReflectionResult rs = reflectCells(a, {{1, 3}, {3, 1}}, strict);
+    QCOMPARE(rs.made, 0);
+    QCOMPARE(rs.refused.size(), size_t(2));
+    QVERIFY2(QString::fromStdString(rs.refused[0]).contains("beyond the limit"), rs.refused[0].c_str());
+    ReflectionOptions relaxed = strict;
+    relaxed.variant = ReflectionVariant::Relaxed;
+    relaxed.relaxFraction = 0.1;  // up to 0.275 < 0.3: still refused
+    ChebyshevNet b = base;
+    QCOMPARE(reflectCells(b, {{1, 3}}, relaxed).made, 0);
+    relaxed.relaxFraction = 0.25;  // up to 0.3125 ≥ 0.3
+    QCOMPARE(reflectCells(b, {{1, 3}, {3, 1}}, relaxed).made, 2);
+    for (int c = 0; c < b.cellCount(); ++c)
+      for (double g : b.cornerShear(c)) QVERIFY(std::abs(g) <= gammaMax * 1.25 + 1e-12);
+    ChebyshevNet c = base;
+    const ReflectionResult far = reflectCells(c, {{7, 7}, {1, 1}}, {});
+    QCOMPARE(far.made, 0);
+    QString both;
+    for (const auto& s : far.refused) both += QString::fromStdString(s) + "\n";
+    QVERIFY2(both.contains("(7, 7): not next to the net") && both.contains("(1, 1): already a cell"), qPrintable(both));
+  }
+
   void eachEditIsOneUndoStepRestoringTheIdenticalNet() {
     Document doc;
     doc.push(new AddNetCommand(&doc, NetLayer{"grid", makePlanarRhombicNet(4, 3, 1.0, kPi / 2 - 0.2), true}));
@@ -162,6 +244,10 @@ class TestNetEdits : public QObject {
     doc.undoStack()->redo();
     QVERIFY(doc.nets()[0].net == subdivideNet(cut));
     WM_EXPECT_ERROR(subdivideInDocument(doc, 4), ErrorKind::Usage, "no net 4");
+    const ChebyshevNet beforeReflect = doc.nets()[0].net;
+    QVERIFY(reflectInDocument(doc, 0, boundarySlots(beforeReflect), {}).made > 0);
+    doc.undoStack()->undo();
+    QVERIFY(doc.nets()[0].net == beforeReflect);
   }
 
   void cutAndSubdivideAreRecipeOperations() {
@@ -174,9 +260,11 @@ class TestNetEdits : public QObject {
         {"op": "curve", "name": "b", "plane": {"origin": [0, 0, 0], "normal": [1, 0, 0]}},
         {"op": "integrate", "method": "cauchy", "curves": ["a", "b"]},
         {"op": "cut", "cells": [[0, 0], [1, 0]]},
+        {"op": "reflect", "cells": [[0, 0]]},
         {"op": "subdivide"}]})").object();
     runRecipe(doc, recipe, "inline.json", log);
     QVERIFY2(QString::fromStdString(log.str()).contains("cut 2 of 2 cells"), log.str().c_str());
+    QVERIFY2(QString::fromStdString(log.str()).contains("reflect (strict) net 0: 1 cells made"), log.str().c_str());
     QCOMPARE(doc.nets()[0].net.edgeLength(), 5.0);
     const QJsonObject bad = QJsonDocument::fromJson(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
         {"op": "cut", "net": 0, "cells": [[0]]}]})").object();
