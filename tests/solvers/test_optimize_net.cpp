@@ -1,6 +1,8 @@
 // "Optimize" as a document operation: one undoable command, recipes can call it,
 // painted weights pull the net toward the painted region, bad requests are refused.
 
+#include <QDir>
+#include <QFile>
 #include <QJsonDocument>
 
 #include <sstream>
@@ -8,6 +10,7 @@
 #include "model/commands.h"
 #include "model/design_tools.h"
 #include "model/document_actions.h"
+#include "model/guide_bvh.h"
 #include "model/recipe.h"
 #include "solvers/net_metrics.h"
 #include "solvers/optimize_net.h"
@@ -26,6 +29,31 @@ void capDesign(Document& doc) {
 class TestOptimizeNet : public QObject {
   Q_OBJECT
  private slots:
+  // §4 coarse-to-fine, end to end as a recipe: integrate a coarse net on the
+  // facade, extend it by reflection, optimize, subdivide, optimize. The final
+  // net must be a Chebyshev net within the shear limit and close to the guide.
+  void coarseToFineLoopOnTheFacade() {
+    Document doc;
+    std::ostringstream log;
+    RecipeOperations ops;
+    addOptimizeRecipeOperation(ops);
+    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/facade-coarse-to-fine.json", log, QDir::temp().filePath("c2f.wmd"), ops);
+    qInfo("%s", log.str().c_str());
+    const std::string text = log.str();
+    QVERIFY(text.find("reflect (relaxed)") != std::string::npos && text.find("subdivide net 0: ℓ = 12.5") != std::string::npos);
+    const ChebyshevNet& net = doc.nets()[0].net;
+    QCOMPARE(net.edgeLength(), 12.5);
+    const NetMetrics m = computeNetMetrics(net, doc.settings().shearLimit);
+    QVERIFY2(m.maxEdgeError < 1e-3, qPrintable(QString::number(m.maxEdgeError)));              // < 0.1%
+    QVERIFY2(m.maxShearViolation * 180 / kPi < 0.1, qPrintable(QString::number(m.maxShearViolation)));  // < 0.1°
+    const GuideBvh bvh(*doc.guide());
+    double mean = 0;
+    for (const NetVertex& v : net.vertices()) mean += bvh.closestPoint(v.position).distance / net.vertexCount();
+    QVERIFY2(mean < 0.03 * net.edgeLength(), qPrintable(QString::number(mean)));  // mean deviation < 3% of ℓ
+    QVERIFY(net.liveCellCount() > 4 * 100);  // the coarse net grew by reflection, then quadrisected
+    QFile::remove(QDir::temp().filePath("c2f.wmd"));
+  }
+
   void anUnknownBackendIsRefusedWithTheListOfBackends() {
     Document doc;
     capDesign(doc);
