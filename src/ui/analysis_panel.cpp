@@ -136,6 +136,8 @@ void AnalysisPanel::setRectangle(const ParamRect& r) {
   schedule();
 }
 
+int AnalysisPanel::netIndex() const { return net_->currentIndex(); }
+
 ParamRect AnalysisPanel::rectangle() const { return {i0_->value(), j0_->value(), i1_->value(), j1_->value()}; }
 
 void AnalysisPanel::setCurvatureColouring(bool on) { colourMap_->setChecked(on); }

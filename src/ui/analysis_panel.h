@@ -40,6 +40,7 @@ class AnalysisPanel : public QWidget {
   int resultNet() const { return resultNet_; }  // the net the result describes (−1: none)
   void setRectangle(const ParamRect& r);
   ParamRect rectangle() const;
+  int netIndex() const;  // the net the dock shows (−1: none)
   void setCurvatureColouring(bool on);
   int histogramCount(int which) const;  // 0 shear, 1 deviation: the vertices plotted
   ParamDomainView* domainView() const { return domain_; }

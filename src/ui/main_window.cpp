@@ -213,6 +213,27 @@ void MainWindow::createActions() {
   edit->addAction(undo);
   edit->addAction(redo);
 
+  // Phase II tools (§4.2): on the Realizability dock's net and its
+  // parameter-domain selection; each is one undo step.
+  QMenu* netMenu = menuBar()->addMenu(tr("&Net"));
+  auto netEdit = [this](const NetEditOutcome& o) {
+    statusBar()->showMessage(o.message, 15000);
+    if (!o.changed && o.message.startsWith(tr("Select"))) reportError(o.message);
+  };
+  auto selection = [this]() -> std::optional<ParamRect> {
+    const ParamRect r = analysisPanel_->rectangle();
+    return r.width() > 0 && r.height() > 0 ? std::optional<ParamRect>(r) : std::nullopt;
+  };
+  QAction* reflectStrict = make("actionReflectStrict", tr("Reflect (strict)"), QKeySequence(tr("Ctrl+R")));
+  connect(reflectStrict, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, analysisPanel_->netIndex(), selection(), false)); });
+  QAction* reflectRelaxed = make("actionReflectRelaxed", tr("Reflect (relaxed, γmax + 10%)"), QKeySequence(tr("Ctrl+Shift+R")));
+  connect(reflectRelaxed, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, analysisPanel_->netIndex(), selection(), true)); });
+  QAction* cut = make("actionCutCells", tr("Cut selected cells"), QKeySequence(tr("Ctrl+K")));
+  connect(cut, &QAction::triggered, this, [=] { netEdit(cutReaction(doc_, analysisPanel_->netIndex(), selection())); });
+  QAction* subdivide = make("actionSubdivide", tr("Subdivide"), QKeySequence(tr("Ctrl+Shift+D")));
+  connect(subdivide, &QAction::triggered, this, [=] { netEdit(subdivideReaction(doc_, analysisPanel_->netIndex())); });
+  for (QAction* a : {reflectStrict, reflectRelaxed, cut, subdivide}) netMenu->addAction(a);
+
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   QAction* actReset = make("actionResetCamera", tr("Reset &camera"), QKeySequence(tr("Ctrl+R")));
   connect(actReset, &QAction::triggered, view_, &VtkView::resetCamera);

@@ -1,5 +1,7 @@
 #include "ui/reactions.h"
 
+#include "model/net_edits.h"
+
 #include <QFileInfo>
 
 #include "model/commands.h"
@@ -79,6 +81,47 @@ QString newFromExampleReaction(Document& doc, const QString& exampleName) {
 
 QString useExampleGuideReaction(Document& doc, const QString& exampleName) {
   return errorOf([&] { useExampleGuide(doc, exampleName.toStdString()); });
+}
+
+namespace {
+bool validNet(const Document& doc, int net) { return net >= 0 && net < static_cast<int>(doc.nets().size()); }
+}  // namespace
+
+NetEditOutcome reflectReaction(Document& doc, int net, const std::optional<ParamRect>& selection, bool relaxed) {
+  if (!validNet(doc, net)) return {false, QObject::tr("There is no net to extend.")};
+  const ChebyshevNet& n = doc.nets()[net].net;
+  std::vector<std::array<int, 2>> targets;
+  const std::vector<std::array<int, 2>> ring = boundarySlots(n);
+  if (selection)
+    for (const auto& s : ring)
+      if (s[0] >= selection->i0 && s[0] < selection->i1 && s[1] >= selection->j0 && s[1] < selection->j1) targets.push_back(s);
+  if (targets.empty()) targets = ring;
+  ReflectionOptions o;
+  o.variant = relaxed ? ReflectionVariant::Relaxed : ReflectionVariant::Strict;
+  o.shearLimit = doc.settings().shearLimit;
+  const ReflectionResult r = reflectInDocument(doc, net, targets, o);
+  QString msg = QObject::tr("Reflection (%1): %2 cell(s) made").arg(relaxed ? QObject::tr("relaxed") : QObject::tr("strict")).arg(r.made);
+  if (!r.refused.empty()) msg += QObject::tr("; %1 refused, e.g. %2").arg(r.refused.size()).arg(QString::fromStdString(r.refused.front()));
+  return {r.made > 0, msg};
+}
+
+NetEditOutcome cutReaction(Document& doc, int net, const std::optional<ParamRect>& selection) {
+  if (!validNet(doc, net)) return {false, QObject::tr("There is no net to cut.")};
+  if (!selection || selection->width() < 1 || selection->height() < 1)
+    return {false, QObject::tr("Select the cells to cut first (drag in the parameter-domain view).")};
+  std::vector<std::array<int, 2>> cells;
+  for (int i = selection->i0; i < selection->i1; ++i)
+    for (int j = selection->j0; j < selection->j1; ++j) cells.push_back({i, j});
+  const int n = cutCellsInDocument(doc, net, cells);
+  return {n > 0, QObject::tr("Cut %1 cell(s); %2 cell(s) in parametric overlaps")
+                     .arg(n)
+                     .arg(overlappingCells(doc.nets()[net].net).size())};
+}
+
+NetEditOutcome subdivideReaction(Document& doc, int net) {
+  if (!validNet(doc, net)) return {false, QObject::tr("There is no net to subdivide.")};
+  subdivideInDocument(doc, net);
+  return {true, QObject::tr("Subdivided: ℓ = %1, %2 live cells").arg(doc.nets()[net].net.edgeLength()).arg(doc.nets()[net].net.liveCellCount())};
 }
 
 }  // namespace wm::ui

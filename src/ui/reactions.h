@@ -12,7 +12,9 @@
 #include <QStringList>
 
 #include <memory>
+#include <optional>
 
+#include "analysis/hazzidakis.h"
 #include "model/document.h"
 
 namespace wm::ui {
@@ -44,5 +46,17 @@ QString saveProjectReaction(Document& doc, const QString& path);
 QString exportGuideReaction(const Document& doc, const QString& path);
 QString newFromExampleReaction(Document& doc, const QString& exampleName);
 QString useExampleGuideReaction(Document& doc, const QString& exampleName);
+
+// Phase II tools on net `net` and a parameter-rectangle selection (§4.2.1,
+// §4.2.2, §4.2.5). Each is one undo step; the result is a status message.
+// Reflect fills the empty cell slots inside the selection, or the whole
+// boundary ring when the selection holds none (or there is no selection).
+struct NetEditOutcome {
+  bool changed = false;
+  QString message;
+};
+NetEditOutcome reflectReaction(Document& doc, int net, const std::optional<ParamRect>& selection, bool relaxed);
+NetEditOutcome cutReaction(Document& doc, int net, const std::optional<ParamRect>& selection);
+NetEditOutcome subdivideReaction(Document& doc, int net);
 
 }  // namespace wm::ui

@@ -380,6 +380,32 @@ class TestMainWindow : public QObject {
     QVERIFY(!QImage(dir.filePath("shear_histogram.png")).isNull());
   }
 
+  // Net › Reflect / Cut / Subdivide act on the Realizability dock's net and
+  // selection, one undo step each.
+  void phaseTwoToolsAreOneUndoStepEach() {
+    Document* doc = w_->document();
+    QVERIFY(!doc->nets().empty());
+    AnalysisPanel* a = w_->analysisPanel();
+    const int net = a->netIndex();
+    QVERIFY(net >= 0);
+    const ChebyshevNet before = doc->nets()[net].net;
+    const int steps = doc->undoStack()->index();
+    w_->action("actionReflectRelaxed")->trigger();  // no empty slot selected: the whole boundary ring
+    QVERIFY(doc->nets()[net].net.liveCellCount() > before.liveCellCount());
+    QCOMPARE(doc->undoStack()->index(), steps + 1);
+    QVERIFY2(w_->statusBar()->currentMessage().contains("Reflection (relaxed)"), qPrintable(w_->statusBar()->currentMessage()));
+    const auto bounds = liveCellBounds(before);
+    QVERIFY(bounds.has_value());
+    a->setRectangle({bounds->i0 + 1, bounds->j0 + 1, bounds->i0 + 2, bounds->j0 + 2});
+    const int live = doc->nets()[net].net.liveCellCount();
+    w_->action("actionCutCells")->trigger();
+    QVERIFY(doc->nets()[net].net.liveCellCount() <= live);
+    w_->action("actionSubdivide")->trigger();
+    QCOMPARE(doc->nets()[net].net.edgeLength(), before.edgeLength() / 2);
+    while (doc->undoStack()->index() > steps) doc->undoStack()->undo();
+    QVERIFY(doc->nets()[net].net == before);
+  }
+
   void pickingFindsTheGuideUnderTheCursor() {
     w_->action("actionResetCamera")->trigger();
     QTest::qWait(100);
