@@ -25,6 +25,7 @@
 #ifdef WM_HAVE_PLOTS
 #include "ui/plots/analysis_report.h"
 #include "ui/plots/comparison_plots.h"
+#include "ui/plots/flattened_net.h"
 #endif
 #include "model/commands.h"
 #include "model/design_tools.h"
@@ -903,6 +904,34 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
 #endif
 }
 
+// ---------------------------------------------------------------- export
+int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf [--net K]\n\n"
+           "Writes the flattened net (the wire mesh before it is sheared onto the guide: a square\n"
+           "grid of pitch l) at true scale, 1 model unit = 1 mm: the sheet's outline and size,\n"
+           "the live cells, cut cells dashed, and the wires, ready to cut.\n";
+    return 0;
+  }
+  const Args args = parse(a, "export", {"-o", "--output", "--net"}, {});
+  if (args.positional.size() != 1) usage("export: expects one project file");
+  const std::string outPath = args.get("-o", args.get("--output"));
+  if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf");
+  const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
+  const int net = args.has("--net") ? static_cast<int>(numbers(args, "--net", 1, "export")[0]) : 0;
+  if (net < 0 || net >= static_cast<int>(s.nets.size()))
+    usage("export: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
+#ifdef WM_HAVE_PLOTS
+  const ui::FlattenedNetInfo info =
+      ui::writeFlattenedNet(s.nets[net].net, QString::fromStdString(outPath), QString::fromStdString(s.nets[net].name));
+  out << "wrote " << outPath << ": sheet " << fmt(info.sheetWidth, 6) << " × " << fmt(info.sheetHeight, 6) << " mm, "
+      << info.liveCells << " live cells, " << info.cutCells << " cut, " << info.wires << " wires\n";
+  return 0;
+#else
+  usage("export: this build has no drawing support (WM_BUILD_GUI=OFF)");
+#endif
+}
+
 // ---------------------------------------------------------------- compare
 int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
@@ -992,6 +1021,7 @@ void printHelp(std::ostream& out) {
          "  compare  run several solver backends on one problem; report table, data and plots\n"
          "  analyze  realizability: curvature budget, Hazzidakis check, largest realizable rectangle\n"
          "  report   the realizability report: PNG/SVG/PDF plots, HTML, CSV and JSON\n"
+         "  export   the flattened net at true scale as SVG or PDF, ready to cut\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
@@ -1023,6 +1053,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "compare") return cmdCompare(rest, out, err);
   if (cmd == "analyze") return cmdAnalyze(rest, out);
   if (cmd == "report") return cmdReport(rest, out);
+  if (cmd == "export") return cmdExport(rest, out);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

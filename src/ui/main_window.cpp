@@ -25,6 +25,7 @@
 #include "model/example_guides.h"
 #include "ui/analysis_panel.h"
 #include "ui/plots/analysis_report.h"
+#include "ui/plots/flattened_net.h"
 #include "ui/compare_panel.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
@@ -55,6 +56,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       case FileDialog::ImportGuide: return QFileDialog::getOpenFileName(this, tr("Import guide"), {}, kMeshFilter);
       case FileDialog::ExportGuide: return QFileDialog::getSaveFileName(this, tr("Export guide"), {}, kMeshFilter);
       case FileDialog::ExportReport: return QFileDialog::getExistingDirectory(this, tr("Export the realizability report to"));
+      case FileDialog::ExportPattern:
+        return QFileDialog::getSaveFileName(this, tr("Export the flattened net"), {}, tr("Cutting pattern (*.svg *.pdf)"));
     }
     return QString();
   };
@@ -198,6 +201,23 @@ void MainWindow::createActions() {
     }
   });
   exportMenu->addAction(actExportReport);
+  QAction* actExportPattern = make("actionExportPattern", tr("Flattened net (SVG, PDF)…"));
+  connect(actExportPattern, &QAction::triggered, this, [this] {
+    const int net = analysisPanel_->netIndex();
+    if (net < 0 || net >= static_cast<int>(doc_.nets().size())) {
+      statusBar()->showMessage(tr("There is no net to flatten."), 5000);
+      return;
+    }
+    const QString path = chooseFile_(FileDialog::ExportPattern);
+    if (path.isEmpty()) return;
+    try {
+      const FlattenedNetInfo info = writeFlattenedNet(doc_.nets()[net].net, path, QString::fromStdString(doc_.nets()[net].name));
+      statusBar()->showMessage(tr("Wrote %1: sheet %2 × %3 mm").arg(path).arg(info.sheetWidth).arg(info.sheetHeight), 10000);
+    } catch (const std::exception& e) {
+      reportError(QString::fromStdString(e.what()));
+    }
+  });
+  exportMenu->addAction(actExportPattern);
   file->addSeparator();
   QAction* actQuit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
   connect(actQuit, &QAction::triggered, this, &QWidget::close);

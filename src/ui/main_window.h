@@ -43,7 +43,7 @@ class MainWindow : public QMainWindow {
   AnalysisPanel* analysisPanel() const { return analysisPanel_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
-  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport };
+  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern };
   using FileChooser = std::function<QString(FileDialog)>;
   using MessageSink = std::function<void(const QString& title, const QString& text)>;
   using DiscardQuestion = std::function<bool()>;  // true: discard unsaved changes

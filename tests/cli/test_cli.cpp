@@ -35,7 +35,7 @@ class TestCli : public QObject {
 
  private slots:
   void helpForEveryCommand() {
-    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze", "report"}) {
+    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze", "report", "export"}) {
       const Run r = cli({c, "--help"});
       QCOMPARE(r.code, 0);
       QVERIFY(r.out.contains("usage: wiremesh-cli"));
@@ -275,6 +275,40 @@ class TestCli : public QObject {
     QVERIFY(json.open(QIODevice::ReadOnly));
     const QJsonObject o = QJsonDocument::fromJson(json.readAll()).object();
     QVERIFY(std::abs(o["hazzidakis"].toObject()["identityResidual"].toDouble()) < 1e-9);
+  }
+#endif
+
+#ifdef WM_HAVE_CERES_PLUGIN
+  // The flattened net at true scale: the sheet is (i-extent × j-extent)·ℓ mm
+  // plus a 10 mm margin on each side, in the SVG's width/height and the PDF's
+  // page (points).
+  void exportWritesTheFlattenedNetAtTrueScale() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("pat.wmd")}).code, 0);
+    Run r = cli({"export", path("pat.wmd"), "-o", path("pattern.svg")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("sheet 192 × 192 mm"), qPrintable(r.out));  // 24 cells of ℓ = 8 each way
+    QFile svg(path("pattern.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&svg);
+    QString width, height;
+    while (!xml.atEnd())
+      if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("svg")) {
+        width = xml.attributes().value("width").toString();
+        height = xml.attributes().value("height").toString();
+      }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QCOMPARE(width, QString("212mm"));
+    QCOMPARE(height, QString("212mm"));
+    r = cli({"export", path("pat.wmd"), "-o", path("pattern.pdf")});
+    QCOMPARE(r.code, 0);
+    QFile pdf(path("pattern.pdf"));
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    const QByteArray bytes = pdf.readAll();
+    const QRegularExpression box("/MediaBox \\[0 0 ([0-9.]+) ([0-9.]+)\\]");
+    const auto m = box.match(QString::fromLatin1(bytes));
+    QVERIFY(m.hasMatch());
+    QVERIFY(std::abs(m.captured(1).toDouble() - 212 * 72 / 25.4) < 1.0);
+    QCOMPARE(cli({"export", path("pat.wmd"), "-o", path("pattern.png")}).code, 2);
   }
 #endif
 

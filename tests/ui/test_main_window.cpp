@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -404,6 +405,11 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->nets()[net].net.edgeLength(), before.edgeLength() / 2);
     while (doc->undoStack()->index() > steps) doc->undoStack()->undo();
     QVERIFY(doc->nets()[net].net == before);
+    // File › Export › Flattened net writes the cutting pattern.
+    QTemporaryDir dir;
+    w_->setFileChooser([&](MainWindow::FileDialog) { return dir.filePath("pattern.svg"); });
+    w_->action("actionExportPattern")->trigger();
+    QVERIFY(QFileInfo(dir.filePath("pattern.svg")).size() > 1000);
   }
 
   void pickingFindsTheGuideUnderTheCursor() {
