@@ -52,24 +52,16 @@ int main(int argc, char** argv) {
   }
   if (sizes.empty()) sizes = {122, 245, 480};
 
-  const GuideSurface guide = unitSphereGuide();
-  const GuideBvh bvh(guide);
-  const GuideDistanceField field(guide, {256, 0.2});
+  const StandardGuide standard;
+  const GuideSurface& guide = standard.guide;
+  const GuideDistanceField& field = standard.field;
   std::printf("guide: unit sphere, %d triangles; distance grid 256 (cell %.4f)\n\n", guide.faceCount(), field.cellSize());
   std::printf("| N | vertices | threads | Anderson | setup+factor (s) | ms / iteration | iters to 1%% | s to 1%% | iters to 0.1%% | s to 0.1%% | peak MiB |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes) {
     const ChebyshevNet net = sphereGridNet(n);
-    WireMeshProblem p;
-    p.net = &net;
-    p.guide = &guide;
-    p.field = &field;
-    p.bvh = &bvh;
-    p.settings.fairnessWeight = 0.1;
-    p.settings.closenessWeight = 1.0;
-    p.build();
     std::vector<Vec3> start;
-    for (const NetVertex& v : net.vertices()) start.push_back(v.position);
+    const WireMeshProblem p = standardProblem(net, standard, &start);
     for (int threads : {1, 2}) {
       for (bool anderson : {true, false}) {
         if (threads == 1 && !anderson) continue;

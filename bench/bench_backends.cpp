@@ -35,24 +35,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_backends: the Ceres plugin is not available\n");
     return 1;
   }
-  const GuideSurface guide = unitSphereGuide();
-  const GuideBvh bvh(guide);
-  const GuideDistanceField field(guide, {256, 0.2});
+  const StandardGuide standard;
   std::printf("threads %d; tolerance: max edge error < 1%% and shear violation < 1 deg\n\n", threads);
   std::printf("| N | vertices | backend | set-up (s) | iterations to tol | s to tol | ms / iteration | final edge err %% | final mean dev | Ceres / ADMM |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes) {
     const ChebyshevNet net = sphereGridNet(n);
-    WireMeshProblem p;
-    p.net = &net;
-    p.guide = &guide;
-    p.field = &field;
-    p.bvh = &bvh;
-    p.settings.fairnessWeight = 0.1;
-    p.settings.closenessWeight = 1.0;
-    p.build();
     std::vector<Vec3> start;
-    for (const NetVertex& v : net.vertices()) start.push_back(v.position);
+    const WireMeshProblem p = standardProblem(net, standard, &start);
     double admmSeconds = 0;
     for (const char* name : {"admm", "ceres"}) {
       SolverOptions o;

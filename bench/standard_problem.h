@@ -8,7 +8,10 @@
 
 #include "model/chebyshev_net.h"
 #include "model/example_guides.h"
+#include "model/distance_field.h"
+#include "model/guide_bvh.h"
 #include "model/guide_surface.h"
+#include "solvers/wire_mesh_problem.h"
 
 namespace wm::bench {
 
@@ -38,6 +41,29 @@ inline ChebyshevNet sphereGridNet(int n) {
   for (int j = 0; j + 1 < n; ++j)
     for (int i = 0; i + 1 < n; ++i) net.addCell({j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i}, i, j);
   return net;
+}
+
+// The guide with its BVH and 256³ distance grid, built once per run.
+struct StandardGuide {
+  GuideSurface guide = unitSphereGuide();
+  GuideBvh bvh{guide};
+  GuideDistanceField field{guide, {256, 0.2}};
+};
+
+// The problem on `net`: w_fair = 0.1, closeness weight 1, γmax = π/4; and
+// the start positions (the net's own).
+inline WireMeshProblem standardProblem(const ChebyshevNet& net, const StandardGuide& g, std::vector<Vec3>* start) {
+  WireMeshProblem p;
+  p.net = &net;
+  p.guide = &g.guide;
+  p.field = &g.field;
+  p.bvh = &g.bvh;
+  p.settings.fairnessWeight = 0.1;
+  p.settings.closenessWeight = 1.0;
+  p.build();
+  start->clear();
+  for (const NetVertex& v : net.vertices()) start->push_back(v.position);
+  return p;
 }
 
 }  // namespace wm::bench

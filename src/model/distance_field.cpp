@@ -138,32 +138,15 @@ GuideDistanceField::GuideDistanceField(const GuideSurface& guide, const Distance
   if (progress) progress(1.0);
 }
 
-Vec3 GuideDistanceField::displacement(const Vec3& xq) const {
-  if (!isFinite(xq)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-  // Clamp to the grid; outside, P(x) = P(clamped x), so D grows by the offset.
-  const Vec3 maxCorner = origin_ + h_ * Vec3(nx_ - 1, ny_ - 1, nz_ - 1);
-  const Vec3 x = xq.cwiseMax(origin_).cwiseMin(maxCorner);
-  const Vec3 g = (x - origin_) / h_;
-  const int i = std::min(static_cast<int>(g.x()), nx_ - 2);
-  const int j = std::min(static_cast<int>(g.y()), ny_ - 2);
-  const int k = std::min(static_cast<int>(g.z()), nz_ - 2);
-  const double fx = g.x() - i, fy = g.y() - j, fz = g.z() - k;
-  Vec3 d = Vec3::Zero();
-  for (int c = 0; c < 8; ++c) {
-    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-    const double w = (di ? fx : 1 - fx) * (dj ? fy : 1 - fy) * (dk ? fz : 1 - fz);
-    const float* v = &disp_[3 * ((static_cast<size_t>(k + dk) * ny_ + (j + dj)) * nx_ + (i + di))];
-    d += w * Vec3(v[0], v[1], v[2]);
-  }
-  return d + (xq - x);
-}
-
-Vec3 GuideDistanceField::displacement(const Vec3& xq, Eigen::Matrix3d* jacobian) const {
-  if (!jacobian) return displacement(xq);
+// One implementation for D(x) alone (the solvers' hot path) and for D(x)
+// with ∂D/∂x; `if constexpr` keeps the Jacobian's work out of the former.
+template <bool kWithJacobian>
+Vec3 GuideDistanceField::sample(const Vec3& xq, Eigen::Matrix3d* jacobian) const {
   if (!isFinite(xq)) {
-    jacobian->setConstant(std::numeric_limits<double>::quiet_NaN());
+    if constexpr (kWithJacobian) jacobian->setConstant(std::numeric_limits<double>::quiet_NaN());
     return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   }
+  // Clamp to the grid; outside, P(x) = P(clamped x), so D grows by the offset.
   const Vec3 maxCorner = origin_ + h_ * Vec3(nx_ - 1, ny_ - 1, nz_ - 1);
   const Vec3 x = xq.cwiseMax(origin_).cwiseMin(maxCorner);
   const Vec3 g = (x - origin_) / h_;
@@ -172,28 +155,35 @@ Vec3 GuideDistanceField::displacement(const Vec3& xq, Eigen::Matrix3d* jacobian)
   const int k = std::min(static_cast<int>(g.z()), nz_ - 2);
   const double f[3] = {g.x() - i, g.y() - j, g.z() - k};
   Vec3 d = Vec3::Zero();
-  jacobian->setZero();
+  if constexpr (kWithJacobian) jacobian->setZero();
   for (int c = 0; c < 8; ++c) {
     const int b[3] = {c & 1, (c >> 1) & 1, (c >> 2) & 1};
-    double w[3], dw[3];  // the three 1D weights and their derivatives in grid units
-    for (int a = 0; a < 3; ++a) {
-      w[a] = b[a] ? f[a] : 1 - f[a];
-      dw[a] = b[a] ? 1.0 : -1.0;
-    }
+    const double w[3] = {b[0] ? f[0] : 1 - f[0], b[1] ? f[1] : 1 - f[1], b[2] ? f[2] : 1 - f[2]};
     const float* v = &disp_[3 * ((static_cast<size_t>(k + b[2]) * ny_ + (j + b[1])) * nx_ + (i + b[0]))];
     const Vec3 node(v[0], v[1], v[2]);
     d += w[0] * w[1] * w[2] * node;
-    const Vec3 grad(dw[0] * w[1] * w[2], w[0] * dw[1] * w[2], w[0] * w[1] * dw[2]);
-    *jacobian += node * (grad / h_).transpose();
+    if constexpr (kWithJacobian) {
+      // The derivatives of the three 1D weights are ±1 in grid units.
+      const double dw[3] = {b[0] ? 1.0 : -1.0, b[1] ? 1.0 : -1.0, b[2] ? 1.0 : -1.0};
+      const Vec3 grad(dw[0] * w[1] * w[2], w[0] * dw[1] * w[2], w[0] * w[1] * dw[2]);
+      *jacobian += node * (grad / h_).transpose();
+    }
   }
   // Outside the grid, D(x) = D(clamped x) + (x − clamped x): the clamped
   // directions' columns are those of the identity.
-  for (int a = 0; a < 3; ++a)
-    if (xq[a] != x[a]) {
-      jacobian->col(a).setZero();
-      (*jacobian)(a, a) = 1;
-    }
+  if constexpr (kWithJacobian)
+    for (int a = 0; a < 3; ++a)
+      if (xq[a] != x[a]) {
+        jacobian->col(a).setZero();
+        (*jacobian)(a, a) = 1;
+      }
   return d + (xq - x);
+}
+
+Vec3 GuideDistanceField::displacement(const Vec3& xq) const { return sample<false>(xq, nullptr); }
+
+Vec3 GuideDistanceField::displacement(const Vec3& xq, Eigen::Matrix3d* jacobian) const {
+  return jacobian ? sample<true>(xq, jacobian) : sample<false>(xq, nullptr);
 }
 
 Vec3 GuideDistanceField::project(const Vec3& x) const { return x - displacement(x); }

@@ -43,8 +43,9 @@ class GuideDistanceField {
   Vec3 gradient(const Vec3& x) const;      // ∇d = D/|D| (zero on the surface)
   Vec3 project(const Vec3& x) const;       // P(x) = x − D(x)
   Vec3 displacement(const Vec3& x) const;  // D(x) = d∇d
-  // D(x) and its Jacobian ∂D/∂x, exact for the trilinear interpolant (for
-  // solvers that need derivatives of the closeness term, e.g. Ceres).
+  // D(x) and, when `jacobian` is given, ∂D/∂x, exact for the trilinear
+  // interpolant (for solvers that need derivatives of the closeness term, e.g.
+  // Ceres). One implementation serves both.
   Vec3 displacement(const Vec3& x, Eigen::Matrix3d* jacobian) const;
 
   double cellSize() const { return h_; }
@@ -53,6 +54,9 @@ class GuideDistanceField {
   size_t memoryBytes() const { return disp_.size() * sizeof(float); }
 
  private:
+  template <bool kWithJacobian>
+  Vec3 sample(const Vec3& x, Eigen::Matrix3d* jacobian) const;
+
   Vec3 origin_;
   double h_ = 1;
   int nx_ = 0, ny_ = 0, nz_ = 0;
