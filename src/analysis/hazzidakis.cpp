@@ -198,13 +198,43 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
 }
 
 std::optional<ParamRect> largestRealizableRectangle(const ChebyshevNet& net, int i, int j, double shearLimit) {
-  auto fits = [&](const ParamRect& r) {
-    try {
-      const auto cells = rectangleCells(net, r);
-      return std::abs(identityParts(net, r, cells).netCurvature) <= 4 * shearLimit;
-    } catch (const WireMeshError&) {
-      return false;
+  const auto bounds = liveCellBounds(net);
+  if (!bounds) return std::nullopt;
+  // Summed-area tables over the live cells' bounds, so each candidate costs
+  // O(1) instead of a pass over the net: live cells per (i, j), and the
+  // defect K_v at every vertex whose four cells are live (the same cells,
+  // last one wins on overlaps, and the same angles as identityParts).
+  const int I0 = bounds->i0, J0 = bounds->j0, W = bounds->width(), H = bounds->height();
+  std::vector<int> cellAt(static_cast<size_t>(W) * H, -1);
+  for (int c = 0; c < net.cellCount(); ++c)
+    if (net.cell(c).live) cellAt[static_cast<size_t>(net.cell(c).j - J0) * W + (net.cell(c).i - I0)] = c;
+  auto cellOf = [&](int ci, int cj) { return cellAt[static_cast<size_t>(cj - J0) * W + (ci - I0)]; };
+  std::vector<double> liveSum(static_cast<size_t>(W + 1) * (H + 1), 0), kSum(liveSum.size(), 0);
+  auto at = [&](std::vector<double>& s, int a, int b) -> double& { return s[static_cast<size_t>(b) * (W + 1) + a]; };
+  for (int b = 0; b < H; ++b)
+    for (int a = 0; a < W; ++a) {
+      at(liveSum, a + 1, b + 1) = (cellOf(I0 + a, J0 + b) >= 0) + at(liveSum, a, b + 1) + at(liveSum, a + 1, b) - at(liveSum, a, b);
+      // Vertex (I0 + a, J0 + b) with cells SW (a−1, b−1), SE (a, b−1), NE (a, b), NW (a−1, b).
+      double K = 0;
+      if (a > 0 && b > 0) {
+        const int sw = cellOf(I0 + a - 1, J0 + b - 1), se = cellOf(I0 + a, J0 + b - 1), ne = cellOf(I0 + a, J0 + b),
+                  nw = cellOf(I0 + a - 1, J0 + b);
+        if (sw >= 0 && se >= 0 && ne >= 0 && nw >= 0)
+          K = 2 * kPi - cornerAngle(net, net.cell(sw), 2) - cornerAngle(net, net.cell(se), 3) - cornerAngle(net, net.cell(ne), 0) -
+              cornerAngle(net, net.cell(nw), 1);
+      }
+      at(kSum, a + 1, b + 1) = K + at(kSum, a, b + 1) + at(kSum, a + 1, b) - at(kSum, a, b);
     }
+  auto box = [&](std::vector<double>& s, int a0, int b0, int a1, int b1) {  // Σ over [a0, a1) × [b0, b1)
+    return at(s, a1, b1) - at(s, a0, b1) - at(s, a1, b0) + at(s, a0, b0);
+  };
+  auto fits = [&](const ParamRect& r) {
+    if (r.i0 < I0 || r.j0 < J0 || r.i1 > I0 + W || r.j1 > J0 + H || r.width() < 1 || r.height() < 1) return false;
+    const int a0 = r.i0 - I0, b0 = r.j0 - J0, a1 = r.i1 - I0, b1 = r.j1 - J0;
+    if (box(liveSum, a0, b0, a1, b1) != static_cast<double>(r.width()) * r.height()) return false;
+    // Interior vertices: i0 < i < i1, j0 < j < j1.
+    const double K = r.width() > 1 && r.height() > 1 ? box(kSum, a0 + 1, b0 + 1, a1, b1) : 0.0;
+    return std::abs(K) <= 4 * shearLimit;
   };
   ParamRect r{i, j, i + 1, j + 1};
   if (!fits(r)) return std::nullopt;
