@@ -33,15 +33,20 @@ NetCurvature netCurvature(const ChebyshevNet& net) {
 }
 
 CurvatureBudget curvatureBudget(const GuideSurface& guide, const ChebyshevNet* net, double shearLimit,
-                                const std::vector<char>& region) {
+                                const std::vector<char>& region, const VertexCurvature* kGiven,
+                                const std::vector<int>* nearestGiven) {
   CurvatureBudget b;
-  const VertexCurvature k = vertexCurvature(guide);
+  std::optional<VertexCurvature> ownCurvature;
+  if (!kGiven) ownCurvature = vertexCurvature(guide);
+  const VertexCurvature& k = kGiven ? *kGiven : *ownCurvature;
   b.guide = curvatureTotals(guide, k);
   b.shearLimit = shearLimit;
   b.hazzidakisBudget = 2 * kPi;
   b.shearBudget = 4 * shearLimit;
   if (net && net->liveCellCount() > 0) {
-    const std::vector<int> nearest = nearestCells(*net, guide);
+    std::vector<int> ownNearest;
+    if (!nearestGiven) ownNearest = nearestCells(*net, guide);
+    const std::vector<int>& nearest = nearestGiven ? *nearestGiven : ownNearest;
     std::vector<char> mask(nearest.size());
     for (size_t g = 0; g < nearest.size(); ++g) mask[g] = nearest[g] >= 0;
     b.covered = curvatureTotals(guide, k, mask);

@@ -38,7 +38,10 @@ struct CurvatureBudget {
 };
 
 // `net` may be null; `region` is a per-guide-vertex mask (empty: none).
+// `k` and `nearest` (nearestCells of the net and guide) may be given when the
+// caller has them; they are computed otherwise.
 CurvatureBudget curvatureBudget(const GuideSurface& guide, const ChebyshevNet* net, double shearLimit,
-                                const std::vector<char>& region = {});
+                                const std::vector<char>& region = {}, const VertexCurvature* k = nullptr,
+                                const std::vector<int>* nearest = nullptr);
 
 }  // namespace wm

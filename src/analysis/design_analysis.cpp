@@ -17,8 +17,11 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   const double gammaMax = state.settings.shearLimit;
   const ChebyshevNet* net =
       netIndex >= 0 && netIndex < static_cast<int>(state.nets.size()) ? &state.nets[netIndex].net : nullptr;
-  r.budget = curvatureBudget(g, net, gammaMax);
+  // The guide's curvature and the guide-vertex → cell assignment are the
+  // expensive parts; both the budget and the check use them, computed once.
   const VertexCurvature k = vertexCurvature(g);
+  const std::vector<int> nearest = net && net->liveCellCount() > 0 ? nearestCells(*net, g) : std::vector<int>{};
+  r.budget = curvatureBudget(g, net, gammaMax, {}, &k, net ? &nearest : nullptr);
   std::vector<double> area(g.vertexCount(), 0);
   for (int f = 0; f < g.faceCount(); ++f) {
     const auto v = g.faceVertices(f);
@@ -36,7 +39,7 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   r.table1 = table1Row(*net, gammaMax);
   if (rect) {
     try {
-      r.hazzidakis = checkHazzidakis(*net, *rect, gammaMax, &g, &k);
+      r.hazzidakis = checkHazzidakis(*net, *rect, gammaMax, &g, &k, &nearest);
     } catch (const WireMeshError& e) {
       r.hazzidakisError = e.what();
     }

@@ -147,7 +147,7 @@ std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide
 }
 
 HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, double shearLimit, const GuideSurface* guide,
-                                const VertexCurvature* guideCurvature) {
+                                const VertexCurvature* guideCurvature, const std::vector<int>* nearestGiven) {
   const auto cells = rectangleCells(net, rect);
   const IdentityParts parts = identityParts(net, rect, cells);
   HazzidakisCheck h;
@@ -160,8 +160,12 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
   h.maxOppositeAngleGap = parts.maxGap;
   h.shearLimit = shearLimit;
   if (guide) {
-    const VertexCurvature k = guideCurvature ? *guideCurvature : vertexCurvature(*guide);
-    const std::vector<int> nearest = nearestCells(net, *guide);
+    std::optional<VertexCurvature> ownCurvature;
+    if (!guideCurvature) ownCurvature = vertexCurvature(*guide);
+    const VertexCurvature& k = guideCurvature ? *guideCurvature : *ownCurvature;
+    std::vector<int> ownNearest;
+    if (!nearestGiven) ownNearest = nearestCells(net, *guide);
+    const std::vector<int>& nearest = nearestGiven ? *nearestGiven : ownNearest;
     // The dual rectangle runs between the corner cells' centres: along each
     // direction the first and last cells count half (a one-cell-wide side, nothing).
     auto weight = [](int k, int k0, int k1) { return k1 - k0 == 1 ? 0.0 : (k == k0 || k == k1 - 1 ? 0.5 : 1.0); };

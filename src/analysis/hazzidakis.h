@@ -64,8 +64,11 @@ struct HazzidakisCheck {
 
 // Throws WireMeshError(Usage) when the rectangle is empty or not every cell
 // of it is present and live ("cell (i, j) is missing / cut").
+// `guideCurvature` and `nearest` (nearestCells of this net and guide) may be
+// given when the caller has them already; they are computed otherwise.
 HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, double shearLimit,
-                                const GuideSurface* guide = nullptr, const VertexCurvature* guideCurvature = nullptr);
+                                const GuideSurface* guide = nullptr, const VertexCurvature* guideCurvature = nullptr,
+                                const std::vector<int>* nearest = nullptr);
 
 // For every guide vertex, the live net cell nearest to it (distance to the
 // cell's two triangles, within ℓ), or −1.
