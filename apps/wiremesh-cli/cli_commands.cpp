@@ -96,6 +96,7 @@ bool isProjectFile(const std::string& path) {
 }
 
 std::vector<double> numbers(const Args& args, const std::string& opt, size_t count, const std::string& cmd);
+std::vector<int> integers(const Args& args, const std::string& opt, size_t count, const std::string& cmd);
 
 // ---------------------------------------------------------------- info
 QJsonObject guideInfo(const GuideSurface& g) {
@@ -389,6 +390,17 @@ std::vector<double> numbers(const Args& args, const std::string& opt, size_t cou
   return v;
 }
 
+// Whole numbers within ±10⁹ (a cast of anything larger to int is undefined).
+std::vector<int> integers(const Args& args, const std::string& opt, size_t count, const std::string& cmd) {
+  std::vector<int> out;
+  for (double x : numbers(args, opt, count, cmd)) {
+    if (!(std::abs(x) <= 1e9) || x != std::floor(x))
+      usage(cmd + ": " + opt + " expects whole numbers (at most 10^9 in size), got " + fmt(x));
+    out.push_back(static_cast<int>(x));
+  }
+  return out;
+}
+
 int cmdCurve(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli curve project.wmd -o out.wmd [--name N] [--angles \"DEG ...\"]\n"
@@ -494,7 +506,7 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
   }
   if (args.has("--edge-length")) req.options.edgeLength = numbers(args, "--edge-length", 1, "integrate")[0];
   if (args.has("--angle")) req.options.angle = numbers(args, "--angle", 1, "integrate")[0] * kPi / 180;
-  if (args.has("--max-extent")) req.options.maxExtent = static_cast<int>(numbers(args, "--max-extent", 1, "integrate")[0]);
+  if (args.has("--max-extent")) req.options.maxExtent = integers(args, "--max-extent", 1, "integrate")[0];
   if (args.has("--no-shear-limit")) req.options.respectShearLimit = false;
   const auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(doc.state());
   const IntegrationResult res = runIntegration(doc.state(), ctx.get(), req);
@@ -620,12 +632,12 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   Document doc;
   openProject(doc, QString::fromStdString(args.positional[0]));
   OptimizeRequest req = optimizeRequestFrom(doc.settings());
-  if (args.has("--net")) req.net = static_cast<int>(numbers(args, "--net", 1, "optimize")[0]);
-  if (args.has("--iterations")) req.solver.maxIterations = static_cast<int>(numbers(args, "--iterations", 1, "optimize")[0]);
+  if (args.has("--net")) req.net = integers(args, "--net", 1, "optimize")[0];
+  if (args.has("--iterations")) req.solver.maxIterations = integers(args, "--iterations", 1, "optimize")[0];
   if (args.has("--wfair")) req.problem.fairnessWeight = numbers(args, "--wfair", 1, "optimize")[0];
   if (args.has("--shear-limit")) req.problem.shearLimit = numbers(args, "--shear-limit", 1, "optimize")[0] * kPi / 180;
   if (args.has("--tolerance")) req.solver.edgeTolerance = numbers(args, "--tolerance", 1, "optimize")[0];
-  if (args.has("--threads")) req.solver.threads = static_cast<int>(numbers(args, "--threads", 1, "optimize")[0]);
+  if (args.has("--threads")) req.solver.threads = integers(args, "--threads", 1, "optimize")[0];
   if (args.has("--penalty")) req.solver.backendOptions["penalty"] = numbers(args, "--penalty", 1, "optimize")[0];
   if (args.has("--no-anderson")) req.solver.backendOptions["anderson"] = 0;
   if (args.has("--time-limit")) req.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "optimize")[0];
@@ -697,7 +709,7 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   if (args.positional.size() != 1) usage("analyze: expects one project file");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
   if (!s.guide) usage("analyze: " + args.positional[0] + " has no guide surface");
-  const int netIndex = args.has("--net") ? static_cast<int>(numbers(args, "--net", 1, "analyze")[0]) : 0;
+  const int netIndex = args.has("--net") ? integers(args, "--net", 1, "analyze")[0] : 0;
   const ChebyshevNet* net = nullptr;
   if (!s.nets.empty()) {
     if (netIndex < 0 || netIndex >= static_cast<int>(s.nets.size()))
@@ -740,8 +752,8 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   if (net) {
     ParamRect r;
     if (args.has("--rect")) {
-      const auto v = numbers(args, "--rect", 4, "analyze");
-      r = {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
+      const auto v = integers(args, "--rect", 4, "analyze");
+      r = {v[0], v[1], v[2], v[3]};
       h = checkHazzidakis(*net, r, gammaMax, s.guide.get());
     } else if (const auto bounds = liveCellBounds(*net)) {
       r = *bounds;
@@ -801,8 +813,8 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   }
   std::optional<ParamRect> scanned;
   if (args.has("--scan")) {
-    const auto v = numbers(args, "--scan", 2, "analyze");
-    scanned = largestRealizableRectangle(*net, static_cast<int>(v[0]), static_cast<int>(v[1]), gammaMax);
+    const auto v = integers(args, "--scan", 2, "analyze");
+    scanned = largestRealizableRectangle(*net, v[0], v[1], gammaMax);
     result["scan"] = scanned ? QJsonValue(QJsonArray{scanned->i0, scanned->j0, scanned->i1, scanned->j1}) : QJsonValue();
   }
   if (args.has("--json")) {
@@ -880,13 +892,13 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
   if (dir.empty()) usage("report: missing -o DIR");
   const QString path = QString::fromStdString(args.positional[0]);
   const DocumentState s = loadProject(path);
-  const int net = args.has("--net") ? static_cast<int>(numbers(args, "--net", 1, "report")[0]) : 0;
+  const int net = args.has("--net") ? integers(args, "--net", 1, "report")[0] : 0;
   if (!s.nets.empty() && (net < 0 || net >= static_cast<int>(s.nets.size())))
     usage("report: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
   std::optional<ParamRect> rect;
   if (args.has("--rect")) {
-    const auto v = numbers(args, "--rect", 4, "report");
-    rect = ParamRect{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])};
+    const auto v = integers(args, "--rect", 4, "report");
+    rect = ParamRect{v[0], v[1], v[2], v[3]};
   } else if (!s.nets.empty()) {
     rect = liveCellBounds(s.nets[net].net);
   }
@@ -918,7 +930,7 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   const std::string outPath = args.get("-o", args.get("--output"));
   if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
-  const int net = args.has("--net") ? static_cast<int>(numbers(args, "--net", 1, "export")[0]) : 0;
+  const int net = args.has("--net") ? integers(args, "--net", 1, "export")[0] : 0;
   if (net < 0 || net >= static_cast<int>(s.nets.size()))
     usage("export: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
 #ifdef WM_HAVE_PLOTS
@@ -961,13 +973,13 @@ int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostrea
   std::stringstream names(args.get("--solvers", "admm,ceres"));
   for (std::string n; std::getline(names, n, ',');)
     if (!n.empty()) req.backends.push_back(n);
-  if (args.has("--net")) req.base.net = static_cast<int>(numbers(args, "--net", 1, "compare")[0]);
-  if (args.has("--iterations")) req.base.solver.maxIterations = static_cast<int>(numbers(args, "--iterations", 1, "compare")[0]);
+  if (args.has("--net")) req.base.net = integers(args, "--net", 1, "compare")[0];
+  if (args.has("--iterations")) req.base.solver.maxIterations = integers(args, "--iterations", 1, "compare")[0];
   if (args.has("--time-limit")) req.base.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "compare")[0];
   if (args.has("--tolerance")) req.base.solver.edgeTolerance = numbers(args, "--tolerance", 1, "compare")[0];
   if (args.has("--wfair")) req.base.problem.fairnessWeight = numbers(args, "--wfair", 1, "compare")[0];
   if (args.has("--shear-limit")) req.base.problem.shearLimit = numbers(args, "--shear-limit", 1, "compare")[0] * kPi / 180;
-  if (args.has("--threads")) req.base.solver.threads = static_cast<int>(numbers(args, "--threads", 1, "compare")[0]);
+  if (args.has("--threads")) req.base.solver.threads = integers(args, "--threads", 1, "compare")[0];
   if (args.has("--set")) parseBackendOptions(args.get("--set"), "compare", &req.base.solver);
   const bool terminal = isatty(fileno(stdout));
   const SolverComparison c = compareBackends(doc.state(), req, solverRegistry(err), [&](const std::string& b, const SolverMetrics& m) {

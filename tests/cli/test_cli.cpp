@@ -226,6 +226,13 @@ class TestCli : public QObject {
     r = cli({"analyze", path("an.wmd"), "--rect", "0 0 500 5"});
     QCOMPARE(r.code, 2);
     QVERIFY2(r.err.contains("missing or cut"), qPrintable(r.err));
+    // Coordinates that are no integers (or too large for one) are usage errors, not undefined casts.
+    for (const char* bad : {"0 0 1e12 5", "0 0 2.5 5"}) {
+      r = cli({"analyze", path("an.wmd"), "--rect", bad});
+      QCOMPARE(r.code, 2);
+      QVERIFY2(r.err.contains("expects whole numbers"), qPrintable(r.err));
+    }
+    QCOMPARE(cli({"optimize", path("an.wmd"), "--iterations", "1e300", "-o", path("x.wmd")}).code, 2);
   }
 
 #ifdef WM_HAVE_CERES_PLUGIN
