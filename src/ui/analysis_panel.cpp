@@ -160,7 +160,17 @@ void AnalysisPanel::refresh() {
   auto state = std::make_shared<DocumentState>(doc_->state());
   const int net = net_->currentIndex();
   runningNet_ = net;
-  watcher_.setFuture(QtConcurrent::run([state, net, rect] { return analyzeDesign(*state, net, rect); }));
+  // An exception must not cross into the UI thread through the future
+  // (result() would rethrow it there): it becomes the result's message.
+  watcher_.setFuture(QtConcurrent::run([state, net, rect] {
+    try {
+      return analyzeDesign(*state, net, rect);
+    } catch (const std::exception& e) {
+      AnalysisResult failed;
+      failed.hazzidakisError = std::string("the analysis failed: ") + e.what();
+      return failed;
+    }
+  }));
 }
 
 void AnalysisPanel::wholeNet() {

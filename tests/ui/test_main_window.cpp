@@ -395,12 +395,13 @@ class TestMainWindow : public QObject {
     QVERIFY(doc->nets()[net].net.liveCellCount() > before.liveCellCount());
     QCOMPARE(doc->undoStack()->index(), steps + 1);
     QVERIFY2(w_->statusBar()->currentMessage().contains("Reflection (relaxed)"), qPrintable(w_->statusBar()->currentMessage()));
-    const auto bounds = liveCellBounds(before);
-    QVERIFY(bounds.has_value());
-    a->setRectangle({bounds->i0 + 1, bounds->j0 + 1, bounds->i0 + 2, bounds->j0 + 2});
+    // Select one live cell and cut it: exactly one cell fewer.
+    const NetCell& target = before.cell(0);
+    QVERIFY(target.live);
+    a->setRectangle({target.i, target.j, target.i + 1, target.j + 1});
     const int live = doc->nets()[net].net.liveCellCount();
     w_->action("actionCutCells")->trigger();
-    QVERIFY(doc->nets()[net].net.liveCellCount() <= live);
+    QCOMPARE(doc->nets()[net].net.liveCellCount(), live - 1);
     w_->action("actionSubdivide")->trigger();
     QCOMPARE(doc->nets()[net].net.edgeLength(), before.edgeLength() / 2);
     while (doc->undoStack()->index() > steps) doc->undoStack()->undo();
