@@ -45,23 +45,20 @@ Histogram makeHistogram(const std::vector<double>& values, int bins, double lo, 
 
 NetDistributions netDistributions(const ChebyshevNet& net, double shearLimit, const GuideBvh* bvh, int bins) {
   NetDistributions d;
-  std::vector<double> sum(net.vertexCount(), 0);
-  std::vector<int> count(net.vertexCount(), 0);
   for (int c = 0; c < net.cellCount(); ++c) {
     if (!net.cell(c).live) continue;
-    const auto g = net.cornerShear(c);
-    for (int k = 0; k < 4; ++k) {
-      sum[net.cell(c).v[k]] += std::abs(g[k]);
-      ++count[net.cell(c).v[k]];
+    for (double g : net.cornerShear(c)) {
       ++d.corners;
-      if (std::abs(g[k]) > shearLimit) ++d.cornersOverLimit;
+      if (std::abs(g) > shearLimit) ++d.cornersOverLimit;
     }
   }
+  const std::vector<double> meanShear = meanAbsShearPerVertex(net);
+  const std::vector<char> liveMask = net.liveVertexMask();
   std::vector<int> live;
   for (int v = 0; v < net.vertexCount(); ++v)
-    if (count[v] > 0) {
+    if (liveMask[v]) {
       live.push_back(v);
-      d.shearDeg.push_back(sum[v] / count[v] * 180 / kPi);
+      d.shearDeg.push_back(meanShear[v] * 180 / kPi);
     }
   if (bvh) {
     d.deviation.resize(live.size());

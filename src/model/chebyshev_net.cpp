@@ -173,4 +173,19 @@ ChebyshevNet makePlanarRhombicNet(int ni, int nj, double ell, double alpha) {
   return net;
 }
 
+std::vector<double> meanAbsShearPerVertex(const ChebyshevNet& net) {
+  std::vector<double> sum(net.vertexCount(), 0.0);
+  std::vector<int> count(net.vertexCount(), 0);
+  for (int c = 0; c < net.cellCount(); ++c) {
+    if (!net.cell(c).live) continue;
+    const auto g = net.cornerShear(c);
+    for (int k = 0; k < 4; ++k) {
+      sum[net.cell(c).v[k]] += std::abs(g[k]);
+      ++count[net.cell(c).v[k]];
+    }
+  }
+  for (int v = 0; v < net.vertexCount(); ++v) sum[v] = count[v] ? sum[v] / count[v] : 0.0;
+  return sum;
+}
+
 }  // namespace wm

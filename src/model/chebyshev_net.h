@@ -118,6 +118,10 @@ class ChebyshevNet {
   std::vector<NetCell> cells_;
 };
 
+// Per vertex, the mean |γ| over its corners in live cells (radians; 0 for a
+// vertex of no live cell) — the shear colouring and the shear histogram.
+std::vector<double> meanAbsShearPerVertex(const ChebyshevNet& net);
+
 // An exact planar rhombic lattice with ni × nj cells, edge ℓ and corner angle
 // α between the i and j wires (so every cell has shear π/2 − α), in the plane
 // z = 0 with vertex (0, 0) at the origin and the i wires along +x. The simplest

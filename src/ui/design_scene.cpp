@@ -61,20 +61,11 @@ vtkSmartPointer<vtkPolyData> netToPolyData(const ChebyshevNet& net) {
   points->SetNumberOfPoints(net.vertexCount());
   for (int v = 0; v < net.vertexCount(); ++v) points->SetPoint(v, net.position(v).data());
 
-  std::vector<double> sum(net.vertexCount(), 0.0);
-  std::vector<int> count(net.vertexCount(), 0);
-  for (int c = 0; c < net.cellCount(); ++c) {
-    if (!net.cell(c).live) continue;
-    const auto g = net.cornerShear(c);
-    for (int k = 0; k < 4; ++k) {
-      sum[net.cell(c).v[k]] += std::abs(g[k]) * 180.0 / kPi;
-      ++count[net.cell(c).v[k]];
-    }
-  }
+  const std::vector<double> meanShear = meanAbsShearPerVertex(net);
   auto shear = vtkSmartPointer<vtkDoubleArray>::New();
   shear->SetName("shear");
   shear->SetNumberOfTuples(net.vertexCount());
-  for (int v = 0; v < net.vertexCount(); ++v) shear->SetValue(v, count[v] ? sum[v] / count[v] : 0.0);
+  for (int v = 0; v < net.vertexCount(); ++v) shear->SetValue(v, meanShear[v] * 180.0 / kPi);
 
   const auto wires = net.wireEdges();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
