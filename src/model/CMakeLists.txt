@@ -9,6 +9,8 @@ wm_add_library(wm_model
     guide_queries.cpp
     integration.cpp
     net_edits.cpp
+    net_selection.cpp
+    weight_brush.cpp
     triangle_hash.cpp
     commands.cpp
     design_tools.cpp

@@ -1,11 +1,13 @@
 #include "model/net_edits.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <set>
 
 #include "model/commands.h"
+#include "model/curve_tools.h"
 #include "model/error.h"
 
 namespace wm {
@@ -83,6 +85,27 @@ Vec3 rotateAboutEdge(const Vec3& p, const Vec3& a, const Vec3& b) {
   return 2 * foot - p;
 }
 
+// The largest |γ| over the four corners of a cell with corner positions in cell order.
+double worstShear(const std::array<Vec3, 4>& pos) {
+  double worst = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 e1 = pos[(k + 1) % 4] - pos[k], e2 = pos[(k + 3) % 4] - pos[k];
+    worst = std::max(worst, std::abs(kPi / 2 - angleBetween(e1, e2)));
+  }
+  return worst;
+}
+
+std::set<std::array<int, 2>> liveCellSlots(const ChebyshevNet& net) {
+  std::set<std::array<int, 2>> live;
+  for (const NetCell& c : net.cells())
+    if (c.live) live.insert(net.canonicalParams(c.i, c.j));
+  return live;
+}
+
+std::string slotText(const std::array<int, 2>& s) {
+  return "(" + std::to_string(s[0]) + ", " + std::to_string(s[1]) + ")";
+}
+
 std::string degreesText(double rad) {
   std::ostringstream o;
   o.precision(3);
@@ -93,9 +116,8 @@ std::string degreesText(double rad) {
 }  // namespace
 
 std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net) {
-  std::set<std::array<int, 2>> live, targets;
-  for (const NetCell& c : net.cells())
-    if (c.live) live.insert(net.canonicalParams(c.i, c.j));
+  const std::set<std::array<int, 2>> live = liveCellSlots(net);
+  std::set<std::array<int, 2>> targets;
   for (const auto& ij : live)
     for (int di = -1; di <= 1; ++di)
       for (int dj = -1; dj <= 1; ++dj) {
@@ -108,12 +130,10 @@ std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net) {
 ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<int, 2>>& targets, const ReflectionOptions& o) {
   ReflectionResult result;
   auto at = liveVertexAt(net);
-  std::set<std::array<int, 2>> liveCells;
-  for (const NetCell& c : net.cells())
-    if (c.live) liveCells.insert(net.canonicalParams(c.i, c.j));
+  std::set<std::array<int, 2>> liveCells = liveCellSlots(net);
   const double limit = o.variant == ReflectionVariant::Strict ? o.shearLimit : o.shearLimit * (1 + o.relaxFraction);
   auto refuse = [&](const std::array<int, 2>& s, const std::string& why) {
-    result.refused.push_back("(" + std::to_string(s[0]) + ", " + std::to_string(s[1]) + "): " + why);
+    result.refused.push_back(slotText(s) + ": " + why);
     result.refusedCells.push_back(s);
   };
   // 0: made; 1: refused; 2: not next to the net yet (retried after the others).
@@ -178,11 +198,7 @@ ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<in
       return 1;
     }
     // The shear limit, on the cell as it would be.
-    double worst = 0;
-    for (int k = 0; k < 4; ++k) {
-      const Vec3 e1 = pos[(k + 1) % 4] - pos[k], e2 = pos[(k + 3) % 4] - pos[k];
-      worst = std::max(worst, std::abs(kPi / 2 - angleBetween(e1, e2)));
-    }
+    const double worst = worstShear(pos);
     if (worst > limit + 1e-12) {
       refuse(slot, "shear " + degreesText(worst) + " beyond the limit " + degreesText(limit));
       return 1;
@@ -214,6 +230,183 @@ ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<in
   return result;
 }
 
+// --- §4.2.1 translational surface tool ------------------------------------
+
+std::string BoundaryRun::describe() const {
+  const char* fixedName = direction == WireDirection::AlongI ? "j" : "i";
+  const char* runName = direction == WireDirection::AlongI ? "i" : "j";
+  return std::string(outward > 0 ? "+" : "−") + fixedName + " side at " + fixedName + " = " + std::to_string(line) + ", " +
+         runName + " " + std::to_string(from) + "…" + std::to_string(to) + " (" + std::to_string(edgeCount()) + " edges)";
+}
+
+namespace {
+
+// The side without a live cell of the edge at running coordinate s on the
+// run's line: +1 or −1, or 0 when the edge is not on the boundary.
+int edgeOutward(const ChebyshevNet& net, const std::set<std::array<int, 2>>& live, WireDirection d, int line, int s) {
+  BoundaryRun r;
+  r.direction = d;
+  const auto a = r.params(s, line), b = r.params(s, line - 1);  // the cells on the +t and the −t side
+  const bool la = live.count(net.canonicalParams(a[0], a[1])) > 0, lb = live.count(net.canonicalParams(b[0], b[1])) > 0;
+  return la == lb ? 0 : (lb ? 1 : -1);
+}
+
+// How many edges a run may have at most: once around a cylinder whose period
+// runs along it, else the live cells (a run cannot be longer).
+int runCap(const ChebyshevNet& net, WireDirection d, const std::set<std::array<int, 2>>& live) {
+  const auto& p = net.period();
+  if (net.topology() == NetTopology::Cylinder) {
+    if (d == WireDirection::AlongI && p[1] == 0 && p[0] != 0) return std::abs(p[0]);
+    if (d == WireDirection::AlongJ && p[0] == 0 && p[1] != 0) return std::abs(p[1]);
+  }
+  return static_cast<int>(live.size());
+}
+
+std::optional<BoundaryRun> runThrough(const ChebyshevNet& net, const std::set<std::array<int, 2>>& live, WireDirection d,
+                                      int line, int s) {
+  const int out = edgeOutward(net, live, d, line, s);
+  if (out == 0) return std::nullopt;
+  BoundaryRun r;
+  r.direction = d;
+  r.line = line;
+  r.outward = out;
+  r.from = s;
+  r.to = s + 1;
+  const int cap = runCap(net, d, live);
+  while (r.edgeCount() < cap && edgeOutward(net, live, d, line, r.from - 1) == out) --r.from;
+  while (r.edgeCount() < cap && edgeOutward(net, live, d, line, r.to) == out) ++r.to;
+  return r;
+}
+
+}  // namespace
+
+std::optional<BoundaryRun> boundaryRunAt(const ChebyshevNet& net, WireDirection direction, int i, int j) {
+  const auto live = liveCellSlots(net);
+  return direction == WireDirection::AlongI ? runThrough(net, live, direction, j, i) : runThrough(net, live, direction, i, j);
+}
+
+std::vector<BoundaryRun> boundaryRuns(const ChebyshevNet& net) {
+  const auto live = liveCellSlots(net);
+  std::vector<BoundaryRun> runs;
+  // Edges already in a run: (direction, canonical start of the edge, outward).
+  std::set<std::array<int, 4>> seen;
+  auto key = [&](const BoundaryRun& r, int s) {
+    const auto p = r.params(s, r.line);
+    const auto c = net.canonicalParams(p[0], p[1]);
+    return std::array<int, 4>{static_cast<int>(r.direction), c[0], c[1], r.outward};
+  };
+  for (const auto& slot : live)
+    for (WireDirection d : {WireDirection::AlongI, WireDirection::AlongJ}) {
+      // The slot's two edges along d: on its −t side (line t) and its +t side (line t + 1).
+      const int s = d == WireDirection::AlongI ? slot[0] : slot[1], t = d == WireDirection::AlongI ? slot[1] : slot[0];
+      for (int line : {t, t + 1}) {
+        const auto r = runThrough(net, live, d, line, s);
+        if (!r || seen.count(key(*r, s))) continue;
+        for (int e = r->from; e < r->to; ++e) seen.insert(key(*r, e));
+        runs.push_back(*r);
+      }
+    }
+  std::stable_sort(runs.begin(), runs.end(), [](const BoundaryRun& a, const BoundaryRun& b) { return a.edgeCount() > b.edgeCount(); });
+  return runs;
+}
+
+TranslationResult extendByTranslation(ChebyshevNet& net, const BoundaryRun& run, const GuideCurve& profile,
+                                      const TranslationOptions& o) {
+  TranslationResult result;
+  auto liveCells = liveCellSlots(net);
+  if (run.edgeCount() < 1 || (run.outward != 1 && run.outward != -1))
+    throw WireMeshError(ErrorKind::Usage, "translate: the boundary run " + run.describe() + " is empty");
+  for (int s = run.from; s < run.to; ++s)
+    if (edgeOutward(net, liveCells, run.direction, run.line, s) != run.outward)
+      throw WireMeshError(ErrorKind::Usage, "translate: " + run.describe() + " is not on the net's boundary at " +
+                                                slotText(run.params(s, run.line)));
+  if (profile.points.size() < 2) throw WireMeshError(ErrorKind::Usage, "translate: the profile curve needs two points");
+  if (o.maxRows < 0) throw WireMeshError(ErrorKind::Usage, "translate: the number of rows cannot be negative");
+  auto at = liveVertexAt(net);
+  auto vertexAt = [&](const std::array<int, 2>& p) {
+    const auto it = at.find(net.canonicalParams(p[0], p[1]));
+    return it == at.end() ? -1 : it->second;
+  };
+  // The run's vertices x_s, and the direction out of the net (from the inner
+  // neighbours), which picks the way along the profile.
+  std::vector<Vec3> x;
+  Vec3 away = Vec3::Zero();
+  for (int s = run.from; s <= run.to; ++s) {
+    const int v = vertexAt(run.params(s, run.line));
+    x.push_back(net.position(v));
+    if (const int inner = vertexAt(run.params(s, run.line - run.outward)); inner >= 0) away += x.back() - net.position(inner);
+  }
+  // §3.3: the two translation curves meet at one point: the profile's point
+  // nearest the run.
+  PolylinePosition start;
+  result.profileGap = std::numeric_limits<double>::infinity();
+  for (const Vec3& xs : x) {
+    const PolylinePosition p = closestPosition(profile, xs);
+    const double d = (pointAt(profile, p) - xs).norm();
+    if (d < result.profileGap) {
+      result.profileGap = d;
+      start = p;
+    }
+  }
+  const double ell = net.edgeLength();
+  const int maxSamples = o.maxRows > 0 ? o.maxRows + 1 : 100000;
+  const auto fwd = sampleByChords(profile, start, true, {ell}, maxSamples);
+  const auto bwd = sampleByChords(profile, start, false, {ell}, maxSamples);
+  auto outwardness = [&](const std::vector<Vec3>& p) {
+    return p.size() < 2 ? -std::numeric_limits<double>::infinity() : (p[1] - p[0]).dot(away);
+  };
+  const std::vector<Vec3>& p = outwardness(fwd) >= outwardness(bwd) ? fwd : bwd;
+  if (p.size() < 2)
+    throw WireMeshError(ErrorKind::Usage, "translate: the profile curve is shorter than one edge (ℓ = " + std::to_string(ell) +
+                                              ") from its point nearest the boundary");
+  result.profileSamples = static_cast<int>(p.size()) - 1;
+  const double limit =
+      o.limits.variant == ReflectionVariant::Strict ? o.limits.shearLimit : o.limits.shearLimit * (1 + o.limits.relaxFraction);
+  for (int s = run.from; s < run.to; ++s) {
+    for (int k = 1; k <= result.profileSamples; ++k) {
+      // The slot k rows out, and its corners with their translated positions.
+      const auto slot = run.params(s, run.outward > 0 ? run.line + k - 1 : run.line - k);
+      const std::array<std::array<int, 2>, 4> corner = {
+          {{slot[0], slot[1]}, {slot[0] + 1, slot[1]}, {slot[0] + 1, slot[1] + 1}, {slot[0], slot[1] + 1}}};
+      std::array<Vec3, 4> pos;
+      std::array<int, 4> id;
+      std::string why;
+      for (int c = 0; c < 4 && why.empty(); ++c) {
+        const int cs = run.direction == WireDirection::AlongI ? corner[c][0] : corner[c][1];
+        const int ct = run.direction == WireDirection::AlongI ? corner[c][1] : corner[c][0];
+        const int row = (ct - run.line) * run.outward;  // k − 1 or k
+        pos[c] = x[cs - run.from] + (p[row] - p[0]);
+        id[c] = vertexAt(corner[c]);
+        if (id[c] >= 0 && (net.position(id[c]) - pos[c]).norm() > 1e-9 * ell) {
+          std::ostringstream m;
+          m << "meets the net at " << slotText(corner[c]) << ", " << (net.position(id[c]) - pos[c]).norm()
+            << " from where the translation puts it";
+          why = m.str();
+        }
+      }
+      if (why.empty() && liveCells.count(net.canonicalParams(slot[0], slot[1]))) why = "already a cell";
+      double worst = 0;
+      if (why.empty() && (worst = worstShear(pos)) > limit + 1e-12)
+        why = "shear " + degreesText(worst) + " beyond the limit " + degreesText(limit);
+      if (!why.empty()) {
+        result.refused.push_back(slotText(slot) + ": " + why);
+        result.refusedCells.push_back(slot);
+        break;  // the column stops here
+      }
+      for (int c = 0; c < 4; ++c)
+        if (id[c] < 0) {
+          id[c] = net.addVertex(pos[c], corner[c][0], corner[c][1]);
+          at[net.canonicalParams(corner[c][0], corner[c][1])] = id[c];
+        }
+      net.addCell(id, slot[0], slot[1]);
+      liveCells.insert(net.canonicalParams(slot[0], slot[1]));
+      ++result.made;
+      result.rows = std::max(result.rows, k);
+    }
+  }
+  return result;
+}
+
 namespace {
 void checkNet(const Document& doc, int net, const char* what) {
   if (net < 0 || net >= static_cast<int>(doc.nets().size()))
@@ -239,6 +432,22 @@ ReflectionResult reflectInDocument(Document& doc, int net, const std::vector<std
     doc.push(new ReplaceNetCommand(&doc, net, std::move(edited),
                                    QStringLiteral("Reflect (%1, %2 cells)")
                                        .arg(options.variant == ReflectionVariant::Strict ? "strict" : "relaxed")
+                                       .arg(r.made)));
+  return r;
+}
+
+TranslationResult translateInDocument(Document& doc, int net, const BoundaryRun& run, int curve,
+                                      const TranslationOptions& options) {
+  checkNet(doc, net, "translate");
+  if (curve < 0 || curve >= static_cast<int>(doc.curves().size()))
+    throw WireMeshError(ErrorKind::Usage, "translate: there is no curve " + std::to_string(curve) + " (the design has " +
+                                              std::to_string(doc.curves().size()) + ")");
+  ChebyshevNet edited = doc.nets()[net].net;
+  TranslationResult r = extendByTranslation(edited, run, doc.curves()[curve].curve, options);
+  if (r.made > 0)
+    doc.push(new ReplaceNetCommand(&doc, net, std::move(edited),
+                                   QStringLiteral("Translate along '%1' (%2 cells)")
+                                       .arg(QString::fromStdString(doc.curves()[curve].name))
                                        .arg(r.made)));
   return r;
 }

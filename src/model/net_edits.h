@@ -4,11 +4,13 @@
 // so undo restores the identical net.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "model/chebyshev_net.h"
 #include "model/document.h"
+#include "model/guide_curve.h"
 
 namespace wm {
 
@@ -68,11 +70,66 @@ ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<in
 // reflection tool extends into when the user asks for the whole boundary.
 std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net);
 
+// §4.2.1 translational surface tool. A boundary run is a straight stretch of
+// the net's boundary: the wire edges along one parameter direction on one
+// parameter line, from vertex `from` to vertex `to`, that each bound exactly
+// one live cell, on the same side. New material grows on the other side,
+// `outward`.
+struct BoundaryRun {
+  WireDirection direction = WireDirection::AlongI;  // the run's wires
+  int line = 0;           // the fixed coordinate: j of an AlongI run, i of an AlongJ run
+  int from = 0, to = 0;   // the running coordinate of its first and last vertex (from < to)
+  int outward = 1;        // ±1 in the fixed coordinate: the side without cells
+  int edgeCount() const { return to - from; }
+  // Parameter coordinates of the point at running coordinate s and fixed t.
+  std::array<int, 2> params(int s, int t) const {
+    return direction == WireDirection::AlongI ? std::array<int, 2>{s, t} : std::array<int, 2>{t, s};
+  }
+  bool operator==(const BoundaryRun& o) const {
+    return direction == o.direction && line == o.line && from == o.from && to == o.to && outward == o.outward;
+  }
+  // "+j side at j = 12, i 0…30 (30 edges)"
+  std::string describe() const;
+};
+// The maximal run through the boundary edge from vertex (i, j) one step along
+// `direction`; nothing when that edge is not on the boundary (or bounds live
+// cells on both sides or none).
+std::optional<BoundaryRun> boundaryRunAt(const ChebyshevNet& net, WireDirection direction, int i, int j);
+// Every maximal run of the net, longest first.
+std::vector<BoundaryRun> boundaryRuns(const ChebyshevNet& net);
+
+// Extends the net from `run` along a profile curve (drawn on the guide) by
+// translation-surface integration (§3.3) with the run as the other
+// translation curve: the profile is sampled from its point nearest the run by
+// chords of exactly ℓ, p0, p1, …, walking away from the net, and the vertex k
+// rows out from run vertex s is x_s + (p_k − p_0). Every new cell is a planar
+// rhombus of the run edge and a profile chord (edges ℓ when the run's are),
+// and it does not seek the guide. A column stops at the first cell that
+// breaks the variant's shear limit, would lie on a live cell, or would meet
+// existing vertices elsewhere than the translation puts them.
+struct TranslationOptions {
+  ReflectionOptions limits;  // strict / relaxed and γmax, as for reflection
+  int maxRows = 0;           // rows to add at most; 0: as far as the profile goes
+};
+struct TranslationResult {
+  int made = 0;
+  int rows = 0;              // the longest column made
+  int profileSamples = 0;    // profile chords available from the start point
+  double profileGap = 0;     // distance from the run to the profile's start point
+  std::vector<std::string> refused;  // one line per stopped column: "(i, j): …"
+  std::vector<std::array<int, 2>> refusedCells;
+};
+TranslationResult extendByTranslation(ChebyshevNet& net, const BoundaryRun& run, const GuideCurve& profile,
+                                      const TranslationOptions& options);
+
 // Document operations (one undo step each). Throw WireMeshError(Usage) for a
 // net that does not exist.
 int cutCellsInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& cells);
 void subdivideInDocument(Document& doc, int net);
 ReflectionResult reflectInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& targets,
                                    const ReflectionOptions& options);
+// Also throws Usage when `curve` does not exist or `run` is not a boundary run of the net.
+TranslationResult translateInDocument(Document& doc, int net, const BoundaryRun& run, int curve,
+                                      const TranslationOptions& options);
 
 }  // namespace wm

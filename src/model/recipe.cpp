@@ -14,6 +14,7 @@
 #include "model/document_actions.h"
 #include "model/json_reader.h"
 #include "model/project_file.h"
+#include "model/weight_brush.h"
 
 namespace wm {
 namespace {
@@ -28,6 +29,18 @@ int curveIndex(const JsonReader& r, const Document& doc, const QString& where, c
   for (size_t k = 0; k < doc.curves().size(); ++k)
     if (doc.curves()[k].name == name.toStdString()) return static_cast<int>(k);
   r.fail(where, "no curve named '" + name + "' (define it with a \"curve\" operation first)");
+}
+
+// [[i, j], …] → parameter coordinates; `field` names the array in messages.
+std::vector<std::array<int, 2>> paramPairs(const JsonReader& r, const QJsonArray& a, const QString& field) {
+  std::vector<std::array<int, 2>> out;
+  for (int k = 0; k < a.size(); ++k) {
+    const QJsonArray c = a[k].toArray();
+    if (!a[k].isArray() || c.size() != 2 || !c[0].isDouble() || !c[1].isDouble())
+      r.fail(field + QStringLiteral("[%1]").arg(k), "expected [i, j]");
+    out.push_back({c[0].toInt(), c[1].toInt()});
+  }
+  return out;
 }
 
 }  // namespace
@@ -128,14 +141,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
       } else if (op == "cut") {
         // {"op": "cut", "net": 0, "cells": [[i, j], …]} (§4.2.2)
         const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
-        const QJsonArray cells = r.array(o, where, "cells");
-        std::vector<std::array<int, 2>> ij;
-        for (int k = 0; k < cells.size(); ++k) {
-          const QJsonArray c = cells[k].toArray();
-          if (!cells[k].isArray() || c.size() != 2 || !c[0].isDouble() || !c[1].isDouble())
-            r.fail(where + QStringLiteral(".cells[%1]").arg(k), "expected [i, j]");
-          ij.push_back({c[0].toInt(), c[1].toInt()});
-        }
+        const std::vector<std::array<int, 2>> ij = paramPairs(r, r.array(o, where, "cells"), where + ".cells");
         const int n = cutCellsInDocument(doc, net, ij);
         log << "cut " << n << " of " << ij.size() << " cells of net " << net << "; " << overlappingCells(doc.nets()[net].net).size()
             << " cells in parametric overlaps\n";
@@ -148,13 +154,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         if (r.boolean(o, where, "boundary", false)) {
           ij = boundarySlots(doc.nets()[net].net);
         } else {
-          const QJsonArray cells = r.array(o, where, "cells");
-          for (int k = 0; k < cells.size(); ++k) {
-            const QJsonArray c = cells[k].toArray();
-            if (!cells[k].isArray() || c.size() != 2 || !c[0].isDouble() || !c[1].isDouble())
-              r.fail(where + QStringLiteral(".cells[%1]").arg(k), "expected [i, j]");
-            ij.push_back({c[0].toInt(), c[1].toInt()});
-          }
+          ij = paramPairs(r, r.array(o, where, "cells"), where + ".cells");
         }
         ReflectionOptions ro;
         ro.shearLimit = doc.settings().shearLimit;
@@ -166,6 +166,71 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         log << "reflect (" << variant.toStdString() << ") net " << net << ": " << res.made << " cells made, " << res.refused.size()
             << " refused\n";
         for (size_t k = 0; k < std::min<size_t>(res.refused.size(), 5); ++k) log << "  refused " << res.refused[k] << "\n";
+      } else if (op == "translate") {
+        // {"op": "translate", "net": 0, "curve": "profile", "side": "+j" | "edge": [[i, j], [i, j + 1]],
+        //  "rows": 5, "variant": "strict" | "relaxed", "relax": 0.1} (§4.2.1)
+        const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
+        if (net < 0 || net >= static_cast<int>(doc.nets().size())) r.fail(where + ".net", "there is no such net");
+        const ChebyshevNet& n = doc.nets()[net].net;
+        const int curve = curveIndex(r, doc, where + ".curve", r.string(o, where, "curve"));
+        std::optional<BoundaryRun> run;
+        if (o.contains("edge")) {
+          const std::vector<std::array<int, 2>> ends = paramPairs(r, r.array(o, where, "edge"), where + ".edge");
+          if (ends.size() != 2 || std::abs(ends[1][0] - ends[0][0]) + std::abs(ends[1][1] - ends[0][1]) != 1)
+            r.fail(where + ".edge", "expected the two ends of one wire edge, [[i, j], [i + 1, j]] or [[i, j], [i, j + 1]]");
+          const auto lo = std::min(ends[0], ends[1]);
+          const WireDirection d = ends[0][1] == ends[1][1] ? WireDirection::AlongI : WireDirection::AlongJ;
+          run = boundaryRunAt(n, d, lo[0], lo[1]);
+          if (!run) r.fail(where + ".edge", "that edge is not on the net's boundary");
+        } else {
+          const QString side = r.string(o, where, "side");
+          const std::map<QString, std::pair<WireDirection, int>> sides = {{"+j", {WireDirection::AlongI, 1}},
+                                                                          {"-j", {WireDirection::AlongI, -1}},
+                                                                          {"+i", {WireDirection::AlongJ, 1}},
+                                                                          {"-i", {WireDirection::AlongJ, -1}}};
+          const auto it = sides.find(side);
+          if (it == sides.end()) r.fail(where + ".side", "expected \"+i\", \"-i\", \"+j\" or \"-j\", got '" + side + "'");
+          for (const BoundaryRun& b : boundaryRuns(n))  // longest first
+            if (b.direction == it->second.first && b.outward == it->second.second) {
+              run = b;
+              break;
+            }
+          if (!run) r.fail(where + ".side", "the net has no boundary on the " + side + " side");
+        }
+        TranslationOptions to;
+        to.limits.shearLimit = doc.settings().shearLimit;
+        const QString variant = r.string(o, where, "variant", "strict");
+        if (variant == "relaxed") to.limits.variant = ReflectionVariant::Relaxed;
+        else if (variant != "strict") r.fail(where + ".variant", "expected \"strict\" or \"relaxed\", got '" + variant + "'");
+        to.limits.relaxFraction = r.numberOr(o, where, "relax", to.limits.relaxFraction);
+        if (o.contains("rows")) to.maxRows = r.integer(o, where, "rows");
+        const std::string runText = run->describe();
+        const TranslationResult res = translateInDocument(doc, net, *run, curve, to);
+        log << "translate net " << net << " from " << runText << " along '" << doc.curves()[curve].name << "': " << res.made
+            << " cells in up to " << res.rows << " rows, " << res.refused.size() << " columns stopped (the profile gives " << res.profileSamples << " chords)\n";
+        for (size_t k = 0; k < std::min<size_t>(res.refused.size(), 5); ++k) log << "  stopped " << res.refused[k] << "\n";
+      } else if (op == "paint") {
+        // {"op": "paint", "points": [[x, y, z], …], "radius": 10, "strength": 0.5,
+        //  "mode": "add" | "subtract" | "smooth", "maxWeight": 100} — one stroke (§4.2.4)
+        WeightBrush b;
+        b.radius = r.number(o, where, "radius");
+        b.strength = r.numberOr(o, where, "strength", b.strength);
+        b.maxWeight = r.numberOr(o, where, "maxWeight", b.maxWeight);
+        const QString mode = r.string(o, where, "mode", "add");
+        if (!brushModeFromName(mode.toStdString(), &b.mode))
+          r.fail(where + ".mode", "expected \"add\", \"subtract\" or \"smooth\", got '" + mode + "'");
+        const QJsonArray pts = r.array(o, where, "points");
+        std::vector<Vec3> points;
+        for (qsizetype m = 0; m < pts.size(); ++m) {
+          const QString at = QStringLiteral("%1.points[%2]").arg(where).arg(m);
+          if (!pts[m].isArray()) r.fail(at, "expected [x, y, z]");
+          const std::vector<double> v = r.doubles(pts[m].toArray(), at);
+          if (v.size() != 3) r.fail(at, "expected 3 numbers");
+          points.emplace_back(v[0], v[1], v[2]);
+        }
+        const int n = paintStroke(doc, points, b);
+        log << "paint (" << mode.toStdString() << ", radius " << b.radius << ", strength " << b.strength << "): " << n
+            << " guide vertices changed\n";
       } else if (op == "subdivide") {
         // {"op": "subdivide", "net": 0} (§4.2.5)
         const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
@@ -179,7 +244,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
       } else if (auto it = extra.find(op.toStdString()); it != extra.end()) {
         it->second(RecipeContext{doc, r, o, where, base, log});
       } else {
-        std::string known = "example, open-guide, settings, curve, integrate, cut, reflect, subdivide, save";
+        std::string known = "example, open-guide, settings, curve, integrate, cut, reflect, translate, subdivide, paint, save";
         for (const auto& [name, handler] : extra) known += ", " + name;
         r.fail(where, "unknown operation '" + op + "' (known: " + QString::fromStdString(known) + ")");
       }

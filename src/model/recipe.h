@@ -11,6 +11,11 @@
 //       { "op": "curve", "name": "p", "polyline": { "points": [[..],[..]], "closed": false }, "anglesDeg": [..] }
 //       { "op": "integrate", "method": "cauchy", "curves": ["u", "v"], "name": "net", "maxExtent": 200 }
 //       { "op": "integrate", "method": "zigzag", "curve": "loop", "angleDeg": 70 }
+//       { "op": "cut", "net": 0, "cells": [[i, j], …] }
+//       { "op": "reflect", "net": 0, "boundary": true | "cells": [[i, j], …], "variant": "relaxed", "relax": 0.1 }
+//       { "op": "translate", "net": 0, "curve": "profile", "side": "+j" | "edge": [[i, j], [i + 1, j]], "rows": 4 }
+//       { "op": "subdivide", "net": 0 }
+//       { "op": "paint", "points": [[x,y,z], …], "radius": r, "strength": s, "mode": "add" | "subtract" | "smooth" }
 //       { "op": "save", "path": "out.wmd" } ] }
 //
 // Paths are relative to the recipe file. Every error names the recipe, the

@@ -40,6 +40,40 @@ void checkExactRhombi(const ChebyshevNet& net) {
   }
 }
 
+// A profile in the plane x = 0 from (0, y0, 0): `chords` straight pieces of
+// length ℓ, piece k turning by `turn` radians more out of the net's plane
+// towards +z, so the translated cells are all different (and non-coplanar).
+GuideCurve bendingProfile(double y0, int chords, double ell, double turn, double tiltTowardsX = 0) {
+  GuideCurve c;
+  Vec3 p(0, y0, 0);
+  c.points.push_back(p);
+  for (int k = 0; k < chords; ++k) {
+    const double a = k * turn;
+    const Vec3 dir = Vec3(std::sin(tiltTowardsX), std::cos(tiltTowardsX) * std::cos(a), std::cos(tiltTowardsX) * std::sin(a));
+    p += ell * dir.normalized();
+    c.points.push_back(p);
+  }
+  return c;
+}
+
+// n square cells around a circle, `rows` high: an exact cylindrical net with period (n, 0).
+ChebyshevNet squareCylinder(int n, int rows) {
+  const double R = 1.0, ell = 2 * R * std::sin(kPi / n);
+  ChebyshevNet net(ell, NetTopology::Cylinder, {n, 0});
+  for (int j = 0; j <= rows; ++j)
+    for (int i = 0; i < n; ++i) net.addVertex(Vec3(R * std::cos(2 * kPi * i / n), R * std::sin(2 * kPi * i / n), j * ell), i, j);
+  auto v = [&](int i, int j) { return j * n + (i % n); };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < n; ++i) net.addCell({v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)}, i, j);
+  return net;
+}
+
+int vertexAtParams(const ChebyshevNet& net, int i, int j) {
+  for (int v = 0; v < net.vertexCount(); ++v)
+    if (net.vertex(v).i == i && net.vertex(v).j == j) return v;
+  return -1;
+}
+
 }  // namespace
 
 class TestNetEdits : public QObject {
@@ -228,6 +262,156 @@ class TestNetEdits : public QObject {
     QVERIFY2(both.contains("(7, 7): not next to the net") && both.contains("(1, 1): already a cell"), qPrintable(both));
   }
 
+  // §4.2.1 translational surface tool: the boundary's straight stretches.
+  void boundaryRunsAreTheStraightStretchesOfTheBoundary() {
+    ChebyshevNet net = makePlanarRhombicNet(4, 3, 1.0, kPi / 2);
+    std::vector<BoundaryRun> runs = boundaryRuns(net);
+    QCOMPARE(runs.size(), size_t(4));
+    QCOMPARE(runs[0].edgeCount(), 4);
+    QCOMPARE(runs[3].edgeCount(), 3);
+    const auto top = boundaryRunAt(net, WireDirection::AlongI, 2, 3);
+    QVERIFY(top && top->line == 3 && top->from == 0 && top->to == 4 && top->outward == 1);
+    const auto left = boundaryRunAt(net, WireDirection::AlongJ, 0, 1);
+    QVERIFY(left && left->line == 0 && left->from == 0 && left->to == 3 && left->outward == -1);
+    QVERIFY(!boundaryRunAt(net, WireDirection::AlongI, 1, 1));  // interior
+    QVERIFY(!boundaryRunAt(net, WireDirection::AlongI, 1, 7));  // off the net
+    // Cutting the corner cell (0, 2) splits the top into a step: j = 3 from 1
+    // and j = 2 from 0 to 1, plus the new stub facing −i at i = 1.
+    cutCells(net, {{0, 2}});
+    runs = boundaryRuns(net);
+    QCOMPARE(runs.size(), size_t(6));
+    const auto step = boundaryRunAt(net, WireDirection::AlongI, 2, 3);
+    QVERIFY(step && step->from == 1 && step->to == 4);
+    const auto lower = boundaryRunAt(net, WireDirection::AlongI, 0, 2);
+    QVERIFY(lower && lower->from == 0 && lower->to == 1 && lower->outward == 1);
+    QCOMPARE(QString::fromStdString(step->describe()), QStringLiteral("+j side at j = 3, i 1…4 (3 edges)"));
+  }
+
+  // §3.3 translation surface: every new vertex is x_s + (p_k − p_0), so every
+  // new cell is an exact planar rhombus, and the column at the profile's
+  // start point follows the profile's chord samples.
+  void translationMakesExactRhombiThatTranslateTheBoundaryAlongTheProfile() {
+    ChebyshevNet net = makePlanarRhombicNet(4, 3, 1.0, kPi / 2);
+    const ChebyshevNet before = net;
+    const auto run = boundaryRunAt(net, WireDirection::AlongI, 0, 3);
+    QVERIFY(run);
+    // The profile starts at vertex (0, 3) = (0, 3, 0) and bends up out of the plane.
+    const GuideCurve profile = bendingProfile(3.0, 5, 1.0, 0.25);
+    TranslationOptions o;
+    o.limits.variant = ReflectionVariant::Strict;
+    const TranslationResult r = extendByTranslation(net, *run, profile, o);
+    QCOMPARE(r.made, 4 * 5);
+    QCOMPARE(r.rows, 5);
+    QVERIFY(r.refused.empty());
+    QVERIFY(r.profileGap < 1e-12);
+    checkExactRhombi(net);
+    // Each new cell is planar: its corners span a plane (p3 = p1 + p2 − p).
+    for (int c = before.cellCount(); c < net.cellCount(); ++c) {
+      const auto v = net.cell(c).v;
+      QVERIFY((net.position(v[2]) - (net.position(v[1]) + net.position(v[3]) - net.position(v[0]))).norm() < 1e-12);
+    }
+    // Column 0 is the profile: its samples by chords of ℓ (here its own points).
+    for (int k = 1; k <= 5; ++k) {
+      const int v = vertexAtParams(net, 0, 3 + k);
+      QVERIFY(v >= 0);
+      QVERIFY((net.position(v) - profile.points[k]).norm() < 1e-9);
+      // Every column is the same translate of the run.
+      for (int s = 1; s <= 4; ++s) {
+        const Vec3 t = net.position(vertexAtParams(net, s, 3 + k)) - net.position(vertexAtParams(net, s, 3));
+        QVERIFY((t - (profile.points[k] - profile.points[0])).norm() < 1e-9);
+      }
+    }
+    // New vertices are shared between neighbouring columns: 5 rows × 5 vertices.
+    QCOMPARE(net.vertexCount(), before.vertexCount() + 5 * 5);
+    QVERIFY(overlappingCells(net).empty());
+    // The profile is walked away from the net whichever way it was drawn.
+    ChebyshevNet again = before;
+    GuideCurve reversed = profile;
+    std::reverse(reversed.points.begin(), reversed.points.end());
+    QCOMPARE(extendByTranslation(again, *run, reversed, o).made, 20);
+    QCOMPARE(again.vertexCount(), net.vertexCount());
+    for (int v = 0; v < net.vertexCount(); ++v) QVERIFY((again.position(v) - net.position(v)).norm() < 1e-9);
+    // maxRows caps the columns.
+    ChebyshevNet capped = before;
+    o.maxRows = 2;
+    QCOMPARE(extendByTranslation(capped, *run, profile, o).made, 8);
+  }
+
+  // The strict variant never makes a cell beyond γmax, the relaxed one never
+  // beyond (1 + fraction)·γmax; a column stops at its first refused cell.
+  void translationRespectsTheShearLimitOfItsVariant() {
+    const ChebyshevNet grid = makePlanarRhombicNet(3, 2, 1.0, kPi / 2);
+    const auto run = boundaryRunAt(grid, WireDirection::AlongI, 0, 2);
+    // Chords tilted towards +x by 30°, 40°, 48°, 52°, 60°: the cells' shear.
+    GuideCurve profile;
+    profile.points.push_back(Vec3(0, 2, 0));
+    for (double deg : {30.0, 40.0, 48.0, 52.0, 60.0}) {
+      const double a = deg * kPi / 180;
+      profile.points.push_back(profile.points.back() + Vec3(std::sin(a), std::cos(a), 0));
+    }
+    auto extend = [&](ReflectionVariant v, double fraction, ChebyshevNet* out) {
+      *out = grid;
+      TranslationOptions o;
+      o.limits.variant = v;
+      o.limits.relaxFraction = fraction;
+      return extendByTranslation(*out, *run, profile, o);
+    };
+    ChebyshevNet strict, relaxed, wide;
+    const TranslationResult rs = extend(ReflectionVariant::Strict, 0.1, &strict);
+    QCOMPARE(rs.rows, 2);  // 30°, 40° pass; 48° > 45°
+    QCOMPARE(rs.made, 3 * 2);
+    QCOMPARE(rs.refused.size(), size_t(3));  // one per column
+    QVERIFY2(QString::fromStdString(rs.refused[0]).contains("shear 48° beyond the limit 45°"), rs.refused[0].c_str());
+    QCOMPARE(extend(ReflectionVariant::Relaxed, 0.1, &relaxed).rows, 3);  // 48 ≤ 49.5 < 52
+    QCOMPARE(extend(ReflectionVariant::Relaxed, 0.2, &wide).rows, 4);     // 52 ≤ 54 < 60
+    for (const auto& [net, limit] : {std::pair{&strict, 45.0}, std::pair{&relaxed, 49.5}, std::pair{&wide, 54.0}})
+      for (int c = 0; c < net->cellCount(); ++c)
+        for (double g : net->cornerShear(c)) QVERIFY(std::abs(g) * 180 / kPi <= limit + 1e-9);
+    checkExactRhombi(wide);
+  }
+
+  // Around a cylinder the run is the whole ring; the new rows close up on
+  // themselves (n new vertices a row, not n + 1).
+  void translationAroundACylinderClosesEveryRow() {
+    const int n = 12;
+    ChebyshevNet net = squareCylinder(n, 2);
+    const auto run = boundaryRunAt(net, WireDirection::AlongI, 3, 2);
+    QVERIFY(run);
+    QCOMPARE(run->edgeCount(), n);
+    QCOMPARE(boundaryRuns(net).size(), size_t(2));  // top and bottom rings
+    GuideCurve up;
+    up.points = {net.position(vertexAtParams(net, 5, 2)), net.position(vertexAtParams(net, 5, 2)) + Vec3(0, 0, 10)};
+    const int vertices = net.vertexCount();
+    const TranslationResult r = extendByTranslation(net, *run, up, {});
+    QCOMPARE(r.made, n * static_cast<int>(10 / net.edgeLength()));
+    QCOMPARE(net.vertexCount(), vertices + n * r.rows);
+    checkExactRhombi(net);
+    QVERIFY(overlappingCells(net).empty());
+  }
+
+  // Bad requests are refused by name, and the document operation is one undo step.
+  void translationIsOneUndoStepAndRefusesWhatItCannotDo() {
+    Document doc;
+    doc.push(new AddNetCommand(&doc, NetLayer{"grid", makePlanarRhombicNet(4, 3, 1.0, kPi / 2), true}));
+    doc.push(new AddCurveCommand(&doc, CurveLayer{"profile", bendingProfile(3.0, 3, 1.0, 0.3), true}));
+    const ChebyshevNet original = doc.nets()[0].net;
+    const BoundaryRun run = *boundaryRunAt(original, WireDirection::AlongI, 0, 3);
+    QCOMPARE(translateInDocument(doc, 0, run, 0, {}).made, 12);
+    QCOMPARE(doc.undoStack()->count(), 3);
+    const ChebyshevNet grown = doc.nets()[0].net;
+    doc.undoStack()->undo();
+    QVERIFY(doc.nets()[0].net == original);
+    doc.undoStack()->redo();
+    QVERIFY(doc.nets()[0].net == grown);
+    WM_EXPECT_ERROR(translateInDocument(doc, 0, run, 3, {}), ErrorKind::Usage, "no curve 3");
+    WM_EXPECT_ERROR(translateInDocument(doc, 0, run, 0, {}), ErrorKind::Usage, "not on the net's boundary at (0, 3)");
+    GuideCurve dot;
+    dot.points = {Vec3(0, 6, 0), Vec3(0, 6.5, 0)};
+    doc.push(new AddCurveCommand(&doc, CurveLayer{"short", dot, true}));
+    const BoundaryRun top = *boundaryRunAt(doc.nets()[0].net, WireDirection::AlongI, 0, 6);
+    WM_EXPECT_ERROR(translateInDocument(doc, 0, top, 1, {}), ErrorKind::Usage, "shorter than one edge");
+  }
+
   void eachEditIsOneUndoStepRestoringTheIdenticalNet() {
     Document doc;
     doc.push(new AddNetCommand(&doc, NetLayer{"grid", makePlanarRhombicNet(4, 3, 1.0, kPi / 2 - 0.2), true}));
@@ -263,6 +447,16 @@ class TestNetEdits : public QObject {
         {"op": "reflect", "cells": [[0, 0]]},
         {"op": "subdivide"}]})").object();
     runRecipe(doc, recipe, "inline.json", log);
+    // The translational surface tool from the net's longest +j stretch, along curve b.
+    const int before = doc.nets()[0].net.liveCellCount();
+    const QJsonObject translate = QJsonDocument::fromJson(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
+        {"op": "translate", "curve": "b", "side": "-j", "rows": 2, "variant": "relaxed"}]})").object();
+    runRecipe(doc, translate, "inline.json", log);
+    QVERIFY2(QString::fromStdString(log.str()).contains("translate net 0 from −j side at j = "), log.str().c_str());
+    QVERIFY(doc.nets()[0].net.liveCellCount() > before);
+    const QJsonObject badSide = QJsonDocument::fromJson(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
+        {"op": "translate", "curve": "b", "side": "up"}]})").object();
+    WM_EXPECT_ERROR(runRecipe(doc, badSide, "bad.json", log), ErrorKind::Parse, "bad.json", "side", "expected \"+i\"");
     QVERIFY2(QString::fromStdString(log.str()).contains("cut 2 of 2 cells"), log.str().c_str());
     QVERIFY2(QString::fromStdString(log.str()).contains("reflect (strict) net 0: 1 cells made"), log.str().c_str());
     QCOMPARE(doc.nets()[0].net.edgeLength(), 5.0);

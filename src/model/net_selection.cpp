@@ -1,0 +1,106 @@
+#include "model/net_selection.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace wm {
+
+NetSelection NetSelection::rectangle(int i0, int j0, int i1, int j1) {
+  NetSelection s;
+  for (int i = std::min(i0, i1); i < std::max(i0, i1); ++i)
+    for (int j = std::min(j0, j1); j < std::max(j0, j1); ++j) s.cells.insert({i, j});
+  return s;
+}
+
+void NetSelection::toggle(const std::array<int, 2>& cell) {
+  if (!cells.erase(cell)) cells.insert(cell);
+}
+
+std::optional<std::array<int, 4>> NetSelection::bounds() const {
+  if (cells.empty()) return std::nullopt;
+  std::array<int, 4> b{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), std::numeric_limits<int>::min(),
+                       std::numeric_limits<int>::min()};
+  for (const auto& c : cells) {
+    b[0] = std::min(b[0], c[0]);
+    b[1] = std::min(b[1], c[1]);
+    b[2] = std::max(b[2], c[0] + 1);
+    b[3] = std::max(b[3], c[1] + 1);
+  }
+  return b;
+}
+
+namespace {
+
+// Möller–Trumbore: the ray parameter t of the hit with triangle abc, or +∞.
+double rayTriangle(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 e1 = b - a, e2 = c - a, p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-300) return std::numeric_limits<double>::infinity();
+  const Vec3 s = o - a;
+  const double u = s.dot(p) / det;
+  if (u < 0 || u > 1) return std::numeric_limits<double>::infinity();
+  const Vec3 q = s.cross(e1);
+  const double v = d.dot(q) / det;
+  if (v < 0 || u + v > 1) return std::numeric_limits<double>::infinity();
+  const double t = e2.dot(q) / det;
+  return t > 0 ? t : std::numeric_limits<double>::infinity();
+}
+
+// Closest approach of the ray o + t·d (t ≥ 0) and the segment a b: the
+// distance and the ray parameter there.
+std::pair<double, double> raySegment(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b) {
+  const Vec3 u = d, v = b - a, w = o - a;
+  const double A = u.dot(u), B = u.dot(v), C = v.dot(v), D = u.dot(w), E = v.dot(w);
+  const double den = A * C - B * B;
+  double t = 0, s = 0;
+  if (den > 1e-14 * A * C) {
+    t = std::max(0.0, (B * E - C * D) / den);
+    s = std::clamp((A * E - B * D) / den, 0.0, 1.0);
+  } else {
+    s = 0;
+  }
+  // Re-solve each parameter against the other's clamped value.
+  t = std::max(0.0, (v.dot(u) * s - D) / A);
+  if (C > 0) s = std::clamp((u.dot(v) * t + E) / C, 0.0, 1.0);
+  t = std::max(0.0, (v.dot(u) * s - D) / A);
+  return {((o + t * u) - (a + s * v)).norm(), t};
+}
+
+}  // namespace
+
+std::optional<int> pickCell(const ChebyshevNet& net, const Vec3& origin, const Vec3& direction) {
+  double best = std::numeric_limits<double>::infinity();
+  std::optional<int> hit;
+  for (int c = 0; c < net.cellCount(); ++c) {
+    if (!net.cell(c).live) continue;
+    const auto& v = net.cell(c).v;
+    const Vec3 p0 = net.position(v[0]), p1 = net.position(v[1]), p2 = net.position(v[2]), p3 = net.position(v[3]);
+    const double t = std::min(rayTriangle(origin, direction, p0, p1, p2), rayTriangle(origin, direction, p0, p2, p3));
+    if (t < best) {
+      best = t;
+      hit = c;
+    }
+  }
+  return hit;
+}
+
+std::optional<ParamEdge> pickBoundaryEdge(const ChebyshevNet& net, const Vec3& origin, const Vec3& direction, double tolerance) {
+  std::optional<ParamEdge> best;
+  double bestDistance = tolerance, bestT = std::numeric_limits<double>::infinity();
+  for (const WireEdge& e : net.boundaryEdges()) {
+    const auto [d, t] = raySegment(origin, direction, net.position(e.a), net.position(e.b));
+    if (d < bestDistance - 1e-12 * tolerance || (d <= bestDistance + 1e-12 * tolerance && t < bestT)) {
+      bestDistance = d;
+      bestT = t;
+      const NetVertex &a = net.vertex(e.a), &b = net.vertex(e.b);
+      // The edge's start is its lower end along its direction (a cylinder's
+      // seam edge runs from the last column back to 0: start at the last).
+      const NetVertex& lo = e.direction == WireDirection::AlongI ? (b.i == a.i + 1 ? a : (a.i == b.i + 1 ? b : (a.i > b.i ? a : b)))
+                                                                 : (b.j == a.j + 1 ? a : (a.j == b.j + 1 ? b : (a.j > b.j ? a : b)));
+      best = ParamEdge{e.direction, lo.i, lo.j};
+    }
+  }
+  return best;
+}
+
+}  // namespace wm

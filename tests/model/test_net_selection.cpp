@@ -1,0 +1,64 @@
+// Selection for the Phase II tools: rectangles, toggling, and picking a cell
+// or a boundary edge along a view ray (what a click in the 3D view sends).
+
+#include "model/net_selection.h"
+#include "test_support.h"
+
+using namespace wm;
+
+class TestNetSelection : public QObject {
+  Q_OBJECT
+ private slots:
+  void rectanglesToggleAndBounds() {
+    NetSelection s = NetSelection::rectangle(2, 1, 0, 3);  // corners in any order
+    QCOMPARE(s.cells.size(), size_t(4));
+    QVERIFY(s.cells.count({0, 1}) && s.cells.count({1, 2}) && !s.cells.count({2, 1}));
+    s.toggle({1, 2});
+    QCOMPARE(s.cells.size(), size_t(3));
+    s.toggle({5, -4});  // an L-shaped, non-rectangular selection
+    QCOMPARE(s.cells.size(), size_t(4));
+    const auto b = s.bounds();
+    QVERIFY(b && (*b == std::array<int, 4>{0, -4, 6, 3}));
+    QVERIFY(!NetSelection{}.bounds());
+    QVERIFY(NetSelection{}.empty());
+  }
+
+  // The ray meets the cell under it, the nearer of two stacked cells (a
+  // parametric overlap seen from either side), and nothing beside the net.
+  void aRayPicksTheFirstLiveCellItMeets() {
+    ChebyshevNet net = makePlanarRhombicNet(3, 2, 1.0, kPi / 2);
+    const Vec3 down(0, 0, -1);
+    auto picked = pickCell(net, Vec3(1.5, 0.5, 10), down);
+    QVERIFY(picked);
+    QCOMPARE(net.cell(*picked).i, 1);
+    QCOMPARE(net.cell(*picked).j, 0);
+    QVERIFY(!pickCell(net, Vec3(4.5, 0.5, 10), down));
+    QVERIFY(!pickCell(net, Vec3(1.5, 0.5, 10), -down));  // behind the ray's origin
+    // A second layer one unit above cell (1, 0), with the same coordinates.
+    const int a = net.addVertex(Vec3(1, 0, 1), 1, 0), b = net.addVertex(Vec3(2, 0, 1), 2, 0),
+              c = net.addVertex(Vec3(2, 1, 1), 2, 1), d = net.addVertex(Vec3(1, 1, 1), 1, 1);
+    const int upper = net.addCell({a, b, c, d}, 1, 0);
+    QCOMPARE(*pickCell(net, Vec3(1.5, 0.5, 10), down), upper);
+    QVERIFY(*pickCell(net, Vec3(1.5, 0.5, -10), -down) != upper);
+    net.setCellLive(upper, false);  // deleted cells are not picked
+    QVERIFY(*pickCell(net, Vec3(1.5, 0.5, 10), down) != upper);
+  }
+
+  void aRayNearABoundaryWirePicksThatEdge() {
+    const ChebyshevNet net = makePlanarRhombicNet(3, 2, 1.0, kPi / 2);
+    // Just outside the top wire between (1, 2) and (2, 2), looking down.
+    const auto top = pickBoundaryEdge(net, Vec3(1.4, 2.05, 10), Vec3(0, 0, -1), 0.1);
+    QVERIFY(top);
+    QVERIFY((*top == ParamEdge{WireDirection::AlongI, 1, 2}));
+    QVERIFY((top->end() == std::array<int, 2>{2, 2}));
+    const auto side = pickBoundaryEdge(net, Vec3(3.02, 0.3, 10), Vec3(0, 0, -1), 0.1);
+    QVERIFY(side && (*side == ParamEdge{WireDirection::AlongJ, 3, 0}));
+    // An interior wire is not a boundary edge; far from the boundary: nothing.
+    QVERIFY(!pickBoundaryEdge(net, Vec3(1.5, 1.0, 10), Vec3(0, 0, -1), 0.1));
+    // A ray seen edge-on, along the wire's own line, still finds it.
+    QVERIFY(pickBoundaryEdge(net, Vec3(-5, 2.0, 0), Vec3(1, 0, 0), 0.1));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestNetSelection)
+#include "test_net_selection.moc"
