@@ -15,6 +15,9 @@ void DesignSettings::validate() const {
   if (!(fairnessWeight >= 0) || !std::isfinite(fairnessWeight))
     throw WireMeshError(ErrorKind::Usage, "settings: fairness weight w_fair must be finite and ≥ 0");
   if (iterations < 0) throw WireMeshError(ErrorKind::Usage, "settings: iteration count must be ≥ 0");
+  if (!(relaxFraction >= 0 && relaxFraction <= 1))
+    throw WireMeshError(ErrorKind::Usage, "settings: the relaxed tools' allowance must lie in [0, 1] (0–100% of γmax), got " +
+                                              std::to_string(relaxFraction));
 }
 
 Document::Document(QObject* parent) : QObject(parent) {}

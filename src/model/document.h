@@ -38,9 +38,12 @@ struct DesignSettings {
   bool respectShearLimit = true;     // integration stops where |γ| would exceed γmax
   double fairnessWeight = 0.1;       // w_fair
   int iterations = 200;              // optimizer iteration budget
+  // §4.2.1: how far beyond γmax the relaxed variants of the material tools
+  // may go, as a fraction of γmax ("usually ten percent").
+  double relaxFraction = 0.1;
   bool operator==(const DesignSettings& o) const {
     return edgeLength == o.edgeLength && shearLimit == o.shearLimit && respectShearLimit == o.respectShearLimit &&
-           fairnessWeight == o.fairnessWeight && iterations == o.iterations;
+           fairnessWeight == o.fairnessWeight && iterations == o.iterations && relaxFraction == o.relaxFraction;
   }
   // Throws WireMeshError(Usage) naming the first impossible value.
   void validate() const;

@@ -186,17 +186,25 @@ ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<in
       pos[kd] = rotateAboutEdge(farOf(ka), pos[ka], pos[kb]);
     } else if (known == 4) {
       // A hole whose four corners are all there (a cut interior cell): the
-      // cell is made again when they still form a rhombus of side ℓ.
-      for (int k = 0; k < 4; ++k)
-        if (std::abs((pos[(k + 1) % 4] - pos[k]).norm() - net.edgeLength()) > 1e-9 * net.edgeLength()) {
-          refuse(slot, "its four corners exist but no longer form a rhombus of side ℓ");
-          return 1;
-        }
+      // cell is made again when they still form a rhombus of side ℓ (below).
     } else {
       if (known < 2 && !last) return 2;
       refuse(slot, "not next to the net");
       return 1;
     }
+    // Every side ℓ. Corners that exist need not be ℓ apart: two earlier
+    // extensions may have placed neighbouring vertices independently (two
+    // reflections across different edges, or a reflection beside a
+    // translated strip), and completing across them would stretch a wire.
+    for (int k = 0; k < 4; ++k)
+      if (std::abs((pos[(k + 1) % 4] - pos[k]).norm() - net.edgeLength()) > o.sideTolerance * net.edgeLength()) {
+        std::ostringstream m;
+        m << (known == 4 ? "its four corners exist but no longer form a rhombus of side ℓ"
+                         : "its existing corners are not ℓ apart (a side would be ")
+          << (known == 4 ? "" : std::to_string((pos[(k + 1) % 4] - pos[k]).norm() / net.edgeLength()) + " ℓ)");
+        refuse(slot, m.str());
+        return 1;
+      }
     // The shear limit, on the cell as it would be.
     const double worst = worstShear(pos);
     if (worst > limit + 1e-12) {
@@ -377,7 +385,7 @@ TranslationResult extendByTranslation(ChebyshevNet& net, const BoundaryRun& run,
         const int row = (ct - run.line) * run.outward;  // k − 1 or k
         pos[c] = x[cs - run.from] + (p[row] - p[0]);
         id[c] = vertexAt(corner[c]);
-        if (id[c] >= 0 && (net.position(id[c]) - pos[c]).norm() > 1e-9 * ell) {
+        if (id[c] >= 0 && (net.position(id[c]) - pos[c]).norm() > o.limits.sideTolerance * ell) {
           std::ostringstream m;
           m << "meets the net at " << slotText(corner[c]) << ", " << (net.position(id[c]) - pos[c]).norm()
             << " from where the translation puts it";

@@ -47,8 +47,9 @@ ChebyshevNet subdivideNet(const ChebyshevNet& net);
 // shared by parameter coordinates, so adjacent extensions stay compatible:
 // the second of two neighbours finds three corners and completes its rhombus.
 // A hole whose four corners all exist (a cut interior cell) is closed again
-// when they still form a rhombus of side ℓ. Every new cell has edges of
-// exactly ℓ and equal opposite angles.
+// when they still form a rhombus of side ℓ. On an exact net every new cell
+// has edges of exactly ℓ and equal opposite angles; a slot whose existing
+// corners are not ℓ apart (within sideTolerance) is refused.
 enum class ReflectionVariant {
   Strict,   // a cell whose |γ| would exceed γmax is not made
   Relaxed,  // … may exceed γmax by at most `relaxFraction` of it
@@ -57,6 +58,10 @@ struct ReflectionOptions {
   ReflectionVariant variant = ReflectionVariant::Strict;
   double shearLimit = kPi / 4;  // γmax
   double relaxFraction = 0.1;   // relaxed: up to (1 + this)·γmax
+  // Existing corners a new cell joins must be ℓ apart within this fraction of
+  // ℓ (an optimized net's edges are only nearly ℓ); farther apart, they were
+  // placed independently and joining them would stretch a wire: refused.
+  double sideTolerance = 0.02;
 };
 struct ReflectionResult {
   int made = 0;
@@ -106,7 +111,8 @@ std::vector<BoundaryRun> boundaryRuns(const ChebyshevNet& net);
 // rhombus of the run edge and a profile chord (edges ℓ when the run's are),
 // and it does not seek the guide. A column stops at the first cell that
 // breaks the variant's shear limit, would lie on a live cell, or would meet
-// existing vertices elsewhere than the translation puts them.
+// existing vertices farther than sideTolerance·ℓ from where the translation
+// puts them (nearer ones are shared).
 struct TranslationOptions {
   ReflectionOptions limits;  // strict / relaxed and γmax, as for reflection
   int maxRows = 0;           // rows to add at most; 0: as far as the profile goes

@@ -233,6 +233,7 @@ QJsonObject projectToJson(const DocumentState& s, const QString& projectDir) {
   so["respectShearLimit"] = s.settings.respectShearLimit;
   so["fairnessWeight"] = s.settings.fairnessWeight;
   so["iterations"] = s.settings.iterations;
+  so["relaxFraction"] = s.settings.relaxFraction;
   root["settings"] = so;
   QJsonArray curves;
   for (const CurveLayer& c : s.curves) {
@@ -280,6 +281,7 @@ DocumentState projectFromJson(const QJsonObject& root, const QString& fileName, 
     d.respectShearLimit = r.boolean(so, "settings", "respectShearLimit", d.respectShearLimit);
     d.fairnessWeight = r.numberOr(so, "settings", "fairnessWeight", d.fairnessWeight);
     d.iterations = so.contains("iterations") ? r.integer(so, "settings", "iterations") : d.iterations;
+    d.relaxFraction = r.numberOr(so, "settings", "relaxFraction", d.relaxFraction);
     try {
       d.validate();
     } catch (const WireMeshError& e) {

@@ -13,6 +13,7 @@
 #include "model/design_tools.h"
 #include "model/document_actions.h"
 #include "model/json_reader.h"
+#include "model/net_selection.h"
 #include "model/project_file.h"
 #include "model/weight_brush.h"
 
@@ -76,6 +77,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         s.respectShearLimit = r.boolean(o, where, "respectShearLimit", s.respectShearLimit);
         s.fairnessWeight = r.numberOr(o, where, "fairnessWeight", s.fairnessWeight);
         if (o.contains("iterations")) s.iterations = r.integer(o, where, "iterations");
+        s.relaxFraction = r.numberOr(o, where, "relaxFraction", s.relaxFraction);
         doc.push(new SetSettingsCommand(&doc, s));
         log << "settings: ℓ = " << s.edgeLength << ", γmax = " << s.shearLimit * 180 / kPi << "°\n";
       } else if (op == "curve") {
@@ -139,9 +141,18 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         log << "integrate (" << method.toStdString() << ") → net '" << name << "': " << res.summary() << "\n";
         for (const auto& note : res.notes) log << "  note: " << note << "\n";
       } else if (op == "cut") {
-        // {"op": "cut", "net": 0, "cells": [[i, j], …]} (§4.2.2)
+        // {"op": "cut", "net": 0, "cells": [[i, j], …] | "rect": [i0, j0, i1, j1]} (§4.2.2; the
+        // rectangle is [i0, i1) × [j0, j1))
         const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
-        const std::vector<std::array<int, 2>> ij = paramPairs(r, r.array(o, where, "cells"), where + ".cells");
+        std::vector<std::array<int, 2>> ij;
+        if (o.contains("rect")) {
+          const std::vector<double> b = r.doubles(r.array(o, where, "rect"), where + ".rect");
+          if (b.size() != 4 || b[2] < b[0] || b[3] < b[1] || (b[2] - b[0]) * (b[3] - b[1]) > 1e8)
+            r.fail(where + ".rect", "expected [i0, j0, i1, j1] with i0 ≤ i1, j0 ≤ j1 (at most 10^8 cells)");
+          ij = NetSelection::rectangle(int(b[0]), int(b[1]), int(b[2]), int(b[3])).cellList();
+        } else {
+          ij = paramPairs(r, r.array(o, where, "cells"), where + ".cells");
+        }
         const int n = cutCellsInDocument(doc, net, ij);
         log << "cut " << n << " of " << ij.size() << " cells of net " << net << "; " << overlappingCells(doc.nets()[net].net).size()
             << " cells in parametric overlaps\n";
@@ -161,7 +172,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         const QString variant = r.string(o, where, "variant", "strict");
         if (variant == "relaxed") ro.variant = ReflectionVariant::Relaxed;
         else if (variant != "strict") r.fail(where + ".variant", "expected \"strict\" or \"relaxed\", got '" + variant + "'");
-        ro.relaxFraction = r.numberOr(o, where, "relax", ro.relaxFraction);
+        ro.relaxFraction = r.numberOr(o, where, "relax", doc.settings().relaxFraction);
         const ReflectionResult res = reflectInDocument(doc, net, ij, ro);
         log << "reflect (" << variant.toStdString() << ") net " << net << ": " << res.made << " cells made, " << res.refused.size()
             << " refused\n";
@@ -202,7 +213,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         const QString variant = r.string(o, where, "variant", "strict");
         if (variant == "relaxed") to.limits.variant = ReflectionVariant::Relaxed;
         else if (variant != "strict") r.fail(where + ".variant", "expected \"strict\" or \"relaxed\", got '" + variant + "'");
-        to.limits.relaxFraction = r.numberOr(o, where, "relax", to.limits.relaxFraction);
+        to.limits.relaxFraction = r.numberOr(o, where, "relax", doc.settings().relaxFraction);
         if (o.contains("rows")) to.maxRows = r.integer(o, where, "rows");
         const std::string runText = run->describe();
         const TranslationResult res = translateInDocument(doc, net, *run, curve, to);

@@ -12,6 +12,8 @@ wm_add_library(wm_ui
     param_domain_view.cpp
     phase_one_panel.cpp
     reactions.cpp
+    selection_model.h
+    tools_panel.cpp
     settings_panel.cpp
     solver_panel.cpp
     vtk_view.cpp

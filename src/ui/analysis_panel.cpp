@@ -108,6 +108,7 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
     connect(doc_, signal, this, &AnalysisPanel::schedule);
   connect(doc_, &Document::netChanged, this, &AnalysisPanel::schedule);
   connect(net_, &NetChoice::currentIndexChanged, this, &AnalysisPanel::schedule);
+  connect(net_, &NetChoice::currentIndexChanged, this, &AnalysisPanel::netIndexChanged);
   connect(net_, &NetChoice::currentIndexChanged, domain_, &ParamDomainView::setNet);
   connect(domain_, &ParamDomainView::rectangleSelected, this, &AnalysisPanel::setRectangle);
   for (QSpinBox* s : {i0_, j0_, i1_, j1_}) {

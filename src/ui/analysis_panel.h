@@ -52,6 +52,7 @@ class AnalysisPanel : public QWidget {
 
  signals:
   void message(const QString& text);
+  void netIndexChanged(int net);
 
  private:
   void schedule();

@@ -15,10 +15,12 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
-
 #include <cmath>
+#include <map>
 
 #include "model/document.h"
+#include "model/net_edits.h"
+#include "ui/selection_model.h"
 #include "ui/vtk_view.h"
 
 namespace wm::ui {
@@ -98,6 +100,38 @@ vtkSmartPointer<vtkPolyData> curveToPolyData(const GuideCurve& curve) {
   return poly;
 }
 
+vtkSmartPointer<vtkPolyData> cellsToPolyData(const ChebyshevNet& net, const std::vector<int>& cells) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  auto quads = vtkSmartPointer<vtkCellArray>::New();
+  for (int c : cells) {
+    vtkIdType ids[4];
+    for (int k = 0; k < 4; ++k) ids[k] = points->InsertNextPoint(net.position(net.cell(c).v[k]).data());
+    quads->InsertNextCell(4, ids);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(quads);
+  return poly;
+}
+
+namespace {
+vtkSmartPointer<vtkActor> flatActor(vtkPolyData* poly, double r, double g, double b, double opacity) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->ScalarVisibilityOff();
+  // Drawn over the wires and the guide they lie on.
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -2.0);
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(mapper);
+  a->GetProperty()->SetColor(r, g, b);
+  a->GetProperty()->SetOpacity(opacity);
+  a->GetProperty()->SetLighting(false);
+  return a;
+}
+}  // namespace
+
 DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
     : QObject(parent), doc_(doc), view_(view) {
   // Shear colour map: blue (no shear) to yellow at γmax; red beyond the limit.
@@ -150,6 +184,13 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
   }
   shearBar_->SetVisibility(false);
   view_->renderer()->AddActor2D(shearBar_);
+  // Weights: white (W = 0, ignored) to deep green (the largest W).
+  weightLut_ = vtkSmartPointer<vtkLookupTable>::New();
+  weightLut_->SetHueRange(0.33, 0.33);
+  weightLut_->SetSaturationRange(0.0, 0.9);
+  weightLut_->SetValueRange(1.0, 0.45);
+  weightLut_->SetNumberOfTableValues(64);
+  weightLut_->Build();
   updateShearRange();
 
   connect(doc_, &Document::documentReset, this, &DesignScene::clearStopMarkers);
@@ -209,10 +250,21 @@ void DesignScene::rebuildGuide() {
       mapper->SetLookupTable(guideLut_);
       mapper->SetScalarRange(-top, top);
       mapper->ScalarVisibilityOn();
+    } else if (weightsShown_) {
+      poly->GetPointData()->SetActiveScalars("weights");
+      const auto& w = g->weights();
+      const double top = std::max(1.0, *std::max_element(w.begin(), w.end()));
+      weightLut_->SetTableRange(0, top);
+      guideBar_->SetLookupTable(weightLut_);
+      guideBar_->SetTitle("weight W");
+      mapper->SetLookupTable(weightLut_);
+      mapper->SetScalarRange(0, top);
+      mapper->ScalarVisibilityOn();
     } else {
       mapper->ScalarVisibilityOff();
     }
-    guideBar_->SetVisibility(coloured);
+    if (coloured) guideBar_->SetLookupTable(guideLut_);
+    guideBar_->SetVisibility(coloured || weightsShown_);
     mapper->SetInputData(poly);
     // Interpolating nets lie exactly on the guide: push the surface back in
     // depth so the wires on it are not half hidden (z-fighting).
@@ -238,12 +290,75 @@ void DesignScene::clearActors(std::vector<vtkSmartPointer<vtkActor>>& actors) {
 
 void DesignScene::rebuildNets() {
   clearActors(netActors_);
+  clearActors(overlapActors_);
+  overlapCounts_.assign(doc_->nets().size(), 0);
   for (int k = 0; k < static_cast<int>(doc_->nets().size()); ++k) {
     netActors_.push_back(vtkSmartPointer<vtkActor>::New());
     view_->renderer()->AddActor(netActors_.back());
+    overlapActors_.push_back(nullptr);
     rebuildNet(k);
   }
   updateVisibility();
+  rebuildSelection();
+}
+
+int DesignScene::overlapCellCount(int index) const {
+  return index >= 0 && index < static_cast<int>(overlapCounts_.size()) ? overlapCounts_[index] : 0;
+}
+
+void DesignScene::setWeightsShown(bool on) {
+  if (on == weightsShown_) return;
+  weightsShown_ = on;
+  rebuildGuide();
+}
+
+void DesignScene::setSelectionModel(NetSelectionModel* model) {
+  selection_ = model;
+  connect(model, &NetSelectionModel::changed, this, &DesignScene::rebuildSelection);
+  rebuildSelection();
+}
+
+void DesignScene::rebuildSelection() {
+  for (auto* a : {&selectionActor_, &runActor_}) {
+    if (*a) view_->renderer()->RemoveActor(*a);
+    *a = nullptr;
+  }
+  selectedCells_ = selectedRunEdges_ = 0;
+  const int n = selection_ ? selection_->net() : -1;
+  if (n < 0 || n >= static_cast<int>(doc_->nets().size())) return render();
+  const ChebyshevNet& net = doc_->nets()[n].net;
+  const NetSelection& s = selection_->selection();
+  std::vector<int> cells;
+  for (int c = 0; c < net.cellCount(); ++c)
+    if (net.cell(c).live && s.cells.count(net.canonicalParams(net.cell(c).i, net.cell(c).j))) cells.push_back(c);
+  if (!cells.empty()) {
+    selectionActor_ = flatActor(cellsToPolyData(net, cells), 1.0, 0.85, 0.1, 0.55);
+    view_->renderer()->AddActor(selectionActor_);
+  }
+  selectedCells_ = static_cast<int>(cells.size());
+  if (s.edge) {
+    if (const auto run = boundaryRunAt(net, s.edge->direction, s.edge->i, s.edge->j)) {
+      std::map<std::array<int, 2>, int> at;
+      const std::vector<char> live = net.liveVertexMask();
+      for (int v = 0; v < net.vertexCount(); ++v)
+        if (live[v]) at[net.canonicalParams(net.vertex(v).i, net.vertex(v).j)] = v;
+      auto points = vtkSmartPointer<vtkPoints>::New();
+      auto line = vtkSmartPointer<vtkCellArray>::New();
+      line->InsertNextCell(run->edgeCount() + 1);
+      for (int k = run->from; k <= run->to; ++k) {
+        const auto p = run->params(k, run->line);
+        line->InsertCellPoint(points->InsertNextPoint(net.position(at.at(net.canonicalParams(p[0], p[1]))).data()));
+      }
+      auto poly = vtkSmartPointer<vtkPolyData>::New();
+      poly->SetPoints(points);
+      poly->SetLines(line);
+      runActor_ = flatActor(poly, 1.0, 0.45, 0.0, 1.0);
+      runActor_->GetProperty()->SetLineWidth(6.0);
+      view_->renderer()->AddActor(runActor_);
+      selectedRunEdges_ = run->edgeCount();
+    }
+  }
+  render();
 }
 
 void DesignScene::rebuildNet(int index) {
@@ -258,6 +373,16 @@ void DesignScene::rebuildNet(int index) {
   a->GetProperty()->SetLineWidth(2.0);
   a->GetProperty()->SetLighting(false);
   a->SetVisibility(doc_->layerVisible(LayerKind::Net, index));
+  // §4.2.3: overlaps highlighted, never prevented.
+  if (overlapActors_[index]) view_->renderer()->RemoveActor(overlapActors_[index]);
+  const std::vector<int> overlaps = overlappingCells(doc_->nets()[index].net);
+  overlapCounts_[index] = static_cast<int>(overlaps.size());
+  overlapActors_[index] = overlaps.empty() ? nullptr : flatActor(cellsToPolyData(doc_->nets()[index].net, overlaps), 0.9, 0.05, 0.05, 0.5);
+  if (overlapActors_[index]) {
+    overlapActors_[index]->SetVisibility(a->GetVisibility());
+    view_->renderer()->AddActor(overlapActors_[index]);
+  }
+  if (selection_ && selection_->net() == index) rebuildSelection();
   render();
 }
 
@@ -284,6 +409,7 @@ void DesignScene::updateVisibility() {
   for (int k = 0; k < static_cast<int>(netActors_.size()); ++k) {
     const bool vis = doc_->layerVisible(LayerKind::Net, k);
     netActors_[k]->SetVisibility(vis);
+    if (overlapActors_[k]) overlapActors_[k]->SetVisibility(vis);
     anyNet = anyNet || vis;
   }
   for (int k = 0; k < static_cast<int>(curveActors_.size()); ++k)

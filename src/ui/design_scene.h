@@ -35,6 +35,10 @@ vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide);
 // cell corners at each vertex.
 vtkSmartPointer<vtkPolyData> netToPolyData(const ChebyshevNet& net);
 vtkSmartPointer<vtkPolyData> curveToPolyData(const GuideCurve& curve);
+// The given cells of a net as quads (highlights: overlaps, the selection).
+vtkSmartPointer<vtkPolyData> cellsToPolyData(const ChebyshevNet& net, const std::vector<int>& cells);
+
+class NetSelectionModel;
 
 class DesignScene : public QObject {
   Q_OBJECT
@@ -63,6 +67,20 @@ class DesignScene : public QObject {
   void setGuideColouring(std::vector<double> values, const std::string& title);
   bool guideColoured() const { return !guideValues_.empty(); }
 
+  // §4.2.4: colour the guide by its painted weights W (while the brush is
+  // on); a curvature colouring takes precedence.
+  void setWeightsShown(bool on);
+  bool weightsShown() const { return weightsShown_; }
+
+  // §4.2.3: every net's overlapping cells are highlighted in red, live after
+  // each edit. The count drawn for net `index`:
+  int overlapCellCount(int index) const;
+  // The shared selection, drawn as yellow cells and its boundary edge's run
+  // (the stretch the translational surface tool starts from) in orange.
+  void setSelectionModel(NetSelectionModel* model);
+  int selectedCellCount() const { return selectedCells_; }
+  int selectedRunEdges() const { return selectedRunEdges_; }
+
  public slots:
   void rebuildAll();
   void rebuildGuide();
@@ -71,6 +89,7 @@ class DesignScene : public QObject {
   void rebuildCurves();
   void updateVisibility();
   void updateShearRange();
+  void rebuildSelection();
 
  private:
   void clearActors(std::vector<vtkSmartPointer<vtkActor>>& actors);
@@ -88,6 +107,13 @@ class DesignScene : public QObject {
   vtkSmartPointer<vtkLookupTable> guideLut_;
   vtkSmartPointer<vtkScalarBarActor> guideBar_;
   int markerCount_ = 0;
+  bool weightsShown_ = false;
+  vtkSmartPointer<vtkLookupTable> weightLut_;
+  std::vector<vtkSmartPointer<vtkActor>> overlapActors_;
+  std::vector<int> overlapCounts_;
+  NetSelectionModel* selection_ = nullptr;
+  vtkSmartPointer<vtkActor> selectionActor_, runActor_;
+  int selectedCells_ = 0, selectedRunEdges_ = 0;
 };
 
 }  // namespace wm::ui

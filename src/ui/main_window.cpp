@@ -29,9 +29,12 @@
 #include "ui/compare_panel.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
+#include "ui/param_domain_view.h"
 #include "ui/phase_one_panel.h"
 #include "ui/solver_panel.h"
+#include "ui/selection_model.h"
 #include "ui/settings_panel.h"
+#include "ui/tools_panel.h"
 #include "ui/vtk_view.h"
 
 namespace wm::ui {
@@ -72,6 +75,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   scene_ = new DesignScene(&doc_, view_, this);
   layerModel_ = new LayerModel(&doc_, this);
 
+  selection_ = new NetSelectionModel(this);
   createActions();
   createDocks();
   // Plugins that did not load are said once, with the reason; the workbench
@@ -233,29 +237,57 @@ void MainWindow::createActions() {
   edit->addAction(undo);
   edit->addAction(redo);
 
-  // Phase II tools (§4.2): on the Realizability dock's net and its
-  // parameter-domain selection; each is one undo step.
+  // Phase II tools (§4.2): on the Realizability dock's net and the shared
+  // selection (3D picks and parameter-domain drags); each is one undo step.
+  // Each material tool has two hotkeys, strict and relaxed (§4.2.1).
   QMenu* netMenu = menuBar()->addMenu(tr("&Net"));
   auto netEdit = [this](const NetEditOutcome& o) {
     statusBar()->showMessage(o.message, 15000);
     if (!o.changed && o.message.startsWith(tr("Select"))) reportError(o.message);
   };
-  auto selection = [this]() -> std::optional<ParamRect> {
-    const ParamRect r = analysisPanel_->rectangle();
-    return r.width() > 0 && r.height() > 0 ? std::optional<ParamRect>(r) : std::nullopt;
-  };
+  auto net = [this] { return selection_->net(); };
+  QAction* selectMode = make("actionSelectMode", tr("Select in the 3D view"), QKeySequence(tr("F2")));
+  selectMode->setCheckable(true);
+  QAction* clearSelection = make("actionClearSelection", tr("Clear the selection"), QKeySequence(tr("Ctrl+Shift+A")));
+  connect(clearSelection, &QAction::triggered, selection_, &NetSelectionModel::clear);
   QAction* reflectStrict = make("actionReflectStrict", tr("Reflect (strict)"), QKeySequence(tr("Ctrl+R")));
-  connect(reflectStrict, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, analysisPanel_->netIndex(), selection(), false)); });
-  QAction* reflectRelaxed = make("actionReflectRelaxed", tr("Reflect (relaxed, γmax + 10%)"), QKeySequence(tr("Ctrl+Shift+R")));
-  connect(reflectRelaxed, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, analysisPanel_->netIndex(), selection(), true)); });
+  connect(reflectStrict, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, net(), selection_->selection(), false)); });
+  QAction* reflectRelaxed = make("actionReflectRelaxed", tr("Reflect (relaxed)"), QKeySequence(tr("Ctrl+Shift+R")));
+  connect(reflectRelaxed, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, net(), selection_->selection(), true)); });
+  auto translate = [=](bool relaxed) {
+    netEdit(translateReaction(doc_, net(), toolsPanel_->chosenRun(), toolsPanel_->chosenProfile(), toolsPanel_->rows(), relaxed));
+  };
+  QAction* translateStrict = make("actionTranslateStrict", tr("Translational surface (strict)"), QKeySequence(tr("Ctrl+T")));
+  connect(translateStrict, &QAction::triggered, this, [=] { translate(false); });
+  QAction* translateRelaxed = make("actionTranslateRelaxed", tr("Translational surface (relaxed)"), QKeySequence(tr("Ctrl+Shift+T")));
+  connect(translateRelaxed, &QAction::triggered, this, [=] { translate(true); });
   QAction* cut = make("actionCutCells", tr("Cut selected cells"), QKeySequence(tr("Ctrl+K")));
-  connect(cut, &QAction::triggered, this, [=] { netEdit(cutReaction(doc_, analysisPanel_->netIndex(), selection())); });
+  connect(cut, &QAction::triggered, this, [=] { netEdit(cutReaction(doc_, net(), selection_->selection())); });
   QAction* subdivide = make("actionSubdivide", tr("Subdivide"), QKeySequence(tr("Ctrl+Shift+D")));
-  connect(subdivide, &QAction::triggered, this, [=] { netEdit(subdivideReaction(doc_, analysisPanel_->netIndex())); });
-  for (QAction* a : {reflectStrict, reflectRelaxed, cut, subdivide}) netMenu->addAction(a);
+  connect(subdivide, &QAction::triggered, this, [=] { netEdit(subdivideReaction(doc_, net())); });
+  QAction* paint = make("actionPaintWeights", tr("Paint weights on the guide"), QKeySequence(tr("F3")));
+  paint->setCheckable(true);
+  QAction* resetWeights = make("actionResetWeights", tr("Reset weights (W = 1)"));
+  connect(resetWeights, &QAction::triggered, this, [=] { netEdit(resetWeightsReaction(doc_)); });
+  // The two 3D modes exclude each other (and both may be off: navigate).
+  connect(selectMode, &QAction::toggled, this, [=](bool on) {
+    if (on) paint->setChecked(false);
+    toolsPanel_->setSelecting(on);
+  });
+  connect(paint, &QAction::toggled, this, [=](bool on) {
+    if (on) selectMode->setChecked(false);
+    toolsPanel_->setPainting(on);
+  });
+  for (QAction* a : {selectMode, clearSelection}) netMenu->addAction(a);
+  netMenu->addSeparator();
+  for (QAction* a : {reflectStrict, reflectRelaxed, translateStrict, translateRelaxed}) netMenu->addAction(a);
+  netMenu->addSeparator();
+  for (QAction* a : {cut, subdivide}) netMenu->addAction(a);
+  netMenu->addSeparator();
+  for (QAction* a : {paint, resetWeights}) netMenu->addAction(a);
 
   viewMenu_ = menuBar()->addMenu(tr("&View"));
-  QAction* actReset = make("actionResetCamera", tr("Reset &camera"), QKeySequence(tr("Ctrl+R")));
+  QAction* actReset = make("actionResetCamera", tr("Reset &camera"), QKeySequence(tr("Ctrl+0")));
   connect(actReset, &QAction::triggered, view_, &VtkView::resetCamera);
   viewMenu_->addAction(actReset);
   QAction* showGuide = make("actionShowGuide", tr("Show &guide"), QKeySequence(tr("Ctrl+G")));
@@ -371,6 +403,26 @@ void MainWindow::createDocks() {
   auto* analysisDock = dock("dockAnalysis", tr("Realizability"), analysisPanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(compareDock, analysisDock);
   solverDock->raise();
+
+  // The Phase II tools act on the Realizability dock's net; its parameter
+  // domain and the 3D view share the selection.
+  selection_->setNet(analysisPanel_->netIndex());
+  connect(analysisPanel_, &AnalysisPanel::netIndexChanged, selection_, &NetSelectionModel::setNet);
+  analysisPanel_->domainView()->setSelectionModel(selection_);
+  scene_->setSelectionModel(selection_);
+  toolsPanel_ = new ToolsPanel(&doc_, selection_, view_, scene_, this);
+  toolsPanel_->setObjectName("toolsPanel");
+  toolsPanel_->addActionRow(tr("Select"), {action("actionSelectMode"), action("actionClearSelection")});
+  toolsPanel_->addActionRow(tr("Reflection"), {action("actionReflectStrict"), action("actionReflectRelaxed")});
+  toolsPanel_->addActionRow(tr("Cut, refine"), {action("actionCutCells"), action("actionSubdivide")});
+  toolsPanel_->setTranslateAction(action("actionTranslateStrict"));
+  toolsPanel_->setTranslateAction(action("actionTranslateRelaxed"));
+  toolsPanel_->setBrushActions(action("actionPaintWeights"), action("actionResetWeights"));
+  toolsPanel_->setPaintAllowed([this] { return !solverPanel_->isRunning() && !comparePanel_->isRunning(); });
+  connect(toolsPanel_, &ToolsPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
+  auto* designDock = dock("dockDesign", tr("Design tools"), toolsPanel_, Qt::LeftDockWidgetArea);
+  tabifyDockWidget(phaseDock, designDock);
+  phaseDock->raise();
 
   settingsPanel_ = new SettingsPanel(&doc_, this);
   dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);

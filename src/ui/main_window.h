@@ -26,6 +26,8 @@ class PhaseOnePanel;
 class SolverPanel;
 class ComparePanel;
 class AnalysisPanel;
+class NetSelectionModel;
+class ToolsPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -41,6 +43,8 @@ class MainWindow : public QMainWindow {
   SolverPanel* solverPanel() const { return solverPanel_; }
   ComparePanel* comparePanel() const { return comparePanel_; }
   AnalysisPanel* analysisPanel() const { return analysisPanel_; }
+  ToolsPanel* toolsPanel() const { return toolsPanel_; }
+  NetSelectionModel* selectionModel() const { return selection_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
   enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern };
@@ -88,6 +92,8 @@ class MainWindow : public QMainWindow {
   SolverPanel* solverPanel_ = nullptr;
   ComparePanel* comparePanel_ = nullptr;
   AnalysisPanel* analysisPanel_ = nullptr;
+  ToolsPanel* toolsPanel_ = nullptr;
+  NetSelectionModel* selection_ = nullptr;
   QComboBox* exampleBox_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;

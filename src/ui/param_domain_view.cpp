@@ -7,6 +7,9 @@
 #include <cmath>
 #include <map>
 
+#include "model/net_edits.h"
+#include "ui/selection_model.h"
+
 namespace wm::ui {
 
 ParamDomainView::ParamDomainView(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
@@ -26,6 +29,17 @@ void ParamDomainView::setNet(int index) {
 void ParamDomainView::setSelection(const std::optional<ParamRect>& r) {
   selection_ = r;
   update();
+}
+
+void ParamDomainView::setSelectionModel(NetSelectionModel* model) {
+  tools_ = model;
+  connect(model, &NetSelectionModel::changed, this, [this] { update(); });
+  update();
+}
+
+QPointF ParamDomainView::paramPoint(double i, double j) const {
+  const Frame f = frame();
+  return {f.x0 + (i - f.iMin) * f.scale, f.y0 - (j - f.jMin) * f.scale};
 }
 
 ParamDomainView::Frame ParamDomainView::frame() const {
@@ -102,6 +116,19 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
     p.setBrush(Qt::NoBrush);
     p.drawRect(r);
   };
+  if (tools_ && tools_->net() == net_) {
+    const NetSelection& s = tools_->selection();
+    p.setPen(QPen(QColor(120, 90, 0), 1));
+    p.setBrush(QColor(255, 215, 25, 150));
+    for (const auto& c : s.cells)
+      p.drawRect(QRectF(f.x0 + (c[0] - f.iMin) * f.scale, f.y0 - (c[1] - f.jMin + 1) * f.scale, f.scale, f.scale));
+    if (s.edge)
+      if (const auto run = boundaryRunAt(net, s.edge->direction, s.edge->i, s.edge->j)) {
+        const auto a = run->params(run->from, run->line), b = run->params(run->to, run->line);
+        p.setPen(QPen(QColor(255, 115, 0), std::max(3.0, f.scale / 4), Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(paramPoint(a[0], a[1]), paramPoint(b[0], b[1]));
+      }
+  }
   if (selection_) drawSelection(*selection_, QColor(20, 20, 20));
   if (dragFrom_) {
     p.setPen(QPen(QColor(0, 120, 215), 1, Qt::DashLine));
@@ -123,10 +150,38 @@ void ParamDomainView::mouseMoveEvent(QMouseEvent* e) {
 
 void ParamDomainView::mouseReleaseEvent(QMouseEvent* e) {
   if (!dragFrom_) return;
-  const auto [ia, ja] = cellAt(*dragFrom_);
+  const QPointF from = *dragFrom_;
+  const auto [ia, ja] = cellAt(from);
   const auto [ib, jb] = cellAt(e->position());
   dragFrom_.reset();
+  const bool click = (e->position() - from).manhattanLength() < 4;
+  const Qt::KeyboardModifiers mods = e->modifiers();
+  if (click && (mods & Qt::ShiftModifier)) {
+    // The grid line nearest the cursor: a boundary edge selects its run.
+    const Frame f = frame();
+    const double u = (from.x() - f.x0) / f.scale + f.iMin, v = (f.y0 - from.y()) / f.scale + f.jMin;
+    const double du = std::abs(u - std::round(u)), dv = std::abs(v - std::round(v));
+    const ParamEdge edge = du < dv ? ParamEdge{WireDirection::AlongJ, static_cast<int>(std::round(u)), static_cast<int>(std::floor(v))}
+                                   : ParamEdge{WireDirection::AlongI, static_cast<int>(std::floor(u)), static_cast<int>(std::round(v))};
+    if (tools_ && tools_->net() == net_ && boundaryRunAt(doc_->nets()[net_].net, edge.direction, edge.i, edge.j)) {
+      NetSelection s = tools_->selection();
+      s.edge = edge;
+      tools_->setSelection(s);
+    }
+    update();
+    return;
+  }
   const ParamRect r{std::min(ia, ib), std::min(ja, jb), std::max(ia, ib) + 1, std::max(ja, jb) + 1};
+  if (tools_ && tools_->net() == net_) {
+    NetSelection s = (mods & Qt::ControlModifier) ? tools_->selection() : NetSelection{};
+    if (click && (mods & Qt::ControlModifier)) {
+      s.toggle({ia, ja});
+    } else {
+      const NetSelection add = NetSelection::rectangle(r.i0, r.j0, r.i1, r.j1);
+      s.cells.insert(add.cells.begin(), add.cells.end());
+    }
+    tools_->setSelection(s);
+  }
   selection_ = r;
   update();
   emit rectangleSelected(r);

@@ -5,6 +5,11 @@
 // outlines, cells that share their (i, j) with another (parametric overlap,
 // §4.2.3) crossed in red. A rubber band selects an axis-aligned rectangle of
 // cells (snapped to whole cells), which the Hazzidakis check uses.
+//
+// It also edits the tools' shared selection (NetSelectionModel): a drag
+// selects the rectangle's cells (Ctrl adds them), a click one cell (Ctrl
+// toggles it), Shift+click the boundary edge under the cursor. Selected cells
+// are drawn yellow, the selected edge's boundary run orange, as in 3D.
 
 #include <QWidget>
 
@@ -15,6 +20,8 @@
 
 namespace wm::ui {
 
+class NetSelectionModel;
+
 class ParamDomainView : public QWidget {
   Q_OBJECT
  public:
@@ -24,6 +31,9 @@ class ParamDomainView : public QWidget {
   int net() const { return net_; }
   void setSelection(const std::optional<ParamRect>& r);
   const std::optional<ParamRect>& selection() const { return selection_; }
+  void setSelectionModel(NetSelectionModel* model);
+  // Widget position of parameter point (i, j) (a vertex of the grid).
+  QPointF paramPoint(double i, double j) const;
   // Widget position of the centre of cell (i, j) (for tests and tooltips).
   QPointF cellCentre(int i, int j) const;
   QSize sizeHint() const override { return {320, 240}; }
@@ -50,6 +60,7 @@ class ParamDomainView : public QWidget {
   int net_ = 0;
   std::optional<ParamRect> selection_;
   std::optional<QPointF> dragFrom_;
+  NetSelectionModel* tools_ = nullptr;
   QPointF dragTo_;
 };
 

@@ -9,6 +9,9 @@
 #include "model/error.h"
 #include "model/mesh_io.h"
 #include "model/project_file.h"
+#include "model/weight_brush.h"
+
+#include <map>
 
 namespace wm::ui {
 
@@ -87,32 +90,30 @@ namespace {
 bool validNet(const Document& doc, int net) { return net >= 0 && net < static_cast<int>(doc.nets().size()); }
 }  // namespace
 
-NetEditOutcome reflectReaction(Document& doc, int net, const std::optional<ParamRect>& selection, bool relaxed) {
+NetEditOutcome reflectReaction(Document& doc, int net, const NetSelection& selection, bool relaxed) {
   if (!validNet(doc, net)) return {false, QObject::tr("There is no net to extend.")};
   const ChebyshevNet& n = doc.nets()[net].net;
   std::vector<std::array<int, 2>> targets;
   const std::vector<std::array<int, 2>> ring = boundarySlots(n);
-  if (selection)
-    for (const auto& s : ring)
-      if (s[0] >= selection->i0 && s[0] < selection->i1 && s[1] >= selection->j0 && s[1] < selection->j1) targets.push_back(s);
+  for (const auto& s : ring)
+    if (selection.cells.count(s)) targets.push_back(s);
   if (targets.empty()) targets = ring;
   ReflectionOptions o;
   o.variant = relaxed ? ReflectionVariant::Relaxed : ReflectionVariant::Strict;
   o.shearLimit = doc.settings().shearLimit;
+  o.relaxFraction = doc.settings().relaxFraction;
   const ReflectionResult r = reflectInDocument(doc, net, targets, o);
   QString msg = QObject::tr("Reflection (%1): %2 cell(s) made").arg(relaxed ? QObject::tr("relaxed") : QObject::tr("strict")).arg(r.made);
   if (!r.refused.empty()) msg += QObject::tr("; %1 refused, e.g. %2").arg(r.refused.size()).arg(QString::fromStdString(r.refused.front()));
   return {r.made > 0, msg};
 }
 
-NetEditOutcome cutReaction(Document& doc, int net, const std::optional<ParamRect>& selection) {
+NetEditOutcome cutReaction(Document& doc, int net, const NetSelection& selection) {
   if (!validNet(doc, net)) return {false, QObject::tr("There is no net to cut.")};
-  if (!selection || selection->width() < 1 || selection->height() < 1)
-    return {false, QObject::tr("Select the cells to cut first (drag in the parameter-domain view).")};
-  std::vector<std::array<int, 2>> cells;
-  for (int i = selection->i0; i < selection->i1; ++i)
-    for (int j = selection->j0; j < selection->j1; ++j) cells.push_back({i, j});
-  const int n = cutCellsInDocument(doc, net, cells);
+  if (selection.cells.empty())
+    return {false, QObject::tr("Select the cells to cut first (click them in the 3D view in Select mode, or drag in the "
+                               "parameter-domain view).")};
+  const int n = cutCellsInDocument(doc, net, selection.cellList());
   return {n > 0, QObject::tr("Cut %1 cell(s); %2 cell(s) in parametric overlaps")
                      .arg(n)
                      .arg(overlappingCells(doc.nets()[net].net).size())};
@@ -122,6 +123,45 @@ NetEditOutcome subdivideReaction(Document& doc, int net) {
   if (!validNet(doc, net)) return {false, QObject::tr("There is no net to subdivide.")};
   subdivideInDocument(doc, net);
   return {true, QObject::tr("Subdivided: ℓ = %1, %2 live cells").arg(doc.nets()[net].net.edgeLength()).arg(doc.nets()[net].net.liveCellCount())};
+}
+
+NetEditOutcome translateReaction(Document& doc, int net, const std::optional<BoundaryRun>& run, int profile, int rows,
+                                 bool relaxed) {
+  if (!validNet(doc, net)) return {false, QObject::tr("There is no net to extend.")};
+  if (!run) return {false, QObject::tr("Select the boundary run to extend first (Shift+click a boundary wire).")};
+  if (profile < 0 || profile >= static_cast<int>(doc.curves().size()))
+    return {false, QObject::tr("Select the profile curve first (draw one on the guide with the Phase I tools).")};
+  TranslationOptions o;
+  o.limits.variant = relaxed ? ReflectionVariant::Relaxed : ReflectionVariant::Strict;
+  o.limits.shearLimit = doc.settings().shearLimit;
+  o.limits.relaxFraction = doc.settings().relaxFraction;
+  o.maxRows = rows;
+  TranslationResult r;
+  const QString err = errorOf([&] { r = translateInDocument(doc, net, *run, profile, o); });
+  if (!err.isEmpty()) return {false, err};
+  QString msg = QObject::tr("Translational surface (%1): %2 cell(s) in up to %3 row(s) along '%4'")
+                    .arg(relaxed ? QObject::tr("relaxed") : QObject::tr("strict"))
+                    .arg(r.made)
+                    .arg(r.rows)
+                    .arg(QString::fromStdString(doc.curves()[profile].name));
+  if (!r.refused.empty())
+    msg += QObject::tr("; %1 column(s) stopped, e.g. %2").arg(r.refused.size()).arg(QString::fromStdString(r.refused.front()));
+  if (r.profileGap > 0.5 * doc.nets()[net].net.edgeLength())
+    msg += QObject::tr("; the profile passes %1 from the run").arg(r.profileGap, 0, 'g', 3);
+  return {r.made > 0, msg};
+}
+
+NetEditOutcome resetWeightsReaction(Document& doc) {
+  if (!doc.guide()) return {false, QObject::tr("There is no guide surface.")};
+  std::map<int, double> ones;
+  const auto& w = doc.guide()->weights();
+  for (int v = 0; v < static_cast<int>(w.size()); ++v)
+    if (w[v] != 1.0) ones[v] = 1.0;
+  if (ones.empty()) return {false, QObject::tr("The weights are uniform already (W = 1).")};
+  auto* command = new PaintWeightsCommand(&doc, newStrokeId(), ones);
+  command->setText(QObject::tr("Reset weights"));
+  doc.push(command);
+  return {true, QObject::tr("Weights reset to W = 1 on %1 guide vertices").arg(ones.size())};
 }
 
 }  // namespace wm::ui

@@ -14,8 +14,9 @@
 #include <memory>
 #include <optional>
 
-#include "analysis/hazzidakis.h"
 #include "model/document.h"
+#include "model/net_edits.h"
+#include "model/net_selection.h"
 
 namespace wm::ui {
 
@@ -47,16 +48,23 @@ QString exportGuideReaction(const Document& doc, const QString& path);
 QString newFromExampleReaction(Document& doc, const QString& exampleName);
 QString useExampleGuideReaction(Document& doc, const QString& exampleName);
 
-// Phase II tools on net `net` and a parameter-rectangle selection (§4.2.1,
-// §4.2.2, §4.2.5). Each is one undo step; the result is a status message.
-// Reflect fills the empty cell slots inside the selection, or the whole
-// boundary ring when the selection holds none (or there is no selection).
+// Phase II tools on net `net` and the shared selection (§4.2.1, §4.2.2,
+// §4.2.4, §4.2.5). Each is one undo step; the result is a status message.
+// Reflect fills the selected empty slots next to the net, or the whole
+// boundary ring when the selection holds none; relaxed goes up to
+// γmax·(1 + the settings' relaxFraction).
 struct NetEditOutcome {
   bool changed = false;
   QString message;
 };
-NetEditOutcome reflectReaction(Document& doc, int net, const std::optional<ParamRect>& selection, bool relaxed);
-NetEditOutcome cutReaction(Document& doc, int net, const std::optional<ParamRect>& selection);
+NetEditOutcome reflectReaction(Document& doc, int net, const NetSelection& selection, bool relaxed);
+NetEditOutcome cutReaction(Document& doc, int net, const NetSelection& selection);
 NetEditOutcome subdivideReaction(Document& doc, int net);
+// The translational surface tool from `run` along curve `profile`; rows 0:
+// as far as the profile goes.
+NetEditOutcome translateReaction(Document& doc, int net, const std::optional<BoundaryRun>& run, int profile, int rows,
+                                 bool relaxed);
+// W = 1 everywhere again (one undo step).
+NetEditOutcome resetWeightsReaction(Document& doc);
 
 }  // namespace wm::ui

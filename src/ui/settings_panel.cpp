@@ -31,6 +31,12 @@ SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   fairness_->setToolTip(tr("w_fair: weight of the fairness term against closeness (§4.2.4)"));
   iterations_ = new QSpinBox(this);
   iterations_->setRange(0, 1000000);
+  relax_ = new QDoubleSpinBox(this);
+  relax_->setObjectName("relaxEditor");
+  relax_->setDecimals(1);
+  relax_->setRange(0, 100);
+  relax_->setSuffix(QStringLiteral(" %"));
+  relax_->setToolTip(tr("How far beyond γmax the relaxed reflection and translation tools may go (§4.2.1)"));
   guideInfo_ = new QLabel(this);
   guideInfo_->setWordWrap(true);
   form->addRow(tr("Edge length ℓ"), edgeLength_);
@@ -38,12 +44,14 @@ SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   form->addRow(QString(), respectShear_);
   form->addRow(tr("Fairness w_fair"), fairness_);
   form->addRow(tr("Iterations"), iterations_);
+  form->addRow(tr("Relaxed tools: γmax +"), relax_);
   form->addRow(tr("Guide"), guideInfo_);
 
   connect(edgeLength_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
   connect(shearLimit_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
   connect(fairness_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
   connect(iterations_, &QSpinBox::editingFinished, this, &SettingsPanel::commit);
+  connect(relax_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
   connect(respectShear_, &QCheckBox::toggled, this, &SettingsPanel::commit);
   connect(doc_, &Document::settingsChanged, this, &SettingsPanel::refresh);
   connect(doc_, &Document::guideChanged, this, &SettingsPanel::refresh);
@@ -52,12 +60,13 @@ SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), 
 
 void SettingsPanel::refresh() {
   const DesignSettings& s = doc_->settings();
-  const QSignalBlocker b1(edgeLength_), b2(shearLimit_), b3(respectShear_), b4(fairness_), b5(iterations_);
+  const QSignalBlocker b1(edgeLength_), b2(shearLimit_), b3(respectShear_), b4(fairness_), b5(iterations_), b6(relax_);
   edgeLength_->setValue(s.edgeLength);
   shearLimit_->setValue(s.shearLimit * 180.0 / kPi);
   respectShear_->setChecked(s.respectShearLimit);
   fairness_->setValue(s.fairnessWeight);
   iterations_->setValue(s.iterations);
+  relax_->setValue(100 * s.relaxFraction);
   const GuideSurface* g = doc_->guide();
   const QString unit = g ? QString::fromStdString(g->unit()) : QStringLiteral("mm");
   edgeLength_->setSuffix(" " + unit);
@@ -79,6 +88,7 @@ void SettingsPanel::commit() {
   s.respectShearLimit = respectShear_->isChecked();
   if (std::abs(fairness_->value() - s.fairnessWeight) > 0.5e-4) s.fairnessWeight = fairness_->value();
   s.iterations = iterations_->value();
+  if (std::abs(relax_->value() - 100 * s.relaxFraction) > 0.05) s.relaxFraction = relax_->value() / 100;
   if (s == doc_->settings()) return;
   doc_->push(new SetSettingsCommand(doc_, s));
 }

@@ -23,6 +23,7 @@ class SettingsPanel : public QWidget {
 
   QDoubleSpinBox* edgeLengthEditor() const { return edgeLength_; }
   QDoubleSpinBox* shearLimitEditor() const { return shearLimit_; }
+  QDoubleSpinBox* relaxEditor() const { return relax_; }
 
  public slots:
   void refresh();  // document → editors
@@ -36,6 +37,7 @@ class SettingsPanel : public QWidget {
   QCheckBox* respectShear_;
   QDoubleSpinBox* fairness_;
   QSpinBox* iterations_;
+  QDoubleSpinBox* relax_;
   QLabel* guideInfo_;
 };
 

@@ -226,10 +226,40 @@ bool VtkView::pickAt(const QPointF& pos, double world[3]) const {
   return true;
 }
 
+void VtkView::rayAt(const QPointF& pos, double origin[3], double direction[3]) const {
+  const double dpr = devicePixelRatioF();
+  const double x = pos.x() * dpr, y = (height() - pos.y()) * dpr;
+  double ends[2][4];
+  for (int k = 0; k < 2; ++k) {
+    renderer_->SetDisplayPoint(x, y, k);  // depth 0: near plane, 1: far plane
+    renderer_->DisplayToWorld();
+    renderer_->GetWorldPoint(ends[k]);
+    for (int c = 0; c < 3; ++c) ends[k][c] /= ends[k][3];
+  }
+  for (int c = 0; c < 3; ++c) {
+    origin[c] = ends[0][c];
+    direction[c] = ends[1][c] - ends[0][c];
+  }
+}
+
+QPointF VtkView::project(const double world[3]) const {
+  renderer_->SetWorldPoint(world[0], world[1], world[2], 1.0);
+  renderer_->WorldToDisplay();
+  double d[3];
+  renderer_->GetDisplayPoint(d);
+  const double dpr = devicePixelRatioF();
+  return {d[0] / dpr, height() - d[1] / dpr};
+}
+
 void VtkView::mousePressEvent(QMouseEvent* e) {
   if (pickMode_ && e->button() == Qt::LeftButton) {
     double w[3];
     if (pickAt(e->position(), w)) emit pointPicked(w[0], w[1], w[2]);
+    return;
+  }
+  if (toolMode_ != ToolMode::Navigate && e->button() == Qt::LeftButton) {
+    toolDrag_ = toolMode_ == ToolMode::Paint;
+    emit rayPressed(e->position(), e->modifiers());
     return;
   }
   setEventPosition(e->position(), e->modifiers());
@@ -247,6 +277,12 @@ void VtkView::mouseDoubleClickEvent(QMouseEvent* e) {
 }
 
 void VtkView::mouseReleaseEvent(QMouseEvent* e) {
+  if (toolDrag_ && e->button() == Qt::LeftButton) {
+    toolDrag_ = false;
+    emit rayReleased();
+    return;
+  }
+  if (toolMode_ != ToolMode::Navigate && e->button() == Qt::LeftButton) return;
   setEventPosition(e->position(), e->modifiers());
   switch (e->button()) {
     case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, e); break;
@@ -257,6 +293,10 @@ void VtkView::mouseReleaseEvent(QMouseEvent* e) {
 }
 
 void VtkView::mouseMoveEvent(QMouseEvent* e) {
+  if (toolDrag_) {
+    emit rayDragged(e->position());
+    return;
+  }
   setEventPosition(e->position(), e->modifiers());
   interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, e);
 }

@@ -42,8 +42,25 @@ class VtkView : public QOpenGLWidget {
   // Picks at a widget position (logical pixels); false when nothing is there.
   bool pickAt(const QPointF& pos, double world[3]) const;
 
+  // The view ray through a widget position: from the near clipping plane
+  // towards the far one (world coordinates; direction not normalized).
+  void rayAt(const QPointF& pos, double origin[3], double direction[3]) const;
+  // Widget position (logical pixels) where a world point is drawn.
+  QPointF project(const double world[3]) const;
+
+  // Tool modes take the left button from the camera: Select emits one ray per
+  // click (§4.2.2 "the designer selects wire mesh cells"); Paint emits a ray
+  // on press and on every move while the button is held (§4.2.4 brush), then
+  // rayReleased. The other buttons and the wheel still move the camera.
+  enum class ToolMode { Navigate, Select, Paint };
+  void setToolMode(ToolMode m) { toolMode_ = m; }
+  ToolMode toolMode() const { return toolMode_; }
+
  signals:
   void pointPicked(double x, double y, double z);
+  void rayPressed(const QPointF& pos, Qt::KeyboardModifiers modifiers);
+  void rayDragged(const QPointF& pos);
+  void rayReleased();
 
  protected:
   void initializeGL() override;
@@ -73,6 +90,8 @@ class VtkView : public QOpenGLWidget {
   vtkSmartPointer<vtkRenderer> renderer_;
   bool glReady_ = false;
   bool pickMode_ = false;
+  ToolMode toolMode_ = ToolMode::Navigate;
+  bool toolDrag_ = false;
 };
 
 // Sets the application attributes and default surface format the VTK views

@@ -262,6 +262,24 @@ class TestNetEdits : public QObject {
     QVERIFY2(both.contains("(7, 7): not next to the net") && both.contains("(1, 1): already a cell"), qPrintable(both));
   }
 
+  // Existing corners at neighbouring coordinates need not be ℓ apart (two
+  // pieces of material placed independently): completing a rhombus across
+  // them would stretch a wire, so the slot is refused and every cell made
+  // keeps sides of exactly ℓ.
+  void reflectionRefusesToJoinCornersThatAreNotEllApart() {
+    ChebyshevNet net = makePlanarRhombicNet(2, 1, 1.0, kPi / 2);  // slots (0, 0), (1, 0)
+    // A cell at slot (0, 2) whose lower corners sit ½ℓ above the strip's top, not ℓ.
+    const int a = net.addVertex(Vec3(0, 1.5, 0), 0, 2), b = net.addVertex(Vec3(1, 1.5, 0), 1, 2),
+              c = net.addVertex(Vec3(1, 2.5, 0), 1, 3), d = net.addVertex(Vec3(0, 2.5, 0), 0, 3);
+    net.addCell({a, b, c, d}, 0, 2);
+    // Slot (1, 1) is a corner inclusion: (1, 1), (2, 1) from the strip and (1, 2) from the cell.
+    const ReflectionResult r = reflectCells(net, {{1, 1}}, {});
+    QCOMPARE(r.made, 0);
+    QVERIFY2(!r.refused.empty() && QString::fromStdString(r.refused[0]).contains("(1, 1): its existing corners are not ℓ apart"),
+             r.refused.empty() ? "" : r.refused[0].c_str());
+    checkExactRhombi(net);
+  }
+
   // §4.2.1 translational surface tool: the boundary's straight stretches.
   void boundaryRunsAreTheStraightStretchesOfTheBoundary() {
     ChebyshevNet net = makePlanarRhombicNet(4, 3, 1.0, kPi / 2);

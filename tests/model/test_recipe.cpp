@@ -36,6 +36,8 @@ class TestRecipe : public QObject {
     QTest::newRow("saddle") << "saddle" << "disk";
     QTest::newRow("vase") << "vase" << "cylinder";
     QTest::newRow("facade") << "facade" << "disk";
+    // Phase II on top: cut, the translational surface tool, strict reflection, paint.
+    QTest::newRow("cap-phase-two") << "cap-phase-two" << "disk";
   }
   void shippedRecipesBuildExactNets() {
     QFETCH(QString, recipe);

@@ -28,6 +28,14 @@
 #include <QTableWidget>
 #include "solvers/net_metrics.h"
 #include "ui/main_window.h"
+#include "ui/selection_model.h"
+#include "ui/tools_panel.h"
+#include "model/net_edits.h"
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineF>
+#include <QSpinBox>
 #include "ui/vtk_view.h"
 
 using namespace wm;
@@ -354,6 +362,13 @@ class TestMainWindow : public QObject {
     const ParamRect got = a->rectangle();
     QVERIFY2(got.i0 == want.i0 && got.j0 == want.j0 && got.i1 == want.i1 && got.j1 == want.j1,
              qPrintable(QString("%1 %2 %3 %4").arg(got.i0).arg(got.j0).arg(got.i1).arg(got.j1)));
+    // … and the same cells become the tools' selection, shown in 3D too.
+    QVERIFY(w_->selectionModel()->selection() == NetSelection::rectangle(want.i0, want.j0, want.i1, want.j1));
+    int liveInside = 0;
+    const ChebyshevNet& shown = doc->nets()[a->netIndex()].net;
+    for (const NetCell& c : shown.cells())
+      liveInside += c.live && c.i >= want.i0 && c.i < want.i1 && c.j >= want.j0 && c.j < want.j1;
+    QCOMPARE(w_->scene()->selectedCellCount(), liveInside);
     QVERIFY(!domain->grab().isNull());
     a->wholeNet();
     QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy(), 20000);
@@ -398,7 +413,7 @@ class TestMainWindow : public QObject {
     // Select one live cell and cut it: exactly one cell fewer.
     const NetCell& target = before.cell(0);
     QVERIFY(target.live);
-    a->setRectangle({target.i, target.j, target.i + 1, target.j + 1});
+    w_->selectionModel()->setSelection(NetSelection::rectangle(target.i, target.j, target.i + 1, target.j + 1));
     const int live = doc->nets()[net].net.liveCellCount();
     w_->action("actionCutCells")->trigger();
     QCOMPARE(doc->nets()[net].net.liveCellCount(), live - 1);
@@ -411,6 +426,147 @@ class TestMainWindow : public QObject {
     w_->setFileChooser([&](MainWindow::FileDialog) { return dir.filePath("pattern.svg"); });
     w_->action("actionExportPattern")->trigger();
     QVERIFY(QFileInfo(dir.filePath("pattern.svg")).size() > 1000);
+  }
+
+  // Picking in the 3D view (Select mode) and clicking in the parameter
+  // domain edit one selection; both views show it.
+  void selectionIsPickedIn3DAndSharedWithTheParameterDomain() {
+    Document* doc = w_->document();
+    AnalysisPanel* a = w_->analysisPanel();
+    const int net = a->netIndex();
+    QVERIFY(net >= 0);
+    NetSelectionModel* sel = w_->selectionModel();
+    QCOMPARE(sel->net(), net);
+    sel->clear();
+    w_->action("actionResetCamera")->trigger();
+    w_->action("actionSelectMode")->setChecked(true);
+    QCOMPARE(w_->view()->toolMode(), VtkView::ToolMode::Select);
+    QTest::qWait(100);
+    // The live cell nearest the view's centre, clicked at its centroid.
+    const ChebyshevNet& n = doc->nets()[net].net;
+    VtkView* v = w_->view();
+    const QPointF mid(v->width() / 2.0, v->height() / 2.0);
+    int best = -1;
+    double bestD = 1e300;
+    QPointF at;
+    for (int c = 0; c < n.cellCount(); ++c) {
+      if (!n.cell(c).live) continue;
+      Vec3 centre = Vec3::Zero();
+      for (int k : n.cell(c).v) centre += 0.25 * n.position(k);
+      const QPointF p = v->project(centre.data());
+      if (QLineF(p, mid).length() < bestD) bestD = QLineF(p, mid).length(), best = c, at = p;
+    }
+    QVERIFY(best >= 0 && bestD < 60);
+    QTest::mouseClick(v, Qt::LeftButton, {}, at.toPoint());
+    const std::array<int, 2> ij = n.canonicalParams(n.cell(best).i, n.cell(best).j);
+    const std::set<std::array<int, 2>> justThat{ij};
+    QVERIFY2(sel->selection().cells == justThat,
+             qPrintable(QString("picked %1 cell(s)").arg(sel->selection().cells.size())));
+    QCOMPARE(w_->scene()->selectedCellCount(), 1);
+    // The parameter domain draws it: the pixel at the cell changes when it is deselected.
+    ParamDomainView* domain = a->domainView();
+    w_->findChild<QDockWidget*>("dockAnalysis")->raise();
+    QTRY_VERIFY(domain->isVisible());
+    const QPoint cellPixel = domain->cellCentre(ij[0], ij[1]).toPoint();
+    const QRgb selected = domain->grab().toImage().pixel(cellPixel);
+    QTest::mouseClick(v, Qt::LeftButton, Qt::ControlModifier, at.toPoint());  // Ctrl toggles it off
+    QVERIFY(sel->selection().cells.empty());
+    QVERIFY(domain->grab().toImage().pixel(cellPixel) != selected);
+    // Ctrl+click in the parameter domain adds a cell; Shift+click picks a boundary edge there.
+    QTest::mouseClick(domain, Qt::LeftButton, Qt::ControlModifier, cellPixel);
+    QVERIFY(sel->selection().cells == justThat);
+    const BoundaryRun run = boundaryRuns(n).front();
+    const auto e0 = run.params(run.from, run.line), e1 = run.params(run.from + 1, run.line);
+    const QPointF onEdge = 0.5 * (domain->paramPoint(e0[0], e0[1]) + domain->paramPoint(e1[0], e1[1]));
+    QTest::mouseClick(domain, Qt::LeftButton, Qt::ShiftModifier, onEdge.toPoint());
+    QVERIFY(sel->selection().edge.has_value());
+    const auto picked = boundaryRunAt(n, sel->selection().edge->direction, sel->selection().edge->i, sel->selection().edge->j);
+    QVERIFY(picked && *picked == run);
+    QCOMPARE(w_->scene()->selectedRunEdges(), run.edgeCount());
+    QCOMPARE(w_->toolsPanel()->runBox()->currentText(), QString::fromStdString(run.describe()));
+    w_->action("actionSelectMode")->setChecked(false);
+    QCOMPARE(w_->view()->toolMode(), VtkView::ToolMode::Navigate);
+    w_->action("actionClearSelection")->trigger();
+    QVERIFY(sel->selection().empty());
+  }
+
+  // §4.2.1 translational surface tool from the Design tools dock: one undo
+  // step; §4.2.3 overlaps are highlighted in 3D.
+  void translationalSurfaceToolAndOverlapHighlight() {
+    Document* doc = w_->document();
+    const int steps = doc->undoStack()->index();
+    // A flat 4 × 3 net above the cap and a profile leaving its top edge.
+    doc->push(new AddNetCommand(doc, NetLayer{"flat", makePlanarRhombicNet(4, 3, 10.0, kPi / 2), true}));
+    GuideCurve profile;
+    profile.points = {Vec3(0, 30, 0), Vec3(0, 60, 20)};
+    doc->push(new AddCurveCommand(doc, CurveLayer{"profile", profile, true}));
+    const int net = static_cast<int>(doc->nets().size()) - 1;
+    auto* choice = w_->analysisPanel()->findChild<QComboBox*>();
+    QVERIFY(choice);
+    choice->setCurrentIndex(net);
+    QCOMPARE(w_->selectionModel()->net(), net);
+    NetSelection s;
+    s.edge = ParamEdge{WireDirection::AlongI, 1, 3};
+    w_->selectionModel()->setSelection(s);
+    ToolsPanel* tools = w_->toolsPanel();
+    QVERIFY(tools->chosenRun() && tools->chosenRun()->line == 3 && tools->chosenRun()->edgeCount() == 4);
+    QCOMPARE(tools->profileBox()->currentText(), QStringLiteral("profile"));
+    tools->rowsBox()->setValue(2);
+    const ChebyshevNet before = doc->nets()[net].net;
+    w_->action("actionTranslateStrict")->trigger();
+    QVERIFY2(w_->statusBar()->currentMessage().contains("Translational surface (strict): 8 cell(s)"),
+             qPrintable(w_->statusBar()->currentMessage()));
+    QCOMPARE(doc->nets()[net].net.liveCellCount(), before.liveCellCount() + 8);
+    doc->undoStack()->undo();
+    QVERIFY(doc->nets()[net].net == before);
+    // Two cells on the same (i, j): both drawn as an overlap in the 3D view.
+    ChebyshevNet overlapping = before;
+    const int a0 = overlapping.addVertex(Vec3(0, 0, 5), 0, 0), a1 = overlapping.addVertex(Vec3(10, 0, 5), 1, 0),
+              a2 = overlapping.addVertex(Vec3(10, 10, 5), 1, 1), a3 = overlapping.addVertex(Vec3(0, 10, 5), 0, 1);
+    overlapping.addCell({a0, a1, a2, a3}, 0, 0);
+    QCOMPARE(w_->scene()->overlapCellCount(net), 0);
+    doc->push(new ReplaceNetCommand(doc, net, overlapping, "overlap"));
+    QCOMPARE(w_->scene()->overlapCellCount(net), 2);
+    while (doc->undoStack()->index() > steps) doc->undoStack()->undo();
+    choice->setCurrentIndex(0);
+  }
+
+  // §4.2.4 the brush: a press-drag-release on the guide is one undo step,
+  // and the guide shows W while painting.
+  void paintingWeightsIsOneUndoStepPerStroke() {
+    Document* doc = w_->document();
+    w_->action("actionResetCamera")->trigger();
+    QTest::qWait(100);
+    const std::vector<double> before = doc->guide()->weights();
+    const int steps = doc->undoStack()->index();
+    w_->action("actionPaintWeights")->setChecked(true);
+    QVERIFY(w_->scene()->weightsShown());
+    QCOMPARE(w_->view()->toolMode(), VtkView::ToolMode::Paint);
+    VtkView* v = w_->view();
+    const QPoint c(v->width() / 2, v->height() / 2);
+    QTest::mousePress(v, Qt::LeftButton, {}, c);
+    for (int k = 1; k <= 5; ++k) {
+      QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(8 * k, 0)), v->mapToGlobal(QPointF(c + QPoint(8 * k, 0))),
+                       Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(v, &move);
+    }
+    QTest::mouseRelease(v, Qt::LeftButton, {}, c + QPoint(40, 0));
+    QCOMPARE(doc->undoStack()->index(), steps + 1);
+    QVERIFY(doc->guide()->hasPaintedWeights());
+    QVERIFY(doc->guide()->weights() != before);
+    doc->undoStack()->undo();
+    QVERIFY(doc->guide()->weights() == before);
+    w_->action("actionPaintWeights")->setChecked(false);
+    QVERIFY(!w_->scene()->weightsShown());
+    QCOMPARE(v->toolMode(), VtkView::ToolMode::Navigate);
+    // The relaxed tools' allowance is a design setting, edited like the others.
+    QDoubleSpinBox* relax = w_->findChild<QDoubleSpinBox*>("relaxEditor");
+    QVERIFY(relax);
+    relax->setValue(20);
+    emit relax->editingFinished();
+    QCOMPARE(doc->settings().relaxFraction, 0.2);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->settings().relaxFraction, 0.1);
   }
 
   void pickingFindsTheGuideUnderTheCursor() {
