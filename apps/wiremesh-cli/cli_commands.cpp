@@ -919,13 +919,15 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
 // ---------------------------------------------------------------- export
 int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf [--net K]\n\n"
+    out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf [--net K] [--shear]\n\n"
            "Writes the flattened net (the wire mesh before it is sheared onto the guide: a square\n"
            "grid of pitch l) at true scale, 1 model unit = 1 mm: the sheet's outline and size,\n"
-           "the live cells, cut cells dashed, and the wires, ready to cut.\n";
+           "the live cells, cut cells dashed, and the wires, ready to cut. Cells in a parametric\n"
+           "overlap are crossed in red and counted. --shear shades each live cell by its mean\n"
+           "shear against the design's gamma_max (blue none, yellow at the limit, red beyond).\n";
     return 0;
   }
-  const Args args = parse(a, "export", {"-o", "--output", "--net"}, {});
+  const Args args = parse(a, "export", {"-o", "--output", "--net"}, {"--shear"});
   if (args.positional.size() != 1) usage("export: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
   if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf");
@@ -934,10 +936,15 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   if (net < 0 || net >= static_cast<int>(s.nets.size()))
     usage("export: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
 #ifdef WM_HAVE_PLOTS
-  const ui::FlattenedNetInfo info =
-      ui::writeFlattenedNet(s.nets[net].net, QString::fromStdString(outPath), QString::fromStdString(s.nets[net].name));
+  ui::FlattenedNetOptions options;
+  options.caption = QString::fromStdString(s.nets[net].name);
+  if (args.has("--shear")) options.shadeShear = s.settings.shearLimit;
+  const ui::FlattenedNetInfo info = ui::writeFlattenedNet(s.nets[net].net, QString::fromStdString(outPath), options);
   out << "wrote " << outPath << ": sheet " << fmt(info.sheetWidth, 6) << " × " << fmt(info.sheetHeight, 6) << " mm, "
       << info.liveCells << " live cells, " << info.cutCells << " cut, " << info.wires << " wires\n";
+  if (info.overlappingCells > 0)
+    out << "warning: " << info.overlappingCells
+        << " cells overlap in the parameter domain (crossed in the pattern); cut one side away before cutting the sheet\n";
   return 0;
 #else
   usage("export: this build has no drawing support (WM_BUILD_GUI=OFF)");

@@ -205,8 +205,9 @@ void MainWindow::createActions() {
     }
   });
   exportMenu->addAction(actExportReport);
-  QAction* actExportPattern = make("actionExportPattern", tr("Flattened net (SVG, PDF)…"));
-  connect(actExportPattern, &QAction::triggered, this, [this] {
+  // The cutting pattern, plain or shaded by shear like the parameter-domain
+  // view (wiremesh-cli export [--shear]).
+  auto exportPattern = [this](bool shaded) {
     const int net = analysisPanel_->netIndex();
     if (net < 0 || net >= static_cast<int>(doc_.nets().size())) {
       statusBar()->showMessage(tr("There is no net to flatten."), 5000);
@@ -215,13 +216,23 @@ void MainWindow::createActions() {
     const QString path = chooseFile_(FileDialog::ExportPattern);
     if (path.isEmpty()) return;
     try {
-      const FlattenedNetInfo info = writeFlattenedNet(doc_.nets()[net].net, path, QString::fromStdString(doc_.nets()[net].name));
-      statusBar()->showMessage(tr("Wrote %1: sheet %2 × %3 mm").arg(path).arg(info.sheetWidth).arg(info.sheetHeight), 10000);
+      FlattenedNetOptions o;
+      o.caption = QString::fromStdString(doc_.nets()[net].name);
+      if (shaded) o.shadeShear = doc_.settings().shearLimit;
+      const FlattenedNetInfo info = writeFlattenedNet(doc_.nets()[net].net, path, o);
+      QString msg = tr("Wrote %1: sheet %2 × %3 mm").arg(path).arg(info.sheetWidth).arg(info.sheetHeight);
+      if (info.overlappingCells > 0) msg += tr("; %1 cells overlap (crossed): cut one side away first").arg(info.overlappingCells);
+      statusBar()->showMessage(msg, 10000);
     } catch (const std::exception& e) {
       reportError(QString::fromStdString(e.what()));
     }
-  });
+  };
+  QAction* actExportPattern = make("actionExportPattern", tr("Flattened net (SVG, PDF)…"));
+  connect(actExportPattern, &QAction::triggered, this, [=] { exportPattern(false); });
   exportMenu->addAction(actExportPattern);
+  QAction* actExportShaded = make("actionExportPatternShear", tr("Flattened net shaded by shear (SVG, PDF)…"));
+  connect(actExportShaded, &QAction::triggered, this, [=] { exportPattern(true); });
+  exportMenu->addAction(actExportShaded);
   file->addSeparator();
   QAction* actQuit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
   connect(actQuit, &QAction::triggered, this, &QWidget::close);

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "model/net_edits.h"
+#include "ui/plots/flattened_net.h"
 #include "ui/selection_model.h"
 
 namespace wm::ui {
@@ -99,8 +100,7 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
     }
     double shear = 0;
     for (double g : net.cornerShear(c)) shear += std::abs(g) / 4;
-    const double t = std::clamp(shear / gammaMax, 0.0, 1.0);
-    const QColor colour = shear > gammaMax ? QColor(215, 25, 25) : QColor::fromHsvF(0.66 - 0.51 * t, 0.85, 0.85 + 0.15 * t);
+    const QColor colour = shearColour(shear, gammaMax);
     p.setPen(f.scale > 6 ? QPen(QColor(255, 255, 255), 0) : Qt::NoPen);
     p.setBrush(colour);
     p.drawRect(r);

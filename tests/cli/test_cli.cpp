@@ -9,7 +9,10 @@
 #include <QRegularExpression>
 #include <QXmlStreamReader>
 
+#include "model/commands.h"
 #include "model/example_guides.h"
+#include "model/project_file.h"
+#include <QSet>
 #include "test_support.h"
 
 using namespace wm;
@@ -316,6 +319,49 @@ class TestCli : public QObject {
     QVERIFY(m.hasMatch());
     QVERIFY(std::abs(m.captured(1).toDouble() - 212 * 72 / 25.4) < 1.0);
     QCOMPARE(cli({"export", path("pat.wmd"), "-o", path("pattern.png")}).code, 2);
+    // --shear shades the cells: the cap's cells differ in shear, so the
+    // shaded SVG holds many fill colours where the plain one holds one.
+    r = cli({"export", path("pat.wmd"), "-o", path("shaded.svg"), "--shear"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    auto fills = [](const QString& file) {
+      QFile f(file);
+      f.open(QIODevice::ReadOnly);
+      QSet<QString> colours;
+      const QRegularExpression fill("fill=\"(#[0-9a-fA-F]{6})\"");
+      for (auto it = fill.globalMatch(QString::fromUtf8(f.readAll())); it.hasNext();) colours.insert(it.next().captured(1));
+      return colours.size();
+    };
+    QVERIFY2(fills(path("shaded.svg")) > fills(path("pattern.svg")) + 5,
+             qPrintable(QString("%1 against %2").arg(fills(path("shaded.svg"))).arg(fills(path("pattern.svg")))));
+  }
+
+  // §4.2.3: a design with parametric overlaps exports with the overlapping
+  // cells crossed and a warning, and the CLI says so.
+  void exportWarnsOfParametricOverlaps() {
+    Document doc;
+    doc.push(new SetGuideCommand(&doc, std::make_shared<GuideSurface>(makeExampleGuide("cap")), GuideSource{{}, "cap", true}));
+    ChebyshevNet net = makePlanarRhombicNet(3, 2, 10.0, kPi / 2);
+    // A second cell on (1, 0), 5 mm above the first: material that came round onto itself.
+    const int a = net.addVertex(Vec3(10, 0, 5), 1, 0), b = net.addVertex(Vec3(20, 0, 5), 2, 0),
+              c = net.addVertex(Vec3(20, 10, 5), 2, 1), d = net.addVertex(Vec3(10, 10, 5), 1, 1);
+    net.addCell({a, b, c, d}, 1, 0);
+    doc.push(new AddNetCommand(&doc, NetLayer{"folded", net, true}));
+    saveDocument(doc, path("folded.wmd"));
+    Run r = cli({"export", path("folded.wmd"), "-o", path("folded.svg")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("warning: 2 cells overlap in the parameter domain"), qPrintable(r.out));
+    QFile svg(path("folded.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(svg.readAll());
+    QVERIFY(text.contains("stroke=\"#c80000\""));  // the red crosses
+    r = cli({"analyze", path("folded.wmd")});
+    QVERIFY2(r.out.contains("overlaps:           2 live cells"), qPrintable(r.out));
+    // Without overlaps: no warning, no red.
+    doc.undoStack()->undo();
+    doc.push(new AddNetCommand(&doc, NetLayer{"flat", makePlanarRhombicNet(3, 2, 10.0, kPi / 2), true}));
+    saveDocument(doc, path("flat.wmd"));
+    r = cli({"export", path("flat.wmd"), "-o", path("flat.svg")});
+    QVERIFY(r.code == 0 && !r.out.contains("warning"));
   }
 #endif
 

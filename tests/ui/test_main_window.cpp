@@ -426,6 +426,9 @@ class TestMainWindow : public QObject {
     w_->setFileChooser([&](MainWindow::FileDialog) { return dir.filePath("pattern.svg"); });
     w_->action("actionExportPattern")->trigger();
     QVERIFY(QFileInfo(dir.filePath("pattern.svg")).size() > 1000);
+    w_->setFileChooser([&](MainWindow::FileDialog) { return dir.filePath("shaded.pdf"); });
+    w_->action("actionExportPatternShear")->trigger();
+    QVERIFY(QFileInfo(dir.filePath("shaded.pdf")).size() > 1000);
   }
 
   // Picking in the 3D view (Select mode) and clicking in the parameter
