@@ -1011,14 +1011,20 @@ int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostrea
 // ---------------------------------------------------------------- run
 int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli run recipe.json [-o out.wmd]\n\n"
-           "Replays a design recipe (see data/recipes/) through the document commands the\n"
-           "GUI uses and saves the project (to -o, or to the recipe's \"output\").\n";
+    out << "usage: wiremesh-cli run recipe.json [--on design.wmd] [-o out.wmd]\n\n"
+           "Replays a design recipe (see data/recipes/ and src/model/recipe.h) through the document\n"
+           "commands the GUI uses and saves the project (to -o, or to the recipe's \"output\").\n"
+           "--on starts from a saved project, so the Phase II operations (cut, reflect, translate,\n"
+           "subdivide, paint, optimize) apply to an existing design.\n";
     return 0;
   }
-  const Args args = parse(a, "run", {"-o", "--output"}, {});
+  const Args args = parse(a, "run", {"-o", "--output", "--on"}, {});
   if (args.positional.size() != 1) usage("run: expects one recipe file");
   Document doc;
+  if (args.has("--on")) {
+    openProject(doc, QString::fromStdString(args.get("--on")));
+    out << "opened " << args.get("--on") << ": " << doc.nets().size() << " net(s), " << doc.curves().size() << " curve(s)\n";
+  }
   RecipeOperations ops;
   addOptimizeRecipeOperation(ops);
   const QString saved = runRecipeFile(doc, QString::fromStdString(args.positional[0]), out,

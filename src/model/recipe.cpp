@@ -64,6 +64,11 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
       if (op == "example") {
         newDocumentWithExample(doc, r.string(o, where, "name").toStdString());
         log << "example " << r.string(o, where, "name").toStdString() << "\n";
+      } else if (op == "open") {
+        // {"op": "open", "path": "design.wmd"}: go on from a saved project (its nets, curves, weights).
+        const QString path = QDir::cleanPath(base.absoluteFilePath(r.string(o, where, "path")));
+        openProject(doc, path);
+        log << "opened " << path.toStdString() << ": " << doc.nets().size() << " net(s), " << doc.curves().size() << " curve(s)\n";
       } else if (op == "open-guide") {
         const QString path = QDir::cleanPath(base.absoluteFilePath(r.string(o, where, "path")));
         std::vector<std::string> warnings;
@@ -255,7 +260,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
       } else if (auto it = extra.find(op.toStdString()); it != extra.end()) {
         it->second(RecipeContext{doc, r, o, where, base, log});
       } else {
-        std::string known = "example, open-guide, settings, curve, integrate, cut, reflect, translate, subdivide, paint, save";
+        std::string known = "example, open, open-guide, settings, curve, integrate, cut, reflect, translate, subdivide, paint, save";
         for (const auto& [name, handler] : extra) known += ", " + name;
         r.fail(where, "unknown operation '" + op + "' (known: " + QString::fromStdString(known) + ")");
       }

@@ -5,6 +5,7 @@
 //   { "format": "wiremesh-recipe", "version": 1, "output": "design.wmd",
 //     "operations": [
 //       { "op": "example", "name": "cap" }                      | { "op": "open-guide", "path": "part.stl" }
+//       { "op": "open", "path": "design.wmd" }                  (go on from a saved project)
 //       { "op": "settings", "edgeLength": 10, "shearLimitDeg": 45, "respectShearLimit": true }
 //       { "op": "curve", "name": "u", "plane": { "origin": [x,y,z], "normal": [x,y,z], "near": [x,y,z] } }
 //       { "op": "curve", "name": "g", "geodesic": { "start": [..], "direction": [..], "length": L } }

@@ -365,6 +365,26 @@ class TestCli : public QObject {
   }
 #endif
 
+  // Phase II from the command line on an existing design: `run --on`.
+  void runAppliesPhaseTwoOperationsToASavedProject() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("base.wmd")}).code, 0);
+    QFile recipe(path("edit.json"));
+    QVERIFY(recipe.open(QIODevice::WriteOnly));
+    recipe.write(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
+        {"op": "cut", "rect": [-30, 6, 30, 30]},
+        {"op": "translate", "curve": "meridian y", "side": "+j", "rows": 2},
+        {"op": "paint", "points": [[0, 0, 100]], "radius": 30, "strength": 1, "mode": "add"}]})");
+    recipe.close();
+    Run r = cli({"run", path("edit.json"), "--on", path("base.wmd"), "-o", path("edited.wmd")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("opened") && r.out.contains("translate net 0 from +j side") && r.out.contains("paint (add"),
+             qPrintable(r.out));
+    const DocumentState before = loadProject(path("base.wmd")), after = loadProject(path("edited.wmd"));
+    QVERIFY(after.nets[0].net != before.nets[0].net);
+    QVERIFY(after.guide->hasPaintedWeights() && !before.guide->hasPaintedWeights());
+    QCOMPARE(cli({"run", path("edit.json"), "--on", path("missing.wmd")}).code, 3);
+  }
+
   void runReplaysARecipe() {
     const Run r = cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", "-o", path("vase.wmd")});
     QCOMPARE(r.code, 0);
