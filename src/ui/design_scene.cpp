@@ -199,7 +199,7 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
     rebuildGuide();
     view_->resetCamera();
   });
-  connect(doc_, &Document::weightsChanged, this, &DesignScene::rebuildGuide);
+  connect(doc_, &Document::weightsChanged, this, &DesignScene::updateWeights);
   connect(doc_, &Document::netsChanged, this, &DesignScene::rebuildNets);
   connect(doc_, &Document::netChanged, this, &DesignScene::rebuildNet);
   connect(doc_, &Document::curvesChanged, this, &DesignScene::rebuildCurves);
@@ -230,9 +230,11 @@ void DesignScene::setGuideColouring(std::vector<double> values, const std::strin
 void DesignScene::rebuildGuide() {
   if (guideActor_) view_->renderer()->RemoveActor(guideActor_);
   guideActor_ = nullptr;
+  guidePoly_ = nullptr;
   if (const GuideSurface* g = doc_->guide()) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     vtkSmartPointer<vtkPolyData> poly = guideToPolyData(*g);
+    guidePoly_ = poly;
     const bool coloured = static_cast<int>(guideValues_.size()) == g->vertexCount();
     if (coloured) {
       auto values = vtkSmartPointer<vtkDoubleArray>::New();
@@ -304,6 +306,24 @@ void DesignScene::rebuildNets() {
 
 int DesignScene::overlapCellCount(int index) const {
   return index >= 0 && index < static_cast<int>(overlapCounts_.size()) ? overlapCounts_[index] : 0;
+}
+
+void DesignScene::updateWeights() {
+  // A brush dab changes W only: refresh the one array in place instead of
+  // rebuilding the guide's geometry (a stroke sends many of these).
+  const GuideSurface* g = doc_->guide();
+  vtkPolyData* poly = guidePoly_;
+  auto* array = poly ? vtkDoubleArray::SafeDownCast(poly->GetPointData()->GetArray("weights")) : nullptr;
+  if (!g || !array || array->GetNumberOfTuples() != g->vertexCount()) return rebuildGuide();
+  const auto& w = g->weights();
+  for (int v = 0; v < g->vertexCount(); ++v) array->SetValue(v, w[v]);
+  array->Modified();
+  if (weightsShown_ && !guideColoured()) {
+    const double top = std::max(1.0, *std::max_element(w.begin(), w.end()));
+    weightLut_->SetTableRange(0, top);
+    guideActor_->GetMapper()->SetScalarRange(0, top);
+  }
+  render();
 }
 
 void DesignScene::setWeightsShown(bool on) {

@@ -90,6 +90,7 @@ class DesignScene : public QObject {
   void updateVisibility();
   void updateShearRange();
   void rebuildSelection();
+  void updateWeights();
 
  private:
   void clearActors(std::vector<vtkSmartPointer<vtkActor>>& actors);
@@ -98,6 +99,7 @@ class DesignScene : public QObject {
   Document* doc_;
   VtkView* view_;
   vtkSmartPointer<vtkActor> guideActor_;
+  vtkSmartPointer<vtkPolyData> guidePoly_;
   std::vector<vtkSmartPointer<vtkActor>> netActors_;
   std::vector<vtkSmartPointer<vtkActor>> curveActors_;
   vtkSmartPointer<vtkLookupTable> shearLut_;
