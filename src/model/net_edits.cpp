@@ -26,6 +26,19 @@ int cutCells(ChebyshevNet& net, const std::vector<std::array<int, 2>>& cells) {
   return cut;
 }
 
+int cutCellsById(ChebyshevNet& net, const std::vector<int>& cells) {
+  for (int c : cells)
+    if (c < 0 || c >= net.cellCount())
+      throw WireMeshError(ErrorKind::Usage, "cut: the net has no cell " + std::to_string(c) + " (it has " + std::to_string(net.cellCount()) + ")");
+  int cut = 0;
+  for (int c : std::set<int>(cells.begin(), cells.end()))
+    if (net.cell(c).live) {
+      net.setCellLive(c, false);
+      ++cut;
+    }
+  return cut;
+}
+
 std::vector<int> overlappingCells(const ChebyshevNet& net) {
   std::map<std::array<int, 2>, std::vector<int>> at;
   for (int c = 0; c < net.cellCount(); ++c)
@@ -423,10 +436,10 @@ void checkNet(const Document& doc, int net, const char* what) {
 }
 }  // namespace
 
-int cutCellsInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& cells) {
+int cutCellsInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& cells, const std::vector<int>& cellIds) {
   checkNet(doc, net, "cut");
   ChebyshevNet edited = doc.nets()[net].net;
-  const int n = cutCells(edited, cells);
+  const int n = cutCellsById(edited, cellIds) + cutCells(edited, cells);
   if (n > 0) doc.push(new ReplaceNetCommand(&doc, net, std::move(edited), QStringLiteral("Cut %1 cell(s)").arg(n)));
   return n;
 }

@@ -21,6 +21,9 @@ namespace wm {
 // deleted cells goes. Cut edges are never stitched. Returns the number of
 // cells cut (cells already deleted, or absent, do not count).
 int cutCells(ChebyshevNet& net, const std::vector<std::array<int, 2>>& cells);
+// The same for particular cells by index (one side of an overlap, §4.2.3).
+// Throws WireMeshError(Usage) for an index the net does not have.
+int cutCellsById(ChebyshevNet& net, const std::vector<int>& cells);
 
 // §4.2.3 parametric overlap: live cells whose (canonical) parameter
 // coordinates are shared with another live cell. Allowed while the user
@@ -130,7 +133,7 @@ TranslationResult extendByTranslation(ChebyshevNet& net, const BoundaryRun& run,
 
 // Document operations (one undo step each). Throw WireMeshError(Usage) for a
 // net that does not exist.
-int cutCellsInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& cells);
+int cutCellsInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& cells, const std::vector<int>& cellIds = {});
 void subdivideInDocument(Document& doc, int net);
 ReflectionResult reflectInDocument(Document& doc, int net, const std::vector<std::array<int, 2>>& targets,
                                    const ReflectionOptions& options);

@@ -16,6 +16,20 @@ void NetSelection::toggle(const std::array<int, 2>& cell) {
   if (!cells.erase(cell)) cells.insert(cell);
 }
 
+void NetSelection::toggleId(int cell) {
+  if (!cellIds.erase(cell)) cellIds.insert(cell);
+}
+
+NetSelection NetSelection::restrictedTo(const ChebyshevNet& net) const {
+  NetSelection s = *this;
+  s.cellIds.erase(s.cellIds.lower_bound(net.cellCount()), s.cellIds.end());
+  return s;
+}
+
+bool NetSelection::contains(const ChebyshevNet& net, int c) const {
+  return cellIds.count(c) > 0 || cells.count(net.canonicalParams(net.cell(c).i, net.cell(c).j)) > 0;
+}
+
 std::optional<std::array<int, 4>> NetSelection::bounds() const {
   if (cells.empty()) return std::nullopt;
   std::array<int, 4> b{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), std::numeric_limits<int>::min(),

@@ -24,17 +24,28 @@ struct ParamEdge {
 
 struct NetSelection {
   std::set<std::array<int, 2>> cells;  // (i, j) of cell slots
+  // Particular cells by index: what a pick in 3D selects. Where two cells
+  // share their (i, j) (a parametric overlap, §4.2.3) the user resolves it
+  // "by cutting from the new material, or from the older overlapping
+  // region": by (i, j) a cut would take both.
+  std::set<int> cellIds;
   std::optional<ParamEdge> edge;       // a boundary edge (the translational surface tool's start)
 
-  bool empty() const { return cells.empty() && !edge; }
-  bool operator==(const NetSelection& o) const { return cells == o.cells && edge == o.edge; }
+  bool empty() const { return cells.empty() && cellIds.empty() && !edge; }
+  bool operator==(const NetSelection& o) const { return cells == o.cells && cellIds == o.cellIds && edge == o.edge; }
   // The slots [i0, i1) × [j0, j1).
   static NetSelection rectangle(int i0, int j0, int i1, int j1);
-  // Adds the slot, or removes it when it is selected already.
+  // Adds the slot (the cell), or removes it when it is selected already.
   void toggle(const std::array<int, 2>& cell);
+  void toggleId(int cell);
+  // The selection after an edit of its net: cell indices the net no longer
+  // has are dropped.
+  NetSelection restrictedTo(const ChebyshevNet& net) const;
   std::vector<std::array<int, 2>> cellList() const { return {cells.begin(), cells.end()}; }
-  // The smallest rectangle [i0, i1) × [j0, j1) holding every selected cell; nothing when none is.
+  // The smallest rectangle [i0, i1) × [j0, j1) holding every selected slot; nothing when none is.
   std::optional<std::array<int, 4>> bounds() const;
+  // Whether cell c of `net` is selected, by index or by its (canonical) slot.
+  bool contains(const ChebyshevNet& net, int c) const;
 };
 
 // §4.2.2 "the designer selects wire mesh cells": the live cell a ray

@@ -150,16 +150,17 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
         // rectangle is [i0, i1) × [j0, j1))
         const int net = o.contains("net") ? r.integer(o, where, "net") : 0;
         std::vector<std::array<int, 2>> ij;
+        const std::vector<int> ids = r.ints(r.array(o, where, "cellIndices", true), where + ".cellIndices");
         if (o.contains("rect")) {
-          const std::vector<double> b = r.doubles(r.array(o, where, "rect"), where + ".rect");
-          if (b.size() != 4 || b[2] < b[0] || b[3] < b[1] || (b[2] - b[0]) * (b[3] - b[1]) > 1e8)
+          const std::vector<int> b = r.ints(r.array(o, where, "rect"), where + ".rect");
+          if (b.size() != 4 || b[2] < b[0] || b[3] < b[1] || double(b[2] - b[0]) * double(b[3] - b[1]) > 1e8)
             r.fail(where + ".rect", "expected [i0, j0, i1, j1] with i0 ≤ i1, j0 ≤ j1 (at most 10^8 cells)");
-          ij = NetSelection::rectangle(int(b[0]), int(b[1]), int(b[2]), int(b[3])).cellList();
-        } else {
+          ij = NetSelection::rectangle(b[0], b[1], b[2], b[3]).cellList();
+        } else if (o.contains("cells") || ids.empty()) {
           ij = paramPairs(r, r.array(o, where, "cells"), where + ".cells");
         }
-        const int n = cutCellsInDocument(doc, net, ij);
-        log << "cut " << n << " of " << ij.size() << " cells of net " << net << "; " << overlappingCells(doc.nets()[net].net).size()
+        const int n = cutCellsInDocument(doc, net, ij, ids);
+        log << "cut " << n << " of " << ij.size() + ids.size() << " cells of net " << net << "; " << overlappingCells(doc.nets()[net].net).size()
             << " cells in parametric overlaps\n";
       } else if (op == "reflect") {
         // {"op": "reflect", "net": 0, "cells": [[i, j], …] | "boundary": true,

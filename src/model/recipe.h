@@ -12,7 +12,7 @@
 //       { "op": "curve", "name": "p", "polyline": { "points": [[..],[..]], "closed": false }, "anglesDeg": [..] }
 //       { "op": "integrate", "method": "cauchy", "curves": ["u", "v"], "name": "net", "maxExtent": 200 }
 //       { "op": "integrate", "method": "zigzag", "curve": "loop", "angleDeg": 70 }
-//       { "op": "cut", "net": 0, "cells": [[i, j], …] | "rect": [i0, j0, i1, j1] }
+//       { "op": "cut", "net": 0, "cells": [[i, j], …] | "rect": [i0, j0, i1, j1], "cellIndices": [c, …] }
 //       { "op": "reflect", "net": 0, "boundary": true | "cells": [[i, j], …], "variant": "relaxed", "relax": 0.1 }
 //       { "op": "translate", "net": 0, "curve": "profile", "side": "+j" | "edge": [[i, j], [i + 1, j]], "rows": 4 }
 //       { "op": "subdivide", "net": 0 }

@@ -350,7 +350,7 @@ void DesignScene::rebuildSelection() {
   const NetSelection& s = selection_->selection();
   std::vector<int> cells;
   for (int c = 0; c < net.cellCount(); ++c)
-    if (net.cell(c).live && s.cells.count(net.canonicalParams(net.cell(c).i, net.cell(c).j))) cells.push_back(c);
+    if (net.cell(c).live && s.contains(net, c)) cells.push_back(c);
   if (!cells.empty()) {
     selectionActor_ = flatActor(cellsToPolyData(net, cells), 1.0, 0.85, 0.1, 0.55);
     view_->renderer()->AddActor(selectionActor_);

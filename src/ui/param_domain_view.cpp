@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "model/net_edits.h"
 #include "ui/plots/flattened_net.h"
@@ -120,7 +121,10 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
     const NetSelection& s = tools_->selection();
     p.setPen(QPen(QColor(120, 90, 0), 1));
     p.setBrush(QColor(255, 215, 25, 150));
-    for (const auto& c : s.cells)
+    std::set<std::array<int, 2>> chosen = s.cells;
+    for (int id : s.cellIds)
+      if (id < net.cellCount()) chosen.insert({net.cell(id).i, net.cell(id).j});
+    for (const auto& c : chosen)
       p.drawRect(QRectF(f.x0 + (c[0] - f.iMin) * f.scale, f.y0 - (c[1] - f.jMin + 1) * f.scale, f.scale, f.scale));
     if (s.edge)
       if (const auto run = boundaryRunAt(net, s.edge->direction, s.edge->i, s.edge->j)) {

@@ -110,10 +110,11 @@ NetEditOutcome reflectReaction(Document& doc, int net, const NetSelection& selec
 
 NetEditOutcome cutReaction(Document& doc, int net, const NetSelection& selection) {
   if (!validNet(doc, net)) return {false, QObject::tr("There is no net to cut.")};
-  if (selection.cells.empty())
+  if (selection.cells.empty() && selection.cellIds.empty())
     return {false, QObject::tr("Select the cells to cut first (click them in the 3D view in Select mode, or drag in the "
                                "parameter-domain view).")};
-  const int n = cutCellsInDocument(doc, net, selection.cellList());
+  const NetSelection s = selection.restrictedTo(doc.nets()[net].net);
+  const int n = cutCellsInDocument(doc, net, s.cellList(), {s.cellIds.begin(), s.cellIds.end()});
   return {n > 0, QObject::tr("Cut %1 cell(s); %2 cell(s) in parametric overlaps")
                      .arg(n)
                      .arg(overlappingCells(doc.nets()[net].net).size())};

@@ -6,6 +6,7 @@
 
 #include <QObject>
 
+#include "model/chebyshev_net.h"
 #include "model/net_selection.h"
 
 namespace wm::ui {
@@ -22,6 +23,7 @@ class NetSelectionModel : public QObject {
   void setNet(int net) {
     if (net == net_) return;
     net_ = net;
+    edgeLength_ = 0;
     selection_ = {};
     emit changed();
   }
@@ -31,12 +33,24 @@ class NetSelectionModel : public QObject {
     emit changed();
   }
   void clear() { setSelection({}); }
+  // After an edit of net `net` (now `now`): picked cell indices it no longer
+  // has are dropped; a subdivision (ℓ changed, coordinates doubled) clears it.
+  void netEdited(int net, const ChebyshevNet& now) {
+    if (net != net_) return;
+    if (now.edgeLength() != edgeLength_) {
+      const bool first = edgeLength_ == 0;
+      edgeLength_ = now.edgeLength();
+      if (!first) return clear();
+    }
+    setSelection(selection_.restrictedTo(now));
+  }
 
  signals:
   void changed();
 
  private:
   int net_ = -1;
+  double edgeLength_ = 0;
   NetSelection selection_;
 };
 

@@ -208,7 +208,9 @@ void ToolsPanel::describeSelection() {
   if (s.empty()) {
     text += tr("nothing selected (reflection then extends the whole boundary).");
   } else {
-    text += tr("%n cell slot(s) selected", nullptr, static_cast<int>(s.cells.size()));
+    text += tr("%n cell slot(s)", nullptr, static_cast<int>(s.cells.size()));
+    if (!s.cellIds.empty()) text += tr(" and %n picked cell(s)", nullptr, static_cast<int>(s.cellIds.size()));
+    text += tr(" selected");
     if (s.edge) {
       const auto run = boundaryRunAt(doc_->nets()[n].net, s.edge->direction, s.edge->i, s.edge->j);
       text += tr("; edge from (%1, %2) to (%3, %4)%5")
@@ -270,12 +272,15 @@ void ToolsPanel::pressed(const QPointF& pos, Qt::KeyboardModifiers mods) {
     if (!(mods & Qt::ControlModifier)) selection_->clear();
     return;
   }
-  const auto ij = net.canonicalParams(net.cell(*c).i, net.cell(*c).j);
+  // The picked cell itself, not its (i, j): of two overlapping cells the one
+  // under the cursor (§4.2.3).
   if (mods & Qt::ControlModifier) {
-    s.toggle(ij);
+    const auto ij = net.canonicalParams(net.cell(*c).i, net.cell(*c).j);
+    if (s.cells.count(ij)) s.cells.erase(ij);  // selected by slot in 2D: Ctrl+click takes it out
+    else s.toggleId(*c);
   } else {
     s = NetSelection{};
-    s.cells.insert(ij);
+    s.cellIds.insert(*c);
   }
   selection_->setSelection(s);
 }

@@ -430,6 +430,29 @@ class TestNetEdits : public QObject {
     WM_EXPECT_ERROR(translateInDocument(doc, 0, top, 1, {}), ErrorKind::Usage, "shorter than one edge");
   }
 
+  // §4.2.3: an overlap is resolved by cutting either side, so cuts can name
+  // particular cells; by (i, j) both sides would go.
+  void anOverlapIsResolvedByCuttingOneSideByIndex() {
+    ChebyshevNet net = makePlanarRhombicNet(2, 1, 1.0, kPi / 2);
+    const int a = net.addVertex(Vec3(0, 0, 1), 0, 0), b = net.addVertex(Vec3(1, 0, 1), 1, 0),
+              c = net.addVertex(Vec3(1, 1, 1), 1, 1), d = net.addVertex(Vec3(0, 1, 1), 0, 1);
+    const int upper = net.addCell({a, b, c, d}, 0, 0);
+    QCOMPARE(overlappingCells(net).size(), size_t(2));
+    ChebyshevNet byParams = net;
+    QCOMPARE(cutCells(byParams, {{0, 0}}), 2);  // both sides
+    QCOMPARE(cutCellsById(net, {upper, upper}), 1);
+    QVERIFY(overlappingCells(net).empty());
+    QVERIFY(net.cell(0).live && !net.cell(upper).live);
+    WM_EXPECT_ERROR(cutCellsById(net, {7}), ErrorKind::Usage, "no cell 7");
+    Document doc;
+    doc.push(new AddNetCommand(&doc, NetLayer{"n", byParams, true}));
+    std::ostringstream log;
+    const QJsonObject recipe = QJsonDocument::fromJson(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
+        {"op": "cut", "cellIndices": [1]}]})").object();
+    runRecipe(doc, recipe, "inline.json", log);
+    QVERIFY2(QString::fromStdString(log.str()).contains("cut 1 of 1 cells"), log.str().c_str());
+  }
+
   void eachEditIsOneUndoStepRestoringTheIdenticalNet() {
     Document doc;
     doc.push(new AddNetCommand(&doc, NetLayer{"grid", makePlanarRhombicNet(4, 3, 1.0, kPi / 2 - 0.2), true}));

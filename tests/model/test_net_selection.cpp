@@ -21,6 +21,17 @@ class TestNetSelection : public QObject {
     QVERIFY(b && (*b == std::array<int, 4>{0, -4, 6, 3}));
     QVERIFY(!NetSelection{}.bounds());
     QVERIFY(NetSelection{}.empty());
+    // Picked cells by index: kept while the net has them.
+    const ChebyshevNet net = makePlanarRhombicNet(2, 2, 1.0, kPi / 2);  // cells 0…3
+    NetSelection picked;
+    picked.toggleId(1);
+    picked.toggleId(9);
+    QVERIFY(!picked.empty() && picked.contains(net, 1) && !picked.contains(net, 0));
+    QVERIFY((picked.restrictedTo(net).cellIds == std::set<int>{1}));
+    picked.toggleId(1);
+    QVERIFY((picked.cellIds == std::set<int>{9}));
+    const NetSelection bySlot = NetSelection::rectangle(1, 1, 2, 2);
+    QVERIFY(bySlot.contains(net, 3) && !bySlot.contains(net, 2));
   }
 
   // The ray meets the cell under it, the nearer of two stacked cells (a

@@ -463,8 +463,9 @@ class TestMainWindow : public QObject {
     QTest::mouseClick(v, Qt::LeftButton, {}, at.toPoint());
     const std::array<int, 2> ij = n.canonicalParams(n.cell(best).i, n.cell(best).j);
     const std::set<std::array<int, 2>> justThat{ij};
-    QVERIFY2(sel->selection().cells == justThat,
-             qPrintable(QString("picked %1 cell(s)").arg(sel->selection().cells.size())));
+    const std::set<int> thatCell{best};
+    QVERIFY2(sel->selection().cellIds == thatCell && sel->selection().cells.empty(),
+             qPrintable(QString("picked %1 cell(s)").arg(sel->selection().cellIds.size())));
     QCOMPARE(w_->scene()->selectedCellCount(), 1);
     // The parameter domain draws it: the pixel at the cell changes when it is deselected.
     ParamDomainView* domain = a->domainView();
@@ -473,7 +474,7 @@ class TestMainWindow : public QObject {
     const QPoint cellPixel = domain->cellCentre(ij[0], ij[1]).toPoint();
     const QRgb selected = domain->grab().toImage().pixel(cellPixel);
     QTest::mouseClick(v, Qt::LeftButton, Qt::ControlModifier, at.toPoint());  // Ctrl toggles it off
-    QVERIFY(sel->selection().cells.empty());
+    QVERIFY(sel->selection().empty());
     QVERIFY(domain->grab().toImage().pixel(cellPixel) != selected);
     // Ctrl+click in the parameter domain adds a cell; Shift+click picks a boundary edge there.
     QTest::mouseClick(domain, Qt::LeftButton, Qt::ControlModifier, cellPixel);
@@ -530,6 +531,21 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->scene()->overlapCellCount(net), 0);
     doc->push(new ReplaceNetCommand(doc, net, overlapping, "overlap"));
     QCOMPARE(w_->scene()->overlapCellCount(net), 2);
+    // Resolved by cutting one side: the picked cell (by index), not both at (0, 0).
+    const int upper = overlapping.cellCount() - 1;
+    NetSelection one;
+    one.cellIds = {upper};
+    w_->selectionModel()->setSelection(one);
+    QCOMPARE(w_->scene()->selectedCellCount(), 1);
+    w_->action("actionCutCells")->trigger();
+    QVERIFY(!doc->nets()[net].net.cell(upper).live);
+    QVERIFY(doc->nets()[net].net.cell(0).live);  // the older side at (0, 0) stays
+    QCOMPARE(w_->scene()->overlapCellCount(net), 0);
+    QVERIFY(w_->selectionModel()->selection().cellIds == std::set<int>{upper});
+    doc->undoStack()->undo();  // the cut
+    QCOMPARE(w_->scene()->overlapCellCount(net), 2);
+    doc->undoStack()->undo();  // the overlap: cell `upper` is gone, and so is its pick
+    QVERIFY(w_->selectionModel()->selection().cellIds.empty());
     while (doc->undoStack()->index() > steps) doc->undoStack()->undo();
     choice->setCurrentIndex(0);
   }
