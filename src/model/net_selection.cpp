@@ -30,6 +30,30 @@ bool NetSelection::contains(const ChebyshevNet& net, int c) const {
   return cellIds.count(c) > 0 || cells.count(net.canonicalParams(net.cell(c).i, net.cell(c).j)) > 0;
 }
 
+NetSelection NetSelection::grown(const ChebyshevNet& net, int rings) const {
+  std::vector<std::vector<int>> cellsAt(net.vertexCount());
+  for (int c = 0; c < net.cellCount(); ++c)
+    if (net.cell(c).live)
+      for (int v : net.cell(c).v) cellsAt[v].push_back(c);
+  NetSelection out = *this;
+  std::vector<int> front;
+  for (int c = 0; c < net.cellCount(); ++c)
+    if (net.cell(c).live && contains(net, c)) front.push_back(c);
+  std::set<int> seen(front.begin(), front.end());
+  for (int r = 0; r < rings && !front.empty(); ++r) {
+    std::vector<int> next;
+    for (int c : front)
+      for (int v : net.cell(c).v)
+        for (int d : cellsAt[v])
+          if (seen.insert(d).second) {
+            out.cellIds.insert(d);
+            next.push_back(d);
+          }
+    front.swap(next);
+  }
+  return out;
+}
+
 std::optional<std::array<int, 4>> NetSelection::bounds() const {
   if (cells.empty()) return std::nullopt;
   std::array<int, 4> b{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), std::numeric_limits<int>::min(),

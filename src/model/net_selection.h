@@ -46,6 +46,11 @@ struct NetSelection {
   std::optional<std::array<int, 4>> bounds() const;
   // Whether cell c of `net` is selected, by index or by its (canonical) slot.
   bool contains(const ChebyshevNet& net, int c) const;
+  // A region from a pick: the live cells sharing a corner with a selected
+  // live cell join the selection (by index, so an overlap's other side does
+  // not), `rings` times. Wires connect across corners, so a region grows
+  // along the net, never across a gap between sheets.
+  NetSelection grown(const ChebyshevNet& net, int rings = 1) const;
 };
 
 // §4.2.2 "the designer selects wire mesh cells": the live cell a ray

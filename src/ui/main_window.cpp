@@ -261,6 +261,11 @@ void MainWindow::createActions() {
   selectMode->setCheckable(true);
   QAction* clearSelection = make("actionClearSelection", tr("Clear the selection"), QKeySequence(tr("Ctrl+Shift+A")));
   connect(clearSelection, &QAction::triggered, selection_, &NetSelectionModel::clear);
+  QAction* growSelection = make("actionGrowSelection", tr("Grow the selection"), QKeySequence(tr("Ctrl+Shift+G")));
+  connect(growSelection, &QAction::triggered, this, [this] {
+    const int n = selection_->net();
+    if (n >= 0 && n < static_cast<int>(doc_.nets().size())) selection_->setSelection(selection_->selection().grown(doc_.nets()[n].net));
+  });
   QAction* reflectStrict = make("actionReflectStrict", tr("Reflect (strict)"), QKeySequence(tr("Ctrl+R")));
   connect(reflectStrict, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, net(), selection_->selection(), false)); });
   QAction* reflectRelaxed = make("actionReflectRelaxed", tr("Reflect (relaxed)"), QKeySequence(tr("Ctrl+Shift+R")));
@@ -289,7 +294,7 @@ void MainWindow::createActions() {
     if (on) selectMode->setChecked(false);
     toolsPanel_->setPainting(on);
   });
-  for (QAction* a : {selectMode, clearSelection}) netMenu->addAction(a);
+  for (QAction* a : {selectMode, growSelection, clearSelection}) netMenu->addAction(a);
   netMenu->addSeparator();
   for (QAction* a : {reflectStrict, reflectRelaxed, translateStrict, translateRelaxed}) netMenu->addAction(a);
   netMenu->addSeparator();
@@ -428,7 +433,7 @@ void MainWindow::createDocks() {
     selection_->netEdited(selection_->net(), doc_.nets()[selection_->net()].net);
   toolsPanel_ = new ToolsPanel(&doc_, selection_, view_, scene_, this);
   toolsPanel_->setObjectName("toolsPanel");
-  toolsPanel_->addActionRow(tr("Select"), {action("actionSelectMode"), action("actionClearSelection")});
+  toolsPanel_->addActionRow(tr("Select"), {action("actionSelectMode"), action("actionGrowSelection"), action("actionClearSelection")});
   toolsPanel_->addActionRow(tr("Reflection"), {action("actionReflectStrict"), action("actionReflectRelaxed")});
   toolsPanel_->addActionRow(tr("Cut, refine"), {action("actionCutCells"), action("actionSubdivide")});
   toolsPanel_->setTranslateAction(action("actionTranslateStrict"));

@@ -34,6 +34,24 @@ class TestNetSelection : public QObject {
     QVERIFY(bySlot.contains(net, 3) && !bySlot.contains(net, 2));
   }
 
+  // Growing a pick into a region follows the wires: corner neighbours, ring
+  // by ring, and not the other side of an overlap that shares no vertex.
+  void aPickGrowsIntoARegionAlongTheNet() {
+    ChebyshevNet net = makePlanarRhombicNet(5, 5, 1.0, kPi / 2);  // cell (i, j) has index 5j + i
+    const int a = net.addVertex(Vec3(2, 2, 3), 2, 2), b = net.addVertex(Vec3(3, 2, 3), 3, 2),
+              c = net.addVertex(Vec3(3, 3, 3), 3, 3), d = net.addVertex(Vec3(2, 3, 3), 2, 3);
+    const int above = net.addCell({a, b, c, d}, 2, 2);  // overlaps the centre cell, 3 above it
+    NetSelection s;
+    s.cellIds = {5 * 2 + 2};
+    const NetSelection one = s.grown(net);
+    QCOMPARE(one.cellIds.size(), size_t(9));  // the centre and its 8 corner neighbours
+    QVERIFY(!one.cellIds.count(above));
+    QCOMPARE(s.grown(net, 2).cellIds.size(), size_t(25));
+    QCOMPARE(s.grown(net, 7).cellIds.size(), size_t(25));  // it stops at the net's edge
+    net.setCellLive(5 * 2 + 3, false);                       // a cut cell is not grown into
+    QCOMPARE(s.grown(net).cellIds.size(), size_t(8));
+  }
+
   // The ray meets the cell under it, the nearer of two stacked cells (a
   // parametric overlap seen from either side), and nothing beside the net.
   void aRayPicksTheFirstLiveCellItMeets() {

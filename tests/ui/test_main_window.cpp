@@ -467,6 +467,13 @@ class TestMainWindow : public QObject {
     QVERIFY2(sel->selection().cellIds == thatCell && sel->selection().cells.empty(),
              qPrintable(QString("picked %1 cell(s)").arg(sel->selection().cellIds.size())));
     QCOMPARE(w_->scene()->selectedCellCount(), 1);
+    // Grow it into a region and back.
+    w_->action("actionGrowSelection")->trigger();
+    QVERIFY(w_->scene()->selectedCellCount() > 1);
+    QVERIFY(sel->selection() == (NetSelection{{}, thatCell, {}}).grown(n));
+    NetSelection back;
+    back.cellIds = thatCell;
+    sel->setSelection(back);
     // The parameter domain draws it: the pixel at the cell changes when it is deselected.
     ParamDomainView* domain = a->domainView();
     w_->findChild<QDockWidget*>("dockAnalysis")->raise();
