@@ -5,10 +5,14 @@
 #include <map>
 #include <sstream>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
+#include <cstdint>
 
 #include "model/commands.h"
 #include "model/curve_tools.h"
 #include "model/error.h"
+#include "model/param_index.h"
 
 namespace wm {
 
@@ -40,12 +44,24 @@ int cutCellsById(ChebyshevNet& net, const std::vector<int>& cells) {
 }
 
 std::vector<int> overlappingCells(const ChebyshevNet& net) {
-  std::map<std::array<int, 2>, std::vector<int>> at;
+  // Sorted (slot, cell) pairs: runs of one slot longer than one overlap.
+  // (A std::map of vectors took 137 ms on 230k cells; this is run after every edit.)
+  std::vector<std::pair<std::uint64_t, int>> keyed;
+  keyed.reserve(net.cellCount());
   for (int c = 0; c < net.cellCount(); ++c)
-    if (net.cell(c).live) at[net.canonicalParams(net.cell(c).i, net.cell(c).j)].push_back(c);
+    if (net.cell(c).live) {
+      const auto p = net.canonicalParams(net.cell(c).i, net.cell(c).j);
+      keyed.emplace_back(paramKey(p), c);
+    }
+  std::sort(keyed.begin(), keyed.end());
   std::vector<int> out;
-  for (const auto& [ij, cs] : at)
-    if (cs.size() > 1) out.insert(out.end(), cs.begin(), cs.end());
+  for (size_t a = 0; a < keyed.size();) {
+    size_t b = a + 1;
+    while (b < keyed.size() && keyed[b].first == keyed[a].first) ++b;
+    if (b - a > 1)
+      for (size_t k = a; k < b; ++k) out.push_back(keyed[k].second);
+    a = b;
+  }
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -83,8 +99,9 @@ ChebyshevNet subdivideNet(const ChebyshevNet& net) {
 namespace {
 
 // Vertices of live cells by canonical parameter coordinates.
-std::map<std::array<int, 2>, int> liveVertexAt(const ChebyshevNet& net) {
-  std::map<std::array<int, 2>, int> at;
+VertexIndex liveVertexAt(const ChebyshevNet& net) {
+  VertexIndex at;
+  at.reserve(net.vertexCount());
   const std::vector<char> live = net.liveVertexMask();
   for (int v = 0; v < net.vertexCount(); ++v)
     if (live[v]) at[net.canonicalParams(net.vertex(v).i, net.vertex(v).j)] = v;
@@ -108,8 +125,9 @@ double worstShear(const std::array<Vec3, 4>& pos) {
   return worst;
 }
 
-std::set<std::array<int, 2>> liveCellSlots(const ChebyshevNet& net) {
-  std::set<std::array<int, 2>> live;
+SlotSet liveCellSlots(const ChebyshevNet& net) {
+  SlotSet live;
+  live.reserve(net.cellCount());
   for (const NetCell& c : net.cells())
     if (c.live) live.insert(net.canonicalParams(c.i, c.j));
   return live;
@@ -129,7 +147,7 @@ std::string degreesText(double rad) {
 }  // namespace
 
 std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net) {
-  const std::set<std::array<int, 2>> live = liveCellSlots(net);
+  const SlotSet live = liveCellSlots(net);
   std::set<std::array<int, 2>> targets;
   for (const auto& ij : live)
     for (int di = -1; di <= 1; ++di)
@@ -143,7 +161,7 @@ std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net) {
 ReflectionResult reflectCells(ChebyshevNet& net, const std::vector<std::array<int, 2>>& targets, const ReflectionOptions& o) {
   ReflectionResult result;
   auto at = liveVertexAt(net);
-  std::set<std::array<int, 2>> liveCells = liveCellSlots(net);
+  SlotSet liveCells = liveCellSlots(net);
   const double limit = o.variant == ReflectionVariant::Strict ? o.shearLimit : o.shearLimit * (1 + o.relaxFraction);
   auto refuse = [&](const std::array<int, 2>& s, const std::string& why) {
     result.refused.push_back(slotText(s) + ": " + why);
@@ -264,7 +282,7 @@ namespace {
 
 // The side without a live cell of the edge at running coordinate s on the
 // run's line: +1 or −1, or 0 when the edge is not on the boundary.
-int edgeOutward(const ChebyshevNet& net, const std::set<std::array<int, 2>>& live, WireDirection d, int line, int s) {
+int edgeOutward(const ChebyshevNet& net, const SlotSet& live, WireDirection d, int line, int s) {
   BoundaryRun r;
   r.direction = d;
   const auto a = r.params(s, line), b = r.params(s, line - 1);  // the cells on the +t and the −t side
@@ -274,7 +292,7 @@ int edgeOutward(const ChebyshevNet& net, const std::set<std::array<int, 2>>& liv
 
 // How many edges a run may have at most: once around a cylinder whose period
 // runs along it, else the live cells (a run cannot be longer).
-int runCap(const ChebyshevNet& net, WireDirection d, const std::set<std::array<int, 2>>& live) {
+int runCap(const ChebyshevNet& net, WireDirection d, const SlotSet& live) {
   const auto& p = net.period();
   if (net.topology() == NetTopology::Cylinder) {
     if (d == WireDirection::AlongI && p[1] == 0 && p[0] != 0) return std::abs(p[0]);
@@ -283,7 +301,7 @@ int runCap(const ChebyshevNet& net, WireDirection d, const std::set<std::array<i
   return static_cast<int>(live.size());
 }
 
-std::optional<BoundaryRun> runThrough(const ChebyshevNet& net, const std::set<std::array<int, 2>>& live, WireDirection d,
+std::optional<BoundaryRun> runThrough(const ChebyshevNet& net, const SlotSet& live, WireDirection d,
                                       int line, int s) {
   const int out = edgeOutward(net, live, d, line, s);
   if (out == 0) return std::nullopt;
@@ -318,9 +336,14 @@ std::vector<BoundaryRun> boundaryRuns(const ChebyshevNet& net) {
   };
   for (const auto& slot : live)
     for (WireDirection d : {WireDirection::AlongI, WireDirection::AlongJ}) {
-      // The slot's two edges along d: on its −t side (line t) and its +t side (line t + 1).
+      // The slot's two edges along d: on its −t side (line t) and its +t side
+      // (line t + 1); only where the slot across is empty is it boundary.
       const int s = d == WireDirection::AlongI ? slot[0] : slot[1], t = d == WireDirection::AlongI ? slot[1] : slot[0];
       for (int line : {t, t + 1}) {
+        BoundaryRun probe;
+        probe.direction = d;
+        const auto across = probe.params(s, line == t ? t - 1 : t + 1);
+        if (live.count(net.canonicalParams(across[0], across[1]))) continue;
         const auto r = runThrough(net, live, d, line, s);
         if (!r || seen.count(key(*r, s))) continue;
         for (int e = r->from; e < r->to; ++e) seen.insert(key(*r, e));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "model/param_index.h"
+
 namespace wm {
 
 NetSelection NetSelection::rectangle(int i0, int j0, int i1, int j1) {
@@ -123,19 +125,33 @@ std::optional<int> pickCell(const ChebyshevNet& net, const Vec3& origin, const V
 }
 
 std::optional<ParamEdge> pickBoundaryEdge(const ChebyshevNet& net, const Vec3& origin, const Vec3& direction, double tolerance) {
+  // A side of a live cell is on the boundary when the slot across it holds
+  // no live cell (hashed: ChebyshevNet::boundaryEdges' edge map took 80 ms a
+  // click on 230k cells).
+  SlotSet live;
+  live.reserve(net.cellCount());
+  for (const NetCell& c : net.cells())
+    if (c.live) live.insert(net.canonicalParams(c.i, c.j));
+  // Side k of a cell runs from corner k to corner k + 1; the slot across it,
+  // and the side as a ParamEdge from its lower-coordinate end.
+  static constexpr int kAcross[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
   std::optional<ParamEdge> best;
   double bestDistance = tolerance, bestT = std::numeric_limits<double>::infinity();
-  for (const WireEdge& e : net.boundaryEdges()) {
-    const auto [d, t] = raySegment(origin, direction, net.position(e.a), net.position(e.b));
-    if (d < bestDistance - 1e-12 * tolerance || (d <= bestDistance + 1e-12 * tolerance && t < bestT)) {
-      bestDistance = d;
-      bestT = t;
-      const NetVertex &a = net.vertex(e.a), &b = net.vertex(e.b);
-      // The edge's start is its lower end along its direction (a cylinder's
-      // seam edge runs from the last column back to 0: start at the last).
-      const NetVertex& lo = e.direction == WireDirection::AlongI ? (b.i == a.i + 1 ? a : (a.i == b.i + 1 ? b : (a.i > b.i ? a : b)))
-                                                                 : (b.j == a.j + 1 ? a : (a.j == b.j + 1 ? b : (a.j > b.j ? a : b)));
-      best = ParamEdge{e.direction, lo.i, lo.j};
+  for (const NetCell& c : net.cells()) {
+    if (!c.live) continue;
+    for (int k = 0; k < 4; ++k) {
+      if (live.count(net.canonicalParams(c.i + kAcross[k][0], c.j + kAcross[k][1]))) continue;
+      const auto [d, t] = raySegment(origin, direction, net.position(c.v[k]), net.position(c.v[(k + 1) % 4]));
+      if (d < bestDistance - 1e-12 * tolerance || (d <= bestDistance + 1e-12 * tolerance && t < bestT)) {
+        bestDistance = d;
+        bestT = t;
+        switch (k) {
+          case 0: best = ParamEdge{WireDirection::AlongI, c.i, c.j}; break;
+          case 1: best = ParamEdge{WireDirection::AlongJ, c.i + 1, c.j}; break;
+          case 2: best = ParamEdge{WireDirection::AlongI, c.i, c.j + 1}; break;
+          default: best = ParamEdge{WireDirection::AlongJ, c.i, c.j}; break;
+        }
+      }
     }
   }
   return best;

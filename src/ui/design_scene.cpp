@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "model/document.h"
 #include "model/net_edits.h"
@@ -358,10 +359,18 @@ void DesignScene::rebuildSelection() {
   selectedCells_ = static_cast<int>(cells.size());
   if (s.edge) {
     if (const auto run = boundaryRunAt(net, s.edge->direction, s.edge->i, s.edge->j)) {
+      // Only the run's own vertices are looked up (a map of every vertex
+      // cost tens of ms per selection change on large nets).
+      std::set<std::array<int, 2>> onRun;
+      for (int k = run->from; k <= run->to; ++k) {
+        const auto q = run->params(k, run->line);
+        onRun.insert(net.canonicalParams(q[0], q[1]));
+      }
       std::map<std::array<int, 2>, int> at;
       const std::vector<char> live = net.liveVertexMask();
       for (int v = 0; v < net.vertexCount(); ++v)
-        if (live[v]) at[net.canonicalParams(net.vertex(v).i, net.vertex(v).j)] = v;
+        if (live[v])
+          if (const auto p = net.canonicalParams(net.vertex(v).i, net.vertex(v).j); onRun.count(p)) at[p] = v;
       auto points = vtkSmartPointer<vtkPoints>::New();
       auto line = vtkSmartPointer<vtkCellArray>::New();
       line->InsertNextCell(run->edgeCount() + 1);

@@ -99,9 +99,12 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
   layout->addWidget(br);
   layout->addStretch(1);
 
+  // The run list is the net's (recomputed when the net changes); a new
+  // selected edge only moves its run to the front. Picking cells leaves it.
   connect(selection_, &NetSelectionModel::changed, this, [this] {
     describeSelection();
-    refreshRuns();
+    if (selection_->net() != runsNet_) refreshRuns();
+    else if (!(selection_->selection().edge == runsEdge_)) showRuns();
   });
   for (auto signal : {&Document::netsChanged, &Document::documentReset})
     connect(doc_, signal, this, [this] {
@@ -166,19 +169,29 @@ WeightBrush ToolsPanel::brush() const {
 }
 
 void ToolsPanel::refreshRuns() {
+  allRuns_.clear();
+  runsNet_ = selection_->net();
+  const int n = runsNet_;
+  if (n >= 0 && n < static_cast<int>(doc_->nets().size())) {
+    allRuns_ = boundaryRuns(doc_->nets()[n].net);  // longest first
+    constexpr size_t kMaxListed = 200;
+    if (allRuns_.size() > kMaxListed) allRuns_.resize(kMaxListed);
+  }
+  showRuns();
+}
+
+void ToolsPanel::showRuns() {
   const std::optional<BoundaryRun> previous = chosenRun();
   const QSignalBlocker block(runs_);
   runs_->clear();
-  runList_.clear();
+  runList_ = allRuns_;
+  runsEdge_ = selection_->selection().edge;
   const int n = selection_->net();
   if (n < 0 || n >= static_cast<int>(doc_->nets().size())) return;
   const ChebyshevNet& net = doc_->nets()[n].net;
-  runList_ = boundaryRuns(net);  // longest first
   // The run through the selected edge comes first when there is one.
   std::optional<BoundaryRun> picked;
-  if (const auto& e = selection_->selection().edge) picked = boundaryRunAt(net, e->direction, e->i, e->j);
-  constexpr size_t kMaxListed = 200;
-  if (runList_.size() > kMaxListed) runList_.resize(kMaxListed);
+  if (const auto& e = runsEdge_) picked = boundaryRunAt(net, e->direction, e->i, e->j);
   if (picked && std::find(runList_.begin(), runList_.end(), *picked) == runList_.end()) runList_.insert(runList_.begin(), *picked);
   for (const BoundaryRun& r : runList_) runs_->addItem(QString::fromStdString(r.describe()));
   const auto want = picked ? picked : previous;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "model/net_edits.h"
+#include "model/net_selection.h"
 #include "model/weight_brush.h"
 
 class QComboBox;
@@ -65,7 +66,8 @@ class ToolsPanel : public QWidget {
   void message(const QString& text);
 
  private:
-  void refreshRuns();
+  void refreshRuns();  // the net changed: list its runs again
+  void showRuns();     // the list, with the selected edge's run chosen
   void refreshProfiles();
   void describeSelection();
   void pressed(const QPointF& pos, Qt::KeyboardModifiers mods);
@@ -78,7 +80,9 @@ class ToolsPanel : public QWidget {
   DesignScene* scene_;
   QLabel* summary_;
   QComboBox* runs_;
-  std::vector<BoundaryRun> runList_;
+  std::vector<BoundaryRun> runList_, allRuns_;
+  int runsNet_ = -1;
+  std::optional<ParamEdge> runsEdge_;
   QComboBox* profiles_;
   QSpinBox* rows_;
  public:

@@ -1,0 +1,116 @@
+// The Phase II tools at interactive sizes: how long one click or one edit
+// takes on nets of 15k, 60k and 230k vertices (the optimizer's sizes) and one
+// brush dab on a 40k- and a 160k-vertex guide. Each row is the median of
+// several runs. Prints a Markdown table (docs/performance.md).
+//
+//   build/release/bin/bench_design_tools [--repeats R]
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "model/commands.h"
+#include "model/document.h"
+#include "model/example_guides.h"
+#include "model/net_edits.h"
+#include "model/net_selection.h"
+#include "model/weight_brush.h"
+
+using namespace wm;
+
+namespace {
+
+double medianMs(int repeats, const std::function<void()>& f) {
+  std::vector<double> t;
+  for (int r = 0; r < repeats; ++r) {
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// Times `f`, then prints its row; the note is computed after the runs (it
+// reads what they produced).
+void row(const char* what, int size, int repeats, const std::function<void()>& f, const std::function<std::string()>& note = {}) {
+  const double ms = medianMs(repeats, f);
+  std::printf("| %s | %d | %.3f | %s |\n", what, size, ms, note ? note().c_str() : "");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int repeats = 5;
+  for (int k = 1; k < argc; ++k)
+    if (!std::strcmp(argv[k], "--repeats") && k + 1 < argc) repeats = std::max(1, std::atoi(argv[++k]));
+  std::printf("| operation | vertices | ms (median of %d) | note |\n|---|---|---|---|\n", repeats);
+  for (int n : {121, 244, 479}) {
+    // An exact rhombic net (80° corners) lifted into a gentle dome, so rays
+    // and extensions see a curved sheet.
+    ChebyshevNet net = makePlanarRhombicNet(n, n, 1.0, 80 * kPi / 180);
+    const int nv = net.vertexCount();
+    const Vec3 centre = 0.25 * (net.position(net.cell(net.cellCount() / 2).v[0]) + net.position(net.cell(net.cellCount() / 2).v[1]) +
+                                net.position(net.cell(net.cellCount() / 2).v[2]) + net.position(net.cell(net.cellCount() / 2).v[3]));
+    int picked = -1;
+    row("pickCell (one click)", nv, repeats, [&] { picked = pickCell(net, centre + Vec3(0, 0, 10), Vec3(0, 0, -1)).value_or(-1); }, [&] { return std::string(picked >= 0 ? "hit" : "MISSED"); });
+    const Vec3 corner = net.position(0) + Vec3(0.3, -0.02, 0);
+    bool edge = false;
+    row("pickBoundaryEdge (Shift+click)", nv,
+        repeats, [&] { edge = pickBoundaryEdge(net, corner + Vec3(0, 0, 10), Vec3(0, 0, -1), 0.35).has_value(); }, [&] { return std::string(edge ? "hit" : "MISSED"); });
+    std::vector<BoundaryRun> runs;
+    row("boundaryRuns (the run list)", nv, repeats, [&] { runs = boundaryRuns(net); }, [&] { return std::string(std::to_string(runs.size()) + " runs"); });
+    NetSelection pick;
+    pick.cellIds = {net.cellCount() / 2};
+    NetSelection region;
+    row("grow a pick by 10 rings", nv, repeats, [&] { region = pick.grown(net, 10); }, [&] { return std::string(std::to_string(region.cellIds.size()) + " cells"); });
+    std::vector<int> overlaps;
+    row("overlappingCells (after every edit)", nv, repeats, [&] { overlaps = overlappingCells(net); }, [&] { return std::string(""); });
+    // Edits through the document, as the GUI makes them (copy, edit, push).
+    Document doc;
+    doc.push(new AddNetCommand(&doc, NetLayer{"bench", net, true}));
+    GuideCurve profile;
+    const auto top = boundaryRunAt(net, WireDirection::AlongI, 0, n);
+    const Vec3 start = net.position(net.vertexCount() - 1 - n);  // vertex (0, n)
+    profile.points = {start, start + Vec3(0, 10, 5)};
+    doc.push(new AddCurveCommand(&doc, CurveLayer{"profile", profile, true}));
+    int made = 0;
+    row("translate the top run 10 rows (+ undo)", nv, repeats, [&] {
+          TranslationOptions o;
+          o.maxRows = 10;
+          made = translateInDocument(doc, 0, *top, 0, o).made;
+          doc.undoStack()->undo();
+        }, [&] { return std::string(std::to_string(made) + " cells"); });
+    row("reflect the whole ring (+ undo)", nv, repeats, [&] {
+          made = reflectInDocument(doc, 0, boundarySlots(doc.nets()[0].net), {}).made;
+          doc.undoStack()->undo();
+        }, [&] { return std::string(std::to_string(made) + " cells"); });
+    row("cut a 20 × 20 block (+ undo)", nv, repeats, [&] {
+          const NetSelection s = NetSelection::rectangle(n / 2, n / 2, n / 2 + 20, n / 2 + 20);
+          made = cutCellsInDocument(doc, 0, s.cellList());
+          doc.undoStack()->undo();
+        }, [&] { return std::string(std::to_string(made) + " cells"); });
+    row("subdivide (+ undo)", nv, std::max(1, repeats / 2), [&] {
+          subdivideInDocument(doc, 0);
+          doc.undoStack()->undo();
+        }, [&] { return std::string(""); });
+  }
+  for (int res : {100, 200}) {
+    Document doc;
+    doc.push(new SetGuideCommand(&doc, std::make_shared<GuideSurface>(makeExampleGuide("sphere", res)), GuideSource{{}, "sphere", true}));
+    const GuideSurface& g = *doc.guide();
+    WeightBrush b;
+    b.radius = 0.05 * g.boundingBox().diagonal();
+    const Vec3 c = g.position(g.vertexCount() / 2);
+    int changed = 0;
+    row("brushDab (one dab, r = 5% of the diagonal)", g.vertexCount(),
+        repeats, [&] { changed = static_cast<int>(brushDab(g, c, b).size()); }, [&] { return std::string(std::to_string(changed) + " vertices"); });
+    const int stroke = newStrokeId();
+    row("paintDab into the document", g.vertexCount(), repeats, [&] { paintDab(doc, stroke, c, b); }, [&] { return std::string("merged into one step"); });
+  }
+  return 0;
+}
