@@ -41,7 +41,7 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
   summary_->setWordWrap(true);
   layout->addWidget(summary_);
   auto* hint = new QLabel(tr("<small>3D (Select mode): click a cell, Ctrl+click adds or removes it, Shift+click a boundary "
-                             "wire. Parameter domain: drag a rectangle, Ctrl+drag adds, Shift+click an edge.</small>"),
+                             "wire; Alt+drag turns the camera. Parameter domain: drag a rectangle, Ctrl+drag adds, Shift+click an edge.</small>"),
                           this);
   hint->setWordWrap(true);
   layout->addWidget(hint);

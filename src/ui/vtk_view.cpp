@@ -257,8 +257,10 @@ void VtkView::mousePressEvent(QMouseEvent* e) {
     if (pickAt(e->position(), w)) emit pointPicked(w[0], w[1], w[2]);
     return;
   }
-  if (toolMode_ != ToolMode::Navigate && e->button() == Qt::LeftButton) {
+  // Alt+left still turns the camera in a tool mode.
+  if (toolMode_ != ToolMode::Navigate && e->button() == Qt::LeftButton && !(e->modifiers() & Qt::AltModifier)) {
     toolDrag_ = toolMode_ == ToolMode::Paint;
+    toolPress_ = true;
     emit rayPressed(e->position(), e->modifiers());
     return;
   }
@@ -278,11 +280,14 @@ void VtkView::mouseDoubleClickEvent(QMouseEvent* e) {
 
 void VtkView::mouseReleaseEvent(QMouseEvent* e) {
   if (toolDrag_ && e->button() == Qt::LeftButton) {
-    toolDrag_ = false;
+    toolDrag_ = toolPress_ = false;
     emit rayReleased();
     return;
   }
-  if (toolMode_ != ToolMode::Navigate && e->button() == Qt::LeftButton) return;
+  if (toolPress_ && e->button() == Qt::LeftButton) {
+    toolPress_ = false;
+    return;
+  }
   setEventPosition(e->position(), e->modifiers());
   switch (e->button()) {
     case Qt::LeftButton: interactor_->InvokeEvent(vtkCommand::LeftButtonReleaseEvent, e); break;

@@ -51,7 +51,7 @@ class VtkView : public QOpenGLWidget {
   // Tool modes take the left button from the camera: Select emits one ray per
   // click (§4.2.2 "the designer selects wire mesh cells"); Paint emits a ray
   // on press and on every move while the button is held (§4.2.4 brush), then
-  // rayReleased. The other buttons and the wheel still move the camera.
+  // rayReleased. The other buttons, the wheel and Alt+left still move the camera.
   enum class ToolMode { Navigate, Select, Paint };
   void setToolMode(ToolMode m) { toolMode_ = m; }
   ToolMode toolMode() const { return toolMode_; }
@@ -92,6 +92,7 @@ class VtkView : public QOpenGLWidget {
   bool pickMode_ = false;
   ToolMode toolMode_ = ToolMode::Navigate;
   bool toolDrag_ = false;
+  bool toolPress_ = false;  // the left button went down as a tool click
 };
 
 // Sets the application attributes and default surface format the VTK views
