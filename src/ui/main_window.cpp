@@ -254,6 +254,14 @@ void MainWindow::createActions() {
   QMenu* netMenu = menuBar()->addMenu(tr("&Net"));
   auto netEdit = [this](const NetEditOutcome& o) {
     statusBar()->showMessage(o.message, 15000);
+    // Refused cells are marked where they would have been (red: a limit).
+    if (!o.refusedAt.empty()) {
+      std::vector<std::pair<Vec3, int>> marks;
+      for (const Vec3& p : o.refusedAt) marks.emplace_back(p, 1);
+      scene_->setStopMarkers(marks);
+    } else if (o.changed) {
+      scene_->clearStopMarkers();
+    }
     if (!o.changed && o.message.startsWith(tr("Select"))) reportError(o.message);
   };
   auto net = [this] { return selection_->net(); };

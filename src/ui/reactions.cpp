@@ -88,6 +88,23 @@ QString useExampleGuideReaction(Document& doc, const QString& exampleName) {
 
 namespace {
 bool validNet(const Document& doc, int net) { return net >= 0 && net < static_cast<int>(doc.nets().size()); }
+
+// The centre of the existing corners of each slot (nothing for a slot with none).
+std::vector<Vec3> slotCentres(const ChebyshevNet& net, const std::vector<std::array<int, 2>>& targets) {
+  std::map<std::array<int, 2>, Vec3> at;
+  const std::vector<char> live = net.liveVertexMask();
+  for (int v = 0; v < net.vertexCount(); ++v)
+    if (live[v]) at[net.canonicalParams(net.vertex(v).i, net.vertex(v).j)] = net.position(v);
+  std::vector<Vec3> out;
+  for (const auto& s : targets) {
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (const auto& d : {std::array<int, 2>{0, 0}, {1, 0}, {1, 1}, {0, 1}})
+      if (auto it = at.find(net.canonicalParams(s[0] + d[0], s[1] + d[1])); it != at.end()) sum += it->second, ++n;
+    if (n > 0) out.push_back(sum / n);
+  }
+  return out;
+}
 }  // namespace
 
 NetEditOutcome reflectReaction(Document& doc, int net, const NetSelection& selection, bool relaxed) {
@@ -104,8 +121,12 @@ NetEditOutcome reflectReaction(Document& doc, int net, const NetSelection& selec
   o.relaxFraction = doc.settings().relaxFraction;
   const ReflectionResult r = reflectInDocument(doc, net, targets, o);
   QString msg = QObject::tr("Reflection (%1): %2 cell(s) made").arg(relaxed ? QObject::tr("relaxed") : QObject::tr("strict")).arg(r.made);
-  if (!r.refused.empty()) msg += QObject::tr("; %1 refused, e.g. %2").arg(r.refused.size()).arg(QString::fromStdString(r.refused.front()));
-  return {r.made > 0, msg};
+  if (!r.refused.empty()) msg += QObject::tr("; %1 refused (marked), e.g. %2").arg(r.refused.size()).arg(QString::fromStdString(r.refused.front()));
+  // Slots refused for being "already a cell" are not worth a marker.
+  std::vector<std::array<int, 2>> marked;
+  for (size_t k = 0; k < r.refused.size(); ++k)
+    if (r.refused[k].find("already a cell") == std::string::npos) marked.push_back(r.refusedCells[k]);
+  return {r.made > 0, msg, slotCentres(doc.nets()[net].net, marked)};
 }
 
 NetEditOutcome cutReaction(Document& doc, int net, const NetSelection& selection) {
@@ -146,10 +167,10 @@ NetEditOutcome translateReaction(Document& doc, int net, const std::optional<Bou
                     .arg(r.rows)
                     .arg(QString::fromStdString(doc.curves()[profile].name));
   if (!r.refused.empty())
-    msg += QObject::tr("; %1 column(s) stopped, e.g. %2").arg(r.refused.size()).arg(QString::fromStdString(r.refused.front()));
+    msg += QObject::tr("; %1 column(s) stopped (marked), e.g. %2").arg(r.refused.size()).arg(QString::fromStdString(r.refused.front()));
   if (r.profileGap > 0.5 * doc.nets()[net].net.edgeLength())
     msg += QObject::tr("; the profile passes %1 from the run").arg(r.profileGap, 0, 'g', 3);
-  return {r.made > 0, msg};
+  return {r.made > 0, msg, slotCentres(doc.nets()[net].net, r.refusedCells)};
 }
 
 NetEditOutcome resetWeightsReaction(Document& doc) {

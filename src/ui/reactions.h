@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "model/document.h"
 #include "model/net_edits.h"
@@ -54,8 +55,13 @@ QString useExampleGuideReaction(Document& doc, const QString& exampleName);
 // boundary ring when the selection holds none; relaxed goes up to
 // γmax·(1 + the settings' relaxFraction).
 struct NetEditOutcome {
+  NetEditOutcome(bool changed_ = false, QString message_ = {}, std::vector<Vec3> refusedAt_ = {})
+      : changed(changed_), message(std::move(message_)), refusedAt(std::move(refusedAt_)) {}
   bool changed = false;
   QString message;
+  // Where a strict or relaxed tool refused a cell (the centre of the slot's
+  // existing corners), so the views can show the user where (§4.2.1).
+  std::vector<Vec3> refusedAt;
 };
 NetEditOutcome reflectReaction(Document& doc, int net, const NetSelection& selection, bool relaxed);
 NetEditOutcome cutReaction(Document& doc, int net, const NetSelection& selection);

@@ -530,6 +530,17 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->nets()[net].net.liveCellCount(), before.liveCellCount() + 8);
     doc->undoStack()->undo();
     QVERIFY(doc->nets()[net].net == before);
+    // The strict tool is told where it refused: a profile leaning 60° off the
+    // run's normal breaks γmax = 45° in every column, each marked in 3D.
+    GuideCurve leaning;
+    leaning.points = {Vec3(0, 30, 0), Vec3(0, 30, 0) + 20 * Vec3(std::sin(kPi / 3), std::cos(kPi / 3), 0)};
+    doc->push(new AddCurveCommand(doc, CurveLayer{"leaning", leaning, true}));
+    tools->profileBox()->setCurrentIndex(tools->profileBox()->count() - 1);
+    w_->action("actionTranslateStrict")->trigger();
+    QVERIFY2(w_->statusBar()->currentMessage().contains("0 cell(s)") && w_->statusBar()->currentMessage().contains("4 column(s) stopped"),
+             qPrintable(w_->statusBar()->currentMessage()));
+    QCOMPARE(w_->scene()->stopMarkerCount(), 4);
+    QVERIFY(doc->nets()[net].net == before);
     // Two cells on the same (i, j): both drawn as an overlap in the 3D view.
     ChebyshevNet overlapping = before;
     const int a0 = overlapping.addVertex(Vec3(0, 0, 5), 0, 0), a1 = overlapping.addVertex(Vec3(10, 0, 5), 1, 0),
