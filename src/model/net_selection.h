@@ -23,7 +23,7 @@ struct ParamEdge {
 };
 
 struct NetSelection {
-  std::set<std::array<int, 2>> cells;  // (i, j) of cell slots
+  std::set<std::array<int, 2>> cells;  // (i, j) of cell slots, canonical (ChebyshevNet::canonicalParams)
   // Particular cells by index: what a pick in 3D selects. Where two cells
   // share their (i, j) (a parametric overlap, §4.2.3) the user resolves it
   // "by cutting from the new material, or from the older overlapping

@@ -121,10 +121,16 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
     const NetSelection& s = tools_->selection();
     p.setPen(QPen(QColor(120, 90, 0), 1));
     p.setBrush(QColor(255, 215, 25, 150));
-    std::set<std::array<int, 2>> chosen = s.cells;
-    for (int id : s.cellIds)
-      if (id < net.cellCount()) chosen.insert({net.cell(id).i, net.cell(id).j});
-    for (const auto& c : chosen)
+    // Selected cells where they are drawn (a cylinder's cells keep their own
+    // (i, j); the selection holds canonical slots), then selected empty slots.
+    std::set<std::array<int, 2>> empty = s.cells;
+    for (int c = 0; c < net.cellCount(); ++c) {
+      const NetCell& cell = net.cell(c);
+      empty.erase(net.canonicalParams(cell.i, cell.j));
+      if (s.contains(net, c))
+        p.drawRect(QRectF(f.x0 + (cell.i - f.iMin) * f.scale, f.y0 - (cell.j - f.jMin + 1) * f.scale, f.scale, f.scale));
+    }
+    for (const auto& c : empty)
       p.drawRect(QRectF(f.x0 + (c[0] - f.iMin) * f.scale, f.y0 - (c[1] - f.jMin + 1) * f.scale, f.scale, f.scale));
     if (s.edge)
       if (const auto run = boundaryRunAt(net, s.edge->direction, s.edge->i, s.edge->j)) {
@@ -177,12 +183,13 @@ void ParamDomainView::mouseReleaseEvent(QMouseEvent* e) {
   }
   const ParamRect r{std::min(ia, ib), std::min(ja, jb), std::max(ia, ib) + 1, std::max(ja, jb) + 1};
   if (tools_ && tools_->net() == net_) {
+    // Slots are kept canonical, so a cylinder's cells match wherever they are drawn.
+    const ChebyshevNet& n = doc_->nets()[net_].net;
     NetSelection s = (mods & Qt::ControlModifier) ? tools_->selection() : NetSelection{};
     if (click && (mods & Qt::ControlModifier)) {
-      s.toggle({ia, ja});
+      s.toggle(n.canonicalParams(ia, ja));
     } else {
-      const NetSelection add = NetSelection::rectangle(r.i0, r.j0, r.i1, r.j1);
-      s.cells.insert(add.cells.begin(), add.cells.end());
+      for (const auto& c : NetSelection::rectangle(r.i0, r.j0, r.i1, r.j1).cells) s.cells.insert(n.canonicalParams(c[0], c[1]));
     }
     tools_->setSelection(s);
   }

@@ -32,6 +32,12 @@ class TestNetSelection : public QObject {
     QVERIFY((picked.cellIds == std::set<int>{9}));
     const NetSelection bySlot = NetSelection::rectangle(1, 1, 2, 2);
     QVERIFY(bySlot.contains(net, 3) && !bySlot.contains(net, 2));
+    // On a cylinder a cell drawn at (i + period, j) is the slot (i, j).
+    ChebyshevNet ring(1.0, NetTopology::Cylinder, {2, 0});
+    const int r0 = ring.addVertex(Vec3(0, 0, 0), 2, 0), r1 = ring.addVertex(Vec3(1, 0, 0), 3, 0),
+              r2 = ring.addVertex(Vec3(1, 1, 0), 3, 1), r3 = ring.addVertex(Vec3(0, 1, 0), 2, 1);
+    ring.addCell({r0, r1, r2, r3}, 2, 0);
+    QVERIFY(NetSelection::rectangle(0, 0, 1, 1).contains(ring, 0));
   }
 
   // Growing a pick into a region follows the wires: corner neighbours, ring
