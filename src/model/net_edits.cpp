@@ -43,25 +43,30 @@ int cutCellsById(ChebyshevNet& net, const std::vector<int>& cells) {
   return cut;
 }
 
-std::vector<int> overlappingCells(const ChebyshevNet& net) {
-  // Sorted (slot, cell) pairs: runs of one slot longer than one overlap.
-  // (A std::map of vectors took 137 ms on 230k cells; this is run after every edit.)
+std::vector<std::vector<int>> overlapGroups(const ChebyshevNet& net) {
+  // Sorted (slot, cell) pairs; runs of one slot longer than one overlap.
+  // (A std::map of vectors took 137 ms on 230k cells; this runs after every edit.)
   std::vector<std::pair<std::uint64_t, int>> keyed;
   keyed.reserve(net.cellCount());
   for (int c = 0; c < net.cellCount(); ++c)
-    if (net.cell(c).live) {
-      const auto p = net.canonicalParams(net.cell(c).i, net.cell(c).j);
-      keyed.emplace_back(paramKey(p), c);
-    }
+    if (net.cell(c).live) keyed.emplace_back(paramKey(net.canonicalParams(net.cell(c).i, net.cell(c).j)), c);
   std::sort(keyed.begin(), keyed.end());
-  std::vector<int> out;
+  std::vector<std::vector<int>> groups;
   for (size_t a = 0; a < keyed.size();) {
     size_t b = a + 1;
     while (b < keyed.size() && keyed[b].first == keyed[a].first) ++b;
-    if (b - a > 1)
-      for (size_t k = a; k < b; ++k) out.push_back(keyed[k].second);
+    if (b - a > 1) {
+      groups.emplace_back();
+      for (size_t k = a; k < b; ++k) groups.back().push_back(keyed[k].second);
+    }
     a = b;
   }
+  return groups;
+}
+
+std::vector<int> overlappingCells(const ChebyshevNet& net) {
+  std::vector<int> out;
+  for (const auto& g : overlapGroups(net)) out.insert(out.end(), g.begin(), g.end());
   std::sort(out.begin(), out.end());
   return out;
 }

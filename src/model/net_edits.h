@@ -29,6 +29,8 @@ int cutCellsById(ChebyshevNet& net, const std::vector<int>& cells);
 // coordinates are shared with another live cell. Allowed while the user
 // works; the user resolves them by cutting either side.
 std::vector<int> overlappingCells(const ChebyshevNet& net);
+// The same as groups: the live cells of each shared slot, in index order.
+std::vector<std::vector<int>> overlapGroups(const ChebyshevNet& net);
 
 // §4.2.5 subdivision: every cell is quadrisected. Even vertices keep their
 // positions at doubled parameter coordinates; odd vertices are added at edge

@@ -1,8 +1,10 @@
 #include "model/net_selection.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 
+#include "model/net_edits.h"
 #include "model/param_index.h"
 
 namespace wm {
@@ -67,6 +69,14 @@ std::optional<std::array<int, 4>> NetSelection::bounds() const {
     b[3] = std::max(b[3], c[1] + 1);
   }
   return b;
+}
+
+NetSelection overlapSide(const ChebyshevNet& net, bool newer) {
+  NetSelection s;
+  for (const auto& g : overlapGroups(net))  // each in index order: oldest first
+    for (size_t k = 0; k < g.size(); ++k)
+      if (k != (newer ? 0 : g.size() - 1)) s.cellIds.insert(g[k]);
+  return s;
 }
 
 namespace {

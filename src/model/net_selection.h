@@ -53,6 +53,13 @@ struct NetSelection {
   NetSelection grown(const ChebyshevNet& net, int rings = 1) const;
 };
 
+// §4.2.3 "choosing whether to correct them by cutting from the new material,
+// or from the older overlapping region": of every group of live cells that
+// share a slot, all but the oldest (newer = true) or all but the newest
+// (newer = false). Cells are appended as tools make them, so a larger index
+// is newer material. Cutting the result leaves one cell per slot.
+NetSelection overlapSide(const ChebyshevNet& net, bool newer);
+
 // §4.2.2 "the designer selects wire mesh cells": the live cell a ray
 // origin + t·direction (t > 0) meets first, each cell taken as the two
 // triangles v0 v1 v2 and v0 v2 v3; nothing when it meets none.

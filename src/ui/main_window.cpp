@@ -302,7 +302,23 @@ void MainWindow::createActions() {
     if (on) selectMode->setChecked(false);
     toolsPanel_->setPainting(on);
   });
-  for (QAction* a : {selectMode, growSelection, clearSelection}) netMenu->addAction(a);
+  // §4.2.3: pick a side of every overlap to cut (newer material has larger indices).
+  auto selectOverlapSide = [this](bool newer) {
+    const int n = selection_->net();
+    if (n < 0 || n >= static_cast<int>(doc_.nets().size())) return;
+    const NetSelection s = overlapSide(doc_.nets()[n].net, newer);
+    selection_->setSelection(s);
+    statusBar()->showMessage(s.empty() ? tr("No parametric overlaps.")
+                                       : tr("%1 overlapping cell(s) of the %2 side selected; Cut (Ctrl+K) leaves one cell per slot")
+                                             .arg(s.cellIds.size())
+                                             .arg(newer ? tr("newer") : tr("older")),
+                             10000);
+  };
+  QAction* newerSide = make("actionSelectNewerOverlaps", tr("Select the newer side of each overlap"));
+  connect(newerSide, &QAction::triggered, this, [=] { selectOverlapSide(true); });
+  QAction* olderSide = make("actionSelectOlderOverlaps", tr("Select the older side of each overlap"));
+  connect(olderSide, &QAction::triggered, this, [=] { selectOverlapSide(false); });
+  for (QAction* a : {selectMode, growSelection, newerSide, olderSide, clearSelection}) netMenu->addAction(a);
   netMenu->addSeparator();
   for (QAction* a : {reflectStrict, reflectRelaxed, translateStrict, translateRelaxed}) netMenu->addAction(a);
   netMenu->addSeparator();
@@ -443,6 +459,7 @@ void MainWindow::createDocks() {
   toolsPanel_->setObjectName("toolsPanel");
   toolsPanel_->addActionRow(tr("Select"), {action("actionSelectMode"), action("actionGrowSelection"), action("actionClearSelection")});
   toolsPanel_->addActionRow(tr("Reflection"), {action("actionReflectStrict"), action("actionReflectRelaxed")});
+  toolsPanel_->addActionRow(tr("Overlaps"), {action("actionSelectNewerOverlaps"), action("actionSelectOlderOverlaps")});
   toolsPanel_->addActionRow(tr("Cut, refine"), {action("actionCutCells"), action("actionSubdivide")});
   toolsPanel_->setTranslateAction(action("actionTranslateStrict"));
   toolsPanel_->setTranslateAction(action("actionTranslateRelaxed"));

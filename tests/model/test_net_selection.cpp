@@ -1,6 +1,7 @@
 // Selection for the Phase II tools: rectangles, toggling, and picking a cell
 // or a boundary edge along a view ray (what a click in the 3D view sends).
 
+#include "model/net_edits.h"
 #include "model/net_selection.h"
 #include "test_support.h"
 
@@ -56,6 +57,23 @@ class TestNetSelection : public QObject {
     QCOMPARE(s.grown(net, 7).cellIds.size(), size_t(25));  // it stops at the net's edge
     net.setCellLive(5 * 2 + 3, false);                       // a cut cell is not grown into
     QCOMPARE(s.grown(net).cellIds.size(), size_t(8));
+  }
+
+  // §4.2.3: either side of every overlap, and cutting it leaves one cell a slot.
+  void eitherSideOfTheOverlapsCanBeSelected() {
+    ChebyshevNet net = makePlanarRhombicNet(3, 1, 1.0, kPi / 2);  // cells 0, 1, 2 at (0..2, 0)
+    for (int k = 0; k < 2; ++k) {  // two newer layers over cell (1, 0)
+      const double z = 1.0 + k;
+      const int a = net.addVertex(Vec3(1, 0, z), 1, 0), b = net.addVertex(Vec3(2, 0, z), 2, 0),
+                c = net.addVertex(Vec3(2, 1, z), 2, 1), d = net.addVertex(Vec3(1, 1, z), 1, 1);
+      net.addCell({a, b, c, d}, 1, 0);  // cells 3, 4
+    }
+    QVERIFY((overlapSide(net, true).cellIds == std::set<int>{3, 4}));
+    QVERIFY((overlapSide(net, false).cellIds == std::set<int>{1, 3}));
+    ChebyshevNet cut = net;
+    cutCellsById(cut, {3, 4});
+    QVERIFY(overlappingCells(cut).empty() && cut.cell(1).live);
+    QVERIFY(overlapSide(makePlanarRhombicNet(2, 2, 1.0, kPi / 2), true).empty());
   }
 
   // The ray meets the cell under it, the nearer of two stacked cells (a

@@ -549,11 +549,10 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->scene()->overlapCellCount(net), 0);
     doc->push(new ReplaceNetCommand(doc, net, overlapping, "overlap"));
     QCOMPARE(w_->scene()->overlapCellCount(net), 2);
-    // Resolved by cutting one side: the picked cell (by index), not both at (0, 0).
+    // Resolved by cutting one side: the newer cell (by index), not both at (0, 0).
     const int upper = overlapping.cellCount() - 1;
-    NetSelection one;
-    one.cellIds = {upper};
-    w_->selectionModel()->setSelection(one);
+    w_->action("actionSelectNewerOverlaps")->trigger();
+    QVERIFY(w_->selectionModel()->selection().cellIds == std::set<int>{upper});
     QCOMPARE(w_->scene()->selectedCellCount(), 1);
     w_->action("actionCutCells")->trigger();
     QVERIFY(!doc->nets()[net].net.cell(upper).live);
