@@ -10,10 +10,14 @@ namespace wm {
 
 std::shared_ptr<GuideContext> guideContext(const DocumentState& state) {
   if (!state.guide) throw WireMeshError(ErrorKind::Usage, "there is no guide surface: open or import one first");
+  // The last guide's context is kept until another guide is asked for (one
+  // guide's BVH and hash in memory): a weak cache rebuilt them for every
+  // recipe operation, curve and brush dab once the last holder let go.
   static std::mutex mutex;
-  static std::weak_ptr<GuideContext> cached;
+  static std::shared_ptr<GuideContext> cached;
   std::lock_guard<std::mutex> lock(mutex);
-  if (auto c = cached.lock(); c && c->guide == state.guide) return c;
+  if (cached && cached->guide == state.guide) return cached;
+  cached.reset();
   auto c = std::make_shared<GuideContext>();
   c->guide = state.guide;
   c->queries = std::make_unique<GuideQueries>(*c->guide);

@@ -22,7 +22,8 @@ struct GuideContext {
   std::unique_ptr<GuideQueries> queries;
 };
 // Builds the structures for the document's current guide (throws Usage when
-// there is none). Cheap to call again: results are cached per guide object.
+// there is none). Cheap to call again: the context of the last guide asked
+// for is kept until another guide is asked for.
 std::shared_ptr<GuideContext> guideContext(const DocumentState& state);
 
 struct CurveRequest {

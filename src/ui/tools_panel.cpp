@@ -125,6 +125,7 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
     if (doc_->guide()) radius_->setValue(0.05 * doc_->guide()->boundingBox().diagonal());
   };
   connect(doc_, &Document::guideChanged, this, fitRadius);
+  connect(doc_, &Document::guideChanged, this, [this] { context_.reset(); });
   fitRadius();
   connect(view_, &VtkView::rayPressed, this, &ToolsPanel::pressed);
   connect(view_, &VtkView::rayDragged, this, &ToolsPanel::dragged);
@@ -306,7 +307,11 @@ void ToolsPanel::dab(const QPointF& pos) {
   if (!doc_->guide()) return;
   double o[3], d[3];
   view_->rayAt(pos, o, d);
-  const auto ctx = guideContext(doc_->state());
+  // Held while the guide stays the same: guideContext caches weakly, so a
+  // context nobody holds is rebuilt (BVH and hash) on the next call — once
+  // per dab, before this was kept.
+  if (!context_ || context_->guide != doc_->state().guide) context_ = guideContext(doc_->state());
+  const auto& ctx = context_;
   const SurfacePoint hit = ctx->queries->bvh().raycast(Vec3(o[0], o[1], o[2]), Vec3(d[0], d[1], d[2]));
   if (!hit.valid()) return;
   const WeightBrush b = brush();

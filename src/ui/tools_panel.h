@@ -11,9 +11,11 @@
 #include <QWidget>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "model/design_tools.h"
 #include "model/net_edits.h"
 #include "model/net_selection.h"
 #include "model/weight_brush.h"
@@ -100,6 +102,7 @@ class ToolsPanel : public QWidget {
   int stroke_ = 0;
   std::optional<Vec3> lastDab_;
   std::function<bool()> paintAllowed_;
+  std::shared_ptr<GuideContext> context_;  // the guide's BVH for the brush's rays
 };
 
 }  // namespace wm::ui
