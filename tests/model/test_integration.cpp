@@ -6,6 +6,7 @@
 
 #include "analysis/curvature.h"
 #include "model/curve_tools.h"
+#include "model/design_tools.h"
 #include "model/example_guides.h"
 #include "model/guide_queries.h"
 #include "model/guide_surface.h"
@@ -239,6 +240,21 @@ class TestIntegration : public QObject {
   }
 
  private slots:
+
+  // The guide's spatial structures are built once per guide, even when no
+  // caller holds them between operations (a brush stroke, a recipe), and
+  // built again for another guide.
+  void theGuideContextIsBuiltOncePerGuide() {
+    DocumentState state;
+    state.guide = std::make_shared<GuideSurface>(makeExampleGuide("cap"));
+    const std::weak_ptr<GuideContext> first = guideContext(state);  // nobody holds it
+    QVERIFY(!first.expired());
+    QCOMPARE(guideContext(state), first.lock());
+    DocumentState other;
+    other.guide = std::make_shared<GuideSurface>(makeExampleGuide("saddle"));
+    QVERIFY(&guideContext(other)->queries->guide() == other.guide.get());
+    QVERIFY(&guideContext(state)->queries->guide() == state.guide.get());
+  }
 
   void closedDiagonalLoopOnACylinderGivesConstantShear() {
     const double R = 40, H = 120;
