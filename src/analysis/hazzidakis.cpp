@@ -72,12 +72,7 @@ IdentityParts identityParts(const ChebyshevNet& net, const ParamRect& r, const s
   return out;
 }
 
-std::string degrees(double rad) {
-  std::ostringstream o;
-  o.precision(4);
-  o << rad * 180 / kPi << "°";
-  return o.str();
-}
+std::string degrees(double rad) { return degreesText(rad, 4); }
 
 }  // namespace
 

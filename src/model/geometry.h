@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 
 namespace wm {
 
@@ -36,6 +38,14 @@ inline bool isFinite(const Vec3& p) {
 // Unsigned angle between two vectors in [0, π]; atan2 form is accurate near 0 and π.
 inline double angleBetween(const Vec3& a, const Vec3& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+// An angle for messages: "48.3°", to `digits` significant digits.
+inline std::string degreesText(double radians, int digits = 3) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << radians * 180 / kPi << "°";
+  return o.str();
 }
 
 }  // namespace wm

@@ -142,13 +142,6 @@ std::string slotText(const std::array<int, 2>& s) {
   return "(" + std::to_string(s[0]) + ", " + std::to_string(s[1]) + ")";
 }
 
-std::string degreesText(double rad) {
-  std::ostringstream o;
-  o.precision(3);
-  o << rad * 180 / kPi << "°";
-  return o.str();
-}
-
 }  // namespace
 
 std::vector<std::array<int, 2>> boundarySlots(const ChebyshevNet& net) {
