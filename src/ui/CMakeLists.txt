@@ -12,7 +12,7 @@ wm_add_library(wm_ui
     param_domain_view.cpp
     phase_one_panel.cpp
     reactions.cpp
-    selection_model.h
+    selection_model.cpp
     tools_panel.cpp
     settings_panel.cpp
     solver_panel.cpp

@@ -302,7 +302,6 @@ void DesignScene::rebuildNets() {
     rebuildNet(k);
   }
   updateVisibility();
-  rebuildSelection();
 }
 
 int DesignScene::overlapCellCount(int index) const {
@@ -358,7 +357,7 @@ void DesignScene::rebuildSelection() {
   }
   selectedCells_ = static_cast<int>(cells.size());
   if (s.edge) {
-    if (const auto run = boundaryRunAt(net, s.edge->direction, s.edge->i, s.edge->j)) {
+    if (const auto& run = selection_->run()) {
       // Only the run's own vertices are looked up (a map of every vertex
       // cost tens of ms per selection change on large nets).
       std::set<std::array<int, 2>> onRun;
@@ -411,7 +410,6 @@ void DesignScene::rebuildNet(int index) {
     overlapActors_[index]->SetVisibility(a->GetVisibility());
     view_->renderer()->AddActor(overlapActors_[index]);
   }
-  if (selection_ && selection_->net() == index) rebuildSelection();
   render();
 }
 

@@ -75,7 +75,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   scene_ = new DesignScene(&doc_, view_, this);
   layerModel_ = new LayerModel(&doc_, this);
 
-  selection_ = new NetSelectionModel(this);
+  selection_ = new NetSelectionModel(&doc_, this);
   createActions();
   createDocks();
   // Plugins that did not load are said once, with the reason; the workbench
@@ -450,11 +450,6 @@ void MainWindow::createDocks() {
   connect(analysisPanel_, &AnalysisPanel::netIndexChanged, selection_, &NetSelectionModel::setNet);
   analysisPanel_->domainView()->setSelectionModel(selection_);
   scene_->setSelectionModel(selection_);
-  connect(&doc_, &Document::netChanged, selection_, [this](int n) {
-    if (n >= 0 && n < static_cast<int>(doc_.nets().size())) selection_->netEdited(n, doc_.nets()[n].net);
-  });
-  if (selection_->net() >= 0 && selection_->net() < static_cast<int>(doc_.nets().size()))
-    selection_->netEdited(selection_->net(), doc_.nets()[selection_->net()].net);
   toolsPanel_ = new ToolsPanel(&doc_, selection_, view_, scene_, this);
   toolsPanel_->setObjectName("toolsPanel");
   toolsPanel_->addActionRow(tr("Select"), {action("actionSelectMode"), action("actionGrowSelection"), action("actionClearSelection")});

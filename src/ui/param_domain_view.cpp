@@ -19,19 +19,12 @@ ParamDomainView::ParamDomainView(Document* doc, QWidget* parent) : QWidget(paren
   setMouseTracking(false);
   setToolTip(tr("The net's parameter domain (the flattened net). Drag to select a rectangle of cells."));
   for (auto signal : {&Document::netsChanged, &Document::documentReset, &Document::settingsChanged})
-    connect(doc_, signal, this, [this] {
-      runCache_.reset();
-      update();
-    });
-  connect(doc_, &Document::netChanged, this, [this] {
-    runCache_.reset();
-    update();
-  });
+    connect(doc_, signal, this, [this] { update(); });
+  connect(doc_, &Document::netChanged, this, [this] { update(); });
 }
 
 void ParamDomainView::setNet(int index) {
   net_ = index;
-  runCache_.reset();
   update();
 }
 
@@ -42,10 +35,7 @@ void ParamDomainView::setSelection(const std::optional<ParamRect>& r) {
 
 void ParamDomainView::setSelectionModel(NetSelectionModel* model) {
   tools_ = model;
-  connect(model, &NetSelectionModel::changed, this, [this] {
-    runCache_.reset();
-    update();
-  });
+  connect(model, &NetSelectionModel::changed, this, [this] { update(); });
   update();
 }
 
@@ -142,9 +132,7 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
     }
     for (const auto& c : empty)
       p.drawRect(QRectF(f.x0 + (c[0] - f.iMin) * f.scale, f.y0 - (c[1] - f.jMin + 1) * f.scale, f.scale, f.scale));
-    if (s.edge && !runCache_) runCache_ = boundaryRunAt(net, s.edge->direction, s.edge->i, s.edge->j);
-    if (s.edge)
-      if (const auto& run = *runCache_) {
+    if (const auto& run = tools_->run()) {
         const auto a = run->params(run->from, run->line), b = run->params(run->to, run->line);
         p.setPen(QPen(QColor(255, 115, 0), std::max(3.0, f.scale / 4), Qt::SolidLine, Qt::RoundCap));
         p.drawLine(paramPoint(a[0], a[1]), paramPoint(b[0], b[1]));

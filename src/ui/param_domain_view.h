@@ -62,9 +62,6 @@ class ParamDomainView : public QWidget {
   std::optional<ParamRect> selection_;
   std::optional<QPointF> dragFrom_;
   NetSelectionModel* tools_ = nullptr;
-  // The selected edge's run, kept between repaints until the net, the net
-  // shown or the selection changes (it is a pass over the net).
-  std::optional<std::optional<BoundaryRun>> runCache_;
   QPointF dragTo_;
 };
 

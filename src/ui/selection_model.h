@@ -3,10 +3,19 @@
 // the 3D view (picking) and the parameter-domain view (rubber band, clicks),
 // so the two always show the same cells and boundary edge. View state: not
 // on the undo stack, not saved.
+//
+// It follows the document itself: after an edit of its net, picked cell
+// indices the net no longer has are dropped (a subdivision, which doubles the
+// coordinates, clears it), and `changed` is emitted so every view redraws
+// against the edited net. The selected edge's boundary run is computed once
+// per change here, for all the views and the tools.
 
 #include <QObject>
 
-#include "model/chebyshev_net.h"
+#include <optional>
+
+#include "model/document.h"
+#include "model/net_edits.h"
 #include "model/net_selection.h"
 
 namespace wm::ui {
@@ -14,44 +23,30 @@ namespace wm::ui {
 class NetSelectionModel : public QObject {
   Q_OBJECT
  public:
-  using QObject::QObject;
+  explicit NetSelectionModel(const Document* doc, QObject* parent = nullptr);
 
   int net() const { return net_; }
   const NetSelection& selection() const { return selection_; }
+  // The boundary run through the selected edge (nothing without an edge, or
+  // when the edge is no longer on the boundary).
+  const std::optional<BoundaryRun>& run() const;
 
   // Another net: the selection empties (its coordinates meant the old net).
-  void setNet(int net) {
-    if (net == net_) return;
-    net_ = net;
-    edgeLength_ = 0;
-    selection_ = {};
-    emit changed();
-  }
-  void setSelection(NetSelection s) {
-    if (s == selection_) return;
-    selection_ = std::move(s);
-    emit changed();
-  }
+  void setNet(int net);
+  void setSelection(NetSelection s);
   void clear() { setSelection({}); }
-  // After an edit of net `net` (now `now`): picked cell indices it no longer
-  // has are dropped; a subdivision (ℓ changed, coordinates doubled) clears it.
-  void netEdited(int net, const ChebyshevNet& now) {
-    if (net != net_) return;
-    if (now.edgeLength() != edgeLength_) {
-      const bool first = edgeLength_ == 0;
-      edgeLength_ = now.edgeLength();
-      if (!first) return clear();
-    }
-    setSelection(selection_.restrictedTo(now));
-  }
 
  signals:
   void changed();
 
  private:
+  void netEdited(int net);
+
+  const Document* doc_;
   int net_ = -1;
-  double edgeLength_ = 0;
+  double edgeLength_ = 0;  // ℓ of the net when the selection was made (a subdivision halves it)
   NetSelection selection_;
+  mutable std::optional<std::optional<BoundaryRun>> run_;
 };
 
 }  // namespace wm::ui

@@ -112,11 +112,9 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
       refreshProfiles();
       describeSelection();
     });
+  // (The selection model has already followed the edit and said so.)
   connect(doc_, &Document::netChanged, this, [this](int n) {
-    if (n == selection_->net()) {
-      refreshRuns();
-      describeSelection();
-    }
+    if (n == selection_->net()) refreshRuns();
   });
   connect(doc_, &Document::curvesChanged, this, &ToolsPanel::refreshProfiles);
   connect(doc_, &Document::layerRenamed, this, &ToolsPanel::refreshProfiles);
@@ -189,10 +187,8 @@ void ToolsPanel::showRuns() {
   runsEdge_ = selection_->selection().edge;
   const int n = selection_->net();
   if (n < 0 || n >= static_cast<int>(doc_->nets().size())) return;
-  const ChebyshevNet& net = doc_->nets()[n].net;
   // The run through the selected edge comes first when there is one.
-  std::optional<BoundaryRun> picked;
-  if (const auto& e = runsEdge_) picked = boundaryRunAt(net, e->direction, e->i, e->j);
+  const std::optional<BoundaryRun>& picked = selection_->run();
   if (picked && std::find(runList_.begin(), runList_.end(), *picked) == runList_.end()) runList_.insert(runList_.begin(), *picked);
   for (const BoundaryRun& r : runList_) runs_->addItem(QString::fromStdString(r.describe()));
   const auto want = picked ? picked : previous;
@@ -226,7 +222,7 @@ void ToolsPanel::describeSelection() {
     if (!s.cellIds.empty()) text += tr(" and %n picked cell(s)", nullptr, static_cast<int>(s.cellIds.size()));
     text += tr(" selected");
     if (s.edge) {
-      const auto run = boundaryRunAt(doc_->nets()[n].net, s.edge->direction, s.edge->i, s.edge->j);
+      const auto& run = selection_->run();
       text += tr("; edge from (%1, %2) to (%3, %4)%5")
                   .arg(s.edge->i)
                   .arg(s.edge->j)
