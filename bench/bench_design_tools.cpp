@@ -20,20 +20,13 @@
 #include "model/net_selection.h"
 #include "model/weight_brush.h"
 
+#include "bench_timing.h"
+
 using namespace wm;
 
 namespace {
 
-double medianMs(int repeats, const std::function<void()>& f) {
-  std::vector<double> t;
-  for (int r = 0; r < repeats; ++r) {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+double medianMs(int repeats, const std::function<void()>& f) { return 1000 * bench::medianSeconds(repeats, f); }
 
 // Times `f`, then prints its row; the note is computed after the runs (it
 // reads what they produced).

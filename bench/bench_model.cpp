@@ -22,20 +22,13 @@
 #include "model/project_file.h"
 #include "solvers/net_metrics.h"
 
+#include "bench_timing.h"
+
 using namespace wm;
 
 namespace {
 
-double medianSeconds(int runs, const std::function<void()>& f) {
-  std::vector<double> t;
-  for (int r = 0; r < runs; ++r) {
-    const auto a = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using bench::medianSeconds;
 
 void row(const std::string& what, const std::string& size, double seconds) {
   std::printf("| %-44s | %-22s | %10.1f |\n", what.c_str(), size.c_str(), seconds * 1e3);
