@@ -19,7 +19,6 @@
 #include <cstdio>
 #include <string>
 
-#include "model/distance_field.h"
 #include "model/example_guides.h"
 #include "model/guide_bvh.h"
 #include "solvers/admm_solver.h"
@@ -54,8 +53,7 @@ int main(int argc, char** argv) {
 
   const StandardGuide standard;
   const GuideSurface& guide = standard.guide;
-  const GuideDistanceField& field = standard.field;
-  std::printf("guide: unit sphere, %d triangles; distance grid 256 (cell %.4f)\n\n", guide.faceCount(), field.cellSize());
+  std::printf("guide: unit sphere, %d triangles; exact closest points (BVH, warm-started)\n\n", guide.faceCount());
   std::printf("| N | vertices | threads | Anderson | setup+factor (s) | ms / iteration | iters to 1%% | s to 1%% | iters to 0.1%% | s to 0.1%% | peak MiB |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes) {
@@ -73,7 +71,6 @@ int main(int argc, char** argv) {
         s.edgeTolerance = 1e-3;
         s.shearToleranceDeg = 1.0;
         s.stepTolerance = 1e9;  // stop on the constraint tolerances alone
-        s.reportEvery = 1000000;
         s.penalty = penalty;
         const auto t0 = std::chrono::steady_clock::now();
         AdmmSolver solver(p, s);

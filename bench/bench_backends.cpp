@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <string>
 
-#include "model/distance_field.h"
 #include "model/guide_bvh.h"
 #include "solvers/solver_backend.h"
 #include "standard_problem.h"
@@ -50,7 +49,6 @@ int main(int argc, char** argv) {
       o.edgeTolerance = 1e-2;
       o.shearToleranceDeg = 1.0;
       o.stepTolerance = 1e9;  // stop at the constraint tolerances alone
-      o.reportEvery = 1000000;
       o.threads = threads;
       int it = -1;
       double secs = -1;

@@ -8,7 +8,6 @@
 
 #include "model/chebyshev_net.h"
 #include "model/example_guides.h"
-#include "model/distance_field.h"
 #include "model/guide_bvh.h"
 #include "model/guide_surface.h"
 #include "solvers/wire_mesh_problem.h"
@@ -43,11 +42,10 @@ inline ChebyshevNet sphereGridNet(int n) {
   return net;
 }
 
-// The guide with its BVH and 256³ distance grid, built once per run.
+// The guide with its BVH, built once per run.
 struct StandardGuide {
   GuideSurface guide = unitSphereGuide();
   GuideBvh bvh{guide};
-  GuideDistanceField field{guide, {256, 0.2}};
 };
 
 // The problem on `net`: w_fair = 0.1, closeness weight 1, γmax = π/4; and
@@ -56,7 +54,6 @@ inline WireMeshProblem standardProblem(const ChebyshevNet& net, const StandardGu
   WireMeshProblem p;
   p.net = &net;
   p.guide = &g.guide;
-  p.field = &g.field;
   p.bvh = &g.bvh;
   p.settings.fairnessWeight = 0.1;
   p.settings.closenessWeight = 1.0;

@@ -610,7 +610,8 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--backend NAME] [--iterations N]\n"
            "         [--wfair W] [--shear-limit DEG] [--tolerance E] [--time-limit S] [--penalty MU]\n"
-           "         [--no-anderson] [--set KEY=VALUE,...] [--threads T] [--log convergence.csv]\n\n"
+           "         [--no-anderson] [--set KEY=VALUE,...] [--threads T] [--log convergence.csv]\n"
+           "         [--accept-infeasible]\n\n"
            "Global optimization (paper 4.2.4), by default with the built-in ADMM solver and\n"
            "Anderson acceleration (--backend ceres: the Ceres reference; wiremesh-cli backends\n"
            "lists what is there). Keeps edges at length l and shear within the limit while\n"
@@ -619,13 +620,17 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
            "after N iterations, or after S seconds. --log writes one CSV row per iteration.\n"
            "--penalty sets the ADMM penalty mu (default 10 x the closeness + fairness weights;\n"
            "larger meets the constraints in fewer iterations and approaches the guide more\n"
-           "slowly). --set passes backend options by key (see wiremesh-cli backends).\n";
+           "slowly). --set passes backend options by key (see wiremesh-cli backends).\n"
+           "It stops early only when converged: feasible and the objective no longer\n"
+           "decreasing (docs/solvers.md). A result outside the tolerances is still written,\n"
+           "but the command says what failed by how much and exits with code 10 unless\n"
+           "--accept-infeasible is given. --iterations 0 measures the start.\n";
     return 0;
   }
   const Args args = parse(a, "optimize",
                           {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads",
                            "--log", "--penalty", "--backend", "--time-limit", "--set"},
-                          {"--no-anderson"});
+                          {"--no-anderson", "--accept-infeasible"});
   if (args.positional.size() != 1) usage("optimize: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
   if (outPath.empty()) usage("optimize: missing -o out.wmd");
@@ -679,6 +684,11 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
       << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
       << fmt(m.maxDeviation, 4) << "; " << findSelfIntersections(res.net).size() << " self-intersections; wrote " << outPath
       << "\n";
+  if (!res.feasible()) {
+    err << "wiremesh-cli: " << (args.has("--accept-infeasible") ? "warning" : "error") << ": the result is infeasible: "
+        << res.infeasibility() << " (after " << res.result.iterations << " iterations, " << res.result.stopReason << ")\n";
+    if (!args.has("--accept-infeasible")) return static_cast<int>(ErrorKind::Infeasible);
+  }
   return 0;
 }
 

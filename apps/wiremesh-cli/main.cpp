@@ -3,7 +3,7 @@
 //
 // Exit codes: 0 success, 1 unexpected failure, and for WireMeshError its kind
 // (2 usage, 3 I/O, 4 parse, 5 validation, 6 newer version, 7 guide mismatch,
-// 8 numerical, 9 cancelled) — see model/error.h.
+// 8 numerical, 9 cancelled, 10 optimized but infeasible) — see model/error.h.
 
 #include <QCoreApplication>
 #ifdef WM_HAVE_PLOTS

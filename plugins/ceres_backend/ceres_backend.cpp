@@ -4,13 +4,14 @@
 //   min_x  Σ_E λ·((‖xi − xj‖ − ℓ)/ℓ)²                       edge length
 //        + Σ_A λ·(h(γ − γmax)² + h(−γ − γmax)²)               shear limit, γ = π/2 − ∠
 //        + w_fair·Σ_F ‖xi − 2xj + xk‖²                          fairness
-//        + Σ_V W_i·‖D(xi)‖²                                     closeness, D = x − P(x)
+//        + Σ_V W(P(xi))·‖D(xi)‖²                                closeness, D = x − P(x)
 //
 // h(t) = (t + √(t² + ε²))/2 is a smooth hinge (≈ max(t, 0)). The hard
 // constraints of the ADMM problem are penalties here, under a continuation
 // schedule: λ starts at the ADMM penalty's scale and grows ×10 per stage
-// until the constraint tolerances hold. Closeness uses the same distance
-// grid as ADMM, with the analytic Jacobian of its trilinear interpolant.
+// until the constraint tolerances hold. Closeness uses the same exact P(x)
+// as ADMM (solvers/guide_projection.h), with the Jacobian of the piecewise
+// linear guide's closest-point displacement; W is read at the current foot.
 // Pins are parameter blocks held constant, so they hold exactly.
 
 #include <ceres/ceres.h>
@@ -22,10 +23,10 @@
 #include <cmath>
 #include <thread>
 
-#include "model/distance_field.h"
+#include <atomic>
+
 #include "model/error.h"
-#include "model/guide_bvh.h"
-#include "model/guide_surface.h"
+#include "solvers/guide_projection.h"
 #include "solvers/solver_plugin.h"
 
 namespace wm {
@@ -80,27 +81,35 @@ struct FairnessResidual {
   }
 };
 
-// √W_i·D(x) with D the distance grid's closest-point displacement and its
-// analytic Jacobian (the trilinear interpolant's derivative).
+// √(W·W(P(x)))·D(x), D(x) = x − P(x) with P the exact closest point, and
+// ∂D/∂x of the piecewise-linear guide (nnᵀ on a face, I − ttᵀ on an edge, I
+// at a corner); W(P(x)) is read at the foot and held constant in the
+// derivative. The foot's face warm-starts the next query (an atomic: Ceres
+// may evaluate different blocks on different threads).
 class ClosenessResidual final : public ceres::SizedCostFunction<3, 3> {
  public:
-  ClosenessResidual(const GuideDistanceField* field, double sqrtWeight) : field_(field), sqrtWeight_(sqrtWeight) {}
+  ClosenessResidual(const GuideProjection* projection, double weight, int hint)
+      : projection_(projection), weight_(weight), hint_(hint) {}
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const Vec3 x(parameters[0][0], parameters[0][1], parameters[0][2]);
-    Eigen::Matrix3d J;
-    const Vec3 d = field_->displacement(x, &J);
-    if (!isFinite(d)) return false;
-    for (int k = 0; k < 3; ++k) residuals[k] = sqrtWeight_ * d[k];
+    if (!isFinite(x)) return false;
+    const GuideFoot foot = projection_->project(x, hint_.load(std::memory_order_relaxed));
+    hint_.store(foot.face, std::memory_order_relaxed);
+    const double s = std::sqrt(weight_ * foot.weight);
+    const Vec3 d = x - foot.point;
+    for (int k = 0; k < 3; ++k) residuals[k] = s * d[k];
     if (jacobians && jacobians[0]) {
+      const Eigen::Matrix3d J = projection_->displacementJacobian(foot);
       for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) jacobians[0][3 * r + c] = sqrtWeight_ * J(r, c);  // row-major
+        for (int c = 0; c < 3; ++c) jacobians[0][3 * r + c] = s * J(r, c);  // row-major
     }
     return true;
   }
 
  private:
-  const GuideDistanceField* field_;
-  double sqrtWeight_;
+  const GuideProjection* projection_;
+  double weight_;
+  mutable std::atomic<int> hint_;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -130,7 +139,7 @@ class CeresBackend final : public SolverBackend {
   SolveResult solve(const WireMeshProblem& p, const std::vector<Vec3>& start, const SolverOptions& o,
                     const IterationCallback& callback) const override {
     const auto tStart = Clock::now();
-    if (!p.field) throw WireMeshError(ErrorKind::Usage, "ceres: the problem has no distance field");
+    if (!p.projection.valid()) throw WireMeshError(ErrorKind::Usage, "ceres: the problem has no guide projection");
     if (static_cast<int>(start.size()) != p.net->vertexCount())
       throw WireMeshError(ErrorKind::Usage, "ceres: one start position per net vertex is needed");
     for (const Vec3& v : start)
@@ -163,16 +172,10 @@ class CeresBackend final : public SolverBackend {
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<FairnessResidual, 3, 3, 3, 3>(
                                      new FairnessResidual{std::sqrt(w)}),
                                  nullptr, block(f[0]), block(f[1]), block(f[2]));
-    // W_i at the start positions' projections, as the ADMM backend takes it.
-    for (size_t a = 0; a < p.vertexOf.size(); ++a) {
-      const int v = p.vertexOf[a];
-      double Wi = W;
-      if (p.guide && p.bvh && p.guide->hasPaintedWeights()) {
-        const SurfacePoint sp = p.bvh->closestPoint(start[v]);
-        Wi *= p.guide->weightAt(sp.face, sp.barycentric);
-      }
-      if (Wi > 0) problem.AddResidualBlock(new ClosenessResidual(p.field, std::sqrt(Wi)), nullptr, block(v));
-    }
+    if (W > 0)
+      for (const int v : p.vertexOf)
+        problem.AddResidualBlock(new ClosenessResidual(&p.projection, W, p.projection.project(start[v]).face), nullptr,
+                                 block(v));
     for (int v = 0; v < p.net->vertexCount(); ++v)
       if (p.isPinned[v] && problem.HasParameterBlock(block(v))) problem.SetParameterBlockConstant(block(v));
 
@@ -182,6 +185,8 @@ class CeresBackend final : public SolverBackend {
     const auto tSolve = Clock::now();
     int iteration = 0;
     bool stop = false;
+    std::vector<int> feet;  // warm starts for the metrics' closest points
+    const int threads = effectiveThreads(o.threads);
     std::string stopReason;
 
     // Per Levenberg–Marquardt iteration: the shared metrics, the caller's
@@ -197,8 +202,7 @@ class CeresBackend final : public SolverBackend {
     Recorder recorder([&](const ceres::IterationSummary& s) {
       if (s.iteration == 0) return ceres::SOLVER_CONTINUE;  // the stage's initial evaluation
       ++iteration;
-      const bool exact = o.reportEvery > 0 && iteration % o.reportEvery == 0;
-      SolverMetrics m = measure(p, x, exact);
+      SolverMetrics m = measure(p, x, &feet, threads);
       m.iteration = iteration;
       m.seconds = since(tSolve);
       result.history.push_back(m);
@@ -225,7 +229,7 @@ class CeresBackend final : public SolverBackend {
     options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-    options.num_threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    options.num_threads = threads;
     options.update_state_every_iteration = true;  // the callback reads x
     options.callbacks.push_back(&recorder);
     options.function_tolerance = 1e-12;
@@ -247,7 +251,7 @@ class CeresBackend final : public SolverBackend {
         if (!isFinite(v))
           throw WireMeshError(ErrorKind::Numerical, "ceres: the solve produced NaN or infinite positions; the net is unchanged");
       if (stop) break;
-      const SolverMetrics m = measure(p, x, false);
+      const SolverMetrics m = measure(p, x, &feet, threads);
       if (m.maxEdgeError <= o.edgeTolerance && m.maxShearViolationDeg <= o.shearToleranceDeg) {
         result.converged = true;
         stopReason = "tolerances met";
@@ -262,7 +266,7 @@ class CeresBackend final : public SolverBackend {
     }
     if (stopReason.empty()) stopReason = "penalty stages spent";
     // The last entry carries exact distances, like the ADMM backend's.
-    SolverMetrics last = measure(p, x, true);
+    SolverMetrics last = measure(p, x, &feet, threads);
     last.iteration = iteration;
     last.seconds = since(tSolve);
     if (!result.history.empty() && result.history.back().iteration == iteration) result.history.back() = last;

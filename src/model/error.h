@@ -19,6 +19,7 @@ enum class ErrorKind {
   Mismatch = 7,    // referenced guide changed (hash mismatch)
   Numerical = 8,   // a computation diverged or produced NaN/Inf
   Cancelled = 9,   // the user cancelled a long-running operation
+  Infeasible = 10, // the optimizer ended outside its constraint tolerances
 };
 
 class WireMeshError : public std::runtime_error {

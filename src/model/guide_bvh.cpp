@@ -87,6 +87,8 @@ GuideBvh::GuideBvh(const GuideSurface& guide) {
   nodes_.reserve(std::max(1, 2 * n / kLeafSize + 1));
   nodes_.push_back({});
   if (n > 0) build(0, 0, n, centroids, 0);
+  slotOfFace_.assign(n, -1);
+  for (int k = 0; k < n; ++k) slotOfFace_[tris_[k].face] = k;
 }
 
 void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids, int depth) {
@@ -241,6 +243,19 @@ SurfacePoint GuideBvh::closestPoint(const Vec3& q, double maxDistance) const {
   }
   if (best.valid()) best.distance = std::sqrt(bestSq);
   return best;
+}
+
+SurfacePoint GuideBvh::closestPointNear(const Vec3& q, int hintFace) const {
+  if (hintFace < 0 || hintFace >= static_cast<int>(slotOfFace_.size()) || !isFinite(q)) return closestPoint(q);
+  const Tri& t = tris_[slotOfFace_[hintFace]];
+  SurfacePoint hint;
+  hint.point = closestPointOnTriangle(q, t.a, t.b, t.c, &hint.barycentric);
+  hint.face = t.face;
+  hint.distance = (hint.point - q).norm();
+  // Strictly nearer faces only: a tie keeps the hint, so a foot on an edge
+  // shared by two faces does not flip between them from one call to the next.
+  const SurfacePoint nearer = closestPoint(q, hint.distance);
+  return nearer.valid() && nearer.distance < hint.distance ? nearer : hint;
 }
 
 SurfacePoint GuideBvh::raycast(const Vec3& o, const Vec3& dir, double tMax) const {

@@ -38,6 +38,13 @@ class GuideBvh {
   // (returns an invalid SurfacePoint when nothing is that close).
   SurfacePoint closestPoint(const Vec3& q, double maxDistance = std::numeric_limits<double>::infinity()) const;
 
+  // The same exact closest point, warm-started at `hintFace` (a guide face
+  // index, e.g. the foot's face at the previous iteration; −1: none): the
+  // distance to that face bounds the search, so for a point that moved a
+  // little only the few nodes around it are visited. The optimizer's P(x)
+  // (§4.2.4) runs this for every vertex every iteration.
+  SurfacePoint closestPointNear(const Vec3& q, int hintFace) const;
+
   // First hit of the ray origin + t·direction, t ∈ (0, tMax]; direction need not be unit
   // (distance is then in units of |direction|).
   SurfacePoint raycast(const Vec3& origin, const Vec3& direction,
@@ -59,6 +66,7 @@ class GuideBvh {
 
   std::vector<Node> nodes_;
   std::vector<Tri> tris_;  // reordered so each leaf's triangles are contiguous
+  std::vector<int> slotOfFace_;  // guide face → its index in tris_
 };
 
 }  // namespace wm

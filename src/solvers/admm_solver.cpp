@@ -10,7 +10,6 @@
 
 #include <omp.h>
 
-#include "model/distance_field.h"
 #include "model/error.h"
 #include "model/guide_bvh.h"
 #include "model/guide_surface.h"
@@ -95,39 +94,43 @@ AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& setti
     throw WireMeshError(ErrorKind::Usage, "optimize: γmax must lie in (0°, 90°)");
   if (!(p_.settings.fairnessWeight >= 0) || !(p_.settings.closenessWeight >= 0))
     throw WireMeshError(ErrorKind::Usage, "optimize: weights must be ≥ 0");
+  if (!(std::isfinite(s_.penalty) && s_.penalty >= 0) || s_.penalty > 1e12)
+    throw WireMeshError(ErrorKind::Usage, "optimize: the penalty μ must lie in [0, 1e12] (0: automatic)");
   mu_ = s_.penalty > 0 ? s_.penalty : 10.0 * (p_.settings.closenessWeight + p_.settings.fairnessWeight);
+  if (!(mu_ > 0)) mu_ = 1;  // both weights 0: only the constraints remain
   n_ = static_cast<int>(p_.vertexOf.size());
   assemble();
 }
 
 void AdmmSolver::assemble() {
   const auto t0 = Clock::now();
-  // W_i: the global closeness weight times the painted weight at the vertex's
-  // projection (refreshed per solve for the start positions; W changes only
-  // when the user paints, which rebuilds the solver).
+  // W̄_i: the global closeness weight times the painted weight at the start
+  // position's foot. The matrix keeps W̄; each iteration moves the
+  // difference to the current foot's W into the right-hand side.
   closeW_.assign(n_, p_.settings.closenessWeight);
-  if (p_.guide && p_.bvh && p_.guide->hasPaintedWeights()) {
-    for (int a = 0; a < n_; ++a) {
-      const SurfacePoint sp = p_.bvh->closestPoint(p_.net->position(p_.vertexOf[a]));
-      closeW_[a] *= p_.guide->weightAt(sp.face, sp.barycentric);
-    }
+  startFeet_.assign(p_.net->vertexCount(), -1);
+  for (int a = 0; a < n_; ++a) {
+    const int v = p_.vertexOf[a];
+    const GuideFoot foot = p_.projection.project(p_.net->position(v));
+    startFeet_[v] = foot.face;
+    closeW_[a] *= foot.weight;
   }
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<size_t>(n_) + 9 * p_.triples.size() + 4 * (p_.edges.size() + 2 * p_.corners.size()));
-  for (int a = 0; a < n_; ++a) t.emplace_back(a, a, 2 * closeW_[a] + 1e-12 * mu_);
-  auto addRow = [&](std::initializer_list<std::pair<int, double>> row, double w) {
+  t.reserve(static_cast<size_t>(n_) + 9 * p_.triples.size());
+  for (int a = 0; a < n_; ++a) t.emplace_back(a, a, 2 * closeW_[a] + 1e-12);
+  auto addRow = [&](std::vector<Eigen::Triplet<double>>& out, std::initializer_list<std::pair<int, double>> row, double w) {
     for (auto [va, ca] : row) {
       const int a = p_.variableOf[va];
       if (a < 0) continue;
       for (auto [vb, cb] : row) {
         const int b = p_.variableOf[vb];
-        if (b >= 0) t.emplace_back(a, b, w * ca * cb);
+        if (b >= 0) out.emplace_back(a, b, w * ca * cb);
       }
     }
   };
   const double wf = 2 * p_.settings.fairnessWeight;
   if (s_.fairnessInMatrix) {
-    for (const auto& f : p_.triples) addRow({{f[0], 1.0}, {f[1], -2.0}, {f[2], 1.0}}, wf);
+    for (const auto& f : p_.triples) addRow(t, {{f[0], 1.0}, {f[1], -2.0}, {f[2], 1.0}}, wf);
   } else {
     // The linearized fairness term. Per triple, |a − 2b + c|² ≤ 2|a − b|² +
     // 2|b − c|², so 2w·FᵀF ⪯ 2w·L with L a Laplacian on the wire edges: the
@@ -137,23 +140,34 @@ void AdmmSolver::assemble() {
     // once the constraints hold and needed 50% more iterations.)
     const size_t before = t.size();
     for (const auto& f : p_.triples) {
-      addRow({{f[0], 1.0}, {f[1], -1.0}}, 2 * wf);
-      addRow({{f[1], 1.0}, {f[2], -1.0}}, 2 * wf);
+      addRow(t, {{f[0], 1.0}, {f[1], -1.0}}, 2 * wf);
+      addRow(t, {{f[1], 1.0}, {f[2], -1.0}}, 2 * wf);
     }
     fairMajorizer_.resize(n_, n_);
     fairMajorizer_.setFromTriplets(t.begin() + static_cast<std::ptrdiff_t>(before), t.end());
   }
-  for (const auto& e : p_.edges) addRow({{e[0], 1.0}, {e[1], -1.0}}, mu_);
+  base_.resize(n_, n_);
+  base_.setFromTriplets(t.begin(), t.end());
+  std::vector<Eigen::Triplet<double>> g;
+  g.reserve(4 * (p_.edges.size() + 2 * p_.corners.size()));
+  for (const auto& e : p_.edges) addRow(g, {{e[0], 1.0}, {e[1], -1.0}}, 1.0);
   for (const auto& c : p_.corners) {
-    addRow({{c[0], 1.0}, {c[1], -1.0}}, mu_);
-    addRow({{c[2], 1.0}, {c[1], -1.0}}, mu_);
+    addRow(g, {{c[0], 1.0}, {c[1], -1.0}}, 1.0);
+    addRow(g, {{c[2], 1.0}, {c[1], -1.0}}, 1.0);
   }
-  system_.resize(n_, n_);
-  system_.setFromTriplets(t.begin(), t.end());
-  // One level of nested dissection, then AMD inside each part, so that the two
-  // halves of each triangular solve are independent and run on two threads.
-  std::vector<double> key(n_);
-  {
+  gram_.resize(n_, n_);
+  gram_.setFromTriplets(g.begin(), g.end());
+  factor();
+  factorSeconds_ = since(t0);
+}
+
+void AdmmSolver::factor() {
+  system_ = base_ + mu_ * gram_;
+  if (!ordered_) {
+    // One level of nested dissection, then AMD inside each part, so that the
+    // two halves of each triangular solve are independent and run on two
+    // threads. The pattern does not depend on μ: ordered once.
+    std::vector<double> key(n_);
     int iMin = INT_MAX, iMax = INT_MIN, jMin = INT_MAX, jMax = INT_MIN;
     for (int v : p_.vertexOf) {
       const NetVertex& nv = p_.net->vertices()[v];
@@ -164,8 +178,9 @@ void AdmmSolver::assemble() {
       const NetVertex& nv = p_.net->vertices()[p_.vertexOf[a]];
       key[a] = alongI ? nv.i + 1e-6 * nv.j : nv.j + 1e-6 * nv.i;
     }
+    perm_ = bisectionOrdering(system_, key, &splitA_, &splitB_);
+    ordered_ = true;
   }
-  perm_ = bisectionOrdering(system_, key, &splitA_, &splitB_);
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(n_);
   for (int a = 0; a < n_; ++a) P.indices()[a] = perm_[a];
   Eigen::SparseMatrix<double> permuted(n_, n_);
@@ -179,7 +194,6 @@ void AdmmSolver::assemble() {
   lOuter_.assign(L.outerIndexPtr(), L.outerIndexPtr() + n_ + 1);
   lInner_.assign(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros());
   lValues_.assign(L.valuePtr(), L.valuePtr() + L.nonZeros());
-  factorSeconds_ = since(t0);
 }
 
 void AdmmSolver::solveInPlace(double* rhs) const {
@@ -261,17 +275,25 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     rows[ne + 2 * k] = {p_.corners[k][0], p_.corners[k][1]};
     rows[ne + 2 * k + 1] = {p_.corners[k][2], p_.corners[k][1]};
   }
-  // Bᵀ (variables × rows, row-major so the product runs in parallel) and the
-  // constant pinned contributions.
-  Eigen::SparseMatrix<double, Eigen::RowMajor> Bt(n_, R);
+  // Aᵀ by variable (CSR: the rows each variable is in, with its sign), so the
+  // right-hand side μ·Aᵀ(z − u) is a gather fused with the closeness and
+  // fairness terms in one parallel pass over the variables.
+  std::vector<int> atOuter(n_ + 1, 0), atRow;
+  std::vector<double> atSign;
+  for (int r = 0; r < R; ++r)
+    for (int k = 0; k < 2; ++k)
+      if (const int a = p_.variableOf[rows[r][k]]; a >= 0) ++atOuter[a + 1];
+  for (int a = 0; a < n_; ++a) atOuter[a + 1] += atOuter[a];
+  atRow.resize(atOuter[n_]);
+  atSign.resize(atOuter[n_]);
   {
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(2 * static_cast<size_t>(R));
-    for (int r = 0; r < R; ++r) {
-      if (p_.variableOf[rows[r][0]] >= 0) t.emplace_back(p_.variableOf[rows[r][0]], r, mu_);
-      if (p_.variableOf[rows[r][1]] >= 0) t.emplace_back(p_.variableOf[rows[r][1]], r, -mu_);
-    }
-    Bt.setFromTriplets(t.begin(), t.end());
+    std::vector<int> fill(atOuter.begin(), atOuter.end() - 1);
+    for (int r = 0; r < R; ++r)
+      for (int k = 0; k < 2; ++k)
+        if (const int a = p_.variableOf[rows[r][k]]; a >= 0) {
+          atRow[fill[a]] = r;
+          atSign[fill[a]++] = k == 0 ? 1.0 : -1.0;
+        }
   }
   std::vector<Vec3> x = start;
   Rows3 pinnedRow = Rows3::Zero(R, 3);  // Σ_pinned c_k x_k per row
@@ -296,7 +318,6 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   const int nt = static_cast<int>(p_.triples.size());
   std::vector<int> fairOuter(n_ + 1, 0), fairTriple;
   std::vector<double> fairCoef;
-  Rows3 fairResidual;
   if (!s_.fairnessInMatrix && p_.settings.fairnessWeight > 0) {
     for (const auto& f : p_.triples)
       for (int k = 0; k < 3; ++k)
@@ -311,12 +332,11 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
           fairTriple[fill[a]] = t;
           fairCoef[fill[a]++] = k == 1 ? -2.0 : 1.0;
         }
-    fairResidual.resize(nt, 3);
   }
   const bool linearizedFairness = !fairTriple.empty();
   const double twoW = 2 * p_.settings.fairnessWeight;
+  const double closeness = p_.settings.closenessWeight;
 
-  auto rowValue = [&](const std::vector<Vec3>& xs, int r) -> Vec3 { return xs[rows[r][0]] - xs[rows[r][1]]; };
   // The state of the fixed-point iteration, [x (every net vertex), u], kept in
   // one vector so Anderson acceleration works on it in place.
   const Eigen::Index nx = 3 * static_cast<Eigen::Index>(x.size()), nu = 3 * static_cast<Eigen::Index>(R);
@@ -324,88 +344,134 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   Eigen::Map<Rows3> u(state.data() + nx, R, 3);
   auto storeX = [&] { std::copy(x.front().data(), x.front().data() + nx, state.data()); };
   auto loadX = [&] { std::copy(state.data(), state.data() + nx, x.front().data()); };
-  Rows3 z(R, 3), zPrev(R, 3);
-  auto project = [&](const std::vector<Vec3>& xs, const Eigen::Map<Rows3>& uIn, Rows3& zOut) {
+  Rows3 z(R, 3), T(R, 3);
+  auto rowValue = [&](const std::vector<Vec3>& xs, int r) -> Vec3 { return xs[rows[r][0]] - xs[rows[r][1]]; };
+  // The first z: the projection of A x with u = 0, so that the first dual
+  // residual compares like with like.
 #pragma omp parallel for schedule(static) num_threads(threads)
-    for (int k = 0; k < ne; ++k) {
-      const Vec3 v = rowValue(xs, k) + uIn.row(k).transpose();
-      zOut.row(k) = projectToLength(v, ell).transpose();
-    }
+  for (int k = 0; k < ne; ++k) z.row(k) = projectToLength(rowValue(x, k), ell).transpose();
 #pragma omp parallel for schedule(static) num_threads(threads)
-    for (int k = 0; k < nc; ++k) {
-      const int r1 = ne + 2 * k, r2 = r1 + 1;
-      const auto w = projectCorner(rowValue(xs, r1) + uIn.row(r1).transpose(), rowValue(xs, r2) + uIn.row(r2).transpose(),
-                                   ell, angles);
-      zOut.row(r1) = w.first.transpose();
-      zOut.row(r2) = w.second.transpose();
-    }
-  };
-  project(x, u, z);
+  for (int k = 0; k < nc; ++k) {
+    const int r1 = ne + 2 * k, r2 = r1 + 1;
+    const auto w = projectCorner(rowValue(x, r1), rowValue(x, r2), ell, angles);
+    z.row(r1) = w.first.transpose();
+    z.row(r2) = w.second.transpose();
+  }
 
-  // One ADMM step from (x, u): z ← Proj(Ax + u), u ← u + Ax − z, p ← P(x),
-  // x ← solve. Returns the combined residual ‖Ax − z‖² + ‖z − z_prev‖².
-  Rows3 rhs(n_, 3), T(R, 3);
+  // The foot faces of the current positions: every closest-point query is
+  // warm-started at the last one (GuideBvh::closestPointNear).
+  std::vector<int> feet = startFeet_;
+
+  // One ADMM step from (x, u). Pass 1 over the constraint rows: z ← Proj(Ax +
+  // u), u ← u + Ax − z, and T = z − u − (pinned part) for the right-hand side,
+  // with the residuals' sums. Pass 2 over the variables: P(x), W(P(x)) and the
+  // whole right-hand side. Then the solve.
+  struct Residuals {
+    double primal = 0, dual = 0;  // relative: ‖Ax − z‖ / max(‖Ax‖, ‖z‖), ‖z − z_prev‖ / ‖u‖
+    double combined = 0;          // ‖Ax − z‖² + ‖z − z_prev‖² (absolute)
+  };
+  struct Sums {
+    double pr = 0, du = 0, ax = 0, z = 0, u = 0;
+  };
+  Rows3 rhs(n_, 3);
   AdmmResult result;
-  auto step = [&](std::vector<Vec3>& xs, Eigen::Map<Rows3>& us, double* primal, double* dual) {
+  auto step = [&](std::vector<Vec3>& xs, Eigen::Map<Rows3>& us) {
     auto tp = Clock::now();
-    z.swap(zPrev);  // project() writes every row of z
-    project(xs, us, z);
-    result.tProject += since(tp);
-    tp = Clock::now();
-    double pr = 0, du = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : pr, du)
-    for (int r = 0; r < R; ++r) {
-      const Eigen::RowVector3d ax = rowValue(xs, r).transpose();
-      us.row(r) += ax - z.row(r);
-      pr += (ax - z.row(r)).squaredNorm();
-      du += (z.row(r) - zPrev.row(r)).squaredNorm();
-      T.row(r) = z.row(r) - us.row(r) - pinnedRow.row(r);
+    Sums total;
+    auto finishRow = [&](int r, const Vec3& ax, const Vec3& zNew, Sums& sums) {
+      const Eigen::RowVector3d axr = ax.transpose(), zr = zNew.transpose();
+      us.row(r) += axr - zr;
+      sums.pr += (axr - zr).squaredNorm();
+      sums.du += (zr - z.row(r)).squaredNorm();
+      sums.ax += axr.squaredNorm();
+      sums.z += zr.squaredNorm();
+      sums.u += us.row(r).squaredNorm();
+      z.row(r) = zr;
+      T.row(r) = zr - us.row(r) - pinnedRow.row(r);
+    };
+#pragma omp parallel num_threads(threads)
+    {
+      Sums local;
+#pragma omp for schedule(static) nowait
+      for (int k = 0; k < ne; ++k) {
+        const Vec3 ax = rowValue(xs, k);
+        finishRow(k, ax, projectToLength(ax + us.row(k).transpose(), ell), local);
+      }
+#pragma omp for schedule(static) nowait
+      for (int k = 0; k < nc; ++k) {
+        const int r1 = ne + 2 * k, r2 = r1 + 1;
+        const Vec3 a1 = rowValue(xs, r1), a2 = rowValue(xs, r2);
+        const auto w = projectCorner(a1 + us.row(r1).transpose(), a2 + us.row(r2).transpose(), ell, angles);
+        finishRow(r1, a1, w.first, local);
+        finishRow(r2, a2, w.second, local);
+      }
+#pragma omp critical
+      {
+        total.pr += local.pr, total.du += local.du, total.ax += local.ax, total.z += local.z, total.u += local.u;
+      }
     }
-    result.tDual += since(tp);
-    tp = Clock::now();
-    rhs.noalias() = Bt * T;
-    rhs += fairPinned;
-    result.tRhs += since(tp);
+    result.tProject += since(tp);
     tp = Clock::now();
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (int a = 0; a < n_; ++a) {
-      const Vec3 target = p_.field ? p_.field->project(xs[p_.vertexOf[a]]) : xs[p_.vertexOf[a]];
-      rhs.row(a) += 2 * closeW_[a] * target.transpose();
-    }
-    if (linearizedFairness) {
-      // rhs += 2w·(L x − F_Vᵀ F x) at the current x: at a fixed point this is
-      // the exact fairness term, so the solution is unchanged.
-#pragma omp parallel for schedule(static) num_threads(threads)
-      for (int t = 0; t < nt; ++t) {
-        const auto& f = p_.triples[t];
-        fairResidual.row(t) = (xs[f[0]] - 2 * xs[f[1]] + xs[f[2]]).transpose();
+      const int v = p_.vertexOf[a];
+      const Vec3& xv = xs[v];
+      Eigen::RowVector3d g = fairPinned.row(a);
+      for (int k = atOuter[a]; k < atOuter[a + 1]; ++k) g += (mu_ * atSign[k]) * T.row(atRow[k]);
+      if (closeness > 0) {
+        const GuideFoot foot = p_.projection.project(xv, feet[v]);
+        feet[v] = foot.face;
+        const double Wi = closeness * foot.weight;
+        g += (2 * Wi * foot.point + 2 * (closeW_[a] - Wi) * xv).transpose();
       }
-#pragma omp parallel for schedule(static) num_threads(threads)
-      for (int a = 0; a < n_; ++a) {
-        Eigen::RowVector3d g = Eigen::RowVector3d::Zero();
-        for (int k = fairOuter[a]; k < fairOuter[a + 1]; ++k) g -= twoW * fairCoef[k] * fairResidual.row(fairTriple[k]);
+      if (linearizedFairness) {
+        // 2w·(L x − F_Vᵀ F x) at the current x: at a fixed point this is
+        // the exact fairness term, so the solution is unchanged.
+        for (int k = fairOuter[a]; k < fairOuter[a + 1]; ++k) {
+          const auto& f = p_.triples[fairTriple[k]];
+          g -= (twoW * fairCoef[k]) * (xs[f[0]] - 2 * xs[f[1]] + xs[f[2]]).transpose();
+        }
         for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(fairMajorizer_, a); it; ++it)
           g += it.value() * xs[p_.vertexOf[it.col()]].transpose();
-        rhs.row(a) += g;
       }
+      rhs.row(a) = g;
     }
     result.tTargets += since(tp);
     tp = Clock::now();
     solveInPlace(rhs.data());  // rhs is row-major n × 3
     for (int a = 0; a < n_; ++a) xs[p_.vertexOf[a]] = rhs.row(a).transpose();
     result.tBacksolve += since(tp);
-    *primal = std::sqrt(pr);
-    *dual = mu_ * std::sqrt(du);
-    return pr + du;
+    Residuals res;
+    res.primal = std::sqrt(total.pr) / std::max({std::sqrt(total.ax), std::sqrt(total.z), 1e-300});
+    res.dual = std::sqrt(total.du) / std::max({std::sqrt(total.u), 1e-6 * std::sqrt(total.z), 1e-300});
+    res.combined = total.pr + total.du;
+    return res;
   };
 
   result.factorSeconds = factorSeconds_;
   result.setupSeconds = since(tStart);
   const auto tSolve = Clock::now();
-  std::vector<Vec3> best = x;
-  double bestMerit = std::numeric_limits<double>::infinity();
+
+  // The iterate kept: the feasible one with the least objective, else the
+  // least infeasible one (merit: violations over their tolerances).
   auto merit = [&](const SolverMetrics& m) {
     return std::max(m.maxEdgeError / s_.edgeTolerance, m.maxShearViolationDeg / s_.shearToleranceDeg);
+  };
+  auto feasible = [&](const SolverMetrics& m) {
+    return m.maxEdgeError <= s_.edgeTolerance && m.maxShearViolationDeg <= s_.shearToleranceDeg;
+  };
+  std::vector<Vec3> best = x;
+  const SolverMetrics startMetrics = measure(p_, x, &feet, threads);
+  bool bestFeasible = feasible(startMetrics);
+  double bestMerit = merit(startMetrics), bestObjective = startMetrics.objective();
+  auto consider = [&](const SolverMetrics& m) {
+    const bool f = feasible(m);
+    const bool better = f ? (!bestFeasible || m.objective() <= bestObjective) : (!bestFeasible && merit(m) <= bestMerit);
+    if (!better) return;
+    bestFeasible = f;
+    bestMerit = merit(m);
+    bestObjective = m.objective();
+    best = x;
   };
 
   // Anderson acceleration on the state (x, u) (Zhang et al. 2019, safeguarded).
@@ -419,11 +485,20 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   bool extrapolated = false;
   int rejected = 0;
   std::vector<Vec3> lastReported = x;
+  // The stopping rule's memory: the objective per iteration. The window is
+  // long because ADMM's iterates oscillate about their slow linear descent
+  // (on the facade's Phase II start, ±3 over a descent of 0.5 per
+  // iteration): over 10 iterations the noise fooled the estimate into
+  // stopping at 2.6× the optimum.
+  constexpr int kWindow = 50;
+  std::vector<double> objectives, duals;
+  const double objectiveFloor = std::max({closeness, p_.settings.fairnessWeight, 1e-300}) * p_.net->vertexCount() *
+                                (1e-6 * ell) * (1e-6 * ell);
 
   for (int it = 1; it <= s_.maxIterations; ++it) {
-    double primal = 0, dual = 0;
-    double residual = step(x, u, &primal, &dual);
+    Residuals res = step(x, u);
     auto tAA = Clock::now();
+    double residual = res.combined;
     if (aa) {
       storeX();
       residual = aa->residualSquared(state);  // ‖G(s) − s‖²
@@ -435,7 +510,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         loadX();
         aa->restart(state);
         result.tAnderson += since(tAA);
-        step(x, u, &primal, &dual);
+        res = step(x, u);
         tAA = Clock::now();
         storeX();
         residual = aa->residualSquared(state);
@@ -447,32 +522,56 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       if (!isFinite(v))
         throw WireMeshError(ErrorKind::Numerical, "optimize: the iteration produced NaN or infinite positions (iteration " +
                                                       std::to_string(it) + "); the net is unchanged");
-    const bool exact = (it % std::max(1, s_.reportEvery)) == 0 || it == s_.maxIterations;
     const auto tM = Clock::now();
-    SolverMetrics m = measure(p_, x, exact);
+    SolverMetrics m = measure(p_, x, &feet, threads);
     result.tMeasure += since(tM);
     m.iteration = it;
     m.seconds = since(tSolve);
-    m.primalResidual = primal;
-    m.dualResidual = dual;
+    m.primalResidual = res.primal;
+    m.dualResidual = res.dual;
+    m.penalty = mu_;
     result.history.push_back(m);
     result.iterations = it;
     if (m.maxEdgeError > 10)
       throw WireMeshError(ErrorKind::Numerical, "optimize: diverging (edge error " + std::to_string(m.maxEdgeError * 100) +
                                                     "% at iteration " + std::to_string(it) + "); the net is unchanged");
-    const double mm = merit(m);
-    if (mm <= bestMerit) {
-      bestMerit = mm;
-      best = x;
-    }
+    consider(m);
     double moved = 0;
     for (size_t v = 0; v < x.size(); ++v) moved = std::max(moved, (x[v] - lastReported[v]).norm());
     lastReported = x;
-    if (m.maxEdgeError <= s_.edgeTolerance && m.maxShearViolationDeg <= s_.shearToleranceDeg &&
-        moved <= s_.stepTolerance * ell) {
+
+    // Stationarity: the objective's change over the last window, and its
+    // decay from the window before, extrapolate the decrease still to come
+    // (a geometric series: Δ₁·ρ/(1 − ρ), ρ = Δ₁/Δ₀). Below objectiveTolerance
+    // of the objective, the run is within that fraction of where it would go.
+    // The objective alone cannot tell a plateau from the optimum: ADMM's
+    // iterates cross long stretches where it barely moves and then descend
+    // again (2750 → 2566 → 1070 on the facade). The relative dual residual
+    // ‖z − z_prev‖/‖u‖ — how much the constraint forces still change — stays
+    // near 0.05 there and falls to 1e-3 near the optimum, so its mean over
+    // the window must be below dualTolerance too.
+    objectives.push_back(m.objective());
+    duals.push_back(res.dual);
+    bool stationary = false;
+    const int k = static_cast<int>(objectives.size()) - 1;
+    if (k >= 2 * kWindow) {
+      // Relative to the objective, with a floor: a deviation of 10⁻⁶ ℓ at
+      // every vertex is no objective to chase.
+      const double f = std::max(std::abs(m.objective()), objectiveFloor);
+      const double d1 = std::abs(objectives[k] - objectives[k - kWindow]);
+      const double d0 = std::abs(objectives[k - kWindow] - objectives[k - 2 * kWindow]);
+      double meanDual = 0;
+      for (int j = k - kWindow + 1; j <= k; ++j) meanDual += duals[j] / kWindow;
+      if (d1 <= 1e-12 * f || d1 == 0) {
+        stationary = true;
+      } else if (d0 > 0 && d1 < d0 && meanDual <= s_.dualTolerance) {
+        const double rho = d1 / d0;
+        stationary = d1 * rho / (1 - rho) <= s_.objectiveTolerance * f;
+      }
+    }
+    if (feasible(m) && stationary && moved <= s_.stepTolerance * ell) {
       result.converged = true;
-      result.stopReason = "tolerances met";
-      best = x;
+      result.stopReason = "converged";
       break;
     }
     if (callback && !callback(m, x)) {
@@ -483,6 +582,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason = "time limit reached";
       break;
     }
+
     if (!aa) continue;
     tAA = Clock::now();
     extrapolated = aa->step(state);
@@ -492,16 +592,21 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   result.andersonRejected = rejected;
   if (result.stopReason.empty()) result.stopReason = s_.maxIterations == 0 ? "no iterations requested" : "iteration budget spent";
   result.positions = best;
-  // The last entry describes the kept positions with exact distances, so
-  // every run ends on a measurement that compares across backends.
+  // The last entry describes the kept positions, so every run ends on a
+  // measurement that compares across backends. With no iteration, it is the
+  // start's.
+  SolverMetrics last = measure(p_, best, &feet, threads);
   if (!result.history.empty()) {
-    SolverMetrics last = measure(p_, best, true);
     const SolverMetrics& prev = result.history.back();
     last.iteration = prev.iteration;
     last.seconds = prev.seconds;
     last.primalResidual = prev.primalResidual;
     last.dualResidual = prev.dualResidual;
+    last.penalty = prev.penalty;
     result.history.back() = last;
+  } else {
+    last.penalty = mu_;
+    result.history.push_back(last);
   }
   result.solveSeconds = since(tSolve);
   return result;

@@ -6,13 +6,21 @@
 //
 // Each constraint c (edge or corner) has an auxiliary z_c in its feasible set
 // and a scaled dual u_c. One iteration:
-//   local:  z_c ← Proj_c(A_c x + u_c)               (closed form, in parallel)
-//           p_i ← P(x_i)                               (distance grid)
-//   global: (2w_fair·L + 2W + μ·AᵀA) x = 2W p + μ·Aᵀ(z − u) + 2w_fair·(L − FᵀF) x_k
-//           (one 3-column solve; L majorizes FᵀF, see fairnessInMatrix)
-//   dual:   u_c ← u_c + A_c x − z_c
+//   local:  z_c ← Proj_c(A_c x + u_c)               (closed form)
+//   dual:   u_c ← u_c + A_c x − z_c                   (same pass)
+//           p_i ← P(x_i), W_i ← W(p_i)                (exact closest points)
+//   global: (2w_fair·L + 2W̄ + μ·AᵀA) x = 2W p + 2(W̄ − W) x_k + μ·Aᵀ(z − u)
+//                                        + 2w_fair·(L − FᵀF) x_k
+//           (one 3-column solve; L majorizes FᵀF, see fairnessInMatrix; W̄
+//           is W at the start, so the painted weight follows the feet
+//           without refactoring: at a fixed point the step is exact)
 // The matrix is constant for a topology, weights and penalty μ, so it is
 // factored once (sparse Cholesky) and kept across runs.
+//
+// The run stops at a stationary point, not merely a feasible one:
+// constraints within tolerance, and the objective's remaining decrease,
+// extrapolated from its geometric decay over two windows of iterations, below
+// a fraction of it (docs/solvers.md, "Stopping").
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -30,11 +38,12 @@ struct AdmmSettings {
   int maxIterations = 200;
   double edgeTolerance = 1e-3;        // stop when max relative edge error ≤ this …
   double shearToleranceDeg = 0.1;     // … and shear violation ≤ this (degrees) …
-  double stepTolerance = 1e-4;        // … and no vertex moved more than this × ℓ in the last iteration
+  double stepTolerance = 1e-4;        // … and no vertex moved more than this × ℓ in the last iteration …
+  double objectiveTolerance = 1e-3;   // … and the objective's estimated remaining decrease ≤ this × it …
+  double dualTolerance = 3e-3;        // … and the mean relative dual residual over the window ≤ this
   double penalty = 0;                 // μ; ≤ 0: 10 × (closeness weight + w_fair)
   bool anderson = true;
   int andersonMemory = 5;
-  int reportEvery = 10;               // exact metrics every N iterations (and at the end)
   int threads = 0;                    // ≤ 0: OpenMP's default
   double timeLimitSeconds = 0;        // ≤ 0: none
   // false (default): the fairness term is linearized in the global step
@@ -73,13 +82,16 @@ class AdmmSolver {
 
  private:
   void assemble();
+  void factor();  // system_ = base_ + μ·gram_, then L (μ-free parts kept for another μ)
 
   const WireMeshProblem& p_;
   AdmmSettings s_;
   double mu_ = 1;
   int n_ = 0;                                  // variables
   Eigen::SparseMatrix<double> system_;
-  std::vector<double> closeW_;                 // per variable: W_i (global × painted)
+  Eigen::SparseMatrix<double> base_, gram_;    // 2W̄ + fairness part, and AᵀA (μ-free)
+  std::vector<double> closeW_;                 // per variable: W̄_i (global × painted at the start foot)
+  std::vector<int> startFeet_;                 // per net vertex: the start position's foot face
   Eigen::SparseMatrix<double, Eigen::RowMajor> fairMajorizer_;  // 2w·L (linearized fairness)
   // The factor L (CSC, diagonal first in each column) from Eigen's simplicial
   // LLT over our own ordering (one level of nested dissection, AMD inside each
@@ -93,6 +105,7 @@ class AdmmSolver {
   std::vector<int> perm_;                      // perm_[variable] = its row in L
   int splitA_ = 0, splitB_ = 0;                // ends of the dissection parts A and B
   double factorSeconds_ = 0;
+  bool ordered_ = false;
 };
 
 }  // namespace wm

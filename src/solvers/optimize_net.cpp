@@ -1,11 +1,9 @@
 #include "solvers/optimize_net.h"
 
-#include <mutex>
 #include <ostream>
 
 #include "model/commands.h"
 #include "model/design_tools.h"
-#include "model/distance_field.h"
 #include "model/error.h"
 
 namespace wm {
@@ -19,32 +17,18 @@ OptimizeRequest optimizeRequestFrom(const DesignSettings& s, int net) {
   return r;
 }
 
-std::shared_ptr<const GuideDistanceField> distanceFieldFor(const std::shared_ptr<GuideSurface>& guide, int resolution) {
-  static std::mutex mutex;
-  static std::weak_ptr<GuideSurface> cachedGuide;
-  static std::shared_ptr<const GuideDistanceField> cachedField;
-  static int cachedResolution = 0;
-  std::lock_guard<std::mutex> lock(mutex);
-  if (cachedField && cachedGuide.lock() == guide && cachedResolution == resolution) return cachedField;
-  cachedField = std::make_shared<GuideDistanceField>(*guide, DistanceFieldOptions{resolution, 0.2});
-  cachedGuide = guide;
-  cachedResolution = resolution;
-  return cachedField;
-}
-
 PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest& req) {
   if (!state.guide) throw WireMeshError(ErrorKind::Usage, "optimize: there is no guide surface");
   if (req.net < 0 || req.net >= static_cast<int>(state.nets.size()))
     throw WireMeshError(ErrorKind::Usage, "optimize: there is no net " + std::to_string(req.net) + " (the design has " +
                                               std::to_string(state.nets.size()) + ")");
+  validateSolverOptions(req.solver);
   auto ctx = guideContext(state);
-  auto field = distanceFieldFor(state.guide, req.fieldResolution);
   const ChebyshevNet& net = state.nets[req.net].net;
   PreparedProblem out;
-  out.keepAlive = std::make_shared<std::pair<decltype(ctx), decltype(field)>>(ctx, field);
+  out.keepAlive = ctx;
   out.problem.net = &net;
   out.problem.guide = state.guide.get();
-  out.problem.field = field.get();
   out.problem.bvh = &ctx->queries->bvh();
   out.problem.settings = req.problem;
   out.problem.build();
@@ -57,18 +41,28 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
                                 const SolverRegistry* registry) {
   const auto backend = (registry ? *registry : SolverRegistry::global()).get(req.backend);
   const PreparedProblem prepared = prepareProblem(state, req);
-  OptimizeOutcome out{state.nets[req.net].net, backend->solve(prepared.problem, prepared.start, req.solver, callback)};
+  OptimizeOutcome out{state.nets[req.net].net, backend->solve(prepared.problem, prepared.start, req.solver, callback),
+                      req.solver};
   for (int v = 0; v < out.net.vertexCount(); ++v) out.net.setPosition(v, out.result.positions[v]);
   return out;
 }
 
+bool OptimizeOutcome::feasible() const { return result.history.empty() || isFeasible(result.history.back(), options); }
+
+std::string OptimizeOutcome::infeasibility() const {
+  return result.history.empty() ? std::string() : infeasibilityText(result.history.back(), options);
+}
+
 void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome) {
   const SolverMetrics& m = outcome.result.history.empty() ? SolverMetrics{} : outcome.result.history.back();
-  doc.push(new ReplaceNetCommand(&doc, net, outcome.net,
-                                 QStringLiteral("Optimize (%1, %2 iterations, edge error %3%)")
-                                     .arg(QString::fromStdString(outcome.result.backend))
-                                     .arg(outcome.result.iterations)
-                                     .arg(100 * m.maxEdgeError, 0, 'g', 3)));
+  QString text = QStringLiteral("Optimize net %1 with %2: %3 iterations, %4, edge error %5%")
+                     .arg(net + 1)
+                     .arg(QString::fromStdString(outcome.result.backend))
+                     .arg(outcome.result.iterations)
+                     .arg(QString::fromStdString(outcome.result.stopReason))
+                     .arg(100 * m.maxEdgeError, 0, 'g', 3);
+  if (!outcome.feasible()) text += QStringLiteral(" — INFEASIBLE (%1)").arg(QString::fromStdString(outcome.infeasibility()));
+  doc.push(new ReplaceNetCommand(&doc, net, outcome.net, text));
 }
 
 void addOptimizeRecipeOperation(RecipeOperations& ops) {
@@ -81,12 +75,21 @@ void addOptimizeRecipeOperation(RecipeOperations& ops) {
     if (c.op.contains("backend")) req.backend = c.r.string(c.op, c.where, "backend").toStdString();
     req.solver.backendOptions["anderson"] = c.r.boolean(c.op, c.where, "anderson", true) ? 1 : 0;
     req.solver.edgeTolerance = c.r.numberOr(c.op, c.where, "edgeTolerance", req.solver.edgeTolerance);
+    if (c.op.contains("timeLimit")) req.solver.timeLimitSeconds = c.r.number(c.op, c.where, "timeLimit");
+    const bool acceptInfeasible = c.r.boolean(c.op, c.where, "acceptInfeasible", false);
     const OptimizeOutcome out = runOptimization(c.doc.state(), req);
+    // Feasible or told (§4.2.4's constraints are the product): a recipe stops
+    // on a result outside the tolerances unless it says it accepts one.
+    if (!out.feasible() && !acceptInfeasible)
+      throw WireMeshError(ErrorKind::Infeasible, c.where.toStdString() + ": optimize ended infeasible after " +
+                                                     std::to_string(out.result.iterations) + " iterations (" +
+                                                     out.result.stopReason + "): " + out.infeasibility() +
+                                                     "; raise \"iterations\" or set \"acceptInfeasible\": true");
     applyOptimization(c.doc, req.net, out);
     const SolverMetrics& m = out.result.history.back();
     c.log << "optimize net " << req.net << " (" << req.backend << "): " << out.result.iterations << " iterations (" << out.result.stopReason
           << "), max edge error " << 100 * m.maxEdgeError << "%, shear violation " << m.maxShearViolationDeg
-          << "°, mean deviation " << m.meanDeviation << "\n";
+          << "°, mean deviation " << m.meanDeviation << (out.feasible() ? "" : " — INFEASIBLE, accepted") << "\n";
   };
 }
 

@@ -13,31 +13,30 @@
 
 namespace wm {
 
-class GuideDistanceField;
-
 struct OptimizeRequest {
   int net = 0;
   WireMeshProblemSettings problem;  // w_fair, W scale, γmax, pins
   std::string backend = "admm";     // a name in the SolverRegistry
   SolverOptions solver;
-  int fieldResolution = 128;        // distance grid cells along the longest axis
 };
 
 // The settings a design implies (w_fair, γmax, iteration budget).
 OptimizeRequest optimizeRequestFrom(const DesignSettings& s, int net = 0);
 
-// The guide's distance grid, cached per guide and resolution.
-std::shared_ptr<const GuideDistanceField> distanceFieldFor(const std::shared_ptr<GuideSurface>& guide, int resolution);
-
 struct OptimizeOutcome {
   ChebyshevNet net;        // the optimized net (same topology)
   SolveResult result;
+  SolverOptions options;   // what it ran with (its tolerances judge feasibility)
+  // Whether the kept result meets the constraint tolerances, and if not what
+  // failed by how much (for the CLI's exit code 10, recipes and History).
+  bool feasible() const;
+  std::string infeasibility() const;
 };
 
 // The problem a request poses on a design, with what it points into kept
 // alive: the same problem for every backend (the comparison relies on it).
 struct PreparedProblem {
-  std::shared_ptr<const void> keepAlive;  // guide context and distance field
+  std::shared_ptr<const void> keepAlive;  // the guide context (its BVH)
   WireMeshProblem problem;
   std::vector<Vec3> start;
 };
@@ -51,7 +50,9 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
 void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome);
 
 // The recipe operation {"op": "optimize", "net": 0, "backend": "admm", "iterations": 500,
-// "wfair": 0.1, "shearLimitDeg": 45, "anderson": true, "edgeTolerance": 1e-3}.
+// "wfair": 0.1, "shearLimitDeg": 45, "anderson": true, "edgeTolerance": 1e-3, "timeLimit": 0,
+// "acceptInfeasible": false}; an infeasible result fails the recipe
+// (ErrorKind::Infeasible) unless acceptInfeasible is true.
 void addOptimizeRecipeOperation(RecipeOperations& ops);
 
 }  // namespace wm

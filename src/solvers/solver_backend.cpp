@@ -4,9 +4,11 @@
 #include <QDir>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "model/error.h"
 #include "solvers/admm_solver.h"
@@ -20,7 +22,7 @@ class AdmmBackend final : public SolverBackend {
  public:
   std::string name() const override { return "admm"; }
   std::string title() const override { return "ADMM projection solver"; }
-  std::string version() const override { return "1.1"; }
+  std::string version() const override { return "2.0"; }
   BackendCapabilities capabilities() const override {
     BackendCapabilities c;
     c.hardPins = true;
@@ -32,6 +34,8 @@ class AdmmBackend final : public SolverBackend {
         {"anderson", "Anderson acceleration", 1, 0, 1, true, "accelerate the fixed-point iteration (Zhang et al. 2019)"},
         {"andersonMemory", "Anderson memory", 5, 1, 8, false, "how many past steps the extrapolation uses"},
         {"penalty", "Penalty μ", 0, 0, 1e6, false, "ADMM penalty; 0: 10 × (closeness weight + w_fair)"},
+        {"dualTolerance", "Dual residual tolerance", 3e-3, 1e-8, 1, false,
+         "converged needs the mean relative dual residual ‖z − z_prev‖/‖u‖ of the last 50 iterations below this"},
         {"fairnessInMatrix", "Fairness in the matrix", 0, 0, 1, true,
          "the paper's global step (w_fair·FᵀF factored) instead of the linearized one"},
     };
@@ -44,9 +48,10 @@ class AdmmBackend final : public SolverBackend {
     s.edgeTolerance = o.edgeTolerance;
     s.shearToleranceDeg = o.shearToleranceDeg;
     s.stepTolerance = o.stepTolerance;
+    s.objectiveTolerance = o.objectiveTolerance;
+    s.dualTolerance = o.option("dualTolerance", s.dualTolerance);
     s.timeLimitSeconds = o.timeLimitSeconds;
-    s.threads = o.threads;
-    s.reportEvery = o.reportEvery;
+    s.threads = effectiveThreads(o.threads);
     s.anderson = o.option("anderson", 1) != 0;
     s.andersonMemory = static_cast<int>(o.option("andersonMemory", s.andersonMemory));
     s.penalty = o.option("penalty", 0);
@@ -76,6 +81,47 @@ std::string joined(const std::vector<std::string>& items) {
 }
 
 }  // namespace
+
+void validateSolverOptions(const SolverOptions& o) {
+  auto fail = [](const std::string& what) { throw WireMeshError(ErrorKind::Usage, "optimize: " + what); };
+  if (o.maxIterations < 0 || o.maxIterations > 10'000'000)
+    fail("the iteration count must lie in 0…10000000, got " + std::to_string(o.maxIterations));
+  if (!std::isfinite(o.timeLimitSeconds) || o.timeLimitSeconds < 0)
+    fail("the time limit must be a number of seconds ≥ 0 (0: none)");
+  if (o.threads < 0 || o.threads > 1024) fail("the thread count must lie in 0…1024 (0: every core), got " + std::to_string(o.threads));
+  for (auto [name, value] : {std::pair<const char*, double>{"edge tolerance", o.edgeTolerance},
+                             {"shear tolerance", o.shearToleranceDeg},
+                             {"step tolerance", o.stepTolerance},
+                             {"objective tolerance", o.objectiveTolerance}})
+    if (!(std::isfinite(value) && value > 0)) fail(std::string("the ") + name + " must be a finite number > 0");
+  for (const auto& [key, value] : o.backendOptions)
+    if (!std::isfinite(value)) fail("the backend option '" + key + "' must be a finite number");
+}
+
+int effectiveThreads(int requested) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return requested <= 0 ? cores : std::min(requested, cores);
+}
+
+bool isFeasible(const SolverMetrics& m, const SolverOptions& o) {
+  return m.maxEdgeError <= o.edgeTolerance && m.maxShearViolationDeg <= o.shearToleranceDeg;
+}
+
+std::string infeasibilityText(const SolverMetrics& m, const SolverOptions& o) {
+  auto num = [](double v) {
+    std::ostringstream s;
+    s.precision(3);
+    s << v;
+    return s.str();
+  };
+  std::string out;
+  if (m.maxEdgeError > o.edgeTolerance)
+    out += "max edge error " + num(100 * m.maxEdgeError) + "% > " + num(100 * o.edgeTolerance) + "%";
+  if (m.maxShearViolationDeg > o.shearToleranceDeg)
+    out += (out.empty() ? "" : "; ") + std::string("shear ") + num(m.maxShearViolationDeg) + "° beyond γmax > " +
+           num(o.shearToleranceDeg) + "°";
+  return out;
+}
 
 std::vector<std::string> optionsNotHonoured(const SolverBackend& backend, const SolverOptions& options) {
   const BackendCapabilities c = backend.capabilities();

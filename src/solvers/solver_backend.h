@@ -39,13 +39,13 @@ struct BackendCapabilities {
 
 // What every backend understands; backend-specific keys in `backendOptions`.
 struct SolverOptions {
-  int maxIterations = 200;
-  double edgeTolerance = 1e-3;     // stop when max relative edge error ≤ this …
-  double shearToleranceDeg = 0.1;  // … and shear violation ≤ this (degrees) …
-  double stepTolerance = 1e-4;     // … and no vertex moved more than this × ℓ in the last iteration
-  double timeLimitSeconds = 0;     // ≤ 0: none
-  int threads = 0;                 // ≤ 0: every core
-  int reportEvery = 10;            // exact metrics (closest points) every N iterations and at the end
+  int maxIterations = 200;         // 0: measure the start only
+  double edgeTolerance = 1e-3;     // feasible: max relative edge error ≤ this …
+  double shearToleranceDeg = 0.1;  // … and shear violation ≤ this (degrees)
+  double stepTolerance = 1e-4;     // converged: feasible, no vertex moved more than this × ℓ in the last iteration …
+  double objectiveTolerance = 1e-3;  // … and the objective's estimated remaining decrease ≤ this × it
+  double timeLimitSeconds = 0;     // 0: none
+  int threads = 0;                 // 0: every core; more than the machine has: as many as it has
   std::map<std::string, double> backendOptions;
 
   double option(const std::string& key, double fallback) const {
@@ -83,6 +83,22 @@ class SolverBackend {
   virtual SolveResult solve(const WireMeshProblem& problem, const std::vector<Vec3>& start, const SolverOptions& options,
                             const IterationCallback& callback) const = 0;
 };
+
+// Throws WireMeshError(Usage) naming the setting and its range when an option
+// is out of range: iterations outside 0…10⁷, a time limit negative or not a
+// number, threads outside 0…1024, tolerances not positive and finite, a
+// backend option that is not a finite number.
+void validateSolverOptions(const SolverOptions& options);
+
+// The thread count a run uses for `requested` (SolverOptions::threads):
+// every core for 0, never more than the machine has.
+int effectiveThreads(int requested);
+
+// Whether a result meets the options' constraint tolerances, and if not, what
+// failed by how much ("edge error 0.85% > 0.1%; shear 1.2° over γmax >
+// 0.1°"), for the CLI's exit line, the GUI and recipes.
+bool isFeasible(const SolverMetrics& m, const SolverOptions& options);
+std::string infeasibilityText(const SolverMetrics& m, const SolverOptions& options);
 
 // The options set in `options` (common or backend-specific) that `backend`
 // cannot honour, as labels for a message: e.g. a time limit for a backend

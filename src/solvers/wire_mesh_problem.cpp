@@ -5,7 +5,8 @@
 #include <map>
 #include <unordered_map>
 
-#include "model/distance_field.h"
+#include <omp.h>
+
 #include "model/error.h"
 #include "model/guide_bvh.h"
 #include "model/guide_surface.h"
@@ -14,6 +15,14 @@ namespace wm {
 
 void WireMeshProblem::build() {
   if (!net || net->liveCellCount() == 0) throw WireMeshError(ErrorKind::Usage, "optimize: the net has no live cells");
+  if (!bvh) throw WireMeshError(ErrorKind::Usage, "optimize: the problem has no guide (closest points need its BVH)");
+  const auto& s = settings;
+  if (!(s.shearLimit > 0 && s.shearLimit < kPi / 2))
+    throw WireMeshError(ErrorKind::Usage, "optimize: γmax must lie in (0°, 90°), got " + degreesText(s.shearLimit));
+  if (!(std::isfinite(s.fairnessWeight) && s.fairnessWeight >= 0) || !(std::isfinite(s.closenessWeight) && s.closenessWeight >= 0))
+    throw WireMeshError(ErrorKind::Usage, "optimize: the fairness and closeness weights must be finite and ≥ 0");
+  if (!(std::isfinite(net->edgeLength()) && net->edgeLength() > 0))
+    throw WireMeshError(ErrorKind::Usage, "optimize: the net's edge length ℓ must be finite and > 0");
   const int nv = net->vertexCount();
   const auto live = net->liveVertexMask();
   isPinned.assign(nv, 0);
@@ -55,14 +64,16 @@ void WireMeshProblem::build() {
     if (arms[v].iPrev >= 0 && arms[v].iNext >= 0) triples.push_back({arms[v].iPrev, v, arms[v].iNext});
     if (arms[v].jPrev >= 0 && arms[v].jNext >= 0) triples.push_back({arms[v].jPrev, v, arms[v].jNext});
   }
+  projection = GuideProjection(bvh, guide);
 }
 
-SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool exact) {
+SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<int>* footFaces, int threads) {
   SolverMetrics m;
+  const int nt = threads > 0 ? threads : omp_get_max_threads();
   const double ell = p.net->edgeLength();
   const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
   double sum = 0, maxErr = 0;
-#pragma omp parallel for schedule(static) reduction(+ : sum) reduction(max : maxErr)
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(+ : sum) reduction(max : maxErr)
   for (int k = 0; k < ne; ++k) {
     const auto& e = p.edges[k];
     const double err = std::abs((x[e[0]] - x[e[1]]).norm() - ell) / ell;
@@ -71,9 +82,9 @@ SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool
   }
   m.maxEdgeError = maxErr;
   if (ne) m.meanEdgeError = sum / ne;
-  // |π/2 − θ| > γmax ⟺ |cos θ| > sin γmax: compare cosines, take one acos at the end.
+  // |π/2 − θ| > γmax ⟺ |cos θ| > sin γmax: compare cosines, take one asin at the end.
   double worstCos = 0;
-#pragma omp parallel for schedule(static) reduction(max : worstCos)
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : worstCos)
   for (int k = 0; k < nc; ++k) {
     const auto& c = p.corners[k];
     const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
@@ -83,9 +94,9 @@ SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool
   const double worstShear = std::asin(std::min(1.0, worstCos));
   m.maxShearViolationDeg = std::max(0.0, worstShear - p.settings.shearLimit) * 180 / kPi;
   double fair = 0;
-  const int nt = static_cast<int>(p.triples.size());
-#pragma omp parallel for schedule(static) reduction(+ : fair)
-  for (int k = 0; k < nt; ++k) {
+  const int nTriples = static_cast<int>(p.triples.size());
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(+ : fair)
+  for (int k = 0; k < nTriples; ++k) {
     const auto& t = p.triples[k];
     fair += (x[t[0]] - 2 * x[t[1]] + x[t[2]]).squaredNorm();
   }
@@ -93,20 +104,14 @@ SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool
   double dsum = 0, dmax = 0, close = 0;
   int count = 0;
   const int nv = p.net->vertexCount();
-  const bool useExact = exact && p.bvh;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : dsum, close, count) reduction(max : dmax)
+  if (footFaces && static_cast<int>(footFaces->size()) != nv) footFaces->assign(nv, -1);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(nt) reduction(+ : dsum, close, count) reduction(max : dmax)
   for (int v = 0; v < nv; ++v) {
     if (p.variableOf[v] < 0 && !p.isPinned[v]) continue;
-    double d;
-    double w = p.settings.closenessWeight;
-    if (useExact) {
-      const SurfacePoint sp = p.bvh->closestPoint(x[v]);
-      d = sp.distance;
-      w *= p.guide->weightAt(sp.face, sp.barycentric);
-    } else {
-      d = p.field->distance(x[v]);
-    }
-    close += w * d * d;
+    const GuideFoot foot = p.projection.project(x[v], footFaces ? (*footFaces)[v] : -1);
+    if (footFaces) (*footFaces)[v] = foot.face;
+    const double d = foot.distance;
+    close += p.settings.closenessWeight * foot.weight * d * d;
     dsum += d;
     dmax = std::max(dmax, d);
     ++count;
@@ -114,7 +119,7 @@ SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool
   m.closeness = close;
   m.maxDeviation = dmax;
   if (count) m.meanDeviation = dsum / count;
-  m.exactDeviation = useExact;
+  m.exactDeviation = true;
   return m;
 }
 

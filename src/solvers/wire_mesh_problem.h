@@ -15,12 +15,12 @@
 #include <vector>
 
 #include "model/chebyshev_net.h"
+#include "solvers/guide_projection.h"
 
 namespace wm {
 
 class GuideSurface;
 class GuideBvh;
-class GuideDistanceField;
 
 struct WireMeshProblemSettings {
   double fairnessWeight = 0.1;   // w_fair
@@ -31,9 +31,8 @@ struct WireMeshProblemSettings {
 
 struct WireMeshProblem {
   const ChebyshevNet* net = nullptr;
-  const GuideSurface* guide = nullptr;
-  const GuideDistanceField* field = nullptr;  // P(x) for the closeness term
-  const GuideBvh* bvh = nullptr;              // exact distances for reporting (optional)
+  const GuideSurface* guide = nullptr;        // painted weights W and face normals
+  const GuideBvh* bvh = nullptr;              // the guide's BVH: P(x), exact (required)
   WireMeshProblemSettings settings;
 
   // Derived, built by build(): the variables and the index sets E, A, F.
@@ -43,8 +42,13 @@ struct WireMeshProblem {
   std::vector<std::array<int, 2>> edges;      // E: wire edges (net vertex indices)
   std::vector<std::array<int, 3>> corners;    // A: (i, j, k), j the corner vertex
   std::vector<std::array<int, 3>> triples;    // F: consecutive (i, j, k) along a wire
+  // P(x) and W(P(x)) for every backend and every reported deviation: the
+  // exact closest point on the guide (solvers/guide_projection.h); W copied
+  // from the guide when the problem is built.
+  GuideProjection projection;
 
-  // Throws WireMeshError(Usage) for an empty net or inconsistent input.
+  // Throws WireMeshError(Usage) for an empty net, no guide BVH, a net vertex
+  // that is not finite, settings out of range or inconsistent input.
   void build();
 };
 
@@ -54,13 +58,19 @@ struct SolverMetrics {
   double seconds = 0;
   double maxEdgeError = 0, meanEdgeError = 0;  // relative to ℓ
   double maxShearViolationDeg = 0;             // max(|γ| − γmax, 0) in degrees
-  double meanDeviation = 0, maxDeviation = 0;  // distance to the guide (model units)
-  bool exactDeviation = false;                 // from exact closest points (else the grid)
+  double meanDeviation = 0, maxDeviation = 0;  // exact distance to the guide (model units)
+  bool exactDeviation = true;                  // always: P(x) is exact (kept for the CSV log's column)
   double fairness = 0, closeness = 0;          // objective terms (fairness already × w_fair)
-  double primalResidual = 0, dualResidual = 0;
+  double objective() const { return fairness + closeness; }
+  double primalResidual = 0, dualResidual = 0;  // relative (ADMM; 0 for other backends)
+  double penalty = 0;                           // ADMM's μ at this iteration (0 for other backends)
 };
 
-// Constraint and objective measurements of positions x (one per net vertex).
-SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, bool exact);
+// Constraint and objective measurements of positions x (one per net vertex),
+// with exact closest points. `footFaces` (one per net vertex, −1 where
+// unknown) warm-starts the closest-point queries and receives the feet's
+// faces; `threads` ≤ 0 means OpenMP's default.
+SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<int>* footFaces = nullptr,
+                      int threads = 0);
 
 }  // namespace wm

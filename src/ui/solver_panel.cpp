@@ -327,6 +327,12 @@ void SolverPanel::finished() {
                      .arg(m.maxShearViolationDeg, 0, 'g', 3)
                      .arg(m.meanDeviation, 0, 'g', 3);
   lastMessage_ += tr("; %n self-intersection(s)", nullptr, lastSelfIntersections_);
+  // Feasible or told: a result outside the constraint tolerances is kept (it
+  // is undoable) but marked, here in red and in History's entry.
+  const bool feasible = outcome_->feasible();
+  if (!feasible)
+    lastMessage_ = tr("INFEASIBLE (%1). ").arg(QString::fromStdString(outcome_->infeasibility())) + lastMessage_;
+  status_->setStyleSheet(feasible ? QString() : QStringLiteral("color: #b00020; font-weight: bold;"));
   status_->setText(lastMessage_);
   emit message(lastMessage_);
 }

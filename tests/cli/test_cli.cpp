@@ -136,6 +136,46 @@ class TestCli : public QObject {
     QCOMPARE(cli({"optimize", path("cap.wmd"), "--shear-limit", "95", "-o", path("x.wmd")}).code, 2);
   }
 
+  // Bad settings are answered, never a signal: --iterations 0 measures the
+  // start; thread counts, time limits and iteration counts out of range are
+  // usage errors that name the setting.
+  void optimizeAnswersEverySetting() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("cap0.wmd")}).code, 0);
+    const Run zero = cli({"optimize", path("cap0.wmd"), "--iterations", "0", "-o", path("cap0o.wmd")});
+    QVERIFY2(zero.code == 0, qPrintable(zero.err));
+    QVERIFY(zero.out.contains("0 iterations") && zero.out.contains("no iterations requested"));
+    const struct {
+      QStringList args;
+      const char* says;
+    } bad[] = {{{"--threads", "100000"}, "thread count"},
+               {{"--time-limit", "-1"}, "time limit"},
+               {{"--time-limit", "nan"}, "time limit"},
+               {{"--iterations", "-3"}, "iteration count"},
+               {{"--wfair", "-1"}, "weights"}};
+    for (const auto& b : bad) {
+      const Run r = cli(QStringList{"optimize", path("cap0.wmd"), "-o", path("bad.wmd")} + b.args);
+      QVERIFY2(r.code == 2, qPrintable(b.args.join(' ') + ": " + QString::number(r.code) + " " + r.err));
+      QVERIFY2(r.err.contains(b.says), qPrintable(r.err));
+    }
+  }
+
+  // Feasible or told: a run that ends outside the tolerances still writes its
+  // result, says what failed by how much, and exits 10 (0 with
+  // --accept-infeasible, with the same warning).
+  void anInfeasibleResultExitsWithItsOwnCode() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("cap1.wmd")}).code, 0);
+    // γmax = 1°: the cap's corners shear far more, and two iterations cannot
+    // straighten them.
+    const Run r = cli({"optimize", path("cap1.wmd"), "--iterations", "2", "--shear-limit", "1", "-o", path("cap1o.wmd")});
+    QCOMPARE(r.code, 10);
+    QVERIFY2(r.err.contains("infeasible") && r.err.contains("beyond γmax") && r.err.contains("°"), qPrintable(r.err));
+    QVERIFY(QFileInfo::exists(path("cap1o.wmd")));
+    const Run accepted = cli({"optimize", path("cap1.wmd"), "--iterations", "2", "--shear-limit", "1", "--accept-infeasible",
+                              "-o", path("cap1a.wmd")});
+    QCOMPARE(accepted.code, 0);
+    QVERIFY(accepted.err.contains("warning") && accepted.err.contains("infeasible"));
+  }
+
 #ifdef WM_HAVE_CERES_PLUGIN
   // The comparison report: a table on stdout, and files that exist, decode
   // and hold both backends.

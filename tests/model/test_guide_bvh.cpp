@@ -77,6 +77,31 @@ class TestGuideBvh : public QObject {
     }
   }
 
+  // The warm-started query (the optimizer's P(x), §4.2.4) answers exactly
+  // what brute force does, whatever its hint: the right face, a neighbour, a
+  // face across the guide, none, or one out of range.
+  void warmStartedClosestPointEqualsBruteForceForAnyHint_data() {
+    QTest::addColumn<QString>("example");
+    for (const char* e : {"sphere", "saddle", "torus", "facade"}) QTest::newRow(e) << e;
+  }
+  void warmStartedClosestPointEqualsBruteForceForAnyHint() {
+    QFETCH(QString, example);
+    const GuideSurface g = makeExampleGuide(example.toStdString(), 10);
+    const GuideBvh bvh(g);
+    QRandomGenerator rng(12);
+    for (int k = 0; k < 300; ++k) {
+      const Vec3 q = randomPoint(rng, g.boundingBox(), 0.3);
+      const SurfacePoint b = bruteClosest(g, q);
+      for (int hint : {b.face, static_cast<int>(rng.bounded(g.faceCount())), -1, g.faceCount() + 7}) {
+        const SurfacePoint a = bvh.closestPointNear(q, hint);
+        QVERIFY(a.valid());
+        QVERIFY2(std::abs(a.distance - b.distance) <= 1e-12 * g.boundingBox().diagonal(),
+                 qPrintable(QString("hint %1: %2 vs %3").arg(hint).arg(a.distance).arg(b.distance)));
+        QVERIFY((a.point - q).norm() - a.distance < 1e-12 * g.boundingBox().diagonal());
+      }
+    }
+  }
+
   void raysHitTheSphereWhereGeometrySays() {
     const GuideSurface g = makeExampleGuide("sphere", 24);
     const GuideBvh bvh(g);

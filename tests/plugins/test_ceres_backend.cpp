@@ -81,7 +81,7 @@ class TestCeresBackend : public QObject {
     SolverOptions o;
     o.maxIterations = 400;
     const SolveResult res = r.get("admm")->solve(problemFor(f), perturbed(f.net, 1.0, 2), o, {});
-    QVERIFY(res.converged);
+    QVERIFY(isFeasible(res.history.back(), o));
   }
 
   void foreignAndBrokenPluginsAreReportedOnceWithTheReason() {
@@ -120,7 +120,7 @@ class TestCeresBackend : public QObject {
     QFETCH(QString, problem);
     QFETCH(double, wfair);
     QFETCH(bool, termsAgree);
-    const Fixture f = problem == "saddle" ? saddleFixture(12, 256) : capFixture(10, 256);
+    const Fixture f = problem == "saddle" ? saddleFixture(12) : capFixture(10);
     QVERIFY2(f.net.vertexCount() <= 2000, qPrintable(QString::number(f.net.vertexCount())));
     const WireMeshProblem p = problemFor(f, {wfair, 1.0, kPi / 4, {}});
     const std::vector<Vec3> start = problem == "perturbed cap" ? perturbed(f.net, 1.0, 9) : positions(f.net);

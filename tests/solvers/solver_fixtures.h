@@ -8,7 +8,6 @@
 #include <memory>
 
 #include "model/curve_tools.h"
-#include "model/distance_field.h"
 #include "model/example_guides.h"
 #include "model/guide_queries.h"
 #include "model/integration.h"
@@ -19,20 +18,18 @@ namespace wm::test {
 struct Fixture {
   GuideSurface guide;
   std::unique_ptr<GuideQueries> q;
-  std::unique_ptr<GuideDistanceField> field;
   ChebyshevNet net;
 };
 
-inline void attachGuide(Fixture& f, GuideSurface guide, int fieldResolution = 96) {
+inline void attachGuide(Fixture& f, GuideSurface guide) {
   f.guide = std::move(guide);
   f.q = std::make_unique<GuideQueries>(f.guide);
-  f.field = std::make_unique<GuideDistanceField>(f.guide, DistanceFieldOptions{fieldResolution, 0.2});
 }
 
 // An exact interpolating net on the cap (Cauchy data on two meridians).
-inline Fixture capFixture(double ell = 10, int fieldResolution = 96) {
+inline Fixture capFixture(double ell = 10) {
   Fixture f;
-  attachGuide(f, makeExampleGuide("cap", 32), fieldResolution);
+  attachGuide(f, makeExampleGuide("cap", 32));
   const GuideCurve a = planeSectionNear(f.guide, Vec3::Zero(), Vec3(0, 1, 0), Vec3(0, 0, 100));
   const GuideCurve b = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, 0, 0), Vec3(0, 0, 100));
   IntegrationOptions o;
@@ -43,9 +40,9 @@ inline Fixture capFixture(double ell = 10, int fieldResolution = 96) {
 
 // An exact interpolating net on the saddle (Cauchy data on the diagonals, as
 // data/recipes/saddle.json).
-inline Fixture saddleFixture(double ell = 12, int fieldResolution = 96) {
+inline Fixture saddleFixture(double ell = 12) {
   Fixture f;
-  attachGuide(f, makeExampleGuide("saddle", 40), fieldResolution);
+  attachGuide(f, makeExampleGuide("saddle", 40));
   const GuideCurve a = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, -1, 0), Vec3::Zero());
   const GuideCurve b = planeSectionNear(f.guide, Vec3::Zero(), Vec3(1, 1, 0), Vec3::Zero());
   IntegrationOptions o;
@@ -63,7 +60,7 @@ inline Fixture pinnedPlaneFixture(int n = 14, double ell = 5, double angle = kPi
   const double size = 2.5 * n * ell;
   s.vertices = {Vec3(-size, -size, 0), Vec3(size, -size, 0), Vec3(size, size, 0), Vec3(-size, size, 0)};
   s.faces = {{0, 1, 2}, {0, 2, 3}};
-  attachGuide(f, GuideSurface::fromSoup(s, "plane"), 32);
+  attachGuide(f, GuideSurface::fromSoup(s, "plane"));
   f.net = makePlanarRhombicNet(n, n, ell, angle);
   return f;
 }
@@ -81,7 +78,6 @@ inline WireMeshProblem problemFor(const Fixture& f, const WireMeshProblemSetting
   WireMeshProblem p;
   p.net = &f.net;
   p.guide = &f.guide;
-  p.field = f.field.get();
   p.bvh = &f.q->bvh();
   p.settings = s;
   p.build();

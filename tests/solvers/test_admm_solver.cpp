@@ -92,18 +92,62 @@ class TestAdmmSolver : public QObject {
     }
   }
 
-  void exactNetIsAFixedPoint() {
+  // §3.3's exact net lies on its guide with every edge ℓ and every corner
+  // within γmax; with w_fair = 0 nothing pulls it anywhere: P(x) = x is exact
+  // (the closest points are exact, not a grid's), so one iteration moves no
+  // vertex by more than 10⁻⁶ ℓ.
+  void exactNetOnItsGuideIsAFixedPoint() {
     const Fixture f = capFixture();
     const WireMeshProblem p = problemFor(f, {0.0, 1.0, kPi / 4, {}});
     AdmmSettings s;
-    s.maxIterations = 20;
-    s.edgeTolerance = 1e-9;
-    s.shearToleranceDeg = 1e-6;
+    s.maxIterations = 1;
     AdmmSolver solver(p, s);
-    const AdmmResult r = solver.solve(positions(f.net));
-    const SolverMetrics last = r.history.back();
-    QVERIFY2(last.maxEdgeError < 1e-3, qPrintable(QString::number(last.maxEdgeError)));
-    QVERIFY(last.maxDeviation < 0.05);
+    const std::vector<Vec3> start = positions(f.net);
+    std::vector<Vec3> first;
+    solver.solve(start, [&](const SolverMetrics&, const std::vector<Vec3>& x) {
+      first = x;
+      return true;
+    });
+    QCOMPARE(first.size(), start.size());
+    const double moved = maxDistance(first, start) / f.net.edgeLength();
+    QVERIFY2(moved < 1e-6, qPrintable(QString("moved %1 ℓ").arg(moved)));
+  }
+
+  // "--iterations 0" measures the start: one history entry, the start kept.
+  void zeroIterationsMeasureTheStart() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    AdmmSettings s;
+    s.maxIterations = 0;
+    const std::vector<Vec3> start = perturbed(f.net, 1.0, 8);
+    const AdmmResult r = AdmmSolver(p, s).solve(start);
+    QCOMPARE(r.iterations, 0);
+    QCOMPARE(r.history.size(), size_t(1));
+    QVERIFY(r.positions == start);
+    QCOMPARE(r.stopReason, std::string("no iterations requested"));
+    QVERIFY(r.history.back().maxEdgeError > 0);
+  }
+
+  // A run that is stopped by its budget reports "iteration budget spent" and
+  // not "converged", and one that converges is stationary: running on from
+  // its result lowers the objective by less than 1%.
+  void convergedMeansStationaryNotJustFeasible() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    AdmmSettings s;
+    s.maxIterations = 30;
+    const AdmmResult shortRun = AdmmSolver(p, s).solve(perturbed(f.net, 1.0, 3));
+    QVERIFY(!shortRun.converged);
+    QCOMPARE(shortRun.stopReason, std::string("iteration budget spent"));
+    s.maxIterations = 20000;
+    const AdmmResult r = AdmmSolver(p, s).solve(perturbed(f.net, 1.0, 3));
+    QVERIFY2(r.converged, r.stopReason.c_str());
+    s.dualTolerance = 1e-9;  // never stop early: run on to see what was left
+    s.maxIterations = 3000;
+    const AdmmResult more = AdmmSolver(p, s).solve(r.positions);
+    const double f0 = r.history.back().objective(), f1 = more.history.back().objective();
+    qInfo("converged after %d iterations at %g; 3000 more reach %g", r.iterations, f0, f1);
+    QVERIFY2(f1 > 0.99 * f0, qPrintable(QString("%1 → %2").arg(f0).arg(f1)));
   }
 
   // An exact net perturbed by noise returns to a Chebyshev net: edge error
@@ -173,7 +217,6 @@ class TestAdmmSolver : public QObject {
     s.faces = {{0, 1, 2}, {0, 2, 3}};
     f.guide = GuideSurface::fromSoup(s, "plane");
     f.q = std::make_unique<GuideQueries>(f.guide);
-    f.field = std::make_unique<GuideDistanceField>(f.guide, DistanceFieldOptions{32, 0.2});
     f.net = makePlanarRhombicNet(10, 10, 5.0, 1.2);
     for (int v = 0; v < f.net.vertexCount(); ++v) f.net.setPosition(v, f.net.position(v) - Vec3(25, 20, 0));
     const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
@@ -209,7 +252,7 @@ class TestAdmmSolver : public QObject {
     });
     QCOMPARE(r.iterations, 7);
     QCOMPARE(r.stopReason, std::string("cancelled"));
-    const SolverMetrics kept = measure(p, r.positions, false);
+    const SolverMetrics kept = measure(p, r.positions);
     double best = 1e300;
     for (const auto& m : r.history) best = std::min(best, std::max(m.maxEdgeError / s.edgeTolerance, m.maxShearViolationDeg / s.shearToleranceDeg));
     QVERIFY(std::abs(std::max(kept.maxEdgeError / s.edgeTolerance, kept.maxShearViolationDeg / s.shearToleranceDeg) - best) < 1e-9);

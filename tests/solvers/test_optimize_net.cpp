@@ -74,7 +74,7 @@ class TestOptimizeNet : public QObject {
     OptimizeRequest req = optimizeRequestFrom(doc.settings());
     req.solver.maxIterations = 400;
     const OptimizeOutcome out = runOptimization(doc.state(), req);
-    QVERIFY(out.result.converged);
+    QVERIFY2(out.feasible(), out.infeasibility().c_str());
     applyOptimization(doc, 0, out);
     QCOMPARE(doc.undoStack()->count(), steps + 1);
     QVERIFY(computeNetMetrics(doc.nets()[0].net, kPi / 4).maxEdgeError <= 1e-3 + 1e-12);

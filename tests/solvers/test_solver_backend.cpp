@@ -1,6 +1,8 @@
 // Solver backends: the registry names what it has, the built-in ADMM backend
 // is the ADMM solver, and options a backend cannot honour are named.
 
+#include <QThread>
+
 #include "solver_fixtures.h"
 #include "solvers/admm_solver.h"
 #include "solvers/solver_backend.h"
@@ -20,6 +22,34 @@ class TestSolverBackend : public QObject {
     QVERIFY(!admm->version().empty());
     const BackendCapabilities c = admm->capabilities();
     QVERIFY(c.hardPins && c.shearLimitIsInequality && c.edgeLengthIsConstraint && c.multiThreaded);
+  }
+
+  // Every common setting is range-checked where it enters, with its name.
+  void settingsOutOfRangeAreRefusedByName() {
+    auto with = [](auto change) {
+      SolverOptions o;
+      change(o);
+      return o;
+    };
+    WM_EXPECT_ERROR(validateSolverOptions(with([](SolverOptions& o) { o.maxIterations = -1; })), ErrorKind::Usage, "iteration count");
+    WM_EXPECT_ERROR(validateSolverOptions(with([](SolverOptions& o) { o.threads = 100000; })), ErrorKind::Usage, "thread count");
+    WM_EXPECT_ERROR(validateSolverOptions(with([](SolverOptions& o) { o.timeLimitSeconds = -1; })), ErrorKind::Usage, "time limit");
+    WM_EXPECT_ERROR(validateSolverOptions(with([](SolverOptions& o) { o.timeLimitSeconds = std::nan(""); })), ErrorKind::Usage,
+                    "time limit");
+    WM_EXPECT_ERROR(validateSolverOptions(with([](SolverOptions& o) { o.edgeTolerance = 0; })), ErrorKind::Usage, "edge tolerance");
+    WM_EXPECT_ERROR(validateSolverOptions(with([](SolverOptions& o) { o.backendOptions["penalty"] = std::nan(""); })),
+                    ErrorKind::Usage, "penalty");
+    validateSolverOptions(SolverOptions{});  // the defaults pass
+    QCOMPARE(effectiveThreads(1), 1);
+    QVERIFY(effectiveThreads(0) >= 1);
+    QVERIFY(effectiveThreads(1000) <= std::max(1, QThread::idealThreadCount()));
+  }
+
+  // NaN weights never reach a solver.
+  void nanWeightsAreRefused() {
+    const Fixture f = capFixture();
+    WM_EXPECT_ERROR(problemFor(f, {std::nan(""), 1.0, kPi / 4, {}}), ErrorKind::Usage, "weights");
+    WM_EXPECT_ERROR(problemFor(f, {0.1, std::nan(""), kPi / 4, {}}), ErrorKind::Usage, "weights");
   }
 
   void askingForAMissingBackendListsWhatIsThere() {

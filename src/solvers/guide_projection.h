@@ -1,0 +1,66 @@
+#pragma once
+// GuideProjection: P(x) and W(P(x)) of the closeness term (§4.2.4),
+//
+//   F_close(x) = Σᵢ W(P(xᵢ))·‖xᵢ − P(xᵢ)‖²,
+//
+// with P the exact closest point on the guide's triangles. The paper reads P
+// from a signed distance field "for speed"; a fixed grid is off by a fraction
+// of its cell, which for a fine net on a large guide is several ℓ (a 128³
+// grid on a unit-size scan at ℓ = 0.0025 has cells of 5ℓ), so the optimizer
+// would fit the net to the wrong surface. Instead every query is an exact BVH
+// search warm-started at the vertex's previous foot face: the distance to
+// that face bounds the search, and between two iterations a vertex moves a
+// fraction of ℓ, so a query visits a handful of nodes (docs/solvers.md).
+//
+// W is the painted weight interpolated across the foot's face, copied from
+// the guide when the projection is made, so a solve never reads weights that
+// the user is painting at the same time.
+//
+// Thread-safe: queries are const; the caller owns the per-vertex hints.
+
+#include <array>
+#include <vector>
+
+#include "model/geometry.h"
+#include "model/guide_bvh.h"
+
+namespace wm {
+
+class GuideSurface;
+
+struct GuideFoot {
+  Vec3 point = Vec3::Zero();        // P(x)
+  int face = -1;                    // guide face of P(x); −1: no guide
+  Vec3 barycentric = Vec3::Zero();  // of P(x) in that face
+  double distance = 0;              // ‖x − P(x)‖
+  double weight = 1;                // W(P(x)) (painted weight, 1 when none is painted)
+};
+
+class GuideProjection {
+ public:
+  GuideProjection() = default;
+  // `bvh` must outlive the projection; `guide` gives the painted weights
+  // (copied) and the face normals (for the Jacobian), and may be null.
+  GuideProjection(const GuideBvh* bvh, const GuideSurface* guide);
+
+  bool valid() const { return bvh_ != nullptr; }
+  bool hasPaintedWeights() const { return !faceWeights_.empty(); }
+
+  // The exact foot of x. `hintFace` is the foot's face from an earlier call
+  // (−1 when there is none); the answer does not depend on it, only the time.
+  GuideFoot project(const Vec3& x, int hintFace = -1) const;
+
+  // ∂D/∂x for D(x) = x − P(x) at the foot: the guide is piecewise linear, so
+  // D is the normal component nnᵀ(x − p) on a face's interior, the component
+  // across an edge (I − ttᵀ) on an edge, and all of x − p at a vertex.
+  Eigen::Matrix3d displacementJacobian(const GuideFoot& foot) const;
+
+  double weightAt(int face, const Vec3& barycentric) const;
+
+ private:
+  const GuideBvh* bvh_ = nullptr;
+  std::vector<std::array<double, 3>> faceWeights_;  // per face, its corners' W (empty: all 1)
+  std::vector<std::array<Vec3, 3>> faceCorners_;    // per face, for the Jacobian's edges
+};
+
+}  // namespace wm
