@@ -1,0 +1,169 @@
+// bench_quality: is the optimizer's result good, not only fast (§4.2.4)?
+// Per case and backend: time, iterations, edge error, shear violation, exact
+// mean/max deviation, objective, self-intersections, and the objective's gap
+// to a reference optimum. The reference: the Ceres backend run to its
+// convergence from the ADMM result (tolerances 10× tighter than the default,
+// continuation on λ until they hold); a feasible point of least objective
+// that we know of from that start. ADMM's row is the default run
+// (`wiremesh-cli optimize` with a large budget: the stopping rule decides).
+//
+// Cases: the Phase II starts of data/recipes (the recipe up to its first
+// optimize), and Cauchy nets on ../shared/meshes at fine ℓ.
+//
+//   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N]
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/self_intersections.h"
+#include "model/document.h"
+#include "model/recipe.h"
+#include "solvers/optimize_net.h"
+
+using namespace wm;
+
+namespace {
+
+struct Case {
+  std::string name;
+  QJsonObject recipe;
+  QString base;  // where relative paths resolve
+};
+
+QJsonObject readJson(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) throw std::runtime_error("cannot read " + path.toStdString());
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+// A shipped recipe cut before its first optimize: the start the optimizer
+// is handed in the design loop.
+Case recipeStart(const QString& dataDir, const QString& file) {
+  QJsonObject r = readJson(dataDir + "/recipes/" + file);
+  QJsonArray kept;
+  for (const auto& op : r["operations"].toArray()) {
+    if (op.toObject()["op"].toString() == "optimize") break;
+    kept.append(op);
+  }
+  r["operations"] = kept;
+  r.remove("output");
+  return {file.toStdString() + " (Phase II start)", r, dataDir + "/recipes"};
+}
+
+// A Cauchy net on a mesh: two plane sections through `near`, ℓ given.
+Case meshNet(const QString& meshes, const QString& mesh, const QJsonArray& near, double ell, const std::string& label) {
+  auto plane = [&](const char* name, QJsonArray normal) {
+    return QJsonObject{{"op", "curve"},
+                       {"name", name},
+                       {"plane", QJsonObject{{"origin", QJsonArray{0, 0, 0}}, {"normal", normal}, {"near", near}}}};
+  };
+  QJsonArray ops{QJsonObject{{"op", "open-guide"}, {"path", meshes + "/" + mesh}},
+                 QJsonObject{{"op", "settings"}, {"edgeLength", ell}, {"shearLimitDeg", 45}},
+                 plane("a", QJsonArray{0, 1, 0}), plane("b", QJsonArray{1, 0, 0}),
+                 QJsonObject{{"op", "integrate"}, {"method", "cauchy"}, {"curves", QJsonArray{"a", "b"}}, {"name", "net"}}};
+  return {label, QJsonObject{{"format", "wiremesh-recipe"}, {"version", 1}, {"operations", ops}}, meshes};
+}
+
+struct Row {
+  double seconds = 0;
+  int iterations = 0;
+  std::string stop;
+  SolverMetrics m;
+  size_t crossings = 0;
+};
+
+Row run(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
+  OptimizeRequest req;
+  req.net = 0;
+  req.problem.fairnessWeight = state.settings.fairnessWeight;
+  req.problem.shearLimit = state.settings.shearLimit;
+  req.backend = backend;
+  req.solver = o;
+  const OptimizeOutcome out = runOptimization(state, req);
+  Row r;
+  r.seconds = out.result.setupSeconds + out.result.solveSeconds;
+  r.iterations = out.result.iterations;
+  r.stop = out.result.stopReason;
+  r.m = out.result.history.back();
+  r.crossings = findSelfIntersections(out.net).size();
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCoreApplication app(argc, argv);
+  QString meshes = QStringLiteral(WM_SOURCE_DIR "/../shared/meshes");
+  bool large = false;
+  int budget = 20000;
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
+    else if (a == "--large") large = true;
+    else if (a == "--budget" && k + 1 < argc) budget = std::stoi(argv[++k]);
+  }
+  const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
+  std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
+                             meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0046, "bull, ℓ = 0.0046")};
+  if (large) cases.push_back(meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0025, "bull, ℓ = 0.0025"));
+
+  std::printf("| case | vertices | backend | s | iterations | stop | edge err %% | shear +° | mean dev / ℓ | max dev / ℓ | objective | crossings (start) | gap to ref |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Case& c : cases) {
+    Document doc;
+    std::ostringstream log;
+    try {
+      runRecipe(doc, c.recipe, c.base + "/bench.json", log);
+    } catch (const std::exception& e) {
+      std::printf("| %s | — | — | setup failed: %s |\n", c.name.c_str(), e.what());
+      continue;
+    }
+    const DocumentState state = doc.state();
+    const ChebyshevNet& start = state.nets[0].net;
+    const double ell = start.edgeLength();
+    const size_t startCrossings = findSelfIntersections(start).size();
+    SolverOptions admmOptions;
+    admmOptions.maxIterations = budget;
+    // ADMM as the user runs it; then its result handed to Ceres.
+    DocumentState afterAdmm = state;
+    OptimizeRequest req;
+    req.problem.fairnessWeight = state.settings.fairnessWeight;
+    req.problem.shearLimit = state.settings.shearLimit;
+    req.solver = admmOptions;
+    const OptimizeOutcome admm = runOptimization(state, req);
+    afterAdmm.nets[0].net = admm.net;
+    SolverOptions refOptions;
+    refOptions.maxIterations = 5000;
+    refOptions.edgeTolerance = 1e-4;
+    refOptions.shearToleranceDeg = 0.01;
+    const Row ceresCold = run(state, "ceres", SolverOptions{});
+    const Row ref = run(afterAdmm, "ceres", refOptions);
+    const double refObjective = ref.m.objective();
+    auto print = [&](const char* backend, const Row& r) {
+      std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %+.2f%% |\n", c.name.c_str(),
+                  start.vertexCount(), backend, r.seconds, r.iterations, r.stop.c_str(), 100 * r.m.maxEdgeError,
+                  r.m.maxShearViolationDeg, r.m.meanDeviation / ell, r.m.maxDeviation / ell, r.m.objective(), r.crossings,
+                  startCrossings, 100 * (r.m.objective() - refObjective) / refObjective);
+      std::fflush(stdout);
+    };
+    Row a;
+    a.seconds = admm.result.setupSeconds + admm.result.solveSeconds;
+    a.iterations = admm.result.iterations;
+    a.stop = admm.result.stopReason;
+    a.m = admm.result.history.back();
+    a.crossings = findSelfIntersections(admm.net).size();
+    print("admm", a);
+    print("ceres (from the start)", ceresCold);
+    print("reference (ceres from admm)", ref);
+  }
+  return 0;
+}
