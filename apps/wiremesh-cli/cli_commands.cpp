@@ -583,10 +583,15 @@ int cmdBackends(const std::vector<std::string>& a, std::ostream& out, std::ostre
                                {"loaded", p.loaded},
                                {"backend", QString::fromStdString(p.backend)},
                                {"reason", QString::fromStdString(p.reason)}});
+  // How the solvers' threads run here (solvers/openmp_wait_policy.h).
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  const QJsonObject threading{{"cores", effectiveThreads(0)}, {"waitPolicy", policy ? policy : "default"}};
   if (args.has("--json")) {
-    out << QJsonDocument(QJsonObject{{"backends", list}, {"plugins", plugins}}).toJson().toStdString();
+    out << QJsonDocument(QJsonObject{{"backends", list}, {"plugins", plugins}, {"threading", threading}}).toJson().toStdString();
     return 0;
   }
+  out << "threads: " << threading["cores"].toInt() << " cores, OpenMP wait policy "
+      << threading["waitPolicy"].toString().toStdString() << "\n";
   for (const auto& v : list) {
     const QJsonObject o = v.toObject();
     out << o["name"].toString().toStdString() << "  " << o["title"].toString().toStdString() << ", version "

@@ -11,6 +11,8 @@
 #endif
 
 #include <cstdio>
+
+#include "solvers/openmp_wait_policy.h"
 #include <iostream>
 #include <memory>
 #include <string>
@@ -19,6 +21,7 @@
 #include "model/error.h"
 
 int main(int argc, char** argv) {
+  wm::ensurePassiveOpenMpWaiting(argv);  // before any OpenMP region
   // Commands that draw plots (Qt Charts) need a QApplication; the CLI never
   // shows a window, so it renders offscreen unless told otherwise.
   std::unique_ptr<QCoreApplication> app;

@@ -9,10 +9,13 @@
 
 #include <cstdio>
 
+#include "solvers/openmp_wait_policy.h"
+
 #include "ui/main_window.h"
 #include "ui/vtk_view.h"
 
 int main(int argc, char** argv) {
+  wm::ensurePassiveOpenMpWaiting(argv);  // before any OpenMP region
   wm::ui::setupApplicationGraphics();  // before QApplication exists
   QApplication app(argc, argv);
   QApplication::setApplicationName("WireMesh Workbench");

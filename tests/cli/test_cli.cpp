@@ -221,6 +221,19 @@ class TestCli : public QObject {
     QCOMPARE(root["distances"].toArray().size(), 1);
   }
 
+  // The solvers' threads wait passively unless the user chose otherwise
+  // (spinning barriers slowed a run 1.35× beside one busy process).
+  void solverThreadsWaitPassivelyUnlessTheUserChoseOtherwise() {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("OMP_WAIT_POLICY");
+    Run r = cli({"backends"}, env);
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("OpenMP wait policy PASSIVE"), qPrintable(r.out));
+    env.insert("OMP_WAIT_POLICY", "ACTIVE");
+    r = cli({"backends"}, env);
+    QVERIFY2(r.out.contains("OpenMP wait policy ACTIVE"), qPrintable(r.out));
+  }
+
   void withoutThePluginPathAdmmWorksAndTheMissingPluginIsSaid() {
     QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("np.wmd")}).code, 0);
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
