@@ -81,14 +81,17 @@ struct Row {
   size_t crossings = 0;
 };
 
-Row run(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
+OptimizeOutcome optimize(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
   OptimizeRequest req;
   req.net = 0;
   req.problem.fairnessWeight = state.settings.fairnessWeight;
   req.problem.shearLimit = state.settings.shearLimit;
   req.backend = backend;
   req.solver = o;
-  const OptimizeOutcome out = runOptimization(state, req);
+  return runOptimization(state, req);
+}
+
+Row rowOf(const OptimizeOutcome& out) {
   Row r;
   r.seconds = out.result.setupSeconds + out.result.solveSeconds;
   r.iterations = out.result.iterations;
@@ -134,19 +137,15 @@ int main(int argc, char** argv) {
     SolverOptions admmOptions;
     admmOptions.maxIterations = budget;
     // ADMM as the user runs it; then its result handed to Ceres.
+    const OptimizeOutcome admm = optimize(state, "admm", admmOptions);
     DocumentState afterAdmm = state;
-    OptimizeRequest req;
-    req.problem.fairnessWeight = state.settings.fairnessWeight;
-    req.problem.shearLimit = state.settings.shearLimit;
-    req.solver = admmOptions;
-    const OptimizeOutcome admm = runOptimization(state, req);
     afterAdmm.nets[0].net = admm.net;
     SolverOptions refOptions;
     refOptions.maxIterations = 5000;
     refOptions.edgeTolerance = 1e-4;
     refOptions.shearToleranceDeg = 0.01;
-    const Row ceresCold = run(state, "ceres", SolverOptions{});
-    const Row ref = run(afterAdmm, "ceres", refOptions);
+    const Row ceresCold = rowOf(optimize(state, "ceres", SolverOptions{}));
+    const Row ref = rowOf(optimize(afterAdmm, "ceres", refOptions));
     const double refObjective = ref.m.objective();
     auto print = [&](const char* backend, const Row& r) {
       std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %+.2f%% |\n", c.name.c_str(),
@@ -155,13 +154,7 @@ int main(int argc, char** argv) {
                   startCrossings, 100 * (r.m.objective() - refObjective) / refObjective);
       std::fflush(stdout);
     };
-    Row a;
-    a.seconds = admm.result.setupSeconds + admm.result.solveSeconds;
-    a.iterations = admm.result.iterations;
-    a.stop = admm.result.stopReason;
-    a.m = admm.result.history.back();
-    a.crossings = findSelfIntersections(admm.net).size();
-    print("admm", a);
+    print("admm", rowOf(admm));
     print("ceres (from the start)", ceresCold);
     print("reference (ceres from admm)", ref);
   }
