@@ -51,6 +51,11 @@ class GuideBvh {
                        double tMax = std::numeric_limits<double>::infinity()) const;
 
   int faceCount() const { return static_cast<int>(tris_.size()); }
+  // The corners of guide face `face` (faceVertices order), as the BVH holds them.
+  std::array<Vec3, 3> triangle(int face) const {
+    const Tri& t = tris_[slotOfFace_[face]];
+    return {t.a, t.b, t.c};
+  }
 
  private:
   struct Node {

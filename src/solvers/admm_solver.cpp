@@ -90,10 +90,7 @@ std::vector<int> bisectionOrdering(const Eigen::SparseMatrix<double>& M, const s
 AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& settings) : p_(problem), s_(settings) {
   if (p_.vertexOf.empty() && p_.edges.empty()) throw WireMeshError(ErrorKind::Usage, "optimize: the problem is not built");
   if (s_.maxIterations < 0) throw WireMeshError(ErrorKind::Usage, "optimize: the iteration count must be ≥ 0");
-  if (!(p_.settings.shearLimit > 0 && p_.settings.shearLimit < kPi / 2))
-    throw WireMeshError(ErrorKind::Usage, "optimize: γmax must lie in (0°, 90°)");
-  if (!(p_.settings.fairnessWeight >= 0) || !(p_.settings.closenessWeight >= 0))
-    throw WireMeshError(ErrorKind::Usage, "optimize: weights must be ≥ 0");
+  // γmax and the weights were checked by WireMeshProblem::build().
   if (!(std::isfinite(s_.penalty) && s_.penalty >= 0) || s_.penalty > 1e12)
     throw WireMeshError(ErrorKind::Usage, "optimize: the penalty μ must lie in [0, 1e12] (0: automatic)");
   mu_ = s_.penalty > 0 ? s_.penalty : 10.0 * (p_.settings.closenessWeight + p_.settings.fairnessWeight);
@@ -117,20 +114,20 @@ void AdmmSolver::assemble() {
   }
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<size_t>(n_) + 9 * p_.triples.size());
-  for (int a = 0; a < n_; ++a) t.emplace_back(a, a, 2 * closeW_[a] + 1e-12);
-  auto addRow = [&](std::vector<Eigen::Triplet<double>>& out, std::initializer_list<std::pair<int, double>> row, double w) {
+  for (int a = 0; a < n_; ++a) t.emplace_back(a, a, 2 * closeW_[a] + 1e-12 * mu_);
+  auto addRow = [&](std::initializer_list<std::pair<int, double>> row, double w) {
     for (auto [va, ca] : row) {
       const int a = p_.variableOf[va];
       if (a < 0) continue;
       for (auto [vb, cb] : row) {
         const int b = p_.variableOf[vb];
-        if (b >= 0) out.emplace_back(a, b, w * ca * cb);
+        if (b >= 0) t.emplace_back(a, b, w * ca * cb);
       }
     }
   };
   const double wf = 2 * p_.settings.fairnessWeight;
   if (s_.fairnessInMatrix) {
-    for (const auto& f : p_.triples) addRow(t, {{f[0], 1.0}, {f[1], -2.0}, {f[2], 1.0}}, wf);
+    for (const auto& f : p_.triples) addRow({{f[0], 1.0}, {f[1], -2.0}, {f[2], 1.0}}, wf);
   } else {
     // The linearized fairness term. Per triple, |a − 2b + c|² ≤ 2|a − b|² +
     // 2|b − c|², so 2w·FᵀF ⪯ 2w·L with L a Laplacian on the wire edges: the
@@ -140,33 +137,24 @@ void AdmmSolver::assemble() {
     // once the constraints hold and needed 50% more iterations.)
     const size_t before = t.size();
     for (const auto& f : p_.triples) {
-      addRow(t, {{f[0], 1.0}, {f[1], -1.0}}, 2 * wf);
-      addRow(t, {{f[1], 1.0}, {f[2], -1.0}}, 2 * wf);
+      addRow({{f[0], 1.0}, {f[1], -1.0}}, 2 * wf);
+      addRow({{f[1], 1.0}, {f[2], -1.0}}, 2 * wf);
     }
     fairMajorizer_.resize(n_, n_);
     fairMajorizer_.setFromTriplets(t.begin() + static_cast<std::ptrdiff_t>(before), t.end());
   }
-  base_.resize(n_, n_);
-  base_.setFromTriplets(t.begin(), t.end());
-  std::vector<Eigen::Triplet<double>> g;
-  g.reserve(4 * (p_.edges.size() + 2 * p_.corners.size()));
-  for (const auto& e : p_.edges) addRow(g, {{e[0], 1.0}, {e[1], -1.0}}, 1.0);
+  t.reserve(t.size() + 4 * (p_.edges.size() + 2 * p_.corners.size()));
+  for (const auto& e : p_.edges) addRow({{e[0], 1.0}, {e[1], -1.0}}, mu_);
   for (const auto& c : p_.corners) {
-    addRow(g, {{c[0], 1.0}, {c[1], -1.0}}, 1.0);
-    addRow(g, {{c[2], 1.0}, {c[1], -1.0}}, 1.0);
+    addRow({{c[0], 1.0}, {c[1], -1.0}}, mu_);
+    addRow({{c[2], 1.0}, {c[1], -1.0}}, mu_);
   }
-  gram_.resize(n_, n_);
-  gram_.setFromTriplets(g.begin(), g.end());
-  factor();
-  factorSeconds_ = since(t0);
-}
-
-void AdmmSolver::factor() {
-  system_ = base_ + mu_ * gram_;
-  if (!ordered_) {
+  system_.resize(n_, n_);
+  system_.setFromTriplets(t.begin(), t.end());
+  {
     // One level of nested dissection, then AMD inside each part, so that the
     // two halves of each triangular solve are independent and run on two
-    // threads. The pattern does not depend on μ: ordered once.
+    // threads.
     std::vector<double> key(n_);
     int iMin = INT_MAX, iMax = INT_MIN, jMin = INT_MAX, jMax = INT_MIN;
     for (int v : p_.vertexOf) {
@@ -179,7 +167,6 @@ void AdmmSolver::factor() {
       key[a] = alongI ? nv.i + 1e-6 * nv.j : nv.j + 1e-6 * nv.i;
     }
     perm_ = bisectionOrdering(system_, key, &splitA_, &splitB_);
-    ordered_ = true;
   }
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(n_);
   for (int a = 0; a < n_; ++a) P.indices()[a] = perm_[a];
@@ -194,6 +181,7 @@ void AdmmSolver::factor() {
   lOuter_.assign(L.outerIndexPtr(), L.outerIndexPtr() + n_ + 1);
   lInner_.assign(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros());
   lValues_.assign(L.valuePtr(), L.valuePtr() + L.nonZeros());
+  factorSeconds_ = since(t0);
 }
 
 void AdmmSolver::solveInPlace(double* rhs) const {

@@ -82,14 +82,12 @@ class AdmmSolver {
 
  private:
   void assemble();
-  void factor();  // system_ = base_ + μ·gram_, then L (μ-free parts kept for another μ)
 
   const WireMeshProblem& p_;
   AdmmSettings s_;
   double mu_ = 1;
   int n_ = 0;                                  // variables
   Eigen::SparseMatrix<double> system_;
-  Eigen::SparseMatrix<double> base_, gram_;    // 2W̄ + fairness part, and AᵀA (μ-free)
   std::vector<double> closeW_;                 // per variable: W̄_i (global × painted at the start foot)
   std::vector<int> startFeet_;                 // per net vertex: the start position's foot face
   Eigen::SparseMatrix<double, Eigen::RowMajor> fairMajorizer_;  // 2w·L (linearized fairness)
@@ -105,7 +103,6 @@ class AdmmSolver {
   std::vector<int> perm_;                      // perm_[variable] = its row in L
   int splitA_ = 0, splitB_ = 0;                // ends of the dissection parts A and B
   double factorSeconds_ = 0;
-  bool ordered_ = false;
 };
 
 }  // namespace wm

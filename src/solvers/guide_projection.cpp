@@ -5,16 +5,13 @@
 namespace wm {
 
 GuideProjection::GuideProjection(const GuideBvh* bvh, const GuideSurface* guide) : bvh_(bvh) {
-  if (!guide) return;
+  if (!guide || !guide->hasPaintedWeights()) return;
   const int nf = guide->faceCount();
-  faceCorners_.resize(nf);
-  const bool painted = guide->hasPaintedWeights();
-  if (painted) faceWeights_.resize(nf);
+  faceWeights_.resize(nf);
   const std::vector<double>& w = guide->weights();
   for (int f = 0; f < nf; ++f) {
     const auto t = guide->faceVertices(f);
-    faceCorners_[f] = {guide->position(t[0]), guide->position(t[1]), guide->position(t[2])};
-    if (painted) faceWeights_[f] = {w[t[0]], w[t[1]], w[t[2]]};
+    faceWeights_[f] = {w[t[0]], w[t[1]], w[t[2]]};
   }
 }
 
@@ -45,8 +42,8 @@ GuideFoot GuideProjection::project(const Vec3& x, int hintFace) const {
 
 Eigen::Matrix3d GuideProjection::displacementJacobian(const GuideFoot& foot) const {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  if (foot.face < 0 || foot.face >= static_cast<int>(faceCorners_.size())) return I;
-  const auto& c = faceCorners_[foot.face];
+  if (!bvh_ || foot.face < 0 || foot.face >= bvh_->faceCount()) return I;
+  const auto c = bvh_->triangle(foot.face);
   const Vec3& b = foot.barycentric;
   const int zeros = (b[0] == 0) + (b[1] == 0) + (b[2] == 0);
   if (zeros >= 2) return I;  // a corner: P is constant nearby

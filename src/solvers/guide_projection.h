@@ -39,8 +39,8 @@ struct GuideFoot {
 class GuideProjection {
  public:
   GuideProjection() = default;
-  // `bvh` must outlive the projection; `guide` gives the painted weights
-  // (copied) and the face normals (for the Jacobian), and may be null.
+  // `bvh` must outlive the projection (it also gives the faces' corners for
+  // the Jacobian); `guide` gives the painted weights (copied), and may be null.
   GuideProjection(const GuideBvh* bvh, const GuideSurface* guide);
 
   bool valid() const { return bvh_ != nullptr; }
@@ -60,7 +60,6 @@ class GuideProjection {
  private:
   const GuideBvh* bvh_ = nullptr;
   std::vector<std::array<double, 3>> faceWeights_;  // per face, its corners' W (empty: all 1)
-  std::vector<std::array<Vec3, 3>> faceCorners_;    // per face, for the Jacobian's edges
 };
 
 }  // namespace wm
