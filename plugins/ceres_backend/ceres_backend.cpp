@@ -185,7 +185,7 @@ class CeresBackend final : public SolverBackend {
     const auto tSolve = Clock::now();
     int iteration = 0;
     bool stop = false;
-    std::vector<int> feet;  // warm starts for the metrics' closest points
+    std::vector<GuideFoot> feet;  // the metrics' closest points, kept to warm-start the next
     const int threads = effectiveThreads(o.threads);
     std::string stopReason;
 

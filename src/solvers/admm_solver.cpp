@@ -105,12 +105,11 @@ void AdmmSolver::assemble() {
   // position's foot. The matrix keeps W̄; each iteration moves the
   // difference to the current foot's W into the right-hand side.
   closeW_.assign(n_, p_.settings.closenessWeight);
-  startFeet_.assign(p_.net->vertexCount(), -1);
+  startFeet_.assign(p_.net->vertexCount(), GuideFoot{});
   for (int a = 0; a < n_; ++a) {
     const int v = p_.vertexOf[a];
-    const GuideFoot foot = p_.projection.project(p_.net->position(v));
-    startFeet_[v] = foot.face;
-    closeW_[a] *= foot.weight;
+    startFeet_[v] = p_.projection.project(p_.net->position(v));
+    closeW_[a] *= startFeet_[v].weight;
   }
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<size_t>(n_) + 9 * p_.triples.size());
@@ -346,9 +345,12 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     z.row(r2) = w.second.transpose();
   }
 
-  // The foot faces of the current positions: every closest-point query is
-  // warm-started at the last one (GuideBvh::closestPointNear).
-  std::vector<int> feet = startFeet_;
+  // The feet of the positions last measured: a step reuses the foot of an
+  // unchanged position, and every other closest-point query is warm-started
+  // at the vertex's last foot face (GuideBvh::closestPointNear). Each
+  // iteration measures the state the next step starts from, so each vertex
+  // costs one query per iteration, not two.
+  std::vector<GuideFoot> feet = startFeet_;
 
   // One ADMM step from (x, u). Pass 1 over the constraint rows: z ← Proj(Ax +
   // u), u ← u + Ax − z, and T = z − u − (pinned part) for the right-hand side,
@@ -407,8 +409,8 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       Eigen::RowVector3d g = fairPinned.row(a);
       for (int k = atOuter[a]; k < atOuter[a + 1]; ++k) g += (mu_ * atSign[k]) * T.row(atRow[k]);
       if (closeness > 0) {
-        const GuideFoot foot = p_.projection.project(xv, feet[v]);
-        feet[v] = foot.face;
+        if (!feet[v].isFootOf(xv)) feet[v] = p_.projection.project(xv, feet[v].face);
+        const GuideFoot& foot = feet[v];
         const double Wi = closeness * foot.weight;
         g += (2 * Wi * foot.point + 2 * (closeW_[a] - Wi) * xv).transpose();
       }
@@ -506,6 +508,15 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     }
     lastResidual = residual;
     result.tAnderson += since(tAA);
+    // Extrapolate before measuring: the measured state is the one the next
+    // step starts from, so its feet are that step's closeness targets. (A
+    // rejected extrapolation was still a real state; its metrics are exact.)
+    if (aa) {
+      tAA = Clock::now();
+      extrapolated = aa->step(state);
+      loadX();
+      result.tAnderson += since(tAA);
+    }
     for (const Vec3& v : x)
       if (!isFinite(v))
         throw WireMeshError(ErrorKind::Numerical, "optimize: the iteration produced NaN or infinite positions (iteration " +
@@ -570,12 +581,6 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason = "time limit reached";
       break;
     }
-
-    if (!aa) continue;
-    tAA = Clock::now();
-    extrapolated = aa->step(state);
-    loadX();
-    result.tAnderson += since(tAA);
   }
   result.andersonRejected = rejected;
   if (result.stopReason.empty()) result.stopReason = s_.maxIterations == 0 ? "no iterations requested" : "iteration budget spent";

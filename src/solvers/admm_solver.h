@@ -89,7 +89,7 @@ class AdmmSolver {
   int n_ = 0;                                  // variables
   Eigen::SparseMatrix<double> system_;
   std::vector<double> closeW_;                 // per variable: W̄_i (global × painted at the start foot)
-  std::vector<int> startFeet_;                 // per net vertex: the start position's foot face
+  std::vector<GuideFoot> startFeet_;           // per net vertex: the start position's foot
   Eigen::SparseMatrix<double, Eigen::RowMajor> fairMajorizer_;  // 2w·L (linearized fairness)
   // The factor L (CSC, diagonal first in each column) from Eigen's simplicial
   // LLT over our own ordering (one level of nested dissection, AMD inside each

@@ -23,6 +23,7 @@ double GuideProjection::weightAt(int face, const Vec3& b) const {
 
 GuideFoot GuideProjection::project(const Vec3& x, int hintFace) const {
   GuideFoot foot;
+  foot.query = x;
   if (!bvh_) {
     foot.point = x;
     return foot;

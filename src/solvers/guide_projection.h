@@ -19,6 +19,7 @@
 // Thread-safe: queries are const; the caller owns the per-vertex hints.
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "model/geometry.h"
@@ -34,6 +35,9 @@ struct GuideFoot {
   Vec3 barycentric = Vec3::Zero();  // of P(x) in that face
   double distance = 0;              // ‖x − P(x)‖
   double weight = 1;                // W(P(x)) (painted weight, 1 when none is painted)
+  Vec3 query = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // the x this is the foot of
+  // Whether this is the foot of x (a caller's cache: compared bit for bit).
+  bool isFootOf(const Vec3& x) const { return face >= 0 && query == x; }
 };
 
 class GuideProjection {

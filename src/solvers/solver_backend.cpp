@@ -16,6 +16,8 @@
 namespace wm {
 namespace {
 
+constexpr size_t kSmallProblemVariables = 2000;
+
 // The built-in backend: the ADMM projection solver of §4.2.4 with Anderson
 // acceleration (solvers/admm_solver.h).
 class AdmmBackend final : public SolverBackend {
@@ -51,7 +53,11 @@ class AdmmBackend final : public SolverBackend {
     s.objectiveTolerance = o.objectiveTolerance;
     s.dualTolerance = o.option("dualTolerance", s.dualTolerance);
     s.timeLimitSeconds = o.timeLimitSeconds;
-    s.threads = effectiveThreads(o.threads);
+    // "Every core" means one for a small net: below a few thousand variables
+    // an iteration is shorter than waking the other threads (passive
+    // waiting, solvers/openmp_wait_policy.h): the facade's 204-vertex Phase II
+    // start took 3.69 s on 2 threads and 1.67 s on 1.
+    s.threads = o.threads > 0 || problem.vertexOf.size() >= kSmallProblemVariables ? effectiveThreads(o.threads) : 1;
     s.anderson = o.option("anderson", 1) != 0;
     s.andersonMemory = static_cast<int>(o.option("andersonMemory", s.andersonMemory));
     s.penalty = o.option("penalty", 0);

@@ -45,7 +45,7 @@ struct SolverOptions {
   double stepTolerance = 1e-4;     // converged: feasible, no vertex moved more than this × ℓ in the last iteration …
   double objectiveTolerance = 1e-3;  // … and the objective's estimated remaining decrease ≤ this × it
   double timeLimitSeconds = 0;     // 0: none
-  int threads = 0;                 // 0: every core; more than the machine has: as many as it has
+  int threads = 0;                 // 0: every core (ADMM: one below 2000 variables); more than the machine has: as many as it has
   std::map<std::string, double> backendOptions;
 
   double option(const std::string& key, double fallback) const {

@@ -67,7 +67,7 @@ void WireMeshProblem::build() {
   projection = GuideProjection(bvh, guide);
 }
 
-SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<int>* footFaces, int threads) {
+SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<GuideFoot>* feet, int threads) {
   SolverMetrics m;
   const int nt = threads > 0 ? threads : omp_get_max_threads();
   const double ell = p.net->edgeLength();
@@ -104,12 +104,14 @@ SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std:
   double dsum = 0, dmax = 0, close = 0;
   int count = 0;
   const int nv = p.net->vertexCount();
-  if (footFaces && static_cast<int>(footFaces->size()) != nv) footFaces->assign(nv, -1);
+  if (feet && static_cast<int>(feet->size()) != nv) feet->assign(nv, GuideFoot{});
 #pragma omp parallel for schedule(dynamic, 256) num_threads(nt) reduction(+ : dsum, close, count) reduction(max : dmax)
   for (int v = 0; v < nv; ++v) {
     if (p.variableOf[v] < 0 && !p.isPinned[v]) continue;
-    const GuideFoot foot = p.projection.project(x[v], footFaces ? (*footFaces)[v] : -1);
-    if (footFaces) (*footFaces)[v] = foot.face;
+    GuideFoot foot;
+    if (!feet) foot = p.projection.project(x[v]);
+    else if ((*feet)[v].isFootOf(x[v])) foot = (*feet)[v];
+    else foot = (*feet)[v] = p.projection.project(x[v], (*feet)[v].face);
     const double d = foot.distance;
     close += p.settings.closenessWeight * foot.weight * d * d;
     dsum += d;

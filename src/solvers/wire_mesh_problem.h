@@ -67,10 +67,10 @@ struct SolverMetrics {
 };
 
 // Constraint and objective measurements of positions x (one per net vertex),
-// with exact closest points. `footFaces` (one per net vertex, −1 where
-// unknown) warm-starts the closest-point queries and receives the feet's
-// faces; `threads` ≤ 0 means OpenMP's default.
-SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<int>* footFaces = nullptr,
+// with exact closest points. `feet` (one per net vertex) is a cache: a foot
+// of the same position is reused, another one's face warm-starts the query,
+// and the feet of x are stored; `threads` ≤ 0 means OpenMP's default.
+SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<GuideFoot>* feet = nullptr,
                       int threads = 0);
 
 }  // namespace wm
