@@ -10,7 +10,7 @@
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ.
 //
-//   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N]
+//   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 
 #include <QCoreApplication>
 #include <QDir>
@@ -107,12 +107,15 @@ int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   QString meshes = QStringLiteral(WM_SOURCE_DIR "/../shared/meshes");
   bool large = false;
-  int budget = 20000;
+  int budget = 20000, referenceBudget = 5000;
+  std::string only;  // run the cases whose name contains this
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
     else if (a == "--large") large = true;
     else if (a == "--budget" && k + 1 < argc) budget = std::stoi(argv[++k]);
+    else if (a == "--reference-budget" && k + 1 < argc) referenceBudget = std::stoi(argv[++k]);
+    else if (a == "--only" && k + 1 < argc) only = argv[++k];
   }
   const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
   std::printf("| case | vertices | backend | s | iterations | stop | edge err %% | shear +° | mean dev / ℓ | max dev / ℓ | objective | crossings (start) | gap to ref |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
+    if (!only.empty() && c.name.find(only) == std::string::npos) continue;
     Document doc;
     std::ostringstream log;
     try {
@@ -141,7 +145,7 @@ int main(int argc, char** argv) {
     DocumentState afterAdmm = state;
     afterAdmm.nets[0].net = admm.net;
     SolverOptions refOptions;
-    refOptions.maxIterations = 5000;
+    refOptions.maxIterations = referenceBudget;
     refOptions.edgeTolerance = 1e-4;
     refOptions.shearToleranceDeg = 0.01;
     const Row ceresCold = rowOf(optimize(state, "ceres", SolverOptions{}));
