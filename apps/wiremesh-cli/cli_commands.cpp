@@ -681,14 +681,19 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
     if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
       throw WireMeshError(ErrorKind::Io, args.get("--log") + ": cannot be written");
   }
+  const size_t crossingsBefore = findSelfIntersections(doc.nets()[req.net].net).size();
+  const size_t crossingsAfter = findSelfIntersections(res.net).size();
   applyOptimization(doc, req.net, res);
   saveDocument(doc, QString::fromStdString(outPath));
   const SolverMetrics& m = res.result.history.back();
   out << "optimized net " << req.net << " (" << req.backend << "): " << res.result.iterations << " iterations in " << fmt(res.result.solveSeconds, 3)
       << " s (" << res.result.stopReason << "); max edge error " << fmt(100 * m.maxEdgeError, 3) << "%, shear violation "
       << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
-      << fmt(m.maxDeviation, 4) << "; " << findSelfIntersections(res.net).size() << " self-intersections; wrote " << outPath
-      << "\n";
+      << fmt(m.maxDeviation, 4) << "; " << crossingsAfter << " self-intersections (" << crossingsBefore << " at the start); wrote "
+      << outPath << "\n";
+  if (crossingsAfter > crossingsBefore)
+    err << "wiremesh-cli: warning: the optimized net passes through itself in " << crossingsAfter - crossingsBefore
+        << " more cell pairs than the start (wiremesh-cli analyze lists where)\n";
   if (!res.feasible()) {
     err << "wiremesh-cli: " << (args.has("--accept-infeasible") ? "warning" : "error") << ": the result is infeasible: "
         << res.infeasibility() << " (after " << res.result.iterations << " iterations, " << res.result.stopReason << ")\n";
@@ -821,6 +826,19 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
                                           {"corners", dist->corners},
                                           {"maxShearViolationDeg", dist->maxShearViolationDeg}};
     result["parametricOverlapCells"] = static_cast<int>(overlappingCells(*net).size());
+    // §4.2.4 Fig. 15: where the net passes through itself, by cell pair and place.
+    const auto crossings = findSelfIntersections(*net);
+    QJsonArray crossingList;
+    for (const auto& pr : crossings) {
+      const Vec3 at = crossingLocation(*net, pr);
+      const NetCell &ca = net->cell(pr.first), &cb = net->cell(pr.second);
+      crossingList.append(QJsonObject{{"cells", QJsonArray{pr.first, pr.second}},
+                                      {"ij", QJsonArray{QJsonArray{ca.i, ca.j}, QJsonArray{cb.i, cb.j}}},
+                                      {"at", QJsonArray{at.x(), at.y(), at.z()}}});
+    }
+    result["selfIntersections"] = QJsonObject{{"pairs", static_cast<int>(crossings.size())},
+                                              {"cells", static_cast<int>(selfIntersectingCells(crossings).size())},
+                                              {"list", crossingList}};
     result["table1"] = QJsonObject{{"vertices", row->vertices},   {"K", row->curvature},
                                    {"shearLimitDeg", row->shearLimitDeg}, {"edgeLength", row->edgeLength},
                                    {"cells", row->cells},          {"sheetWidth", row->sheetWidth},
@@ -878,6 +896,19 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
         << fmt(dist->maxShearViolationDeg, 3) << "°)\n";
     out << "overlaps:           " << result["parametricOverlapCells"].toInt()
         << " live cells share their (i, j) with another (parametric overlap; cut either side)\n";
+    const QJsonObject si = result["selfIntersections"].toObject();
+    const QJsonArray siList = si["list"].toArray();
+    out << "self-intersections: " << si["pairs"].toInt() << " crossing cell pairs (" << si["cells"].toInt() << " cells)";
+    constexpr int kListed = 10;
+    for (qsizetype k = 0; k < std::min<qsizetype>(siList.size(), kListed); ++k) {
+      const QJsonObject c = siList[k].toObject();
+      const QJsonArray ij = c["ij"].toArray(), at = c["at"].toArray();
+      out << (k == 0 ? "; " : ", ") << "(" << ij[0].toArray()[0].toInt() << ", " << ij[0].toArray()[1].toInt() << ")×("
+          << ij[1].toArray()[0].toInt() << ", " << ij[1].toArray()[1].toInt() << ") at (" << fmt(at[0].toDouble(), 4) << " "
+          << fmt(at[1].toDouble(), 4) << " " << fmt(at[2].toDouble(), 4) << ")";
+    }
+    if (siList.size() > kListed) out << ", … (--json lists all)";
+    out << "\n";
     out << "Table 1:            N = " << row->vertices << ", K = " << fmt(row->curvature, 4) << ", γmax = " << fmt(row->shearLimitDeg, 3)
         << "°, ℓ = " << fmt(row->edgeLength, 4) << ", " << row->cells << " cells, sheet " << fmt(row->sheetWidth, 5) << " × "
         << fmt(row->sheetHeight, 5) << "\n";

@@ -91,6 +91,13 @@ std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net) 
   return {found.begin(), found.end()};
 }
 
+Vec3 crossingLocation(const ChebyshevNet& net, const std::pair<int, int>& pair) {
+  Vec3 sum = Vec3::Zero();
+  for (int c : {pair.first, pair.second})
+    for (int v : net.cell(c).v) sum += net.position(v);
+  return sum / 8.0;
+}
+
 std::vector<int> selfIntersectingCells(const std::vector<std::pair<int, int>>& pairs) {
   std::set<int> cells;
   for (const auto& [a, b] : pairs) {

@@ -13,6 +13,9 @@ namespace wm {
 // Pairs (c1 < c2) of live cells whose surfaces cross.
 std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net);
 
+// Where a crossing pair lies: the midpoint of the two cells' centroids.
+Vec3 crossingLocation(const ChebyshevNet& net, const std::pair<int, int>& pair);
+
 // The cells taking part in any self-intersection, sorted.
 std::vector<int> selfIntersectingCells(const std::vector<std::pair<int, int>>& pairs);
 

@@ -418,6 +418,28 @@ class TestCli : public QObject {
   }
 #endif
 
+  // §4.2.4 Fig. 15: where a net passes through itself, analyze says how
+  // often and where — here one tilted cell pierces the middle of a flat 3 × 3
+  // net, so it crosses exactly the cell (1, 1) it stands in.
+  void analyzeListsSelfIntersectionsWithTheirPlace() {
+    Document doc;
+    doc.push(new SetGuideCommand(&doc, std::make_shared<GuideSurface>(makeExampleGuide("cap")), GuideSource{{}, "cap", true}));
+    ChebyshevNet net = makePlanarRhombicNet(4, 4, 10.0, kPi / 2);  // 3 × 3 cells on [0, 30]²
+    const int a = net.addVertex(Vec3(13, 15, -4), 10, 10), b = net.addVertex(Vec3(17, 15, -4), 11, 10),
+              c = net.addVertex(Vec3(17, 15, 4), 11, 11), d = net.addVertex(Vec3(13, 15, 4), 10, 11);
+    net.addCell({a, b, c, d}, 10, 10);
+    doc.push(new AddNetCommand(&doc, NetLayer{"pierced", net, true}));
+    saveDocument(doc, path("pierced.wmd"));
+    Run r = cli({"analyze", path("pierced.wmd")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("self-intersections: 1 crossing cell pairs (2 cells); (1, 1)×(10, 10) at (15 15 0)"), qPrintable(r.out));
+    r = cli({"analyze", path("pierced.wmd"), "--json"});
+    const QJsonObject si = QJsonDocument::fromJson(r.out.toUtf8()).object()["selfIntersections"].toObject();
+    QCOMPARE(si["pairs"].toInt(), 1);
+    const QJsonArray at = si["list"].toArray()[0].toObject()["at"].toArray();
+    QVERIFY(std::abs(at[0].toDouble() - 15) < 1e-9 && std::abs(at[1].toDouble() - 15) < 1e-9 && std::abs(at[2].toDouble()) < 1e-9);
+  }
+
   // Phase II from the command line on an existing design: `run --on`.
   void runAppliesPhaseTwoOperationsToASavedProject() {
     QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("base.wmd")}).code, 0);
