@@ -119,7 +119,9 @@ int main(int argc, char** argv) {
   }
   const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
-                             meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0046, "bull, ℓ = 0.0046")};
+                             meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0046, "bull, ℓ = 0.0046"),
+                             meshNet(meshes, "mushroom.off", QJsonArray{0, 0, 0.3}, 0.012, "mushroom (open), ℓ = 0.012"),
+                             meshNet(meshes, "fandisk.off", QJsonArray{0, 0, 0.6}, 0.008, "fandisk, ℓ = 0.008")};
   if (large) cases.push_back(meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0025, "bull, ℓ = 0.0025"));
 
   std::printf("| case | vertices | backend | s | iterations | stop | edge err %% | shear +° | mean dev / ℓ | max dev / ℓ | objective | crossings (start) | gap to ref |\n");

@@ -691,6 +691,12 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
       << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
       << fmt(m.maxDeviation, 4) << "; " << crossingsAfter << " self-intersections (" << crossingsBefore << " at the start); wrote "
       << outPath << "\n";
+  if (!res.result.details.empty()) {
+    out << "  " << req.backend << ":";
+    for (size_t k = 0; k < res.result.details.size(); ++k)
+      out << (k ? "," : "") << " " << res.result.details[k].first << " " << fmt(res.result.details[k].second, 4);
+    out << "\n";
+  }
   if (crossingsAfter > crossingsBefore)
     err << "wiremesh-cli: warning: the optimized net passes through itself in " << crossingsAfter - crossingsBefore
         << " more cell pairs than the start (wiremesh-cli analyze lists where)\n";
