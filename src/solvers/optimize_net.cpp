@@ -5,6 +5,7 @@
 #include "model/commands.h"
 #include "model/design_tools.h"
 #include "model/error.h"
+#include "solvers/constraint_polish.h"
 
 namespace wm {
 
@@ -43,6 +44,25 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   const PreparedProblem prepared = prepareProblem(state, req);
   OptimizeOutcome out{state.nets[req.net].net, backend->solve(prepared.problem, prepared.start, req.solver, callback),
                       req.solver};
+  // Feasible where a small step makes it so (§4.2.4's constraints are what is
+  // fabricated): the polish moves a slightly infeasible result by the least
+  // displacement that meets them, for every backend alike.
+  if (req.solver.polish && out.result.stopReason != "cancelled" && !out.result.history.empty()) {
+    const PolishReport polish = polishConstraints(prepared.problem, out.result.positions, req.solver);
+    if (polish.attempted) {
+      SolverMetrics m = measure(prepared.problem, out.result.positions, nullptr, effectiveThreads(req.solver.threads));
+      const SolverMetrics& last = out.result.history.back();
+      m.iteration = last.iteration;
+      m.seconds = last.seconds;
+      m.primalResidual = last.primalResidual;
+      m.dualResidual = last.dualResidual;
+      m.penalty = last.penalty;
+      out.result.history.back() = m;
+      out.result.details.emplace_back("constraint polish steps", polish.steps);
+      out.result.details.emplace_back("constraint polish max move / ℓ", polish.maxMove / prepared.problem.net->edgeLength());
+      if (polish.feasible) out.result.stopReason += ", then polished";
+    }
+  }
   for (int v = 0; v < out.net.vertexCount(); ++v) out.net.setPosition(v, out.result.positions[v]);
   return out;
 }
@@ -77,6 +97,7 @@ void addOptimizeRecipeOperation(RecipeOperations& ops) {
     req.solver.edgeTolerance = c.r.numberOr(c.op, c.where, "edgeTolerance", req.solver.edgeTolerance);
     if (c.op.contains("timeLimit")) req.solver.timeLimitSeconds = c.r.number(c.op, c.where, "timeLimit");
     const bool acceptInfeasible = c.r.boolean(c.op, c.where, "acceptInfeasible", false);
+    req.solver.polish = c.r.boolean(c.op, c.where, "polish", true);
     const OptimizeOutcome out = runOptimization(c.doc.state(), req);
     // Feasible or told (§4.2.4's constraints are the product): a recipe stops
     // on a result outside the tolerances unless it says it accepts one.

@@ -51,7 +51,7 @@ void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome);
 
 // The recipe operation {"op": "optimize", "net": 0, "backend": "admm", "iterations": 500,
 // "wfair": 0.1, "shearLimitDeg": 45, "anderson": true, "edgeTolerance": 1e-3, "timeLimit": 0,
-// "acceptInfeasible": false}; an infeasible result fails the recipe
+// "acceptInfeasible": false, "polish": true}; an infeasible result fails the recipe
 // (ErrorKind::Infeasible) unless acceptInfeasible is true.
 void addOptimizeRecipeOperation(RecipeOperations& ops);
 

@@ -46,6 +46,9 @@ struct SolverOptions {
   double objectiveTolerance = 1e-3;  // … and the objective's estimated remaining decrease ≤ this × it
   double timeLimitSeconds = 0;     // 0: none
   int threads = 0;                 // 0: every core (ADMM: one below 2000 variables); more than the machine has: as many as it has
+  // After the backend: a Gauss–Newton constraint polish of a slightly
+  // infeasible result (solvers/constraint_polish.h; runOptimization).
+  bool polish = true;
   std::map<std::string, double> backendOptions;
 
   double option(const std::string& key, double fallback) const {
