@@ -64,6 +64,11 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   threads_ = new QSpinBox(this);
   threads_->setRange(0, 64);
   threads_->setSpecialValueText(tr("all cores"));
+  polish_ = new QCheckBox(tr("Polish onto the constraints"), this);
+  polish_->setObjectName("optimizePolish");
+  polish_->setChecked(true);
+  polish_->setToolTip(tr("A result a few percent outside the tolerances is moved by the least displacement that meets "
+                         "them (Gauss–Newton projection, docs/solvers.md)"));
   form->addRow(tr("Net"), net_);
   form->addRow(tr("Backend"), backend_);
   form->addRow(QString(), backendInfo_);
@@ -73,6 +78,7 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   form->addRow(tr("Edge tolerance"), tolerance_);
   form->addRow(tr("Time limit"), timeLimit_);
   form->addRow(tr("Threads"), threads_);
+  form->addRow(QString(), polish_);
   layout->addLayout(form);
   layout->addWidget(optionsBox_);
   auto* buttons = new QHBoxLayout();
@@ -244,6 +250,7 @@ void SolverPanel::run() {
   req.solver.edgeTolerance = tolerance_->value();
   req.solver.threads = threads_->value();
   req.solver.timeLimitSeconds = timeLimit_->value();
+  req.solver.polish = polish_->isChecked();
   req.backend = backend().toStdString();
   // Only the chosen backend's own options: the others' values stay in the panel.
   for (const BackendOption& o : SolverRegistry::global().get(req.backend)->capabilities().options)

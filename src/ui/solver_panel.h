@@ -82,6 +82,7 @@ class SolverPanel : public QWidget {
   QSpinBox* iterations_;
   QDoubleSpinBox* tolerance_;
   QSpinBox* threads_;
+  QCheckBox* polish_;
   QPushButton* runButton_;
   QPushButton* stopButton_;
   QLabel* status_;

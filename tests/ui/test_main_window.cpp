@@ -3,6 +3,7 @@
 // bad files without changing the design, and never loads Qt5.
 
 #include <QAction>
+#include <QCheckBox>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
@@ -266,6 +267,33 @@ class TestMainWindow : public QObject {
     QVERIFY(computeNetMetrics(doc->nets()[netIndex].net, kPi / 4).maxEdgeError < 0.01);
     doc->undoStack()->undo();
     QVERIFY(doc->nets()[netIndex].net == before);
+  }
+
+  // Feasible or told, in the workbench: a run stopped far outside the
+  // tolerances (one iteration from a shaken net, no polish) is kept as one
+  // undo step but marked INFEASIBLE in the Optimizer dock and in History.
+  void anInfeasibleResultIsMarkedInTheDockAndInHistory() {
+    Document* doc = w_->document();
+    QVERIFY2(!doc->nets().empty(), "runs after optimizerRunsInTheBackgroundAndIsOneUndoStep, which makes a net");
+    const int netIndex = static_cast<int>(doc->nets().size()) - 1;
+    ChebyshevNet noisy = doc->nets()[netIndex].net;
+    for (int v = 0; v < noisy.vertexCount(); ++v) noisy.setPosition(v, noisy.position(v) + Vec3(0.8 * std::sin(v), 0.8 * std::cos(v), 0.5));
+    doc->push(new ReplaceNetCommand(doc, netIndex, noisy, "perturb"));
+    SolverPanel* solver = w_->solverPanel();
+    auto* polish = solver->findChild<QCheckBox*>("optimizePolish");
+    QVERIFY(polish && polish->isChecked());
+    polish->setChecked(false);
+    solver->setIterations(1);
+    const int steps = doc->undoStack()->index();
+    solver->run();
+    QTRY_VERIFY_WITH_TIMEOUT(!solver->isRunning(), 60000);
+    QTRY_COMPARE(doc->undoStack()->index(), steps + 1);
+    QVERIFY2(solver->lastMessage().startsWith("INFEASIBLE (max edge error"), qPrintable(solver->lastMessage()));
+    QVERIFY2(doc->undoStack()->text(doc->undoStack()->index() - 1).contains("INFEASIBLE"),
+             qPrintable(doc->undoStack()->text(doc->undoStack()->index() - 1)));
+    doc->undoStack()->undo();
+    doc->undoStack()->undo();
+    polish->setChecked(true);
   }
 
   // Switching backends keeps what both understand and says what the new one
