@@ -142,27 +142,31 @@ int main(int argc, char** argv) {
     const size_t startCrossings = findSelfIntersections(start).size();
     SolverOptions admmOptions;
     admmOptions.maxIterations = budget;
-    // ADMM as the user runs it; then its result handed to Ceres.
-    const OptimizeOutcome admm = optimize(state, "admm", admmOptions);
-    DocumentState afterAdmm = state;
-    afterAdmm.nets[0].net = admm.net;
-    SolverOptions refOptions;
-    refOptions.maxIterations = referenceBudget;
-    refOptions.edgeTolerance = 1e-4;
-    refOptions.shearToleranceDeg = 0.01;
-    const Row ceresCold = rowOf(optimize(state, "ceres", SolverOptions{}));
-    const Row ref = rowOf(optimize(afterAdmm, "ceres", refOptions));
-    const double refObjective = ref.m.objective();
-    auto print = [&](const char* backend, const Row& r) {
-      std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %+.2f%% |\n", c.name.c_str(),
-                  start.vertexCount(), backend, r.seconds, r.iterations, r.stop.c_str(), 100 * r.m.maxEdgeError,
-                  r.m.maxShearViolationDeg, r.m.meanDeviation / ell, r.m.maxDeviation / ell, r.m.objective(), r.crossings,
-                  startCrossings, 100 * (r.m.objective() - refObjective) / refObjective);
-      std::fflush(stdout);
-    };
-    print("admm", rowOf(admm));
-    print("ceres (from the start)", ceresCold);
-    print("reference (ceres from admm)", ref);
+    try {
+      // ADMM as the user runs it; then its result handed to Ceres.
+      const OptimizeOutcome admm = optimize(state, "admm", admmOptions);
+      DocumentState afterAdmm = state;
+      afterAdmm.nets[0].net = admm.net;
+      SolverOptions refOptions;
+      refOptions.maxIterations = referenceBudget;
+      refOptions.edgeTolerance = 1e-4;
+      refOptions.shearToleranceDeg = 0.01;
+      const Row ceresCold = rowOf(optimize(state, "ceres", SolverOptions{}));
+      const Row ref = rowOf(optimize(afterAdmm, "ceres", refOptions));
+      const double refObjective = ref.m.objective();
+      auto print = [&](const char* backend, const Row& r) {
+        std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %+.2f%% |\n", c.name.c_str(),
+                    start.vertexCount(), backend, r.seconds, r.iterations, r.stop.c_str(), 100 * r.m.maxEdgeError,
+                    r.m.maxShearViolationDeg, r.m.meanDeviation / ell, r.m.maxDeviation / ell, r.m.objective(), r.crossings,
+                    startCrossings, 100 * (r.m.objective() - refObjective) / refObjective);
+        std::fflush(stdout);
+      };
+      print("admm", rowOf(admm));
+      print("ceres (from the start)", ceresCold);
+      print("reference (ceres from admm)", ref);
+    } catch (const std::exception& e) {
+      std::printf("| %s | %d | — | failed: %s |\n", c.name.c_str(), start.vertexCount(), e.what());
+    }
   }
   return 0;
 }
