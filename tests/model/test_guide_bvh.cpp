@@ -11,27 +11,13 @@
 #include "model/guide_queries.h"
 #include "model/guide_surface.h"
 #include "model/triangle_hash.h"
+#include "brute_force.h"
 #include "test_support.h"
 
 using namespace wm;
+using wm::test::bruteClosest;
 
 namespace {
-SurfacePoint bruteClosest(const GuideSurface& g, const Vec3& q) {
-  SurfacePoint best;
-  for (int f = 0; f < g.faceCount(); ++f) {
-    const auto t = g.faceVertices(f);
-    Vec3 b;
-    const Vec3 p = closestPointOnTriangle(q, g.position(t[0]), g.position(t[1]), g.position(t[2]), &b);
-    const double d = (p - q).norm();
-    if (d < best.distance) {
-      best.distance = d;
-      best.point = p;
-      best.face = f;
-      best.barycentric = b;
-    }
-  }
-  return best;
-}
 Vec3 randomPoint(QRandomGenerator& rng, const BoundingBox& box, double pad) {
   const Vec3 s = box.size();
   return box.min - pad * s + Vec3(rng.generateDouble(), rng.generateDouble(), rng.generateDouble()).cwiseProduct((1 + 2 * pad) * s);

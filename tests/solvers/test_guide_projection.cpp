@@ -7,20 +7,12 @@
 #include "model/guide_bvh.h"
 #include "model/guide_surface.h"
 #include "solvers/guide_projection.h"
+#include "brute_force.h"
 #include "test_support.h"
 
 using namespace wm;
 
 namespace {
-double bruteDistance(const GuideSurface& g, const Vec3& q) {
-  double best = 1e300;
-  for (int f = 0; f < g.faceCount(); ++f) {
-    const auto t = g.faceVertices(f);
-    Vec3 b;
-    best = std::min(best, (closestPointOnTriangle(q, g.position(t[0]), g.position(t[1]), g.position(t[2]), &b) - q).norm());
-  }
-  return best;
-}
 Vec3 nearSurface(QRandomGenerator& rng, const GuideSurface& g, double spread) {
   const int v = static_cast<int>(rng.bounded(g.vertexCount()));
   return g.position(v) + spread * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
@@ -42,7 +34,7 @@ class TestGuideProjection : public QObject {
       const Vec3 x = nearSurface(rng, g, 20);
       const GuideFoot foot = P.project(x, hint);
       hint = foot.face;  // a hint from another point: the answer must not depend on it
-      QVERIFY(std::abs(foot.distance - bruteDistance(g, x)) < 1e-9);
+      QVERIFY(std::abs(foot.distance - test::bruteClosest(g, x).distance) < 1e-9);
       QVERIFY(std::abs((x - foot.point).norm() - foot.distance) < 1e-9);
       QCOMPARE(foot.weight, 1.0);
     }
