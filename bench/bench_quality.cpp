@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/self_intersections.h"
+#include "model/self_intersections.h"
 #include "model/document.h"
 #include "model/recipe.h"
 #include "solvers/optimize_net.h"

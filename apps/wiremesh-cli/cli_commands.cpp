@@ -20,7 +20,7 @@
 #include "analysis/design_analysis.h"
 #include "analysis/distributions.h"
 #include "analysis/hazzidakis.h"
-#include "analysis/self_intersections.h"
+#include "model/self_intersections.h"
 #include "analysis/solver_comparison.h"
 #ifdef WM_HAVE_PLOTS
 #include "ui/plots/analysis_report.h"

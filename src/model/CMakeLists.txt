@@ -22,6 +22,7 @@ wm_add_library(wm_model
     guide_surface.cpp
     mesh_io.cpp
     project_file.cpp
+    self_intersections.cpp
   PUBLIC_DEPS Eigen3::Eigen OpenMeshCore Qt6::Core Qt6::Gui)
 target_compile_definitions(wm_model PUBLIC _USE_MATH_DEFINES)
 find_package(OpenMP REQUIRED)

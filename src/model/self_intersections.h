@@ -10,8 +10,15 @@
 
 namespace wm {
 
-// Pairs (c1 < c2) of live cells whose surfaces cross.
+// Pairs (c1 < c2) of live cells whose surfaces cross, sorted.
 std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net);
+// The same for the net's cells at `positions` (one per net vertex), e.g. an
+// optimizer's iterate.
+std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net, const std::vector<Vec3>& positions);
+
+// How many of `pairs` are not among `before` (both sorted): the crossings an
+// optimization made.
+int newSelfIntersections(const std::vector<std::pair<int, int>>& before, const std::vector<std::pair<int, int>>& pairs);
 
 // Where a crossing pair lies: the midpoint of the two cells' centroids.
 Vec3 crossingLocation(const ChebyshevNet& net, const std::pair<int, int>& pair);

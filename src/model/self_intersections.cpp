@@ -1,4 +1,4 @@
-#include "analysis/self_intersections.h"
+#include "model/self_intersections.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,12 +43,23 @@ bool trianglesCross(const Tri& x, const Tri& y) {
 }  // namespace
 
 std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net) {
+  std::vector<Vec3> positions(net.vertexCount());
+  for (int v = 0; v < net.vertexCount(); ++v) positions[v] = net.position(v);
+  return findSelfIntersections(net, positions);
+}
+
+int newSelfIntersections(const std::vector<std::pair<int, int>>& before, const std::vector<std::pair<int, int>>& pairs) {
+  int count = 0;
+  for (const auto& pr : pairs) count += !std::binary_search(before.begin(), before.end(), pr);
+  return count;
+}
+
+std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net, const std::vector<Vec3>& positions) {
   std::vector<Tri> tris;
   for (int c = 0; c < net.cellCount(); ++c) {
     const NetCell& cell = net.cell(c);
     if (!cell.live) continue;
-    const Vec3 p0 = net.position(cell.v[0]), p1 = net.position(cell.v[1]), p2 = net.position(cell.v[2]),
-               p3 = net.position(cell.v[3]);
+    const Vec3 &p0 = positions[cell.v[0]], &p1 = positions[cell.v[1]], &p2 = positions[cell.v[2]], &p3 = positions[cell.v[3]];
     tris.push_back({p0, p1, p2, c});
     tris.push_back({p0, p2, p3, c});
   }

@@ -1,7 +1,7 @@
 // Self-intersections (Fig. 15): none in exact nets, found where a net passes
 // through itself.
 
-#include "analysis/self_intersections.h"
+#include "model/self_intersections.h"
 #include "test_support.h"
 
 using namespace wm;
