@@ -14,7 +14,9 @@
 #include "model/guide_bvh.h"
 #include "model/guide_surface.h"
 #include "solvers/anderson.h"
+#include "model/self_intersections.h"
 #include "solvers/projections.h"
+#include "solvers/wire_separation.h"
 
 namespace wm {
 namespace {
@@ -351,6 +353,25 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // iteration measures the state the next step starts from, so each vertex
   // costs one query per iteration, not two.
   std::vector<GuideFoot> feet = startFeet_;
+  AdmmResult result;
+
+  // Wires apart (§4.2.4 Fig. 15): after each global step the contacts of
+  // cells that share no vertex are pushed back to the clearance δ, with the
+  // sides read at the iterate the step came from.
+  std::optional<WireSeparation> separation;
+  std::vector<Vec3> separationFrom;
+  if (s_.clearance > 0) {
+    std::vector<char> movable(x.size(), 0);
+    for (int v : p_.vertexOf) movable[v] = 1;
+    separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, x, threads);
+  }
+  auto separate = [&](std::vector<Vec3>& xs, const std::vector<Vec3>& from) {
+    const auto t0 = Clock::now();
+    const SeparationReport rep = separation->enforce(xs, from);
+    result.separationPushes += rep.pushed;
+    result.tSeparation += since(t0);
+    return rep.pushed > 0;
+  };
 
   // One ADMM step from (x, u). Pass 1 over the constraint rows: z ← Proj(Ax +
   // u), u ← u + Ax − z, and T = z − u − (pinned part) for the right-hand side,
@@ -364,7 +385,6 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     double pr = 0, du = 0, ax = 0, z = 0, u = 0;
   };
   Rows3 rhs(n_, 3);
-  AdmmResult result;
   auto step = [&](std::vector<Vec3>& xs, Eigen::Map<Rows3>& us) {
     auto tp = Clock::now();
     Sums total;
@@ -429,8 +449,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     result.tTargets += since(tp);
     tp = Clock::now();
     solveInPlace(rhs.data());  // rhs is row-major n × 3
+    if (separation) separationFrom = xs;
     for (int a = 0; a < n_; ++a) xs[p_.vertexOf[a]] = rhs.row(a).transpose();
     result.tBacksolve += since(tp);
+    if (separation) separate(xs, separationFrom);
     Residuals res;
     res.primal = std::sqrt(total.pr) / std::max({std::sqrt(total.ax), std::sqrt(total.z), 1e-300});
     res.dual = std::sqrt(total.du) / std::max({std::sqrt(total.u), 1e-6 * std::sqrt(total.z), 1e-300});
@@ -451,6 +473,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     return m.maxEdgeError <= s_.edgeTolerance && m.maxShearViolationDeg <= s_.shearToleranceDeg;
   };
   std::vector<Vec3> best = x;
+  int bestIteration = 0;
   const SolverMetrics startMetrics = measure(p_, x, &feet, threads);
   bool bestFeasible = feasible(startMetrics);
   double bestMerit = merit(startMetrics), bestObjective = startMetrics.objective();
@@ -462,6 +485,28 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     bestMerit = merit(m);
     bestObjective = m.objective();
     best = x;
+    bestIteration = m.iteration;
+  };
+  // The guard behind the separation: every kCrossingCheck iterations the
+  // kept iterate is tested for self-intersections the start did not have;
+  // one that passes becomes `safe`, the fallback if a later kept iterate
+  // fails the same test at the end.
+  constexpr int kCrossingCheck = 100;
+  std::vector<std::pair<int, int>> startCrossings;
+  std::vector<Vec3> safe;
+  int safeIteration = 0;
+  if (separation) {
+    startCrossings = separation->startCrossings();
+    safe = x;
+  }
+  // New: not among the start's pairs, and not between two cells of an overlap
+  // the start had (where sheets slide over each other, the crossing cells change).
+  auto crossesItself = [&](const std::vector<Vec3>& xs) {
+    for (const auto& pr : findSelfIntersections(*p_.net, xs))
+      if (!std::binary_search(startCrossings.begin(), startCrossings.end(), pr) &&
+          !(separation->overlappedAtStart(pr.first) && separation->overlappedAtStart(pr.second)))
+        return true;
+    return false;
   };
 
   // Anderson acceleration on the state (x, u) (Zhang et al. 2019, safeguarded).
@@ -513,9 +558,16 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // rejected extrapolation was still a real state; its metrics are exact.)
     if (aa) {
       tAA = Clock::now();
+      if (separation) separationFrom = x;  // the plain step G(s): the sides' iterate
       extrapolated = aa->step(state);
       loadX();
       result.tAnderson += since(tAA);
+      // The extrapolated state is corrected too: it is the one measured and
+      // perhaps kept. Anderson learns the corrected state as s_{k+1}.
+      if (separation && extrapolated && separate(x, separationFrom)) {
+        storeX();
+        aa->overwriteCurrent(0, state.data(), nx);
+      }
     }
     for (const Vec3& v : x)
       if (!isFinite(v))
@@ -535,6 +587,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       throw WireMeshError(ErrorKind::Numerical, "optimize: diverging (edge error " + std::to_string(m.maxEdgeError * 100) +
                                                     "% at iteration " + std::to_string(it) + "); the net is unchanged");
     consider(m);
+    if (separation && it % kCrossingCheck == 0 && bestIteration != safeIteration && !crossesItself(best)) {
+      safe = best;
+      safeIteration = bestIteration;
+    }
     double moved = 0;
     for (size_t v = 0; v < x.size(); ++v) moved = std::max(moved, (x[v] - lastReported[v]).norm());
     lastReported = x;
@@ -584,6 +640,17 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   }
   result.andersonRejected = rejected;
   if (result.stopReason.empty()) result.stopReason = s_.maxIterations == 0 ? "no iterations requested" : "iteration budget spent";
+  if (separation) {
+    result.separationRebuilds = separation->rebuilds();
+    if (bestIteration != safeIteration && crossesItself(best)) {
+      // The separation did not hold everywhere: rather than a net through
+      // itself, the last kept iterate that was free of new crossings.
+      ++result.crossingsRejected;
+      best = safe;
+      result.converged = false;
+      result.stopReason += "; kept iteration " + std::to_string(safeIteration) + ", the last without new self-intersections";
+    }
+  }
   result.positions = best;
   // The last entry describes the kept positions, so every run ends on a
   // measurement that compares across backends. With no iteration, it is the

@@ -51,6 +51,10 @@ struct AdmmSettings {
   // factor's fill that of the wire graph; true: w_fair·FᵀF in the matrix, as in the paper. Both
   // have the same fixed points.
   bool fairnessInMatrix = false;
+  // Wires of cells that share no vertex keep this clearance (× ℓ) after
+  // every global step (solvers/wire_separation.h), and the iterate kept is
+  // one with no self-intersection the start did not have; 0: neither.
+  double clearance = 0.1;
 };
 
 struct AdmmResult {
@@ -61,8 +65,11 @@ struct AdmmResult {
   std::string stopReason;             // "tolerances met", "iteration budget spent", "cancelled", …
   double setupSeconds = 0, factorSeconds = 0, solveSeconds = 0;
   int andersonRejected = 0;           // accelerated steps the safeguard discarded
+  int separationPushes = 0;           // contacts pushed back to δ, summed over iterations
+  int separationRebuilds = 0;         // times the contact list was made anew
+  int crossingsRejected = 0;          // kept iterates replaced because they crossed the net through itself
   // Where the time went (seconds over the whole run), for benchmarks.
-  double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0;
+  double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0, tSeparation = 0;
 };
 
 class AdmmSolver {

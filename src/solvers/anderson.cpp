@@ -41,6 +41,10 @@ double AndersonAcceleration::residualSquared(const Eigen::VectorXd& g) const {
   return sum;
 }
 
+void AndersonAcceleration::overwriteCurrent(Eigen::Index offset, const double* values, Eigen::Index count) {
+  std::copy(values, values + count, current_.data() + offset);
+}
+
 bool AndersonAcceleration::step(Eigen::VectorXd& g) {
   double* gp = g.data();
   double* sp = current_.data();

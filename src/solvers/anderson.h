@@ -38,6 +38,11 @@ class AndersonAcceleration {
   // the plain step). Returns whether it extrapolated.
   bool step(Eigen::VectorXd& g);
 
+  // Replaces entries [offset, offset + count) of the state last handed out,
+  // for a caller that corrects the extrapolated state (e.g. a collision
+  // projection) before running G on it.
+  void overwriteCurrent(Eigen::Index offset, const double* values, Eigen::Index count);
+
   // G(s) of the last step: the plain step the safeguard returns to.
   const Eigen::VectorXd& lastPlainStep() const { return prevG_; }
   bool hasLastPlainStep() const { return havePrev_; }

@@ -40,6 +40,8 @@ class AdmmBackend final : public SolverBackend {
          "converged needs the mean relative dual residual ‖z − z_prev‖/‖u‖ of the last 50 iterations below this"},
         {"fairnessInMatrix", "Fairness in the matrix", 0, 0, 1, true,
          "the paper's global step (w_fair·FᵀF factored) instead of the linearized one"},
+        {"clearance", "Wire clearance (× ℓ)", 0.1, 0, 1, false,
+         "wires of cells that share no vertex stay this far apart, so the run makes no self-intersection; 0: off"},
     };
     return c;
   }
@@ -62,6 +64,9 @@ class AdmmBackend final : public SolverBackend {
     s.andersonMemory = static_cast<int>(o.option("andersonMemory", s.andersonMemory));
     s.penalty = o.option("penalty", 0);
     s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
+    s.clearance = o.option("clearance", s.clearance);
+    if (!(s.clearance >= 0 && s.clearance <= 1))
+      throw WireMeshError(ErrorKind::Usage, "optimize: the wire clearance must lie in 0…1 (× ℓ; 0: off)");
     AdmmSolver solver(problem, s);
     AdmmResult r = solver.solve(start, callback);
     SolveResult out;
@@ -76,6 +81,12 @@ class AdmmBackend final : public SolverBackend {
     out.details = {{"penalty μ", solver.penalty()},
                    {"factorization (s)", r.factorSeconds},
                    {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};
+    if (s.clearance > 0) {
+      out.details.emplace_back("wire contacts pushed apart", r.separationPushes);
+      out.details.emplace_back("kept iterates that crossed the net", r.crossingsRejected);
+      out.details.emplace_back("contact lists made", r.separationRebuilds);
+      out.details.emplace_back("separation (s)", r.tSeparation);
+    }
     return out;
   }
 };

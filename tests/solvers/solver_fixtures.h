@@ -99,6 +99,45 @@ inline std::vector<Vec3> perturbed(const ChebyshevNet& net, double amount, int s
   return x;
 }
 
+// A second sheet of n × n square cells of side ℓ at height z, offset (dx,
+// dy), added to `net` with parameters (100 + i, 100 + j) away from the
+// first's; returns its vertices.
+inline std::vector<int> addSquareSheet(ChebyshevNet& net, int n, double ell, double dx, double dy, double z) {
+  std::vector<int> ids;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) ids.push_back(net.addVertex(Vec3(dx + i * ell, dy + j * ell, z), 100 + i, 100 + j));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      net.addCell({ids[j * (n + 1) + i], ids[j * (n + 1) + i + 1], ids[(j + 1) * (n + 1) + i + 1], ids[(j + 1) * (n + 1) + i]},
+                  100 + i, 100 + j);
+  return ids;
+}
+
+// The height of x[v] over a nearly flat lower sheet (the net's cells [0,
+// lowerCells)): z minus the sheet's z interpolated at v's (x, y) on the
+// triangle beneath it; NaN if none is.
+inline double heightOverLowerSheet(const ChebyshevNet& net, const std::vector<Vec3>& x, int v, int lowerCells) {
+  for (int c = 0; c < lowerCells; ++c) {
+    const auto& q = net.cell(c).v;
+    for (const std::array<int, 3> t : {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+      const Eigen::Vector2d a = x[t[0]].head<2>(), b = x[t[1]].head<2>(), c2 = x[t[2]].head<2>(), p = x[v].head<2>();
+      Eigen::Matrix2d m;
+      m << b - a, c2 - a;
+      const Eigen::Vector2d w = m.inverse() * (p - a);
+      if (w.minCoeff() < 0 || w.sum() > 1) continue;
+      return x[v].z() - ((1 - w.sum()) * x[t[0]].z() + w[0] * x[t[1]].z() + w[1] * x[t[2]].z());
+    }
+  }
+  return std::nan("");
+}
+
+inline GuideSurface planeGuide(double z, double size) {
+  TriangleSoup s;
+  s.vertices = {Vec3(-size, -size, z), Vec3(size, -size, z), Vec3(size, size, z), Vec3(-size, size, z)};
+  s.faces = {{0, 1, 2}, {0, 2, 3}};
+  return GuideSurface::fromSoup(s, "plane");
+}
+
 inline double maxDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   double d = 0;
   for (size_t v = 0; v < a.size(); ++v) d = std::max(d, (a[v] - b[v]).norm());

@@ -4,6 +4,7 @@
 #include <QRandomGenerator>
 
 #include "solver_fixtures.h"
+#include "model/self_intersections.h"
 #include "solvers/admm_solver.h"
 #include "solvers/projections.h"
 #include "test_support.h"
@@ -226,6 +227,54 @@ class TestAdmmSolver : public QObject {
     const AdmmResult r = solver.solve(positions(f.net));
     for (const Vec3& x : r.positions) QVERIFY(std::abs(x.z()) < 1e-6);
     QVERIFY(r.history.back().maxEdgeError < 1e-6);
+  }
+
+  // A sheet pulled onto another by closeness (both on the plane z = 0)
+  // stops the clearance δ above it instead of passing into it; with the
+  // clearance off it lies in the other sheet's plane. §4.2.4 Fig. 15.
+  void aSheetPulledOntoAnotherStopsAtTheClearance() {
+    Fixture f;
+    attachGuide(f, planeGuide(0, 50));
+    f.net = makePlanarRhombicNet(8, 8, 1.0, kPi / 2);
+    const int lowerCells = f.net.cellCount();
+    const std::vector<int> upper = addSquareSheet(f.net, 2, 1.0, 3.3, 3.2, 0.6);
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    for (double clearance : {0.1, 0.0}) {
+      AdmmSettings s;
+      s.maxIterations = 3000;
+      s.clearance = clearance;
+      const AdmmResult r = AdmmSolver(p, s).solve(positions(f.net));
+      QVERIFY(r.history.back().maxEdgeError < 1e-3);
+      for (int v : upper) {
+        const double h = heightOverLowerSheet(f.net, r.positions, v, lowerCells);
+        if (clearance > 0) QVERIFY2(h > 0.9 * clearance && h < 1.3 * clearance, qPrintable(QString("vertex %1: %2").arg(v).arg(h)));
+        else QVERIFY2(std::abs(h) < 0.02, qPrintable(QString("vertex %1: %2").arg(v).arg(h)));
+      }
+      if (clearance > 0) QVERIFY(findSelfIntersections(f.net, r.positions).empty());
+    }
+  }
+
+  // Wires forced through a sheet at the start come out of it: a small sheet
+  // on its guide (z = 0.5) with one corner pushed through a pinned panel at
+  // z = 0 ends on the guide, the crossing gone and the panel untouched.
+  void aForcedCrossingIsUndone() {
+    Fixture f;
+    attachGuide(f, planeGuide(0.5, 50));
+    f.net = makePlanarRhombicNet(6, 6, 1.0, kPi / 2);
+    std::vector<int> panel(f.net.vertexCount());
+    for (int v = 0; v < f.net.vertexCount(); ++v) panel[v] = v;
+    const std::vector<int> sheet = addSquareSheet(f.net, 2, 1.0, 2.3, 2.2, 0.5);
+    std::vector<Vec3> start = positions(f.net);
+    start[sheet[0]].z() = -0.3;  // a corner through the panel
+    QVERIFY(!findSelfIntersections(f.net, start).empty());
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, panel});
+    AdmmSettings s;
+    s.maxIterations = 3000;
+    const AdmmResult r = AdmmSolver(p, s).solve(start);
+    QVERIFY(findSelfIntersections(f.net, r.positions).empty());
+    for (int v : panel) QVERIFY(r.positions[v] == start[v]);
+    for (int v : sheet) QVERIFY2(std::abs(r.positions[v].z() - 0.5) < 0.01, qPrintable(QString::number(r.positions[v].z())));
+    QVERIFY(r.history.back().maxEdgeError < 1e-3);
   }
 
   void pinsHoldExactly() {
