@@ -3,14 +3,16 @@
 // mean/max deviation, objective, self-intersections, and the objective's gap
 // to a reference optimum. The reference: the Ceres backend run to its
 // convergence from the ADMM result (tolerances 10× tighter than the default,
-// continuation on λ until they hold); a feasible point of least objective
-// that we know of from that start. ADMM's row is the default run
+// continuation on λ until they hold), or Ceres from the start if that ends
+// feasible and lower; the feasible point of least objective that we know of
+// from that start. ADMM's row is the default run
 // (`wiremesh-cli optimize` with a large budget: the stopping rule decides).
 //
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ.
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
+//                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
 
 #include <QCoreApplication>
 #include <QDir>
@@ -20,6 +22,7 @@
 #include <QJsonObject>
 
 #include <cstdio>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -28,6 +31,7 @@
 #include "model/document.h"
 #include "model/recipe.h"
 #include "solvers/optimize_net.h"
+#include "standard_problem.h"
 
 using namespace wm;
 
@@ -37,6 +41,7 @@ struct Case {
   std::string name;
   QJsonObject recipe;
   QString base;  // where relative paths resolve
+  std::function<DocumentState()> state;  // instead of a recipe: the state itself
 };
 
 QJsonObject readJson(const QString& path) {
@@ -56,7 +61,7 @@ Case recipeStart(const QString& dataDir, const QString& file) {
   }
   r["operations"] = kept;
   r.remove("output");
-  return {file.toStdString() + " (Phase II start)", r, dataDir + "/recipes"};
+  return {file.toStdString() + " (Phase II start)", r, dataDir + "/recipes", {}};
 }
 
 // A Cauchy net on a mesh: two plane sections through `near`, ℓ given.
@@ -70,7 +75,26 @@ Case meshNet(const QString& meshes, const QString& mesh, const QJsonArray& near,
                  QJsonObject{{"op", "settings"}, {"edgeLength", ell}, {"shearLimitDeg", 45}},
                  plane("a", QJsonArray{0, 1, 0}), plane("b", QJsonArray{1, 0, 0}),
                  QJsonObject{{"op", "integrate"}, {"method", "cauchy"}, {"curves", QJsonArray{"a", "b"}}, {"name", "net"}}};
-  return {label, QJsonObject{{"format", "wiremesh-recipe"}, {"version", 1}, {"operations", ops}}, meshes};
+  return {label, QJsonObject{{"format", "wiremesh-recipe"}, {"version", 1}, {"operations", ops}}, meshes, {}};
+}
+
+// The standard problem (bench/standard_problem.h): an n × n grid lifted onto
+// the unit sphere, not a Chebyshev net, so every backend has work to do.
+Case sphere(int n) {
+  Case c;
+  c.name = "standard sphere, N = " + std::to_string(n);
+  c.state = [n] {
+    DocumentState s;
+    s.guide = std::make_shared<GuideSurface>(bench::unitSphereGuide());
+    NetLayer layer;
+    layer.name = "grid";
+    layer.net = bench::sphereGridNet(n);
+    s.settings.edgeLength = layer.net.edgeLength();
+    s.settings.fairnessWeight = 0.1;
+    s.nets.push_back(std::move(layer));
+    return s;
+  };
+  return c;
 }
 
 struct Row {
@@ -79,6 +103,7 @@ struct Row {
   std::string stop;
   SolverMetrics m;
   size_t crossings = 0;
+  int newCrossings = 0;  // not among the start's pairs
 };
 
 OptimizeOutcome optimize(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
@@ -91,13 +116,15 @@ OptimizeOutcome optimize(const DocumentState& state, const std::string& backend,
   return runOptimization(state, req);
 }
 
-Row rowOf(const OptimizeOutcome& out) {
+Row rowOf(const OptimizeOutcome& out, const std::vector<std::pair<int, int>>& startCrossings) {
   Row r;
   r.seconds = out.result.setupSeconds + out.result.solveSeconds;
   r.iterations = out.result.iterations;
   r.stop = out.result.stopReason;
   r.m = out.result.history.back();
-  r.crossings = findSelfIntersections(out.net).size();
+  const auto pairs = findSelfIntersections(out.net);
+  r.crossings = pairs.size();
+  r.newCrossings = newSelfIntersections(startCrossings, pairs);
   return r;
 }
 
@@ -109,6 +136,7 @@ int main(int argc, char** argv) {
   bool large = false;
   int budget = 20000, referenceBudget = 5000;
   std::string only;  // run the cases whose name contains this
+  int ceresVertexLimit = 100000;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
@@ -116,30 +144,44 @@ int main(int argc, char** argv) {
     else if (a == "--budget" && k + 1 < argc) budget = std::stoi(argv[++k]);
     else if (a == "--reference-budget" && k + 1 < argc) referenceBudget = std::stoi(argv[++k]);
     else if (a == "--only" && k + 1 < argc) only = argv[++k];
+    else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = std::stoi(argv[++k]);
   }
   const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
                              meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0046, "bull, ℓ = 0.0046"),
                              meshNet(meshes, "mushroom.off", QJsonArray{0, 0, 0.3}, 0.012, "mushroom (open), ℓ = 0.012"),
                              meshNet(meshes, "fandisk.off", QJsonArray{0, 0, 0.6}, 0.008, "fandisk, ℓ = 0.008")};
-  if (large) cases.push_back(meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0025, "bull, ℓ = 0.0025"));
+  cases.push_back(sphere(122));
+  if (large) {
+    cases.push_back(meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0025, "bull, ℓ = 0.0025"));
+    cases.push_back(sphere(480));
+  }
 
-  std::printf("| case | vertices | backend | s | iterations | stop | edge err %% | shear +° | mean dev / ℓ | max dev / ℓ | objective | crossings (start) | gap to ref |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| case | vertices | backend | s | iterations | stop | edge err %% | shear +° | mean dev / ℓ | max dev / ℓ | objective | crossings (start) | new | gap to ref |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
-    Document doc;
-    std::ostringstream log;
-    try {
-      runRecipe(doc, c.recipe, c.base + "/bench.json", log);
-    } catch (const std::exception& e) {
-      std::printf("| %s | — | — | setup failed: %s |\n", c.name.c_str(), e.what());
-      continue;
+    DocumentState state;
+    if (c.state) {
+      state = c.state();
+    } else {
+      Document doc;
+      std::ostringstream log;
+      try {
+        runRecipe(doc, c.recipe, c.base + "/bench.json", log);
+      } catch (const std::exception& e) {
+        std::printf("| %s | — | — | setup failed: %s |\n", c.name.c_str(), e.what());
+        continue;
+      }
+      state = doc.state();
     }
-    const DocumentState state = doc.state();
     const ChebyshevNet& start = state.nets[0].net;
     const double ell = start.edgeLength();
-    const size_t startCrossings = findSelfIntersections(start).size();
+    const auto startPairs = findSelfIntersections(start);
+    const size_t startCrossings = startPairs.size();
+    // Ceres at this size takes hours (about 15 s an iteration at 230k): the
+    // ADMM row alone, its gap against its own result's polish.
+    const bool ceres = start.vertexCount() <= ceresVertexLimit;
     SolverOptions admmOptions;
     admmOptions.maxIterations = budget;
     try {
@@ -151,19 +193,28 @@ int main(int argc, char** argv) {
       refOptions.maxIterations = referenceBudget;
       refOptions.edgeTolerance = 1e-4;
       refOptions.shearToleranceDeg = 0.01;
-      const Row ceresCold = rowOf(optimize(state, "ceres", SolverOptions{}));
-      const Row ref = rowOf(optimize(afterAdmm, "ceres", refOptions));
-      const double refObjective = ref.m.objective();
+      const Row admmRow = rowOf(admm, startPairs);
+      const Row ceresCold = ceres ? rowOf(optimize(state, "ceres", SolverOptions{}), startPairs) : Row{};
+      const Row ref = ceres ? rowOf(optimize(afterAdmm, "ceres", refOptions), startPairs) : Row{};
+      // The best feasible objective known from this start: Ceres from ADMM's
+      // result, or Ceres from the start when that ends feasible and lower (on
+      // the sphere it does).
+      const auto feasibleRow = [&](const Row& r) { return isFeasible(r.m, SolverOptions{}); };
+      double refObjective = ceres ? ref.m.objective() : admmRow.m.objective();
+      if (ceres && feasibleRow(ceresCold) && (!feasibleRow(ref) || ceresCold.m.objective() < refObjective))
+        refObjective = ceresCold.m.objective();
       auto print = [&](const char* backend, const Row& r) {
-        std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %+.2f%% |\n", c.name.c_str(),
+        std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %d | %+.2f%% |\n", c.name.c_str(),
                     start.vertexCount(), backend, r.seconds, r.iterations, r.stop.c_str(), 100 * r.m.maxEdgeError,
                     r.m.maxShearViolationDeg, r.m.meanDeviation / ell, r.m.maxDeviation / ell, r.m.objective(), r.crossings,
-                    startCrossings, 100 * (r.m.objective() - refObjective) / refObjective);
+                    startCrossings, r.newCrossings, 100 * (r.m.objective() - refObjective) / refObjective);
         std::fflush(stdout);
       };
-      print("admm", rowOf(admm));
-      print("ceres (from the start)", ceresCold);
-      print("reference (ceres from admm)", ref);
+      print("admm", admmRow);
+      if (ceres) {
+        print("ceres (from the start)", ceresCold);
+        print("reference (ceres from admm)", ref);
+      }
     } catch (const std::exception& e) {
       std::printf("| %s | %d | — | failed: %s |\n", c.name.c_str(), start.vertexCount(), e.what());
     }

@@ -616,7 +616,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
     out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--backend NAME] [--iterations N]\n"
            "         [--wfair W] [--shear-limit DEG] [--tolerance E] [--time-limit S] [--penalty MU]\n"
            "         [--no-anderson] [--set KEY=VALUE,...] [--threads T] [--log convergence.csv]\n"
-           "         [--accept-infeasible] [--no-polish]\n\n"
+           "         [--accept-infeasible] [--no-polish] [--clearance C]\n\n"
            "Global optimization (paper 4.2.4), by default with the built-in ADMM solver and\n"
            "Anderson acceleration (--backend ceres: the Ceres reference; wiremesh-cli backends\n"
            "lists what is there). Keeps edges at length l and shear within the limit while\n"
@@ -631,12 +631,15 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
            "but the command says what failed by how much and exits with code 10 unless\n"
            "--accept-infeasible is given. A result a few percent outside them is first\n"
            "polished onto the constraints by Gauss-Newton projection (--no-polish: not).\n"
+           "ADMM keeps the wires of cells that share no vertex C x l apart (default 0.1;\n"
+           "0: off), so a start free of self-intersections ends free of them; the ones\n"
+           "the start had are left to the design (analyze lists them).\n"
            "--iterations 0 measures the start.\n";
     return 0;
   }
   const Args args = parse(a, "optimize",
                           {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads",
-                           "--log", "--penalty", "--backend", "--time-limit", "--set"},
+                           "--log", "--penalty", "--backend", "--time-limit", "--set", "--clearance"},
                           {"--no-anderson", "--accept-infeasible", "--no-polish"});
   if (args.positional.size() != 1) usage("optimize: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
@@ -653,6 +656,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   if (args.has("--penalty")) req.solver.backendOptions["penalty"] = numbers(args, "--penalty", 1, "optimize")[0];
   if (args.has("--no-anderson")) req.solver.backendOptions["anderson"] = 0;
   if (args.has("--no-polish")) req.solver.polish = false;
+  if (args.has("--clearance")) req.solver.backendOptions["clearance"] = numbers(args, "--clearance", 1, "optimize")[0];
   if (args.has("--time-limit")) req.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "optimize")[0];
   if (args.has("--set")) parseBackendOptions(args.get("--set"), "optimize", &req.solver);
   req.backend = args.get("--backend", "admm");

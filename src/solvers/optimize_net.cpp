@@ -5,6 +5,7 @@
 #include "model/commands.h"
 #include "model/design_tools.h"
 #include "model/error.h"
+#include "model/self_intersections.h"
 #include "solvers/constraint_polish.h"
 
 namespace wm {
@@ -48,7 +49,18 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   // fabricated): the polish moves a slightly infeasible result by the least
   // displacement that meets them, for every backend alike.
   if (req.solver.polish && out.result.stopReason != "cancelled" && !out.result.history.empty()) {
-    const PolishReport polish = polishConstraints(prepared.problem, out.result.positions, req.solver);
+    const std::vector<Vec3> unpolished = out.result.positions;
+    PolishReport polish = polishConstraints(prepared.problem, out.result.positions, req.solver);
+    // The polish moves by less than a few percent of ℓ, but where wires are
+    // held δ apart that can be through each other: then it is undone.
+    if (polish.attempted && polish.maxMove > 0) {
+      const ChebyshevNet& net = *prepared.problem.net;
+      if (newSelfIntersections(findSelfIntersections(net, unpolished), findSelfIntersections(net, out.result.positions)) > 0) {
+        out.result.positions = unpolished;
+        polish.attempted = false;
+        out.result.details.emplace_back("constraint polish undone: it crossed wires", 1);
+      }
+    }
     if (polish.attempted) {
       SolverMetrics m = measure(prepared.problem, out.result.positions, nullptr, effectiveThreads(req.solver.threads));
       const SolverMetrics& last = out.result.history.back();
@@ -98,6 +110,7 @@ void addOptimizeRecipeOperation(RecipeOperations& ops) {
     if (c.op.contains("timeLimit")) req.solver.timeLimitSeconds = c.r.number(c.op, c.where, "timeLimit");
     const bool acceptInfeasible = c.r.boolean(c.op, c.where, "acceptInfeasible", false);
     req.solver.polish = c.r.boolean(c.op, c.where, "polish", true);
+    if (c.op.contains("clearance")) req.solver.backendOptions["clearance"] = c.r.number(c.op, c.where, "clearance");
     const OptimizeOutcome out = runOptimization(c.doc.state(), req);
     // Feasible or told (§4.2.4's constraints are the product): a recipe stops
     // on a result outside the tolerances unless it says it accepts one.

@@ -151,7 +151,9 @@ class TestCli : public QObject {
                {{"--time-limit", "-1"}, "time limit"},
                {{"--time-limit", "nan"}, "time limit"},
                {{"--iterations", "-3"}, "iteration count"},
-               {{"--wfair", "-1"}, "weights"}};
+               {{"--wfair", "-1"}, "weights"},
+               {{"--clearance", "-0.1"}, "clearance"},
+               {{"--clearance", "2"}, "clearance"}};
     for (const auto& b : bad) {
       const Run r = cli(QStringList{"optimize", path("cap0.wmd"), "-o", path("bad.wmd")} + b.args);
       QVERIFY2(r.code == 2, qPrintable(b.args.join(' ') + ": " + QString::number(r.code) + " " + r.err));
