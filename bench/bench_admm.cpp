@@ -4,7 +4,7 @@
 // length, γmax = π/4, the guide a triangulated unit sphere, w_fair = 0.1,
 // closeness weight 1.
 //
-//   build/release/bin/bench_admm [--mu M] [--max-iterations K] [--fairness-in-matrix] [N ...]
+//   build/release/bin/bench_admm [--mu M] [--max-iterations K] [--fairness-in-matrix] [--clearance C] [N ...]
 //   (default sizes: 122 245 480)
 //
 // Reports per-iteration time with 1 and 2 threads, set-up and factorization,
@@ -43,10 +43,12 @@ int main(int argc, char** argv) {
   double penalty = 0;    // --mu M: override the ADMM penalty (default: the solver's)
   int maxIterations = 1000;  // --max-iterations K: cap each run (per-iteration timing at large N)
   bool inMatrix = false;     // --fairness-in-matrix: the paper's global step (w_fair·FᵀF in the matrix)
+  double clearance = AdmmSettings{}.clearance;  // --clearance C: the wire clearance (× ℓ; 0: off)
   for (int k = 1; k < argc; ++k) {
     if (std::string(argv[k]) == "--mu" && k + 1 < argc) penalty = std::stod(argv[++k]);
     else if (std::string(argv[k]) == "--max-iterations" && k + 1 < argc) maxIterations = std::stoi(argv[++k]);
     else if (std::string(argv[k]) == "--fairness-in-matrix") inMatrix = true;
+    else if (std::string(argv[k]) == "--clearance" && k + 1 < argc) clearance = std::stod(argv[++k]);
     else sizes.push_back(std::stoi(argv[k]));
   }
   if (sizes.empty()) sizes = {122, 245, 480};
@@ -67,6 +69,7 @@ int main(int argc, char** argv) {
         s.threads = threads;
         s.anderson = anderson;
         s.maxIterations = maxIterations;
+        s.clearance = clearance;
         s.fairnessInMatrix = inMatrix;
         s.edgeTolerance = 1e-3;
         s.shearToleranceDeg = 1.0;
@@ -87,8 +90,9 @@ int main(int argc, char** argv) {
         std::printf("| %d | %d | %d | %s | %.2f | %.2f | %d | %.3f | %d | %.3f | %.0f |\n", n, net.vertexCount(), threads,
                     anderson ? "yes" : "no", setup + r.setupSeconds, perIt, it1, s1, it01, s01, peakMiB());
         const double k = 1e3 / std::max(1, r.iterations);
-        std::fprintf(stderr, "    N=%d threads=%d AA=%d per iteration (ms): project %.2f, dual %.2f, rhs %.2f, targets %.2f, back-solve %.2f, metrics %.2f, Anderson %.2f\n",
-                     n, threads, anderson, k * r.tProject, k * r.tDual, k * r.tRhs, k * r.tTargets, k * r.tBacksolve, k * r.tMeasure, k * r.tAnderson);
+        std::fprintf(stderr, "    N=%d threads=%d AA=%d per iteration (ms): project %.2f, dual %.2f, rhs %.2f, targets %.2f, back-solve %.2f, metrics %.2f, Anderson %.2f, separation %.2f (%d lists)\n",
+                     n, threads, anderson, k * r.tProject, k * r.tDual, k * r.tRhs, k * r.tTargets, k * r.tBacksolve, k * r.tMeasure, k * r.tAnderson,
+                     k * r.tSeparation, r.separationRebuilds);
         std::fflush(stdout);
       }
     }

@@ -360,6 +360,13 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // sides read at the iterate the step came from.
   std::optional<WireSeparation> separation;
   std::vector<Vec3> separationFrom;
+  // The contacts start once an iterate is within 1% edge error: the first
+  // iterations from a start far from a Chebyshev net (the standard sphere
+  // grid) crumple it for a moment, and holding cells on the sides they had
+  // then fought the solver until it diverged (230k). The guard below still
+  // compares with the true start.
+  bool separationActive = false;
+  constexpr double kSeparationEdgeError = 0.01;
   if (s_.clearance > 0) {
     std::vector<char> movable(x.size(), 0);
     for (int v : p_.vertexOf) movable[v] = 1;
@@ -449,10 +456,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     result.tTargets += since(tp);
     tp = Clock::now();
     solveInPlace(rhs.data());  // rhs is row-major n × 3
-    if (separation) separationFrom = xs;
+    if (separationActive) separationFrom = xs;
     for (int a = 0; a < n_; ++a) xs[p_.vertexOf[a]] = rhs.row(a).transpose();
     result.tBacksolve += since(tp);
-    if (separation) separate(xs, separationFrom);
+    if (separationActive) separate(xs, separationFrom);
     Residuals res;
     res.primal = std::sqrt(total.pr) / std::max({std::sqrt(total.ax), std::sqrt(total.z), 1e-300});
     res.dual = std::sqrt(total.du) / std::max({std::sqrt(total.u), 1e-6 * std::sqrt(total.z), 1e-300});
@@ -475,6 +482,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   std::vector<Vec3> best = x;
   int bestIteration = 0;
   const SolverMetrics startMetrics = measure(p_, x, &feet, threads);
+  separationActive = separation && startMetrics.maxEdgeError <= kSeparationEdgeError;
   bool bestFeasible = feasible(startMetrics);
   double bestMerit = merit(startMetrics), bestObjective = startMetrics.objective();
   auto consider = [&](const SolverMetrics& m) {
@@ -558,13 +566,13 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // rejected extrapolation was still a real state; its metrics are exact.)
     if (aa) {
       tAA = Clock::now();
-      if (separation) separationFrom = x;  // the plain step G(s): the sides' iterate
+      if (separationActive) separationFrom = x;  // the plain step G(s): the sides' iterate
       extrapolated = aa->step(state);
       loadX();
       result.tAnderson += since(tAA);
       // The extrapolated state is corrected too: it is the one measured and
       // perhaps kept. Anderson learns the corrected state as s_{k+1}.
-      if (separation && extrapolated && separate(x, separationFrom)) {
+      if (separationActive && extrapolated && separate(x, separationFrom)) {
         storeX();
         aa->overwriteCurrent(0, state.data(), nx);
       }
@@ -587,6 +595,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       throw WireMeshError(ErrorKind::Numerical, "optimize: diverging (edge error " + std::to_string(m.maxEdgeError * 100) +
                                                     "% at iteration " + std::to_string(it) + "); the net is unchanged");
     consider(m);
+    if (separation && !separationActive && m.maxEdgeError <= kSeparationEdgeError) separationActive = true;
     if (separation && it % kCrossingCheck == 0 && bestIteration != safeIteration && !crossesItself(best)) {
       safe = best;
       safeIteration = bestIteration;
@@ -641,7 +650,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   result.andersonRejected = rejected;
   if (result.stopReason.empty()) result.stopReason = s_.maxIterations == 0 ? "no iterations requested" : "iteration budget spent";
   if (separation) {
-    result.separationRebuilds = separation->rebuilds();
+    result.separationRebuilds = separation->rebuilds() - 1;  // the constructor's marking pass is not a list
     if (bestIteration != safeIteration && crossesItself(best)) {
       // The separation did not hold everywhere: rather than a net through
       // itself, the last kept iterate that was free of new crossings.

@@ -100,6 +100,8 @@ EdgePair edgePair(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
 }
 
 constexpr std::uint64_t kEdgeEdgeBit = std::uint64_t(1) << 63;
+// The largest correction of one contact in one sweep, × δ.
+constexpr double kMaxPush = 3;
 
 }  // namespace
 
@@ -131,8 +133,12 @@ WireSeparation::WireSeparation(const ChebyshevNet& net, std::vector<char> movabl
   for (const auto& [c1, c2] : startCrossings_)
     for (int c : {c1, c2})
       for (int v : net.cell(c).v) overlapped_[v] = 1;
+  marking_ = true;
   rebuild(start, start);  // the start's contacts: those closer than δ are marked
-  initial_ = false;
+  marking_ = false;
+  vt_.clear();
+  ee_.clear();
+  exempt_ = overlapped_;
 }
 
 bool WireSeparation::overlappedAtStart(int netCell) const {
@@ -148,8 +154,8 @@ signed char WireSeparation::updatedSide(signed char side, double signedGap, doub
 }
 
 bool WireSeparation::withinStartOverlap(int a0, int a1, int a2, int b0, int b1, int b2, int b3) const {
-  const bool a = overlapped_[a0] || overlapped_[a1] || (a2 >= 0 && overlapped_[a2]);
-  const bool b = overlapped_[b0] || overlapped_[b1] || (b2 >= 0 && overlapped_[b2]) || (b3 >= 0 && overlapped_[b3]);
+  const bool a = exempt_[a0] || exempt_[a1] || (a2 >= 0 && exempt_[a2]);
+  const bool b = exempt_[b0] || exempt_[b1] || (b2 >= 0 && exempt_[b2]) || (b3 >= 0 && exempt_[b3]);
   return a && b;
 }
 
@@ -248,16 +254,29 @@ void WireSeparation::rebuild(const std::vector<Vec3>& x, const std::vector<Vec3>
   auto sideFor = [&](std::uint64_t key, double signedGap, double gap, bool exempt) -> signed char {
     if (exempt) return 0;
     if (const auto it = carried.find(key); it != carried.end()) return updatedSide(it->second, signedGap, gap);
-    if (initial_ && gap < delta_) return 0;
+    if (initial_ && gap < delta_) return 0;  // no side yet: enforced once δ apart
     return signedGap > 0 ? 1 : (signedGap < 0 ? -1 : 0);
   };
   // The tests run in parallel; the sides (which mark the start's overlaps)
   // are given in order after.
   std::vector<double> vtSigned(vt_.size()), vtGap(vt_.size());
   std::vector<char> keep(vt_.size());
+  // A vertex whose path from `previous` to x stays farther than r from the
+  // box of the triangle's path is farther than r from the triangle: most
+  // candidates end at that test.
+  auto apart = [&](const VertexTriangle& c) {
+    Vec3 lo = x[c.a].cwiseMin(previous[c.a]), hi = x[c.a].cwiseMax(previous[c.a]);
+    for (int v : {c.b, c.c}) lo = lo.cwiseMin(x[v]).cwiseMin(previous[v]), hi = hi.cwiseMax(x[v]).cwiseMax(previous[v]);
+    const Vec3 qlo = x[c.v].cwiseMin(previous[c.v]), qhi = x[c.v].cwiseMax(previous[c.v]);
+    return (qhi.array() < lo.array() - radius_).any() || (qlo.array() > hi.array() + radius_).any();
+  };
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (size_t k = 0; k < vt_.size(); ++k) {
     const VertexTriangle& c = vt_[k];
+    if (apart(c)) {
+      keep[k] = 0;
+      continue;
+    }
     Vec3 bary;
     const double now = (x[c.v] - closestPointOnTriangle(x[c.v], x[c.a], x[c.b], x[c.c], &bary)).norm();
     const double before = (previous[c.v] - closestPointOnTriangle(previous[c.v], previous[c.a], previous[c.b], previous[c.c], &bary)).norm();
@@ -272,8 +291,8 @@ void WireSeparation::rebuild(const std::vector<Vec3>& x, const std::vector<Vec3>
   for (size_t k = 0; k < vt_.size(); ++k) {
     if (!keep[k]) continue;
     VertexTriangle c = vt_[k];
-    c.side = sideFor(c.key, vtSigned[k], vtGap[k], !initial_ && withinStartOverlap(c.v, c.v, -1, c.a, c.b, c.c, -1));
-    if (initial_ && c.side == 0)
+    c.side = sideFor(c.key, vtSigned[k], vtGap[k], !marking_ && withinStartOverlap(c.v, c.v, -1, c.a, c.b, c.c, -1));
+    if (marking_ && c.side == 0)
       for (int v : {c.v, c.a, c.b, c.c}) overlapped_[v] = 1;
     vt_[kept++] = c;
   }
@@ -283,6 +302,14 @@ void WireSeparation::rebuild(const std::vector<Vec3>& x, const std::vector<Vec3>
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (size_t k = 0; k < ee_.size(); ++k) {
     const EdgeEdge& c = ee_[k];
+    Vec3 lo1 = x[c.a].cwiseMin(previous[c.a]).cwiseMin(x[c.b]).cwiseMin(previous[c.b]);
+    Vec3 hi1 = x[c.a].cwiseMax(previous[c.a]).cwiseMax(x[c.b]).cwiseMax(previous[c.b]);
+    Vec3 lo2 = x[c.c].cwiseMin(previous[c.c]).cwiseMin(x[c.d]).cwiseMin(previous[c.d]);
+    Vec3 hi2 = x[c.c].cwiseMax(previous[c.c]).cwiseMax(x[c.d]).cwiseMax(previous[c.d]);
+    if ((hi1.array() < lo2.array() - radius_).any() || (lo1.array() > hi2.array() + radius_).any()) {
+      keep[k] = 0;
+      continue;
+    }
     const EdgePair now = edgePair(x[c.a], x[c.b], x[c.c], x[c.d]);
     const EdgePair before = edgePair(previous[c.a], previous[c.b], previous[c.c], previous[c.d]);
     const bool flipped = now.valid && before.valid && (now.g > 0) != (before.g > 0);
@@ -294,8 +321,8 @@ void WireSeparation::rebuild(const std::vector<Vec3>& x, const std::vector<Vec3>
   for (size_t k = 0; k < ee_.size(); ++k) {
     if (!keep[k]) continue;
     EdgeEdge c = ee_[k];
-    c.side = sideFor(c.key, eeSigned[k], eeGap[k], !initial_ && withinStartOverlap(c.a, c.b, -1, c.c, c.d, -1, -1));
-    if (initial_ && c.side == 0)
+    c.side = sideFor(c.key, eeSigned[k], eeGap[k], !marking_ && withinStartOverlap(c.a, c.b, -1, c.c, c.d, -1, -1));
+    if (marking_ && c.side == 0)
       for (int v : {c.a, c.b, c.c, c.d}) overlapped_[v] = 1;
     ee_[kept++] = c;
   }
@@ -307,7 +334,20 @@ SeparationReport WireSeparation::enforce(std::vector<Vec3>& x, const std::vector
   double moved = 0;
   for (size_t v = 0; v < x.size(); ++v)
     if (movable_[v]) moved = std::max(moved, (x[v] - reference_[v]).squaredNorm());
-  if (std::sqrt(moved) > 0.5 * (radius_ - delta_)) {
+  if (!active_) {
+    // The first call: the list starts here, without a previous one to carry
+    // sides from. Crossings `previous` has that the start did not (made
+    // before the caller switched the contacts on) are free to come apart.
+    active_ = true;
+    for (const auto& [c1, c2] : findSelfIntersections(net_, previous))
+      if (!std::binary_search(startCrossings_.begin(), startCrossings_.end(), std::make_pair(c1, c2)))
+        for (int c : {c1, c2})
+          for (int v : net_.cell(c).v) exempt_[v] = 1;
+    initial_ = true;
+    rebuild(x, previous);
+    initial_ = false;
+    report.rebuilt = true;
+  } else if (std::sqrt(moved) > 0.5 * (radius_ - delta_)) {
     rebuild(x, previous);
     report.rebuilt = true;
   }
@@ -348,7 +388,10 @@ SeparationReport WireSeparation::enforce(std::vector<Vec3>& x, const std::vector
 
   // Gauss–Seidel over the contacts: each correction moves the vertices along
   // the contact's normal by the least amount (inverse mass 1 or 0) that makes
-  // its gap δ.
+  // its gap δ, but by at most δ a sweep: a contact far on the wrong side (the
+  // first iterations from a start far from a Chebyshev net fold it for a
+  // moment) is walked back over iterations, not thrown — one push of 2.8ℓ
+  // made the 230k standard problem diverge.
   std::vector<char> pushed(vtActive.size() + eeActive.size(), 0);
   for (int sweep = 0; sweep < 4; ++sweep) {
     bool any = false;
@@ -362,7 +405,7 @@ SeparationReport WireSeparation::enforce(std::vector<Vec3>& x, const std::vector
       double wsum = wv;
       for (int i = 0; i < 3; ++i) wsum += movable_[tv[i]] * tp.beta[i] * tp.beta[i];
       if (wsum <= 0) continue;
-      const double step = (delta_ - s * tp.h) / wsum;
+      const double step = std::min(delta_ - s * tp.h, kMaxPush * delta_) / wsum;
       x[c.v] += (wv * step * s) * tp.n;
       for (int i = 0; i < 3; ++i) x[tv[i]] -= (movable_[tv[i]] * tp.beta[i] * step * s) * tp.n;
       report.maxPush = std::max(report.maxPush, step);
@@ -379,7 +422,7 @@ SeparationReport WireSeparation::enforce(std::vector<Vec3>& x, const std::vector
       double wsum = 0;
       for (int i = 0; i < 4; ++i) wsum += movable_[v[i]] * coef[i] * coef[i];
       if (wsum <= 0) continue;
-      const double step = (delta_ - s * ep.g) / wsum;
+      const double step = std::min(delta_ - s * ep.g, kMaxPush * delta_) / wsum;
       for (int i = 0; i < 4; ++i) x[v[i]] += (movable_[v[i]] * coef[i] * step * s) * ep.n;
       report.maxPush = std::max(report.maxPush, step);
       pushed[vtActive.size() + k] = 1;

@@ -5,7 +5,9 @@
 // constraints alone let a net pass through itself).
 //
 // Contacts are vertex–triangle (each live cell as the two triangles
-// self_intersections.h tests) and edge–edge pairs of such cells. A watched
+// self_intersections.h tests) and edge–edge pairs of such cells. Cells two
+// apart in (i, j) are watched too: the shear limit does not stop a wire from
+// bending back on itself (the cap's Phase II folds are that local). A watched
 // contact has a side, read from an iterate where the two were at least δ/2
 // apart, and is pushed back to that side when closer than δ: a
 // position-based projection (Gauss–Seidel over the contacts, inverse mass 0
@@ -50,7 +52,10 @@ class WireSeparation {
 
   // Moves the movable vertices of `x` so every watched contact is at least δ
   // apart on its side. `previous` is the iterate x was computed from: the
-  // sides are read there.
+  // sides are read there. The first call may come after some iterations
+  // without contacts (AdmmSolver waits out the first, violent ones): its
+  // `previous` is then read like a start, except that crossings it has and
+  // the start had not stay crossings the start did not have.
   SeparationReport enforce(std::vector<Vec3>& x, const std::vector<Vec3>& previous);
 
   // Whether a net cell was part of an overlap at the start: one of its
@@ -93,7 +98,10 @@ class WireSeparation {
   std::vector<EdgeEdge> ee_;
   std::vector<Vec3> reference_;  // positions the candidate list was made at
   std::vector<std::pair<int, int>> startCrossings_;
-  std::vector<char> overlapped_;  // per net vertex: in a contact closer than δ at the start
+  std::vector<char> overlapped_;  // per net vertex: in a start crossing or a contact closer than δ at the start
+  std::vector<char> exempt_;      // per net vertex: no contact between two such is enforced (overlapped_ and
+                                  // the crossings the first enforce() found)
+  bool active_ = false, marking_ = false;
   int calls_ = 0;
   int threads_ = 1;
   bool initial_ = true;
