@@ -15,8 +15,8 @@ AndersonAcceleration::AndersonAcceleration(Eigen::Index dim, int memory, int thr
     : dim_(dim), memory_(memory), threads_(threads > 0 ? threads : omp_get_max_threads()) {
   if (memory < 1 || memory > kMaxMemory)
     throw WireMeshError(ErrorKind::Usage, "optimize: the Anderson memory must lie in [1, " + std::to_string(kMaxMemory) + "]");
-  dG_.assign(memory_, Eigen::VectorXd(dim_));
-  dF_.assign(memory_, Eigen::VectorXd(dim_));
+  dG_.assign(memory_, Eigen::VectorXf(dim_));
+  dF_.assign(memory_, Eigen::VectorXf(dim_));
   prevG_.resize(dim_);
   prevF_.resize(dim_);
   gram_ = Eigen::MatrixXd::Zero(memory_, memory_);
@@ -64,15 +64,18 @@ bool AndersonAcceleration::step(Eigen::VectorXd& g) {
   // into prev*, and the dot products the Gram row and ΔFᵀf need.
   const int head = head_;
   const int stored = std::min(stored_ + 1, memory_);
-  std::array<double*, kMaxMemory> dfp{}, dgp{};
+  std::array<float*, kMaxMemory> dfp{}, dgp{};
   for (int j = 0; j < memory_; ++j) dfp[j] = dF_[j].data(), dgp[j] = dG_[j].data();
   double gramRow[kMaxMemory] = {}, dtf[kMaxMemory] = {};
 #pragma omp parallel for schedule(static) num_threads(threads_) reduction(+ : gramRow[:kMaxMemory], dtf[:kMaxMemory])
   for (Eigen::Index i = 0; i < dim_; ++i) {
     const double f = gp[i] - sp[i];
-    const double df = f - pf[i];
-    dfp[head][i] = df;
-    dgp[head][i] = gp[i] - pg[i];
+    // The differences are kept in float (half the history's memory and
+    // traffic); the Gram matrix is made of the stored values, so the
+    // least-squares problem is the one the extrapolation uses.
+    dfp[head][i] = static_cast<float>(f - pf[i]);
+    dgp[head][i] = static_cast<float>(gp[i] - pg[i]);
+    const double df = dfp[head][i];
     pf[i] = f;
     pg[i] = gp[i];
     for (int j = 0; j < stored; ++j) {

@@ -6,8 +6,10 @@
 //
 // With f_k = G(s_k) − s_k and the last m differences ΔG, ΔF, the next state is
 //   s_{k+1} = G(s_k) − ΔG·θ,   θ = argmin ‖f_k − ΔF·θ‖.
-// The differences live in a ring buffer and their Gram matrix gains one row
-// per step, so a step streams the history once: for the state of an ADMM
+// The differences live in a ring buffer (in float: they are only used to
+// choose θ and to combine steps, and halving them halves the history's
+// memory and the step's traffic) and their Gram matrix gains one row per
+// step, so a step streams the history once: for the state of an ADMM
 // iteration (positions and duals, ~0.5M doubles at 15k vertices) the vector
 // kernels, not the m × m solve, are the cost, and they run in parallel.
 //
@@ -54,7 +56,7 @@ class AndersonAcceleration {
   Eigen::VectorXd current_;            // s_k (the state last handed out)
   Eigen::VectorXd prevG_, prevF_;      // G(s_{k−1}), f_{k−1}
   bool havePrev_ = false;
-  std::vector<Eigen::VectorXd> dG_, dF_;
+  std::vector<Eigen::VectorXf> dG_, dF_;  // ΔG, ΔF in float: at 230k vertices m = 5 of each is 300 MB instead of 600
   Eigen::MatrixXd gram_;               // ΔFᵀΔF over the stored columns
   int stored_ = 0, head_ = 0;
 };
