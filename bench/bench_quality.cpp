@@ -13,6 +13,7 @@
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
+//                                   [--time-limit S]    (ADMM stops after S seconds)
 
 #include <QCoreApplication>
 #include <QDir>
@@ -137,6 +138,7 @@ int main(int argc, char** argv) {
   int budget = 20000, referenceBudget = 5000;
   std::string only;  // run the cases whose name contains this
   int ceresVertexLimit = 100000;
+  double admmTimeLimit = 0;  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
@@ -145,6 +147,7 @@ int main(int argc, char** argv) {
     else if (a == "--reference-budget" && k + 1 < argc) referenceBudget = std::stoi(argv[++k]);
     else if (a == "--only" && k + 1 < argc) only = argv[++k];
     else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = std::stoi(argv[++k]);
+    else if (a == "--time-limit" && k + 1 < argc) admmTimeLimit = std::stod(argv[++k]);
   }
   const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
@@ -184,6 +187,7 @@ int main(int argc, char** argv) {
     const bool ceres = start.vertexCount() <= ceresVertexLimit;
     SolverOptions admmOptions;
     admmOptions.maxIterations = budget;
+    admmOptions.timeLimitSeconds = admmTimeLimit;
     try {
       // ADMM as the user runs it; then its result handed to Ceres.
       const OptimizeOutcome admm = optimize(state, "admm", admmOptions);

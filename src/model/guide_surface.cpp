@@ -127,7 +127,7 @@ GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& source
   }
   if (bowties) warn(plural(bowties, "non-manifold vertex") + " where separate fans of faces touch (bowtie)");
   g.mesh_.update_normals();
-  g.weights_.assign(g.mesh_.n_vertices(), 1.0);
+  g.weights_ = std::make_shared<const std::vector<double>>(g.mesh_.n_vertices(), 1.0);
   return g;
 }
 
@@ -191,16 +191,18 @@ void GuideSurface::setWeights(std::vector<double> w) {
   for (double x : w)
     if (!std::isfinite(x) || x < 0)
       throw WireMeshError(ErrorKind::Usage, "weights: every weight must be finite and non-negative");
-  weights_ = std::move(w);
+  std::atomic_store(&weights_, std::shared_ptr<const std::vector<double>>(std::make_shared<const std::vector<double>>(std::move(w))));
 }
 
 double GuideSurface::weightAt(int f, const Vec3& b) const {
   const auto t = faceVertices(f);
-  return b[0] * weights_[t[0]] + b[1] * weights_[t[1]] + b[2] * weights_[t[2]];
+  const auto w = weightsSnapshot();
+  return b[0] * (*w)[t[0]] + b[1] * (*w)[t[1]] + b[2] * (*w)[t[2]];
 }
 
 bool GuideSurface::hasPaintedWeights() const {
-  return std::any_of(weights_.begin(), weights_.end(), [](double w) { return w != 1.0; });
+  const auto w = weightsSnapshot();
+  return std::any_of(w->begin(), w->end(), [](double x) { return x != 1.0; });
 }
 
 }  // namespace wm

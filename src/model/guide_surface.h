@@ -8,6 +8,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,15 @@ class GuideSurface {
   int boundaryLoopCount() const;
 
   // §4.2.4 painted closeness weights W, one per vertex, 1 by default.
-  const std::vector<double>& weights() const { return weights_; }
+  //
+  // The brush paints on the UI thread while an optimization or comparison
+  // on a worker reads the same guide: the array is replaced whole, never
+  // edited in place, and the pointer to it is read and written atomically.
+  // weights() is for the thread that sets them (the reference lives until
+  // the next setWeights); any other thread takes weightsSnapshot(), which
+  // stays valid and unchanged however the guide is painted after.
+  const std::vector<double>& weights() const { return *std::atomic_load(&weights_); }
+  std::shared_ptr<const std::vector<double>> weightsSnapshot() const { return std::atomic_load(&weights_); }
   void setWeights(std::vector<double> w);  // size must equal vertexCount()
   // W interpolated linearly across face f at barycentric coordinates (b0, b1, b2).
   double weightAt(int f, const Vec3& barycentric) const;
@@ -75,7 +84,7 @@ class GuideSurface {
  private:
   GuideMesh mesh_;
   BoundingBox bbox_;
-  std::vector<double> weights_;
+  std::shared_ptr<const std::vector<double>> weights_ = std::make_shared<const std::vector<double>>();
   std::string unit_ = "mm";
   std::string sourceName_;
 };

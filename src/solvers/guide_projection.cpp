@@ -1,14 +1,19 @@
 #include "solvers/guide_projection.h"
 
+#include <algorithm>
+
 #include "model/guide_surface.h"
 
 namespace wm {
 
 GuideProjection::GuideProjection(const GuideBvh* bvh, const GuideSurface* guide) : bvh_(bvh) {
-  if (!guide || !guide->hasPaintedWeights()) return;
+  if (!guide) return;
+  // A snapshot: the brush may paint the guide while this run reads it.
+  const auto snapshot = guide->weightsSnapshot();
+  const std::vector<double>& w = *snapshot;
+  if (std::all_of(w.begin(), w.end(), [](double x) { return x == 1.0; })) return;
   const int nf = guide->faceCount();
   faceWeights_.resize(nf);
-  const std::vector<double>& w = guide->weights();
   for (int f = 0; f < nf; ++f) {
     const auto t = guide->faceVertices(f);
     faceWeights_[f] = {w[t[0]], w[t[1]], w[t[2]]};

@@ -5,7 +5,10 @@
 #include <QFile>
 #include <QJsonDocument>
 
+#include <atomic>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "model/commands.h"
 #include "model/design_tools.h"
@@ -108,6 +111,54 @@ class TestOptimizeNet : public QObject {
     QVERIFY(np > 10 && no > 10);
     qInfo("mean distance: painted %g, unpainted %g", painted / np, other / no);
     QVERIFY(painted / np < 0.5 * (other / no));
+  }
+
+  // The brush paints on the UI thread while an optimization on a worker
+  // reads the same guide (the tsan preset runs this test): the run sees the
+  // weights of one moment, never a mix or an array being replaced, so its
+  // result is that of a run with W = 1 or of one with the painted W.
+  void paintingWhileAnOptimizationRunsIsSafe() {
+    std::map<int, double> paint, flat;
+    auto design = [&](Document& doc, bool painted) {
+      capDesign(doc);
+      for (int v = 0; v < doc.guide()->vertexCount(); ++v) {
+        paint[v] = doc.guide()->position(v).x() > 0 ? 20.0 : 0.05;
+        flat[v] = 1.0;
+      }
+      ChebyshevNet lifted = doc.nets()[0].net;
+      for (int v = 0; v < lifted.vertexCount(); ++v) lifted.setPosition(v, lifted.position(v) * 1.03);
+      doc.push(new ReplaceNetCommand(&doc, 0, lifted, "lift"));
+      if (painted) doc.push(new PaintWeightsCommand(&doc, 1, paint));
+    };
+    Document plain, painted, doc;
+    design(plain, false);
+    design(painted, true);
+    design(doc, false);
+    OptimizeRequest req = optimizeRequestFrom(doc.settings());
+    req.solver.maxIterations = 30;
+    req.solver.edgeTolerance = 1e-9;  // the whole budget
+    req.solver.threads = 1;
+    const OptimizeOutcome withOnes = runOptimization(plain.state(), req);
+    const OptimizeOutcome withPaint = runOptimization(painted.state(), req);
+    QVERIFY(withOnes.result.positions != withPaint.result.positions);
+
+    std::optional<OptimizeOutcome> during;
+    std::atomic<bool> done{false};
+    const DocumentState state = doc.state();  // shares the guide with doc
+    std::thread worker([&] {
+      during = runOptimization(state, req);
+      done = true;
+    });
+    int strokes = 0;
+    while (!done) {
+      doc.push(new PaintWeightsCommand(&doc, 100 + strokes, strokes % 2 ? flat : paint));
+      ++strokes;
+    }
+    worker.join();
+    QVERIFY(strokes > 0);
+    QVERIFY(during.has_value());
+    QVERIFY2(during->result.positions == withOnes.result.positions || during->result.positions == withPaint.result.positions,
+             "the run saw weights of no single moment");
   }
 
   void recipesCanOptimize() {
