@@ -11,9 +11,21 @@ function(wm_set_warnings target)
 endfunction()
 
 option(WM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WM_SANITIZE_THREAD "Build with ThreadSanitizer (the tsan preset)" OFF)
+if(WM_SANITIZE AND WM_SANITIZE_THREAD)
+  message(FATAL_ERROR "WM_SANITIZE and WM_SANITIZE_THREAD cannot be combined (ASan and TSan exclude each other)")
+endif()
 if(WM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(WM_SANITIZE_THREAD)
+  # Debian's libgomp is not built with TSan, so its barriers look like races;
+  # the tsan test preset runs OpenMP on one thread and suppresses libgomp
+  # (scripts/tsan.supp): what it checks is our threads — the UI thread, the
+  # optimizer and integration workers — against each other.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # wm_add_library(name SOURCES ... DEPS ...)

@@ -360,18 +360,17 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // sides read at the iterate the step came from.
   std::optional<WireSeparation> separation;
   std::vector<Vec3> separationFrom;
-  // The contacts start once an iterate is within 1% edge error: the first
-  // iterations from a start far from a Chebyshev net (the standard sphere
-  // grid) crumple it for a moment, and holding cells on the sides they had
-  // then fought the solver until it diverged (230k). The guard below still
-  // compares with the true start.
+  // The contacts hold a design apart: a start that is a net already (edge
+  // error within 1%: every Phase I and Phase II start). A start far from a
+  // Chebyshev net (the standard sphere grid) is first crumpled by the
+  // iteration into one; holding its cells on the sides they had then made
+  // the 230k problem diverge, and switching the contacts on later, once
+  // within 1%, left them fighting the folds the first iterations had made
+  // (0.52% edge error and 527 crossings after 240 s, against 0.1% in about
+  // 60 s without). Such runs go without contacts; their crossings are
+  // counted by the callers.
   bool separationActive = false;
   constexpr double kSeparationEdgeError = 0.01;
-  if (s_.clearance > 0) {
-    std::vector<char> movable(x.size(), 0);
-    for (int v : p_.vertexOf) movable[v] = 1;
-    separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, x, threads);
-  }
   auto separate = [&](std::vector<Vec3>& xs, const std::vector<Vec3>& from) {
     const auto t0 = Clock::now();
     const SeparationReport rep = separation->enforce(xs, from);
@@ -482,7 +481,12 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   std::vector<Vec3> best = x;
   int bestIteration = 0;
   const SolverMetrics startMetrics = measure(p_, x, &feet, threads);
-  separationActive = separation && startMetrics.maxEdgeError <= kSeparationEdgeError;
+  separationActive = s_.clearance > 0 && startMetrics.maxEdgeError <= kSeparationEdgeError;
+  if (separationActive) {
+    std::vector<char> movable(x.size(), 0);
+    for (int v : p_.vertexOf) movable[v] = 1;
+    separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, x, threads);
+  }
   bool bestFeasible = feasible(startMetrics);
   double bestMerit = merit(startMetrics), bestObjective = startMetrics.objective();
   auto consider = [&](const SolverMetrics& m) {
@@ -503,6 +507,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   std::vector<std::pair<int, int>> startCrossings;
   std::vector<Vec3> safe;
   int safeIteration = 0;
+  bool safeFeasible = false;
   if (separation) {
     startCrossings = separation->startCrossings();
     safe = x;
@@ -595,10 +600,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       throw WireMeshError(ErrorKind::Numerical, "optimize: diverging (edge error " + std::to_string(m.maxEdgeError * 100) +
                                                     "% at iteration " + std::to_string(it) + "); the net is unchanged");
     consider(m);
-    if (separation && !separationActive && m.maxEdgeError <= kSeparationEdgeError) separationActive = true;
     if (separation && it % kCrossingCheck == 0 && bestIteration != safeIteration && !crossesItself(best)) {
       safe = best;
       safeIteration = bestIteration;
+      safeFeasible = bestFeasible;
     }
     double moved = 0;
     for (size_t v = 0; v < x.size(); ++v) moved = std::max(moved, (x[v] - lastReported[v]).norm());
@@ -652,12 +657,19 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   if (separation) {
     result.separationRebuilds = separation->rebuilds() - 1;  // the constructor's marking pass is not a list
     if (bestIteration != safeIteration && crossesItself(best)) {
-      // The separation did not hold everywhere: rather than a net through
-      // itself, the last kept iterate that was free of new crossings.
+      // The separation did not hold everywhere. Rather than a net through
+      // itself, the last kept iterate that was free of new crossings — if it
+      // was a result (feasible): handing back the start of a 230k run whose
+      // first, violent iterations folded a corner would be worse than the
+      // crossings, which the caller counts and reports.
       ++result.crossingsRejected;
-      best = safe;
-      result.converged = false;
-      result.stopReason += "; kept iteration " + std::to_string(safeIteration) + ", the last without new self-intersections";
+      if (safeFeasible) {
+        best = safe;
+        result.converged = false;
+        result.stopReason += "; kept iteration " + std::to_string(safeIteration) + ", the last without new self-intersections";
+      } else {
+        result.stopReason += "; it has self-intersections the start had not";
+      }
     }
   }
   result.positions = best;
