@@ -13,8 +13,8 @@
 #include "model/error.h"
 #include "model/guide_bvh.h"
 #include "model/guide_surface.h"
-#include "solvers/anderson.h"
 #include "model/self_intersections.h"
+#include "solvers/anderson.h"
 #include "solvers/projections.h"
 #include "solvers/wire_separation.h"
 
@@ -366,9 +366,9 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // iteration into one; holding its cells on the sides they had then made
   // the 230k problem diverge, and switching the contacts on later, once
   // within 1%, left them fighting the folds the first iterations had made
-  // (0.52% edge error and 527 crossings after 240 s, against 0.1% in about
-  // 60 s without). Such runs go without contacts; their crossings are
-  // counted by the callers.
+  // (0.52% edge error and 527 crossings after 240 s, against 0.12% without).
+  // Such runs go without contacts; their crossings are counted by the
+  // callers.
   bool separationActive = false;
   constexpr double kSeparationEdgeError = 0.01;
   auto separate = [&](std::vector<Vec3>& xs, const std::vector<Vec3>& from) {
@@ -511,6 +511,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   if (separation) {
     startCrossings = separation->startCrossings();
     safe = x;
+    safeFeasible = bestFeasible;  // an exact Phase I net is a result
   }
   // New: not among the start's pairs, and not between two cells of an overlap
   // the start had (where sheets slide over each other, the crossing cells change).
@@ -659,8 +660,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     if (bestIteration != safeIteration && crossesItself(best)) {
       // The separation did not hold everywhere. Rather than a net through
       // itself, the last kept iterate that was free of new crossings — if it
-      // was a result (feasible): handing back the start of a 230k run whose
-      // first, violent iterations folded a corner would be worse than the
+      // was a result (feasible); an infeasible one would be worse than the
       // crossings, which the caller counts and reports.
       ++result.crossingsRejected;
       if (safeFeasible) {
