@@ -614,14 +614,16 @@ int cmdBackends(const std::vector<std::string>& a, std::ostream& out, std::ostre
 int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--backend NAME] [--iterations N]\n"
-           "         [--wfair W] [--shear-limit DEG] [--tolerance E] [--time-limit S] [--penalty MU]\n"
+           "         [--wfair W] [--shear-limit DEG] [--tolerance E] [--shear-tolerance DEG]\n"
+           "         [--time-limit S] [--penalty MU]\n"
            "         [--no-anderson] [--set KEY=VALUE,...] [--threads T] [--log convergence.csv]\n"
            "         [--accept-infeasible] [--no-polish] [--clearance C]\n\n"
            "Global optimization (paper 4.2.4), by default with the built-in ADMM solver and\n"
            "Anderson acceleration (--backend ceres: the Ceres reference; wiremesh-cli backends\n"
            "lists what is there). Keeps edges at length l and shear within the limit while\n"
            "pulling the net to the guide (painted weights W) and keeping wires fair. Stops when\n"
-           "the edge error is below E (default 1e-3) and the shear violation below 0.1 degrees,\n"
+           "the edge error is below E (default 1e-3) and the shear violation below DEG (default\n"
+           "0.1 degrees; both also decide what counts as feasible and what the polish aims at),\n"
            "after N iterations, or after S seconds. --log writes one CSV row per iteration.\n"
            "--penalty sets the ADMM penalty mu (default 10 x the closeness + fairness weights;\n"
            "larger meets the constraints in fewer iterations and approaches the guide more\n"
@@ -639,7 +641,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   }
   const Args args = parse(a, "optimize",
                           {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads",
-                           "--log", "--penalty", "--backend", "--time-limit", "--set", "--clearance"},
+                           "--log", "--penalty", "--backend", "--time-limit", "--set", "--clearance", "--shear-tolerance"},
                           {"--no-anderson", "--accept-infeasible", "--no-polish"});
   if (args.positional.size() != 1) usage("optimize: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
@@ -652,6 +654,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   if (args.has("--wfair")) req.problem.fairnessWeight = numbers(args, "--wfair", 1, "optimize")[0];
   if (args.has("--shear-limit")) req.problem.shearLimit = numbers(args, "--shear-limit", 1, "optimize")[0] * kPi / 180;
   if (args.has("--tolerance")) req.solver.edgeTolerance = numbers(args, "--tolerance", 1, "optimize")[0];
+  if (args.has("--shear-tolerance")) req.solver.shearToleranceDeg = numbers(args, "--shear-tolerance", 1, "optimize")[0];
   if (args.has("--threads")) req.solver.threads = integers(args, "--threads", 1, "optimize")[0];
   if (args.has("--penalty")) req.solver.backendOptions["penalty"] = numbers(args, "--penalty", 1, "optimize")[0];
   if (args.has("--no-anderson")) req.solver.backendOptions["anderson"] = 0;

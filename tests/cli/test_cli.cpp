@@ -153,7 +153,8 @@ class TestCli : public QObject {
                {{"--iterations", "-3"}, "iteration count"},
                {{"--wfair", "-1"}, "weights"},
                {{"--clearance", "-0.1"}, "clearance"},
-               {{"--clearance", "2"}, "clearance"}};
+               {{"--clearance", "2"}, "clearance"},
+               {{"--shear-tolerance", "0"}, "shear tolerance"}};
     for (const auto& b : bad) {
       const Run r = cli(QStringList{"optimize", path("cap0.wmd"), "-o", path("bad.wmd")} + b.args);
       QVERIFY2(r.code == 2, qPrintable(b.args.join(' ') + ": " + QString::number(r.code) + " " + r.err));
