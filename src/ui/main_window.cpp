@@ -419,7 +419,7 @@ void MainWindow::createDocks() {
   phaseOne_->setObjectName("phaseOnePanel");
   connect(phaseOne_, &PhaseOnePanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
   connect(phaseOne_, &PhaseOnePanel::failed, this, &MainWindow::reportError);
-  auto* phaseDock = dock("dockPhaseOne", tr("Curves && integration"), phaseOne_, Qt::LeftDockWidgetArea);
+  auto* phaseDock = dock("dockPhaseOne", tr("Curves and integration"), phaseOne_, Qt::LeftDockWidgetArea);
   tabifyDockWidget(findChild<QDockWidget*>("dockTools"), phaseDock);
   phaseDock->raise();
 
