@@ -707,9 +707,19 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
       out << (k ? "," : "") << " " << res.result.details[k].first << " " << fmt(res.result.details[k].second, 4);
     out << "\n";
   }
-  if (crossingsAfter > crossingsBefore)
-    err << "wiremesh-cli: warning: the optimized net passes through itself in " << crossingsAfter - crossingsBefore
+  // A backend that keeps wires apart says how many crossings are its own:
+  // outside the sheets that overlapped at the start, which slide over each
+  // other and so cross in other cell pairs than before.
+  double own = -1;
+  for (const auto& [key, value] : res.result.details)
+    if (key == kNewCrossingsDetail) own = value;
+  if (own > 0 || (own < 0 && crossingsAfter > crossingsBefore))
+    err << "wiremesh-cli: warning: the optimized net passes through itself in "
+        << (own > 0 ? static_cast<size_t>(own) : crossingsAfter - crossingsBefore)
         << " more cell pairs than the start (wiremesh-cli analyze lists where)\n";
+  else if (own == 0 && crossingsAfter > crossingsBefore)
+    out << "  " << crossingsAfter - crossingsBefore << " more crossing cell pairs than the start, all between sheets that "
+        << "overlapped at the start (cut the overlap to remove them)\n";
   if (!res.feasible()) {
     err << "wiremesh-cli: " << (args.has("--accept-infeasible") ? "warning" : "error") << ": the result is infeasible: "
         << res.infeasibility() << " (after " << res.result.iterations << " iterations, " << res.result.stopReason << ")\n";

@@ -515,13 +515,14 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   }
   // New: not among the start's pairs, and not between two cells of an overlap
   // the start had (where sheets slide over each other, the crossing cells change).
-  auto crossesItself = [&](const std::vector<Vec3>& xs) {
+  auto newCrossings = [&](const std::vector<Vec3>& xs) {
+    int count = 0;
     for (const auto& pr : findSelfIntersections(*p_.net, xs))
-      if (!std::binary_search(startCrossings.begin(), startCrossings.end(), pr) &&
-          !(separation->overlappedAtStart(pr.first) && separation->overlappedAtStart(pr.second)))
-        return true;
-    return false;
+      count += !std::binary_search(startCrossings.begin(), startCrossings.end(), pr) &&
+               !(separation->overlappedAtStart(pr.first) && separation->overlappedAtStart(pr.second));
+    return count;
   };
+  auto crossesItself = [&](const std::vector<Vec3>& xs) { return newCrossings(xs) > 0; };
 
   // Anderson acceleration on the state (x, u) (Zhang et al. 2019, safeguarded).
   std::optional<AndersonAcceleration> aa;
@@ -671,6 +672,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         result.stopReason += "; it has self-intersections the start had not";
       }
     }
+    result.newCrossings = bestIteration == safeIteration ? 0 : newCrossings(best);
   }
   result.positions = best;
   // The last entry describes the kept positions, so every run ends on a

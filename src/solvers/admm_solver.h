@@ -68,6 +68,7 @@ struct AdmmResult {
   int separationPushes = 0;           // contacts pushed back to δ, summed over iterations
   int separationRebuilds = 0;         // times the contact list was made anew
   int crossingsRejected = 0;          // kept iterates replaced because they crossed the net through itself
+  int newCrossings = 0;               // of the result: crossing pairs neither the start's nor inside its overlaps
   // Where the time went (seconds over the whole run), for benchmarks.
   double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0, tSeparation = 0;
 };

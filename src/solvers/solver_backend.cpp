@@ -84,6 +84,7 @@ class AdmmBackend final : public SolverBackend {
     if (s.clearance > 0) {
       out.details.emplace_back("wire contacts pushed apart", r.separationPushes);
       out.details.emplace_back("kept iterates that crossed the net", r.crossingsRejected);
+      out.details.emplace_back(kNewCrossingsDetail, r.newCrossings);
       out.details.emplace_back("contact lists made", r.separationRebuilds);
       out.details.emplace_back("separation (s)", r.tSeparation);
     }

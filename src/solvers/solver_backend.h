@@ -70,6 +70,11 @@ struct SolveResult {
   std::vector<std::pair<std::string, double>> details;
 };
 
+// The detail a backend that keeps wires apart reports: crossing cell pairs of
+// its result that are neither the start's nor between sheets that overlapped
+// at the start (those slide over each other and cross in other pairs).
+inline constexpr const char* kNewCrossingsDetail = "new self-intersections outside the start's overlaps";
+
 // Called after each iteration with its metrics and the current positions;
 // returning false stops the run (the best iterate so far is kept).
 using IterationCallback = std::function<bool(const SolverMetrics&, const std::vector<Vec3>&)>;
