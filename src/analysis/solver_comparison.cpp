@@ -73,6 +73,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
   c.edgeLength = prepared.problem.net->edgeLength();
   c.reportEdgeTolerance = req.reportEdgeTolerance;
   c.reportShearToleranceDeg = req.reportShearToleranceDeg;
+  for (const auto& backend : backends) validateBackendOptions(*backend, req.base.solver);  // before any run
   for (const auto& backend : backends) {
     BackendRun run;
     run.backend = backend->name();

@@ -42,6 +42,7 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& req, const IterationCallback& callback,
                                 const SolverRegistry* registry) {
   const auto backend = (registry ? *registry : SolverRegistry::global()).get(req.backend);
+  validateBackendOptions(*backend, req.solver);
   const PreparedProblem prepared = prepareProblem(state, req);
   OptimizeOutcome out{state.nets[req.net].net, backend->solve(prepared.problem, prepared.start, req.solver, callback),
                       req.solver};

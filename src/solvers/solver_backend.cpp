@@ -65,8 +65,6 @@ class AdmmBackend final : public SolverBackend {
     s.penalty = o.option("penalty", 0);
     s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
     s.clearance = o.option("clearance", s.clearance);
-    if (!(s.clearance >= 0 && s.clearance <= 1))
-      throw WireMeshError(ErrorKind::Usage, "optimize: the wire clearance must lie in 0…1 (× ℓ; 0: off)");
     AdmmSolver solver(problem, s);
     AdmmResult r = solver.solve(start, callback);
     SolveResult out;
@@ -139,6 +137,24 @@ std::string infeasibilityText(const SolverMetrics& m, const SolverOptions& o) {
     out += (out.empty() ? "" : "; ") + std::string("shear ") + num(m.maxShearViolationDeg) + "° beyond γmax > " +
            num(o.shearToleranceDeg) + "°";
   return out;
+}
+
+void validateBackendOptions(const SolverBackend& backend, const SolverOptions& options) {
+  for (const BackendOption& b : backend.capabilities().options) {
+    const auto it = options.backendOptions.find(b.key);
+    if (it == options.backendOptions.end()) continue;
+    const double v = it->second;
+    const bool ok = b.isSwitch ? (v == 0 || v == 1) : (v >= b.minimum && v <= b.maximum);
+    if (!ok) {
+      std::ostringstream range;
+      if (b.isSwitch) range << "0 or 1";
+      else range << b.minimum << "…" << b.maximum;
+      std::ostringstream got;
+      got << v;
+      throw WireMeshError(ErrorKind::Usage, "optimize: " + backend.name() + " option " + b.key + " (" + b.label + ") must be " +
+                                                (b.isSwitch ? "" : "in ") + range.str() + ", got " + got.str());
+    }
+  }
 }
 
 std::vector<std::string> optionsNotHonoured(const SolverBackend& backend, const SolverOptions& options) {

@@ -98,6 +98,12 @@ class SolverBackend {
 // backend option that is not a finite number.
 void validateSolverOptions(const SolverOptions& options);
 
+// Throws WireMeshError(Usage) naming the option, its key and its range when a
+// backend option `backend` declares (BackendCapabilities::options) lies
+// outside [minimum, maximum], or a switch is neither 0 nor 1. Keys the backend
+// does not declare are not its business (optionsNotHonoured lists them).
+void validateBackendOptions(const SolverBackend& backend, const SolverOptions& options);
+
 // The thread count a run uses for `requested` (SolverOptions::threads):
 // every core for 0, never more than the machine has.
 int effectiveThreads(int requested);

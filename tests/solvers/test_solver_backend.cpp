@@ -45,6 +45,28 @@ class TestSolverBackend : public QObject {
     QVERIFY(effectiveThreads(1000) <= std::max(1, QThread::idealThreadCount()));
   }
 
+  // A backend's declared options are held to their declared ranges (the
+  // GUI's spin boxes use the same ranges); keys it does not declare are left
+  // to optionsNotHonoured.
+  void backendOptionsOutsideTheirRangeAreRefusedByKey() {
+    const auto admm = SolverRegistry().get("admm");
+    auto with = [](const char* key, double value) {
+      SolverOptions o;
+      o.backendOptions[key] = value;
+      return o;
+    };
+    WM_EXPECT_ERROR(validateBackendOptions(*admm, with("clearance", -0.1)), ErrorKind::Usage, "clearance");
+    WM_EXPECT_ERROR(validateBackendOptions(*admm, with("clearance", 2)), ErrorKind::Usage, "0…1");
+    WM_EXPECT_ERROR(validateBackendOptions(*admm, with("andersonMemory", 100)), ErrorKind::Usage, "andersonMemory");
+    WM_EXPECT_ERROR(validateBackendOptions(*admm, with("anderson", 0.5)), ErrorKind::Usage, "0 or 1");
+    validateBackendOptions(*admm, with("clearance", 0));
+    validateBackendOptions(*admm, with("clearance", 1));
+    validateBackendOptions(*admm, with("notAnOption", 1e9));
+    SolverOptions defaults;
+    for (const BackendOption& b : admm->capabilities().options) defaults.backendOptions[b.key] = b.defaultValue;
+    validateBackendOptions(*admm, defaults);  // every declared default is in its range
+  }
+
   // NaN weights never reach a solver.
   void nanWeightsAreRefused() {
     const Fixture f = capFixture();
