@@ -41,6 +41,7 @@ wm_add_test(test_admm_solver solvers/test_admm_solver.cpp LIBS wm_solvers LABELS
 wm_add_test(test_guide_projection solvers/test_guide_projection.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_constraint_polish solvers/test_constraint_polish.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_optimize_net solvers/test_optimize_net.cpp LIBS wm_solvers LABELS unit)
+wm_add_test(test_box_pairs model/test_box_pairs.cpp LIBS wm_model LABELS unit)
 wm_add_test(test_self_intersections model/test_self_intersections.cpp LIBS wm_model LABELS unit)
 wm_add_test(test_curvature analysis/test_curvature.cpp LIBS wm_analysis LABELS unit)
 wm_add_test(test_hazzidakis analysis/test_hazzidakis.cpp LIBS wm_analysis LABELS unit)

@@ -122,6 +122,15 @@ class ChebyshevNet {
 // vertex of no live cell) — the shear colouring and the shear histogram.
 std::vector<double> meanAbsShearPerVertex(const ChebyshevNet& net);
 
+// Whether two cells (by their corners) share a vertex: neighbours, which the
+// crossing test and the wire contacts leave to the shear limit.
+inline bool cellsShareCorner(const std::array<int, 4>& a, const std::array<int, 4>& b) {
+  for (int u : a)
+    for (int v : b)
+      if (u == v) return true;
+  return false;
+}
+
 // An exact planar rhombic lattice with ni × nj cells, edge ℓ and corner angle
 // α between the i and j wires (so every cell has shear π/2 − α), in the plane
 // z = 0 with vertex (0, 0) at the origin and the i wires along +x. The simplest

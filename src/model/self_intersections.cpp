@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "model/box_pairs.h"
+
 namespace wm {
 namespace {
 
@@ -67,58 +69,19 @@ std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net, 
     tris.push_back({p0, p2, p3, c});
   }
   if (tris.empty()) return {};
-  // Uniform grid with cells of about one edge length; each triangle is
-  // entered in every grid cell its box touches, the entries sorted by cell
-  // (a sort of ~10 entries per triangle is several times faster at 230k
-  // cells than a hash map of vectors), and a pair is tested only in the grid
-  // cell that holds the low corner of the two boxes' overlap, so once.
-  const double h = std::max(net.edgeLength(), 1e-12);
-  auto coord = [h](double value) { return static_cast<long long>(std::floor(value / h)); };
-  struct Entry {
-    unsigned long long key;
-    int tri;
-  };
-  auto keyOf = [](long long i, long long j, long long k) {
-    return (static_cast<unsigned long long>(i & 0x1fffff) << 42) | (static_cast<unsigned long long>(j & 0x1fffff) << 21) |
-           static_cast<unsigned long long>(k & 0x1fffff);
-  };
+  // The broad phase (model/box_pairs.h) with grid cells of about one edge length.
   std::vector<BoundingBox> boxes(tris.size());
-  std::vector<Entry> entries;
-  entries.reserve(tris.size() * 4);
-  for (int t = 0; t < static_cast<int>(tris.size()); ++t) {
-    BoundingBox& b = boxes[t];
-    b.extend(tris[t].a);
-    b.extend(tris[t].b);
-    b.extend(tris[t].c);
-    for (long long i = coord(b.min.x()); i <= coord(b.max.x()); ++i)
-      for (long long j = coord(b.min.y()); j <= coord(b.max.y()); ++j)
-        for (long long k = coord(b.min.z()); k <= coord(b.max.z()); ++k) entries.push_back({keyOf(i, j, k), t});
+  for (size_t t = 0; t < tris.size(); ++t) {
+    boxes[t].extend(tris[t].a);
+    boxes[t].extend(tris[t].b);
+    boxes[t].extend(tris[t].c);
   }
-  std::sort(entries.begin(), entries.end(), [](const Entry& p, const Entry& q) { return p.key < q.key || (p.key == q.key && p.tri < q.tri); });
-  auto shareVertex = [&](int c1, int c2) {
-    for (int a : net.cell(c1).v)
-      for (int b : net.cell(c2).v)
-        if (a == b) return true;
-    return false;
-  };
   std::vector<std::pair<int, int>> found;
-  for (size_t begin = 0; begin < entries.size();) {
-    size_t end = begin + 1;
-    while (end < entries.size() && entries[end].key == entries[begin].key) ++end;
-    for (size_t x = begin; x < end; ++x)
-      for (size_t y = x + 1; y < end; ++y) {
-        const int i1 = entries[x].tri, i2 = entries[y].tri;
-        const Tri &t1 = tris[i1], &t2 = tris[i2];
-        if (t1.cell == t2.cell) continue;
-        const BoundingBox &b1 = boxes[i1], &b2 = boxes[i2];
-        if ((b1.min.array() > b2.max.array()).any() || (b2.min.array() > b1.max.array()).any()) continue;
-        const Vec3 low = b1.min.cwiseMax(b2.min);
-        if (keyOf(coord(low.x()), coord(low.y()), coord(low.z())) != entries[begin].key) continue;
-        if (shareVertex(t1.cell, t2.cell)) continue;
-        if (trianglesCross(t1, t2)) found.push_back(std::minmax(t1.cell, t2.cell));
-      }
-    begin = end;
-  }
+  forEachOverlappingBoxPair(boxes, net.edgeLength(), [&](int i1, int i2) {
+    const Tri &t1 = tris[i1], &t2 = tris[i2];
+    if (t1.cell == t2.cell || cellsShareCorner(net.cell(t1.cell).v, net.cell(t2.cell).v)) return;
+    if (trianglesCross(t1, t2)) found.push_back(std::minmax(t1.cell, t2.cell));
+  });
   std::sort(found.begin(), found.end());
   found.erase(std::unique(found.begin(), found.end()), found.end());
   return found;

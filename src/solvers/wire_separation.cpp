@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "model/error.h"
+#include "model/box_pairs.h"
 #include "model/guide_bvh.h"
 #include "model/self_intersections.h"
 
@@ -182,62 +183,23 @@ void WireSeparation::rebuild(const std::vector<Vec3>& x, const std::vector<Vec3>
   reference_ = x;
   if (nc < 2) return;
   std::nth_element(extents.begin(), extents.begin() + nc / 2, extents.end());
-  const double h = std::max(extents[nc / 2], 1e-12);
-  struct Entry {
-    std::uint64_t key;
-    int cell;
-    long long i, j, k;
-  };
-  auto coord = [&](double value) { return static_cast<long long>(std::floor(value / h)); };
-  auto keyOf = [](long long i, long long j, long long k) {
-    return (static_cast<std::uint64_t>(i & 0x1fffff) << 42) | (static_cast<std::uint64_t>(j & 0x1fffff) << 21) |
-           static_cast<std::uint64_t>(k & 0x1fffff);
-  };
-  std::vector<Entry> entries;
-  entries.reserve(static_cast<size_t>(nc) * 8);
-  for (int c = 0; c < nc; ++c) {
-    const BoundingBox& b = boxes[c];
-    for (long long i = coord(b.min.x()); i <= coord(b.max.x()); ++i)
-      for (long long j = coord(b.min.y()); j <= coord(b.max.y()); ++j)
-        for (long long k = coord(b.min.z()); k <= coord(b.max.z()); ++k) entries.push_back({keyOf(i, j, k), c, i, j, k});
-  }
-  std::sort(entries.begin(), entries.end(), [](const Entry& p, const Entry& q) { return p.key < q.key || (p.key == q.key && p.cell < q.cell); });
-  auto shareVertex = [&](int c1, int c2) {
-    for (int a : cells_[c1])
-      for (int b : cells_[c2])
-        if (a == b) return true;
-    return false;
-  };
-  for (size_t begin = 0; begin < entries.size();) {
-    size_t end = begin + 1;
-    while (end < entries.size() && entries[end].key == entries[begin].key) ++end;
-    for (size_t p = begin; p < end; ++p)
-      for (size_t q = p + 1; q < end; ++q) {
-        const int c1 = entries[p].cell, c2 = entries[q].cell;
-        const BoundingBox &b1 = boxes[c1], &b2 = boxes[c2];
-        if ((b1.min.array() > b2.max.array()).any() || (b2.min.array() > b1.max.array()).any()) continue;
-        // Count the pair once: in the grid cell holding the low corner of
-        // the boxes' overlap (cells of a 21-bit wrap share a key, not a corner).
-        const Vec3 low = b1.min.cwiseMax(b2.min);
-        if (coord(low.x()) != entries[p].i || coord(low.y()) != entries[p].j || coord(low.z()) != entries[p].k) continue;
-        if (shareVertex(c1, c2)) continue;
-        for (int pass = 0; pass < 2; ++pass) {
-          const int from = pass == 0 ? c1 : c2, to = pass == 0 ? c2 : c1;
-          const auto& t = cells_[to];
-          for (int v : cells_[from]) {
-            vt_.push_back({v, t[0], t[1], t[2], (static_cast<std::uint64_t>(v) << 32) | static_cast<std::uint64_t>(2 * to), 0});
-            vt_.push_back({v, t[0], t[2], t[3], (static_cast<std::uint64_t>(v) << 32) | static_cast<std::uint64_t>(2 * to + 1), 0});
-          }
-        }
-        for (int e : cellEdges_[c1])
-          for (int f : cellEdges_[c2]) {
-            const auto [lo, hi] = std::minmax(e, f);
-            ee_.push_back({edges_[lo][0], edges_[lo][1], edges_[hi][0], edges_[hi][1],
-                           kEdgeEdgeBit | (static_cast<std::uint64_t>(lo) << 31) | static_cast<std::uint64_t>(hi), 0});
-          }
+  forEachOverlappingBoxPair(boxes, extents[nc / 2], [&](int c1, int c2) {
+    if (cellsShareCorner(cells_[c1], cells_[c2])) return;
+    for (int pass = 0; pass < 2; ++pass) {
+      const int from = pass == 0 ? c1 : c2, to = pass == 0 ? c2 : c1;
+      const auto& t = cells_[to];
+      for (int v : cells_[from]) {
+        vt_.push_back({v, t[0], t[1], t[2], (static_cast<std::uint64_t>(v) << 32) | static_cast<std::uint64_t>(2 * to), 0});
+        vt_.push_back({v, t[0], t[2], t[3], (static_cast<std::uint64_t>(v) << 32) | static_cast<std::uint64_t>(2 * to + 1), 0});
       }
-    begin = end;
-  }
+    }
+    for (int e : cellEdges_[c1])
+      for (int f : cellEdges_[c2]) {
+        const auto [lo, hi] = std::minmax(e, f);
+        ee_.push_back({edges_[lo][0], edges_[lo][1], edges_[hi][0], edges_[hi][1],
+                       kEdgeEdgeBit | (static_cast<std::uint64_t>(lo) << 31) | static_cast<std::uint64_t>(hi), 0});
+      }
+  });
   // A vertex lies in up to four cells and an edge in two: one contact each.
   auto byKey = [](const auto& p, const auto& q) { return p.key < q.key; };
   auto sameKey = [](const auto& p, const auto& q) { return p.key == q.key; };
