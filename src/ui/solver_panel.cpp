@@ -262,6 +262,7 @@ void SolverPanel::run() {
   auto state = std::make_shared<DocumentState>(doc_->state());
   stopFlag_ = std::make_shared<std::atomic<bool>>(false);
   outcome_ = std::make_shared<OptimizeOutcome>();
+  crossings_ = std::make_shared<std::vector<std::pair<int, int>>>();
   error_ = std::make_shared<QString>();
   runningNet_ = req.net;
   runButton_->setEnabled(false);
@@ -270,8 +271,9 @@ void SolverPanel::run() {
   QPointer<SolverPanel> self(this);
   auto stopFlag = stopFlag_;
   auto outcome = outcome_;
+  auto crossings = crossings_;
   auto error = error_;
-  watcher_.setFuture(QtConcurrent::run([state, req, self, stopFlag, outcome, error] {
+  watcher_.setFuture(QtConcurrent::run([state, req, self, stopFlag, outcome, crossings, error] {
     try {
       *outcome = runOptimization(*state, req, [&](const SolverMetrics& m, const std::vector<Vec3>& x) {
         // Every few iterations, hand the metrics (and now and then the
@@ -290,6 +292,7 @@ void SolverPanel::run() {
         }
         return !stopFlag->load();
       });
+      *crossings = findSelfIntersections(outcome->net);
     } catch (const std::exception& e) {
       *error = QString::fromStdString(e.what());
     }
@@ -315,7 +318,7 @@ void SolverPanel::finished() {
   for (const SolverMetrics& m : {r.history.back()}) addPoint(m);
   applyOptimization(*doc_, runningNet_, *outcome_);  // redraws the net from the document
   // Fig. 15: where the optimized net passes through itself, mark the cells.
-  const auto crossings = findSelfIntersections(outcome_->net);
+  const auto& crossings = *crossings_;
   std::vector<std::pair<Vec3, int>> marks;
   for (int c : selfIntersectingCells(crossings)) {
     Vec3 centre = Vec3::Zero();

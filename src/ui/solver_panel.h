@@ -95,6 +95,9 @@ class SolverPanel : public QWidget {
   QFutureWatcher<void> watcher_;
   std::shared_ptr<std::atomic<bool>> stopFlag_;
   std::shared_ptr<OptimizeOutcome> outcome_;
+  // The result's self-intersections, found on the worker (at 230k vertices
+  // the test takes about half a second: not for the UI thread).
+  std::shared_ptr<std::vector<std::pair<int, int>>> crossings_;
   std::shared_ptr<QString> error_;
   int runningNet_ = -1;
   int lastSelfIntersections_ = 0;
