@@ -3,9 +3,9 @@
 // mean/max deviation, objective, self-intersections, and the objective's gap
 // to a reference optimum. The reference: the Ceres backend run to its
 // convergence from the ADMM result (tolerances 10× tighter than the default,
-// continuation on λ until they hold), or Ceres from the start if that ends
-// feasible and lower; the feasible point of least objective that we know of
-// from that start. ADMM's row is the default run
+// continuation on λ until they hold), or Ceres from the start, or ADMM's own
+// result: the admissible point of least objective that we know of from that
+// start (feasible, and no self-intersections the start had not). ADMM's row is the default run
 // (`wiremesh-cli optimize` with a large budget: the stopping rule decides).
 //
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
@@ -32,6 +32,7 @@
 #include "model/document.h"
 #include "model/recipe.h"
 #include "solvers/optimize_net.h"
+#include "solvers/wire_separation.h"
 #include "standard_problem.h"
 
 using namespace wm;
@@ -104,7 +105,7 @@ struct Row {
   std::string stop;
   SolverMetrics m;
   size_t crossings = 0;
-  int newCrossings = 0;  // not among the start's pairs
+  int newCrossings = 0;  // neither the start's pairs nor inside its overlaps
 };
 
 OptimizeOutcome optimize(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
@@ -117,7 +118,9 @@ OptimizeOutcome optimize(const DocumentState& state, const std::string& backend,
   return runOptimization(state, req);
 }
 
-Row rowOf(const OptimizeOutcome& out, const std::vector<std::pair<int, int>>& startCrossings) {
+// `start` knows the start's crossings and overlaps (sheets closer than the
+// clearance): the same count of new crossings as ADMM's own guard.
+Row rowOf(const OptimizeOutcome& out, const WireSeparation& start) {
   Row r;
   r.seconds = out.result.setupSeconds + out.result.solveSeconds;
   r.iterations = out.result.iterations;
@@ -125,7 +128,7 @@ Row rowOf(const OptimizeOutcome& out, const std::vector<std::pair<int, int>>& st
   r.m = out.result.history.back();
   const auto pairs = findSelfIntersections(out.net);
   r.crossings = pairs.size();
-  r.newCrossings = newSelfIntersections(startCrossings, pairs);
+  r.newCrossings = start.newCrossings(pairs);
   return r;
 }
 
@@ -180,8 +183,10 @@ int main(int argc, char** argv) {
     }
     const ChebyshevNet& start = state.nets[0].net;
     const double ell = start.edgeLength();
-    const auto startPairs = findSelfIntersections(start);
-    const size_t startCrossings = startPairs.size();
+    std::vector<Vec3> startPositions;
+    for (const NetVertex& v : start.vertices()) startPositions.push_back(v.position);
+    const WireSeparation startOverlaps(start, std::vector<char>(start.vertexCount(), 1), 0.1 * ell, startPositions);
+    const size_t startCrossings = startOverlaps.startCrossings().size();
     // Ceres at this size takes hours (about 15 s an iteration at 230k): the
     // ADMM row alone, its gap against its own result's polish.
     const bool ceres = start.vertexCount() <= ceresVertexLimit;
@@ -197,21 +202,36 @@ int main(int argc, char** argv) {
       refOptions.maxIterations = referenceBudget;
       refOptions.edgeTolerance = 1e-4;
       refOptions.shearToleranceDeg = 0.01;
-      const Row admmRow = rowOf(admm, startPairs);
-      const Row ceresCold = ceres ? rowOf(optimize(state, "ceres", SolverOptions{}), startPairs) : Row{};
-      const Row ref = ceres ? rowOf(optimize(afterAdmm, "ceres", refOptions), startPairs) : Row{};
-      // The best feasible objective known from this start: Ceres from ADMM's
-      // result, or Ceres from the start when that ends feasible and lower (on
-      // the sphere it does).
+      const Row admmRow = rowOf(admm, startOverlaps);
+      const Row ceresCold = ceres ? rowOf(optimize(state, "ceres", SolverOptions{}), startOverlaps) : Row{};
+      const Row ref = ceres ? rowOf(optimize(afterAdmm, "ceres", refOptions), startOverlaps) : Row{};
+      // The reference is the best admissible point known from this start:
+      // feasible and without crossings the start did not have (Ceres has no
+      // wire contacts and may fold the net through itself to get lower; that
+      // net is not a result the product may return). Candidates: Ceres from
+      // ADMM's result, Ceres from the start, and ADMM's own result. When no
+      // Ceres point is admissible the gap is marked with the best feasible
+      // one's as well.
       const auto feasibleRow = [&](const Row& r) { return isFeasible(r.m, SolverOptions{}); };
-      double refObjective = ceres ? ref.m.objective() : admmRow.m.objective();
-      if (ceres && feasibleRow(ceresCold) && (!feasibleRow(ref) || ceresCold.m.objective() < refObjective))
-        refObjective = ceresCold.m.objective();
+      const auto admissible = [&](const Row& r) { return feasibleRow(r) && r.newCrossings == 0; };
+      double refObjective = admmRow.m.objective();
+      double feasibleObjective = feasibleRow(admmRow) ? admmRow.m.objective() : 0;
+      for (const Row* r : {&ref, &ceresCold}) {
+        if (!ceres) break;
+        if (admissible(*r) && (!admissible(admmRow) || r->m.objective() < refObjective)) refObjective = r->m.objective();
+        if (feasibleRow(*r) && (feasibleObjective == 0 || r->m.objective() < feasibleObjective))
+          feasibleObjective = r->m.objective();
+      }
       auto print = [&](const char* backend, const Row& r) {
-        std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %d | %+.2f%% |\n", c.name.c_str(),
-                    start.vertexCount(), backend, r.seconds, r.iterations, r.stop.c_str(), 100 * r.m.maxEdgeError,
-                    r.m.maxShearViolationDeg, r.m.meanDeviation / ell, r.m.maxDeviation / ell, r.m.objective(), r.crossings,
-                    startCrossings, r.newCrossings, 100 * (r.m.objective() - refObjective) / refObjective);
+        char feasibleGap[64] = "";
+        if (feasibleObjective > 0 && feasibleObjective < refObjective)
+          std::snprintf(feasibleGap, sizeof feasibleGap, " (%+.2f%% to a feasible net that crosses itself)",
+                        100 * (r.m.objective() - feasibleObjective) / feasibleObjective);
+        std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %zu (%zu) | %d | %+.2f%%%s |\n",
+                    c.name.c_str(), start.vertexCount(), backend, r.seconds, r.iterations, r.stop.c_str(),
+                    100 * r.m.maxEdgeError, r.m.maxShearViolationDeg, r.m.meanDeviation / ell, r.m.maxDeviation / ell,
+                    r.m.objective(), r.crossings, startCrossings, r.newCrossings,
+                    100 * (r.m.objective() - refObjective) / refObjective, feasibleGap);
         std::fflush(stdout);
       };
       print("admm", admmRow);

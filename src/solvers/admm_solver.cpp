@@ -504,23 +504,15 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // one that passes becomes `safe`, the fallback if a later kept iterate
   // fails the same test at the end.
   constexpr int kCrossingCheck = 100;
-  std::vector<std::pair<int, int>> startCrossings;
   std::vector<Vec3> safe;
   int safeIteration = 0;
   bool safeFeasible = false;
   if (separation) {
-    startCrossings = separation->startCrossings();
     safe = x;
     safeFeasible = bestFeasible;  // an exact Phase I net is a result
   }
-  // New: not among the start's pairs, and not between two cells of an overlap
-  // the start had (where sheets slide over each other, the crossing cells change).
   auto newCrossings = [&](const std::vector<Vec3>& xs) {
-    int count = 0;
-    for (const auto& pr : findSelfIntersections(*p_.net, xs))
-      count += !std::binary_search(startCrossings.begin(), startCrossings.end(), pr) &&
-               !(separation->overlappedAtStart(pr.first) && separation->overlappedAtStart(pr.second));
-    return count;
+    return separation->newCrossings(findSelfIntersections(*p_.net, xs));
   };
   auto crossesItself = [&](const std::vector<Vec3>& xs) { return newCrossings(xs) > 0; };
 

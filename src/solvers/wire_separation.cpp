@@ -148,6 +148,14 @@ bool WireSeparation::overlappedAtStart(int netCell) const {
   return false;
 }
 
+int WireSeparation::newCrossings(const std::vector<std::pair<int, int>>& pairs) const {
+  int count = 0;
+  for (const auto& pr : pairs)
+    count += !std::binary_search(startCrossings_.begin(), startCrossings_.end(), pr) &&
+             !(overlappedAtStart(pr.first) && overlappedAtStart(pr.second));
+  return count;
+}
+
 signed char WireSeparation::updatedSide(signed char side, double signedGap, double gap) const {
   const signed char sign = signedGap > 0 ? 1 : (signedGap < 0 ? -1 : 0);
   if (side == 0) return gap >= delta_ ? sign : 0;  // apart by δ once: its side is known

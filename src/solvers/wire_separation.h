@@ -63,6 +63,11 @@ class WireSeparation {
   // cells move as the overlapping sheets slide; they are the start's.
   bool overlappedAtStart(int netCell) const;
 
+  // How many of `pairs` (self-intersecting cell pairs of a later iterate)
+  // the start did not have: neither among its pairs nor between two cells of
+  // its overlaps. The one count of "crossings the optimizer made".
+  int newCrossings(const std::vector<std::pair<int, int>>& pairs) const;
+
   // The start's self-intersecting cell pairs (model/self_intersections.h).
   const std::vector<std::pair<int, int>>& startCrossings() const { return startCrossings_; }
 
