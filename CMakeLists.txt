@@ -54,10 +54,18 @@ endif()
 # the same relative place in the build tree and in the install tree.
 set(WM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/wiremesh/plugins)
 
-add_subdirectory(src/model)
+# One target per package; each depends only on packages before it
+# (docs/architecture.md; tests/architecture checks the includes).
+add_subdirectory(src/core)
+add_subdirectory(src/io)
+add_subdirectory(src/spatial)
+add_subdirectory(src/design)
+add_subdirectory(src/document)
 add_subdirectory(src/solvers)
 add_subdirectory(src/analysis)
+add_subdirectory(src/operations)
 if(WM_BUILD_GUI)
+  add_subdirectory(src/report)
   add_subdirectory(src/ui)
 endif()
 add_subdirectory(plugins)

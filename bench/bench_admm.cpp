@@ -19,9 +19,9 @@
 #include <cstdio>
 #include <string>
 
-#include "model/example_guides.h"
-#include "model/guide_bvh.h"
+#include "design/example_guides.h"
 #include "solvers/admm_solver.h"
+#include "spatial/guide_bvh.h"
 #include "standard_problem.h"
 
 using namespace wm;

@@ -12,8 +12,8 @@
 #include <cstdio>
 #include <string>
 
-#include "model/guide_bvh.h"
 #include "solvers/solver_backend.h"
+#include "spatial/guide_bvh.h"
 #include "standard_problem.h"
 
 using namespace wm;

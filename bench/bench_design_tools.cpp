@@ -13,12 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "model/commands.h"
-#include "model/document.h"
-#include "model/example_guides.h"
-#include "model/net_edits.h"
-#include "model/net_selection.h"
-#include "model/weight_brush.h"
+#include "design/example_guides.h"
+#include "design/net_edits.h"
+#include "design/net_selection.h"
+#include "design/weight_brush.h"
+#include "document/commands.h"
+#include "document/document.h"
+#include "operations/net_operations.h"
+#include "operations/paint_weights.h"
 
 #include "bench_timing.h"
 

@@ -18,8 +18,9 @@
 #include <vector>
 
 #include "analysis/curvature.h"
-#include "model/example_guides.h"
-#include "model/project_file.h"
+#include "design/example_guides.h"
+#include "document/project_file.h"
+#include "io/mesh_io.h"
 #include "solvers/net_metrics.h"
 
 #include "bench_timing.h"
@@ -69,9 +70,9 @@ int main(int argc, char** argv) {
     row("angle-defect curvature (all vertices)", size, tK);
     for (const char* ext : {".obj", ".ply", ".stl"}) {
       const std::string p = dir.filePath(QString("g") + ext).toStdString();
-      const double tw = medianSeconds(runs, [&] { g.writeFile(p); });
+      const double tw = medianSeconds(runs, [&] { writeGuideFile(g, p); });
       row(std::string("write guide ") + ext, size, tw);
-      const double tr = medianSeconds(runs, [&] { GuideSurface::fromFile(p); });
+      const double tr = medianSeconds(runs, [&] { readGuideFile(p); });
       row(std::string("read + validate guide ") + ext, size, tr);
     }
   }

@@ -28,11 +28,11 @@
 #include <string>
 #include <vector>
 
-#include "model/self_intersections.h"
-#include "model/document.h"
-#include "model/recipe.h"
+#include "document/document.h"
+#include "operations/recipe.h"
 #include "solvers/optimize_net.h"
 #include "solvers/wire_separation.h"
+#include "spatial/self_intersections.h"
 #include "standard_problem.h"
 
 using namespace wm;

@@ -17,11 +17,11 @@
 
 #include <omp.h>
 
-#include "model/curve_tools.h"
-#include "model/distance_field.h"
-#include "model/example_guides.h"
-#include "model/guide_queries.h"
-#include "model/integration.h"
+#include "design/curve_tools.h"
+#include "design/example_guides.h"
+#include "design/integration.h"
+#include "spatial/distance_field.h"
+#include "spatial/guide_queries.h"
 
 using namespace wm;
 

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "model/chebyshev_net.h"
-#include "model/example_guides.h"
-#include "model/guide_bvh.h"
-#include "model/guide_surface.h"
+#include "core/chebyshev_net.h"
+#include "core/guide_surface.h"
+#include "design/example_guides.h"
 #include "solvers/wire_mesh_problem.h"
+#include "spatial/guide_bvh.h"
 
 namespace wm::bench {
 

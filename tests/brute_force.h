@@ -1,8 +1,8 @@
 #pragma once
 // Brute-force references the spatial tests compare against.
 
-#include "model/guide_bvh.h"
-#include "model/guide_surface.h"
+#include "core/guide_surface.h"
+#include "spatial/guide_bvh.h"
 
 namespace wm::test {
 

@@ -11,7 +11,7 @@
 #include <limits>
 #include <string>
 
-#include "model/error.h"
+#include "core/error.h"
 
 namespace wm::test {
 

@@ -20,21 +20,22 @@
 #include "analysis/design_analysis.h"
 #include "analysis/distributions.h"
 #include "analysis/hazzidakis.h"
-#include "model/self_intersections.h"
 #include "analysis/solver_comparison.h"
+#include "io/mesh_io.h"
+#include "spatial/self_intersections.h"
 #ifdef WM_HAVE_PLOTS
-#include "ui/plots/analysis_report.h"
-#include "ui/plots/comparison_plots.h"
-#include "ui/plots/flattened_net.h"
+#include "report/analysis_report.h"
+#include "report/comparison_plots.h"
+#include "report/flattened_net.h"
 #endif
-#include "model/commands.h"
-#include "model/design_tools.h"
-#include "model/document_actions.h"
-#include "model/recipe.h"
-#include "model/error.h"
-#include "model/net_edits.h"
-#include "model/example_guides.h"
-#include "model/project_file.h"
+#include "core/error.h"
+#include "design/example_guides.h"
+#include "design/net_edits.h"
+#include "document/commands.h"
+#include "document/project_file.h"
+#include "operations/design_tools.h"
+#include "operations/document_actions.h"
+#include "operations/recipe.h"
 #include "solvers/net_metrics.h"
 #include "solvers/optimize_net.h"
 
@@ -192,7 +193,7 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
     result["edgeLength"] = s.settings.edgeLength;
     result["shearLimitDeg"] = s.settings.shearLimit * 180 / kPi;
   } else {
-    guide = std::make_shared<GuideSurface>(GuideSurface::fromFile(path, &warnings));
+    guide = std::make_shared<GuideSurface>(readGuideFile(path, &warnings));
     result["guide"] = guideInfo(*guide);
   }
   if (args.has("--box")) {
@@ -295,9 +296,9 @@ int cmdConvert(const std::vector<std::string>& a, std::ostream& out, std::ostrea
   const Args args = parse(a, "convert", {}, {});
   if (args.positional.size() != 2) usage("convert: expects IN and OUT");
   std::vector<std::string> warnings;
-  const GuideSurface g = GuideSurface::fromFile(args.positional[0], &warnings);
+  const GuideSurface g = readGuideFile(args.positional[0], &warnings);
   for (const auto& w : warnings) err << w << "\n";
-  g.writeFile(args.positional[1]);
+  writeGuideFile(g, args.positional[1]);
   out << "wrote " << args.positional[1] << " (" << g.vertexCount() << " vertices, " << g.faceCount() << " faces)\n";
   return 0;
 }
@@ -322,7 +323,7 @@ int cmdDemo(const std::vector<std::string>& a, std::ostream& out, std::ostream& 
   // Phase I on the example: two plane sections through the guide's centre
   // (or, on the vase, a horizontal loop for the zig-zag tool).
   {
-    const auto ctx = guideContext(doc.state());
+    const auto ctx = guideContext(doc.state().guide);
     const BoundingBox& box = doc.guide()->boundingBox();
     const Vec3 centre = ctx->queries->closestPoint(box.center() + Vec3(0, 0, box.size().z())).point;
     IntegrationRequest req;
@@ -354,7 +355,7 @@ int cmdDemo(const std::vector<std::string>& a, std::ostream& out, std::ostream& 
   const std::string meshPath = dir + "/" + example + ".obj";
   const std::string projectPath = dir + "/" + example + ".wmd";
   const std::string infoPath = dir + "/" + example + "-info.txt";
-  doc.guide()->writeFile(meshPath);
+  writeGuideFile(*doc.guide(), meshPath);
   saveDocument(doc, QString::fromStdString(projectPath));
   {
     std::ostringstream report;
@@ -448,7 +449,7 @@ int cmdCurve(const std::vector<std::string>& a, std::ostream& out) {
   }
   if (args.has("--angles"))
     for (double d : numbers(args, "--angles", 0, "curve")) req.angles.push_back(d * kPi / 180);
-  const auto ctx = guideContext(doc.state());
+  const auto ctx = guideContext(doc.state().guide);
   GuideCurve c = buildCurve(*ctx->queries, req, doc.settings().edgeLength);
   const std::string name = args.get("--name", "curve " + std::to_string(doc.curves().size() + 1));
   out << "curve '" << name << "' (" << curveKindName(c.kind) << "): " << c.points.size() << " points, length "
@@ -508,7 +509,7 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
   if (args.has("--angle")) req.options.angle = numbers(args, "--angle", 1, "integrate")[0] * kPi / 180;
   if (args.has("--max-extent")) req.options.maxExtent = integers(args, "--max-extent", 1, "integrate")[0];
   if (args.has("--no-shear-limit")) req.options.respectShearLimit = false;
-  const auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(doc.state());
+  const auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(doc.state().guide);
   const IntegrationResult res = runIntegration(doc.state(), ctx.get(), req);
   const std::string name = args.get("--name", "net " + std::to_string(doc.nets().size() + 1));
   out << res.summary() << "\n";
@@ -834,7 +835,7 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   std::optional<NetDistributions> dist;
   std::optional<Table1Row> row;
   if (net) {
-    const auto ctx = guideContext(s);
+    const auto ctx = guideContext(s.guide);
     dist = netDistributions(*net, gammaMax, &ctx->queries->bvh());
     row = table1Row(*net, gammaMax);
     auto histogramJson = [](const Histogram& h) {
@@ -1084,7 +1085,7 @@ int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostrea
 int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli run recipe.json [--on design.wmd] [-o out.wmd]\n\n"
-           "Replays a design recipe (see data/recipes/ and src/model/recipe.h) through the document\n"
+           "Replays a design recipe (see data/recipes/ and src/operations/recipe.h) through the document\n"
            "commands the GUI uses and saves the project (to -o, or to the recipe's \"output\").\n"
            "--on starts from a saved project, so the Phase II operations (cut, reflect, translate,\n"
            "subdivide, paint, optimize) apply to an existing design.\n";
@@ -1097,10 +1098,8 @@ int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
     openProject(doc, QString::fromStdString(args.get("--on")));
     out << "opened " << args.get("--on") << ": " << doc.nets().size() << " net(s), " << doc.curves().size() << " curve(s)\n";
   }
-  RecipeOperations ops;
-  addOptimizeRecipeOperation(ops);
   const QString saved = runRecipeFile(doc, QString::fromStdString(args.positional[0]), out,
-                                      QString::fromStdString(args.get("-o", args.get("--output"))), ops);
+                                      QString::fromStdString(args.get("-o", args.get("--output"))));
   if (saved.isEmpty()) out << "(the recipe saved nothing: add an \"output\" or a \"save\" operation, or -o)\n";
   return 0;
 }

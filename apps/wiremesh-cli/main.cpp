@@ -1,9 +1,9 @@
 // wiremesh-cli: the command-line face of WireMesh Workbench. Every subcommand
-// works through the same document commands as the GUI (model/document_actions.h).
+// works through the same document commands as the GUI (operations/document_actions.h).
 //
 // Exit codes: 0 success, 1 unexpected failure, and for WireMeshError its kind
 // (2 usage, 3 I/O, 4 parse, 5 validation, 6 newer version, 7 guide mismatch,
-// 8 numerical, 9 cancelled, 10 optimized but infeasible) — see model/error.h.
+// 8 numerical, 9 cancelled, 10 optimized but infeasible) — see core/error.h.
 
 #include <QCoreApplication>
 #ifdef WM_HAVE_PLOTS
@@ -18,7 +18,7 @@
 #include <string>
 
 #include "cli_commands.h"
-#include "model/error.h"
+#include "core/error.h"
 
 int main(int argc, char** argv) {
   wm::ensurePassiveOpenMpWaiting(argv);  // before any OpenMP region

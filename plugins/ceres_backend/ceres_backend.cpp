@@ -25,7 +25,7 @@
 
 #include <atomic>
 
-#include "model/error.h"
+#include "core/error.h"
 #include "solvers/guide_projection.h"
 #include "solvers/solver_plugin.h"
 

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "model/guide_surface.h"
+#include "core/guide_surface.h"
 
 namespace wm {
 

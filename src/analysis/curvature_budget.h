@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "analysis/curvature.h"
-#include "model/chebyshev_net.h"
+#include "core/chebyshev_net.h"
 
 namespace wm {
 

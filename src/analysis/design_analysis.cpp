@@ -1,9 +1,9 @@
 #include "analysis/design_analysis.h"
 
-#include "model/design_tools.h"
-#include "model/error.h"
-#include "model/guide_bvh.h"
-#include "model/guide_queries.h"
+#include "core/error.h"
+#include "spatial/guide_bvh.h"
+#include "spatial/guide_cache.h"
+#include "spatial/guide_queries.h"
 
 namespace wm {
 
@@ -34,7 +34,7 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
     r.hazzidakisError = "no net";
     return r;
   }
-  const auto ctx = guideContext(state);
+  const auto ctx = guideContext(state.guide);
   r.distributions = netDistributions(*net, gammaMax, &ctx->queries->bvh());
   r.table1 = table1Row(*net, gammaMax);
   if (rect) {

@@ -12,7 +12,7 @@
 #include "analysis/curvature_budget.h"
 #include "analysis/distributions.h"
 #include "analysis/hazzidakis.h"
-#include "model/document.h"
+#include "document/document.h"
 
 namespace wm {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "model/guide_bvh.h"
 #include "solvers/net_metrics.h"
+#include "spatial/guide_bvh.h"
 
 namespace wm {
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "model/error.h"
-#include "model/guide_bvh.h"
+#include "core/error.h"
+#include "spatial/guide_bvh.h"
 
 namespace wm {
 namespace {

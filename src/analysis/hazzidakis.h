@@ -22,7 +22,7 @@
 #include <string>
 
 #include "analysis/curvature.h"
-#include "model/chebyshev_net.h"
+#include "core/chebyshev_net.h"
 
 namespace wm {
 

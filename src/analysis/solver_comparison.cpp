@@ -12,7 +12,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "model/error.h"
+#include "core/error.h"
 
 namespace wm {
 namespace {

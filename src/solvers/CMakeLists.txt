@@ -2,6 +2,6 @@
 wm_add_library(wm_solvers
   SOURCES admm_solver.cpp anderson.cpp constraint_polish.cpp guide_projection.cpp net_metrics.cpp optimize_net.cpp projections.cpp solver_backend.cpp
           solver_plugins.cpp wire_mesh_problem.cpp wire_separation.cpp
-  PUBLIC_DEPS wm_model)
+  PUBLIC_DEPS wm_document wm_spatial)
 # The plugins this build produces, so a search path without them is reported.
 target_compile_definitions(wm_solvers PRIVATE WM_EXPECTED_SOLVER_PLUGINS="${WM_EXPECTED_SOLVER_PLUGINS}")

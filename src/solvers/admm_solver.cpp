@@ -10,13 +10,13 @@
 
 #include <omp.h>
 
-#include "model/error.h"
-#include "model/guide_bvh.h"
-#include "model/guide_surface.h"
-#include "model/self_intersections.h"
+#include "core/error.h"
+#include "core/guide_surface.h"
 #include "solvers/anderson.h"
 #include "solvers/projections.h"
 #include "solvers/wire_separation.h"
+#include "spatial/guide_bvh.h"
+#include "spatial/self_intersections.h"
 
 namespace wm {
 namespace {

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "model/progress.h"
+#include "core/progress.h"
 #include "solvers/solver_backend.h"
 
 namespace wm {

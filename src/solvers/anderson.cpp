@@ -7,7 +7,7 @@
 
 #include <omp.h>
 
-#include "model/error.h"
+#include "core/error.h"
 
 namespace wm {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "model/guide_surface.h"
+#include "core/guide_surface.h"
 
 namespace wm {
 

@@ -22,8 +22,8 @@
 #include <limits>
 #include <vector>
 
-#include "model/geometry.h"
-#include "model/guide_bvh.h"
+#include "core/geometry.h"
+#include "spatial/guide_bvh.h"
 
 namespace wm {
 

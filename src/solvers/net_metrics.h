@@ -4,7 +4,7 @@
 // |π/2 − ∠xi xj xk| ≤ γmax. Every solver backend reports these, and the
 // analysis panels and the CLI print them.
 
-#include "model/chebyshev_net.h"
+#include "core/chebyshev_net.h"
 
 namespace wm {
 

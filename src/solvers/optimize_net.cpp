@@ -2,11 +2,11 @@
 
 #include <ostream>
 
-#include "model/commands.h"
-#include "model/design_tools.h"
-#include "model/error.h"
-#include "model/self_intersections.h"
+#include "core/error.h"
+#include "document/commands.h"
 #include "solvers/constraint_polish.h"
+#include "spatial/guide_cache.h"
+#include "spatial/self_intersections.h"
 
 namespace wm {
 
@@ -25,7 +25,7 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
     throw WireMeshError(ErrorKind::Usage, "optimize: there is no net " + std::to_string(req.net) + " (the design has " +
                                               std::to_string(state.nets.size()) + ")");
   validateSolverOptions(req.solver);
-  auto ctx = guideContext(state);
+  auto ctx = guideContext(state.guide);
   const ChebyshevNet& net = state.nets[req.net].net;
   PreparedProblem out;
   out.keepAlive = ctx;
@@ -96,36 +96,6 @@ void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome) {
                      .arg(100 * m.maxEdgeError, 0, 'g', 3);
   if (!outcome.feasible()) text += QStringLiteral(" — INFEASIBLE (%1)").arg(QString::fromStdString(outcome.infeasibility()));
   doc.push(new ReplaceNetCommand(&doc, net, outcome.net, text));
-}
-
-void addOptimizeRecipeOperation(RecipeOperations& ops) {
-  ops["optimize"] = [](const RecipeContext& c) {
-    OptimizeRequest req = optimizeRequestFrom(c.doc.settings());
-    if (c.op.contains("net")) req.net = c.r.integer(c.op, c.where, "net");
-    if (c.op.contains("iterations")) req.solver.maxIterations = c.r.integer(c.op, c.where, "iterations");
-    req.problem.fairnessWeight = c.r.numberOr(c.op, c.where, "wfair", req.problem.fairnessWeight);
-    if (c.op.contains("shearLimitDeg")) req.problem.shearLimit = c.r.number(c.op, c.where, "shearLimitDeg") * kPi / 180;
-    if (c.op.contains("backend")) req.backend = c.r.string(c.op, c.where, "backend").toStdString();
-    req.solver.backendOptions["anderson"] = c.r.boolean(c.op, c.where, "anderson", true) ? 1 : 0;
-    req.solver.edgeTolerance = c.r.numberOr(c.op, c.where, "edgeTolerance", req.solver.edgeTolerance);
-    if (c.op.contains("timeLimit")) req.solver.timeLimitSeconds = c.r.number(c.op, c.where, "timeLimit");
-    const bool acceptInfeasible = c.r.boolean(c.op, c.where, "acceptInfeasible", false);
-    req.solver.polish = c.r.boolean(c.op, c.where, "polish", true);
-    if (c.op.contains("clearance")) req.solver.backendOptions["clearance"] = c.r.number(c.op, c.where, "clearance");
-    const OptimizeOutcome out = runOptimization(c.doc.state(), req);
-    // Feasible or told (§4.2.4's constraints are the product): a recipe stops
-    // on a result outside the tolerances unless it says it accepts one.
-    if (!out.feasible() && !acceptInfeasible)
-      throw WireMeshError(ErrorKind::Infeasible, c.where.toStdString() + ": optimize ended infeasible after " +
-                                                     std::to_string(out.result.iterations) + " iterations (" +
-                                                     out.result.stopReason + "): " + out.infeasibility() +
-                                                     "; raise \"iterations\" or set \"acceptInfeasible\": true");
-    applyOptimization(c.doc, req.net, out);
-    const SolverMetrics& m = out.result.history.back();
-    c.log << "optimize net " << req.net << " (" << req.backend << "): " << out.result.iterations << " iterations (" << out.result.stopReason
-          << "), max edge error " << 100 * m.maxEdgeError << "%, shear violation " << m.maxShearViolationDeg
-          << "°, mean deviation " << m.meanDeviation << (out.feasible() ? "" : " — INFEASIBLE, accepted") << "\n";
-  };
 }
 
 }  // namespace wm

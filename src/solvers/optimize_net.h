@@ -7,8 +7,7 @@
 
 #include <memory>
 
-#include "model/document.h"
-#include "model/recipe.h"
+#include "document/document.h"
 #include "solvers/solver_backend.h"
 
 namespace wm {
@@ -48,11 +47,5 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& request,
                                 const IterationCallback& callback = {}, const SolverRegistry* registry = nullptr);
 void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome);
-
-// The recipe operation {"op": "optimize", "net": 0, "backend": "admm", "iterations": 500,
-// "wfair": 0.1, "shearLimitDeg": 45, "anderson": true, "edgeTolerance": 1e-3, "timeLimit": 0,
-// "acceptInfeasible": false, "polish": true}; an infeasible result fails the recipe
-// (ErrorKind::Infeasible) unless acceptInfeasible is true.
-void addOptimizeRecipeOperation(RecipeOperations& ops);
 
 }  // namespace wm

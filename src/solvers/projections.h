@@ -4,7 +4,7 @@
 
 #include <utility>
 
-#include "model/geometry.h"
+#include "core/geometry.h"
 
 namespace wm {
 

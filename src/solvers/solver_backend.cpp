@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "model/error.h"
+#include "core/error.h"
 #include "solvers/admm_solver.h"
 
 namespace wm {

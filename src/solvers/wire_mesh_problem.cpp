@@ -7,9 +7,9 @@
 
 #include <omp.h>
 
-#include "model/error.h"
-#include "model/guide_bvh.h"
-#include "model/guide_surface.h"
+#include "core/error.h"
+#include "core/guide_surface.h"
+#include "spatial/guide_bvh.h"
 
 namespace wm {
 

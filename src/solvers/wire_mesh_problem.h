@@ -14,7 +14,7 @@
 #include <array>
 #include <vector>
 
-#include "model/chebyshev_net.h"
+#include "core/chebyshev_net.h"
 #include "solvers/guide_projection.h"
 
 namespace wm {

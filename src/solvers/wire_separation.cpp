@@ -5,10 +5,10 @@
 #include <map>
 #include <unordered_map>
 
-#include "model/error.h"
-#include "model/box_pairs.h"
-#include "model/guide_bvh.h"
-#include "model/self_intersections.h"
+#include "core/error.h"
+#include "spatial/box_pairs.h"
+#include "spatial/guide_bvh.h"
+#include "spatial/self_intersections.h"
 
 namespace wm {
 namespace {

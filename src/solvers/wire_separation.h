@@ -31,7 +31,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "model/chebyshev_net.h"
+#include "core/chebyshev_net.h"
 
 namespace wm {
 
@@ -68,7 +68,7 @@ class WireSeparation {
   // its overlaps. The one count of "crossings the optimizer made".
   int newCrossings(const std::vector<std::pair<int, int>>& pairs) const;
 
-  // The start's self-intersecting cell pairs (model/self_intersections.h).
+  // The start's self-intersecting cell pairs (spatial/self_intersections.h).
   const std::vector<std::pair<int, int>>& startCrossings() const { return startCrossings_; }
 
   double clearance() const { return delta_; }

@@ -1,5 +1,4 @@
 # wm_ui: views and panels. The only module that sees widgets and VTK.
-add_subdirectory(plots)
 find_package(Qt6 REQUIRED COMPONENTS Concurrent Charts)
 wm_add_library(wm_ui
   SOURCES
@@ -17,6 +16,6 @@ wm_add_library(wm_ui
     settings_panel.cpp
     solver_panel.cpp
     vtk_view.cpp
-  PUBLIC_DEPS wm_analysis wm_solvers wm_plots Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts ${VTK_LIBRARIES})
+  PUBLIC_DEPS wm_operations wm_report Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts ${VTK_LIBRARIES})
 # VTK's object factories (OpenGL2 rendering, FreeType text) must be registered.
 vtk_module_autoinit(TARGETS wm_ui MODULES ${VTK_LIBRARIES})

@@ -22,14 +22,14 @@
 #include <climits>
 #include <cmath>
 
-#include "model/design_tools.h"
-#include "model/error.h"
-#include "model/guide_bvh.h"
-#include "model/guide_queries.h"
+#include "core/error.h"
+#include "operations/design_tools.h"
+#include "report/analysis_report.h"
+#include "spatial/guide_bvh.h"
+#include "spatial/guide_queries.h"
 #include "ui/design_scene.h"
 #include "ui/net_choice.h"
 #include "ui/param_domain_view.h"
-#include "ui/plots/analysis_report.h"
 
 namespace wm::ui {
 

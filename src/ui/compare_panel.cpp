@@ -18,9 +18,9 @@
 #include <QtCharts/QChartView>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "model/commands.h"
-#include "model/error.h"
-#include "ui/plots/comparison_plots.h"
+#include "core/error.h"
+#include "document/commands.h"
+#include "report/comparison_plots.h"
 
 namespace wm::ui {
 

@@ -19,8 +19,8 @@
 #include <map>
 #include <set>
 
-#include "model/document.h"
-#include "model/net_edits.h"
+#include "design/net_edits.h"
+#include "document/document.h"
 #include "ui/selection_model.h"
 #include "ui/vtk_view.h"
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/geometry.h"
+#include "core/geometry.h"
 
 class vtkActor;
 class vtkScalarBarActor;

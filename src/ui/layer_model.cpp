@@ -1,6 +1,6 @@
 #include "ui/layer_model.h"
 
-#include "model/commands.h"
+#include "document/commands.h"
 
 namespace wm::ui {
 

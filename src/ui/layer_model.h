@@ -12,7 +12,7 @@
 
 #include <QAbstractItemModel>
 
-#include "model/document.h"
+#include "document/document.h"
 
 namespace wm::ui {
 

@@ -22,18 +22,18 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "model/example_guides.h"
+#include "design/example_guides.h"
+#include "report/analysis_report.h"
+#include "report/flattened_net.h"
 #include "ui/analysis_panel.h"
-#include "ui/plots/analysis_report.h"
-#include "ui/plots/flattened_net.h"
 #include "ui/compare_panel.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
 #include "ui/param_domain_view.h"
 #include "ui/phase_one_panel.h"
-#include "ui/solver_panel.h"
 #include "ui/selection_model.h"
 #include "ui/settings_panel.h"
+#include "ui/solver_panel.h"
 #include "ui/tools_panel.h"
 #include "ui/vtk_view.h"
 

@@ -7,7 +7,7 @@
 
 #include <functional>
 
-#include "model/document.h"
+#include "document/document.h"
 #include "ui/reactions.h"
 
 class QTreeView;

@@ -5,7 +5,7 @@
 
 #include <QComboBox>
 
-#include "model/document.h"
+#include "document/document.h"
 
 namespace wm::ui {
 

@@ -8,8 +8,8 @@
 #include <map>
 #include <set>
 
-#include "model/net_edits.h"
-#include "ui/plots/flattened_net.h"
+#include "design/net_edits.h"
+#include "report/flattened_net.h"
 #include "ui/selection_model.h"
 
 namespace wm::ui {

@@ -16,8 +16,8 @@
 #include <optional>
 
 #include "analysis/hazzidakis.h"
-#include "model/document.h"
-#include "model/net_edits.h"
+#include "design/net_edits.h"
+#include "document/document.h"
 
 namespace wm::ui {
 

@@ -23,7 +23,7 @@
 
 #include <sstream>
 
-#include "model/error.h"
+#include "core/error.h"
 #include "ui/design_scene.h"
 #include "ui/vtk_view.h"
 
@@ -303,7 +303,7 @@ void PhaseOnePanel::addCurve() {
   Document* doc = doc_;
   QPointer<PhaseOnePanel> self(this);
   runJob([snapshot, req, ell, doc, self]() -> std::function<void()> {
-    auto ctx = guideContext(snapshot);
+    auto ctx = guideContext(snapshot.guide);
     GuideCurve curve = buildCurve(*ctx->queries, req, ell);
     return [curve, doc, self]() mutable {
       const std::string name = "curve " + std::to_string(doc->curves().size() + 1);
@@ -332,7 +332,7 @@ void PhaseOnePanel::integrate() {
   Document* doc = doc_;
   QPointer<PhaseOnePanel> self(this);
   runJob([snapshot, req, doc, self]() -> std::function<void()> {
-    auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(snapshot);
+    auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(snapshot.guide);
     auto result = std::make_shared<IntegrationResult>(runIntegration(snapshot, ctx.get(), req));
     return [result, doc, self]() {
       if (!self) return;

@@ -13,7 +13,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "model/design_tools.h"
+#include "operations/design_tools.h"
 
 class QComboBox;
 class QLineEdit;

@@ -1,15 +1,16 @@
 #include "ui/reactions.h"
 
-#include "model/net_edits.h"
+#include "design/net_edits.h"
 
 #include <QFileInfo>
 
-#include "model/commands.h"
-#include "model/document_actions.h"
-#include "model/error.h"
-#include "model/mesh_io.h"
-#include "model/project_file.h"
-#include "model/weight_brush.h"
+#include "core/error.h"
+#include "design/weight_brush.h"
+#include "document/commands.h"
+#include "document/project_file.h"
+#include "io/mesh_io.h"
+#include "operations/document_actions.h"
+#include "operations/net_operations.h"
 
 #include <map>
 
@@ -28,7 +29,7 @@ LoadedFile readFileForOpening(const QString& path) {
     } else if (isMeshPath(path)) {
       f.kind = LoadedFile::Kind::Guide;
       std::vector<std::string> warnings;
-      f.guide = std::make_shared<GuideSurface>(GuideSurface::fromFile(path.toStdString(), &warnings));
+      f.guide = std::make_shared<GuideSurface>(readGuideFile(path.toStdString(), &warnings));
       for (const auto& w : warnings) f.warnings << QString::fromStdString(w);
     } else {
       f.error = path + QObject::tr(": not a project (.wmd) or a mesh (.obj, .off, .ply, .stl)");
@@ -75,7 +76,7 @@ QString saveProjectReaction(Document& doc, const QString& path) {
 
 QString exportGuideReaction(const Document& doc, const QString& path) {
   if (!doc.guide()) return QObject::tr("There is no guide surface to export.");
-  return errorOf([&] { doc.guide()->writeFile(path.toStdString()); });
+  return errorOf([&] { writeGuideFile(*doc.guide(), path.toStdString()); });
 }
 
 QString newFromExampleReaction(Document& doc, const QString& exampleName) {

@@ -15,9 +15,9 @@
 #include <optional>
 #include <vector>
 
-#include "model/document.h"
-#include "model/net_edits.h"
-#include "model/net_selection.h"
+#include "design/net_edits.h"
+#include "design/net_selection.h"
+#include "document/document.h"
 
 namespace wm::ui {
 

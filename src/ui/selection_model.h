@@ -14,9 +14,9 @@
 
 #include <optional>
 
-#include "model/document.h"
-#include "model/net_edits.h"
-#include "model/net_selection.h"
+#include "design/net_edits.h"
+#include "design/net_selection.h"
+#include "document/document.h"
 
 namespace wm::ui {
 

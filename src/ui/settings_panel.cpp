@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "model/commands.h"
+#include "document/commands.h"
 
 namespace wm::ui {
 

@@ -20,7 +20,7 @@
 
 #include <cmath>
 
-#include "model/self_intersections.h"
+#include "spatial/self_intersections.h"
 #include "ui/design_scene.h"
 
 namespace wm::ui {

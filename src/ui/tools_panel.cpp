@@ -15,8 +15,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/design_tools.h"
-#include "model/net_selection.h"
+#include "design/net_selection.h"
+#include "operations/design_tools.h"
+#include "operations/paint_weights.h"
 #include "ui/design_scene.h"
 #include "ui/selection_model.h"
 #include "ui/vtk_view.h"
@@ -306,7 +307,7 @@ void ToolsPanel::dab(const QPointF& pos) {
   // Held while the guide stays the same: guideContext caches weakly, so a
   // context nobody holds is rebuilt (BVH and hash) on the next call — once
   // per dab, before this was kept.
-  if (!context_ || context_->guide != doc_->state().guide) context_ = guideContext(doc_->state());
+  if (!context_ || context_->guide != doc_->state().guide) context_ = guideContext(doc_->state().guide);
   const auto& ctx = context_;
   const SurfacePoint hit = ctx->queries->bvh().raycast(Vec3(o[0], o[1], o[2]), Vec3(d[0], d[1], d[2]));
   if (!hit.valid()) return;

@@ -3,8 +3,8 @@
 // selection and how to make it (pick in 3D, drag in the parameter domain),
 // adding material (reflection; the translational surface tool from a
 // boundary run along a profile curve), cutting, subdivision, and the weight
-// brush. The tools themselves are document operations (model/net_edits.h,
-// model/weight_brush.h) behind the main window's actions; this panel holds
+// brush. The tools themselves are document operations (operations/net_operations.h,
+// operations/paint_weights.h) behind the main window's actions; this panel holds
 // their parameters and turns clicks in the 3D view into selections and brush
 // strokes.
 
@@ -15,10 +15,10 @@
 #include <optional>
 #include <vector>
 
-#include "model/design_tools.h"
-#include "model/net_edits.h"
-#include "model/net_selection.h"
-#include "model/weight_brush.h"
+#include "design/net_edits.h"
+#include "design/net_selection.h"
+#include "design/weight_brush.h"
+#include "operations/design_tools.h"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -3,7 +3,7 @@
 #include <QRandomGenerator>
 
 #include "analysis/curvature.h"
-#include "model/example_guides.h"
+#include "design/example_guides.h"
 #include "test_support.h"
 
 using namespace wm;

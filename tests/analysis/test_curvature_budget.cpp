@@ -3,10 +3,10 @@
 // planar net, and the budgets are 2π and 4γmax.
 
 #include "analysis/curvature_budget.h"
-#include "model/curve_tools.h"
-#include "model/example_guides.h"
-#include "model/guide_queries.h"
-#include "model/integration.h"
+#include "design/curve_tools.h"
+#include "design/example_guides.h"
+#include "design/integration.h"
+#include "spatial/guide_queries.h"
 #include "test_support.h"
 
 using namespace wm;

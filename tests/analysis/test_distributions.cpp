@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "analysis/distributions.h"
-#include "model/guide_bvh.h"
+#include "spatial/guide_bvh.h"
 #include "test_support.h"
 
 using namespace wm;

@@ -8,10 +8,10 @@
 #include <QRandomGenerator>
 
 #include "analysis/hazzidakis.h"
-#include "model/curve_tools.h"
-#include "model/example_guides.h"
-#include "model/guide_queries.h"
-#include "model/integration.h"
+#include "design/curve_tools.h"
+#include "design/example_guides.h"
+#include "design/integration.h"
+#include "spatial/guide_queries.h"
 #include "test_support.h"
 
 using namespace wm;

@@ -9,9 +9,10 @@
 #include <QRegularExpression>
 #include <QXmlStreamReader>
 
-#include "model/commands.h"
-#include "model/example_guides.h"
-#include "model/project_file.h"
+#include "design/example_guides.h"
+#include "document/commands.h"
+#include "document/project_file.h"
+#include "io/mesh_io.h"
 #include <QSet>
 #include "test_support.h"
 
@@ -50,7 +51,7 @@ class TestCli : public QObject {
 
   void infoReportsTotalCurvature() {
     const std::string mesh = path("sphere.off").toStdString();
-    makeExampleGuide("sphere", 16).writeFile(mesh);
+    writeGuideFile(makeExampleGuide("sphere", 16), mesh);
     const Run r = cli({"info", QString::fromStdString(mesh), "--json"});
     QCOMPARE(r.code, 0);
     const QJsonObject g = QJsonDocument::fromJson(r.out.toUtf8()).object()["guide"].toObject();
@@ -78,7 +79,7 @@ class TestCli : public QObject {
 
   void newFromAGuideFileReferencesIt() {
     const std::string mesh = path("cap.ply").toStdString();
-    makeExampleGuide("cap", 8).writeFile(mesh);
+    writeGuideFile(makeExampleGuide("cap", 8), mesh);
     QCOMPARE(cli({"new", "--guide", QString::fromStdString(mesh), "-o", path("c.wmd")}).code, 0);
     QFile f(path("c.wmd"));
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -87,7 +88,7 @@ class TestCli : public QObject {
 
   void convertBetweenFormats() {
     const std::string mesh = path("t.obj").toStdString();
-    makeExampleGuide("torus", 8).writeFile(mesh);
+    writeGuideFile(makeExampleGuide("torus", 8), mesh);
     QCOMPARE(cli({"convert", QString::fromStdString(mesh), path("t.stl")}).code, 0);
     const Run r = cli({"info", path("t.stl"), "--json"});
     QCOMPARE(QJsonDocument::fromJson(r.out.toUtf8()).object()["guide"].toObject()["eulerCharacteristic"].toInt(), 0);

@@ -7,11 +7,11 @@
 
 #include <memory>
 
-#include "model/curve_tools.h"
-#include "model/example_guides.h"
-#include "model/guide_queries.h"
-#include "model/integration.h"
+#include "design/curve_tools.h"
+#include "design/example_guides.h"
+#include "design/integration.h"
 #include "solvers/wire_mesh_problem.h"
+#include "spatial/guide_queries.h"
 
 namespace wm::test {
 

@@ -4,9 +4,9 @@
 #include <QRandomGenerator>
 
 #include "solver_fixtures.h"
-#include "model/self_intersections.h"
 #include "solvers/admm_solver.h"
 #include "solvers/projections.h"
+#include "spatial/self_intersections.h"
 #include "test_support.h"
 
 using namespace wm;

@@ -3,10 +3,10 @@
 
 #include <QRandomGenerator>
 
-#include "model/example_guides.h"
-#include "model/guide_bvh.h"
-#include "model/guide_surface.h"
+#include "core/guide_surface.h"
+#include "design/example_guides.h"
 #include "solvers/guide_projection.h"
+#include "spatial/guide_bvh.h"
 #include "brute_force.h"
 #include "test_support.h"
 

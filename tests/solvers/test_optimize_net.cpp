@@ -10,13 +10,13 @@
 #include <sstream>
 #include <thread>
 
-#include "model/commands.h"
-#include "model/design_tools.h"
-#include "model/document_actions.h"
-#include "model/guide_bvh.h"
-#include "model/recipe.h"
+#include "document/commands.h"
+#include "operations/design_tools.h"
+#include "operations/document_actions.h"
+#include "operations/recipe.h"
 #include "solvers/net_metrics.h"
 #include "solvers/optimize_net.h"
+#include "spatial/guide_bvh.h"
 #include "test_support.h"
 
 using namespace wm;
@@ -38,9 +38,7 @@ class TestOptimizeNet : public QObject {
   void coarseToFineLoopOnTheFacade() {
     Document doc;
     std::ostringstream log;
-    RecipeOperations ops;
-    addOptimizeRecipeOperation(ops);
-    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/facade-coarse-to-fine.json", log, QDir::temp().filePath("c2f.wmd"), ops);
+    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/facade-coarse-to-fine.json", log, QDir::temp().filePath("c2f.wmd"));
     qInfo("%s", log.str().c_str());
     const std::string text = log.str();
     QVERIFY(text.find("reflect (relaxed)") != std::string::npos && text.find("subdivide net 0: ℓ = 12.5") != std::string::npos);
@@ -100,7 +98,7 @@ class TestOptimizeNet : public QObject {
     req.solver.maxIterations = 40;
     req.solver.edgeTolerance = 1e-9;  // run the whole budget
     const OptimizeOutcome out = runOptimization(doc.state(), req);
-    const auto ctx = guideContext(doc.state());
+    const auto ctx = guideContext(doc.state().guide);
     double painted = 0, other = 0;
     int np = 0, no = 0;
     for (const NetVertex& v : out.net.vertices()) {
@@ -163,25 +161,27 @@ class TestOptimizeNet : public QObject {
 
   void recipesCanOptimize() {
     QTemporaryDir dir;
-    const std::string recipe = test::writeText(dir, "r.json", R"({"format":"wiremesh-recipe","version":1,"operations":[
+    const std::string text = R"({"format":"wiremesh-recipe","version":1,"operations":[
       {"op":"example","name":"saddle"},
       {"op":"settings","edgeLength":10},
       {"op":"curve","name":"a","plane":{"origin":[0,0,0],"normal":[1,-1,0]}},
       {"op":"curve","name":"b","plane":{"origin":[0,0,0],"normal":[1,1,0]}},
       {"op":"integrate","method":"cauchy","curves":["a","b"]},
-      {"op":"optimize","iterations":50,"wfair":0.5}]})");
+      {"op":"optimize","iterations":50,"wfair":0.5}]})";
+    const std::string recipe = test::writeText(dir, "r.json", text);
     Document doc;
     std::ostringstream log;
-    RecipeOperations ops;
-    addOptimizeRecipeOperation(ops);
-    runRecipeFile(doc, QString::fromStdString(recipe), log, {}, ops);
+    runRecipeFile(doc, QString::fromStdString(recipe), log);  // no front end has to add "optimize"
     QVERIFY(log.str().find("optimize net 0") != std::string::npos);
     QVERIFY(doc.undoStack()->text(doc.undoStack()->count() - 1).startsWith("Optimize"));
-    // Without the solvers' operations the same recipe names the unknown operation.
+    // A misspelt operation is refused, and the message lists optimize among the known ones.
+    std::string misspelt = text;
+    misspelt.replace(misspelt.find("\"optimize\""), 10, "\"optimise\"");
+    const std::string bad = test::writeText(dir, "bad.json", misspelt);
     Document other;
     std::ostringstream log2;
-    WM_EXPECT_ERROR(runRecipeFile(other, QString::fromStdString(recipe), log2), ErrorKind::Parse, "operations[5] (optimize)",
-                    "unknown operation");
+    WM_EXPECT_ERROR(runRecipeFile(other, QString::fromStdString(bad), log2), ErrorKind::Parse, "operations[5] (optimise)",
+                    "unknown operation", "optimize");
   }
 
   void badRequestsAreRefused() {

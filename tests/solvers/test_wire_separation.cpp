@@ -3,7 +3,7 @@
 // leads through the other sheet — and overlaps the start already had are
 // left alone until they have come apart.
 
-#include "model/self_intersections.h"
+#include "spatial/self_intersections.h"
 #include "solver_fixtures.h"
 #include "solvers/wire_separation.h"
 #include "test_support.h"

@@ -3,8 +3,8 @@
 
 #include <QAbstractItemModelTester>
 
-#include "model/commands.h"
-#include "model/document_actions.h"
+#include "document/commands.h"
+#include "operations/document_actions.h"
 #include "test_support.h"
 #include "ui/layer_model.h"
 

@@ -13,25 +13,26 @@
 #include <QSettings>
 #include <QStatusBar>
 
-#include "model/commands.h"
-#include "model/example_guides.h"
-#include "model/project_file.h"
+#include "design/example_guides.h"
+#include "document/commands.h"
+#include "document/project_file.h"
 #include "test_support.h"
-#include "model/guide_bvh.h"
-#include "ui/design_scene.h"
-#include "ui/phase_one_panel.h"
+#include "io/mesh_io.h"
+#include "spatial/guide_bvh.h"
 #include "ui/analysis_panel.h"
 #include "ui/compare_panel.h"
+#include "ui/design_scene.h"
 #include "ui/param_domain_view.h"
+#include "ui/phase_one_panel.h"
 #include <QLabel>
 #include <QProgressBar>
 #include "ui/solver_panel.h"
 #include <QTableWidget>
+#include "design/net_edits.h"
 #include "solvers/net_metrics.h"
 #include "ui/main_window.h"
 #include "ui/selection_model.h"
 #include "ui/tools_panel.h"
-#include "model/net_edits.h"
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -153,7 +154,7 @@ class TestMainWindow : public QObject {
   void importsAGuideUndoably() {
     Document* doc = w_->document();
     const std::string mesh = dir_.filePath("torus.off").toStdString();
-    makeExampleGuide("torus", 10).writeFile(mesh);
+    writeGuideFile(makeExampleGuide("torus", 10), mesh);
     nextFile_ = QString::fromStdString(mesh);
     const int steps = doc->undoStack()->count();
     w_->action("actionImportGuide")->trigger();

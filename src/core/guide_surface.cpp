@@ -1,0 +1,201 @@
+#include "core/guide_surface.h"
+
+#include <algorithm>
+#include <map>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace wm {
+namespace {
+
+std::uint64_t edgeKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+std::string plural(size_t n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& sourceName,
+                                    std::vector<std::string>* warnings) {
+  auto fail = [&](const std::string& problem) { throwFileError(ErrorKind::Validation, sourceName, problem); };
+  auto warn = [&](const std::string& w) {
+    if (warnings) warnings->push_back(sourceName + ": warning: " + w);
+  };
+
+  if (soup.vertices.empty()) fail("the mesh has no vertices");
+  if (soup.faces.empty()) fail("the mesh has no faces");
+  const int nv = static_cast<int>(soup.vertices.size());
+  for (int v = 0; v < nv; ++v) {
+    if (!isFinite(soup.vertices[v]))
+      fail("vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+  }
+
+  // Drop degenerate and duplicate faces (with a warning), reject bad indices.
+  BoundingBox box;
+  for (const Vec3& p : soup.vertices) box.extend(p);
+  const double areaEps = 1e-14 * std::max(box.diagonal() * box.diagonal(), 1e-300);
+  std::vector<std::array<int, 3>> faces;
+  faces.reserve(soup.faces.size());
+  std::map<std::array<int, 3>, int> seen;
+  size_t degenerate = 0, duplicate = 0;
+  for (size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto& t = soup.faces[f];
+    for (int c : t) {
+      if (c < 0 || c >= nv) fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(c) +
+                                 " but there are only " + std::to_string(nv));
+    }
+    const Vec3 n = (soup.vertices[t[1]] - soup.vertices[t[0]]).cross(soup.vertices[t[2]] - soup.vertices[t[0]]);
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || 0.5 * n.norm() <= areaEps) {
+      ++degenerate;
+      continue;
+    }
+    std::array<int, 3> key = t;
+    std::sort(key.begin(), key.end());
+    if (!seen.emplace(key, static_cast<int>(f)).second) {
+      ++duplicate;
+      continue;
+    }
+    faces.push_back(t);
+  }
+  if (degenerate) warn("removed " + plural(degenerate, "degenerate face") + " (repeated corner or zero area)");
+  if (duplicate) warn("removed " + plural(duplicate, "duplicate face"));
+  if (faces.empty()) fail("no usable faces remain (all faces are degenerate)");
+
+  // Edge manifoldness and consistent orientation: every undirected edge is used
+  // by at most two faces, and two faces sharing it traverse it in opposite
+  // directions.
+  std::unordered_map<std::uint64_t, int> undirected, directed;
+  undirected.reserve(faces.size() * 3);
+  directed.reserve(faces.size() * 3);
+  size_t nonManifold = 0, flipped = 0;
+  std::string firstNonManifold, firstFlipped;
+  for (const auto& t : faces) {
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (++undirected[edgeKey(std::min(a, b), std::max(a, b))] == 3) {
+        if (!nonManifold++) firstNonManifold = std::to_string(a) + "-" + std::to_string(b);
+      }
+      if (++directed[edgeKey(a, b)] == 2) {
+        if (!flipped++) firstFlipped = std::to_string(a) + "-" + std::to_string(b);
+      }
+    }
+  }
+  if (nonManifold)
+    fail(plural(nonManifold, "non-manifold edge") + " (shared by more than two faces; first at vertices " +
+         firstNonManifold + ")");
+  if (flipped)
+    fail(plural(flipped, "edge") + " with inconsistently oriented neighbouring faces (first at vertices " +
+         firstFlipped + "); re-orient the mesh");
+
+  // Compact away unreferenced vertices.
+  std::vector<int> remap(nv, -1);
+  for (const auto& t : faces)
+    for (int c : t) remap[c] = 0;
+  int next = 0;
+  for (int v = 0; v < nv; ++v)
+    if (remap[v] == 0) remap[v] = next++;
+  if (next < nv) warn("removed " + plural(static_cast<size_t>(nv - next), "unreferenced vertex"));
+
+  GuideSurface g;
+  g.sourceName_ = sourceName;
+  std::vector<GuideMesh::VertexHandle> vh(next);
+  for (int v = 0; v < nv; ++v) {
+    if (remap[v] < 0) continue;
+    const Vec3& p = soup.vertices[v];
+    vh[remap[v]] = g.mesh_.add_vertex(GuideMesh::Point(p.x(), p.y(), p.z()));
+    g.bbox_.extend(p);
+  }
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const auto& t = faces[f];
+    auto fh = g.mesh_.add_face(vh[remap[t[0]]], vh[remap[t[1]]], vh[remap[t[2]]]);
+    if (!fh.is_valid())
+      fail("face " + std::to_string(f) + " makes a non-manifold vertex (two fans meet at one vertex)");
+  }
+  // A vertex where two fans of faces meet at a single point ("bowtie") is
+  // representable but makes boundaries and curvature ambiguous there.
+  size_t bowties = 0;
+  for (auto v : g.mesh_.vertices()) {
+    int boundaryOut = 0;
+    for (auto he : g.mesh_.voh_range(v))
+      if (g.mesh_.is_boundary(he)) ++boundaryOut;
+    if (boundaryOut > 1) ++bowties;
+  }
+  if (bowties) warn(plural(bowties, "non-manifold vertex") + " where separate fans of faces touch (bowtie)");
+  g.mesh_.update_normals();
+  g.weights_ = std::make_shared<const std::vector<double>>(g.mesh_.n_vertices(), 1.0);
+  return g;
+}
+
+TriangleSoup GuideSurface::toSoup() const {
+  TriangleSoup soup;
+  soup.vertices.reserve(mesh_.n_vertices());
+  for (int v = 0; v < vertexCount(); ++v) soup.vertices.push_back(position(v));
+  soup.faces.reserve(mesh_.n_faces());
+  for (int f = 0; f < faceCount(); ++f) soup.faces.push_back(faceVertices(f));
+  return soup;
+}
+
+Vec3 GuideSurface::position(int v) const {
+  const auto& p = mesh_.point(GuideMesh::VertexHandle(v));
+  return Vec3(p[0], p[1], p[2]);
+}
+
+Vec3 GuideSurface::vertexNormal(int v) const {
+  const auto& n = mesh_.normal(GuideMesh::VertexHandle(v));
+  return Vec3(n[0], n[1], n[2]);
+}
+
+Vec3 GuideSurface::faceNormal(int f) const {
+  const auto& n = mesh_.normal(GuideMesh::FaceHandle(f));
+  return Vec3(n[0], n[1], n[2]);
+}
+
+std::array<int, 3> GuideSurface::faceVertices(int f) const {
+  std::array<int, 3> out{};
+  int k = 0;
+  for (auto v : mesh_.fv_range(GuideMesh::FaceHandle(f))) out[k++] = v.idx();
+  return out;
+}
+
+int GuideSurface::boundaryLoopCount() const {
+  std::vector<char> visited(mesh_.n_halfedges(), 0);
+  int loops = 0;
+  for (auto he : mesh_.halfedges()) {
+    if (!mesh_.is_boundary(he) || visited[he.idx()]) continue;
+    ++loops;
+    auto h = he;
+    do {
+      visited[h.idx()] = 1;
+      h = mesh_.next_halfedge_handle(h);
+    } while (h != he && !visited[h.idx()]);
+  }
+  return loops;
+}
+
+void GuideSurface::setWeights(std::vector<double> w) {
+  if (static_cast<int>(w.size()) != vertexCount())
+    throw WireMeshError(ErrorKind::Usage, "weights: expected " + std::to_string(vertexCount()) +
+                                              " values (one per guide vertex), got " + std::to_string(w.size()));
+  for (double x : w)
+    if (!std::isfinite(x) || x < 0)
+      throw WireMeshError(ErrorKind::Usage, "weights: every weight must be finite and non-negative");
+  std::atomic_store(&weights_, std::shared_ptr<const std::vector<double>>(std::make_shared<const std::vector<double>>(std::move(w))));
+}
+
+double GuideSurface::weightAt(int f, const Vec3& b) const {
+  const auto t = faceVertices(f);
+  const auto w = weightsSnapshot();
+  return b[0] * (*w)[t[0]] + b[1] * (*w)[t[1]] + b[2] * (*w)[t[2]];
+}
+
+bool GuideSurface::hasPaintedWeights() const {
+  const auto w = weightsSnapshot();
+  return std::any_of(w->begin(), w->end(), [](double x) { return x != 1.0; });
+}
+
+}  // namespace wm

@@ -1,0 +1,88 @@
+#pragma once
+// GuideSurface: the target ("guide form", §4) that the wire mesh approximates.
+//
+// A triangle mesh in an OpenMesh TriMesh with double-precision points and
+// per-vertex / per-face normals, validated on construction, plus the per-vertex
+// closeness weights W that the user paints (§4.2.4) and the model's unit.
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/triangle_soup.h"
+
+namespace wm {
+
+struct GuideMeshTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+  VertexAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  FaceAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
+  EdgeAttributes(OpenMesh::Attributes::Status);
+};
+using GuideMesh = OpenMesh::TriMesh_ArrayKernelT<GuideMeshTraits>;
+
+class GuideSurface {
+ public:
+  GuideSurface() = default;
+
+  // Validates and builds a guide from a triangle soup. `sourceName` (a file
+  // path or "example:sphere") starts every message. Errors (throws
+  // WireMeshError(Validation)): no vertices or no faces, NaN/Inf coordinates,
+  // out-of-range indices, an edge shared by more than two faces (non-manifold),
+  // neighbouring faces of opposite orientation. Repaired with a warning:
+  // degenerate faces (repeated corner or zero area), duplicate faces,
+  // vertices no face uses.
+  static GuideSurface fromSoup(TriangleSoup soup, const std::string& sourceName,
+                               std::vector<std::string>* warnings = nullptr);
+
+  // Files: io/mesh_io.h (readGuideFile, writeGuideFile).
+  TriangleSoup toSoup() const;
+
+  bool empty() const { return mesh_.n_faces() == 0; }
+  int vertexCount() const { return static_cast<int>(mesh_.n_vertices()); }
+  int faceCount() const { return static_cast<int>(mesh_.n_faces()); }
+  Vec3 position(int v) const;
+  Vec3 vertexNormal(int v) const;
+  Vec3 faceNormal(int f) const;
+  std::array<int, 3> faceVertices(int f) const;
+  const GuideMesh& mesh() const { return mesh_; }
+  const BoundingBox& boundingBox() const { return bbox_; }
+  // Number of closed boundary loops (0 for a closed surface).
+  int boundaryLoopCount() const;
+
+  // §4.2.4 painted closeness weights W, one per vertex, 1 by default.
+  //
+  // The brush paints on the UI thread while an optimization or comparison
+  // on a worker reads the same guide: the array is replaced whole, never
+  // edited in place, and the pointer to it is read and written atomically.
+  // weights() is for the thread that sets them (the reference lives until
+  // the next setWeights); any other thread takes weightsSnapshot(), which
+  // stays valid and unchanged however the guide is painted after.
+  const std::vector<double>& weights() const { return *std::atomic_load(&weights_); }
+  std::shared_ptr<const std::vector<double>> weightsSnapshot() const { return std::atomic_load(&weights_); }
+  void setWeights(std::vector<double> w);  // size must equal vertexCount()
+  // W interpolated linearly across face f at barycentric coordinates (b0, b1, b2).
+  double weightAt(int f, const Vec3& barycentric) const;
+  bool hasPaintedWeights() const;
+
+  // Length unit of the coordinates ("mm" by default).
+  const std::string& unit() const { return unit_; }
+  void setUnit(const std::string& unit) { unit_ = unit; }
+  // Where the geometry came from: a file path or "example:NAME".
+  const std::string& sourceName() const { return sourceName_; }
+  void setSourceName(const std::string& name) { sourceName_ = name; }
+
+ private:
+  GuideMesh mesh_;
+  BoundingBox bbox_;
+  std::shared_ptr<const std::vector<double>> weights_ = std::make_shared<const std::vector<double>>();
+  std::string unit_ = "mm";
+  std::string sourceName_;
+};
+
+}  // namespace wm

@@ -1,0 +1,17 @@
+#pragma once
+// A triangle soup: what a mesh file says, before validation builds a guide
+// from it (core/guide_surface.h) or after the guide is written back (io/).
+
+#include <array>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace wm {
+
+struct TriangleSoup {
+  std::vector<Vec3> vertices;               // positions in the file's unit
+  std::vector<std::array<int, 3>> faces;    // 0-based vertex indices, CCW
+};
+
+}  // namespace wm

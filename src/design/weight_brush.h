@@ -1,0 +1,52 @@
+#pragma once
+// §4.2.4 painted closeness weights: the brush that paints W onto the guide.
+//
+// "The designer paints weights onto the guide surface to indicate where a
+// close fit should be prioritized." W lives on the guide's vertices and is
+// interpolated linearly across faces (GuideSurface::weightAt); the
+// optimizer's closeness term reads W(P(x_i)) when a run starts.
+//
+// A dab changes the vertices within `radius` of its centre with the smooth
+// falloff f(d) = (1 − (d/r)²)², so a stroke of overlapping dabs leaves no
+// seams. A stroke is a sequence of dabs with one stroke id: the document
+// merges them into one undo step (operations/paint_weights.h).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace wm {
+
+class GuideSurface;
+
+enum class BrushMode {
+  Add,       // W += strength · f
+  Subtract,  // W −= strength · f (never below 0)
+  Smooth,    // W ← W + strength · f · (mean of the one-ring's W − W)
+};
+const char* brushModeName(BrushMode m);  // "add", "subtract", "smooth"
+bool brushModeFromName(const std::string& name, BrushMode* m);
+
+struct WeightBrush {
+  BrushMode mode = BrushMode::Add;
+  double radius = 10;      // model units
+  double strength = 0.5;   // W per dab at the centre (add, subtract); blend in [0, 1] (smooth)
+  double maxWeight = 100;  // W stays within [0, maxWeight]
+  // Throws WireMeshError(Usage) naming the first impossible value.
+  void validate() const;
+};
+
+// The falloff at distance d from the centre: 1 at the centre, 0 from r on,
+// with zero slope at both ends.
+double brushFalloff(double d, double radius);
+
+// The new weight of every vertex one dab at `centre` changes (vertex → W);
+// vertices the dab leaves as they are do not appear.
+std::map<int, double> brushDab(const GuideSurface& guide, const Vec3& centre, const WeightBrush& brush);
+
+// A fresh stroke id: the GUI takes one per mouse press, recipes one per stroke.
+int newStrokeId();
+
+}  // namespace wm

@@ -1,0 +1,115 @@
+#include "document/commands.h"
+
+#include "core/error.h"
+
+namespace wm {
+
+SetGuideCommand::SetGuideCommand(Document* doc, std::shared_ptr<GuideSurface> guide, GuideSource source)
+    : doc_(doc), guide_(std::move(guide)), source_(std::move(source)) {
+  const std::string name = guide_ ? guide_->sourceName() : std::string("none");
+  setText(QStringLiteral("Set guide %1").arg(QString::fromStdString(name)));
+}
+
+AddNetCommand::AddNetCommand(Document* doc, NetLayer layer, int index)
+    : doc_(doc), layer_(std::move(layer)), index_(index < 0 ? static_cast<int>(doc->nets().size()) : index) {
+  if (index_ > static_cast<int>(doc->nets().size()))
+    throw WireMeshError(ErrorKind::Usage, "add net: position " + std::to_string(index_) + " is past the end");
+  setText(QStringLiteral("Add net %1").arg(QString::fromStdString(layer_.name)));
+}
+
+void AddNetCommand::redo() { doc_->insertNet(index_, std::move(layer_)); }
+void AddNetCommand::undo() { layer_ = doc_->takeNet(index_); }
+
+RemoveNetCommand::RemoveNetCommand(Document* doc, int index) : doc_(doc), index_(index) {
+  if (index < 0 || index >= static_cast<int>(doc->nets().size()))
+    throw WireMeshError(ErrorKind::Usage, "remove net: there is no net " + std::to_string(index));
+  setText(QStringLiteral("Remove net %1").arg(QString::fromStdString(doc->nets()[index].name)));
+}
+
+ReplaceNetCommand::ReplaceNetCommand(Document* doc, int index, ChebyshevNet net, const QString& text)
+    : doc_(doc), index_(index), net_(std::move(net)) {
+  if (index < 0 || index >= static_cast<int>(doc->nets().size()))
+    throw WireMeshError(ErrorKind::Usage, "edit net: there is no net " + std::to_string(index));
+  setText(text);
+}
+
+AddCurveCommand::AddCurveCommand(Document* doc, CurveLayer layer, int index)
+    : doc_(doc), layer_(std::move(layer)), index_(index < 0 ? static_cast<int>(doc->curves().size()) : index) {
+  if (index_ > static_cast<int>(doc->curves().size()))
+    throw WireMeshError(ErrorKind::Usage, "add curve: position " + std::to_string(index_) + " is past the end");
+  setText(QStringLiteral("Add curve %1").arg(QString::fromStdString(layer_.name)));
+}
+
+void AddCurveCommand::redo() { doc_->insertCurve(index_, std::move(layer_)); }
+void AddCurveCommand::undo() { layer_ = doc_->takeCurve(index_); }
+
+RemoveCurveCommand::RemoveCurveCommand(Document* doc, int index) : doc_(doc), index_(index) {
+  if (index < 0 || index >= static_cast<int>(doc->curves().size()))
+    throw WireMeshError(ErrorKind::Usage, "remove curve: there is no curve " + std::to_string(index));
+  setText(QStringLiteral("Remove curve %1").arg(QString::fromStdString(doc->curves()[index].name)));
+}
+
+PaintWeightsCommand::PaintWeightsCommand(Document* doc, int strokeId, const std::map<int, double>& newWeights)
+    : doc_(doc), strokeId_(strokeId) {
+  const GuideSurface* g = doc->guide();
+  if (!g) throw WireMeshError(ErrorKind::Usage, "paint weights: there is no guide surface");
+  for (const auto& [v, w] : newWeights) {
+    if (v < 0 || v >= g->vertexCount())
+      throw WireMeshError(ErrorKind::Usage, "paint weights: vertex " + std::to_string(v) + " is not on the guide");
+    if (!std::isfinite(w) || w < 0)
+      throw WireMeshError(ErrorKind::Usage, "paint weights: weights must be finite and non-negative");
+    change_[v] = {g->weights()[v], w};
+  }
+  setText(QStringLiteral("Paint weights"));
+}
+
+void PaintWeightsCommand::redo() {
+  std::vector<int> vs;
+  std::vector<double> ws;
+  for (const auto& [v, ow] : change_) {
+    vs.push_back(v);
+    ws.push_back(ow.second);
+  }
+  doc_->setGuideWeights(vs, ws);
+}
+
+void PaintWeightsCommand::undo() {
+  std::vector<int> vs;
+  std::vector<double> ws;
+  for (const auto& [v, ow] : change_) {
+    vs.push_back(v);
+    ws.push_back(ow.first);
+  }
+  doc_->setGuideWeights(vs, ws);
+}
+
+bool PaintWeightsCommand::mergeWith(const QUndoCommand* other) {
+  const auto* o = dynamic_cast<const PaintWeightsCommand*>(other);
+  if (!o || o->strokeId_ != strokeId_) return false;
+  for (const auto& [v, ow] : o->change_) {
+    auto it = change_.find(v);
+    if (it == change_.end())
+      change_[v] = ow;  // first touched by the later dab
+    else
+      it->second.second = ow.second;  // keep our "before", take its "after"
+  }
+  return true;
+}
+
+SetSettingsCommand::SetSettingsCommand(Document* doc, DesignSettings settings)
+    : doc_(doc), settings_(settings) {
+  settings_.validate();
+  setText(QStringLiteral("Change settings"));
+}
+
+RenameLayerCommand::RenameLayerCommand(Document* doc, LayerKind kind, int index, std::string name)
+    : doc_(doc), kind_(kind), index_(index), name_(std::move(name)) {
+  const int count = kind == LayerKind::Net     ? static_cast<int>(doc->nets().size())
+                    : kind == LayerKind::Curve ? static_cast<int>(doc->curves().size())
+                                               : 0;
+  if (index < 0 || index >= count)
+    throw WireMeshError(ErrorKind::Usage, "rename: there is no such net or curve layer");
+  setText(QStringLiteral("Rename to %1").arg(QString::fromStdString(name_)));
+}
+
+}  // namespace wm

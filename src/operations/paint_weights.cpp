@@ -1,0 +1,45 @@
+#include "operations/paint_weights.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/error.h"
+#include "core/guide_surface.h"
+#include "document/commands.h"
+#include "spatial/guide_cache.h"
+
+namespace wm {
+
+int paintDab(Document& doc, int strokeId, const Vec3& centre, const WeightBrush& brush) {
+  if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "paint weights: there is no guide surface");
+  const std::map<int, double> change = brushDab(*doc.guide(), centre, brush);
+  if (!change.empty()) doc.push(new PaintWeightsCommand(&doc, strokeId, change));
+  return static_cast<int>(change.size());
+}
+
+int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrush& brush) {
+  brush.validate();
+  if (points.empty()) throw WireMeshError(ErrorKind::Usage, "paint weights: a stroke needs at least one point");
+  if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "paint weights: there is no guide surface");
+  const auto ctx = guideContext(doc.state().guide);
+  const int stroke = newStrokeId();
+  std::set<int> touched;
+  auto dab = [&](const Vec3& p) {
+    const Vec3 c = ctx->queries->closestPoint(p).point;  // the brush rides on the guide
+    const std::map<int, double> change = brushDab(*doc.guide(), c, brush);
+    if (change.empty()) return;
+    for (const auto& [v, w] : change) touched.insert(v);
+    doc.push(new PaintWeightsCommand(&doc, stroke, change));
+  };
+  dab(points.front());
+  const double spacing = brush.radius / 4;
+  for (size_t k = 1; k < points.size(); ++k) {
+    const Vec3 a = points[k - 1], b = points[k];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    for (int m = 1; m <= n; ++m) dab(a + (b - a) * (static_cast<double>(m) / n));
+  }
+  return static_cast<int>(touched.size());
+}
+
+}  // namespace wm

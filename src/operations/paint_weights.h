@@ -1,0 +1,22 @@
+#pragma once
+// §4.2.4 painting W as document operations: the dabs of design/weight_brush.h
+// pushed as PaintWeightsCommands, one undo step per stroke.
+
+#include <vector>
+
+#include "core/geometry.h"
+#include "design/weight_brush.h"
+#include "document/document.h"
+
+namespace wm {
+
+// One dab into the document (a PaintWeightsCommand, merged with the previous
+// dab of the same stroke). Returns the number of vertices it changed.
+int paintDab(Document& doc, int strokeId, const Vec3& centre, const WeightBrush& brush);
+
+// A whole stroke: dabs along the polyline through `points`, spaced a quarter
+// of the radius apart, each centre projected onto the guide, as one undo
+// step. Returns the vertices changed.
+int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrush& brush);
+
+}  // namespace wm

@@ -1,0 +1,41 @@
+#pragma once
+// The flattened net (§4, Fig. 10 column 1) as a cutting pattern at true
+// scale: the wire mesh before it is sheared onto the guide is a square grid
+// of pitch ℓ, so cell (i, j) is the square [iℓ, (i+1)ℓ] × [jℓ, (j+1)ℓ] of the
+// sheet. Drawn: the sheet's outline and size, the live cells' grid, cut cells
+// dashed, and the wires (edges of live cells) — in millimetres when the
+// design's unit is mm. Cells in a parametric overlap (§4.2.3) are crossed in
+// red and counted in the caption: such a design cannot be cut from one sheet
+// until one side is cut away. Optionally each live cell is shaded by its
+// mean |γ| (blue none → yellow at γmax, red beyond), as in the workbench's
+// parameter-domain view, for reports.
+
+#include <QColor>
+#include <QString>
+
+#include "core/chebyshev_net.h"
+
+namespace wm::ui {
+
+struct FlattenedNetInfo {
+  double sheetWidth = 0, sheetHeight = 0;  // model units (mm)
+  double margin = 10;                      // around the sheet, for the caption
+  int wires = 0, liveCells = 0, cutCells = 0;
+  int overlappingCells = 0;  // live cells sharing their (i, j) with another
+};
+
+struct FlattenedNetOptions {
+  QString caption;          // appended to the size line (the net's name)
+  double shadeShear = 0;    // > 0: shade live cells by mean |γ| against this γmax (radians)
+};
+
+// Writes `path` as SVG or PDF (by its extension) at true scale (1 model unit
+// = 1 mm). Throws WireMeshError: Usage for another extension or an empty net,
+// Io when the file cannot be written.
+FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path, const FlattenedNetOptions& options = {});
+
+// The colour of a cell with mean |γ| `shear` against γmax: the shared scale
+// of the parameter-domain view and the shaded pattern.
+QColor shearColour(double shear, double shearLimit);
+
+}  // namespace wm::ui

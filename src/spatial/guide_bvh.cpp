@@ -1,0 +1,303 @@
+#include "spatial/guide_bvh.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "core/guide_surface.h"
+
+namespace wm {
+namespace {
+
+constexpr int kLeafSize = 8;
+
+double boxDistanceSquared(const Vec3& q, const Vec3& lo, const Vec3& hi) {
+  const Vec3 d = (lo - q).cwiseMax(q - hi).cwiseMax(0.0);
+  return d.squaredNorm();
+}
+
+// Slab test; returns entry t or +inf.
+double rayBox(const Vec3& o, const Vec3& invDir, const Vec3& lo, const Vec3& hi, double tMax) {
+  double t0 = 0, t1 = tMax;
+  for (int k = 0; k < 3; ++k) {
+    double a = (lo[k] - o[k]) * invDir[k], b = (hi[k] - o[k]) * invDir[k];
+    if (a > b) std::swap(a, b);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, b);
+    if (t0 > t1) return std::numeric_limits<double>::infinity();
+  }
+  return t0;
+}
+
+}  // namespace
+
+// Region-based closest point (Ericson, Real-Time Collision Detection §5.1.5):
+// classify q against the triangle's vertex, edge and face regions.
+Vec3 closestPointOnTriangle(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary) {
+  const Vec3 ab = b - a, ac = c - a, ap = q - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) {
+    *bary = Vec3(1, 0, 0);
+    return a;
+  }
+  const Vec3 bp = q - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) {
+    *bary = Vec3(0, 1, 0);
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    *bary = Vec3(1 - v, v, 0);
+    return a + v * ab;
+  }
+  const Vec3 cp = q - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) {
+    *bary = Vec3(0, 0, 1);
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    *bary = Vec3(1 - w, 0, w);
+    return a + w * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    *bary = Vec3(0, 1 - w, w);
+    return b + w * (c - b);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  *bary = Vec3(1 - v - w, v, w);
+  return a + v * ab + w * ac;
+}
+
+GuideBvh::GuideBvh(const GuideSurface& guide) {
+  const int n = guide.faceCount();
+  tris_.resize(n);
+  std::vector<Vec3> centroids(n);
+  for (int f = 0; f < n; ++f) {
+    const auto t = guide.faceVertices(f);
+    tris_[f] = Tri{guide.position(t[0]), guide.position(t[1]), guide.position(t[2]), f};
+    centroids[f] = (tris_[f].a + tris_[f].b + tris_[f].c) / 3.0;
+  }
+  nodes_.reserve(std::max(1, 2 * n / kLeafSize + 1));
+  nodes_.push_back({});
+  if (n > 0) build(0, 0, n, centroids, 0);
+  slotOfFace_.assign(n, -1);
+  for (int k = 0; k < n; ++k) slotOfFace_[tris_[k].face] = k;
+}
+
+void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids, int depth) {
+  BoundingBox box, cbox;
+  for (int k = begin; k < end; ++k) {
+    box.extend(tris_[k].a);
+    box.extend(tris_[k].b);
+    box.extend(tris_[k].c);
+    cbox.extend(centroids[k]);
+  }
+  nodes_[self].lo = box.min;
+  nodes_[self].hi = box.max;
+  if (end - begin <= kLeafSize || depth > 60) {
+    nodes_[self].first = begin;
+    nodes_[self].count = end - begin;
+    return;
+  }
+  // Binned surface-area heuristic: of 16 candidate planes per axis, split
+  // where (area × count) summed over both sides is least. It keeps boxes
+  // tight around thin or uneven triangles (the poles of a UV sphere), which
+  // is what closest-point pruning lives on. Falls back to the median.
+  constexpr int kBins = 16;
+  auto area = [](const BoundingBox& bb) {
+    if (bb.empty()) return 0.0;
+    const Vec3 e = bb.size();
+    return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
+  };
+  int bestAxis = -1, bestBin = -1;
+  double bestCost = std::numeric_limits<double>::infinity();
+  const Vec3 ext = cbox.size();
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(ext[axis] > 0)) continue;
+    BoundingBox binBox[kBins];
+    int binCount[kBins] = {0};
+    for (int k = begin; k < end; ++k) {
+      const int bi = std::min(kBins - 1, static_cast<int>(kBins * (centroids[k][axis] - cbox.min[axis]) / ext[axis]));
+      ++binCount[bi];
+      binBox[bi].extend(tris_[k].a);
+      binBox[bi].extend(tris_[k].b);
+      binBox[bi].extend(tris_[k].c);
+    }
+    double rightArea[kBins];
+    int rightCount[kBins];
+    BoundingBox acc;
+    int cnt = 0;
+    for (int bi = kBins - 1; bi > 0; --bi) {
+      if (!binBox[bi].empty()) {
+        acc.extend(binBox[bi].min);
+        acc.extend(binBox[bi].max);
+      }
+      cnt += binCount[bi];
+      rightArea[bi] = area(acc);
+      rightCount[bi] = cnt;
+    }
+    acc = BoundingBox();
+    cnt = 0;
+    for (int bi = 0; bi < kBins - 1; ++bi) {
+      if (!binBox[bi].empty()) {
+        acc.extend(binBox[bi].min);
+        acc.extend(binBox[bi].max);
+      }
+      cnt += binCount[bi];
+      if (cnt == 0 || rightCount[bi + 1] == 0) continue;
+      const double cost = area(acc) * cnt + rightArea[bi + 1] * rightCount[bi + 1];
+      if (cost < bestCost) {
+        bestCost = cost;
+        bestAxis = axis;
+        bestBin = bi;
+      }
+    }
+  }
+  int mid;
+  if (bestAxis >= 0) {
+    const double split = cbox.min[bestAxis] + ext[bestAxis] * (bestBin + 1) / kBins;
+    std::vector<Tri> t(tris_.begin() + begin, tris_.begin() + end);
+    std::vector<Vec3> c(centroids.begin() + begin, centroids.begin() + end);
+    // Stable partition into [begin, mid) left of the plane and [mid, end).
+    std::vector<int> order(end - begin);
+    std::iota(order.begin(), order.end(), 0);
+    auto it = std::stable_partition(order.begin(), order.end(), [&](int x) { return c[x][bestAxis] < split; });
+    mid = begin + static_cast<int>(it - order.begin());
+    for (int k = 0; k < end - begin; ++k) {
+      tris_[begin + k] = t[order[k]];
+      centroids[begin + k] = c[order[k]];
+    }
+  } else {
+    mid = begin;
+  }
+  if (mid == begin || mid == end) {
+    int axis = 0;
+    if (ext[1] > ext[axis]) axis = 1;
+    if (ext[2] > ext[axis]) axis = 2;
+    mid = (begin + end) / 2;
+    std::vector<int> idx(end - begin);
+    std::iota(idx.begin(), idx.end(), begin);
+    std::nth_element(idx.begin(), idx.begin() + (mid - begin), idx.end(),
+                     [&](int x, int y) { return centroids[x][axis] < centroids[y][axis]; });
+    std::vector<Tri> t(end - begin);
+    std::vector<Vec3> c(end - begin);
+    for (int k = 0; k < end - begin; ++k) {
+      t[k] = tris_[idx[k]];
+      c[k] = centroids[idx[k]];
+    }
+    std::copy(t.begin(), t.end(), tris_.begin() + begin);
+    std::copy(c.begin(), c.end(), centroids.begin() + begin);
+  }
+
+  const int left = static_cast<int>(nodes_.size());
+  nodes_.push_back({});
+  nodes_.push_back({});
+  nodes_[self].first = left;
+  nodes_[self].count = 0;
+  build(left, begin, mid, centroids, depth + 1);
+  build(left + 1, mid, end, centroids, depth + 1);
+}
+
+SurfacePoint GuideBvh::closestPoint(const Vec3& q, double maxDistance) const {
+  SurfacePoint best;
+  if (tris_.empty()) return best;
+  double bestSq = maxDistance * maxDistance;
+  int stack[128];
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const Node& node = nodes_[stack[--sp]];
+    if (boxDistanceSquared(q, node.lo, node.hi) >= bestSq) continue;
+    if (node.count > 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        Vec3 bary;
+        const Vec3 p = closestPointOnTriangle(q, tris_[k].a, tris_[k].b, tris_[k].c, &bary);
+        const double d = (p - q).squaredNorm();
+        if (d < bestSq) {
+          bestSq = d;
+          best.point = p;
+          best.face = tris_[k].face;
+          best.barycentric = bary;
+        }
+      }
+      continue;
+    }
+    // Visit the nearer child first (push it last).
+    const int l = node.first, r = node.first + 1;
+    const double dl = boxDistanceSquared(q, nodes_[l].lo, nodes_[l].hi);
+    const double dr = boxDistanceSquared(q, nodes_[r].lo, nodes_[r].hi);
+    if (dl < dr) {
+      if (dr < bestSq) stack[sp++] = r;
+      if (dl < bestSq) stack[sp++] = l;
+    } else {
+      if (dl < bestSq) stack[sp++] = l;
+      if (dr < bestSq) stack[sp++] = r;
+    }
+  }
+  if (best.valid()) best.distance = std::sqrt(bestSq);
+  return best;
+}
+
+SurfacePoint GuideBvh::closestPointNear(const Vec3& q, int hintFace) const {
+  if (hintFace < 0 || hintFace >= static_cast<int>(slotOfFace_.size()) || !isFinite(q)) return closestPoint(q);
+  const Tri& t = tris_[slotOfFace_[hintFace]];
+  SurfacePoint hint;
+  hint.point = closestPointOnTriangle(q, t.a, t.b, t.c, &hint.barycentric);
+  hint.face = t.face;
+  hint.distance = (hint.point - q).norm();
+  // Strictly nearer faces only: a tie keeps the hint, so a foot on an edge
+  // shared by two faces does not flip between them from one call to the next.
+  const SurfacePoint nearer = closestPoint(q, hint.distance);
+  return nearer.valid() && nearer.distance < hint.distance ? nearer : hint;
+}
+
+SurfacePoint GuideBvh::raycast(const Vec3& o, const Vec3& dir, double tMax) const {
+  SurfacePoint best;
+  if (tris_.empty() || dir.squaredNorm() == 0) return best;
+  const Vec3 inv(1.0 / dir.x(), 1.0 / dir.y(), 1.0 / dir.z());
+  double bestT = tMax;
+  int stack[128];
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const Node& node = nodes_[stack[--sp]];
+    if (rayBox(o, inv, node.lo, node.hi, bestT) > bestT) continue;
+    if (node.count > 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        // Möller–Trumbore.
+        const Vec3 e1 = tris_[k].b - tris_[k].a, e2 = tris_[k].c - tris_[k].a;
+        const Vec3 pv = dir.cross(e2);
+        const double det = e1.dot(pv);
+        if (std::abs(det) < 1e-300) continue;
+        const double invDet = 1.0 / det;
+        const Vec3 tv = o - tris_[k].a;
+        const double u = tv.dot(pv) * invDet;
+        if (u < 0 || u > 1) continue;
+        const Vec3 qv = tv.cross(e1);
+        const double v = dir.dot(qv) * invDet;
+        if (v < 0 || u + v > 1) continue;
+        const double t = e2.dot(qv) * invDet;
+        if (t > 0 && t < bestT) {
+          bestT = t;
+          best.face = tris_[k].face;
+          best.barycentric = Vec3(1 - u - v, u, v);
+          best.point = o + t * dir;
+        }
+      }
+      continue;
+    }
+    stack[sp++] = node.first;
+    stack[sp++] = node.first + 1;
+  }
+  if (best.valid()) best.distance = bestT;
+  return best;
+}
+
+}  // namespace wm

@@ -1,0 +1,77 @@
+#pragma once
+// GuideBvh: exact closest-point and ray queries on a guide surface through a
+// bounding-volume hierarchy over its triangles (§4.1 picking, §4.2.4 exact
+// deviation metrics, and the boundary test of §3.3's failure modes).
+//
+// Our own BVH rather than CGAL's AABB tree or Embree: it is a few hundred
+// lines, header-light (CGAL's tree costs minutes of compile time per
+// translation unit), returns the barycentric coordinates and face we need,
+// and meets the targets in docs/performance.md (1M queries well under 1 s on
+// 2 cores for a 100k-triangle guide).
+
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace wm {
+
+class GuideSurface;
+
+struct SurfacePoint {
+  Vec3 point = Vec3::Zero();             // the closest point / hit point on the guide
+  int face = -1;                         // guide face index; -1: none
+  Vec3 barycentric = Vec3::Zero();       // weights of the face's corners (faceVertices order)
+  double distance = std::numeric_limits<double>::infinity();  // |query − point|, or ray t
+  bool valid() const { return face >= 0; }
+};
+
+// Exact closest point on triangle (a, b, c) to q, with barycentric coordinates.
+Vec3 closestPointOnTriangle(const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* barycentric);
+
+class GuideBvh {
+ public:
+  explicit GuideBvh(const GuideSurface& guide);
+
+  // The exact closest point on the guide. `maxDistance` bounds the search
+  // (returns an invalid SurfacePoint when nothing is that close).
+  SurfacePoint closestPoint(const Vec3& q, double maxDistance = std::numeric_limits<double>::infinity()) const;
+
+  // The same exact closest point, warm-started at `hintFace` (a guide face
+  // index, e.g. the foot's face at the previous iteration; −1: none): the
+  // distance to that face bounds the search, so for a point that moved a
+  // little only the few nodes around it are visited. The optimizer's P(x)
+  // (§4.2.4) runs this for every vertex every iteration.
+  SurfacePoint closestPointNear(const Vec3& q, int hintFace) const;
+
+  // First hit of the ray origin + t·direction, t ∈ (0, tMax]; direction need not be unit
+  // (distance is then in units of |direction|).
+  SurfacePoint raycast(const Vec3& origin, const Vec3& direction,
+                       double tMax = std::numeric_limits<double>::infinity()) const;
+
+  int faceCount() const { return static_cast<int>(tris_.size()); }
+  // The corners of guide face `face` (faceVertices order), as the BVH holds them.
+  std::array<Vec3, 3> triangle(int face) const {
+    const Tri& t = tris_[slotOfFace_[face]];
+    return {t.a, t.b, t.c};
+  }
+
+ private:
+  struct Node {
+    Vec3 lo, hi;
+    int first;  // leaf: first triangle in order_; inner: index of the left child (right = first + 1)
+    int count;  // > 0: leaf with `count` triangles
+  };
+  struct Tri {
+    Vec3 a, b, c;
+    int face;
+  };
+  void build(int node, int begin, int end, std::vector<Vec3>& centroids, int depth);
+
+  std::vector<Node> nodes_;
+  std::vector<Tri> tris_;  // reordered so each leaf's triangles are contiguous
+  std::vector<int> slotOfFace_;  // guide face → its index in tris_
+};
+
+}  // namespace wm

@@ -1,0 +1,40 @@
+#pragma once
+// GuideQueries: the spatial structures of one guide, built once and shared by
+// the curve tools and integration: a BVH for exact closest points and rays,
+// the triangle hash for circle intersections, and boundary bookkeeping.
+// Not thread-safe (the hash de-duplicates with per-query stamps): use one
+// GuideQueries per thread.
+
+#include <memory>
+#include <vector>
+
+#include "spatial/guide_bvh.h"
+#include "spatial/triangle_hash.h"
+
+namespace wm {
+
+class GuideSurface;
+
+class GuideQueries {
+ public:
+  explicit GuideQueries(const GuideSurface& guide, double hashCellSize = 0);
+
+  const GuideSurface& guide() const { return guide_; }
+  const GuideBvh& bvh() const { return bvh_; }
+  const TriangleHash& hash() const { return hash_; }
+
+  SurfacePoint closestPoint(const Vec3& q) const { return bvh_.closestPoint(q); }
+  // Whether a point given by face + barycentric coordinates lies on the
+  // guide's boundary (within `tolerance` in barycentric terms).
+  bool onBoundary(const SurfacePoint& p, double tolerance = 1e-9) const;
+  bool isBoundaryEdge(int face, int corner) const;  // edge opposite `corner`
+
+ private:
+  const GuideSurface& guide_;
+  GuideBvh bvh_;
+  TriangleHash hash_;
+  std::vector<char> boundaryVertex_;
+  std::vector<std::array<char, 3>> boundaryEdgeOpposite_;  // per face, per corner
+};
+
+}  // namespace wm

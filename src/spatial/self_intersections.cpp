@@ -1,0 +1,106 @@
+#include "spatial/self_intersections.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "spatial/box_pairs.h"
+
+namespace wm {
+namespace {
+
+struct Tri {
+  Vec3 a, b, c;
+  int cell;
+};
+
+// Whether segment [p, q] crosses triangle t (Möller–Trumbore with bounds).
+bool segmentHitsTriangle(const Vec3& p, const Vec3& q, const Tri& t) {
+  const Vec3 d = q - p, e1 = t.b - t.a, e2 = t.c - t.a;
+  const Vec3 h = d.cross(e2);
+  const double det = e1.dot(h);
+  // A segment (nearly) parallel to the triangle's plane does not pierce it;
+  // the test is relative, because for the nearly coplanar cells of a smooth
+  // net an absolute one let rounding noise through as crossings between
+  // cells far apart (26 of the 763 "crossings" of the bull's Cauchy net).
+  if (!(std::abs(det) > 1e-10 * d.norm() * e1.norm() * e2.norm())) return false;
+  const double inv = 1.0 / det;
+  const Vec3 s = p - t.a;
+  const double u = s.dot(h) * inv;
+  if (u < 0 || u > 1) return false;
+  const Vec3 qv = s.cross(e1);
+  const double v = d.dot(qv) * inv;
+  if (v < 0 || u + v > 1) return false;
+  const double w = e2.dot(qv) * inv;
+  return w >= 0 && w <= 1;
+}
+
+bool trianglesCross(const Tri& x, const Tri& y) {
+  const Vec3* xs[3] = {&x.a, &x.b, &x.c};
+  const Vec3* ys[3] = {&y.a, &y.b, &y.c};
+  for (int k = 0; k < 3; ++k) {
+    if (segmentHitsTriangle(*xs[k], *xs[(k + 1) % 3], y)) return true;
+    if (segmentHitsTriangle(*ys[k], *ys[(k + 1) % 3], x)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net) {
+  std::vector<Vec3> positions(net.vertexCount());
+  for (int v = 0; v < net.vertexCount(); ++v) positions[v] = net.position(v);
+  return findSelfIntersections(net, positions);
+}
+
+int newSelfIntersections(const std::vector<std::pair<int, int>>& before, const std::vector<std::pair<int, int>>& pairs) {
+  int count = 0;
+  for (const auto& pr : pairs) count += !std::binary_search(before.begin(), before.end(), pr);
+  return count;
+}
+
+std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net, const std::vector<Vec3>& positions) {
+  std::vector<Tri> tris;
+  for (int c = 0; c < net.cellCount(); ++c) {
+    const NetCell& cell = net.cell(c);
+    if (!cell.live) continue;
+    const Vec3 &p0 = positions[cell.v[0]], &p1 = positions[cell.v[1]], &p2 = positions[cell.v[2]], &p3 = positions[cell.v[3]];
+    tris.push_back({p0, p1, p2, c});
+    tris.push_back({p0, p2, p3, c});
+  }
+  if (tris.empty()) return {};
+  // The broad phase (spatial/box_pairs.h) with grid cells of about one edge length.
+  std::vector<BoundingBox> boxes(tris.size());
+  for (size_t t = 0; t < tris.size(); ++t) {
+    boxes[t].extend(tris[t].a);
+    boxes[t].extend(tris[t].b);
+    boxes[t].extend(tris[t].c);
+  }
+  std::vector<std::pair<int, int>> found;
+  forEachOverlappingBoxPair(boxes, net.edgeLength(), [&](int i1, int i2) {
+    const Tri &t1 = tris[i1], &t2 = tris[i2];
+    if (t1.cell == t2.cell || cellsShareCorner(net.cell(t1.cell).v, net.cell(t2.cell).v)) return;
+    if (trianglesCross(t1, t2)) found.push_back(std::minmax(t1.cell, t2.cell));
+  });
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  return found;
+}
+
+Vec3 crossingLocation(const ChebyshevNet& net, const std::pair<int, int>& pair) {
+  Vec3 sum = Vec3::Zero();
+  for (int c : {pair.first, pair.second})
+    for (int v : net.cell(c).v) sum += net.position(v);
+  return sum / 8.0;
+}
+
+std::vector<int> selfIntersectingCells(const std::vector<std::pair<int, int>>& pairs) {
+  std::set<int> cells;
+  for (const auto& [a, b] : pairs) {
+    cells.insert(a);
+    cells.insert(b);
+  }
+  return {cells.begin(), cells.end()};
+}
+
+}  // namespace wm

@@ -1,6 +1,0 @@
-# wm_plots: report plots with Qt Charts (widgets, no VTK, no display needed
-# under the offscreen platform), shared by the workbench and wiremesh-cli.
-find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Svg)
-wm_add_library(wm_plots
-  SOURCES analysis_report.cpp comparison_plots.cpp flattened_net.cpp
-  PUBLIC_DEPS wm_analysis Qt6::Widgets Qt6::Charts Qt6::Svg)

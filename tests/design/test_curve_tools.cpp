@@ -1,0 +1,128 @@
+// Curves on the guide (§4.1) and equidistant resampling (§3.3).
+
+#include "core/guide_surface.h"
+#include "design/curve_tools.h"
+#include "design/example_guides.h"
+#include "spatial/guide_queries.h"
+#include "test_support.h"
+
+using namespace wm;
+
+class TestCurveTools : public QObject {
+  Q_OBJECT
+ private slots:
+  void planeThroughTheSphereCentreGivesAGreatCircle() {
+    const GuideSurface g = makeExampleGuide("sphere", 32);
+    const GuideQueries q(g);
+    const auto sections = planeSections(g, Vec3::Zero(), Vec3(0.3, -0.2, 1));
+    QCOMPARE(sections.size(), size_t(1));
+    const GuideCurve& c = sections[0];
+    QVERIFY(c.closed);
+    QCOMPARE(c.kind, CurveKind::PlaneSection);
+    const Vec3 n = Vec3(0.3, -0.2, 1).normalized();
+    for (const Vec3& p : c.points) {
+      QVERIFY(std::abs(p.dot(n)) < 1e-9);                                   // in the plane
+      QVERIFY(q.closestPoint(p).distance < 1e-9 * g.boundingBox().diagonal());  // on the mesh
+      QVERIFY(p.norm() <= kExampleSphereRadius + 1e-9);
+    }
+    QVERIFY(std::abs(c.length() - 2 * kPi * kExampleSphereRadius) < 0.01 * 2 * kPi * kExampleSphereRadius);
+  }
+
+  void torusSectionHasTwoLoopsAndTheNearestIsChosen() {
+    const GuideSurface g = makeExampleGuide("torus", 24);
+    const auto sections = planeSections(g, Vec3::Zero(), Vec3(0, 0, 1));
+    QCOMPARE(sections.size(), size_t(2));
+    for (const auto& s : sections) QVERIFY(s.closed);
+    const GuideCurve outer = planeSectionNear(g, Vec3::Zero(), Vec3(0, 0, 1), Vec3(200, 0, 0));
+    const GuideCurve inner = planeSectionNear(g, Vec3::Zero(), Vec3(0, 0, 1), Vec3(10, 0, 0));
+    QVERIFY(outer.length() > inner.length());
+    WM_EXPECT_ERROR(planeSectionNear(g, Vec3(0, 0, 500), Vec3(0, 0, 1), Vec3::Zero()), ErrorKind::Usage, "does not cut");
+  }
+
+  void openGuidesGiveOpenSections() {
+    const GuideSurface g = makeExampleGuide("saddle", 20);
+    const GuideQueries q(g);
+    const auto sections = planeSections(g, Vec3::Zero(), Vec3(1, 0, 0));
+    QCOMPARE(sections.size(), size_t(1));
+    QVERIFY(!sections[0].closed);
+    QVERIFY(q.onBoundary(q.closestPoint(sections[0].points.front()), 1e-6));
+    QVERIFY(q.onBoundary(q.closestPoint(sections[0].points.back()), 1e-6));
+  }
+
+  void geodesicOnAPlaneIsAStraightSegment() {
+    const GuideSurface g = makeExampleGuide("facade", 20);
+    TriangleSoup flat = g.toSoup();
+    for (Vec3& p : flat.vertices) p.z() = 0;
+    const GuideSurface plane = GuideSurface::fromSoup(flat, "flat facade");
+    const GuideQueries q(plane);
+    const Vec3 start(100, 100, 0), dir = Vec3(1, 0.5, 0).normalized();
+    const GuideCurve c = traceGeodesic(q, start, dir, 150);
+    QVERIFY(std::abs(c.length() - 150) < 1e-9);
+    for (const Vec3& p : c.points) QVERIFY(((p - start) - (p - start).dot(dir) * dir).norm() < 1e-9);
+  }
+
+  void geodesicOnTheSphereFollowsAGreatCircle() {
+    const GuideSurface g = makeExampleGuide("sphere", 48);
+    const GuideQueries q(g);
+    const Vec3 start(0, 0, 100), dir(1, 1, 0);
+    const GuideCurve c = traceGeodesic(q, start, dir, 200);
+    QVERIFY(std::abs(c.length() - 200) < 1e-6);
+    const Vec3 n = Vec3(1, -1, 0).normalized();  // the great circle's plane
+    for (const Vec3& p : c.points) QVERIFY2(std::abs(p.dot(n)) < 0.5, qPrintable(QString::number(p.dot(n))));
+    for (const Vec3& p : c.points) QVERIFY(q.closestPoint(p).distance < 1e-9);
+  }
+
+  void geodesicThroughVerticesKeepsItsLength() {
+    // Along the saddle grid's diagonal the path passes vertex after vertex.
+    const GuideSurface g = makeExampleGuide("saddle", 20);
+    const GuideQueries q(g);
+    const GuideCurve c = traceGeodesic(q, Vec3(0, 0, 0), Vec3(1, 1, 0), 120);
+    QVERIFY2(std::abs(c.length() - 120) < 1e-6, qPrintable(QString::number(c.length())));
+  }
+
+  void geodesicStopsAtTheBoundary() {
+    const GuideSurface g = makeExampleGuide("saddle", 20);
+    const GuideQueries q(g);
+    const GuideCurve c = traceGeodesic(q, Vec3(0, 0, 0), Vec3(1, 0, 0), 1000);
+    QVERIFY(c.length() < 200);
+    QVERIFY(q.onBoundary(q.closestPoint(c.points.back()), 1e-6));
+  }
+
+  void projectedPolylinesLieOnTheGuide() {
+    const GuideSurface g = makeExampleGuide("cap", 24);
+    const GuideQueries q(g);
+    const GuideCurve c = projectPolyline(q, {Vec3(-50, 0, 200), Vec3(0, 10, 200), Vec3(50, 0, 200)}, false, 5.0);
+    QVERIFY(c.points.size() > 20);
+    for (const Vec3& p : c.points) QVERIFY(q.closestPoint(p).distance < 1e-9);
+  }
+
+  void chordSamplingHasExactChords() {
+    const GuideSurface g = makeExampleGuide("sphere", 32);
+    const GuideCurve c = planeSections(g, Vec3(0, 0, 30), Vec3(0, 0, 1))[0];
+    const double ell = 7.5;
+    const auto fwd = sampleByChords(c, {0, 0.0}, true, {ell});
+    const auto bwd = sampleByChords(c, {0, 0.0}, false, {ell});
+    QVERIFY(fwd.size() > 20);
+    for (size_t k = 1; k < fwd.size(); ++k) QVERIFY(std::abs((fwd[k] - fwd[k - 1]).norm() - ell) < 1e-12 * ell);
+    for (size_t k = 1; k < bwd.size(); ++k) QVERIFY(std::abs((bwd[k] - bwd[k - 1]).norm() - ell) < 1e-12 * ell);
+    // A loop is not walked twice: the samples cover it about once.
+    QVERIFY(std::abs(double(fwd.size() - 1) * ell - c.length()) < 2 * ell);
+    // Opposite directions leave the start on opposite sides.
+    QVERIFY((fwd[1] - bwd[1]).norm() > ell);
+  }
+
+  void varyingChordsFollowTheGivenSequence() {
+    GuideCurve line;
+    line.points = {Vec3(0, 0, 0), Vec3(100, 0, 0)};
+    const auto s = sampleByChords(line, {0, 0.0}, true, {1.0, 2.0, 3.0});
+    QVERIFY(s.size() > 5);
+    QVERIFY(std::abs(s[1].x() - 1) < 1e-12);
+    QVERIFY(std::abs(s[2].x() - 3) < 1e-12);
+    QVERIFY(std::abs(s[3].x() - 6) < 1e-12);
+    QVERIFY(std::abs(s[4].x() - 9) < 1e-12);  // the last length repeats
+    QCOMPARE(int(s.size()), 1 + 2 + 32);       // 1, 2, then 3s up to 99
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCurveTools)
+#include "test_curve_tools.moc"

@@ -1,0 +1,141 @@
+// §4.2.4 the weight brush: a dab changes W by strength·f(d) inside its radius
+// and nowhere else, subtracting never goes below 0, smoothing obeys the
+// maximum principle and leaves a constant field alone, and a stroke of many
+// dabs is one undo step.
+
+#include <QJsonDocument>
+
+#include <sstream>
+
+#include "design/example_guides.h"
+#include "design/weight_brush.h"
+#include "document/commands.h"
+#include "operations/paint_weights.h"
+#include "operations/recipe.h"
+#include "test_support.h"
+
+using namespace wm;
+
+namespace {
+Document* capDocument() {
+  auto* doc = new Document;
+  doc->push(new SetGuideCommand(doc, std::make_shared<GuideSurface>(makeExampleGuide("cap")), GuideSource{{}, "cap", true}));
+  return doc;
+}
+}  // namespace
+
+class TestWeightBrush : public QObject {
+  Q_OBJECT
+ private slots:
+  void theFalloffIsOneAtTheCentreAndZeroFromTheRadiusOn() {
+    QCOMPARE(brushFalloff(0, 2), 1.0);
+    QCOMPARE(brushFalloff(1, 2), 0.5625);  // (1 − ¼)²
+    QCOMPARE(brushFalloff(2, 2), 0.0);
+    QCOMPARE(brushFalloff(5, 2), 0.0);
+    for (double d = 0; d < 2; d += 0.01) QVERIFY(brushFalloff(d + 0.01, 2) <= brushFalloff(d, 2));
+  }
+
+  void addingChangesExactlyTheVerticesInsideTheRadius() {
+    const GuideSurface guide = makeExampleGuide("cap");
+    const Vec3 c = guide.position(guide.vertexCount() / 2);
+    WeightBrush b;
+    b.radius = 20;
+    b.strength = 0.75;
+    const auto change = brushDab(guide, c, b);
+    QVERIFY(change.size() > 5);
+    for (int v = 0; v < guide.vertexCount(); ++v) {
+      const double d = (guide.position(v) - c).norm();
+      const auto it = change.find(v);
+      if (d >= b.radius) {
+        QVERIFY(it == change.end());
+      } else {
+        QVERIFY(it != change.end());
+        QVERIFY(std::abs(it->second - (1 + 0.75 * brushFalloff(d, b.radius))) < 1e-15);
+      }
+    }
+    QCOMPARE(change.at(guide.vertexCount() / 2), 1.75);
+  }
+
+  void subtractingNeverGoesBelowZeroAndAddingNeverAboveTheLargestWeight() {
+    const GuideSurface guide = makeExampleGuide("cap");
+    WeightBrush b;
+    b.mode = BrushMode::Subtract;
+    b.radius = 30;
+    b.strength = 5;
+    for (const auto& [v, w] : brushDab(guide, guide.position(0), b)) QVERIFY(w >= 0);
+    QCOMPARE(brushDab(guide, guide.position(0), b).at(0), 0.0);
+    b.mode = BrushMode::Add;
+    b.maxWeight = 2;
+    for (const auto& [v, w] : brushDab(guide, guide.position(0), b)) QVERIFY(w <= 2);
+  }
+
+  void smoothingLeavesAConstantFieldAloneAndObeysTheMaximumPrinciple() {
+    GuideSurface guide = makeExampleGuide("cap");
+    WeightBrush b;
+    b.mode = BrushMode::Smooth;
+    b.radius = 1e4;
+    b.strength = 1;
+    QVERIFY(brushDab(guide, guide.position(0), b).empty());  // W = 1 everywhere
+    std::vector<double> w(guide.vertexCount(), 1.0);
+    const int spike = guide.vertexCount() / 3;
+    w[spike] = 9;
+    guide.setWeights(w);
+    const auto change = brushDab(guide, guide.position(spike), b);
+    QVERIFY(change.at(spike) < 9);
+    for (const auto& [v, nw] : change) QVERIFY(nw >= 1 - 1e-12 && nw <= 9);
+    // The spike spread to its one ring (mean over the ring went up).
+    QVERIFY(change.size() > 3);
+  }
+
+  void aStrokeIsOneUndoStep() {
+    std::unique_ptr<Document> doc(capDocument());
+    const std::vector<double> before = doc->guide()->weights();
+    const int steps = doc->undoStack()->count();
+    WeightBrush b;
+    b.radius = 15;
+    b.strength = 0.2;
+    const Vec3 a = doc->guide()->position(10), c = doc->guide()->position(doc->guide()->vertexCount() - 10);
+    const int touched = paintStroke(*doc, {a, 0.5 * (a + c), c}, b);
+    QVERIFY(touched > 10);
+    QCOMPARE(doc->undoStack()->count(), steps + 1);  // many dabs, one step
+    QVERIFY(doc->guide()->hasPaintedWeights());
+    const std::vector<double> painted = doc->guide()->weights();
+    doc->undoStack()->undo();
+    QVERIFY(doc->guide()->weights() == before);
+    doc->undoStack()->redo();
+    QVERIFY(doc->guide()->weights() == painted);
+    // Two strokes are two steps.
+    paintStroke(*doc, {a}, b);
+    QCOMPARE(doc->undoStack()->count(), steps + 2);
+  }
+
+  void impossibleBrushesAreRefusedByName() {
+    std::unique_ptr<Document> doc(capDocument());
+    WeightBrush b;
+    b.radius = 0;
+    WM_EXPECT_ERROR(paintStroke(*doc, {Vec3::Zero()}, b), ErrorKind::Usage, "radius");
+    b.radius = 1;
+    b.mode = BrushMode::Smooth;
+    b.strength = 1.5;
+    WM_EXPECT_ERROR(paintStroke(*doc, {Vec3::Zero()}, b), ErrorKind::Usage, "[0, 1]");
+    Document empty;
+    b.strength = 0.5;
+    WM_EXPECT_ERROR(paintStroke(empty, {Vec3::Zero()}, b), ErrorKind::Usage, "no guide");
+  }
+
+  void paintIsARecipeOperation() {
+    std::unique_ptr<Document> doc(capDocument());
+    std::ostringstream log;
+    const QJsonObject recipe = QJsonDocument::fromJson(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
+        {"op": "paint", "points": [[0, 0, 0], [20, 0, 0]], "radius": 25, "strength": 2, "mode": "add"}]})").object();
+    runRecipe(*doc, recipe, "inline.json", log);
+    QVERIFY2(QString::fromStdString(log.str()).contains("paint (add, radius 25, strength 2)"), log.str().c_str());
+    QVERIFY(doc->guide()->hasPaintedWeights());
+    const QJsonObject bad = QJsonDocument::fromJson(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
+        {"op": "paint", "points": [[0, 0, 0]], "radius": 5, "mode": "erase"}]})").object();
+    WM_EXPECT_ERROR(runRecipe(*doc, bad, "bad.json", log), ErrorKind::Parse, "bad.json", "mode", "erase");
+  }
+};
+
+QTEST_APPLESS_MAIN(TestWeightBrush)
+#include "test_weight_brush.moc"

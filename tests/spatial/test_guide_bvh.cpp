@@ -1,0 +1,217 @@
+// Spatial queries against brute force: the BVH's closest point and ray hits,
+// the triangle hash's completeness, the distance field's projection.
+
+#include <QRandomGenerator>
+
+#include <set>
+
+#include "core/guide_surface.h"
+#include "design/example_guides.h"
+#include "spatial/distance_field.h"
+#include "spatial/guide_bvh.h"
+#include "spatial/guide_queries.h"
+#include "spatial/triangle_hash.h"
+#include "brute_force.h"
+#include "test_support.h"
+
+using namespace wm;
+using wm::test::bruteClosest;
+
+namespace {
+Vec3 randomPoint(QRandomGenerator& rng, const BoundingBox& box, double pad) {
+  const Vec3 s = box.size();
+  return box.min - pad * s + Vec3(rng.generateDouble(), rng.generateDouble(), rng.generateDouble()).cwiseProduct((1 + 2 * pad) * s);
+}
+}  // namespace
+
+class TestGuideBvh : public QObject {
+  Q_OBJECT
+ private slots:
+  void closestPointOnTriangleMatchesDenseSampling() {
+    QRandomGenerator rng(3);
+    const Vec3 a(0, 0, 0), b(2, 0.3, 0.1), c(0.4, 1.7, -0.2);
+    for (int k = 0; k < 200; ++k) {
+      const Vec3 q(rng.generateDouble() * 4 - 1, rng.generateDouble() * 4 - 1, rng.generateDouble() * 2 - 1);
+      Vec3 bary;
+      const Vec3 p = closestPointOnTriangle(q, a, b, c, &bary);
+      QVERIFY((bary[0] * a + bary[1] * b + bary[2] * c - p).norm() < 1e-12);
+      QVERIFY(bary.minCoeff() >= -1e-12);
+      double best = 1e9;
+      for (int i = 0; i <= 60; ++i)
+        for (int j = 0; i + j <= 60; ++j) best = std::min(best, (a + (b - a) * (i / 60.0) + (c - a) * (j / 60.0) - q).norm());
+      QVERIFY((p - q).norm() <= best + 1e-12);
+    }
+  }
+
+  void bvhClosestPointEqualsBruteForce_data() {
+    QTest::addColumn<QString>("example");
+    for (const char* e : {"sphere", "saddle", "torus", "facade"}) QTest::newRow(e) << e;
+  }
+  void bvhClosestPointEqualsBruteForce() {
+    QFETCH(QString, example);
+    const GuideSurface g = makeExampleGuide(example.toStdString(), 10);
+    const GuideBvh bvh(g);
+    QRandomGenerator rng(11);
+    for (int k = 0; k < 300; ++k) {
+      const Vec3 q = randomPoint(rng, g.boundingBox(), 0.3);
+      const SurfacePoint a = bvh.closestPoint(q), b = bruteClosest(g, q);
+      QVERIFY(a.valid());
+      QVERIFY2(std::abs(a.distance - b.distance) < 1e-12 * g.boundingBox().diagonal(), qPrintable(QString::number(a.distance - b.distance)));
+      const auto t = g.faceVertices(a.face);
+      const Vec3 rebuilt = a.barycentric[0] * g.position(t[0]) + a.barycentric[1] * g.position(t[1]) + a.barycentric[2] * g.position(t[2]);
+      QVERIFY((rebuilt - a.point).norm() < 1e-9);
+    }
+  }
+
+  // The warm-started query (the optimizer's P(x), §4.2.4) answers exactly
+  // what brute force does, whatever its hint: the right face, a neighbour, a
+  // face across the guide, none, or one out of range.
+  void warmStartedClosestPointEqualsBruteForceForAnyHint_data() {
+    QTest::addColumn<QString>("example");
+    for (const char* e : {"sphere", "saddle", "torus", "facade"}) QTest::newRow(e) << e;
+  }
+  void warmStartedClosestPointEqualsBruteForceForAnyHint() {
+    QFETCH(QString, example);
+    const GuideSurface g = makeExampleGuide(example.toStdString(), 10);
+    const GuideBvh bvh(g);
+    QRandomGenerator rng(12);
+    for (int k = 0; k < 300; ++k) {
+      const Vec3 q = randomPoint(rng, g.boundingBox(), 0.3);
+      const SurfacePoint b = bruteClosest(g, q);
+      for (int hint : {b.face, static_cast<int>(rng.bounded(g.faceCount())), -1, g.faceCount() + 7}) {
+        const SurfacePoint a = bvh.closestPointNear(q, hint);
+        QVERIFY(a.valid());
+        QVERIFY2(std::abs(a.distance - b.distance) <= 1e-12 * g.boundingBox().diagonal(),
+                 qPrintable(QString("hint %1: %2 vs %3").arg(hint).arg(a.distance).arg(b.distance)));
+        QVERIFY((a.point - q).norm() - a.distance < 1e-12 * g.boundingBox().diagonal());
+      }
+    }
+  }
+
+  void raysHitTheSphereWhereGeometrySays() {
+    const GuideSurface g = makeExampleGuide("sphere", 24);
+    const GuideBvh bvh(g);
+    // From the centre every ray hits the sphere at about R (inside the polyhedron: ≤ R).
+    QRandomGenerator rng(5);
+    for (int k = 0; k < 100; ++k) {
+      const Vec3 d = Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5).normalized();
+      const SurfacePoint hit = bvh.raycast(Vec3::Zero(), d);
+      QVERIFY(hit.valid());
+      QVERIFY(hit.distance <= kExampleSphereRadius + 1e-9);
+      QVERIFY(hit.distance > 0.99 * kExampleSphereRadius);
+    }
+    QVERIFY(!bvh.raycast(Vec3(0, 0, 200), Vec3(0, 0, 1)).valid());  // pointing away
+    const SurfacePoint top = bvh.raycast(Vec3(0, 0, 200), Vec3(0, 0, -1));
+    QVERIFY(top.valid());
+    QVERIFY(std::abs(top.point.z() - kExampleSphereRadius) < 1e-9);  // the pole is a vertex
+  }
+
+  void hashFindsEveryTriangleItsBoxTouches() {
+    const GuideSurface g = makeExampleGuide("facade", 12);
+    const TriangleHash hash(g);
+    QRandomGenerator rng(8);
+    for (int k = 0; k < 50; ++k) {
+      const Vec3 c = randomPoint(rng, g.boundingBox(), 0.0);
+      const Vec3 r = Vec3::Constant(20 * rng.generateDouble());
+      std::set<int> got;
+      hash.forEachTriangleIn(c - r, c + r, [&](int f) { QVERIFY(got.insert(f).second); });
+      for (int f = 0; f < g.faceCount(); ++f) {
+        BoundingBox tb;
+        for (int v : g.faceVertices(f)) tb.extend(g.position(v));
+        const bool overlaps = (tb.min.array() <= (c + r).array()).all() && (tb.max.array() >= (c - r).array()).all();
+        if (overlaps) QVERIFY(got.count(f));
+      }
+    }
+  }
+
+  void boundaryIsDetectedFromBarycentrics() {
+    const GuideSurface g = makeExampleGuide("saddle", 6);
+    const GuideQueries q(g);
+    // A point far outside the saddle's square projects onto its boundary.
+    QVERIFY(q.onBoundary(q.closestPoint(Vec3(500, 0, 0))));
+    QVERIFY(!q.onBoundary(q.closestPoint(Vec3(1, 2, 50))));
+  }
+
+  // P(x) from the grid agrees with the exact closest point within half a cell.
+  void distanceFieldProjectsWithinHalfACell_data() {
+    QTest::addColumn<QString>("example");
+    for (const char* e : {"sphere", "facade", "vase"}) QTest::newRow(e) << e;
+  }
+  void distanceFieldProjectsWithinHalfACell() {
+    QFETCH(QString, example);
+    const GuideSurface g = makeExampleGuide(example.toStdString(), 16);
+    const GuideBvh bvh(g);
+    const GuideDistanceField field(g, {48, 0.2});
+    QRandomGenerator rng(21);
+    double worst = 0;
+    for (int k = 0; k < 500; ++k) {
+      // Near-surface points matter for the closeness term: perturb surface points.
+      const Vec3 onSurface = bvh.closestPoint(randomPoint(rng, g.boundingBox(), 0.0)).point;
+      const Vec3 x = onSurface + (2 * field.cellSize()) * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
+      const Vec3 exact = bvh.closestPoint(x).point;
+      worst = std::max(worst, (field.project(x) - exact).norm());
+      QVERIFY(std::abs(field.distance(x) - (x - exact).norm()) < 0.5 * field.cellSize());
+    }
+    QVERIFY2(worst < 0.5 * field.cellSize(), qPrintable(QString("worst %1, cell %2").arg(worst).arg(field.cellSize())));
+  }
+
+  void distanceFieldIsExactOnAPlane() {
+    TriangleSoup s;
+    s.vertices = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(10, 10, 0), Vec3(0, 10, 0)};
+    s.faces = {{0, 1, 2}, {0, 2, 3}};
+    const GuideSurface g = GuideSurface::fromSoup(s, "plane");
+    const GuideBvh bvh(g);
+    const GuideDistanceField field(g, {32, 0.2});
+    for (const Vec3& x : {Vec3(3.3, 4.1, 0.37), Vec3(7.7, 2.2, -0.61), Vec3(5, 5, 0)}) {
+      QVERIFY((field.project(x) - Vec3(x.x(), x.y(), 0)).norm() < 1e-5);
+      QVERIFY(std::abs(field.distance(x) - std::abs(x.z())) < 1e-5);
+    }
+    QVERIFY((field.gradient(Vec3(3, 3, 0.5)) - Vec3(0, 0, 1)).norm() < 1e-5);
+    QVERIFY((field.gradient(Vec3(3, 3, -0.5)) - Vec3(0, 0, -1)).norm() < 1e-5);
+    QVERIFY(!isFinite(field.project(Vec3(std::nan(""), 0, 0))));  // no out-of-grid read
+  }
+
+  // The analytic Jacobian of D against central differences, inside the grid
+  // (away from cell faces, where the trilinear interpolant is smooth) and
+  // outside it (where D grows like the identity). On a plane D = (0, 0, z),
+  // so ∂D/∂x = e_z e_zᵀ.
+  void distanceFieldJacobianMatchesFiniteDifferences() {
+    const GuideSurface g = makeExampleGuide("cap", 12);
+    const GuideDistanceField field(g, {48, 0.2});
+    const double h = 1e-4 * field.cellSize();
+    const Vec3 lo = field.origin();
+    const auto n = field.nodeCounts();
+    const Vec3 hi = lo + field.cellSize() * Vec3(n[0] - 1, n[1] - 1, n[2] - 1);
+    for (const Vec3& x : {Vec3(lo + 0.37 * (hi - lo)), Vec3(lo + Vec3(0.61, 0.23, 0.52).cwiseProduct(hi - lo)),
+                          Vec3(hi + Vec3(1.3, 0.2, 0.7) * field.cellSize())}) {
+      Eigen::Matrix3d J;
+      const Vec3 d = field.displacement(x, &J);
+      QVERIFY((d - field.displacement(x)).norm() < 1e-12);
+      for (int a = 0; a < 3; ++a) {
+        const Vec3 e = Vec3::Unit(a) * h;
+        const Vec3 fd = (field.displacement(x + e) - field.displacement(x - e)) / (2 * h);
+        QVERIFY2((J.col(a) - fd).norm() < 1e-6, qPrintable(QString("column %1: %2").arg(a).arg((J.col(a) - fd).norm())));
+      }
+    }
+    TriangleSoup s;
+    s.vertices = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(10, 10, 0), Vec3(0, 10, 0)};
+    s.faces = {{0, 1, 2}, {0, 2, 3}};
+    const GuideDistanceField plane(GuideSurface::fromSoup(s, "plane"), {32, 0.2});
+    Eigen::Matrix3d J;
+    plane.displacement(Vec3(3.3, 4.1, 0.37), &J);
+    Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+    expected(2, 2) = 1;
+    QVERIFY2((J - expected).norm() < 1e-5, qPrintable(QString::number((J - expected).norm())));
+  }
+
+  void distanceFieldRejectsImpossibleResolutionsAndCancels() {
+    const GuideSurface g = makeExampleGuide("cap", 6);
+    const GuideBvh bvh(g);
+    WM_EXPECT_ERROR(GuideDistanceField(g, {4, 0.2}), ErrorKind::Usage, "resolution");
+    WM_EXPECT_ERROR(GuideDistanceField(g, {1024, 0.2}), ErrorKind::Usage, "resolution");
+    WM_EXPECT_ERROR(GuideDistanceField(g, {64, 0.2}, [](double) { return false; }), ErrorKind::Cancelled, "cancelled");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestGuideBvh)
+#include "test_guide_bvh.moc"
