@@ -1,4 +1,4 @@
-add_executable(wiremesh-cli main.cpp cli_commands.cpp)
+add_executable(wiremesh-cli main.cpp cli_commands.cpp cmd_operations.cpp)
 target_link_libraries(wiremesh-cli PRIVATE wm_operations)
 target_compile_definitions(wiremesh-cli PRIVATE WM_VERSION="${PROJECT_VERSION}")
 wm_set_warnings(wiremesh-cli)

@@ -1,5 +1,7 @@
 #include "cli_commands.h"
 
+#include "cmd_operations.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -1119,9 +1121,12 @@ void printHelp(std::ostream& out) {
          "  report   the realizability report: PNG/SVG/PDF plots, HTML, CSV and JSON\n"
          "  export   the flattened net at true scale as SVG or PDF, ready to cut\n"
          "  run      replay a design recipe (JSON) and save the project\n"
+         "  operations  every design operation a recipe or apply runs, with its fields\n"
+         "  apply    run one design operation on a project (the recipe's operations from the command line)\n"
          "  demo     headless demo: example design, project and report into a folder\n\n"
          "exit codes: 0 ok, 1 unexpected, 2 usage, 3 I/O, 4 parse, 5 invalid content,\n"
-         "            6 newer file version, 7 guide changed since saved, 8 numerical failure\n";
+         "            6 newer file version, 7 guide changed since saved, 8 numerical failure,\n"
+         "            9 cancelled, 10 optimized but infeasible\n";
 }
 
 }  // namespace
@@ -1144,6 +1149,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "curve") return cmdCurve(rest, out);
   if (cmd == "integrate") return cmdIntegrate(rest, out);
   if (cmd == "run") return cmdRun(rest, out);
+  if (cmd == "operations") return cmdOperations(rest, out);
+  if (cmd == "apply") return cmdApply(rest, out);
   if (cmd == "optimize") return cmdOptimize(rest, out, err);
   if (cmd == "backends") return cmdBackends(rest, out, err);
   if (cmd == "compare") return cmdCompare(rest, out, err);

@@ -1,6 +1,8 @@
 #pragma once
-// Design recipes: a JSON list of operations replayed through the same
-// document operations the GUI uses (`wiremesh-cli run recipe.json`).
+// Design recipes: a JSON list of operations replayed through the operation
+// registry (operations/operation.h), the same document operations the GUI
+// uses (`wiremesh-cli run recipe.json`; `wiremesh-cli operations` prints
+// every operation's fields).
 //
 //   { "format": "wiremesh-recipe", "version": 1, "output": "design.wmd",
 //     "operations": [
@@ -17,7 +19,7 @@
 //       { "op": "translate", "net": 0, "curve": "profile", "side": "+j" | "edge": [[i, j], [i + 1, j]], "rows": 4 }
 //       { "op": "subdivide", "net": 0 }
 //       { "op": "paint", "points": [[x,y,z], …], "radius": r, "strength": s, "mode": "add" | "subtract" | "smooth" }
-//       { "op": "optimize", … }                                 (operations/optimize_operation.h)
+//       { "op": "optimize", "net": 0, "iterations": 2000, "acceptInfeasible": false }
 //       { "op": "save", "path": "out.wmd" } ] }
 //
 // Paths are relative to the recipe file. Every error names the recipe, the
@@ -34,23 +36,15 @@
 
 #include "document/document.h"
 #include "io/json_reader.h"
+#include "operations/operation.h"
 
 namespace wm {
 
 inline constexpr const char* kRecipeFormatName = "wiremesh-recipe";
 
-// Operations that layers above this one add (a front end's "report"):
-// name → handler. The handler reads its fields with
-// `r` (messages then name the recipe and `where`), changes `doc` through
-// document commands, and logs one line.
-struct RecipeContext {
-  Document& doc;
-  const JsonReader& r;
-  const QJsonObject& op;
-  const QString& where;
-  const QDir& base;
-  std::ostream& log;
-};
+// Operations beyond the registry's (operations/operation.h) that a front end
+// adds: name → handler, run like a declared one (fields unchecked).
+using RecipeContext = OperationContext;
 using RecipeOperations = std::map<std::string, std::function<void(const RecipeContext&)>>;
 
 // Runs every operation; writes one line per operation to `log`. Returns the

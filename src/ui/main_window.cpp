@@ -78,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   selection_ = new NetSelectionModel(&doc_, this);
   createActions();
   createDocks();
+  markOperationControls();
   // Plugins that did not load are said once, with the reason; the workbench
   // goes on with the backends it has.
   const auto pluginProblems = SolverRegistry::global().pluginProblems();
@@ -466,12 +467,32 @@ void MainWindow::createDocks() {
   phaseDock->raise();
 
   settingsPanel_ = new SettingsPanel(&doc_, this);
+  settingsPanel_->setObjectName("settingsPanel");
   dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);
 
   undoView_ = new QUndoView(doc_.undoStack(), this);
   undoView_->setObjectName("undoView");
   undoView_->setEmptyLabel(tr("<opened>"));
   dock("dockHistory", tr("History"), undoView_, Qt::RightDockWidgetArea);
+}
+
+void MainWindow::markOperationControls() {
+  // The control that runs each operation of the registry (operations/operation.h):
+  // its "operation" property names it, so a test finds every operation in the
+  // menus and docks as it finds them in recipes and the CLI.
+  const std::pair<const char*, const char*> controls[] = {
+      {"actionImportGuide", "open-guide"},     {"actionOpen", "open"},
+      {"addCurveButton", "curve"},             {"integrateButton", "integrate"},
+      {"actionReflectStrict", "reflect"},      {"actionReflectRelaxed", "reflect"},
+      {"actionTranslateStrict", "translate"},  {"actionTranslateRelaxed", "translate"},
+      {"actionCutCells", "cut"},               {"actionSubdivide", "subdivide"},
+      {"actionPaintWeights", "paint"},         {"optimizeRunButton", "optimize"},
+      {"actionSave", "save"},                  {"actionSaveAs", "save"},
+      {"settingsPanel", "settings"}};
+  for (const auto& [object, operation] : controls)
+    if (QObject* o = findChild<QObject*>(QString::fromLatin1(object))) o->setProperty("operation", operation);
+  for (QAction* a : findChildren<QAction*>())
+    if (a->objectName().startsWith("actionNewExample_")) a->setProperty("operation", "example");
 }
 
 void MainWindow::openFile(const QString& path) {

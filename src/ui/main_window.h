@@ -70,6 +70,7 @@ class MainWindow : public QMainWindow {
  private:
   void createActions();
   void createDocks();
+  void markOperationControls();
   void restoreWindowState();
   void saveWindowState();
   void resetLayout();

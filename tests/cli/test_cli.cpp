@@ -39,7 +39,8 @@ class TestCli : public QObject {
 
  private slots:
   void helpForEveryCommand() {
-    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze", "report", "export"}) {
+    for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze", "report", "export",
+                          "apply", "operations"}) {
       const Run r = cli({c, "--help"});
       QCOMPARE(r.code, 0);
       QVERIFY(r.out.contains("usage: wiremesh-cli"));
@@ -121,6 +122,54 @@ class TestCli : public QObject {
     QVERIFY(o["nets"].toArray()[0].toObject()["maxEdgeError"].toDouble() < 1e-9);
     QCOMPARE(cli({"integrate", path("p2.wmd"), "--cauchy", "0", "7", "-o", path("x.wmd")}).code, 2);  // no curve 7
     QCOMPARE(cli({"curve", path("p0.wmd"), "--plane", "0 0 1e6 0 0 1", "-o", path("x.wmd")}).code, 2);  // misses
+  }
+
+  // `apply` runs any registry operation — the recipe's — on a project: the
+  // Phase I and II loop with no subcommand of its own.
+  void applyRunsEveryOperationOfTheRegistry() {
+    Run r = cli({"apply", "example", "--name", "saddle", "-o", path("a0.wmd")});
+    QCOMPARE(r.code, 0);
+    r = cli({"apply", "settings", "--on", path("a0.wmd"), "--edgeLength", "10", "-o", path("a1.wmd")});
+    QCOMPARE(r.code, 0);
+    r = cli({"apply", "curve", "--on", path("a1.wmd"), "--name", "a", "--plane", R"({"origin": [0, 0, 0], "normal": [1, -1, 0]})",
+             "-o", path("a2.wmd")});
+    QCOMPARE(r.code, 0);
+    r = cli({"apply", "curve", "--on", path("a2.wmd"), "--name", "b", "--plane", R"({"origin": [0, 0, 0], "normal": [1, 1, 0]})",
+             "-o", path("a3.wmd")});
+    QCOMPARE(r.code, 0);
+    r = cli({"apply", "integrate", "--on", path("a3.wmd"), "--curves", R"(["a", "b"])", "--maxExtent", "6", "-o", path("a4.wmd")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("integrate (cauchy)"), qPrintable(r.out));
+    r = cli({"apply", "cut", "--on", path("a4.wmd"), "--rect", "[0, 0, 2, 2]", "-o", path("a5.wmd")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("cut 4 of 4 cells"), qPrintable(r.out));
+    r = cli({"apply", "subdivide", "--on", path("a5.wmd"), "--net", "0", "-o", path("a6.wmd")});
+    QCOMPARE(r.code, 0);
+    const DocumentState s = loadProject(path("a6.wmd"));
+    QCOMPARE(s.nets.size(), size_t(1));
+    QCOMPARE(s.nets[0].net.edgeLength(), 5.0);  // ℓ = 10 halved
+    // Every live cell of the cut net became four (§4.2.5), and the cut stayed cut.
+    const DocumentState cut = loadProject(path("a5.wmd"));
+    QCOMPARE(s.nets[0].net.liveCellCount(), 4 * cut.nets[0].net.liveCellCount());
+    QVERIFY(cut.nets[0].net.liveCellCount() < cut.nets[0].net.cellCount());
+    // Refusals name the field, with the exit code of a usage or parse error.
+    r = cli({"apply", "subdivide", "--on", path("a5.wmd"), "--nett", "0", "-o", path("x.wmd")});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--nett") && r.err.contains("--net"), qPrintable(r.err));
+    r = cli({"apply", "cut", "--on", path("a5.wmd"), "--net", "-1", "-o", path("x.wmd")});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("cut.net") && r.err.contains("at least 0"), qPrintable(r.err));
+    r = cli({"apply", "cut", "--on", path("a5.wmd"), "--cells", "[[0]]", "-o", path("x.wmd")});
+    QCOMPARE(r.code, 4);
+    QVERIFY2(r.err.contains("cut.cells[0]") && r.err.contains("[i, j]"), qPrintable(r.err));
+    r = cli({"apply", "teleport", "-o", path("x.wmd")});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("subdivide"), qPrintable(r.err));  // the list of operations
+    QVERIFY(!QFile::exists(path("x.wmd")));
+    // `operations` prints the declarations the refusals come from.
+    r = cli({"operations", "cut"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("rect ([n, …]") && r.out.contains("net (integer, 0 to …, default 0)"), qPrintable(r.out));
   }
 
   void optimizeWritesTheNetAndAConvergenceLog() {

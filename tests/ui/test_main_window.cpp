@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QProcess>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSettings>
@@ -16,6 +17,7 @@
 #include "design/example_guides.h"
 #include "document/commands.h"
 #include "document/project_file.h"
+#include "operations/operation.h"
 #include "test_support.h"
 #include "io/mesh_io.h"
 #include "spatial/guide_bvh.h"
@@ -88,6 +90,31 @@ class TestMainWindow : public QObject {
     QVERIFY2(!all.contains("libQt5"), "a Qt5 library is mapped into the process");
     QVERIFY(all.contains("libQt6Widgets"));
     QVERIFY(all.contains("libvtkRenderingOpenGL2"));
+  }
+
+  // The operation registry is the one list of design operations: every one is
+  // a recipe operation, printed by `wiremesh-cli operations`, runnable by
+  // `wiremesh-cli apply`, and run by a menu action or dock control here.
+  void everyOperationIsInRecipesTheCliAndTheWorkbench() {
+    QProcess cli;
+    cli.start(WM_CLI_PATH, {"operations"});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 0);
+    const QString help = QString::fromUtf8(cli.readAllStandardOutput());
+    QVERIFY(!operationRegistry().empty());
+    for (const Operation& op : operationRegistry()) {
+      const QString name = QString::fromStdString(op.name);
+      QVERIFY2(findOperation(op.name) == &op, qPrintable(name));
+      QVERIFY2(help.contains("\n" + name + ": "), qPrintable("wiremesh-cli operations does not list " + name));
+      for (const OperationParameter& q : op.parameters)
+        QVERIFY2(help.contains("  " + QString::fromStdString(q.name) + " ("), qPrintable(name + "." + QString::fromStdString(q.name)));
+      // A control that runs it: a QAction in a menu, a button, or the settings dock.
+      QObject* control = nullptr;
+      for (QObject* o : w_->findChildren<QObject*>())
+        if (o->property("operation").toString() == name) control = o;
+      QVERIFY2(control, qPrintable("no control in the workbench runs '" + name + "'"));
+      if (auto* a = qobject_cast<QAction*>(control)) QVERIFY2(!a->associatedObjects().isEmpty(), qPrintable(name + ": action in no menu"));
+    }
   }
 
   void opensOnTheExampleAndDrawsTheGuide() {
