@@ -2,8 +2,8 @@
 // GuideQueries: the spatial structures of one guide, built once and shared by
 // the curve tools and integration: a BVH for exact closest points and rays,
 // the triangle hash for circle intersections, and boundary bookkeeping.
-// Not thread-safe (the hash de-duplicates with per-query stamps): use one
-// GuideQueries per thread.
+// Immutable once built: any number of threads may query one instance (the
+// guide cache hands the same one to the Phase I worker, the brush and the UI).
 
 #include <memory>
 #include <vector>

@@ -29,11 +29,13 @@ TriangleHash::TriangleHash(const GuideSurface& guide, double cellSize) {
   nz_ = std::max(1, static_cast<int>(std::ceil(box.size().z() / h_)) + 1);
   const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
   std::vector<int> count(cells + 1, 0);
+  faceLow_.resize(nf);
   auto forCells = [&](int f, auto&& g) {
     const auto t = guide.faceVertices(f);
     BoundingBox tb;
     for (int c : t) tb.extend(guide.position(c));
     const auto a = cellOf(tb.min), b = cellOf(tb.max);
+    faceLow_[f] = a;
     for (int k = a[2]; k <= b[2]; ++k)
       for (int j = a[1]; j <= b[1]; ++j)
         for (int i = a[0]; i <= b[0]; ++i) g((k * ny_ + j) * nx_ + i);
@@ -44,12 +46,15 @@ TriangleHash::TriangleHash(const GuideSurface& guide, double cellSize) {
   faces_.assign(start_.back(), 0);
   std::vector<int> fill(start_.begin(), start_.end() - 1);
   for (int f = 0; f < nf; ++f) forCells(f, [&](int c) { faces_[fill[c]++] = f; });
-  stamp_.assign(nf, 0u);
 }
 
 std::array<int, 3> TriangleHash::cellOf(const Vec3& p) const {
   const Vec3 g = (p - origin_) / h_;
-  auto clampi = [](double v, int n) { return std::clamp(static_cast<int>(std::floor(v)), 0, n - 1); };
+  // Clamped as a double first: a point far off (or NaN) must not overflow the cast.
+  auto clampi = [](double v, int n) {
+    if (!(v > 0)) return 0;
+    return v >= n - 1 ? n - 1 : static_cast<int>(std::floor(v));
+  };
   return {clampi(g.x(), nx_), clampi(g.y(), ny_), clampi(g.z(), nz_)};
 }
 

@@ -3,6 +3,8 @@
 // hashing for accurate and fast surface intersection tests", §4.1), used to
 // find the triangles a circle of integration can cross (§3.3, Fig. 4).
 
+#include <algorithm>
+#include <array>
 #include <vector>
 
 #include "core/geometry.h"
@@ -29,26 +31,26 @@ class TriangleHash {
   int nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<int> start_;   // CSR: cell c holds faces_[start_[c] .. start_[c+1])
   std::vector<int> faces_;
-  mutable std::vector<unsigned> stamp_;  // per face: last query id (dedup)
-  mutable unsigned query_ = 0;
+  // Per face: the lowest grid cell of its box. A face lies in every cell of
+  // its box, so a query reports it only from the lowest cell that both boxes
+  // share: each face once, with no per-query state, so any number of threads
+  // may query one hash (the Phase I worker, the brush and the UI thread do).
+  std::vector<std::array<int, 3>> faceLow_;
 };
 
 template <class F>
 void TriangleHash::forEachTriangleIn(const Vec3& lo, const Vec3& hi, F&& f) const {
   const auto a = cellOf(lo), b = cellOf(hi);
-  ++query_;
-  if (query_ == 0) {  // wrapped: clear the stamps
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
-    query_ = 1;
-  }
   for (int k = a[2]; k <= b[2]; ++k)
     for (int j = a[1]; j <= b[1]; ++j)
       for (int i = a[0]; i <= b[0]; ++i) {
         const int c = (k * ny_ + j) * nx_ + i;
         for (int s = start_[c]; s < start_[c + 1]; ++s) {
           const int face = faces_[s];
-          if (stamp_[face] == query_) continue;
-          stamp_[face] = query_;
+          const auto& low = faceLow_[face];
+          // Only from the first cell of the two boxes' overlap (the loops run
+          // k, j, i upward, so that is the componentwise maximum of the lows).
+          if (i != std::max(low[0], a[0]) || j != std::max(low[1], a[1]) || k != std::max(low[2], a[2])) continue;
           f(face);
         }
       }

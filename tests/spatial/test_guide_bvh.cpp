@@ -3,7 +3,10 @@
 
 #include <QRandomGenerator>
 
+#include <algorithm>
+#include <atomic>
 #include <set>
+#include <thread>
 
 #include "core/guide_surface.h"
 #include "design/example_guides.h"
@@ -122,6 +125,41 @@ class TestGuideBvh : public QObject {
         if (overlaps) QVERIFY(got.count(f));
       }
     }
+  }
+
+  // One hash serves the Phase I worker, the brush and the UI thread at once
+  // (the guide cache hands out one GuideQueries): concurrent queries give what
+  // the same queries give one after another.
+  void hashAnswersManyThreadsAtOnce() {
+    const GuideSurface g = makeExampleGuide("facade", 12);
+    const TriangleHash hash(g);
+    QRandomGenerator rng(9);
+    std::vector<std::pair<Vec3, Vec3>> boxes;
+    for (int k = 0; k < 400; ++k) {
+      const Vec3 c = randomPoint(rng, g.boundingBox(), 0.0);
+      const Vec3 r = Vec3::Constant(15 * rng.generateDouble());
+      boxes.emplace_back(c - r, c + r);
+    }
+    auto answer = [&](const std::pair<Vec3, Vec3>& b) {
+      std::vector<int> faces;
+      hash.forEachTriangleIn(b.first, b.second, [&](int f) { faces.push_back(f); });
+      std::sort(faces.begin(), faces.end());
+      return faces;
+    };
+    std::vector<std::vector<int>> expected;
+    for (const auto& b : boxes) expected.push_back(answer(b));
+    std::atomic<int> wrong{0};
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+      threads.emplace_back([&, t] {
+        for (int round = 0; round < 5; ++round)
+          for (size_t k = 0; k < boxes.size(); ++k) {
+            const size_t q = (k * 7 + t * 13 + round) % boxes.size();
+            if (answer(boxes[q]) != expected[q]) ++wrong;
+          }
+      });
+    for (auto& th : threads) th.join();
+    QCOMPARE(wrong.load(), 0);
   }
 
   void boundaryIsDetectedFromBarycentrics() {
