@@ -39,6 +39,7 @@ wm_add_test(test_net_metrics solvers/test_net_metrics.cpp LIBS wm_solvers LABELS
 wm_add_test(test_anderson solvers/test_anderson.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_wire_separation solvers/test_wire_separation.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_admm_solver solvers/test_admm_solver.cpp LIBS wm_solvers LABELS unit)
+wm_add_test(test_dissected_cholesky solvers/test_dissected_cholesky.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_guide_projection solvers/test_guide_projection.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_constraint_polish solvers/test_constraint_polish.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_optimize_net solvers/test_optimize_net.cpp LIBS wm_operations LABELS unit)

@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/guide_surface.h"
 #include "solvers/anderson.h"
+#include "solvers/linear/dissected_cholesky.h"
 #include "solvers/projections.h"
 #include "solvers/wire_separation.h"
 #include "spatial/guide_bvh.h"
@@ -25,67 +26,6 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 using Rows3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
-
-// AMD order of the variables `block` within the pattern of M: block[k] in the
-// order AMD eliminates them.
-std::vector<int> amdOrder(const Eigen::SparseMatrix<double>& M, const std::vector<int>& block) {
-  if (block.size() < 2) return block;
-  std::vector<int> local(M.rows(), -1);
-  for (size_t k = 0; k < block.size(); ++k) local[block[k]] = static_cast<int>(k);
-  std::vector<Eigen::Triplet<double>> t;
-  for (int k = 0; k < static_cast<int>(block.size()); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(M, block[k]); it; ++it)
-      if (local[it.row()] >= 0) t.emplace_back(local[it.row()], k, 1.0);
-  Eigen::SparseMatrix<double> sub(static_cast<Eigen::Index>(block.size()), static_cast<Eigen::Index>(block.size()));
-  sub.setFromTriplets(t.begin(), t.end());
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm;
-  Eigen::AMDOrdering<int>()(sub, perm);  // perm.indices()[new] = old
-  std::vector<int> order(block.size());
-  for (size_t k = 0; k < block.size(); ++k) order[k] = block[perm.indices()[k]];
-  return order;
-}
-
-// One level of nested dissection: the variables split at the median of `key`
-// (a parameter coordinate); the separator S is the left half's variables with
-// a neighbour on the right. Ordered [A, B, S], each part by AMD, no fill can
-// couple A and B, so the forward and backward solves over A and over B are
-// independent. Returns the new index of each variable; *endA = |A|,
-// *endB = |A| + |B|. Small systems are one part (S).
-std::vector<int> bisectionOrdering(const Eigen::SparseMatrix<double>& M, const std::vector<double>& key, int* endA, int* endB) {
-  const int n = static_cast<int>(M.rows());
-  std::vector<int> A, B, S;
-  if (n < 256) {
-    S.resize(n);
-    for (int a = 0; a < n; ++a) S[a] = a;
-  } else {
-    std::vector<int> byKey(n);
-    for (int a = 0; a < n; ++a) byKey[a] = a;
-    std::nth_element(byKey.begin(), byKey.begin() + n / 2, byKey.end(),
-                     [&](int x, int y) { return key[x] < key[y] || (key[x] == key[y] && x < y); });
-    std::vector<char> left(n, 0);
-    for (int k = 0; k < n / 2; ++k) left[byKey[k]] = 1;
-    for (int a = 0; a < n; ++a) {
-      if (!left[a]) {
-        B.push_back(a);
-        continue;
-      }
-      bool touchesRight = false;
-      for (Eigen::SparseMatrix<double>::InnerIterator it(M, a); it && !touchesRight; ++it) touchesRight = !left[it.row()];
-      (touchesRight ? S : A).push_back(a);
-    }
-  }
-  std::vector<int> order;
-  order.reserve(n);
-  for (const auto* part : {&A, &B, &S}) {
-    const std::vector<int> o = amdOrder(M, *part);
-    order.insert(order.end(), o.begin(), o.end());
-  }
-  std::vector<int> newIndex(n);
-  for (int k = 0; k < n; ++k) newIndex[order[k]] = k;
-  *endA = static_cast<int>(A.size());
-  *endB = static_cast<int>(A.size() + B.size());
-  return newIndex;
-}
 
 }  // namespace
 
@@ -153,9 +93,8 @@ void AdmmSolver::assemble() {
   system_.resize(n_, n_);
   system_.setFromTriplets(t.begin(), t.end());
   {
-    // One level of nested dissection, then AMD inside each part, so that the
-    // two halves of each triangular solve are independent and run on two
-    // threads.
+    // One level of nested dissection along the net's longer parameter
+    // direction, so the two halves of each triangular solve run on two threads.
     std::vector<double> key(n_);
     int iMin = INT_MAX, iMax = INT_MIN, jMin = INT_MAX, jMax = INT_MIN;
     for (int v : p_.vertexOf) {
@@ -167,81 +106,13 @@ void AdmmSolver::assemble() {
       const NetVertex& nv = p_.net->vertices()[p_.vertexOf[a]];
       key[a] = alongI ? nv.i + 1e-6 * nv.j : nv.j + 1e-6 * nv.i;
     }
-    perm_ = bisectionOrdering(system_, key, &splitA_, &splitB_);
+    factor_ = std::make_unique<DissectedCholesky>(system_, key);
   }
-  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P(n_);
-  for (int a = 0; a < n_; ++a) P.indices()[a] = perm_[a];
-  Eigen::SparseMatrix<double> permuted(n_, n_);
-  permuted = system_.twistedBy(P);
-  // The factor is copied into our own arrays for the blocked solve; Eigen's
-  // copy goes out of scope here (at 230k vertices it was 110 MB).
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> llt(permuted);
-  if (llt.info() != Eigen::Success)
-    throw WireMeshError(ErrorKind::Numerical, "optimize: the system matrix could not be factored (is every vertex tied to the guide?)");
-  const auto& L = llt.matrixL().nestedExpression();
-  lOuter_.assign(L.outerIndexPtr(), L.outerIndexPtr() + n_ + 1);
-  lInner_.assign(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros());
-  lValues_.assign(L.valuePtr(), L.valuePtr() + L.nonZeros());
   factorSeconds_ = since(t0);
 }
 
 void AdmmSolver::solveInPlace(double* rhs) const {
-  // M = Pᵀ L Lᵀ P: y = P b; L w = y; Lᵀ v = w; x = Pᵀ v. Three coordinates at
-  // a time, so the factor is read once per triangular solve. The columns of
-  // the two dissection parts A and B run on two threads; their updates of the
-  // separator rows go to one buffer per part, added in a fixed order, so the
-  // result does not depend on the thread count.
-  const int endA = splitA_, endB = splitB_, nS = n_ - splitB_;
-  std::vector<double> y(3 * static_cast<size_t>(n_));
-  for (int a = 0; a < n_; ++a)
-    for (int d = 0; d < 3; ++d) y[3 * perm_[a] + d] = rhs[3 * a + d];
-  std::vector<double> sepUpdate(2 * 3 * static_cast<size_t>(nS), 0.0);
-  auto forward = [&](int jBegin, int jEnd, double* sep) {
-    for (int j = jBegin; j < jEnd; ++j) {  // column j of L, diagonal first
-      const int begin = lOuter_[j], end = lOuter_[j + 1];
-      const double inv = 1.0 / lValues_[begin];
-      double* yj = &y[3 * j];
-      yj[0] *= inv;
-      yj[1] *= inv;
-      yj[2] *= inv;
-      for (int k = begin + 1; k < end; ++k) {
-        const int row = lInner_[k];
-        double* yi = row < endB || !sep ? &y[3 * row] : &sep[3 * (row - endB)];
-        const double l = lValues_[k];
-        yi[0] -= l * yj[0];
-        yi[1] -= l * yj[1];
-        yi[2] -= l * yj[2];
-      }
-    }
-  };
-  auto backward = [&](int jBegin, int jEnd) {
-    for (int j = jEnd - 1; j >= jBegin; --j) {  // Lᵀ: a dot product down column j
-      const int begin = lOuter_[j], end = lOuter_[j + 1];
-      double s0 = y[3 * j], s1 = y[3 * j + 1], s2 = y[3 * j + 2];
-      for (int k = begin + 1; k < end; ++k) {
-        const double* xi = &y[3 * lInner_[k]];
-        const double l = lValues_[k];
-        s0 -= l * xi[0];
-        s1 -= l * xi[1];
-        s2 -= l * xi[2];
-      }
-      const double inv = 1.0 / lValues_[begin];
-      y[3 * j] = s0 * inv;
-      y[3 * j + 1] = s1 * inv;
-      y[3 * j + 2] = s2 * inv;
-    }
-  };
-  const int threads = std::min(2, s_.threads > 0 ? s_.threads : omp_get_max_threads());
-#pragma omp parallel for schedule(static, 1) num_threads(threads)
-  for (int part = 0; part < 2; ++part)
-    forward(part == 0 ? 0 : endA, part == 0 ? endA : endB, &sepUpdate[3 * static_cast<size_t>(nS) * part]);
-  for (int k = 0; k < 3 * nS; ++k) y[3 * static_cast<size_t>(endB) + k] += sepUpdate[k] + sepUpdate[3 * static_cast<size_t>(nS) + k];
-  forward(endB, n_, nullptr);
-  backward(endB, n_);
-#pragma omp parallel for schedule(static, 1) num_threads(threads)
-  for (int part = 0; part < 2; ++part) backward(part == 0 ? 0 : endA, part == 0 ? endA : endB);
-  for (int a = 0; a < n_; ++a)
-    for (int d = 0; d < 3; ++d) rhs[3 * a + d] = y[3 * perm_[a] + d];
+  factor_->solveInPlace(rhs, std::min(2, s_.threads > 0 ? s_.threads : omp_get_max_threads()));
 }
 
 AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCallback& callback) {

@@ -26,10 +26,12 @@
 #include <Eigen/SparseCore>
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/progress.h"
+#include "solvers/linear/dissected_cholesky.h"
 #include "solvers/solver_backend.h"
 
 namespace wm {
@@ -99,17 +101,7 @@ class AdmmSolver {
   std::vector<double> closeW_;                 // per variable: W̄_i (global × painted at the start foot)
   std::vector<GuideFoot> startFeet_;           // per net vertex: the start position's foot
   Eigen::SparseMatrix<double, Eigen::RowMajor> fairMajorizer_;  // 2w·L (linearized fairness)
-  // The factor L (CSC, diagonal first in each column) from Eigen's simplicial
-  // LLT over our own ordering (one level of nested dissection, AMD inside each
-  // part), kept in plain arrays for a blocked solve of all three coordinates
-  // in one pass over L (Eigen's solve streams the factor once per column).
-  // SuiteSparse CHOLMOD supernodal was measured on the 15k standard problem
-  // and was no faster (the fill, not the kernel, is the cost);
-  // docs/performance.md.
-  std::vector<int> lOuter_, lInner_;
-  std::vector<double> lValues_;
-  std::vector<int> perm_;                      // perm_[variable] = its row in L
-  int splitA_ = 0, splitB_ = 0;                // ends of the dissection parts A and B
+  std::unique_ptr<DissectedCholesky> factor_;  // of system_ (solvers/linear/dissected_cholesky.h)
   double factorSeconds_ = 0;
 };
 

@@ -11,84 +11,10 @@
 #include <thread>
 
 #include "core/error.h"
-#include "solvers/admm_solver.h"
+#include "solvers/admm_backend.h"
 
 namespace wm {
 namespace {
-
-constexpr size_t kSmallProblemVariables = 2000;
-
-// The built-in backend: the ADMM projection solver of §4.2.4 with Anderson
-// acceleration (solvers/admm_solver.h).
-class AdmmBackend final : public SolverBackend {
- public:
-  std::string name() const override { return "admm"; }
-  std::string title() const override { return "ADMM projection solver"; }
-  std::string version() const override { return "2.0"; }
-  BackendCapabilities capabilities() const override {
-    BackendCapabilities c;
-    c.hardPins = true;
-    c.shearLimitIsInequality = true;
-    c.edgeLengthIsConstraint = true;
-    c.multiThreaded = true;
-    c.timeLimit = true;
-    c.options = {
-        {"anderson", "Anderson acceleration", 1, 0, 1, true, "accelerate the fixed-point iteration (Zhang et al. 2019)"},
-        {"andersonMemory", "Anderson memory", 5, 1, 8, false, "how many past steps the extrapolation uses"},
-        {"penalty", "Penalty μ", 0, 0, 1e6, false, "ADMM penalty; 0: 10 × (closeness weight + w_fair)"},
-        {"dualTolerance", "Dual residual tolerance", 3e-3, 1e-8, 1, false,
-         "converged needs the mean relative dual residual ‖z − z_prev‖/‖u‖ of the last 50 iterations below this"},
-        {"fairnessInMatrix", "Fairness in the matrix", 0, 0, 1, true,
-         "the paper's global step (w_fair·FᵀF factored) instead of the linearized one"},
-        {"clearance", "Wire clearance (× ℓ)", 0.1, 0, 1, false,
-         "wires of cells that share no vertex stay this far apart, so the run makes no self-intersection; 0: off"},
-    };
-    return c;
-  }
-  SolveResult solve(const WireMeshProblem& problem, const std::vector<Vec3>& start, const SolverOptions& o,
-                    const IterationCallback& callback) const override {
-    AdmmSettings s;
-    s.maxIterations = o.maxIterations;
-    s.edgeTolerance = o.edgeTolerance;
-    s.shearToleranceDeg = o.shearToleranceDeg;
-    s.stepTolerance = o.stepTolerance;
-    s.objectiveTolerance = o.objectiveTolerance;
-    s.dualTolerance = o.option("dualTolerance", s.dualTolerance);
-    s.timeLimitSeconds = o.timeLimitSeconds;
-    // "Every core" means one for a small net: below a few thousand variables
-    // an iteration is shorter than waking the other threads (passive
-    // waiting, solvers/openmp_wait_policy.h): the facade's 204-vertex Phase II
-    // start took 3.69 s on 2 threads and 1.67 s on 1.
-    s.threads = o.threads > 0 || problem.vertexOf.size() >= kSmallProblemVariables ? effectiveThreads(o.threads) : 1;
-    s.anderson = o.option("anderson", 1) != 0;
-    s.andersonMemory = static_cast<int>(o.option("andersonMemory", s.andersonMemory));
-    s.penalty = o.option("penalty", 0);
-    s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
-    s.clearance = o.option("clearance", s.clearance);
-    AdmmSolver solver(problem, s);
-    AdmmResult r = solver.solve(start, callback);
-    SolveResult out;
-    out.backend = name();
-    out.positions = std::move(r.positions);
-    out.history = std::move(r.history);
-    out.iterations = r.iterations;
-    out.converged = r.converged;
-    out.stopReason = r.stopReason;
-    out.setupSeconds = r.setupSeconds;
-    out.solveSeconds = r.solveSeconds;
-    out.details = {{"penalty μ", solver.penalty()},
-                   {"factorization (s)", r.factorSeconds},
-                   {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};
-    if (s.clearance > 0) {
-      out.details.emplace_back("wire contacts pushed apart", r.separationPushes);
-      out.details.emplace_back("kept iterates that crossed the net", r.crossingsRejected);
-      out.details.emplace_back(kNewCrossingsDetail, r.newCrossings);
-      out.details.emplace_back("contact lists made", r.separationRebuilds);
-      out.details.emplace_back("separation (s)", r.tSeparation);
-    }
-    return out;
-  }
-};
 
 std::string joined(const std::vector<std::string>& items) {
   std::string s;
@@ -169,7 +95,7 @@ std::vector<std::string> optionsNotHonoured(const SolverBackend& backend, const 
   return out;
 }
 
-SolverRegistry::SolverRegistry() { add(std::make_shared<AdmmBackend>()); }
+SolverRegistry::SolverRegistry() { add(makeAdmmBackend()); }
 
 SolverRegistry& SolverRegistry::global() {
   static SolverRegistry registry;
