@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/param_index.h"
 
 namespace wm {
 namespace {
@@ -16,11 +17,6 @@ constexpr std::array<std::array<int, 3>, 4> kCellEdges = {{
     {0, 3, static_cast<int>(WireDirection::AlongJ)},
     {1, 2, static_cast<int>(WireDirection::AlongJ)},
 }};
-
-std::uint64_t key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
 
 // Live-cell count per undirected edge, with the edge's first-seen direction.
 struct EdgeUse {
@@ -34,7 +30,7 @@ std::vector<std::pair<std::uint64_t, EdgeUse>> collectEdges(const std::vector<Ne
   index.reserve(cells.size() * 2);
   for (const NetCell& c : cells) {
     for (const auto& e : kCellEdges) {
-      const std::uint64_t k = key(c.v[e[0]], c.v[e[1]]);
+      const std::uint64_t k = undirectedPairKey(c.v[e[0]], c.v[e[1]]);
       auto [it, inserted] = index.emplace(k, edges.size());
       if (inserted) edges.push_back({k, EdgeUse{static_cast<WireDirection>(e[2]), 0}});
       if (c.live) ++edges[it->second].second.liveCells;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -46,6 +47,32 @@ inline std::string degreesText(double radians, int digits = 3) {
   o.precision(digits);
   o << radians * 180 / kPi << "°";
   return o.str();
+}
+
+// Where the line o + t·d meets triangle abc (Möller–Trumbore): t, and the
+// barycentric weights u of b and v of c. Picking rays, the BVH's rays and the
+// self-intersection test's segments all ask this; each bounds t itself. A
+// line (nearly) parallel to the plane misses: |det| must exceed 1e-300, and
+// `parallelTolerance` × |d||b − a||c − a| when that is given (the crossing
+// test's relative cutoff, so rounding noise between nearly coplanar cells is
+// no hit).
+struct LineTriangleHit {
+  double t, u, v;
+};
+inline std::optional<LineTriangleHit> intersectLineTriangle(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b,
+                                                             const Vec3& c, double parallelTolerance = 0) {
+  const Vec3 e1 = b - a, e2 = c - a, p = d.cross(e2);
+  const double det = e1.dot(p);
+  const double cutoff = parallelTolerance > 0 ? parallelTolerance * d.norm() * e1.norm() * e2.norm() : 0;
+  if (!(std::abs(det) >= 1e-300 && std::abs(det) > cutoff)) return std::nullopt;
+  const double inv = 1.0 / det;
+  const Vec3 s = o - a;
+  const double u = s.dot(p) * inv;
+  if (u < 0 || u > 1) return std::nullopt;
+  const Vec3 q = s.cross(e1);
+  const double v = d.dot(q) * inv;
+  if (v < 0 || u + v > 1) return std::nullopt;
+  return LineTriangleHit{e2.dot(q) * inv, u, v};
 }
 
 }  // namespace wm

@@ -5,14 +5,10 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/param_index.h"
 
 namespace wm {
 namespace {
-
-std::uint64_t edgeKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
 
 std::string plural(size_t n, const char* what) {
   return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
@@ -77,10 +73,10 @@ GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& source
   for (const auto& t : faces) {
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (++undirected[edgeKey(std::min(a, b), std::max(a, b))] == 3) {
+      if (++undirected[undirectedPairKey(a, b)] == 3) {
         if (!nonManifold++) firstNonManifold = std::to_string(a) + "-" + std::to_string(b);
       }
-      if (++directed[edgeKey(a, b)] == 2) {
+      if (++directed[pairKey(a, b)] == 2) {
         if (!flipped++) firstFlipped = std::to_string(a) + "-" + std::to_string(b);
       }
     }

@@ -1,5 +1,6 @@
 #pragma once
-// Hashed indices by parameter coordinates (i, j), for the Phase II tools:
+// Hash keys of int pairs, and hashed indices by parameter coordinates (i, j),
+// for the Phase I and II tools:
 // they ask "is there a live cell at this slot?" and "which vertex sits at
 // these coordinates?" a handful of times per cell, and on a 230k-vertex net
 // ordered maps of arrays made the run list take 0.4 s (bench_design_tools).
@@ -13,9 +14,14 @@
 
 namespace wm {
 
-inline std::uint64_t paramKey(const std::array<int, 2>& s) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(s[0])) << 32) | static_cast<std::uint32_t>(s[1]);
+// Two ints packed into one hash key: an ordered pair (a directed edge, the
+// parameter coordinates (i, j) of a slot) …
+inline std::uint64_t pairKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
+// … or an unordered one (an undirected edge).
+inline std::uint64_t undirectedPairKey(int a, int b) { return a < b ? pairKey(a, b) : pairKey(b, a); }
+inline std::uint64_t paramKey(const std::array<int, 2>& s) { return pairKey(s[0], s[1]); }
 
 // A set of cell slots, iterable in insertion order.
 class SlotSet {

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/guide_surface.h"
+#include "core/param_index.h"
 #include "spatial/guide_queries.h"
 
 namespace wm {
@@ -54,15 +55,11 @@ std::vector<GuideCurve> planeSections(const GuideSurface& guide, const Vec3& ori
     s[v] = (guide.position(v) - origin).dot(n);
     if (s[v] == 0) s[v] = 1e-300;
   }
-  auto key = [](int a, int b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-  };
   std::unordered_map<std::uint64_t, int> edgePoint;  // crossing edge → point id
   std::vector<Vec3> pts;
   std::vector<std::array<int, 2>> pointFaces;  // up to two faces per crossing point
   auto pointOn = [&](int a, int b) {
-    auto [it, inserted] = edgePoint.emplace(key(a, b), static_cast<int>(pts.size()));
+    auto [it, inserted] = edgePoint.emplace(undirectedPairKey(a, b), static_cast<int>(pts.size()));
     if (inserted) {
       const double t = s[a] / (s[a] - s[b]);
       pts.push_back(guide.position(a) + t * (guide.position(b) - guide.position(a)));

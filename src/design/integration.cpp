@@ -9,15 +9,12 @@
 
 #include "core/error.h"
 #include "core/guide_surface.h"
+#include "core/param_index.h"
 #include "design/curve_tools.h"
 #include "spatial/guide_queries.h"
 
 namespace wm {
 namespace {
-
-std::uint64_t paramKey(int i, int j) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
-}
 
 // Cell corner offsets in the documented order v0..v3.
 constexpr int kCorner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -36,14 +33,14 @@ class NetGrower {
 
   int vertexAt(int i, int j) const {
     const auto c = net_.canonicalParams(i, j);
-    auto it = vertex_.find(paramKey(c[0], c[1]));
+    auto it = vertex_.find(pairKey(c[0], c[1]));
     return it == vertex_.end() ? -1 : it->second;
   }
 
   int addVertex(const Vec3& p, int i, int j, int generation) {
     const auto c = net_.canonicalParams(i, j);
     const int v = net_.addVertex(p, c[0], c[1]);
-    vertex_[paramKey(c[0], c[1])] = v;
+    vertex_[pairKey(c[0], c[1])] = v;
     generation_.push_back(generation);
     return v;
   }
@@ -51,11 +48,11 @@ class NetGrower {
   // Adds cell (i, j) if all four corners exist; returns whether it did.
   bool addCellIfComplete(int i, int j) {
     const auto c = net_.canonicalParams(i, j);
-    if (attempted_.count(paramKey(c[0], c[1]))) return false;
+    if (attempted_.count(pairKey(c[0], c[1]))) return false;
     std::array<int, 4> v{};
     for (int k = 0; k < 4; ++k)
       if ((v[k] = vertexAt(i + kCorner[k][0], j + kCorner[k][1])) < 0) return false;
-    attempted_.insert(paramKey(c[0], c[1]));
+    attempted_.insert(pairKey(c[0], c[1]));
     net_.addCell(v, c[0], c[1]);
     return true;
   }
@@ -105,7 +102,7 @@ class NetGrower {
 
   void tryCell(int i, int j) {
     const auto c = net_.canonicalParams(i, j);
-    if (attempted_.count(paramKey(c[0], c[1]))) return;
+    if (attempted_.count(pairKey(c[0], c[1]))) return;
     std::array<int, 4> v{};
     int unknown = -1, known = 0;
     for (int k = 0; k < 4; ++k) {
@@ -114,7 +111,7 @@ class NetGrower {
       else unknown = k;
     }
     if (known < 3) return;
-    attempted_.insert(paramKey(c[0], c[1]));
+    attempted_.insert(pairKey(c[0], c[1]));
     const int front = frontOf_(i + kCorner[std::max(unknown, 0)][0], j + kCorner[std::max(unknown, 0)][1]);
     if (known == 4) {
       // Fronts met (around a cylinder, or two quadrants): accept the cell if it is a rhombus.

@@ -81,19 +81,10 @@ NetSelection overlapSide(const ChebyshevNet& net, bool newer) {
 
 namespace {
 
-// Möller–Trumbore: the ray parameter t of the hit with triangle abc, or +∞.
+// The ray parameter t > 0 of the hit with triangle abc, or +∞.
 double rayTriangle(const Vec3& o, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 e1 = b - a, e2 = c - a, p = d.cross(e2);
-  const double det = e1.dot(p);
-  if (std::abs(det) < 1e-300) return std::numeric_limits<double>::infinity();
-  const Vec3 s = o - a;
-  const double u = s.dot(p) / det;
-  if (u < 0 || u > 1) return std::numeric_limits<double>::infinity();
-  const Vec3 q = s.cross(e1);
-  const double v = d.dot(q) / det;
-  if (v < 0 || u + v > 1) return std::numeric_limits<double>::infinity();
-  const double t = e2.dot(q) / det;
-  return t > 0 ? t : std::numeric_limits<double>::infinity();
+  const auto hit = intersectLineTriangle(o, d, a, b, c);
+  return hit && hit->t > 0 ? hit->t : std::numeric_limits<double>::infinity();
 }
 
 // Closest approach of the ray o + t·d (t ≥ 0) and the segment a b: the

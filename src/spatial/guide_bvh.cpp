@@ -271,19 +271,9 @@ SurfacePoint GuideBvh::raycast(const Vec3& o, const Vec3& dir, double tMax) cons
     if (rayBox(o, inv, node.lo, node.hi, bestT) > bestT) continue;
     if (node.count > 0) {
       for (int k = node.first; k < node.first + node.count; ++k) {
-        // Möller–Trumbore.
-        const Vec3 e1 = tris_[k].b - tris_[k].a, e2 = tris_[k].c - tris_[k].a;
-        const Vec3 pv = dir.cross(e2);
-        const double det = e1.dot(pv);
-        if (std::abs(det) < 1e-300) continue;
-        const double invDet = 1.0 / det;
-        const Vec3 tv = o - tris_[k].a;
-        const double u = tv.dot(pv) * invDet;
-        if (u < 0 || u > 1) continue;
-        const Vec3 qv = tv.cross(e1);
-        const double v = dir.dot(qv) * invDet;
-        if (v < 0 || u + v > 1) continue;
-        const double t = e2.dot(qv) * invDet;
+        const auto hit = intersectLineTriangle(o, dir, tris_[k].a, tris_[k].b, tris_[k].c);
+        if (!hit) continue;
+        const double t = hit->t, u = hit->u, v = hit->v;
         if (t > 0 && t < bestT) {
           bestT = t;
           best.face = tris_[k].face;

@@ -14,25 +14,13 @@ struct Tri {
   int cell;
 };
 
-// Whether segment [p, q] crosses triangle t (Möller–Trumbore with bounds).
+// Whether segment [p, q] crosses triangle t. The parallel cutoff is
+// relative: for the nearly coplanar cells of a smooth net an absolute one let
+// rounding noise through as crossings between cells far apart (26 of the 763
+// "crossings" of the bull's Cauchy net).
 bool segmentHitsTriangle(const Vec3& p, const Vec3& q, const Tri& t) {
-  const Vec3 d = q - p, e1 = t.b - t.a, e2 = t.c - t.a;
-  const Vec3 h = d.cross(e2);
-  const double det = e1.dot(h);
-  // A segment (nearly) parallel to the triangle's plane does not pierce it;
-  // the test is relative, because for the nearly coplanar cells of a smooth
-  // net an absolute one let rounding noise through as crossings between
-  // cells far apart (26 of the 763 "crossings" of the bull's Cauchy net).
-  if (!(std::abs(det) > 1e-10 * d.norm() * e1.norm() * e2.norm())) return false;
-  const double inv = 1.0 / det;
-  const Vec3 s = p - t.a;
-  const double u = s.dot(h) * inv;
-  if (u < 0 || u > 1) return false;
-  const Vec3 qv = s.cross(e1);
-  const double v = d.dot(qv) * inv;
-  if (v < 0 || u + v > 1) return false;
-  const double w = e2.dot(qv) * inv;
-  return w >= 0 && w <= 1;
+  const auto hit = intersectLineTriangle(p, q - p, t.a, t.b, t.c, 1e-10);
+  return hit && hit->t >= 0 && hit->t <= 1;
 }
 
 bool trianglesCross(const Tri& x, const Tri& y) {
