@@ -79,6 +79,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createActions();
   createDocks();
   markOperationControls();
+  // Tools that act on a net or the guide are off while there is none.
+  for (auto signal : {&Document::netsChanged, &Document::guideChanged, &Document::documentReset})
+    connect(&doc_, signal, this, &MainWindow::updateActionStates);
+  updateActionStates();
   // Plugins that did not load are said once, with the reason; the workbench
   // goes on with the backends it has.
   const auto pluginProblems = SolverRegistry::global().pluginProblems();
@@ -263,7 +267,7 @@ void MainWindow::createActions() {
     } else if (o.changed) {
       scene_->clearStopMarkers();
     }
-    if (!o.changed && o.message.startsWith(tr("Select"))) reportError(o.message);
+    if (o.needsInput) reportError(o.message);
   };
   auto net = [this] { return selection_->net(); };
   QAction* selectMode = make("actionSelectMode", tr("Select in the 3D view"), QKeySequence(tr("F2")));
@@ -474,6 +478,17 @@ void MainWindow::createDocks() {
   undoView_->setObjectName("undoView");
   undoView_->setEmptyLabel(tr("<opened>"));
   dock("dockHistory", tr("History"), undoView_, Qt::RightDockWidgetArea);
+}
+
+void MainWindow::updateActionStates() {
+  const bool hasNet = !doc_.nets().empty(), hasGuide = doc_.guide() != nullptr;
+  for (const char* name : {"actionReflectStrict", "actionReflectRelaxed", "actionTranslateStrict", "actionTranslateRelaxed",
+                           "actionCutCells", "actionSubdivide", "actionGrowSelection", "actionClearSelection",
+                           "actionSelectNewerOverlaps", "actionSelectOlderOverlaps", "actionSelectMode", "actionExportPattern",
+                           "actionExportPatternShear"})
+    if (QAction* a = action(name)) a->setEnabled(hasNet);
+  for (const char* name : {"actionPaintWeights", "actionResetWeights", "actionExportGuide", "actionExportReport"})
+    if (QAction* a = action(name)) a->setEnabled(hasGuide);
 }
 
 void MainWindow::markOperationControls() {

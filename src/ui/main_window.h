@@ -71,6 +71,7 @@ class MainWindow : public QMainWindow {
   void createActions();
   void createDocks();
   void markOperationControls();
+  void updateActionStates();
   void restoreWindowState();
   void saveWindowState();
   void resetLayout();

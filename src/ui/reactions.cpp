@@ -133,8 +133,8 @@ NetEditOutcome reflectReaction(Document& doc, int net, const NetSelection& selec
 NetEditOutcome cutReaction(Document& doc, int net, const NetSelection& selection) {
   if (!validNet(doc, net)) return {false, QObject::tr("There is no net to cut.")};
   if (selection.cells.empty() && selection.cellIds.empty())
-    return {false, QObject::tr("Select the cells to cut first (click them in the 3D view in Select mode, or drag in the "
-                               "parameter-domain view).")};
+    return NetEditOutcome::needs(QObject::tr("Select the cells to cut first (click them in the 3D view in Select mode, or drag "
+                                             "in the parameter-domain view)."));
   const NetSelection s = selection.restrictedTo(doc.nets()[net].net);
   const int n = cutCellsInDocument(doc, net, s.cellList(), {s.cellIds.begin(), s.cellIds.end()});
   return {n > 0, QObject::tr("Cut %1 cell(s); %2 cell(s) in parametric overlaps")
@@ -151,9 +151,9 @@ NetEditOutcome subdivideReaction(Document& doc, int net) {
 NetEditOutcome translateReaction(Document& doc, int net, const std::optional<BoundaryRun>& run, int profile, int rows,
                                  bool relaxed) {
   if (!validNet(doc, net)) return {false, QObject::tr("There is no net to extend.")};
-  if (!run) return {false, QObject::tr("Select the boundary run to extend first (Shift+click a boundary wire).")};
+  if (!run) return NetEditOutcome::needs(QObject::tr("Select the boundary run to extend first (Shift+click a boundary wire)."));
   if (profile < 0 || profile >= static_cast<int>(doc.curves().size()))
-    return {false, QObject::tr("Select the profile curve first (draw one on the guide with the Phase I tools).")};
+    return NetEditOutcome::needs(QObject::tr("Select the profile curve first (draw one on the guide with the Phase I tools)."));
   TranslationOptions o;
   o.limits.variant = relaxed ? ReflectionVariant::Relaxed : ReflectionVariant::Strict;
   o.limits.shearLimit = doc.settings().shearLimit;

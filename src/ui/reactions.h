@@ -57,7 +57,16 @@ QString useExampleGuideReaction(Document& doc, const QString& exampleName);
 struct NetEditOutcome {
   NetEditOutcome(bool changed_ = false, QString message_ = {}, std::vector<Vec3> refusedAt_ = {})
       : changed(changed_), message(std::move(message_)), refusedAt(std::move(refusedAt_)) {}
+  // The tool did not run because the user has yet to choose what it acts on
+  // (cells, a boundary run, a profile curve): the message says what; the
+  // window shows it as a dialog, not only in the status bar.
+  static NetEditOutcome needs(QString what) {
+    NetEditOutcome o(false, std::move(what));
+    o.needsInput = true;
+    return o;
+  }
   bool changed = false;
+  bool needsInput = false;
   QString message;
   // Where a strict or relaxed tool refused a cell (the centre of the slot's
   // existing corners), so the views can show the user where (§4.2.1).

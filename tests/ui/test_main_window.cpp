@@ -703,6 +703,31 @@ class TestMainWindow : public QObject {
     QVERIFY(foregroundFraction(view->grabFramebuffer()) > 0.005);
 
   }
+
+  // A tool with nothing to act on is off, as in any CAD application; the
+  // first net turns the net tools on, and the Cut dialog names what to select.
+  void netToolsAreOffUntilThereIsANet() {
+    Document* doc = w_->document();
+    const DocumentState original = doc->state();
+    DocumentState noNets = original;
+    noNets.nets.clear();
+    doc->reset(noNets);
+    for (const char* name : {"actionSubdivide", "actionCutCells", "actionReflectStrict", "actionTranslateStrict", "actionExportPattern"})
+      QVERIFY2(!w_->action(name)->isEnabled(), name);
+    QVERIFY(w_->action("actionPaintWeights")->isEnabled());  // the guide is there
+    doc->push(new AddNetCommand(doc, {"flat", makePlanarRhombicNet(3, 3, 5.0, 1.3), true}));
+    for (const char* name : {"actionSubdivide", "actionCutCells", "actionReflectStrict", "actionTranslateStrict", "actionExportPattern"})
+      QVERIFY2(w_->action(name)->isEnabled(), name);
+    errors_.clear();
+    w_->selectionModel()->clear();
+    w_->action("actionCutCells")->trigger();
+    QVERIFY2(errors_.size() == 1 && errors_.front().contains("Select the cells to cut"), qPrintable(errors_.join("; ")));
+    errors_.clear();
+    doc->undoStack()->undo();
+    QVERIFY(!w_->action("actionSubdivide")->isEnabled());
+    doc->reset(original);  // as the other tests expect it
+    w_->action("actionResetCamera")->trigger();
+  }
 };
 
 int main(int argc, char** argv) {
