@@ -1,0 +1,136 @@
+// wiremesh-cli: what every subcommand shares: the argument parser, number formatting, the solver registry.
+#include "cli_support.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <climits>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/curvature.h"
+#include "analysis/curvature_budget.h"
+#include "analysis/design_analysis.h"
+#include "analysis/distributions.h"
+#include "analysis/hazzidakis.h"
+#include "analysis/solver_comparison.h"
+#include "io/mesh_io.h"
+#include "spatial/self_intersections.h"
+#ifdef WM_HAVE_PLOTS
+#include "report/analysis_report.h"
+#include "report/comparison_plots.h"
+#include "report/flattened_net.h"
+#endif
+#include "core/error.h"
+#include "design/example_guides.h"
+#include "design/net_edits.h"
+#include "document/commands.h"
+#include "document/project_file.h"
+#include "operations/design_tools.h"
+#include "operations/document_actions.h"
+#include "operations/recipe.h"
+#include "solvers/net_metrics.h"
+#include "solvers/optimize_net.h"
+
+#include <unistd.h>
+
+namespace wm::cli {
+
+void usage(const std::string& msg) { throw WireMeshError(ErrorKind::Usage, msg); }
+
+Args parse(const std::vector<std::string>& a, const std::string& cmd, const std::vector<std::string>& valued,
+           const std::vector<std::string>& boolean) {
+  Args out;
+  for (size_t k = 0; k < a.size(); ++k) {
+    const std::string& s = a[k];
+    if (s.size() > 1 && s[0] == '-') {
+      if (std::find(valued.begin(), valued.end(), s) != valued.end()) {
+        if (k + 1 >= a.size()) usage(cmd + ": option " + s + " needs a value");
+        out.options[s] = a[++k];
+      } else if (std::find(boolean.begin(), boolean.end(), s) != boolean.end()) {
+        out.flags.push_back(s);
+      } else {
+        usage(cmd + ": unknown option '" + s + "' (see wiremesh-cli " + cmd + " --help)");
+      }
+    } else {
+      out.positional.push_back(s);
+    }
+  }
+  return out;
+}
+
+bool wantsHelp(const std::vector<std::string>& a) {
+  return std::find(a.begin(), a.end(), "--help") != a.end() || std::find(a.begin(), a.end(), "-h") != a.end();
+}
+
+std::string fmt(double x, int prec) {
+  std::ostringstream s;
+  s << std::setprecision(prec) << x;
+  return s.str();
+}
+
+bool isProjectFile(const std::string& path) {
+  return QFileInfo(QString::fromStdString(path)).suffix().toLower() == "wmd";
+}
+
+std::vector<double> numbers(const Args& args, const std::string& opt, size_t count, const std::string& cmd) {
+  std::vector<double> v;
+  std::istringstream in(args.get(opt));
+  std::string tok;
+  while (in >> tok) {
+    try {
+      size_t used = 0;
+      v.push_back(std::stod(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      usage(cmd + ": " + opt + " expects numbers, got '" + tok + "'");
+    }
+  }
+  if (count && v.size() != count) usage(cmd + ": " + opt + " expects " + std::to_string(count) + " numbers");
+  return v;
+}
+
+// Whole numbers within ±10⁹ (a cast of anything larger to int is undefined).
+std::vector<int> integers(const Args& args, const std::string& opt, size_t count, const std::string& cmd) {
+  std::vector<int> out;
+  for (double x : numbers(args, opt, count, cmd)) {
+    if (!(std::abs(x) <= 1e9) || x != std::floor(x))
+      usage(cmd + ": " + opt + " expects whole numbers (at most 10^9 in size), got " + fmt(x));
+    out.push_back(static_cast<int>(x));
+  }
+  return out;
+}
+
+// The registry with its plugins; problems with plugins are reported once.
+const SolverRegistry& solverRegistry(std::ostream& err) {
+  static bool reported = false;
+  const SolverRegistry& r = SolverRegistry::global();
+  if (!reported)
+    for (const std::string& p : r.pluginProblems()) err << "wiremesh-cli: warning: " << p << "\n";
+  reported = true;
+  return r;
+}
+
+// "key=value,key=value" into backend options.
+void parseBackendOptions(const std::string& text, const std::string& cmd, SolverOptions* o) {
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) usage(cmd + ": --set expects KEY=VALUE[,KEY=VALUE...], got '" + item + "'");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(v)) usage(cmd + ": --set " + key + ": '" + value + "' is not a number");
+    o->backendOptions[key] = v;
+  }
+}
+
+}  // namespace wm::cli

@@ -1,0 +1,289 @@
+// wiremesh-cli: backends, optimize and compare (§4.2.4).
+#include "cli_support.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+
+#include <climits>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "analysis/curvature.h"
+#include "analysis/curvature_budget.h"
+#include "analysis/design_analysis.h"
+#include "analysis/distributions.h"
+#include "analysis/hazzidakis.h"
+#include "analysis/solver_comparison.h"
+#include "io/mesh_io.h"
+#include "spatial/self_intersections.h"
+#ifdef WM_HAVE_PLOTS
+#include "report/analysis_report.h"
+#include "report/comparison_plots.h"
+#include "report/flattened_net.h"
+#endif
+#include "core/error.h"
+#include "design/example_guides.h"
+#include "design/net_edits.h"
+#include "document/commands.h"
+#include "document/project_file.h"
+#include "operations/design_tools.h"
+#include "operations/document_actions.h"
+#include "operations/recipe.h"
+#include "solvers/net_metrics.h"
+#include "solvers/optimize_net.h"
+
+#include <unistd.h>
+
+namespace wm::cli {
+
+// ---------------------------------------------------------------- backends
+int cmdBackends(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli backends [--json]\n\n"
+           "Lists the solver backends (built in and loaded from plugins), their versions,\n"
+           "capabilities and options, and every plugin that did not load, with the reason.\n"
+           "Plugins are looked for in $WIREMESH_PLUGIN_PATH (colon-separated) if set, else\n"
+           "in <bin>/../lib/wiremesh/plugins.\n";
+    return 0;
+  }
+  const Args args = parse(a, "backends", {}, {"--json"});
+  const SolverRegistry& r = solverRegistry(err);
+  QJsonArray list;
+  for (const std::string& name : r.names()) {
+    const auto b = r.get(name);
+    const BackendCapabilities c = b->capabilities();
+    QJsonObject o{{"name", QString::fromStdString(name)},
+                  {"title", QString::fromStdString(b->title())},
+                  {"version", QString::fromStdString(b->version())},
+                  {"hardPins", c.hardPins},
+                  {"shearLimit", c.shearLimitIsInequality ? "inequality" : "penalty"},
+                  {"edgeLength", c.edgeLengthIsConstraint ? "constraint" : "penalty"},
+                  {"multiThreaded", c.multiThreaded},
+                  {"timeLimit", c.timeLimit}};
+    QJsonArray opts;
+    for (const BackendOption& bo : c.options)
+      opts.append(QJsonObject{{"key", QString::fromStdString(bo.key)},
+                              {"label", QString::fromStdString(bo.label)},
+                              {"default", bo.defaultValue},
+                              {"help", QString::fromStdString(bo.help)}});
+    o["options"] = opts;
+    list.append(o);
+  }
+  QJsonArray plugins;
+  for (const PluginReport& p : r.pluginReports())
+    plugins.append(QJsonObject{{"file", QString::fromStdString(p.file)},
+                               {"loaded", p.loaded},
+                               {"backend", QString::fromStdString(p.backend)},
+                               {"reason", QString::fromStdString(p.reason)}});
+  // How the solvers' threads run here (solvers/openmp_wait_policy.h).
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  const QJsonObject threading{{"cores", effectiveThreads(0)}, {"waitPolicy", policy ? policy : "default"}};
+  if (args.has("--json")) {
+    out << QJsonDocument(QJsonObject{{"backends", list}, {"plugins", plugins}, {"threading", threading}}).toJson().toStdString();
+    return 0;
+  }
+  out << "threads: " << threading["cores"].toInt() << " cores, OpenMP wait policy "
+      << threading["waitPolicy"].toString().toStdString() << "\n";
+  for (const auto& v : list) {
+    const QJsonObject o = v.toObject();
+    out << o["name"].toString().toStdString() << "  " << o["title"].toString().toStdString() << ", version "
+        << o["version"].toString().toStdString() << "\n    edge length as " << o["edgeLength"].toString().toStdString()
+        << ", shear limit as " << o["shearLimit"].toString().toStdString() << (o["hardPins"].toBool() ? ", hard pins" : "")
+        << (o["multiThreaded"].toBool() ? ", multi-threaded" : "") << "\n";
+    for (const auto& ov : o["options"].toArray()) {
+      const QJsonObject op = ov.toObject();
+      out << "    --set " << op["key"].toString().toStdString() << "=" << fmt(op["default"].toDouble()) << "  "
+          << op["label"].toString().toStdString() << ": " << op["help"].toString().toStdString() << "\n";
+    }
+  }
+  for (const PluginReport& p : r.pluginReports())
+    out << (p.loaded ? "plugin loaded: " : "plugin not loaded: ") << p.file
+        << (p.loaded ? " (" + p.backend + ")" : ": " + p.reason) << "\n";
+  return 0;
+}
+
+// ---------------------------------------------------------------- optimize
+int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli optimize project.wmd -o out.wmd [--net K] [--backend NAME] [--iterations N]\n"
+           "         [--wfair W] [--shear-limit DEG] [--tolerance E] [--shear-tolerance DEG]\n"
+           "         [--time-limit S] [--penalty MU]\n"
+           "         [--no-anderson] [--set KEY=VALUE,...] [--threads T] [--log convergence.csv]\n"
+           "         [--accept-infeasible] [--no-polish] [--clearance C]\n\n"
+           "Global optimization (paper 4.2.4), by default with the built-in ADMM solver and\n"
+           "Anderson acceleration (--backend ceres: the Ceres reference; wiremesh-cli backends\n"
+           "lists what is there). Keeps edges at length l and shear within the limit while\n"
+           "pulling the net to the guide (painted weights W) and keeping wires fair. Stops when\n"
+           "the edge error is below E (default 1e-3) and the shear violation below DEG (default\n"
+           "0.1 degrees; both also decide what counts as feasible and what the polish aims at),\n"
+           "after N iterations, or after S seconds. --log writes one CSV row per iteration.\n"
+           "--penalty sets the ADMM penalty mu (default 10 x the closeness + fairness weights;\n"
+           "larger meets the constraints in fewer iterations and approaches the guide more\n"
+           "slowly). --set passes backend options by key (see wiremesh-cli backends).\n"
+           "It stops early only when converged: feasible and the objective no longer\n"
+           "decreasing (docs/solvers.md). A result outside the tolerances is still written,\n"
+           "but the command says what failed by how much and exits with code 10 unless\n"
+           "--accept-infeasible is given. A result a few percent outside them is first\n"
+           "polished onto the constraints by Gauss-Newton projection (--no-polish: not).\n"
+           "ADMM keeps the wires of cells that share no vertex C x l apart (default 0.1;\n"
+           "0: off), so a start free of self-intersections ends free of them; the ones\n"
+           "the start had are left to the design (analyze lists them).\n"
+           "--iterations 0 measures the start.\n";
+    return 0;
+  }
+  const Args args = parse(a, "optimize",
+                          {"-o", "--output", "--net", "--iterations", "--wfair", "--shear-limit", "--tolerance", "--threads",
+                           "--log", "--penalty", "--backend", "--time-limit", "--set", "--clearance", "--shear-tolerance"},
+                          {"--no-anderson", "--accept-infeasible", "--no-polish"});
+  if (args.positional.size() != 1) usage("optimize: expects one project file");
+  const std::string outPath = args.get("-o", args.get("--output"));
+  if (outPath.empty()) usage("optimize: missing -o out.wmd");
+  Document doc;
+  openProject(doc, QString::fromStdString(args.positional[0]));
+  OptimizeRequest req = optimizeRequestFrom(doc.settings());
+  if (args.has("--net")) req.net = integers(args, "--net", 1, "optimize")[0];
+  if (args.has("--iterations")) req.solver.maxIterations = integers(args, "--iterations", 1, "optimize")[0];
+  if (args.has("--wfair")) req.problem.fairnessWeight = numbers(args, "--wfair", 1, "optimize")[0];
+  if (args.has("--shear-limit")) req.problem.shearLimit = numbers(args, "--shear-limit", 1, "optimize")[0] * kPi / 180;
+  if (args.has("--tolerance")) req.solver.edgeTolerance = numbers(args, "--tolerance", 1, "optimize")[0];
+  if (args.has("--shear-tolerance")) req.solver.shearToleranceDeg = numbers(args, "--shear-tolerance", 1, "optimize")[0];
+  if (args.has("--threads")) req.solver.threads = integers(args, "--threads", 1, "optimize")[0];
+  if (args.has("--penalty")) req.solver.backendOptions["penalty"] = numbers(args, "--penalty", 1, "optimize")[0];
+  if (args.has("--no-anderson")) req.solver.backendOptions["anderson"] = 0;
+  if (args.has("--no-polish")) req.solver.polish = false;
+  if (args.has("--clearance")) req.solver.backendOptions["clearance"] = numbers(args, "--clearance", 1, "optimize")[0];
+  if (args.has("--time-limit")) req.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "optimize")[0];
+  if (args.has("--set")) parseBackendOptions(args.get("--set"), "optimize", &req.solver);
+  req.backend = args.get("--backend", "admm");
+  const SolverRegistry& registry = solverRegistry(err);
+  for (const std::string& o : optionsNotHonoured(*registry.get(req.backend), req.solver))
+    err << "wiremesh-cli: note: the " << req.backend << " backend does not use '" << o << "'\n";
+  const bool terminal = isatty(fileno(stdout));
+  const int total = std::max(1, req.solver.maxIterations);
+  const OptimizeOutcome res = runOptimization(doc.state(), req, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
+    if (terminal && (m.iteration % 5 == 0 || m.iteration == total)) {
+      const int width = 30, filled = width * m.iteration / total;
+      out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << m.iteration << "/" << total
+          << "  edge " << fmt(100 * m.maxEdgeError, 3) << "%  shear +" << fmt(m.maxShearViolationDeg, 3) << "°" << std::flush;
+    }
+    return true;
+  }, &registry);
+  if (terminal) out << "\n";
+  if (args.has("--log")) {
+    std::ostringstream csv;
+    csv << "iteration,seconds,max_edge_error,mean_edge_error,max_shear_violation_deg,mean_deviation,max_deviation,"
+           "exact_deviation,fairness,closeness,primal_residual,dual_residual\n";
+    csv.precision(10);
+    for (const SolverMetrics& m : res.result.history)
+      csv << m.iteration << "," << m.seconds << "," << m.maxEdgeError << "," << m.meanEdgeError << ","
+          << m.maxShearViolationDeg << "," << m.meanDeviation << "," << m.maxDeviation << "," << (m.exactDeviation ? 1 : 0)
+          << "," << m.fairness << "," << m.closeness << "," << m.primalResidual << "," << m.dualResidual << "\n";
+    const std::string text = csv.str();
+    QSaveFile f(QString::fromStdString(args.get("--log")));
+    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
+      throw WireMeshError(ErrorKind::Io, args.get("--log") + ": cannot be written");
+  }
+  const size_t crossingsBefore = findSelfIntersections(doc.nets()[req.net].net).size();
+  const size_t crossingsAfter = findSelfIntersections(res.net).size();
+  applyOptimization(doc, req.net, res);
+  saveDocument(doc, QString::fromStdString(outPath));
+  const SolverMetrics& m = res.result.history.back();
+  out << "optimized net " << req.net << " (" << req.backend << "): " << res.result.iterations << " iterations in " << fmt(res.result.solveSeconds, 3)
+      << " s (" << res.result.stopReason << "); max edge error " << fmt(100 * m.maxEdgeError, 3) << "%, shear violation "
+      << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
+      << fmt(m.maxDeviation, 4) << ", objective " << fmt(m.objective(), 6) << "; " << crossingsAfter << " self-intersections (" << crossingsBefore << " at the start); wrote "
+      << outPath << "\n";
+  if (!res.result.details.empty()) {
+    out << "  " << req.backend << ":";
+    for (size_t k = 0; k < res.result.details.size(); ++k)
+      out << (k ? "," : "") << " " << res.result.details[k].first << " " << fmt(res.result.details[k].second, 4);
+    out << "\n";
+  }
+  // A backend that keeps wires apart says how many crossings are its own:
+  // outside the sheets that overlapped at the start, which slide over each
+  // other and so cross in other cell pairs than before.
+  double own = -1;
+  for (const auto& [key, value] : res.result.details)
+    if (key == kNewCrossingsDetail) own = value;
+  if (own > 0 || (own < 0 && crossingsAfter > crossingsBefore))
+    err << "wiremesh-cli: warning: the optimized net passes through itself in "
+        << (own > 0 ? static_cast<size_t>(own) : crossingsAfter - crossingsBefore)
+        << " more cell pairs than the start (wiremesh-cli analyze lists where)\n";
+  else if (own == 0 && crossingsAfter > crossingsBefore)
+    out << "  " << crossingsAfter - crossingsBefore << " more crossing cell pairs than the start, all between sheets that "
+        << "overlapped at the start (cut the overlap to remove them)\n";
+  if (!res.feasible()) {
+    err << "wiremesh-cli: " << (args.has("--accept-infeasible") ? "warning" : "error") << ": the result is infeasible: "
+        << res.infeasibility() << " (after " << res.result.iterations << " iterations, " << res.result.stopReason << ")\n";
+    if (!args.has("--accept-infeasible")) return static_cast<int>(ErrorKind::Infeasible);
+  }
+  return 0;
+}
+
+
+// ---------------------------------------------------------------- compare
+int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli compare project.wmd --report DIR [--solvers admm,ceres] [--net K]\n"
+           "         [--iterations N] [--time-limit S] [--tolerance E] [--wfair W] [--shear-limit DEG]\n"
+           "         [--threads T] [--set KEY=VALUE,...]\n\n"
+           "Runs every chosen solver backend on the identical problem (same net, guide, distance\n"
+           "grid, weights and start) and writes into DIR: summary.txt/.csv (final objective\n"
+           "terms, max edge error, max shear violation, mean and max deviation, wall time,\n"
+           "iterations, peak memory, time to edge error < 1% and shear violation < 1 degree),\n"
+           "distances.csv (largest and mean vertex distance between the results), history.csv\n"
+           "and comparison.json (every iteration), and convergence plots against iteration and\n"
+           "wall time (convergence_by_*.png/.svg, log scale). No display is needed.\n";
+    return 0;
+  }
+  const Args args = parse(a, "compare",
+                          {"--report", "--solvers", "--net", "--iterations", "--time-limit", "--tolerance", "--wfair",
+                           "--shear-limit", "--threads", "--set"},
+                          {});
+  if (args.positional.size() != 1) usage("compare: expects one project file");
+  const std::string dir = args.get("--report");
+  if (dir.empty()) usage("compare: missing --report DIR");
+  Document doc;
+  openProject(doc, QString::fromStdString(args.positional[0]));
+  ComparisonRequest req;
+  req.base = optimizeRequestFrom(doc.settings());
+  std::stringstream names(args.get("--solvers", "admm,ceres"));
+  for (std::string n; std::getline(names, n, ',');)
+    if (!n.empty()) req.backends.push_back(n);
+  if (args.has("--net")) req.base.net = integers(args, "--net", 1, "compare")[0];
+  if (args.has("--iterations")) req.base.solver.maxIterations = integers(args, "--iterations", 1, "compare")[0];
+  if (args.has("--time-limit")) req.base.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "compare")[0];
+  if (args.has("--tolerance")) req.base.solver.edgeTolerance = numbers(args, "--tolerance", 1, "compare")[0];
+  if (args.has("--wfair")) req.base.problem.fairnessWeight = numbers(args, "--wfair", 1, "compare")[0];
+  if (args.has("--shear-limit")) req.base.problem.shearLimit = numbers(args, "--shear-limit", 1, "compare")[0] * kPi / 180;
+  if (args.has("--threads")) req.base.solver.threads = integers(args, "--threads", 1, "compare")[0];
+  if (args.has("--set")) parseBackendOptions(args.get("--set"), "compare", &req.base.solver);
+  const bool terminal = isatty(fileno(stdout));
+  const SolverComparison c = compareBackends(doc.state(), req, solverRegistry(err), [&](const std::string& b, const SolverMetrics& m) {
+    if (terminal && m.iteration % 10 == 0)
+      out << "\r" << b << ": iteration " << m.iteration << "  edge " << fmt(100 * m.maxEdgeError, 3) << "%    " << std::flush;
+    return true;
+  });
+  if (terminal) out << "\r" << std::string(60, ' ') << "\r";
+  const QString qdir = QString::fromStdString(dir);
+  writeComparisonData(c, qdir);
+  out << comparisonTable(c);
+#ifdef WM_HAVE_PLOTS
+  const QStringList plots = ui::writeComparisonPlots(c, qdir);
+  out << "wrote " << dir << ": summary.txt, summary.csv, distances.csv, history.csv, comparison.json and " << plots.size()
+      << " plots\n";
+#else
+  out << "wrote " << dir << ": summary.txt, summary.csv, distances.csv, history.csv, comparison.json (this build has no plots: WM_BUILD_GUI=OFF)\n";
+#endif
+  return 0;
+}
+
+}  // namespace wm::cli
