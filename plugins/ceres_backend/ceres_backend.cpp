@@ -140,12 +140,12 @@ class CeresBackend final : public SolverBackend {
                     const IterationCallback& callback) const override {
     const auto tStart = Clock::now();
     if (!p.projection.valid()) throw WireMeshError(ErrorKind::Usage, "ceres: the problem has no guide projection");
-    if (static_cast<int>(start.size()) != p.net->vertexCount())
+    if (static_cast<int>(start.size()) != p.vertexCount)
       throw WireMeshError(ErrorKind::Usage, "ceres: one start position per net vertex is needed");
     for (const Vec3& v : start)
       if (!isFinite(v))
         throw WireMeshError(ErrorKind::Numerical, "ceres: the start positions contain NaN or infinite coordinates; the net is unchanged");
-    const double ell = p.net->edgeLength();
+    const double ell = p.edgeLength;
     const double w = p.settings.fairnessWeight, W = p.settings.closenessWeight;
     const double lambda0 = o.option("initialPenalty", 0) > 0 ? o.option("initialPenalty", 0) : ell * ell * 10 * (W + w);
     const double growth = o.option("penaltyGrowth", 10);
@@ -176,7 +176,7 @@ class CeresBackend final : public SolverBackend {
       for (const int v : p.vertexOf)
         problem.AddResidualBlock(new ClosenessResidual(&p.projection, W, p.projection.project(start[v]).face), nullptr,
                                  block(v));
-    for (int v = 0; v < p.net->vertexCount(); ++v)
+    for (int v = 0; v < p.vertexCount; ++v)
       if (p.isPinned[v] && problem.HasParameterBlock(block(v))) problem.SetParameterBlockConstant(block(v));
 
     SolveResult result;

@@ -65,4 +65,8 @@ Eigen::Matrix3d GuideProjection::displacementJacobian(const GuideFoot& foot) con
   return n * n.transpose();
 }
 
+bool GuideProjection::valid() const { return bvh_ != nullptr; }
+
+bool GuideProjection::hasPaintedWeights() const { return !faceWeights_.empty(); }
+
 }  // namespace wm

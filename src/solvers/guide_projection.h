@@ -17,6 +17,11 @@
 // the user is painting at the same time.
 //
 // Thread-safe: queries are const; the caller owns the per-vertex hints.
+//
+// It is also the plugin boundary's one callback (solver_plugin.h): its
+// queries are virtual, so a backend loaded as a plugin calls the host's
+// implementation through the object's vtable and never its own copy of the
+// BVH code, whose layout it cannot know.
 
 #include <array>
 #include <limits>
@@ -43,23 +48,26 @@ struct GuideFoot {
 class GuideProjection {
  public:
   GuideProjection() = default;
+  virtual ~GuideProjection() = default;
+  GuideProjection(const GuideProjection&) = default;
+  GuideProjection& operator=(const GuideProjection&) = default;
   // `bvh` must outlive the projection (it also gives the faces' corners for
   // the Jacobian); `guide` gives the painted weights (copied), and may be null.
   GuideProjection(const GuideBvh* bvh, const GuideSurface* guide);
 
-  bool valid() const { return bvh_ != nullptr; }
-  bool hasPaintedWeights() const { return !faceWeights_.empty(); }
+  virtual bool valid() const;
+  virtual bool hasPaintedWeights() const;
 
   // The exact foot of x. `hintFace` is the foot's face from an earlier call
   // (−1 when there is none); the answer does not depend on it, only the time.
-  GuideFoot project(const Vec3& x, int hintFace = -1) const;
+  virtual GuideFoot project(const Vec3& x, int hintFace = -1) const;
 
   // ∂D/∂x for D(x) = x − P(x) at the foot: the guide is piecewise linear, so
   // D is the normal component nnᵀ(x − p) on a face's interior, the component
   // across an edge (I − ttᵀ) on an edge, and all of x − p at a vertex.
-  Eigen::Matrix3d displacementJacobian(const GuideFoot& foot) const;
+  virtual Eigen::Matrix3d displacementJacobian(const GuideFoot& foot) const;
 
-  double weightAt(int face, const Vec3& barycentric) const;
+  virtual double weightAt(int face, const Vec3& barycentric) const;
 
  private:
   const GuideBvh* bvh_ = nullptr;

@@ -24,6 +24,8 @@ void WireMeshProblem::build() {
   if (!(std::isfinite(net->edgeLength()) && net->edgeLength() > 0))
     throw WireMeshError(ErrorKind::Usage, "optimize: the net's edge length ℓ must be finite and > 0");
   const int nv = net->vertexCount();
+  vertexCount = nv;
+  edgeLength = net->edgeLength();
   const auto live = net->liveVertexMask();
   isPinned.assign(nv, 0);
   for (int v : settings.pinned) {

@@ -35,7 +35,12 @@ struct WireMeshProblem {
   const GuideBvh* bvh = nullptr;              // the guide's BVH: P(x), exact (required)
   WireMeshProblemSettings settings;
 
-  // Derived, built by build(): the variables and the index sets E, A, F.
+  // Derived, built by build(): the net's size and ℓ, the variables and the
+  // index sets E, A, F. A backend reads these flat arrays and `projection`
+  // only (a plugin must not call into `net`, `guide` or `bvh`, whose layouts
+  // its own copy of the libraries may not share).
+  int vertexCount = 0;                        // net vertices (start and result hold one position each)
+  double edgeLength = 0;                      // ℓ
   std::vector<int> variableOf;                // net vertex → variable (−1: not a variable)
   std::vector<int> vertexOf;                  // variable → net vertex
   std::vector<char> isPinned;                 // per net vertex

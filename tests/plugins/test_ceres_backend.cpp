@@ -95,7 +95,7 @@ class TestCeresBackend : public QObject {
     QCOMPARE(problems.size(), size_t(3));  // the old one, the garbage, the missing Ceres plugin
     QString all;
     for (const auto& p : problems) all += QString::fromStdString(p) + "\n";
-    QVERIFY2(all.contains("libwm_old_backend.so: built for solver interface 0, this program has interface 1"), qPrintable(all));
+    QVERIFY2(all.contains("libwm_old_backend.so: built for solver interface 0, this program has interface 2"), qPrintable(all));
     QVERIFY2(all.contains("libwm_garbage.so: not a Qt plugin"), qPrintable(all));
     QVERIFY2(all.contains("ceres backend: not found in " + dir.path()), qPrintable(all));
   }
