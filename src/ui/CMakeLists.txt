@@ -4,6 +4,7 @@ wm_add_library(wm_ui
   SOURCES
     analysis_panel.cpp
     compare_panel.cpp
+    current_net.cpp
     design_scene.cpp
     layer_model.cpp
     main_window.cpp

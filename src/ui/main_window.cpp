@@ -1,5 +1,6 @@
 #include "ui/main_window.h"
 
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -27,8 +28,10 @@
 #include "report/flattened_net.h"
 #include "ui/analysis_panel.h"
 #include "ui/compare_panel.h"
+#include "ui/current_net.h"
 #include "ui/design_scene.h"
 #include "ui/layer_model.h"
+#include "ui/net_choice.h"
 #include "ui/param_domain_view.h"
 #include "ui/phase_one_panel.h"
 #include "ui/selection_model.h"
@@ -76,6 +79,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   layerModel_ = new LayerModel(&doc_, this);
 
   selection_ = new NetSelectionModel(&doc_, this);
+  currentNet_ = new CurrentNet(&doc_, this);
   createActions();
   createDocks();
   markOperationControls();
@@ -213,7 +217,7 @@ void MainWindow::createActions() {
   // The cutting pattern, plain or shaded by shear like the parameter-domain
   // view (wiremesh-cli export [--shear]).
   auto exportPattern = [this](bool shaded) {
-    const int net = analysisPanel_->netIndex();
+    const int net = currentNet_->index();
     if (net < 0 || net >= static_cast<int>(doc_.nets().size())) {
       statusBar()->showMessage(tr("There is no net to flatten."), 5000);
       return;
@@ -451,8 +455,10 @@ void MainWindow::createDocks() {
 
   // The Phase II tools act on the Realizability dock's net; its parameter
   // domain and the 3D view share the selection.
-  selection_->setNet(analysisPanel_->netIndex());
-  connect(analysisPanel_, &AnalysisPanel::netIndexChanged, selection_, &NetSelectionModel::setNet);
+  // One current net for every dock and the selection.
+  for (NetChoice* choice : findChildren<NetChoice*>()) choice->bindTo(currentNet_);
+  selection_->setNet(currentNet_->index());
+  connect(currentNet_, &CurrentNet::changed, selection_, &NetSelectionModel::setNet);
   analysisPanel_->domainView()->setSelectionModel(selection_);
   scene_->setSelectionModel(selection_);
   toolsPanel_ = new ToolsPanel(&doc_, selection_, view_, scene_, this);

@@ -27,6 +27,7 @@ class SolverPanel;
 class ComparePanel;
 class AnalysisPanel;
 class NetSelectionModel;
+class CurrentNet;
 class ToolsPanel;
 
 class MainWindow : public QMainWindow {
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   AnalysisPanel* analysisPanel() const { return analysisPanel_; }
   ToolsPanel* toolsPanel() const { return toolsPanel_; }
   NetSelectionModel* selectionModel() const { return selection_; }
+  CurrentNet* currentNet() const { return currentNet_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
   enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern };
@@ -105,6 +107,7 @@ class MainWindow : public QMainWindow {
 
   FileChooser chooseFile_;
   MessageSink showError_;
+  CurrentNet* currentNet_ = nullptr;
   DiscardQuestion confirmDiscard_;
 };
 

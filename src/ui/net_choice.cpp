@@ -11,11 +11,24 @@ NetChoice::NetChoice(Document* doc, QWidget* parent) : QComboBox(parent), doc_(d
   refresh();
 }
 
+void NetChoice::bindTo(CurrentNet* current) {
+  current_ = current;
+  connect(current_, &CurrentNet::changed, this, [this](int index) {
+    if (index < count()) setCurrentIndex(index);  // else the list is about to be rebuilt
+  });
+  connect(this, &QComboBox::currentIndexChanged, current_, [this](int index) {
+    if (!refreshing_ && index >= 0) current_->setIndex(index);
+  });
+  refresh();
+}
+
 void NetChoice::refresh() {
-  const int keep = currentIndex();
+  const int keep = current_ ? current_->index() : currentIndex();
+  refreshing_ = true;
   clear();
   for (const NetLayer& n : doc_->nets()) addItem(QString::fromStdString(n.name));
   setCurrentIndex(std::clamp(keep, 0, count() - 1));
+  refreshing_ = false;
   emit refreshed();
 }
 

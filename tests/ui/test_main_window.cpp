@@ -33,6 +33,8 @@
 #include "design/net_edits.h"
 #include "solvers/net_metrics.h"
 #include "ui/main_window.h"
+#include "ui/net_choice.h"
+#include "ui/current_net.h"
 #include "ui/selection_model.h"
 #include "ui/tools_panel.h"
 #include <QApplication>
@@ -726,6 +728,28 @@ class TestMainWindow : public QObject {
     doc->undoStack()->undo();
     QVERIFY(!w_->action("actionSubdivide")->isEnabled());
     doc->reset(original);  // as the other tests expect it
+    w_->action("actionResetCamera")->trigger();
+  }
+
+  // One current net: a new net becomes it in every dock, and choosing a net
+  // in one dock chooses it in all of them and for the Phase II selection.
+  void aNewNetBecomesTheCurrentNetOfEveryDock() {
+    Document* doc = w_->document();
+    const DocumentState original = doc->state();
+    doc->push(new AddNetCommand(doc, {"first", makePlanarRhombicNet(3, 3, 5.0, 1.3), true}));
+    doc->push(new AddNetCommand(doc, {"second", makePlanarRhombicNet(4, 4, 5.0, 1.3), true}));
+    const int second = static_cast<int>(doc->nets().size()) - 1;
+    const auto choices = w_->findChildren<NetChoice*>();
+    QVERIFY(choices.size() >= 3);  // Optimizer, Compare, Realizability
+    for (NetChoice* c : choices) QCOMPARE(c->currentIndex(), second);
+    QCOMPARE(w_->currentNet()->index(), second);
+    QCOMPARE(w_->selectionModel()->net(), second);
+    choices.front()->setCurrentIndex(second - 1);
+    for (NetChoice* c : choices) QCOMPARE(c->currentIndex(), second - 1);
+    QCOMPARE(w_->selectionModel()->net(), second - 1);
+    doc->undoStack()->undo();  // the second net goes: the current one stays
+    QCOMPARE(w_->currentNet()->index(), second - 1);
+    doc->reset(original);
     w_->action("actionResetCamera")->trigger();
   }
 };
