@@ -20,7 +20,7 @@
 #include <string>
 
 #include "design/example_guides.h"
-#include "solvers/admm_solver.h"
+#include "solvers/admm/admm_solver.h"
 #include "spatial/guide_bvh.h"
 #include "standard_problem.h"
 

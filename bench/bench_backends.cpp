@@ -12,7 +12,7 @@
 #include <cstdio>
 #include <string>
 
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 #include "spatial/guide_bvh.h"
 #include "standard_problem.h"
 

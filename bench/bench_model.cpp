@@ -21,7 +21,7 @@
 #include "design/example_guides.h"
 #include "document/project_file.h"
 #include "io/mesh_io.h"
-#include "solvers/net_metrics.h"
+#include "solvers/problem/net_metrics.h"
 
 #include "bench_timing.h"
 

@@ -30,8 +30,8 @@
 
 #include "document/document.h"
 #include "operations/recipe.h"
-#include "solvers/optimize_net.h"
-#include "solvers/wire_separation.h"
+#include "solvers/backend/optimize_net.h"
+#include "solvers/admm/wire_separation.h"
 #include "spatial/self_intersections.h"
 #include "standard_problem.h"
 

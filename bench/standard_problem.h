@@ -9,7 +9,7 @@
 #include "core/chebyshev_net.h"
 #include "core/guide_surface.h"
 #include "design/example_guides.h"
-#include "solvers/wire_mesh_problem.h"
+#include "solvers/problem/wire_mesh_problem.h"
 #include "spatial/guide_bvh.h"
 
 namespace wm::bench {

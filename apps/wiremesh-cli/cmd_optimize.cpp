@@ -37,8 +37,8 @@
 #include "operations/design_tools.h"
 #include "operations/document_actions.h"
 #include "operations/recipe.h"
-#include "solvers/net_metrics.h"
-#include "solvers/optimize_net.h"
+#include "solvers/problem/net_metrics.h"
+#include "solvers/backend/optimize_net.h"
 
 #include <unistd.h>
 
@@ -83,7 +83,7 @@ int cmdBackends(const std::vector<std::string>& a, std::ostream& out, std::ostre
                                {"loaded", p.loaded},
                                {"backend", QString::fromStdString(p.backend)},
                                {"reason", QString::fromStdString(p.reason)}});
-  // How the solvers' threads run here (solvers/openmp_wait_policy.h).
+  // How the solvers' threads run here (solvers/backend/openmp_wait_policy.h).
   const char* policy = std::getenv("OMP_WAIT_POLICY");
   const QJsonObject threading{{"cores", effectiveThreads(0)}, {"waitPolicy", policy ? policy : "default"}};
   if (args.has("--json")) {

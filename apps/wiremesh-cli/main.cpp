@@ -12,7 +12,7 @@
 
 #include <cstdio>
 
-#include "solvers/openmp_wait_policy.h"
+#include "solvers/backend/openmp_wait_policy.h"
 #include <iostream>
 #include <memory>
 #include <string>

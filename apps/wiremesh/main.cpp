@@ -9,7 +9,7 @@
 
 #include <cstdio>
 
-#include "solvers/openmp_wait_policy.h"
+#include "solvers/backend/openmp_wait_policy.h"
 
 #include "ui/main_window.h"
 #include "ui/vtk_view.h"

@@ -10,7 +10,7 @@
 // constraints of the ADMM problem are penalties here, under a continuation
 // schedule: λ starts at the ADMM penalty's scale and grows ×10 per stage
 // until the constraint tolerances hold. Closeness uses the same exact P(x)
-// as ADMM (solvers/guide_projection.h), with the Jacobian of the piecewise
+// as ADMM (solvers/problem/guide_projection.h), with the Jacobian of the piecewise
 // linear guide's closest-point displacement; W is read at the current foot.
 // Pins are parameter blocks held constant, so they hold exactly.
 
@@ -26,8 +26,8 @@
 #include <atomic>
 
 #include "core/error.h"
-#include "solvers/guide_projection.h"
-#include "solvers/solver_plugin.h"
+#include "solvers/problem/guide_projection.h"
+#include "solvers/backend/solver_plugin.h"
 
 namespace wm {
 namespace {

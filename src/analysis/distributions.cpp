@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "solvers/net_metrics.h"
+#include "solvers/problem/net_metrics.h"
 #include "spatial/guide_bvh.h"
 
 namespace wm {

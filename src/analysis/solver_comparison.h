@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/optimize_net.h"
+#include "solvers/backend/optimize_net.h"
 
 namespace wm {
 

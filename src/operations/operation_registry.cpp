@@ -17,7 +17,7 @@
 #include "operations/net_operations.h"
 #include "operations/operation.h"
 #include "operations/paint_weights.h"
-#include "solvers/optimize_net.h"
+#include "solvers/backend/optimize_net.h"
 
 namespace wm {
 namespace {

@@ -1,7 +1,14 @@
 # wm_solvers: the optimization problem and its backends (§4.2.4).
+#   problem/  the problem every backend solves: variables, index sets, P(x), metrics
+#   linear/   the global step's linear algebra: ordering, factor, blocked solves
+#   admm/     the ADMM solver, Anderson acceleration, the wire contacts, its backend
+#   backend/  the backend interface and registry (plugins), running a request, the polish
 wm_add_library(wm_solvers
-  SOURCES admm_backend.cpp admm_solver.cpp anderson.cpp linear/dissected_cholesky.cpp linear/ordering.cpp constraint_polish.cpp guide_projection.cpp net_metrics.cpp optimize_net.cpp projections.cpp solver_backend.cpp
-          solver_plugins.cpp wire_mesh_problem.cpp wire_separation.cpp
+  SOURCES
+    problem/guide_projection.cpp problem/net_metrics.cpp problem/projections.cpp problem/wire_mesh_problem.cpp
+    linear/dissected_cholesky.cpp linear/ordering.cpp
+    admm/admm_backend.cpp admm/admm_solver.cpp admm/anderson.cpp admm/wire_separation.cpp
+    backend/constraint_polish.cpp backend/optimize_net.cpp backend/solver_backend.cpp backend/solver_plugins.cpp
   PUBLIC_DEPS wm_document wm_spatial)
 # The plugins this build produces, so a search path without them is reported.
 target_compile_definitions(wm_solvers PRIVATE WM_EXPECTED_SOLVER_PLUGINS="${WM_EXPECTED_SOLVER_PLUGINS}")

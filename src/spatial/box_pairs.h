@@ -1,7 +1,7 @@
 #pragma once
 // Pairs of overlapping axis-aligned boxes, each pair once: the broad phase
 // that the self-intersection test (spatial/self_intersections.h) and the
-// optimizer's wire contacts (solvers/wire_separation.h) share.
+// optimizer's wire contacts (solvers/admm/wire_separation.h) share.
 //
 // A uniform grid: each box is entered in every grid cell it touches, the
 // entries are sorted by cell (at 230k net cells several times faster than a

@@ -453,9 +453,8 @@ void MainWindow::createDocks() {
   tabifyDockWidget(compareDock, analysisDock);
   solverDock->raise();
 
-  // The Phase II tools act on the Realizability dock's net; its parameter
-  // domain and the 3D view share the selection.
-  // One current net for every dock and the selection.
+  // One current net for every dock and the Phase II selection; the parameter
+  // domain and the 3D view share that selection.
   for (NetChoice* choice : findChildren<NetChoice*>()) choice->bindTo(currentNet_);
   selection_->setNet(currentNet_->index());
   connect(currentNet_, &CurrentNet::changed, selection_, &NetSelectionModel::setNet);

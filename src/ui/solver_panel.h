@@ -14,7 +14,7 @@
 #include <map>
 #include <memory>
 
-#include "solvers/optimize_net.h"
+#include "solvers/backend/optimize_net.h"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -10,7 +10,7 @@
 #include "design/example_guides.h"
 #include "design/integration.h"
 #include "operations/design_tools.h"
-#include "solvers/net_metrics.h"
+#include "solvers/problem/net_metrics.h"
 #include "spatial/guide_queries.h"
 #include "test_support.h"
 

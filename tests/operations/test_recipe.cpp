@@ -11,7 +11,7 @@
 #include "document/document.h"
 #include "document/project_file.h"
 #include "operations/recipe.h"
-#include "solvers/net_metrics.h"
+#include "solvers/problem/net_metrics.h"
 #include "test_support.h"
 
 using namespace wm;

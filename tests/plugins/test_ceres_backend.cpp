@@ -10,7 +10,7 @@
 #include <QTemporaryDir>
 
 #include "../solvers/solver_fixtures.h"
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 #include "test_support.h"
 
 using namespace wm;

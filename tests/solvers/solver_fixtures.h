@@ -10,7 +10,7 @@
 #include "design/curve_tools.h"
 #include "design/example_guides.h"
 #include "design/integration.h"
-#include "solvers/wire_mesh_problem.h"
+#include "solvers/problem/wire_mesh_problem.h"
 #include "spatial/guide_queries.h"
 
 namespace wm::test {

@@ -4,8 +4,8 @@
 #include <QRandomGenerator>
 
 #include "solver_fixtures.h"
-#include "solvers/admm_solver.h"
-#include "solvers/projections.h"
+#include "solvers/admm/admm_solver.h"
+#include "solvers/problem/projections.h"
 #include "spatial/self_intersections.h"
 #include "test_support.h"
 

@@ -7,7 +7,7 @@
 
 #include <QRandomGenerator>
 
-#include "solvers/anderson.h"
+#include "solvers/admm/anderson.h"
 #include "test_support.h"
 
 using namespace wm;

@@ -3,7 +3,7 @@
 // pins stay, and what it cannot fix it leaves alone.
 
 #include "solver_fixtures.h"
-#include "solvers/constraint_polish.h"
+#include "solvers/backend/constraint_polish.h"
 #include "test_support.h"
 
 using namespace wm;

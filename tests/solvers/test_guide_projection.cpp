@@ -5,7 +5,7 @@
 
 #include "core/guide_surface.h"
 #include "design/example_guides.h"
-#include "solvers/guide_projection.h"
+#include "solvers/problem/guide_projection.h"
 #include "spatial/guide_bvh.h"
 #include "brute_force.h"
 #include "test_support.h"

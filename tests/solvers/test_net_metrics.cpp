@@ -1,7 +1,7 @@
 // Constraint metrics: exact nets measure zero, known distortions measure what
 // they should.
 
-#include "solvers/net_metrics.h"
+#include "solvers/problem/net_metrics.h"
 #include "test_support.h"
 
 using namespace wm;

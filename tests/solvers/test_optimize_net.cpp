@@ -14,8 +14,8 @@
 #include "operations/design_tools.h"
 #include "operations/document_actions.h"
 #include "operations/recipe.h"
-#include "solvers/net_metrics.h"
-#include "solvers/optimize_net.h"
+#include "solvers/problem/net_metrics.h"
+#include "solvers/backend/optimize_net.h"
 #include "spatial/guide_bvh.h"
 #include "test_support.h"
 

@@ -4,8 +4,8 @@
 #include <QThread>
 
 #include "solver_fixtures.h"
-#include "solvers/admm_solver.h"
-#include "solvers/solver_backend.h"
+#include "solvers/admm/admm_solver.h"
+#include "solvers/backend/solver_backend.h"
 #include "test_support.h"
 
 using namespace wm;

@@ -5,7 +5,7 @@
 
 #include "spatial/self_intersections.h"
 #include "solver_fixtures.h"
-#include "solvers/wire_separation.h"
+#include "solvers/admm/wire_separation.h"
 #include "test_support.h"
 
 using namespace wm;

@@ -31,7 +31,7 @@
 #include "ui/solver_panel.h"
 #include <QTableWidget>
 #include "design/net_edits.h"
-#include "solvers/net_metrics.h"
+#include "solvers/problem/net_metrics.h"
 #include "ui/main_window.h"
 #include "ui/net_choice.h"
 #include "ui/current_net.h"

@@ -1,4 +1,4 @@
-#include "solvers/net_metrics.h"
+#include "solvers/problem/net_metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "solvers/projections.h"
+#include "solvers/problem/projections.h"
 
 #include <algorithm>
 #include <cmath>

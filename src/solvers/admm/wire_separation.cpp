@@ -1,4 +1,4 @@
-#include "solvers/wire_separation.h"
+#include "solvers/admm/wire_separation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "document/document.h"
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 
 namespace wm {
 

@@ -9,8 +9,8 @@
 
 #include <algorithm>
 
-#include "solvers/solver_backend.h"
-#include "solvers/solver_plugin.h"
+#include "solvers/backend/solver_backend.h"
+#include "solvers/backend/solver_plugin.h"
 
 #ifndef WM_EXPECTED_SOLVER_PLUGINS
 #define WM_EXPECTED_SOLVER_PLUGINS ""

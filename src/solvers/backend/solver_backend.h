@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/wire_mesh_problem.h"
+#include "solvers/problem/wire_mesh_problem.h"
 
 namespace wm {
 
@@ -47,7 +47,7 @@ struct SolverOptions {
   double timeLimitSeconds = 0;     // 0: none
   int threads = 0;                 // 0: every core (ADMM: one below 2000 variables); more than the machine has: as many as it has
   // After the backend: a Gauss–Newton constraint polish of a slightly
-  // infeasible result (solvers/constraint_polish.h; runOptimization).
+  // infeasible result (solvers/backend/constraint_polish.h; runOptimization).
   bool polish = true;
   std::map<std::string, double> backendOptions;
 

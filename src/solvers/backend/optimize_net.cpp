@@ -1,10 +1,10 @@
-#include "solvers/optimize_net.h"
+#include "solvers/backend/optimize_net.h"
 
 #include <ostream>
 
 #include "core/error.h"
 #include "document/commands.h"
-#include "solvers/constraint_polish.h"
+#include "solvers/backend/constraint_polish.h"
 #include "spatial/guide_cache.h"
 #include "spatial/self_intersections.h"
 

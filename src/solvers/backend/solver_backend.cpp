@@ -1,4 +1,4 @@
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "core/error.h"
-#include "solvers/admm_backend.h"
+#include "solvers/admm/admm_backend.h"
 
 namespace wm {
 namespace {

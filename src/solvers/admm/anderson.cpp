@@ -1,4 +1,4 @@
-#include "solvers/anderson.h"
+#include "solvers/admm/anderson.h"
 
 #include <Eigen/Dense>
 

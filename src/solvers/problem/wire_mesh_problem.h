@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/chebyshev_net.h"
-#include "solvers/guide_projection.h"
+#include "solvers/problem/guide_projection.h"
 
 namespace wm {
 
@@ -48,7 +48,7 @@ struct WireMeshProblem {
   std::vector<std::array<int, 3>> corners;    // A: (i, j, k), j the corner vertex
   std::vector<std::array<int, 3>> triples;    // F: consecutive (i, j, k) along a wire
   // P(x) and W(P(x)) for every backend and every reported deviation: the
-  // exact closest point on the guide (solvers/guide_projection.h); W copied
+  // exact closest point on the guide (solvers/problem/guide_projection.h); W copied
   // from the guide when the problem is built.
   GuideProjection projection;
 

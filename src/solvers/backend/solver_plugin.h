@@ -14,7 +14,7 @@
 
 #include <memory>
 
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 
 #define WM_SOLVER_BACKEND_IID_PREFIX "org.wiremesh.SolverBackend/"
 #define WM_SOLVER_BACKEND_IID WM_SOLVER_BACKEND_IID_PREFIX "2"

@@ -1,4 +1,4 @@
-#include "solvers/wire_mesh_problem.h"
+#include "solvers/problem/wire_mesh_problem.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "solvers/constraint_polish.h"
+#include "solvers/backend/constraint_polish.h"
 
 #include <algorithm>
 #include <cmath>

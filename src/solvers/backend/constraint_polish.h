@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 
 namespace wm {
 

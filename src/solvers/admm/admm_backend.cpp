@@ -1,6 +1,6 @@
-#include "solvers/admm_backend.h"
+#include "solvers/admm/admm_backend.h"
 
-#include "solvers/admm_solver.h"
+#include "solvers/admm/admm_solver.h"
 
 namespace wm {
 namespace {
@@ -44,7 +44,7 @@ class AdmmBackend final : public SolverBackend {
     s.timeLimitSeconds = o.timeLimitSeconds;
     // "Every core" means one for a small net: below a few thousand variables
     // an iteration is shorter than waking the other threads (passive
-    // waiting, solvers/openmp_wait_policy.h): the facade's 204-vertex Phase II
+    // waiting, solvers/backend/openmp_wait_policy.h): the facade's 204-vertex Phase II
     // start took 3.69 s on 2 threads and 1.67 s on 1.
     s.threads = o.threads > 0 || problem.vertexOf.size() >= kSmallProblemVariables ? effectiveThreads(o.threads) : 1;
     s.anderson = o.option("anderson", 1) != 0;

@@ -1,12 +1,12 @@
 #pragma once
 // The built-in backend: the ADMM projection solver of §4.2.4 with Anderson
-// acceleration (solvers/admm_solver.h), behind the SolverBackend interface.
+// acceleration (solvers/admm/admm_solver.h), behind the SolverBackend interface.
 // The registry adds it first; it is not a plugin, so the product runs with
 // none.
 
 #include <memory>
 
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 
 namespace wm {
 

@@ -1,4 +1,4 @@
-#include "solvers/admm_solver.h"
+#include "solvers/admm/admm_solver.h"
 
 #include <Eigen/Dense>
 
@@ -12,10 +12,10 @@
 
 #include "core/error.h"
 #include "core/guide_surface.h"
-#include "solvers/anderson.h"
+#include "solvers/admm/anderson.h"
 #include "solvers/linear/dissected_cholesky.h"
-#include "solvers/projections.h"
-#include "solvers/wire_separation.h"
+#include "solvers/problem/projections.h"
+#include "solvers/admm/wire_separation.h"
 #include "spatial/guide_bvh.h"
 #include "spatial/self_intersections.h"
 

@@ -32,7 +32,7 @@
 
 #include "core/progress.h"
 #include "solvers/linear/dissected_cholesky.h"
-#include "solvers/solver_backend.h"
+#include "solvers/backend/solver_backend.h"
 
 namespace wm {
 
@@ -54,7 +54,7 @@ struct AdmmSettings {
   // have the same fixed points.
   bool fairnessInMatrix = false;
   // Wires of cells that share no vertex keep this clearance (× ℓ) after
-  // every global step (solvers/wire_separation.h), and the iterate kept is
+  // every global step (solvers/admm/wire_separation.h), and the iterate kept is
   // one with no self-intersection the start did not have; 0: neither.
   double clearance = 0.1;
 };

@@ -1,4 +1,4 @@
-#include "solvers/guide_projection.h"
+#include "solvers/problem/guide_projection.h"
 
 #include <algorithm>
 
