@@ -59,11 +59,20 @@ int cmdOperations(const std::vector<std::string>& a, std::ostream& out) {
 }
 
 int cmdApply(const std::vector<std::string>& a, std::ostream& out) {
-  if (a.empty() || std::find(a.begin(), a.end(), "--help") != a.end() || std::find(a.begin(), a.end(), "-h") != a.end()) {
+  const bool help = std::find(a.begin(), a.end(), "--help") != a.end() || std::find(a.begin(), a.end(), "-h") != a.end();
+  // `apply NAME --help`: that operation's fields, from its declaration.
+  if (help && !a.empty() && a[0] != "--help" && a[0] != "-h") {
+    const Operation* o = findOperation(a[0]);
+    if (!o) usage("apply: there is no operation '" + a[0] + "' (known: " + operationNames() + ")");
+    out << "usage: wiremesh-cli apply " << o->name << " [--on PROJECT.wmd] [--FIELD VALUE]... -o OUT.wmd\n\n"
+        << operationHelp(*o);
+    return 0;
+  }
+  if (a.empty() || help) {
     out << "usage: wiremesh-cli apply OPERATION [--on PROJECT.wmd] [--FIELD VALUE]... -o OUT.wmd\n"
            "Runs one design operation — the same one a recipe's {\"op\": OPERATION, …} runs, through the same\n"
            "document commands as the workbench — on PROJECT (or a new design), and saves the result to OUT.\n"
-           "Fields are the operation's (wiremesh-cli operations OPERATION lists them): numbers as numbers,\n"
+           "Fields are the operation's (wiremesh-cli apply OPERATION --help lists them): numbers as numbers,\n"
            "true/false, text as it stands, arrays and objects as JSON, e.g.\n"
            "  wiremesh-cli apply cut --on design.wmd --net 0 --rect \"[0, 0, 4, 4]\" -o cut.wmd\n"
            "  wiremesh-cli apply curve --on design.wmd --name u --plane '{\"origin\": [0, 0, 0], \"normal\": [0, 1, 0]}' -o "

@@ -166,7 +166,10 @@ class TestCli : public QObject {
     QCOMPARE(r.code, 2);
     QVERIFY2(r.err.contains("subdivide"), qPrintable(r.err));  // the list of operations
     QVERIFY(!QFile::exists(path("x.wmd")));
-    // `operations` prints the declarations the refusals come from.
+    // `operations` and `apply NAME --help` print the declarations the refusals come from.
+    r = cli({"apply", "paint", "--help"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("usage: wiremesh-cli apply paint") && r.out.contains("radius (number, required"), qPrintable(r.out));
     r = cli({"operations", "cut"});
     QCOMPARE(r.code, 0);
     QVERIFY2(r.out.contains("rect ([n, …]") && r.out.contains("net (integer, 0 to …, default 0)"), qPrintable(r.out));
