@@ -107,7 +107,7 @@ int cmdApply(const std::vector<std::string>& a, std::ostream& out) {
   if (output.empty()) usage("apply: needs -o OUT.wmd (where the design is saved)");
   Document doc;
   if (!project.empty()) openProject(doc, QString::fromStdString(project));
-  const JsonReader r(QStringLiteral("wiremesh-cli apply"));
+  const JsonReader r(QStringLiteral("apply"));  // messages read "apply: cut.net: …"
   const QString where = QString::fromStdString(operation->name);
   const QDir base = QDir::current();
   QString saved;
