@@ -16,29 +16,11 @@
 #include <ostream>
 #include <sstream>
 
-#include "analysis/curvature.h"
-#include "analysis/curvature_budget.h"
-#include "analysis/design_analysis.h"
-#include "analysis/distributions.h"
-#include "analysis/hazzidakis.h"
-#include "analysis/solver_comparison.h"
-#include "io/mesh_io.h"
-#include "spatial/self_intersections.h"
-#ifdef WM_HAVE_PLOTS
-#include "report/analysis_report.h"
-#include "report/comparison_plots.h"
-#include "report/flattened_net.h"
-#endif
 #include "core/error.h"
-#include "design/example_guides.h"
-#include "design/net_edits.h"
 #include "document/commands.h"
 #include "document/project_file.h"
 #include "operations/design_tools.h"
-#include "operations/document_actions.h"
 #include "operations/recipe.h"
-#include "solvers/problem/net_metrics.h"
-#include "solvers/backend/optimize_net.h"
 
 #include <unistd.h>
 
