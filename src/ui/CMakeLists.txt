@@ -3,6 +3,7 @@ find_package(Qt6 REQUIRED COMPONENTS Concurrent Charts)
 wm_add_library(wm_ui
   SOURCES
     analysis_panel.cpp
+    background_job.cpp
     compare_panel.cpp
     current_net.cpp
     design_scene.cpp

@@ -16,7 +16,6 @@
 #include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "core/error.h"
 #include "document/commands.h"
@@ -98,17 +97,14 @@ ComparePanel::ComparePanel(Document* doc, QWidget* parent) : QWidget(parent), do
   connect(exportButton_, &QPushButton::clicked, this, &ComparePanel::exportReport);
   connect(metric_, &QComboBox::currentIndexChanged, this, &ComparePanel::showPlot);
   connect(axis_, &QComboBox::currentIndexChanged, this, &ComparePanel::showPlot);
-  connect(&watcher_, &QFutureWatcher<void>::finished, this, &ComparePanel::finished);
+  connect(&job_, &BackgroundJob::finished, this, &ComparePanel::finished);
   connect(net_, &NetChoice::refreshed, this, [this] { runButton_->setEnabled(net_->count() > 0 && !isRunning()); });
   runButton_->setEnabled(net_->count() > 0);
 }
 
-ComparePanel::~ComparePanel() {
-  if (stopFlag_) *stopFlag_ = true;
-  watcher_.waitForFinished();
-}
+ComparePanel::~ComparePanel() = default;  // the job stops and waits
 
-bool ComparePanel::isRunning() const { return watcher_.isRunning(); }
+bool ComparePanel::isRunning() const { return job_.isRunning(); }
 void ComparePanel::setIterations(int n) { iterations_->setValue(n); }
 
 void ComparePanel::setBackends(const QStringList& names) {
@@ -134,18 +130,13 @@ void ComparePanel::run() {
   }
   auto state = std::make_shared<DocumentState>(doc_->state());
   startNet_ = doc_->nets()[req.base.net].net;
-  stopFlag_ = std::make_shared<std::atomic<bool>>(false);
   pending_ = std::make_shared<SolverComparison>();
-  error_ = std::make_shared<QString>();
   runButton_->setEnabled(false);
   stopButton_->setEnabled(true);
   status_->setText(tr("Comparing…"));
   QPointer<ComparePanel> self(this);
-  auto stopFlag = stopFlag_;
   auto pending = pending_;
-  auto error = error_;
-  watcher_.setFuture(QtConcurrent::run([state, req, self, stopFlag, pending, error] {
-    try {
+  job_.start([state, req, self, pending](const std::atomic<bool>& stop) {
       *pending = compareBackends(*state, req, SolverRegistry::global(), [&](const std::string& b, const SolverMetrics& m) {
         if (m.iteration % 10 == 0)
           QMetaObject::invokeMethod(
@@ -158,23 +149,18 @@ void ComparePanel::run() {
                                              .arg(100 * m.maxEdgeError, 0, 'g', 3));
               },
               Qt::QueuedConnection);
-        return !stopFlag->load();
+        return !stop.load();
       });
-    } catch (const std::exception& e) {
-      *error = QString::fromStdString(e.what());
-    }
-  }));
+  });
 }
 
-void ComparePanel::stop() {
-  if (stopFlag_) *stopFlag_ = true;
-}
+void ComparePanel::stop() { job_.requestStop(); }
 
 void ComparePanel::finished() {
   stopButton_->setEnabled(false);
   runButton_->setEnabled(net_->count() > 0);
-  if (!error_->isEmpty()) {
-    lastMessage_ = *error_;
+  if (!job_.error().isEmpty()) {
+    lastMessage_ = job_.error();
     status_->setText(lastMessage_);
     emit failed(lastMessage_);
     return;

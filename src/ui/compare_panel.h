@@ -4,7 +4,6 @@
 // the table and the convergence plots, writes the report files, and keeps
 // either result through one undoable command.
 
-#include <QFutureWatcher>
 #include <QWidget>
 
 #include <atomic>
@@ -12,6 +11,7 @@
 #include <memory>
 
 #include "analysis/solver_comparison.h"
+#include "ui/background_job.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -73,10 +73,8 @@ class ComparePanel : public QWidget {
   QComboBox* axis_;
   QChartView* chartView_;
   QHBoxLayout* keepButtons_;
-  QFutureWatcher<void> watcher_;
-  std::shared_ptr<std::atomic<bool>> stopFlag_;
+  BackgroundJob job_;
   std::shared_ptr<SolverComparison> pending_;
-  std::shared_ptr<QString> error_;
   std::shared_ptr<SolverComparison> comparison_;
   ChebyshevNet startNet_;  // the net the comparison started from
   std::function<QString()> chooseFolder_;

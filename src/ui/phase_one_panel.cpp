@@ -12,7 +12,6 @@
 #include <QVBoxLayout>
 #include <QPointer>
 #include <QRegularExpression>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <vtkCallbackCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -134,11 +133,11 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   connect(doc_, &Document::guideChanged, this, [this] {
     if (const GuideSurface* g = doc_->guide()) point_->setText(formatVec3(g->boundingBox().center()));
   });
-  connect(&watcher_, &QFutureWatcher<void>::finished, this, [this] {
+  connect(&job_, &BackgroundJob::finished, this, [this] {
     setEnabled(true);
-    if (!error_->isEmpty()) {
-      finish(*error_);
-      emit failed(*error_);
+    if (!job_.error().isEmpty()) {
+      finish(job_.error());
+      emit failed(job_.error());
       return;
     }
     (*apply_)();
@@ -149,7 +148,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
 }
 
 PhaseOnePanel::~PhaseOnePanel() {
-  watcher_.waitForFinished();
+  job_.wait();
   if (planeWidget_) planeWidget_->Off();
 }
 
@@ -221,7 +220,7 @@ void PhaseOnePanel::setCurves(int a, int b) {
   curveB_->setCurrentIndex(b);
 }
 void PhaseOnePanel::setAngleDegrees(double deg) { angle_->setValue(deg); }
-bool PhaseOnePanel::isBusy() const { return watcher_.isRunning(); }
+bool PhaseOnePanel::isBusy() const { return job_.isRunning(); }
 
 void PhaseOnePanel::refreshCurveLists() {
   for (QComboBox* box : {curveA_, curveB_}) {
@@ -263,18 +262,10 @@ void PhaseOnePanel::finish(const QString& text) {
 
 void PhaseOnePanel::runJob(std::function<std::function<void()>()> work) {
   apply_ = std::make_shared<std::function<void()>>([] {});
-  error_ = std::make_shared<QString>();
   auto apply = apply_;
-  auto error = error_;
   setEnabled(false);
   emit message(tr("Working…"));
-  watcher_.setFuture(QtConcurrent::run([work, apply, error] {
-    try {
-      *apply = work();
-    } catch (const std::exception& e) {
-      *error = QString::fromStdString(e.what());
-    }
-  }));
+  job_.start([work, apply](const std::atomic<bool>&) { *apply = work(); });
 }
 
 void PhaseOnePanel::addCurve() {

@@ -5,7 +5,6 @@
 // result enters the document as one undoable command, and the fronts' stop
 // points appear as markers in the 3D view.
 
-#include <QFutureWatcher>
 #include <QWidget>
 
 #include <functional>
@@ -14,6 +13,7 @@
 #include <vtkSmartPointer.h>
 
 #include "operations/design_tools.h"
+#include "ui/background_job.h"
 
 class QComboBox;
 class QLineEdit;
@@ -89,9 +89,8 @@ class PhaseOnePanel : public QWidget {
   QPushButton* addCurveButton_;
   QPushButton* integrateButton_;
   QLabel* result_;
-  QFutureWatcher<void> watcher_;
+  BackgroundJob job_;
   std::shared_ptr<std::function<void()>> apply_;  // what the finished job does on the UI thread
-  std::shared_ptr<QString> error_;
   QString lastMessage_;
   vtkSmartPointer<vtkImplicitPlaneWidget2> planeWidget_;
   vtkSmartPointer<vtkImplicitPlaneRepresentation> planeRep_;

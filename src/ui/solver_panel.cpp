@@ -16,7 +16,6 @@
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QValueAxis>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 
@@ -125,7 +124,7 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   rebuildBackendOptions();
   connect(runButton_, &QPushButton::clicked, this, &SolverPanel::run);
   connect(stopButton_, &QPushButton::clicked, this, &SolverPanel::stop);
-  connect(&watcher_, &QFutureWatcher<void>::finished, this, &SolverPanel::finished);
+  connect(&job_, &BackgroundJob::finished, this, &SolverPanel::finished);
   connect(net_, &NetChoice::refreshed, this, [this] { runButton_->setEnabled(net_->count() > 0 && !isRunning()); });
   auto syncSettings = [this] {
     fairness_->setValue(doc_->settings().fairnessWeight);
@@ -137,12 +136,9 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   runButton_->setEnabled(net_->count() > 0);
 }
 
-SolverPanel::~SolverPanel() {
-  if (stopFlag_) *stopFlag_ = true;
-  watcher_.waitForFinished();
-}
+SolverPanel::~SolverPanel() = default;  // the job stops and waits
 
-bool SolverPanel::isRunning() const { return watcher_.isRunning(); }
+bool SolverPanel::isRunning() const { return job_.isRunning(); }
 
 QString SolverPanel::backend() const { return backend_->currentData().toString(); }
 
@@ -260,21 +256,16 @@ void SolverPanel::run() {
   plotHi_ = 0;
   // The worker gets a copy of the design (the guide is shared, immutable).
   auto state = std::make_shared<DocumentState>(doc_->state());
-  stopFlag_ = std::make_shared<std::atomic<bool>>(false);
   outcome_ = std::make_shared<OptimizeOutcome>();
   crossings_ = std::make_shared<std::vector<std::pair<int, int>>>();
-  error_ = std::make_shared<QString>();
   runningNet_ = req.net;
   runButton_->setEnabled(false);
   stopButton_->setEnabled(true);
   emit message(tr("Optimizing net %1 with %2…").arg(net_->currentText(), backend_->currentText()));
   QPointer<SolverPanel> self(this);
-  auto stopFlag = stopFlag_;
   auto outcome = outcome_;
   auto crossings = crossings_;
-  auto error = error_;
-  watcher_.setFuture(QtConcurrent::run([state, req, self, stopFlag, outcome, crossings, error] {
-    try {
+  job_.start([state, req, self, outcome, crossings](const std::atomic<bool>& stop) {
       *outcome = runOptimization(*state, req, [&](const SolverMetrics& m, const std::vector<Vec3>& x) {
         // Every few iterations, hand the metrics (and now and then the
         // positions) to the UI thread; never block on it.
@@ -290,25 +281,20 @@ void SolverPanel::run() {
               },
               Qt::QueuedConnection);
         }
-        return !stopFlag->load();
+        return !stop.load();
       });
       *crossings = findSelfIntersections(outcome->net);
-    } catch (const std::exception& e) {
-      *error = QString::fromStdString(e.what());
-    }
-  }));
+  });
 }
 
-void SolverPanel::stop() {
-  if (stopFlag_) *stopFlag_ = true;
-}
+void SolverPanel::stop() { job_.requestStop(); }
 
 void SolverPanel::finished() {
   stopButton_->setEnabled(false);
   runButton_->setEnabled(net_->count() > 0);
-  if (!error_->isEmpty()) {
+  if (!job_.error().isEmpty()) {
     scene_->rebuildNet(runningNet_);  // drop the preview
-    lastMessage_ = *error_;
+    lastMessage_ = job_.error();
     status_->setText(lastMessage_);
     emit failed(lastMessage_);
     return;

@@ -7,7 +7,6 @@
 // violation, deviation against iteration, log scale). Stop keeps the best
 // iterate so far; the result enters the document as one "Optimize" command.
 
-#include <QFutureWatcher>
 #include <QWidget>
 
 #include <atomic>
@@ -15,6 +14,7 @@
 #include <memory>
 
 #include "solvers/backend/optimize_net.h"
+#include "ui/background_job.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -92,13 +92,11 @@ class SolverPanel : public QWidget {
   QLineSeries* deviationSeries_;
   QValueAxis* xAxis_;
   QLogValueAxis* yAxis_;
-  QFutureWatcher<void> watcher_;
-  std::shared_ptr<std::atomic<bool>> stopFlag_;
+  BackgroundJob job_;
   std::shared_ptr<OptimizeOutcome> outcome_;
   // The result's self-intersections, found on the worker (at 230k vertices
   // the test takes about half a second: not for the UI thread).
   std::shared_ptr<std::vector<std::pair<int, int>>> crossings_;
-  std::shared_ptr<QString> error_;
   int runningNet_ = -1;
   int lastSelfIntersections_ = 0;
   double plotLo_ = 1e300, plotHi_ = 0;  // range of the plotted values (log axis)
