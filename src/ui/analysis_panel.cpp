@@ -17,7 +17,7 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QValueAxis>
-#include <QtConcurrent/QtConcurrentRun>
+
 
 #include <climits>
 #include <cmath>
@@ -103,7 +103,7 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   debounce_->setSingleShot(true);
   debounce_->setInterval(300);
   connect(debounce_, &QTimer::timeout, this, &AnalysisPanel::refresh);
-  connect(&watcher_, &QFutureWatcher<AnalysisResult>::finished, this, &AnalysisPanel::finished);
+  connect(&job_, &BackgroundJob::finished, this, &AnalysisPanel::finished);
   for (auto signal : {&Document::guideChanged, &Document::netsChanged, &Document::settingsChanged, &Document::documentReset})
     connect(doc_, signal, this, &AnalysisPanel::schedule);
   connect(doc_, &Document::netChanged, this, &AnalysisPanel::schedule);
@@ -124,9 +124,9 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   schedule();
 }
 
-AnalysisPanel::~AnalysisPanel() { watcher_.waitForFinished(); }
+AnalysisPanel::~AnalysisPanel() = default;  // the job waits
 
-bool AnalysisPanel::isBusy() const { return watcher_.isRunning() || debounce_->isActive(); }
+bool AnalysisPanel::isBusy() const { return job_.isRunning() || debounce_->isActive(); }
 
 void AnalysisPanel::setRectangle(const ParamRect& r) {
   domain_->setSelection(r);
@@ -152,7 +152,7 @@ void AnalysisPanel::schedule() { debounce_->start(); }
 
 void AnalysisPanel::refresh() {
   debounce_->stop();
-  if (watcher_.isRunning()) {
+  if (job_.isRunning()) {
     again_ = true;  // one more pass with the newest design when this one ends
     return;
   }
@@ -161,17 +161,8 @@ void AnalysisPanel::refresh() {
   auto state = std::make_shared<DocumentState>(doc_->state());
   const int net = net_->currentIndex();
   runningNet_ = net;
-  // An exception must not cross into the UI thread through the future
-  // (result() would rethrow it there): it becomes the result's message.
-  watcher_.setFuture(QtConcurrent::run([state, net, rect] {
-    try {
-      return analyzeDesign(*state, net, rect);
-    } catch (const std::exception& e) {
-      AnalysisResult failed;
-      failed.hazzidakisError = std::string("the analysis failed: ") + e.what();
-      return failed;
-    }
-  }));
+  pending_ = std::make_shared<AnalysisResult>();
+  job_.start([state, net, rect, out = pending_](const std::atomic<bool>&) { *out = analyzeDesign(*state, net, rect); });
 }
 
 void AnalysisPanel::wholeNet() {
@@ -194,7 +185,12 @@ void AnalysisPanel::scanAroundCorner() {
 }
 
 void AnalysisPanel::finished() {
-  result_ = watcher_.result();
+  // A failed analysis is shown as one, in the Hazzidakis box, never thrown into the UI thread.
+  if (!job_.error().isEmpty()) {
+    *pending_ = AnalysisResult{};
+    pending_->hazzidakisError = "the analysis failed: " + job_.error().toStdString();
+  }
+  result_ = *pending_;
   resultNet_ = runningNet_;
   show(*result_);
   if (colourMap_->isChecked()) scene_->setGuideColouring(result_->curvatureDensity, "K (1/area)");

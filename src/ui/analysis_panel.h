@@ -6,13 +6,14 @@
 // moment after every edit or optimization (analysis/curvature_budget.h,
 // hazzidakis.h, distributions.h).
 
-#include <QFutureWatcher>
 #include <QWidget>
 
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "analysis/design_analysis.h"
+#include "ui/background_job.h"
 
 class QCheckBox;
 class QChartView;
@@ -73,7 +74,8 @@ class AnalysisPanel : public QWidget {
   QChartView* shearChart_;
   QChartView* deviationChart_;
   QTimer* debounce_;
-  QFutureWatcher<AnalysisResult> watcher_;
+  BackgroundJob job_;
+  std::shared_ptr<AnalysisResult> pending_;  // what the running job writes
   bool again_ = false;
   std::optional<AnalysisResult> result_;
   int resultNet_ = -1, runningNet_ = -1;
