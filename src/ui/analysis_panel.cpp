@@ -18,7 +18,6 @@
 #include <QtCharts/QChartView>
 #include <QtCharts/QValueAxis>
 
-
 #include <climits>
 #include <cmath>
 
