@@ -21,7 +21,6 @@
 #include <QTreeView>
 #include <QUndoView>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "design/example_guides.h"
 #include "report/analysis_report.h"
@@ -104,7 +103,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(&doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
-  connect(&loader_, &QFutureWatcher<LoadedFile>::finished, this, &MainWindow::fileLoaded);
+  connect(&loader_, &BackgroundJob::finished, this, &MainWindow::fileLoaded);
 
   newFromExampleReaction(doc_, "cap");
   exampleBox_->setCurrentText("cap");
@@ -115,7 +114,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 MainWindow::~MainWindow() {
-  loader_.waitForFinished();
+  loader_.wait();
   // Views, models and docks read the document: destroy them while it still
   // exists (members die before QWidget's destructor deletes the children).
   qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));  // panels first: they use the scene
@@ -523,14 +522,16 @@ void MainWindow::openFile(const QString& path) {
   if (isProjectPath(path) && !maybeDiscard()) return;
   statusBar()->showMessage(tr("Loading %1…").arg(path));
   QApplication::setOverrideCursor(Qt::BusyCursor);
-  loader_.setFuture(QtConcurrent::run(readFileForOpening, path));
+  loading_ = std::make_shared<LoadedFile>();
+  loader_.start([path, out = loading_](const std::atomic<bool>&) { *out = readFileForOpening(path); });
 }
 
 bool MainWindow::isBusy() const { return loader_.isRunning(); }
 
 void MainWindow::fileLoaded() {
   QApplication::restoreOverrideCursor();
-  LoadedFile f = loader_.result();
+  LoadedFile f = *loading_;
+  if (!loader_.error().isEmpty()) f.error = loader_.error();  // readFileForOpening reports its own; this is the unexpected
   if (!f.ok()) {
     statusBar()->showMessage(tr("Could not open %1").arg(f.path), 5000);
     reportError(f.error);

@@ -2,12 +2,12 @@
 // MainWindow: wiring only. Menus and docks connect actions to reactions
 // (reactions.h) and views to the Document; no design logic lives here.
 
-#include <QFutureWatcher>
 #include <QMainWindow>
 
 #include <functional>
 
 #include "document/document.h"
+#include "ui/background_job.h"
 #include "ui/reactions.h"
 
 class QTreeView;
@@ -102,7 +102,8 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* statusGuide_ = nullptr;
-  QFutureWatcher<LoadedFile> loader_;
+  BackgroundJob loader_;                 // reads a file off the UI thread
+  std::shared_ptr<LoadedFile> loading_;  // what it read
   QByteArray defaultState_;
 
   FileChooser chooseFile_;
