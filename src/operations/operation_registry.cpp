@@ -1,5 +1,8 @@
+#include "operations/operation.h"
+
 #include <QFileInfo>
 #include <QJsonArray>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -15,7 +18,6 @@
 #include "operations/design_tools.h"
 #include "operations/document_actions.h"
 #include "operations/net_operations.h"
-#include "operations/operation.h"
 #include "operations/paint_weights.h"
 #include "solvers/backend/optimize_net.h"
 
@@ -407,7 +409,13 @@ std::vector<Operation> makeRegistry() {
   return ops;
 }
 
-// Edit distance, for "did you mean" on a misspelt field.
+// Edit distance (case-insensitive, byte-wise), for "did you mean" on a
+// misspelt field. Bytes go to tolower as unsigned char: a field written
+// "γmax" has bytes above 127, which as a negative char would be undefined.
+bool sameLetter(char x, char y) {
+  return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+}
+
 int editDistance(const std::string& a, const std::string& b) {
   std::vector<int> row(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
@@ -416,7 +424,7 @@ int editDistance(const std::string& a, const std::string& b) {
     row[0] = static_cast<int>(i);
     for (size_t j = 1; j <= b.size(); ++j) {
       const int up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1)});
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (sameLetter(a[i - 1], b[j - 1]) ? 0 : 1)});
       diagonal = up;
     }
   }

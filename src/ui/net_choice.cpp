@@ -27,7 +27,7 @@ void NetChoice::refresh() {
   refreshing_ = true;
   clear();
   for (const NetLayer& n : doc_->nets()) addItem(QString::fromStdString(n.name));
-  setCurrentIndex(std::clamp(keep, 0, count() - 1));
+  if (count() > 0) setCurrentIndex(std::clamp(keep, 0, count() - 1));  // clamp needs a non-empty range
   refreshing_ = false;
   emit refreshed();
 }

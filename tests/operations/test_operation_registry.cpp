@@ -60,6 +60,10 @@ class TestOperationRegistry : public QObject {
                     "its fields: edgeLength");
     // Nothing of the refused operation ran.
     QVERIFY(doc.settings().edgeLength != 5);
+    // A field in another script (the paper's symbol, as a user may type it) is
+    // refused the same way, with the fields listed.
+    WM_EXPECT_ERROR(runRecipe(doc, recipeWith(R"({"op": "settings", "γmax": 40})"), "r.json", log), ErrorKind::Parse,
+                    "operations[0] (settings).γmax", "has no field", "its fields: edgeLength, shearLimitDeg");
   }
 
   void fieldsAreCheckedForTypeRangeChoiceAndPresence() {
