@@ -1,6 +1,5 @@
 #include "ui/main_window.h"
 
-
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -493,6 +492,9 @@ void MainWindow::updateActionStates() {
     if (QAction* a = action(name)) a->setEnabled(hasNet);
   for (const char* name : {"actionPaintWeights", "actionResetWeights", "actionExportGuide", "actionExportReport"})
     if (QAction* a = action(name)) a->setEnabled(hasGuide);
+  // A 3D mode that lost what it acts on ends, instead of staying on behind a greyed-out action.
+  for (const char* name : {"actionSelectMode", "actionPaintWeights"})
+    if (QAction* a = action(name); a && !a->isEnabled()) a->setChecked(false);
 }
 
 void MainWindow::markOperationControls() {

@@ -124,9 +124,9 @@ class TestCli : public QObject {
     QCOMPARE(cli({"curve", path("p0.wmd"), "--plane", "0 0 1e6 0 0 1", "-o", path("x.wmd")}).code, 2);  // misses
   }
 
-  // `apply` runs any registry operation — the recipe's — on a project: the
-  // Phase I and II loop with no subcommand of its own.
-  void applyRunsEveryOperationOfTheRegistry() {
+  // `apply` runs any registry operation — the recipe's — on a project: here a
+  // Phase I and II loop (example, settings, curve, integrate, cut, subdivide).
+  void applyRunsRegistryOperationsOnAProject() {
     Run r = cli({"apply", "example", "--name", "saddle", "-o", path("a0.wmd")});
     QCOMPARE(r.code, 0);
     r = cli({"apply", "settings", "--on", path("a0.wmd"), "--edgeLength", "10", "-o", path("a1.wmd")});

@@ -713,7 +713,10 @@ class TestMainWindow : public QObject {
     const DocumentState original = doc->state();
     DocumentState noNets = original;
     noNets.nets.clear();
+    doc->push(new AddNetCommand(doc, {"to select on", makePlanarRhombicNet(3, 3, 5.0, 1.3), true}));
+    w_->action("actionSelectMode")->setChecked(true);
     doc->reset(noNets);
+    QVERIFY(!w_->action("actionSelectMode")->isChecked());  // the select mode ends with its net
     for (const char* name : {"actionSubdivide", "actionCutCells", "actionReflectStrict", "actionTranslateStrict", "actionExportPattern"})
       QVERIFY2(!w_->action(name)->isEnabled(), name);
     QVERIFY(w_->action("actionPaintWeights")->isEnabled());  // the guide is there
