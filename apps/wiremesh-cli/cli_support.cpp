@@ -9,14 +9,18 @@
 #include <QSaveFile>
 
 #include <climits>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <map>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.h"
+#include "io/json_reader.h"
+#include "operations/operation.h"
 #include "solvers/backend/solver_backend.h"
 
 #include <unistd.h>
@@ -109,6 +113,58 @@ void parseBackendOptions(const std::string& text, const std::string& cmd, Solver
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0' || !std::isfinite(v)) usage(cmd + ": --set " + key + ": '" + value + "' is not a number");
     o->backendOptions[key] = v;
+  }
+}
+
+QJsonValue optionValue(const std::string& option, const std::string& text, int typeCode) {
+  using T = OperationParameter::Type;
+  const auto type = static_cast<T>(typeCode);
+  if (type == T::String) return QString::fromStdString(text);
+  if (type == T::Boolean) {
+    if (text == "true" || text == "1" || text == "yes") return true;
+    if (text == "false" || text == "0" || text == "no") return false;
+    usage(option + ": expected true or false, got '" + text + "'");
+  }
+  // Numbers, arrays and objects: parse as a JSON document around the value.
+  QJsonParseError err;
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString("[" + text + "]"), &err);
+  if (err.error != QJsonParseError::NoError || doc.array().size() != 1)
+    usage(option + ": expected " + operationParameterTypeName(type) + ", got '" + text + "'");
+  return doc.array().at(0);
+}
+
+QJsonObject operationFields(const Args& args, const Operation& operation, const std::vector<OptionField>& options,
+                            QJsonObject fields) {
+  for (const OptionField& o : options) {
+    if (!args.has(o.option)) continue;
+    const OperationParameter* q = operation.parameter(o.field);
+    if (!q) throw std::logic_error(o.option + " maps to '" + o.field + "', which " + operation.name + " does not declare");
+    fields[QString::fromStdString(o.field)] =
+        o.flagValue.isUndefined() ? optionValue(o.option, args.get(o.option), static_cast<int>(q->type)) : o.flagValue;
+  }
+  return fields;
+}
+
+void withOperationFields(const std::string& cmd, const Operation& operation, const std::vector<OptionField>& options,
+                         Document& doc, const QJsonObject& fields, std::ostream& log,
+                         const std::function<void(const OperationContext&)>& body) {
+  const JsonReader r(QString::fromStdString(cmd));  // messages read "optimize: iterations: …"
+  const QString where;
+  const QDir base = QDir::current();
+  try {
+    validateOperationFields(operation, r, fields, where);
+    body(OperationContext{doc, r, fields, where, base, log, nullptr});
+  } catch (const WireMeshError& e) {
+    // The reader named `cmd` speaks of what the user typed: a bad value is a
+    // usage error (exit 2), and a field is named as its option
+    // ("optimize: --iterations: …"). Errors from files name the file instead.
+    const std::string msg = e.what(), head = cmd + ": ";
+    if (msg.rfind(head, 0) != 0) throw;
+    const std::string rest = msg.substr(head.size());
+    for (const OptionField& o : options)
+      if (rest.rfind(o.field, 0) == 0 && rest.size() > o.field.size() && std::strchr(":.[", rest[o.field.size()]))
+        throw WireMeshError(ErrorKind::Usage, head + o.option + rest.substr(o.field.size()));
+    throw WireMeshError(e.kind() == ErrorKind::Parse ? ErrorKind::Usage : e.kind(), msg);
   }
 }
 

@@ -4,7 +4,11 @@
 // per group: cmd_project, cmd_phase_one, cmd_optimize, cmd_analysis,
 // cmd_operations).
 
+#include <QJsonObject>
+#include <QJsonValue>
+
 #include <algorithm>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <string>
@@ -13,6 +17,9 @@
 namespace wm {
 class SolverRegistry;
 struct SolverOptions;
+struct Operation;
+struct OperationContext;
+class Document;
 }  // namespace wm
 
 namespace wm::cli {
@@ -48,6 +55,30 @@ std::vector<int> integers(const Args& args, const std::string& opt, size_t count
 const SolverRegistry& solverRegistry(std::ostream& err);
 // "key=value,key=value" into backend options.
 void parseBackendOptions(const std::string& text, const std::string& cmd, SolverOptions* o);
+
+// ---- subcommands that front a registry operation (operations/operation.h)
+// The operation's declaration checks their options, so `curve`, `integrate`
+// and `optimize` accept and refuse what a recipe and `apply` do.
+
+// One option of a front end: `--option VALUE` sets `field` (parsed as the
+// declaration's type); a flag (given `flagValue`) sets `field` to it.
+struct OptionField {
+  std::string option;
+  std::string field;
+  QJsonValue flagValue = QJsonValue::Undefined;
+};
+// A command-line value as the JSON value of `type`'s declaration: numbers and
+// true/false as such, text as it stands, arrays and objects as JSON.
+QJsonValue optionValue(const std::string& option, const std::string& text, int type);
+// The fields `args` give through `options`, added to `fields`.
+QJsonObject operationFields(const Args& args, const Operation& operation, const std::vector<OptionField>& options,
+                            QJsonObject fields = {});
+// Runs `body` with an OperationContext over `fields` (reader named `cmd`,
+// paths relative to the current directory) after checking them against the
+// declaration; errors that name a field name the option instead.
+void withOperationFields(const std::string& cmd, const Operation& operation, const std::vector<OptionField>& options,
+                         Document& doc, const QJsonObject& fields, std::ostream& log,
+                         const std::function<void(const OperationContext&)>& body);
 
 int cmdInfo(const std::vector<std::string>& a, std::ostream& out);
 int cmdNew(const std::vector<std::string>& a, std::ostream& out, std::ostream& err);

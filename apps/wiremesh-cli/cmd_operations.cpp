@@ -1,5 +1,7 @@
 #include "cmd_operations.h"
 
+#include "cli_support.h"
+
 #include <QDir>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -15,30 +17,6 @@
 #include "operations/operation.h"
 
 namespace wm::cli {
-namespace {
-
-[[noreturn]] void usage(const std::string& msg) { throw WireMeshError(ErrorKind::Usage, msg); }
-
-// A command-line value as the JSON value the declaration asks for: numbers
-// and true/false as such, text as it stands, arrays and objects as JSON
-// ("[[0, 0], [1, 2]]", '{"origin": [0, 0, 0], …}').
-QJsonValue parseValue(const std::string& option, const std::string& text, OperationParameter::Type type) {
-  using T = OperationParameter::Type;
-  if (type == T::String) return QString::fromStdString(text);
-  if (type == T::Boolean) {
-    if (text == "true" || text == "1" || text == "yes") return true;
-    if (text == "false" || text == "0" || text == "no") return false;
-    usage(option + ": expected true or false, got '" + text + "'");
-  }
-  // Numbers, arrays and objects: parse as a JSON document around the value.
-  QJsonParseError err;
-  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString("[" + text + "]"), &err);
-  if (err.error != QJsonParseError::NoError || doc.array().size() != 1)
-    usage(option + ": expected " + operationParameterTypeName(type) + ", got '" + text + "'");
-  return doc.array().at(0);
-}
-
-}  // namespace
 
 int cmdOperations(const std::vector<std::string>& a, std::ostream& out) {
   if (a.size() > 1 || (a.size() == 1 && (a[0] == "--help" || a[0] == "-h"))) {
@@ -101,7 +79,7 @@ int cmdApply(const std::vector<std::string>& a, std::ostream& out) {
         for (const OperationParameter& d : operation->parameters) known += (known.empty() ? "--" : ", --") + d.name;
         usage("apply " + operation->name + ": no field " + s + " (its fields: " + (known.empty() ? "none" : known) + ")");
       }
-      fields[QString::fromStdString(name)] = parseValue(s, value, q->type);
+      fields[QString::fromStdString(name)] = optionValue(s, value, static_cast<int>(q->type));
     }
   }
   if (output.empty()) usage("apply: needs -o OUT.wmd (where the design is saved)");
@@ -111,8 +89,7 @@ int cmdApply(const std::vector<std::string>& a, std::ostream& out) {
   const QString where = QString::fromStdString(operation->name);
   const QDir base = QDir::current();
   QString saved;
-  validateOperationFields(*operation, r, fields, where);
-  operation->run(OperationContext{doc, r, fields, where, base, out, &saved});
+  runOperation(*operation, OperationContext{doc, r, fields, where, base, out, &saved});
   saveDocument(doc, QString::fromStdString(output));
   out << "wrote " << output << "\n";
   return 0;

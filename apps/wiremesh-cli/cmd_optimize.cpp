@@ -24,6 +24,7 @@
 #endif
 #include "core/error.h"
 #include "document/project_file.h"
+#include "operations/operation.h"
 #include "solvers/backend/optimize_net.h"
 
 #include <unistd.h>
@@ -134,21 +135,34 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   if (outPath.empty()) usage("optimize: missing -o out.wmd");
   Document doc;
   openProject(doc, QString::fromStdString(args.positional[0]));
-  OptimizeRequest req = optimizeRequestFrom(doc.settings());
-  if (args.has("--net")) req.net = integers(args, "--net", 1, "optimize")[0];
-  if (args.has("--iterations")) req.solver.maxIterations = integers(args, "--iterations", 1, "optimize")[0];
-  if (args.has("--wfair")) req.problem.fairnessWeight = numbers(args, "--wfair", 1, "optimize")[0];
-  if (args.has("--shear-limit")) req.problem.shearLimit = numbers(args, "--shear-limit", 1, "optimize")[0] * kPi / 180;
-  if (args.has("--tolerance")) req.solver.edgeTolerance = numbers(args, "--tolerance", 1, "optimize")[0];
-  if (args.has("--shear-tolerance")) req.solver.shearToleranceDeg = numbers(args, "--shear-tolerance", 1, "optimize")[0];
-  if (args.has("--threads")) req.solver.threads = integers(args, "--threads", 1, "optimize")[0];
-  if (args.has("--penalty")) req.solver.backendOptions["penalty"] = numbers(args, "--penalty", 1, "optimize")[0];
-  if (args.has("--no-anderson")) req.solver.backendOptions["anderson"] = 0;
-  if (args.has("--no-polish")) req.solver.polish = false;
-  if (args.has("--clearance")) req.solver.backendOptions["clearance"] = numbers(args, "--clearance", 1, "optimize")[0];
-  if (args.has("--time-limit")) req.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "optimize")[0];
-  if (args.has("--set")) parseBackendOptions(args.get("--set"), "optimize", &req.solver);
-  req.backend = args.get("--backend", "admm");
+  // The options are the optimize operation's fields (operations/operation.h):
+  // checked, ranged and read by its declaration, as a recipe's are.
+  const Operation& optimize = *findOperation("optimize");
+  const std::vector<OptionField> options = {{"--net", "net"},
+                                            {"--iterations", "iterations"},
+                                            {"--wfair", "wfair"},
+                                            {"--shear-limit", "shearLimitDeg"},
+                                            {"--tolerance", "edgeTolerance"},
+                                            {"--shear-tolerance", "shearToleranceDeg"},
+                                            {"--threads", "threads"},
+                                            {"--penalty", "penalty"},
+                                            {"--clearance", "clearance"},
+                                            {"--time-limit", "timeLimit"},
+                                            {"--backend", "backend"},
+                                            {"--no-anderson", "anderson", false},
+                                            {"--no-polish", "polish", false},
+                                            {"--accept-infeasible", "acceptInfeasible", true}};
+  QJsonObject fields = operationFields(args, optimize, options);
+  if (args.has("--set")) {
+    SolverOptions set;
+    parseBackendOptions(args.get("--set"), "optimize", &set);
+    QJsonObject byKey;
+    for (const auto& [key, value] : set.backendOptions) byKey[QString::fromStdString(key)] = value;
+    fields["options"] = byKey;
+  }
+  OptimizeRequest req;
+  withOperationFields("optimize", optimize, options, doc, fields, out,
+                      [&](const OperationContext& call) { req = optimizeRequestOf(call); });
   const SolverRegistry& registry = solverRegistry(err);
   for (const std::string& o : optionsNotHonoured(*registry.get(req.backend), req.solver))
     err << "wiremesh-cli: note: the " << req.backend << " backend does not use '" << o << "'\n";

@@ -20,6 +20,7 @@
 #include "document/commands.h"
 #include "document/project_file.h"
 #include "operations/design_tools.h"
+#include "operations/operation.h"
 #include "operations/recipe.h"
 
 #include <unistd.h>
@@ -44,42 +45,39 @@ int cmdCurve(const std::vector<std::string>& a, std::ostream& out) {
   if (args.positional.size() != 1) usage("curve: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
   if (outPath.empty()) usage("curve: missing -o out.wmd");
-  Document doc;
-  openProject(doc, QString::fromStdString(args.positional[0]));
-  CurveRequest req;
   const int given = args.has("--plane") + args.has("--geodesic") + args.has("--polyline");
   if (given != 1) usage("curve: give exactly one of --plane, --geodesic or --polyline");
+  // The options as the curve operation's fields (operations/operation.h).
+  auto array = [](const std::vector<double>& v, size_t from, size_t count) {
+    QJsonArray out;
+    for (size_t k = from; k < from + count; ++k) out.append(v[k]);
+    return out;
+  };
+  QJsonObject fields;
   if (args.has("--plane")) {
     const auto v = numbers(args, "--plane", 6, "curve");
-    req.kind = CurveRequest::Kind::PlaneSection;
-    req.origin = Vec3(v[0], v[1], v[2]);
-    req.normal = Vec3(v[3], v[4], v[5]);
-    req.near = req.origin;
-    if (args.has("--near")) {
-      const auto n = numbers(args, "--near", 3, "curve");
-      req.near = Vec3(n[0], n[1], n[2]);
-    }
+    QJsonObject plane{{"origin", array(v, 0, 3)}, {"normal", array(v, 3, 3)}};
+    if (args.has("--near")) plane["near"] = array(numbers(args, "--near", 3, "curve"), 0, 3);
+    fields["plane"] = plane;
   } else if (args.has("--geodesic")) {
     const auto v = numbers(args, "--geodesic", 7, "curve");
-    req.kind = CurveRequest::Kind::Geodesic;
-    req.origin = Vec3(v[0], v[1], v[2]);
-    req.direction = Vec3(v[3], v[4], v[5]);
-    req.length = v[6];
+    fields["geodesic"] = QJsonObject{{"start", array(v, 0, 3)}, {"direction", array(v, 3, 3)}, {"length", v[6]}};
   } else {
     const auto v = numbers(args, "--polyline", 0, "curve");
     if (v.size() < 6 || v.size() % 3) usage("curve: --polyline expects at least two points (x y z each)");
-    req.kind = CurveRequest::Kind::Polyline;
-    for (size_t k = 0; k < v.size(); k += 3) req.points.emplace_back(v[k], v[k + 1], v[k + 2]);
-    req.closed = args.has("--closed");
+    QJsonArray points;
+    for (size_t k = 0; k < v.size(); k += 3) points.append(array(v, k, 3));
+    fields["polyline"] = QJsonObject{{"points", points}, {"closed", args.has("--closed")}};
   }
-  if (args.has("--angles"))
-    for (double d : numbers(args, "--angles", 0, "curve")) req.angles.push_back(d * kPi / 180);
-  const auto ctx = guideContext(doc.state().guide);
-  GuideCurve c = buildCurve(*ctx->queries, req, doc.settings().edgeLength);
-  const std::string name = args.get("--name", "curve " + std::to_string(doc.curves().size() + 1));
-  out << "curve '" << name << "' (" << curveKindName(c.kind) << "): " << c.points.size() << " points, length "
-      << fmt(c.length()) << (c.closed ? ", closed" : "") << "\n";
-  addCurve(doc, std::move(c), name);
+  if (args.has("--angles")) {
+    const auto v = numbers(args, "--angles", 0, "curve");
+    fields["anglesDeg"] = array(v, 0, v.size());
+  }
+  if (args.has("--name")) fields["name"] = QString::fromStdString(args.get("--name"));
+  Document doc;
+  openProject(doc, QString::fromStdString(args.positional[0]));
+  const Operation& curve = *findOperation("curve");
+  withOperationFields("curve", curve, {}, doc, fields, out, [&](const OperationContext& call) { curve.run(call); });
   saveDocument(doc, QString::fromStdString(outPath));
   out << "wrote " << outPath << "\n";
   return 0;
@@ -106,42 +104,43 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
   if (outPath.empty()) usage("integrate: missing -o out.wmd");
   Document doc;
   openProject(doc, QString::fromStdString(args.positional[0]));
-  IntegrationRequest req;
-  req.options = integrationOptionsFrom(doc.settings());
-  auto index = [&](const std::string& s) {
+  // Curves by index here, by name in the integrate operation.
+  auto curveName = [&](const std::string& s) {
+    size_t used = 0;
+    int k = -1;
     try {
-      size_t used = 0;
-      const int v = std::stoi(s, &used);
-      if (used != s.size()) throw std::invalid_argument(s);
-      return v;
+      k = std::stoi(s, &used);
     } catch (const std::exception&) {
-      usage("integrate: curve index expected, got '" + s + "'");
+      used = 0;
     }
+    if (used != s.size() || s.empty()) usage("integrate: curve index expected, got '" + s + "'");
+    if (k < 0 || k >= static_cast<int>(doc.curves().size()))
+      usage("integrate: there is no curve " + s + " (the project has " + std::to_string(doc.curves().size()) + ")");
+    return QString::fromStdString(doc.curves()[k].name);
   };
   // --cauchy and --translation take two indices: the second arrives as a positional.
   const int methods = args.has("--cauchy") + args.has("--zigzag") + args.has("--translation");
   if (methods != 1) usage("integrate: give exactly one of --cauchy A B, --zigzag C, --translation A B");
+  QJsonObject fields;
   if (args.has("--zigzag")) {
-    req.method = IntegrationMethod::ZigZag;
-    req.curveA = index(args.get("--zigzag"));
+    fields["method"] = "zigzag";
+    fields["curve"] = curveName(args.get("--zigzag"));
   } else {
-    req.method = args.has("--cauchy") ? IntegrationMethod::Cauchy : IntegrationMethod::Translation;
+    const char* method = args.has("--cauchy") ? "cauchy" : "translation";
     if (args.positional.size() != 2) usage("integrate: --cauchy and --translation take two curve indices");
-    req.curveA = index(args.get(args.has("--cauchy") ? "--cauchy" : "--translation"));
-    req.curveB = index(args.positional[1]);
+    fields["method"] = method;
+    fields["curves"] = QJsonArray{curveName(args.get(std::string("--") + method)), curveName(args.positional[1])};
   }
-  if (args.has("--edge-length")) req.options.edgeLength = numbers(args, "--edge-length", 1, "integrate")[0];
-  if (args.has("--angle")) req.options.angle = numbers(args, "--angle", 1, "integrate")[0] * kPi / 180;
-  if (args.has("--max-extent")) req.options.maxExtent = integers(args, "--max-extent", 1, "integrate")[0];
-  if (args.has("--no-shear-limit")) req.options.respectShearLimit = false;
-  const auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(doc.state().guide);
-  const IntegrationResult res = runIntegration(doc.state(), ctx.get(), req);
-  const std::string name = args.get("--name", "net " + std::to_string(doc.nets().size() + 1));
-  out << res.summary() << "\n";
-  for (const auto& n : res.notes) out << "note: " << n << "\n";
-  addIntegratedNet(doc, res, name);
+  const Operation& integrate = *findOperation("integrate");
+  const std::vector<OptionField> options = {{"--edge-length", "edgeLength"},
+                                            {"--angle", "angleDeg"},
+                                            {"--max-extent", "maxExtent"},
+                                            {"--name", "name"},
+                                            {"--no-shear-limit", "respectShearLimit", false}};
+  withOperationFields("integrate", integrate, options, doc, operationFields(args, integrate, options, fields), out,
+                      [&](const OperationContext& call) { integrate.run(call); });
   saveDocument(doc, QString::fromStdString(outPath));
-  out << "wrote " << outPath << " (net '" << name << "')\n";
+  out << "wrote " << outPath << " (net '" << doc.nets().back().name << "')\n";
   return 0;
 }
 

@@ -22,6 +22,7 @@
 
 #include "document/document.h"
 #include "io/json_reader.h"
+#include "solvers/backend/optimize_net.h"
 
 namespace wm {
 
@@ -108,6 +109,16 @@ std::string operationNames();
 // each of its type, numbers within range, keywords among the choices. Throws
 // WireMeshError(Parse) through `r` naming the field.
 void validateOperationFields(const Operation& operation, const JsonReader& r, const QJsonObject& op, const QString& where);
+
+// Checks `call.op` against the declaration, then runs it: the one way in
+// for recipes, `wiremesh-cli apply` and the CLI's own subcommands (curve,
+// integrate, optimize), so all of them accept and refuse the same fields.
+void runOperation(const Operation& operation, const OperationContext& call);
+
+// The optimize operation's request from its (validated) fields over the
+// design's settings. The `optimize` subcommand runs the request itself, to
+// print progress and write its convergence log.
+OptimizeRequest optimizeRequestOf(const OperationContext& call);
 
 // The declarations as help text: one block per operation, its parameters
 // with type, range, default and meaning.

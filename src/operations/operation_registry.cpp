@@ -74,7 +74,12 @@ OperationParameter relaxField() {
 // The net an operation names (0 by default), which must exist.
 int netOf(const OperationContext& call) {
   const int net = call.op.contains("net") ? call.r.integer(call.op, call.where, "net") : 0;
-  if (net < 0 || net >= static_cast<int>(call.doc.nets().size())) call.r.fail(call.where + ".net", "there is no such net");
+  // An index past the design's nets is an impossible parameter, not malformed
+  // input: a usage error, as out-of-range values are.
+  if (net < 0 || net >= static_cast<int>(call.doc.nets().size()))
+    throw WireMeshError(ErrorKind::Usage, (call.r.file() + ": " + JsonReader::join(call.where, "net")).toStdString() +
+                                              ": there is no net " + std::to_string(net) + " (the design has " +
+                                              std::to_string(call.doc.nets().size()) + ")");
   return net;
 }
 
@@ -358,30 +363,24 @@ std::vector<Operation> makeRegistry() {
 
   add("optimize", "Run the global optimizer on a net (§4.2.4); an infeasible result fails unless accepted.",
       {netField(), p("backend", T::String, "the solver backend (wiremesh-cli backends lists them)").byDefault("admm"),
-       p("iterations", T::Integer, "the iteration budget").byDefault("the design’s").within(0, 1e7),
-       p("wfair", T::Number, "w_fair").byDefault("the design’s").within(0, kNoBound),
+       p("iterations", T::Integer, "the iteration count, at most").byDefault("the design’s").within(0, 1e7),
+       p("wfair", T::Number, "w_fair, the fairness weight").byDefault("the design’s").within(0, kNoBound),
        p("shearLimitDeg", T::Number, "γmax, the shear limit, in degrees").byDefault("the design’s").within(0, 90),
        p("anderson", T::Boolean, "Anderson acceleration (ADMM)").byDefault("true"),
        p("edgeTolerance", T::Number, "the relative edge error that counts as feasible").byDefault("0.001").within(0, kNoBound),
-       p("timeLimit", T::Number, "stop after this many seconds (0: no limit)").byDefault("0").within(0, kNoBound),
+       p("shearToleranceDeg", T::Number, "the shear violation that counts as feasible (degrees)")
+           .byDefault("0.1")
+           .within(0, kNoBound),
+       p("timeLimit", T::Number, "the time limit in seconds (0: none)").byDefault("0").within(0, kNoBound),
+       p("threads", T::Integer, "the solver’s thread count (0: every core)").byDefault("0").within(0, 1024),
+       p("penalty", T::Number, "the ADMM penalty μ").byDefault("10 × (closeness + fairness weights)").within(0, kNoBound),
        p("acceptInfeasible", T::Boolean, "keep an infeasible result instead of failing").byDefault("false"),
        p("polish", T::Boolean, "the final constraint polish").byDefault("true"),
-       p("clearance", T::Number, "the wires’ clearance δ as a multiple of ℓ (ADMM)").byDefault("0.1")},
+       p("clearance", T::Number, "the wires’ clearance δ as a multiple of ℓ (ADMM; 0: off)").byDefault("0.1").within(0, kNoBound),
+       p("options", T::Object, "{\"KEY\": number, …}: backend options by key (wiremesh-cli backends lists them)")},
       [](const OperationContext& call) {
-        OptimizeRequest req = optimizeRequestFrom(call.doc.settings());
-        if (call.op.contains("net")) req.net = call.r.integer(call.op, call.where, "net");
-        if (call.op.contains("iterations")) req.solver.maxIterations = call.r.integer(call.op, call.where, "iterations");
-        req.problem.fairnessWeight = call.r.numberOr(call.op, call.where, "wfair", req.problem.fairnessWeight);
-        if (call.op.contains("shearLimitDeg"))
-          req.problem.shearLimit = call.r.number(call.op, call.where, "shearLimitDeg") * kPi / 180;
-        if (call.op.contains("backend")) req.backend = call.r.string(call.op, call.where, "backend").toStdString();
-        req.solver.backendOptions["anderson"] = call.r.boolean(call.op, call.where, "anderson", true) ? 1 : 0;
-        req.solver.edgeTolerance = call.r.numberOr(call.op, call.where, "edgeTolerance", req.solver.edgeTolerance);
-        if (call.op.contains("timeLimit")) req.solver.timeLimitSeconds = call.r.number(call.op, call.where, "timeLimit");
+        const OptimizeRequest req = optimizeRequestOf(call);
         const bool acceptInfeasible = call.r.boolean(call.op, call.where, "acceptInfeasible", false);
-        req.solver.polish = call.r.boolean(call.op, call.where, "polish", true);
-        if (call.op.contains("clearance"))
-          req.solver.backendOptions["clearance"] = call.r.number(call.op, call.where, "clearance");
         const OptimizeOutcome out = runOptimization(call.doc.state(), req);
         // Feasible or told (§4.2.4's constraints are the product): a recipe stops
         // on a result outside the tolerances unless it says it accepts one.
@@ -604,6 +603,38 @@ void validateOperationFields(const Operation& operation, const JsonReader& r, co
   for (const OperationParameter& q : operation.parameters)
     if (q.isRequired && !op.contains(QString::fromStdString(q.name)))
       r.fail(where, QString::fromStdString("missing field '" + q.name + "'"));
+}
+
+void runOperation(const Operation& operation, const OperationContext& call) {
+  validateOperationFields(operation, call.r, call.op, call.where);
+  operation.run(call);
+}
+
+OptimizeRequest optimizeRequestOf(const OperationContext& call) {
+  const JsonReader& r = call.r;
+  const QJsonObject& op = call.op;
+  const QString& where = call.where;
+  OptimizeRequest req = optimizeRequestFrom(call.doc.settings());
+  req.net = netOf(call);
+  if (op.contains("iterations")) req.solver.maxIterations = r.integer(op, where, "iterations");
+  req.problem.fairnessWeight = r.numberOr(op, where, "wfair", req.problem.fairnessWeight);
+  if (op.contains("shearLimitDeg")) req.problem.shearLimit = r.number(op, where, "shearLimitDeg") * kPi / 180;
+  if (op.contains("backend")) req.backend = r.string(op, where, "backend").toStdString();
+  req.solver.edgeTolerance = r.numberOr(op, where, "edgeTolerance", req.solver.edgeTolerance);
+  req.solver.shearToleranceDeg = r.numberOr(op, where, "shearToleranceDeg", req.solver.shearToleranceDeg);
+  req.solver.timeLimitSeconds = r.numberOr(op, where, "timeLimit", req.solver.timeLimitSeconds);
+  if (op.contains("threads")) req.solver.threads = r.integer(op, where, "threads");
+  req.solver.polish = r.boolean(op, where, "polish", req.solver.polish);
+  // Backend options by key; the named fields are the common ones.
+  if (op.contains("options")) {
+    const QJsonObject o = r.object(op, where, "options");
+    for (auto it = o.begin(); it != o.end(); ++it)
+      req.solver.backendOptions[it.key().toStdString()] = r.number(o, where + ".options", it.key().toUtf8().constData());
+  }
+  if (op.contains("anderson")) req.solver.backendOptions["anderson"] = r.boolean(op, where, "anderson", true) ? 1 : 0;
+  if (op.contains("penalty")) req.solver.backendOptions["penalty"] = r.number(op, where, "penalty");
+  if (op.contains("clearance")) req.solver.backendOptions["clearance"] = r.number(op, where, "clearance");
+  return req;
 }
 
 std::string operationHelp(const Operation& o) {

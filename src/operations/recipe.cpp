@@ -30,8 +30,7 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
     const QString where = QStringLiteral("operations[%1] (%2)").arg(k).arg(op);
     try {
       if (const Operation* declared = findOperation(op.toStdString())) {
-        validateOperationFields(*declared, r, o, where);
-        declared->run(OperationContext{doc, r, o, where, base, log, &saved});
+        runOperation(*declared, OperationContext{doc, r, o, where, base, log, &saved});
       } else if (auto it = extra.find(op.toStdString()); it != extra.end()) {
         it->second(OperationContext{doc, r, o, where, base, log, &saved});
       } else {

@@ -200,11 +200,11 @@ class TestCli : public QObject {
     const struct {
       QStringList args;
       const char* says;
-    } bad[] = {{{"--threads", "100000"}, "thread count"},
-               {{"--time-limit", "-1"}, "time limit"},
-               {{"--time-limit", "nan"}, "time limit"},
-               {{"--iterations", "-3"}, "iteration count"},
-               {{"--wfair", "-1"}, "weights"},
+    } bad[] = {{{"--threads", "100000"}, "--threads: expected within 0…1024 (the solver’s thread count"},
+               {{"--time-limit", "-1"}, "--time-limit: expected at least 0 (the time limit"},
+               {{"--time-limit", "nan"}, "--time-limit: expected number, got 'nan'"},
+               {{"--iterations", "-3"}, "--iterations: expected within 0…1e+07 (the iteration count"},
+               {{"--wfair", "-1"}, "--wfair: expected at least 0 (w_fair, the fairness weight"},
                {{"--clearance", "-0.1"}, "clearance"},
                {{"--clearance", "2"}, "clearance"},
                {{"--shear-tolerance", "0"}, "shear tolerance"}};
