@@ -10,6 +10,7 @@ wm_add_library(wm_ui
     layer_model.cpp
     main_window.cpp
     net_choice.cpp
+    operation_control.cpp
     param_domain_view.cpp
     phase_one_panel.cpp
     reactions.cpp

@@ -37,6 +37,7 @@
 #include "ui/solver_panel.h"
 #include "ui/tools_panel.h"
 #include "ui/vtk_view.h"
+#include "ui/operation_control.h"
 
 namespace wm::ui {
 namespace {
@@ -80,7 +81,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   currentNet_ = new CurrentNet(&doc_, this);
   createActions();
   createDocks();
-  markOperationControls();
   // Tools that act on a net or the guide are off while there is none.
   for (auto signal : {&Document::netsChanged, &Document::guideChanged, &Document::documentReset})
     connect(&doc_, signal, this, &MainWindow::updateActionStates);
@@ -124,14 +124,31 @@ MainWindow::~MainWindow() {
 
 QAction* MainWindow::action(const QString& objectName) const { return findChild<QAction*>(objectName); }
 
-void MainWindow::createActions() {
-  auto make = [this](const QString& name, const QString& text, QKeySequence key = {}) {
-    auto* a = new QAction(text, this);
-    a->setObjectName(name);
-    if (!key.isEmpty()) a->setShortcut(key);
-    return a;
-  };
+QAction* MainWindow::makeAction(const QString& name, const QString& text, const QKeySequence& key, const char* operation,
+                                ActsOn on) {
+  auto* a = new QAction(text, this);
+  a->setObjectName(name);
+  if (!key.isEmpty()) a->setShortcut(key);
+  if (operation) bindOperation(a, operation);
+  setActsOn(a, on);
+  return a;
+}
 
+void MainWindow::createActions() {
+  createFileMenu();
+  createEditMenu();
+  createNetMenu();
+  createViewMenu();
+  createHelpMenu();
+  QToolBar* tb = addToolBar(tr("Main"));
+  tb->setObjectName("toolbarMain");
+  for (const char* name : {"actionOpen", "actionSave", "actionUndo", "actionRedo", "actionResetCamera"}) tb->addAction(action(name));
+  updateRecentMenu();
+}
+
+void MainWindow::createFileMenu() {
+  const auto make = [this](const QString& name, const QString& text, QKeySequence key = {}, const char* operation = nullptr,
+                           ActsOn on = ActsOn::Nothing) { return makeAction(name, text, key, operation, on); };
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* actNew = make("actionNew", tr("&New"), QKeySequence::New);
   connect(actNew, &QAction::triggered, this, [this] {
@@ -144,6 +161,7 @@ void MainWindow::createActions() {
   for (const auto& e : exampleGuides()) {
     QAction* a = newFrom->addAction(QString::fromStdString(e.name) + " — " + QString::fromStdString(e.description));
     a->setObjectName("actionNewExample_" + QString::fromStdString(e.name));
+    bindOperation(a, "example");
     const QString name = QString::fromStdString(e.name);
     connect(a, &QAction::triggered, this, [this, name] {
       if (!maybeDiscard()) return;
@@ -151,7 +169,7 @@ void MainWindow::createActions() {
       if (!err.isEmpty()) reportError(err);
     });
   }
-  QAction* actOpen = make("actionOpen", tr("&Open…"), QKeySequence::Open);
+  QAction* actOpen = make("actionOpen", tr("&Open…"), QKeySequence::Open, "open");
   connect(actOpen, &QAction::triggered, this, [this] {
     const QString p = chooseFile_(FileDialog::Open);
     if (!p.isEmpty()) openFile(p);
@@ -159,13 +177,13 @@ void MainWindow::createActions() {
   file->addAction(actOpen);
   recentMenu_ = file->addMenu(tr("Open &recent"));
   recentMenu_->setObjectName("menuRecent");
-  QAction* actSave = make("actionSave", tr("&Save"), QKeySequence::Save);
+  QAction* actSave = make("actionSave", tr("&Save"), QKeySequence::Save, "save");
   connect(actSave, &QAction::triggered, this, [this] {
     QString p = doc_.filePath();
     if (p.isEmpty()) p = chooseFile_(FileDialog::Save);
     if (!p.isEmpty()) saveTo(p);
   });
-  QAction* actSaveAs = make("actionSaveAs", tr("Save &as…"), QKeySequence::SaveAs);
+  QAction* actSaveAs = make("actionSaveAs", tr("Save &as…"), QKeySequence::SaveAs, "save");
   connect(actSaveAs, &QAction::triggered, this, [this] {
     const QString p = chooseFile_(FileDialog::Save);
     if (!p.isEmpty()) saveTo(p);
@@ -173,14 +191,14 @@ void MainWindow::createActions() {
   file->addAction(actSave);
   file->addAction(actSaveAs);
   file->addSeparator();
-  QAction* actImport = make("actionImportGuide", tr("&Import guide…"), QKeySequence(tr("Ctrl+I")));
+  QAction* actImport = make("actionImportGuide", tr("&Import guide…"), QKeySequence(tr("Ctrl+I")), "open-guide");
   connect(actImport, &QAction::triggered, this, [this] {
     const QString p = chooseFile_(FileDialog::ImportGuide);
     if (!p.isEmpty()) openFile(p);
   });
   file->addAction(actImport);
   QMenu* exportMenu = file->addMenu(tr("&Export"));
-  QAction* actExportGuide = make("actionExportGuide", tr("Guide mesh…"));
+  QAction* actExportGuide = make("actionExportGuide", tr("Guide mesh…"), {}, nullptr, ActsOn::Guide);
   connect(actExportGuide, &QAction::triggered, this, [this] {
     const QString p = chooseFile_(FileDialog::ExportGuide);
     if (p.isEmpty()) return;
@@ -191,7 +209,7 @@ void MainWindow::createActions() {
   exportMenu->addAction(actExportGuide);
   // The report is written from the Realizability dock's latest analysis, which
   // it keeps current in the background; drawing the plots is quick.
-  QAction* actExportReport = make("actionExportReport", tr("Realizability report…"));
+  QAction* actExportReport = make("actionExportReport", tr("Realizability report…"), {}, nullptr, ActsOn::Guide);
   connect(actExportReport, &QAction::triggered, this, [this] {
     if (!analysisPanel_->result() || analysisPanel_->isBusy()) {
       statusBar()->showMessage(tr("The analysis is still being computed; try again in a moment."), 5000);
@@ -234,17 +252,19 @@ void MainWindow::createActions() {
       reportError(QString::fromStdString(e.what()));
     }
   };
-  QAction* actExportPattern = make("actionExportPattern", tr("Flattened net (SVG, PDF)…"));
+  QAction* actExportPattern = make("actionExportPattern", tr("Flattened net (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actExportPattern, &QAction::triggered, this, [=] { exportPattern(false); });
   exportMenu->addAction(actExportPattern);
-  QAction* actExportShaded = make("actionExportPatternShear", tr("Flattened net shaded by shear (SVG, PDF)…"));
+  QAction* actExportShaded = make("actionExportPatternShear", tr("Flattened net shaded by shear (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actExportShaded, &QAction::triggered, this, [=] { exportPattern(true); });
   exportMenu->addAction(actExportShaded);
   file->addSeparator();
   QAction* actQuit = make("actionQuit", tr("&Quit"), QKeySequence::Quit);
   connect(actQuit, &QAction::triggered, this, &QWidget::close);
   file->addAction(actQuit);
+}
 
+void MainWindow::createEditMenu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = doc_.undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setObjectName("actionUndo");
@@ -254,7 +274,11 @@ void MainWindow::createActions() {
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+}
 
+void MainWindow::createNetMenu() {
+  const auto make = [this](const QString& name, const QString& text, QKeySequence key = {}, const char* operation = nullptr,
+                           ActsOn on = ActsOn::Net) { return makeAction(name, text, key, operation, on); };
   // Phase II tools (§4.2): on the Realizability dock's net and the shared
   // selection (3D picks and parameter-domain drags); each is one undo step.
   // Each material tool has two hotkeys, strict and relaxed (§4.2.1).
@@ -281,24 +305,24 @@ void MainWindow::createActions() {
     const int n = selection_->net();
     if (n >= 0 && n < static_cast<int>(doc_.nets().size())) selection_->setSelection(selection_->selection().grown(doc_.nets()[n].net));
   });
-  QAction* reflectStrict = make("actionReflectStrict", tr("Reflect (strict)"), QKeySequence(tr("Ctrl+R")));
+  QAction* reflectStrict = make("actionReflectStrict", tr("Reflect (strict)"), QKeySequence(tr("Ctrl+R")), "reflect");
   connect(reflectStrict, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, net(), selection_->selection(), false)); });
-  QAction* reflectRelaxed = make("actionReflectRelaxed", tr("Reflect (relaxed)"), QKeySequence(tr("Ctrl+Shift+R")));
+  QAction* reflectRelaxed = make("actionReflectRelaxed", tr("Reflect (relaxed)"), QKeySequence(tr("Ctrl+Shift+R")), "reflect");
   connect(reflectRelaxed, &QAction::triggered, this, [=] { netEdit(reflectReaction(doc_, net(), selection_->selection(), true)); });
   auto translate = [=](bool relaxed) {
     netEdit(translateReaction(doc_, net(), toolsPanel_->chosenRun(), toolsPanel_->chosenProfile(), toolsPanel_->rows(), relaxed));
   };
-  QAction* translateStrict = make("actionTranslateStrict", tr("Translational surface (strict)"), QKeySequence(tr("Ctrl+T")));
+  QAction* translateStrict = make("actionTranslateStrict", tr("Translational surface (strict)"), QKeySequence(tr("Ctrl+T")), "translate");
   connect(translateStrict, &QAction::triggered, this, [=] { translate(false); });
-  QAction* translateRelaxed = make("actionTranslateRelaxed", tr("Translational surface (relaxed)"), QKeySequence(tr("Ctrl+Shift+T")));
+  QAction* translateRelaxed = make("actionTranslateRelaxed", tr("Translational surface (relaxed)"), QKeySequence(tr("Ctrl+Shift+T")), "translate");
   connect(translateRelaxed, &QAction::triggered, this, [=] { translate(true); });
-  QAction* cut = make("actionCutCells", tr("Cut selected cells"), QKeySequence(tr("Ctrl+K")));
+  QAction* cut = make("actionCutCells", tr("Cut selected cells"), QKeySequence(tr("Ctrl+K")), "cut");
   connect(cut, &QAction::triggered, this, [=] { netEdit(cutReaction(doc_, net(), selection_->selection())); });
-  QAction* subdivide = make("actionSubdivide", tr("Subdivide"), QKeySequence(tr("Ctrl+Shift+D")));
+  QAction* subdivide = make("actionSubdivide", tr("Subdivide"), QKeySequence(tr("Ctrl+Shift+D")), "subdivide");
   connect(subdivide, &QAction::triggered, this, [=] { netEdit(subdivideReaction(doc_, net())); });
-  QAction* paint = make("actionPaintWeights", tr("Paint weights on the guide"), QKeySequence(tr("F3")));
+  QAction* paint = make("actionPaintWeights", tr("Paint weights on the guide"), QKeySequence(tr("F3")), "paint", ActsOn::Guide);
   paint->setCheckable(true);
-  QAction* resetWeights = make("actionResetWeights", tr("Reset weights (W = 1)"));
+  QAction* resetWeights = make("actionResetWeights", tr("Reset weights (W = 1)"), {}, nullptr, ActsOn::Guide);
   connect(resetWeights, &QAction::triggered, this, [=] { netEdit(resetWeightsReaction(doc_)); });
   // The two 3D modes exclude each other (and both may be off: navigate).
   connect(selectMode, &QAction::toggled, this, [=](bool on) {
@@ -332,7 +356,10 @@ void MainWindow::createActions() {
   for (QAction* a : {cut, subdivide}) netMenu->addAction(a);
   netMenu->addSeparator();
   for (QAction* a : {paint, resetWeights}) netMenu->addAction(a);
+}
 
+void MainWindow::createViewMenu() {
+  const auto make = [this](const QString& name, const QString& text, QKeySequence key = {}) { return makeAction(name, text, key); };
   viewMenu_ = menuBar()->addMenu(tr("&View"));
   QAction* actReset = make("actionResetCamera", tr("Reset &camera"), QKeySequence(tr("Ctrl+0")));
   connect(actReset, &QAction::triggered, view_, &VtkView::resetCamera);
@@ -359,9 +386,11 @@ void MainWindow::createActions() {
   connect(actLayout, &QAction::triggered, this, &MainWindow::resetLayout);
   viewMenu_->addAction(actLayout);
   viewMenu_->addSeparator();
+}
 
+void MainWindow::createHelpMenu() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  QAction* about = make("actionAbout", tr("&About"));
+  QAction* about = makeAction("actionAbout", tr("&About"));
   connect(about, &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About WireMesh Workbench"),
                        tr("<b>WireMesh Workbench</b> %1<br>Design freeform surfaces from woven wire mesh, after "
@@ -369,15 +398,6 @@ void MainWindow::createActions() {
                            .arg(QApplication::applicationVersion()));
   });
   help->addAction(about);
-
-  QToolBar* tb = addToolBar(tr("Main"));
-  tb->setObjectName("toolbarMain");
-  tb->addAction(actOpen);
-  tb->addAction(actSave);
-  tb->addAction(undo);
-  tb->addAction(redo);
-  tb->addAction(actReset);
-  updateRecentMenu();
 }
 
 void MainWindow::createDocks() {
@@ -475,6 +495,7 @@ void MainWindow::createDocks() {
 
   settingsPanel_ = new SettingsPanel(&doc_, this);
   settingsPanel_->setObjectName("settingsPanel");
+  bindOperation(settingsPanel_, "settings");
   dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);
 
   undoView_ = new QUndoView(doc_.undoStack(), this);
@@ -484,36 +505,15 @@ void MainWindow::createDocks() {
 }
 
 void MainWindow::updateActionStates() {
+  // Each control says what it acts on where it is made (ui/operation_control.h).
   const bool hasNet = !doc_.nets().empty(), hasGuide = doc_.guide() != nullptr;
-  for (const char* name : {"actionReflectStrict", "actionReflectRelaxed", "actionTranslateStrict", "actionTranslateRelaxed",
-                           "actionCutCells", "actionSubdivide", "actionGrowSelection", "actionClearSelection",
-                           "actionSelectNewerOverlaps", "actionSelectOlderOverlaps", "actionSelectMode", "actionExportPattern",
-                           "actionExportPatternShear"})
-    if (QAction* a = action(name)) a->setEnabled(hasNet);
-  for (const char* name : {"actionPaintWeights", "actionResetWeights", "actionExportGuide", "actionExportReport"})
-    if (QAction* a = action(name)) a->setEnabled(hasGuide);
-  // A 3D mode that lost what it acts on ends, instead of staying on behind a greyed-out action.
-  for (const char* name : {"actionSelectMode", "actionPaintWeights"})
-    if (QAction* a = action(name); a && !a->isEnabled()) a->setChecked(false);
-}
-
-void MainWindow::markOperationControls() {
-  // The control that runs each operation of the registry (operations/operation.h):
-  // its "operation" property names it, so a test finds every operation in the
-  // menus and docks as it finds them in recipes and the CLI.
-  const std::pair<const char*, const char*> controls[] = {
-      {"actionImportGuide", "open-guide"},     {"actionOpen", "open"},
-      {"addCurveButton", "curve"},             {"integrateButton", "integrate"},
-      {"actionReflectStrict", "reflect"},      {"actionReflectRelaxed", "reflect"},
-      {"actionTranslateStrict", "translate"},  {"actionTranslateRelaxed", "translate"},
-      {"actionCutCells", "cut"},               {"actionSubdivide", "subdivide"},
-      {"actionPaintWeights", "paint"},         {"optimizeRunButton", "optimize"},
-      {"actionSave", "save"},                  {"actionSaveAs", "save"},
-      {"settingsPanel", "settings"}};
-  for (const auto& [object, operation] : controls)
-    if (QObject* o = findChild<QObject*>(QString::fromLatin1(object))) o->setProperty("operation", operation);
-  for (QAction* a : findChildren<QAction*>())
-    if (a->objectName().startsWith("actionNewExample_")) a->setProperty("operation", "example");
+  for (QAction* a : findChildren<QAction*>()) {
+    const ActsOn on = actsOn(a);
+    if (on == ActsOn::Nothing) continue;
+    a->setEnabled(on == ActsOn::Net ? hasNet : hasGuide);
+    // A 3D mode that lost what it acts on ends, instead of staying on behind a greyed-out action.
+    if (a->isCheckable() && !a->isEnabled()) a->setChecked(false);
+  }
 }
 
 void MainWindow::openFile(const QString& path) {

@@ -8,6 +8,7 @@
 
 #include "document/document.h"
 #include "ui/background_job.h"
+#include "ui/operation_control.h"
 #include "ui/reactions.h"
 
 class QTreeView;
@@ -71,8 +72,14 @@ class MainWindow : public QMainWindow {
 
  private:
   void createActions();
+  void createFileMenu();
+  void createEditMenu();
+  void createNetMenu();
+  void createViewMenu();
+  void createHelpMenu();
+  QAction* makeAction(const QString& name, const QString& text, const QKeySequence& key = {}, const char* operation = nullptr,
+                      ActsOn on = ActsOn::Nothing);
   void createDocks();
-  void markOperationControls();
   void updateActionStates();
   void restoreWindowState();
   void saveWindowState();

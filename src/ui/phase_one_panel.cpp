@@ -25,6 +25,7 @@
 #include "core/error.h"
 #include "ui/design_scene.h"
 #include "ui/vtk_view.h"
+#include "ui/operation_control.h"
 
 namespace wm::ui {
 namespace {
@@ -81,6 +82,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   pick_->setToolTip(tr("While on, a click on the guide sets the point (or adds a polyline point)."));
   addCurveButton_ = new QPushButton(tr("Add curve"), curveBox);
   addCurveButton_->setObjectName("addCurveButton");
+  bindOperation(addCurveButton_, "curve");
   cf->addRow(tr("Kind"), curveKind_);
   cf->addRow(tr("Point"), point_);
   cf->addRow(tr("Normal / direction"), vector_);
@@ -109,6 +111,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   extent_->setToolTip(tr("Maximum number of wavefronts outward from the initial data"));
   integrateButton_ = new QPushButton(tr("Integrate"), intBox);
   integrateButton_->setObjectName("integrateButton");
+  bindOperation(integrateButton_, "integrate");
   result_ = new QLabel(intBox);
   result_->setWordWrap(true);
   inf->addRow(tr("Method"), method_);

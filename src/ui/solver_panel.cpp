@@ -21,6 +21,7 @@
 
 #include "spatial/self_intersections.h"
 #include "ui/design_scene.h"
+#include "ui/operation_control.h"
 
 namespace wm::ui {
 
@@ -83,6 +84,7 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   auto* buttons = new QHBoxLayout();
   runButton_ = new QPushButton(tr("Run"), this);
   runButton_->setObjectName("optimizeRunButton");
+  bindOperation(runButton_, "optimize");
   stopButton_ = new QPushButton(tr("Stop"), this);
   stopButton_->setEnabled(false);
   buttons->addWidget(runButton_);

@@ -116,6 +116,9 @@ class TestMainWindow : public QObject {
         if (o->property("operation").toString() == name) control = o;
       QVERIFY2(control, qPrintable("no control in the workbench runs '" + name + "'"));
       if (auto* a = qobject_cast<QAction*>(control)) QVERIFY2(!a->associatedObjects().isEmpty(), qPrintable(name + ": action in no menu"));
+      // It is described in the declaration's words.
+      const QString tip = control->property("statusTip").toString();
+      QVERIFY2(tip == QString::fromStdString(op.summary), qPrintable(name + ": status tip '" + tip + "'"));
     }
   }
 
