@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
     const Vec3 c = g.position(g.vertexCount() / 2);
     int changed = 0;
     row("brushDab (one dab, r = 5% of the diagonal)", g.vertexCount(),
-        repeats, [&] { changed = static_cast<int>(brushDab(g, c, b).size()); }, [&] { return std::string(std::to_string(changed) + " vertices"); });
+        repeats, [&] { changed = static_cast<int>(brushDab(g, doc.weights(), c, b).size()); }, [&] { return std::string(std::to_string(changed) + " vertices"); });
     const int stroke = newStrokeId();
     row("paintDab into the document", g.vertexCount(), repeats, [&] { paintDab(doc, stroke, c, b); }, [&] { return std::string("merged into one step"); });
   }

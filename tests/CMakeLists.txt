@@ -23,6 +23,7 @@ endfunction()
 
 wm_add_test(test_mesh_io io/test_mesh_io.cpp LIBS wm_document LABELS unit)
 wm_add_test(test_guide_surface core/test_guide_surface.cpp LIBS wm_design LABELS unit)
+wm_add_test(test_guide_weights core/test_guide_weights.cpp LIBS wm_core LABELS unit)
 wm_add_test(test_chebyshev_net core/test_chebyshev_net.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_document document/test_document.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_project_file document/test_project_file.cpp LIBS wm_operations LABELS unit)

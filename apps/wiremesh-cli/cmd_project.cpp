@@ -33,7 +33,7 @@ namespace wm::cli {
 namespace {
 
 // ---------------------------------------------------------------- info
-QJsonObject guideInfo(const GuideSurface& g) {
+QJsonObject guideInfo(const GuideSurface& g, const GuideWeights& weights = {}) {
   const VertexCurvature k = vertexCurvature(g);
   const CurvatureTotals t = curvatureTotals(g, k);
   const BoundingBox& b = g.boundingBox();
@@ -55,7 +55,7 @@ QJsonObject guideInfo(const GuideSurface& g) {
   o["boundaryTurning"] = t.boundaryTurning;
   // Discrete Gauss–Bonnet: Σ K + Σ κ = 2πχ exactly for any triangle mesh.
   o["gaussBonnetResidual"] = t.total + t.boundaryTurning - 2 * kPi * t.eulerCharacteristic;
-  o["paintedWeights"] = g.hasPaintedWeights();
+  o["paintedWeights"] = weights.isPainted();
   return o;
 }
 
@@ -120,7 +120,7 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
     const DocumentState s = loadProject(QString::fromStdString(path));
     guide = s.guide;
     result["project"] = QString::fromStdString(path);
-    if (s.guide) result["guide"] = guideInfo(*s.guide);
+    if (s.guide) result["guide"] = guideInfo(*s.guide, s.weights);
     QJsonArray nets;
     for (const NetLayer& n : s.nets) nets.append(netInfo(n, s.settings.shearLimit));
     result["nets"] = nets;

@@ -123,7 +123,6 @@ GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& source
   }
   if (bowties) warn(plural(bowties, "non-manifold vertex") + " where separate fans of faces touch (bowtie)");
   g.mesh_.update_normals();
-  g.weights_ = std::make_shared<const std::vector<double>>(g.mesh_.n_vertices(), 1.0);
   return g;
 }
 
@@ -171,27 +170,6 @@ int GuideSurface::boundaryLoopCount() const {
     } while (h != he && !visited[h.idx()]);
   }
   return loops;
-}
-
-void GuideSurface::setWeights(std::vector<double> w) {
-  if (static_cast<int>(w.size()) != vertexCount())
-    throw WireMeshError(ErrorKind::Usage, "weights: expected " + std::to_string(vertexCount()) +
-                                              " values (one per guide vertex), got " + std::to_string(w.size()));
-  for (double x : w)
-    if (!std::isfinite(x) || x < 0)
-      throw WireMeshError(ErrorKind::Usage, "weights: every weight must be finite and non-negative");
-  std::atomic_store(&weights_, std::shared_ptr<const std::vector<double>>(std::make_shared<const std::vector<double>>(std::move(w))));
-}
-
-double GuideSurface::weightAt(int f, const Vec3& b) const {
-  const auto t = faceVertices(f);
-  const auto w = weightsSnapshot();
-  return b[0] * (*w)[t[0]] + b[1] * (*w)[t[1]] + b[2] * (*w)[t[2]];
-}
-
-bool GuideSurface::hasPaintedWeights() const {
-  const auto w = weightsSnapshot();
-  return std::any_of(w->begin(), w->end(), [](double x) { return x != 1.0; });
 }
 
 }  // namespace wm

@@ -2,8 +2,9 @@
 // GuideSurface: the target ("guide form", §4) that the wire mesh approximates.
 //
 // A triangle mesh in an OpenMesh TriMesh with double-precision points and
-// per-vertex / per-face normals, validated on construction, plus the per-vertex
-// closeness weights W that the user paints (§4.2.4) and the model's unit.
+// per-vertex / per-face normals, validated on construction, and the model's
+// unit. Immutable once read: the weights W painted on it (§4.2.4) are the
+// design's (core/guide_weights.h, held in DocumentState).
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
@@ -55,21 +56,6 @@ class GuideSurface {
   // Number of closed boundary loops (0 for a closed surface).
   int boundaryLoopCount() const;
 
-  // §4.2.4 painted closeness weights W, one per vertex, 1 by default.
-  //
-  // The brush paints on the UI thread while an optimization or comparison
-  // on a worker reads the same guide: the array is replaced whole, never
-  // edited in place, and the pointer to it is read and written atomically.
-  // weights() is for the thread that sets them (the reference lives until
-  // the next setWeights); any other thread takes weightsSnapshot(), which
-  // stays valid and unchanged however the guide is painted after.
-  const std::vector<double>& weights() const { return *std::atomic_load(&weights_); }
-  std::shared_ptr<const std::vector<double>> weightsSnapshot() const { return std::atomic_load(&weights_); }
-  void setWeights(std::vector<double> w);  // size must equal vertexCount()
-  // W interpolated linearly across face f at barycentric coordinates (b0, b1, b2).
-  double weightAt(int f, const Vec3& barycentric) const;
-  bool hasPaintedWeights() const;
-
   // Length unit of the coordinates ("mm" by default).
   const std::string& unit() const { return unit_; }
   void setUnit(const std::string& unit) { unit_ = unit; }
@@ -80,7 +66,6 @@ class GuideSurface {
  private:
   GuideMesh mesh_;
   BoundingBox bbox_;
-  std::shared_ptr<const std::vector<double>> weights_ = std::make_shared<const std::vector<double>>();
   std::string unit_ = "mm";
   std::string sourceName_;
 };

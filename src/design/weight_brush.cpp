@@ -41,9 +41,10 @@ double brushFalloff(double d, double r) {
   return t * t;
 }
 
-std::map<int, double> brushDab(const GuideSurface& guide, const Vec3& centre, const WeightBrush& b) {
+std::map<int, double> brushDab(const GuideSurface& guide, const GuideWeights& weights, const Vec3& centre,
+                               const WeightBrush& b) {
   b.validate();
-  const std::vector<double>& w = guide.weights();
+  const std::vector<double> w = weights.values(guide.vertexCount());
   std::map<int, double> out;
   const GuideMesh& mesh = guide.mesh();
   for (int v = 0; v < guide.vertexCount(); ++v) {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/guide_weights.h"
 
 namespace wm {
 
@@ -42,9 +43,10 @@ struct WeightBrush {
 // with zero slope at both ends.
 double brushFalloff(double d, double radius);
 
-// The new weight of every vertex one dab at `centre` changes (vertex → W);
-// vertices the dab leaves as they are do not appear.
-std::map<int, double> brushDab(const GuideSurface& guide, const Vec3& centre, const WeightBrush& brush);
+// The new weight of every vertex one dab at `centre` changes on `weights`,
+// the guide's W (vertex → W); vertices the dab leaves as they are do not appear.
+std::map<int, double> brushDab(const GuideSurface& guide, const GuideWeights& weights, const Vec3& centre,
+                               const WeightBrush& brush);
 
 // A fresh stroke id: the GUI takes one per mouse press, recipes one per stroke.
 int newStrokeId();

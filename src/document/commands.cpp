@@ -58,7 +58,7 @@ PaintWeightsCommand::PaintWeightsCommand(Document* doc, int strokeId, const std:
       throw WireMeshError(ErrorKind::Usage, "paint weights: vertex " + std::to_string(v) + " is not on the guide");
     if (!std::isfinite(w) || w < 0)
       throw WireMeshError(ErrorKind::Usage, "paint weights: weights must be finite and non-negative");
-    change_[v] = {g->weights()[v], w};
+    change_[v] = {doc->weights().at(v), w};
   }
   setText(QStringLiteral("Paint weights"));
 }

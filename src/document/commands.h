@@ -23,13 +23,15 @@ enum CommandId { kPaintWeightsCommandId = 1001 };
 class SetGuideCommand : public QUndoCommand {
  public:
   SetGuideCommand(Document* doc, std::shared_ptr<GuideSurface> guide, GuideSource source);
-  void redo() override { doc_->swapGuide(guide_, source_); }
-  void undo() override { doc_->swapGuide(guide_, source_); }
+  // A new guide starts unpainted; undo brings back the old one's weights.
+  void redo() override { doc_->swapGuide(guide_, source_, weights_); }
+  void undo() override { doc_->swapGuide(guide_, source_, weights_); }
 
  private:
   Document* doc_;
   std::shared_ptr<GuideSurface> guide_;
   GuideSource source_;
+  GuideWeights weights_;
 };
 
 class AddNetCommand : public QUndoCommand {

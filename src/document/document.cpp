@@ -40,6 +40,8 @@ void Document::setFilePath(const QString& path) {
 }
 
 void Document::reset(DocumentState state) {
+  if (state.guide && !state.weights.fits(state.guide->vertexCount()))
+    throw WireMeshError(ErrorKind::Usage, "the painted weights do not belong to this guide (a different vertex count)");
   state_ = std::move(state);
   undoStack_.clear();
   undoStack_.setClean();
@@ -60,17 +62,18 @@ void Document::setLayerVisible(LayerKind kind, int index, bool visible) {
   emit layerVisibilityChanged();
 }
 
-void Document::swapGuide(std::shared_ptr<GuideSurface>& guide, GuideSource& source) {
+void Document::swapGuide(std::shared_ptr<GuideSurface>& guide, GuideSource& source, GuideWeights& weights) {
   std::swap(state_.guide, guide);
   std::swap(state_.guideSource, source);
+  std::swap(state_.weights, weights);
   emit guideChanged();
+  emit weightsChanged();
 }
 
 void Document::setGuideWeights(const std::vector<int>& vertices, const std::vector<double>& values) {
   if (!state_.guide) return;
-  std::vector<double> w = state_.guide->weights();
-  for (size_t k = 0; k < vertices.size(); ++k) w.at(vertices[k]) = values[k];
-  state_.guide->setWeights(std::move(w));
+  // A new value, not an edit: a worker that copied the state keeps the old one.
+  state_.weights = state_.weights.withValues(state_.guide->vertexCount(), vertices, values);
   emit weightsChanged();
 }
 

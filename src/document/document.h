@@ -18,6 +18,7 @@
 #include "core/chebyshev_net.h"
 #include "core/guide_curve.h"
 #include "core/guide_surface.h"
+#include "core/guide_weights.h"
 
 namespace wm {
 
@@ -65,12 +66,13 @@ struct CurveLayer {
 
 // The whole design as a value: what a project file holds.
 struct DocumentState {
-  std::shared_ptr<GuideSurface> guide;  // may be null (no guide yet)
+  std::shared_ptr<GuideSurface> guide;  // may be null (no guide yet); immutable once read
   GuideSource guideSource;
   bool guideVisible = true;
   std::vector<NetLayer> nets;
   std::vector<CurveLayer> curves;
   DesignSettings settings;
+  GuideWeights weights;  // §4.2.4 W painted on the guide (1 where unpainted); a shared value
 };
 
 enum class LayerKind { Guide, Curve, Net, Weights };
@@ -88,6 +90,7 @@ class Document : public QObject {
   const DocumentState& state() const { return state_; }
   const GuideSurface* guide() const { return state_.guide.get(); }
   const GuideSource& guideSource() const { return state_.guideSource; }
+  const GuideWeights& weights() const { return state_.weights; }
   const std::vector<NetLayer>& nets() const { return state_.nets; }
   const std::vector<CurveLayer>& curves() const { return state_.curves; }
   const DesignSettings& settings() const { return state_.settings; }
@@ -109,7 +112,7 @@ class Document : public QObject {
   void push(QUndoCommand* command) { undoStack_.push(command); }
 
   // --- mutators for commands only (commands.cpp). Each emits its signal. ---
-  void swapGuide(std::shared_ptr<GuideSurface>& guide, GuideSource& source);
+  void swapGuide(std::shared_ptr<GuideSurface>& guide, GuideSource& source, GuideWeights& weights);
   void setGuideWeights(const std::vector<int>& vertices, const std::vector<double>& values);
   void insertNet(int index, NetLayer layer);
   NetLayer takeNet(int index);

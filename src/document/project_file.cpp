@@ -128,17 +128,22 @@ std::shared_ptr<GuideSurface> readGuide(const JsonReader& r, const QJsonObject& 
     r.fail(where, "needs either 'embedded' geometry or a 'path'");
   }
   guide->setUnit(r.string(g, where, "unit", "mm").toStdString());
+  return guide;
+}
+
+// §4.2.4 painted W, stored only where painted; one per guide vertex.
+GuideWeights readWeights(const JsonReader& r, const QJsonObject& g, const QString& where, const GuideSurface& guide) {
   if (g.contains("weights")) {
     std::vector<double> w = r.doubles(r.array(g, where, "weights"), "guide.weights");
-    if (static_cast<int>(w.size()) != guide->vertexCount())
+    if (static_cast<int>(w.size()) != guide.vertexCount())
       r.fail("guide.weights", QStringLiteral("expected %1 weights (one per guide vertex), got %2")
-                                  .arg(guide->vertexCount())
+                                  .arg(guide.vertexCount())
                                   .arg(w.size()));
     for (double x : w)
       if (x < 0) r.fail("guide.weights", "weights must be non-negative");
-    guide->setWeights(std::move(w));
+    return GuideWeights(std::move(w), guide.vertexCount());
   }
-  return guide;
+  return {};
 }
 
 NetLayer readNet(const JsonReader& r, const QJsonObject& o, const QString& where) {
@@ -211,7 +216,7 @@ QJsonObject projectToJson(const DocumentState& s, const QString& projectDir) {
     go["source"] = QString::fromStdString(g.sourceName());
     go["visible"] = s.guideVisible;
     if (!s.guideSource.exampleName.empty()) go["example"] = QString::fromStdString(s.guideSource.exampleName);
-    if (g.hasPaintedWeights()) go["weights"] = doublesToJson(g.weights());
+    if (s.weights.isPainted()) go["weights"] = doublesToJson(s.weights.values(g.vertexCount()));
     if (s.guideSource.embed || s.guideSource.filePath.empty()) {
       const TriangleSoup soup = g.toSoup();
       QJsonObject e;
@@ -272,6 +277,7 @@ DocumentState projectFromJson(const QJsonObject& root, const QString& fileName, 
   if (root.contains("guide")) {
     const QJsonObject g = r.object(root, {}, "guide");
     s.guide = readGuide(r, g, projectDir, &s.guideSource);
+    s.weights = readWeights(r, g, "guide", *s.guide);
     s.guideVisible = r.boolean(g, "guide", "visible", true);
   }
   if (root.contains("settings")) {

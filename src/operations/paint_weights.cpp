@@ -13,7 +13,7 @@ namespace wm {
 
 int paintDab(Document& doc, int strokeId, const Vec3& centre, const WeightBrush& brush) {
   if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "paint weights: there is no guide surface");
-  const std::map<int, double> change = brushDab(*doc.guide(), centre, brush);
+  const std::map<int, double> change = brushDab(*doc.guide(), doc.weights(), centre, brush);
   if (!change.empty()) doc.push(new PaintWeightsCommand(&doc, strokeId, change));
   return static_cast<int>(change.size());
 }
@@ -27,7 +27,7 @@ int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrus
   std::set<int> touched;
   auto dab = [&](const Vec3& p) {
     const Vec3 c = ctx->queries->closestPoint(p).point;  // the brush rides on the guide
-    const std::map<int, double> change = brushDab(*doc.guide(), c, brush);
+    const std::map<int, double> change = brushDab(*doc.guide(), doc.weights(), c, brush);
     if (change.empty()) return;
     for (const auto& [v, w] : change) touched.insert(v);
     doc.push(new PaintWeightsCommand(&doc, stroke, change));

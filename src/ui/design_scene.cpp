@@ -26,7 +26,7 @@
 
 namespace wm::ui {
 
-vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide) {
+vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide, const GuideWeights& w) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(guide.vertexCount());
@@ -41,7 +41,7 @@ vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide) {
     const Vec3 p = guide.position(v), n = guide.vertexNormal(v);
     points->SetPoint(v, p.data());
     normals->SetTuple(v, n.data());
-    weights->SetValue(v, guide.weights()[v]);
+    weights->SetValue(v, w.at(v));
   }
   auto tris = vtkSmartPointer<vtkCellArray>::New();
   tris->AllocateExact(guide.faceCount(), 3 * guide.faceCount());
@@ -234,7 +234,7 @@ void DesignScene::rebuildGuide() {
   guidePoly_ = nullptr;
   if (const GuideSurface* g = doc_->guide()) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    vtkSmartPointer<vtkPolyData> poly = guideToPolyData(*g);
+    vtkSmartPointer<vtkPolyData> poly = guideToPolyData(*g, doc_->weights());
     guidePoly_ = poly;
     const bool coloured = static_cast<int>(guideValues_.size()) == g->vertexCount();
     if (coloured) {
@@ -255,7 +255,7 @@ void DesignScene::rebuildGuide() {
       mapper->ScalarVisibilityOn();
     } else if (weightsShown_) {
       poly->GetPointData()->SetActiveScalars("weights");
-      const auto& w = g->weights();
+      const std::vector<double> w = doc_->weights().values(g->vertexCount());
       const double top = std::max(1.0, *std::max_element(w.begin(), w.end()));
       weightLut_->SetTableRange(0, top);
       guideBar_->SetLookupTable(weightLut_);
@@ -315,7 +315,7 @@ void DesignScene::updateWeights() {
   vtkPolyData* poly = guidePoly_;
   auto* array = poly ? vtkDoubleArray::SafeDownCast(poly->GetPointData()->GetArray("weights")) : nullptr;
   if (!g || !array || array->GetNumberOfTuples() != g->vertexCount()) return rebuildGuide();
-  const auto& w = g->weights();
+  const std::vector<double> w = doc_->weights().values(g->vertexCount());
   for (int v = 0; v < g->vertexCount(); ++v) array->SetValue(v, w[v]);
   array->Modified();
   if (weightsShown_ && !guideColoured()) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/guide_weights.h"
 
 class vtkActor;
 class vtkScalarBarActor;
@@ -30,7 +31,7 @@ namespace wm::ui {
 class VtkView;
 
 // Conversions used by the scene (and by tests): geometry → VTK poly data.
-vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide);
+vtkSmartPointer<vtkPolyData> guideToPolyData(const GuideSurface& guide, const GuideWeights& weights = {});
 // Wires as lines; point scalars "shear" = mean |γ| in degrees over the live
 // cell corners at each vertex.
 vtkSmartPointer<vtkPolyData> netToPolyData(const ChebyshevNet& net);

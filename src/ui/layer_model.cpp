@@ -105,7 +105,7 @@ QVariant LayerModel::data(const QModelIndex& idx, int role) const {
       if (g == CurvesGroup) return tr("%n curve(s)", nullptr, static_cast<int>(doc_->curves().size()));
       return tr("%n net(s)", nullptr, static_cast<int>(doc_->nets().size()));
     }
-    if (g == GuideGroup) return guide && guide->hasPaintedWeights() ? tr("painted") : tr("uniform (W = 1)");
+    if (g == GuideGroup) return guide && doc_->weights().isPainted() ? tr("painted") : tr("uniform (W = 1)");
     if (g == CurvesGroup) {
       const GuideCurve& c = doc_->curves()[row].curve;
       return tr("%1, %2 points%3").arg(curveKindName(c.kind)).arg(c.points.size()).arg(c.closed ? tr(", closed") : "");

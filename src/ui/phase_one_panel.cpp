@@ -292,7 +292,7 @@ void PhaseOnePanel::addCurve() {
     emit failed(lastMessage_);
     return;
   }
-  const DocumentState snapshot{doc_->state().guide, {}, true, {}, {}, doc_->settings()};
+  const DocumentState snapshot{doc_->state().guide, {}, true, {}, {}, doc_->settings(), {}};
   const double ell = doc_->settings().edgeLength;
   Document* doc = doc_;
   QPointer<PhaseOnePanel> self(this);
@@ -322,7 +322,7 @@ void PhaseOnePanel::integrate() {
   req.options = integrationOptionsFrom(doc_->settings());
   req.options.angle = angle_->value() * kPi / 180;
   req.options.maxExtent = extent_->value();
-  DocumentState snapshot{doc_->state().guide, {}, true, {}, doc_->curves(), doc_->settings()};
+  DocumentState snapshot{doc_->state().guide, {}, true, {}, doc_->curves(), doc_->settings(), {}};
   Document* doc = doc_;
   QPointer<PhaseOnePanel> self(this);
   runJob([snapshot, req, doc, self]() -> std::function<void()> {

@@ -177,9 +177,8 @@ NetEditOutcome translateReaction(Document& doc, int net, const std::optional<Bou
 NetEditOutcome resetWeightsReaction(Document& doc) {
   if (!doc.guide()) return {false, QObject::tr("There is no guide surface.")};
   std::map<int, double> ones;
-  const auto& w = doc.guide()->weights();
-  for (int v = 0; v < static_cast<int>(w.size()); ++v)
-    if (w[v] != 1.0) ones[v] = 1.0;
+  for (int v = 0; v < doc.guide()->vertexCount(); ++v)
+    if (doc.weights().at(v) != 1.0) ones[v] = 1.0;
   if (ones.empty()) return {false, QObject::tr("The weights are uniform already (W = 1).")};
   auto* command = new PaintWeightsCommand(&doc, newStrokeId(), ones);
   command->setText(QObject::tr("Reset weights"));

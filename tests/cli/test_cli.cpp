@@ -512,7 +512,7 @@ class TestCli : public QObject {
              qPrintable(r.out));
     const DocumentState before = loadProject(path("base.wmd")), after = loadProject(path("edited.wmd"));
     QVERIFY(after.nets[0].net != before.nets[0].net);
-    QVERIFY(after.guide->hasPaintedWeights() && !before.guide->hasPaintedWeights());
+    QVERIFY(after.weights.isPainted() && !before.weights.isPainted());
     QCOMPARE(cli({"run", path("edit.json"), "--on", path("missing.wmd")}).code, 3);
   }
 

@@ -18,7 +18,7 @@ TriangleSoup square() {
 class TestGuideSurface : public QObject {
   Q_OBJECT
  private slots:
-  void validMeshHasBoundingBoxNormalsAndUnitWeights() {
+  void validMeshHasBoundingBoxNormalsAndUnit() {
     const GuideSurface g = GuideSurface::fromSoup(square(), "square");
     QCOMPARE(g.vertexCount(), 4);
     QCOMPARE(g.faceCount(), 2);
@@ -27,19 +27,8 @@ class TestGuideSurface : public QObject {
     QCOMPARE(g.boundingBox().diagonal(), std::sqrt(2.0));
     QVERIFY((g.faceNormal(0) - Vec3(0, 0, 1)).norm() < 1e-12);
     QVERIFY((g.vertexNormal(2) - Vec3(0, 0, 1)).norm() < 1e-12);
-    QCOMPARE(g.weights(), std::vector<double>(4, 1.0));
-    QVERIFY(!g.hasPaintedWeights());
     QCOMPARE(g.unit(), std::string("mm"));
     QCOMPARE(g.boundaryLoopCount(), 1);
-  }
-
-  void weightsInterpolateBarycentrically() {
-    GuideSurface g = GuideSurface::fromSoup(square(), "square");
-    g.setWeights({0.0, 1.0, 2.0, 3.0});
-    QCOMPARE(g.weightAt(0, Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3)), 1.0);
-    QCOMPARE(g.weightAt(1, Vec3(0, 0, 1)), 3.0);
-    WM_EXPECT_ERROR(g.setWeights({1.0}), ErrorKind::Usage, "one per guide vertex");
-    WM_EXPECT_ERROR(g.setWeights({1, 1, -1, 1}), ErrorKind::Usage, "non-negative");
   }
 
   void emptyMeshesAreErrors() {

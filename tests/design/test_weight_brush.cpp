@@ -41,7 +41,7 @@ class TestWeightBrush : public QObject {
     WeightBrush b;
     b.radius = 20;
     b.strength = 0.75;
-    const auto change = brushDab(guide, c, b);
+    const auto change = brushDab(guide, {}, c, b);
     QVERIFY(change.size() > 5);
     for (int v = 0; v < guide.vertexCount(); ++v) {
       const double d = (guide.position(v) - c).norm();
@@ -62,11 +62,11 @@ class TestWeightBrush : public QObject {
     b.mode = BrushMode::Subtract;
     b.radius = 30;
     b.strength = 5;
-    for (const auto& [v, w] : brushDab(guide, guide.position(0), b)) QVERIFY(w >= 0);
-    QCOMPARE(brushDab(guide, guide.position(0), b).at(0), 0.0);
+    for (const auto& [v, w] : brushDab(guide, {}, guide.position(0), b)) QVERIFY(w >= 0);
+    QCOMPARE(brushDab(guide, {}, guide.position(0), b).at(0), 0.0);
     b.mode = BrushMode::Add;
     b.maxWeight = 2;
-    for (const auto& [v, w] : brushDab(guide, guide.position(0), b)) QVERIFY(w <= 2);
+    for (const auto& [v, w] : brushDab(guide, {}, guide.position(0), b)) QVERIFY(w <= 2);
   }
 
   void smoothingLeavesAConstantFieldAloneAndObeysTheMaximumPrinciple() {
@@ -75,12 +75,12 @@ class TestWeightBrush : public QObject {
     b.mode = BrushMode::Smooth;
     b.radius = 1e4;
     b.strength = 1;
-    QVERIFY(brushDab(guide, guide.position(0), b).empty());  // W = 1 everywhere
+    QVERIFY(brushDab(guide, {}, guide.position(0), b).empty());  // W = 1 everywhere
     std::vector<double> w(guide.vertexCount(), 1.0);
     const int spike = guide.vertexCount() / 3;
     w[spike] = 9;
-    guide.setWeights(w);
-    const auto change = brushDab(guide, guide.position(spike), b);
+    const GuideWeights painted(w, guide.vertexCount());
+    const auto change = brushDab(guide, painted, guide.position(spike), b);
     QVERIFY(change.at(spike) < 9);
     for (const auto& [v, nw] : change) QVERIFY(nw >= 1 - 1e-12 && nw <= 9);
     // The spike spread to its one ring (mean over the ring went up).
@@ -89,7 +89,7 @@ class TestWeightBrush : public QObject {
 
   void aStrokeIsOneUndoStep() {
     std::unique_ptr<Document> doc(capDocument());
-    const std::vector<double> before = doc->guide()->weights();
+    const std::vector<double> before = doc->weights().values(doc->guide()->vertexCount());
     const int steps = doc->undoStack()->count();
     WeightBrush b;
     b.radius = 15;
@@ -98,12 +98,12 @@ class TestWeightBrush : public QObject {
     const int touched = paintStroke(*doc, {a, 0.5 * (a + c), c}, b);
     QVERIFY(touched > 10);
     QCOMPARE(doc->undoStack()->count(), steps + 1);  // many dabs, one step
-    QVERIFY(doc->guide()->hasPaintedWeights());
-    const std::vector<double> painted = doc->guide()->weights();
+    QVERIFY(doc->weights().isPainted());
+    const std::vector<double> painted = doc->weights().values(doc->guide()->vertexCount());
     doc->undoStack()->undo();
-    QVERIFY(doc->guide()->weights() == before);
+    QVERIFY(doc->weights().values(doc->guide()->vertexCount()) == before);
     doc->undoStack()->redo();
-    QVERIFY(doc->guide()->weights() == painted);
+    QVERIFY(doc->weights().values(doc->guide()->vertexCount()) == painted);
     // Two strokes are two steps.
     paintStroke(*doc, {a}, b);
     QCOMPARE(doc->undoStack()->count(), steps + 2);
@@ -130,7 +130,7 @@ class TestWeightBrush : public QObject {
         {"op": "paint", "points": [[0, 0, 0], [20, 0, 0]], "radius": 25, "strength": 2, "mode": "add"}]})").object();
     runRecipe(*doc, recipe, "inline.json", log);
     QVERIFY2(QString::fromStdString(log.str()).contains("paint (add, radius 25, strength 2)"), log.str().c_str());
-    QVERIFY(doc->guide()->hasPaintedWeights());
+    QVERIFY(doc->weights().isPainted());
     const QJsonObject bad = QJsonDocument::fromJson(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
         {"op": "paint", "points": [[0, 0, 0]], "radius": 5, "mode": "erase"}]})").object();
     WM_EXPECT_ERROR(runRecipe(*doc, bad, "bad.json", log), ErrorKind::Parse, "bad.json", "mode", "erase");

@@ -80,19 +80,19 @@ class TestDocument : public QObject {
   void dabsOfOneStrokeMergeIntoOneUndoStep() {
     Document doc;
     newDocumentWithExample(doc, "cap");
-    const std::vector<double> original = doc.guide()->weights();
+    const std::vector<double> original = doc.weights().values(doc.guide()->vertexCount());
     doc.push(new PaintWeightsCommand(&doc, 7, {{1, 2.0}, {2, 2.0}}));
     doc.push(new PaintWeightsCommand(&doc, 7, {{2, 4.0}, {3, 4.0}}));
     doc.push(new PaintWeightsCommand(&doc, 7, {{1, 5.0}}));
     QCOMPARE(doc.undoStack()->count(), 1);
-    QCOMPARE(doc.guide()->weights()[1], 5.0);
-    QCOMPARE(doc.guide()->weights()[2], 4.0);
-    QCOMPARE(doc.guide()->weights()[3], 4.0);
+    QCOMPARE(doc.weights().values(doc.guide()->vertexCount())[1], 5.0);
+    QCOMPARE(doc.weights().values(doc.guide()->vertexCount())[2], 4.0);
+    QCOMPARE(doc.weights().values(doc.guide()->vertexCount())[3], 4.0);
     doc.push(new PaintWeightsCommand(&doc, 8, {{1, 0.0}}));  // a new stroke
     QCOMPARE(doc.undoStack()->count(), 2);
     doc.undoStack()->undo();
     doc.undoStack()->undo();
-    QCOMPARE(doc.guide()->weights(), original);
+    QCOMPARE(doc.weights().values(doc.guide()->vertexCount()), original);
   }
 
   void signalsTellViewsWhatChanged() {
@@ -107,8 +107,15 @@ class TestDocument : public QObject {
     QCOMPARE(nets.count(), 1);
     QCOMPARE(net.count(), 1);
     QCOMPARE(net.at(0).at(0).toInt(), 0);
-    QCOMPARE(weights.count(), 1);
+    // The new guide starts unpainted: its weights changed with it.
+    QCOMPARE(weights.count(), 2);
     QCOMPARE(guide.count(), 1);
+    QVERIFY(!doc.weights().isPainted());
+    // Undoing the guide brings back the old guide's painted W.
+    doc.undoStack()->undo();
+    QVERIFY(doc.weights().isPainted());
+    QCOMPARE(doc.weights().at(0), 2.0);
+    QCOMPARE(doc.weights().values(doc.guide()->vertexCount()).size(), size_t(doc.guide()->vertexCount()));
   }
 
   void impossibleEditsAreRejectedBeforeTheyReachTheStack() {

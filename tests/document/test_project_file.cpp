@@ -23,7 +23,7 @@ DocumentState sampleState() {
   std::vector<double> w(s.guide->vertexCount(), 1.0);
   w[3] = 0.125;
   w[7] = 2.0 / 3.0;
-  s.guide->setWeights(w);
+  s.weights = GuideWeights(w, s.guide->vertexCount());
   s.settings.edgeLength = 7.0 / 3.0;
   s.settings.shearLimit = 0.7;
   s.settings.respectShearLimit = false;
@@ -55,7 +55,8 @@ void compareStates(const DocumentState& a, const DocumentState& b) {
   QCOMPARE(b.guide->vertexCount(), a.guide->vertexCount());
   for (int v = 0; v < a.guide->vertexCount(); ++v) QVERIFY(a.guide->position(v) == b.guide->position(v));
   for (int f = 0; f < a.guide->faceCount(); ++f) QVERIFY(a.guide->faceVertices(f) == b.guide->faceVertices(f));
-  QCOMPARE(b.guide->weights(), a.guide->weights());
+  QVERIFY(b.weights.isPainted());
+  QCOMPARE(b.weights.values(b.guide->vertexCount()), a.weights.values(a.guide->vertexCount()));
   QCOMPARE(b.guide->unit(), a.guide->unit());
   QCOMPARE(b.guide->sourceName(), a.guide->sourceName());
 }

@@ -73,12 +73,12 @@ class TestGuideProjection : public QObject {
   // W(P(x)) is the painted weight interpolated across the foot's face, copied
   // when the projection is made: painting afterwards does not change it.
   void theWeightIsInterpolatedAtTheFootAndCopied() {
-    GuideSurface g = makeExampleGuide("cap", 8);
+    const GuideSurface g = makeExampleGuide("cap", 8);
     std::vector<double> w(g.vertexCount());
     for (int v = 0; v < g.vertexCount(); ++v) w[v] = 1 + 0.01 * g.position(v).x();
-    g.setWeights(w);
+    GuideWeights weights(w, g.vertexCount());
     const GuideBvh bvh(g);
-    const GuideProjection P(&bvh, &g);
+    const GuideProjection P(&bvh, &g, weights);
     QVERIFY(P.hasPaintedWeights());
     QRandomGenerator rng(9);
     for (int k = 0; k < 100; ++k) {
@@ -87,8 +87,10 @@ class TestGuideProjection : public QObject {
     }
     const Vec3 x = g.position(0) + Vec3(0, 0, 1);
     const double before = P.project(x).weight;
-    g.setWeights(std::vector<double>(g.vertexCount(), 5.0));
+    weights = GuideWeights(std::vector<double>(g.vertexCount(), 5.0), g.vertexCount());
     QCOMPARE(P.project(x).weight, before);
+    // Weights painted for another guide are refused, not read past their end.
+    WM_EXPECT_ERROR(GuideProjection(&bvh, &g, GuideWeights({2.0, 2.0}, 2)), ErrorKind::Usage, "do not belong");
   }
 };
 

@@ -142,7 +142,7 @@ class TestOptimizeNet : public QObject {
 
     std::optional<OptimizeOutcome> during;
     std::atomic<bool> done{false};
-    const DocumentState state = doc.state();  // shares the guide with doc
+    const DocumentState state = doc.state();  // shares the guide and the weights' storage with doc
     std::thread worker([&] {
       during = runOptimization(state, req);
       done = true;
@@ -155,8 +155,10 @@ class TestOptimizeNet : public QObject {
     worker.join();
     QVERIFY(strokes > 0);
     QVERIFY(during.has_value());
-    QVERIFY2(during->result.positions == withOnes.result.positions || during->result.positions == withPaint.result.positions,
-             "the run saw weights of no single moment");
+    // The weights are a value of the state it copied: strokes made after make
+    // new values and leave its copy as it was (W = 1).
+    QVERIFY2(during->result.positions == withOnes.result.positions, "the run read weights painted after its state was copied");
+    QVERIFY(doc.weights().isPainted() || strokes % 2 == 0);
   }
 
   void recipesCanOptimize() {

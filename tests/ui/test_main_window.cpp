@@ -634,7 +634,7 @@ class TestMainWindow : public QObject {
     Document* doc = w_->document();
     w_->action("actionResetCamera")->trigger();
     QTest::qWait(100);
-    const std::vector<double> before = doc->guide()->weights();
+    const std::vector<double> before = doc->weights().values(doc->guide()->vertexCount());
     const int steps = doc->undoStack()->index();
     w_->action("actionPaintWeights")->setChecked(true);
     QVERIFY(w_->scene()->weightsShown());
@@ -649,10 +649,10 @@ class TestMainWindow : public QObject {
     }
     QTest::mouseRelease(v, Qt::LeftButton, {}, c + QPoint(40, 0));
     QCOMPARE(doc->undoStack()->index(), steps + 1);
-    QVERIFY(doc->guide()->hasPaintedWeights());
-    QVERIFY(doc->guide()->weights() != before);
+    QVERIFY(doc->weights().isPainted());
+    QVERIFY(doc->weights().values(doc->guide()->vertexCount()) != before);
     doc->undoStack()->undo();
-    QVERIFY(doc->guide()->weights() == before);
+    QVERIFY(doc->weights().values(doc->guide()->vertexCount()) == before);
     w_->action("actionPaintWeights")->setChecked(false);
     QVERIFY(!w_->scene()->weightsShown());
     QCOMPARE(v->toolMode(), VtkView::ToolMode::Navigate);

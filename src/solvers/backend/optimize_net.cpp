@@ -31,6 +31,7 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
   out.keepAlive = ctx;
   out.problem.net = &net;
   out.problem.guide = state.guide.get();
+  out.problem.weights = state.weights;
   out.problem.bvh = &ctx->queries->bvh();
   out.problem.settings = req.problem;
   out.problem.build();

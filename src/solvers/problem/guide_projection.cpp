@@ -2,21 +2,20 @@
 
 #include <algorithm>
 
+#include "core/error.h"
 #include "core/guide_surface.h"
 
 namespace wm {
 
-GuideProjection::GuideProjection(const GuideBvh* bvh, const GuideSurface* guide) : bvh_(bvh) {
-  if (!guide) return;
-  // A snapshot: the brush may paint the guide while this run reads it.
-  const auto snapshot = guide->weightsSnapshot();
-  const std::vector<double>& w = *snapshot;
-  if (std::all_of(w.begin(), w.end(), [](double x) { return x == 1.0; })) return;
+GuideProjection::GuideProjection(const GuideBvh* bvh, const GuideSurface* guide, const GuideWeights& weights) : bvh_(bvh) {
+  if (!guide || !weights.isPainted()) return;
+  if (!weights.fits(guide->vertexCount()))
+    throw WireMeshError(ErrorKind::Usage, "optimize: the painted weights do not belong to the guide");
   const int nf = guide->faceCount();
   faceWeights_.resize(nf);
   for (int f = 0; f < nf; ++f) {
     const auto t = guide->faceVertices(f);
-    faceWeights_[f] = {w[t[0]], w[t[1]], w[t[2]]};
+    faceWeights_[f] = {weights.at(t[0]), weights.at(t[1]), weights.at(t[2])};
   }
 }
 

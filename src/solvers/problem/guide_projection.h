@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/guide_weights.h"
 #include "spatial/guide_bvh.h"
 
 namespace wm {
@@ -52,8 +53,9 @@ class GuideProjection {
   GuideProjection(const GuideProjection&) = default;
   GuideProjection& operator=(const GuideProjection&) = default;
   // `bvh` must outlive the projection (it also gives the faces' corners for
-  // the Jacobian); `guide` gives the painted weights (copied), and may be null.
-  GuideProjection(const GuideBvh* bvh, const GuideSurface* guide);
+  // the Jacobian); the painted weights W on `guide`'s vertices are copied per
+  // face (`guide` may be null: W = 1).
+  GuideProjection(const GuideBvh* bvh, const GuideSurface* guide, const GuideWeights& weights = {});
 
   virtual bool valid() const;
   virtual bool hasPaintedWeights() const;

@@ -66,7 +66,7 @@ void WireMeshProblem::build() {
     if (arms[v].iPrev >= 0 && arms[v].iNext >= 0) triples.push_back({arms[v].iPrev, v, arms[v].iNext});
     if (arms[v].jPrev >= 0 && arms[v].jNext >= 0) triples.push_back({arms[v].jPrev, v, arms[v].jNext});
   }
-  projection = GuideProjection(bvh, guide);
+  projection = GuideProjection(bvh, guide, weights);
 }
 
 SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<GuideFoot>* feet, int threads) {

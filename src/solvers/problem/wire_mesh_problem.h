@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/chebyshev_net.h"
+#include "core/guide_weights.h"
 #include "solvers/problem/guide_projection.h"
 
 namespace wm {
@@ -31,7 +32,8 @@ struct WireMeshProblemSettings {
 
 struct WireMeshProblem {
   const ChebyshevNet* net = nullptr;
-  const GuideSurface* guide = nullptr;        // painted weights W and face normals
+  const GuideSurface* guide = nullptr;        // face normals
+  GuideWeights weights;                       // §4.2.4 painted W on the guide's vertices (a shared value)
   const GuideBvh* bvh = nullptr;              // the guide's BVH: P(x), exact (required)
   WireMeshProblemSettings settings;
 
@@ -49,7 +51,7 @@ struct WireMeshProblem {
   std::vector<std::array<int, 3>> triples;    // F: consecutive (i, j, k) along a wire
   // P(x) and W(P(x)) for every backend and every reported deviation: the
   // exact closest point on the guide (solvers/problem/guide_projection.h); W copied
-  // from the guide when the problem is built.
+  // per face from `weights` when the problem is built.
   GuideProjection projection;
 
   // Throws WireMeshError(Usage) for an empty net, no guide BVH, a net vertex
