@@ -34,35 +34,16 @@ class AdmmBackend final : public SolverBackend {
   }
   SolveResult solve(const WireMeshProblem& problem, const std::vector<Vec3>& start, const SolverOptions& o,
                     const IterationCallback& callback) const override {
-    AdmmSettings s;
-    s.maxIterations = o.maxIterations;
-    s.edgeTolerance = o.edgeTolerance;
-    s.shearToleranceDeg = o.shearToleranceDeg;
-    s.stepTolerance = o.stepTolerance;
-    s.objectiveTolerance = o.objectiveTolerance;
-    s.dualTolerance = o.option("dualTolerance", s.dualTolerance);
-    s.timeLimitSeconds = o.timeLimitSeconds;
+    AdmmSettings s = AdmmSettings::from(o);
     // "Every core" means one for a small net: below a few thousand variables
     // an iteration is shorter than waking the other threads (passive
     // waiting, solvers/backend/openmp_wait_policy.h): the facade's 204-vertex Phase II
     // start took 3.69 s on 2 threads and 1.67 s on 1.
     s.threads = o.threads > 0 || problem.vertexOf.size() >= kSmallProblemVariables ? effectiveThreads(o.threads) : 1;
-    s.anderson = o.option("anderson", 1) != 0;
-    s.andersonMemory = static_cast<int>(o.option("andersonMemory", s.andersonMemory));
-    s.penalty = o.option("penalty", 0);
-    s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
-    s.clearance = o.option("clearance", s.clearance);
     AdmmSolver solver(problem, s);
     AdmmResult r = solver.solve(start, callback);
-    SolveResult out;
+    SolveResult out = std::move(r);  // ADMM's statistics go in as details
     out.backend = name();
-    out.positions = std::move(r.positions);
-    out.history = std::move(r.history);
-    out.iterations = r.iterations;
-    out.converged = r.converged;
-    out.stopReason = r.stopReason;
-    out.setupSeconds = r.setupSeconds;
-    out.solveSeconds = r.solveSeconds;
     out.details = {{"penalty μ", solver.penalty()},
                    {"factorization (s)", r.factorSeconds},
                    {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};

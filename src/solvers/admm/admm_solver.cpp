@@ -20,6 +20,18 @@
 #include "spatial/self_intersections.h"
 
 namespace wm {
+
+AdmmSettings AdmmSettings::from(const SolverOptions& o) {
+  AdmmSettings s;
+  static_cast<SolverOptions&>(s) = o;
+  s.dualTolerance = o.option("dualTolerance", s.dualTolerance);
+  s.anderson = o.option("anderson", 1) != 0;
+  s.andersonMemory = static_cast<int>(o.option("andersonMemory", s.andersonMemory));
+  s.penalty = o.option("penalty", 0);
+  s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
+  s.clearance = o.option("clearance", s.clearance);
+  return s;
+}
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -36,18 +36,14 @@
 
 namespace wm {
 
-struct AdmmSettings {
-  int maxIterations = 200;
-  double edgeTolerance = 1e-3;        // stop when max relative edge error ≤ this …
-  double shearToleranceDeg = 0.1;     // … and shear violation ≤ this (degrees) …
-  double stepTolerance = 1e-4;        // … and no vertex moved more than this × ℓ in the last iteration …
-  double objectiveTolerance = 1e-3;   // … and the objective's estimated remaining decrease ≤ this × it …
-  double dualTolerance = 3e-3;        // … and the mean relative dual residual over the window ≤ this
+// The backend interface's options (budget, tolerances, threads, time limit,
+// SolverOptions) and ADMM's own, read from its backend options by key in
+// `from` (the keys and ranges AdmmBackend declares and validates).
+struct AdmmSettings : SolverOptions {
+  double dualTolerance = 3e-3;        // converged also needs the mean relative dual residual over the window ≤ this
   double penalty = 0;                 // μ; ≤ 0: 10 × (closeness weight + w_fair)
   bool anderson = true;
   int andersonMemory = 5;
-  int threads = 0;                    // ≤ 0: OpenMP's default
-  double timeLimitSeconds = 0;        // ≤ 0: none
   // false (default): the fairness term is linearized in the global step
   // (its Hessian majorized by a Laplacian on the wire edges), which keeps the
   // factor's fill that of the wire graph; true: w_fair·FᵀF in the matrix, as in the paper. Both
@@ -57,15 +53,13 @@ struct AdmmSettings {
   // every global step (solvers/admm/wire_separation.h), and the iterate kept is
   // one with no self-intersection the start did not have; 0: neither.
   double clearance = 0.1;
+
+  static AdmmSettings from(const SolverOptions& options);
 };
 
-struct AdmmResult {
-  std::vector<Vec3> positions;        // per net vertex (non-variables unchanged)
-  std::vector<SolverMetrics> history; // one entry per iteration
-  int iterations = 0;
-  bool converged = false;
-  std::string stopReason;             // "tolerances met", "iteration budget spent", "cancelled", …
-  double setupSeconds = 0, factorSeconds = 0, solveSeconds = 0;
+// What any backend returns (SolveResult), and where ADMM's time and safeguards went.
+struct AdmmResult : SolveResult {
+  double factorSeconds = 0;
   int andersonRejected = 0;           // accelerated steps the safeguard discarded
   int separationPushes = 0;           // contacts pushed back to δ, summed over iterations
   int separationRebuilds = 0;         // times the contact list was made anew
