@@ -127,6 +127,102 @@ void AdmmSolver::solveInPlace(double* rhs) const {
   factor_->solveInPlace(rhs, std::min(2, s_.threads > 0 ? s_.threads : omp_get_max_threads()));
 }
 
+namespace {
+
+// The constraint rows of A (r < |E| edges, then two rows per corner) and the
+// tables the iteration gathers through: Aᵀ by variable, the pinned vertices'
+// share of each row, and the fairness triples by variable. Built once per
+// solve; the iteration itself only reads them.
+struct ConstraintLayout {
+  std::vector<std::array<int, 2>> rows;  // (plus, minus) net vertices
+  std::vector<int> atOuter, atRow;       // Aᵀ by variable (CSR: the rows each variable is in …
+  std::vector<double> atSign;            // … with its sign)
+  Rows3 pinnedRow;                       // Σ_pinned c_k x_k per row
+  Rows3 fairPinned;                      // the pinned vertices' part of w_fair·FᵀF (fairness in the matrix)
+  std::vector<int> fairOuter, fairTriple;  // per variable, the triples it is in …
+  std::vector<double> fairCoef;            // … and its coefficient there (linearized fairness)
+};
+
+ConstraintLayout layOutConstraints(const WireMeshProblem& p, bool fairnessInMatrix, int variables, const std::vector<Vec3>& x) {
+  ConstraintLayout L;
+  // Constraint rows: r < |E| edges; then two rows per corner.
+  const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
+  const int R = ne + 2 * nc;
+  auto& rows = L.rows;
+  rows.resize(R);
+  for (int k = 0; k < ne; ++k) rows[k] = p.edges[k];
+  for (int k = 0; k < nc; ++k) {
+    rows[ne + 2 * k] = {p.corners[k][0], p.corners[k][1]};
+    rows[ne + 2 * k + 1] = {p.corners[k][2], p.corners[k][1]};
+  }
+  // Aᵀ by variable (CSR: the rows each variable is in, with its sign), so the
+  // right-hand side μ·Aᵀ(z − u) is a gather fused with the closeness and
+  // fairness terms in one parallel pass over the variables.
+  auto& atOuter = L.atOuter;
+  auto& atRow = L.atRow;
+  auto& atSign = L.atSign;
+  atOuter.assign(variables + 1, 0);
+  for (int r = 0; r < R; ++r)
+    for (int k = 0; k < 2; ++k)
+      if (const int a = p.variableOf[rows[r][k]]; a >= 0) ++atOuter[a + 1];
+  for (int a = 0; a < variables; ++a) atOuter[a + 1] += atOuter[a];
+  atRow.resize(atOuter[variables]);
+  atSign.resize(atOuter[variables]);
+  {
+    std::vector<int> fill(atOuter.begin(), atOuter.end() - 1);
+    for (int r = 0; r < R; ++r)
+      for (int k = 0; k < 2; ++k)
+        if (const int a = p.variableOf[rows[r][k]]; a >= 0) {
+          atRow[fill[a]] = r;
+          atSign[fill[a]++] = k == 0 ? 1.0 : -1.0;
+        }
+  }
+  Rows3& pinnedRow = L.pinnedRow;
+  pinnedRow = Rows3::Zero(R, 3);
+  for (int r = 0; r < R; ++r) {
+    if (p.variableOf[rows[r][0]] < 0) pinnedRow.row(r) += x[rows[r][0]].transpose();
+    if (p.variableOf[rows[r][1]] < 0) pinnedRow.row(r) -= x[rows[r][1]].transpose();
+  }
+  Rows3& fairPinned = L.fairPinned;
+  fairPinned = Rows3::Zero(variables, 3);
+  for (const auto& f : fairnessInMatrix ? p.triples : std::vector<std::array<int, 3>>{}) {
+    const int v[3] = {f[0], f[1], f[2]};
+    const double c[3] = {1, -2, 1};
+    Vec3 q = Vec3::Zero();
+    for (int k = 0; k < 3; ++k)
+      if (p.variableOf[v[k]] < 0) q += c[k] * x[v[k]];
+    if (q.isZero()) continue;
+    for (int k = 0; k < 3; ++k)
+      if (p.variableOf[v[k]] >= 0) fairPinned.row(p.variableOf[v[k]]) -= 2 * p.settings.fairnessWeight * c[k] * q.transpose();
+  }
+
+  // For the linearized fairness term: per variable, the triples it is in and
+  // its coefficient there, so the gradient 2w·F_Vᵀ(F x) is a parallel gather.
+  const int nt = static_cast<int>(p.triples.size());
+  auto& fairOuter = L.fairOuter;
+  auto& fairTriple = L.fairTriple;
+  auto& fairCoef = L.fairCoef;
+  fairOuter.assign(variables + 1, 0);
+  if (!fairnessInMatrix && p.settings.fairnessWeight > 0) {
+    for (const auto& f : p.triples)
+      for (int k = 0; k < 3; ++k)
+        if (const int a = p.variableOf[f[k]]; a >= 0) ++fairOuter[a + 1];
+    for (int a = 0; a < variables; ++a) fairOuter[a + 1] += fairOuter[a];
+    fairTriple.resize(fairOuter[variables]);
+    fairCoef.resize(fairOuter[variables]);
+    std::vector<int> fill(fairOuter.begin(), fairOuter.end() - 1);
+    for (int t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        if (const int a = p.variableOf[p.triples[t][k]]; a >= 0) {
+          fairTriple[fill[a]] = t;
+          fairCoef[fill[a]++] = k == 1 ? -2.0 : 1.0;
+        }
+  }
+  return L;
+}
+
+}  // namespace
+
 AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCallback& callback) {
   const auto tStart = Clock::now();
   if (static_cast<int>(start.size()) != p_.net->vertexCount())
@@ -138,73 +234,19 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   const double ell = p_.net->edgeLength();
   const CornerAngleRange angles = CornerAngleRange::fromShearLimit(p_.settings.shearLimit);
 
-  // Constraint rows: r < |E| edges; then two rows per corner.
   const int ne = static_cast<int>(p_.edges.size()), nc = static_cast<int>(p_.corners.size());
   const int R = ne + 2 * nc;
-  std::vector<std::array<int, 2>> rows(R);  // (plus, minus) net vertices
-  for (int k = 0; k < ne; ++k) rows[k] = p_.edges[k];
-  for (int k = 0; k < nc; ++k) {
-    rows[ne + 2 * k] = {p_.corners[k][0], p_.corners[k][1]};
-    rows[ne + 2 * k + 1] = {p_.corners[k][2], p_.corners[k][1]};
-  }
-  // Aᵀ by variable (CSR: the rows each variable is in, with its sign), so the
-  // right-hand side μ·Aᵀ(z − u) is a gather fused with the closeness and
-  // fairness terms in one parallel pass over the variables.
-  std::vector<int> atOuter(n_ + 1, 0), atRow;
-  std::vector<double> atSign;
-  for (int r = 0; r < R; ++r)
-    for (int k = 0; k < 2; ++k)
-      if (const int a = p_.variableOf[rows[r][k]]; a >= 0) ++atOuter[a + 1];
-  for (int a = 0; a < n_; ++a) atOuter[a + 1] += atOuter[a];
-  atRow.resize(atOuter[n_]);
-  atSign.resize(atOuter[n_]);
-  {
-    std::vector<int> fill(atOuter.begin(), atOuter.end() - 1);
-    for (int r = 0; r < R; ++r)
-      for (int k = 0; k < 2; ++k)
-        if (const int a = p_.variableOf[rows[r][k]]; a >= 0) {
-          atRow[fill[a]] = r;
-          atSign[fill[a]++] = k == 0 ? 1.0 : -1.0;
-        }
-  }
   std::vector<Vec3> x = start;
-  Rows3 pinnedRow = Rows3::Zero(R, 3);  // Σ_pinned c_k x_k per row
-  for (int r = 0; r < R; ++r) {
-    if (p_.variableOf[rows[r][0]] < 0) pinnedRow.row(r) += x[rows[r][0]].transpose();
-    if (p_.variableOf[rows[r][1]] < 0) pinnedRow.row(r) -= x[rows[r][1]].transpose();
-  }
-  Rows3 fairPinned = Rows3::Zero(n_, 3);
-  for (const auto& f : s_.fairnessInMatrix ? p_.triples : std::vector<std::array<int, 3>>{}) {
-    const int v[3] = {f[0], f[1], f[2]};
-    const double c[3] = {1, -2, 1};
-    Vec3 q = Vec3::Zero();
-    for (int k = 0; k < 3; ++k)
-      if (p_.variableOf[v[k]] < 0) q += c[k] * x[v[k]];
-    if (q.isZero()) continue;
-    for (int k = 0; k < 3; ++k)
-      if (p_.variableOf[v[k]] >= 0) fairPinned.row(p_.variableOf[v[k]]) -= 2 * p_.settings.fairnessWeight * c[k] * q.transpose();
-  }
-
-  // For the linearized fairness term: per variable, the triples it is in and
-  // its coefficient there, so the gradient 2w·F_Vᵀ(F x) is a parallel gather.
-  const int nt = static_cast<int>(p_.triples.size());
-  std::vector<int> fairOuter(n_ + 1, 0), fairTriple;
-  std::vector<double> fairCoef;
-  if (!s_.fairnessInMatrix && p_.settings.fairnessWeight > 0) {
-    for (const auto& f : p_.triples)
-      for (int k = 0; k < 3; ++k)
-        if (const int a = p_.variableOf[f[k]]; a >= 0) ++fairOuter[a + 1];
-    for (int a = 0; a < n_; ++a) fairOuter[a + 1] += fairOuter[a];
-    fairTriple.resize(fairOuter[n_]);
-    fairCoef.resize(fairOuter[n_]);
-    std::vector<int> fill(fairOuter.begin(), fairOuter.end() - 1);
-    for (int t = 0; t < nt; ++t)
-      for (int k = 0; k < 3; ++k)
-        if (const int a = p_.variableOf[p_.triples[t][k]]; a >= 0) {
-          fairTriple[fill[a]] = t;
-          fairCoef[fill[a]++] = k == 1 ? -2.0 : 1.0;
-        }
-  }
+  const ConstraintLayout layout = layOutConstraints(p_, s_.fairnessInMatrix, n_, x);
+  const auto& rows = layout.rows;
+  const auto& atOuter = layout.atOuter;
+  const auto& atRow = layout.atRow;
+  const auto& atSign = layout.atSign;
+  const Rows3& pinnedRow = layout.pinnedRow;
+  const Rows3& fairPinned = layout.fairPinned;
+  const auto& fairOuter = layout.fairOuter;
+  const auto& fairTriple = layout.fairTriple;
+  const auto& fairCoef = layout.fairCoef;
   const bool linearizedFairness = !fairTriple.empty();
   const double twoW = 2 * p_.settings.fairnessWeight;
   const double closeness = p_.settings.closenessWeight;
