@@ -28,7 +28,6 @@
 #include "spatial/guide_queries.h"
 #include "ui/design_scene.h"
 #include "ui/net_choice.h"
-#include "ui/param_domain_view.h"
 
 namespace wm::ui {
 
@@ -48,10 +47,6 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   i1_->setToolTip(tr("i1: one past the last cell column"));
   j1_->setToolTip(tr("j1: one past the last cell row"));
   form->addRow(tr("Rectangle i0 j0 i1 j1"), rectRow);
-  domain_ = new ParamDomainView(doc_, this);
-  domain_->setObjectName("paramDomainView");
-  domain_->setMinimumHeight(160);
-  form->addRow(domain_);
   auto* buttons = new QHBoxLayout();
   auto* whole = new QPushButton(tr("Whole net"), this);
   auto* scan = new QPushButton(tr("Largest around (i0, j0)"), this);
@@ -108,11 +103,9 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   connect(doc_, &Document::netChanged, this, &AnalysisPanel::schedule);
   connect(net_, &NetChoice::currentIndexChanged, this, &AnalysisPanel::schedule);
   connect(net_, &NetChoice::currentIndexChanged, this, &AnalysisPanel::netIndexChanged);
-  connect(net_, &NetChoice::currentIndexChanged, domain_, &ParamDomainView::setNet);
-  connect(domain_, &ParamDomainView::rectangleSelected, this, &AnalysisPanel::setRectangle);
   for (QSpinBox* s : {i0_, j0_, i1_, j1_}) {
     connect(s, &QSpinBox::valueChanged, this, &AnalysisPanel::schedule);
-    connect(s, &QSpinBox::valueChanged, this, [this] { domain_->setSelection(rectangle()); });
+    connect(s, &QSpinBox::valueChanged, this, [this] { emit rectangleChanged(rectangle()); });
   }
   connect(whole, &QPushButton::clicked, this, &AnalysisPanel::wholeNet);
   connect(scan, &QPushButton::clicked, this, &AnalysisPanel::scanAroundCorner);
@@ -128,7 +121,7 @@ AnalysisPanel::~AnalysisPanel() = default;  // the job waits
 bool AnalysisPanel::isBusy() const { return job_.isRunning() || debounce_->isActive(); }
 
 void AnalysisPanel::setRectangle(const ParamRect& r) {
-  domain_->setSelection(r);
+  emit rectangleChanged(r);
   for (auto [s, v] : {std::pair{i0_, r.i0}, std::pair{j0_, r.j0}, std::pair{i1_, r.i1}, std::pair{j1_, r.j1}}) {
     const QSignalBlocker block(s);
     s->setValue(v);

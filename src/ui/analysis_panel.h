@@ -28,7 +28,6 @@ namespace wm::ui {
 
 class DesignScene;
 class NetChoice;
-class ParamDomainView;
 
 class AnalysisPanel : public QWidget {
   Q_OBJECT
@@ -44,7 +43,6 @@ class AnalysisPanel : public QWidget {
   int netIndex() const;  // the net the dock shows (−1: none)
   void setCurvatureColouring(bool on);
   int histogramCount(int which) const;  // 0 shear, 1 deviation: the vertices plotted
-  ParamDomainView* domainView() const { return domain_; }
 
  public slots:
   void refresh();       // recompute now (or as soon as the running one ends)
@@ -54,6 +52,9 @@ class AnalysisPanel : public QWidget {
  signals:
   void message(const QString& text);
   void netIndexChanged(int net);
+  // The rectangle the Hazzidakis check judges (spin boxes, Whole net, the
+  // scan): the parameter-domain dock draws it.
+  void rectangleChanged(const wm::ParamRect& r);
 
  private:
   void schedule();
@@ -63,7 +64,6 @@ class AnalysisPanel : public QWidget {
   Document* doc_;
   DesignScene* scene_;
   NetChoice* net_;
-  ParamDomainView* domain_;
   QSpinBox *i0_, *j0_, *i1_, *j1_;
   QCheckBox* colourMap_;
   QLabel* budgetText_;

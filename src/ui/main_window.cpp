@@ -476,7 +476,19 @@ void MainWindow::createDocks() {
   for (NetChoice* choice : findChildren<NetChoice*>()) choice->bindTo(currentNet_);
   selection_->setNet(currentNet_->index());
   connect(currentNet_, &CurrentNet::changed, selection_, &NetSelectionModel::setNet);
-  analysisPanel_->domainView()->setSelectionModel(selection_);
+  // The parameter domain (i, j) drawn flat, in its own dock: the Phase II
+  // selection editor and the Hazzidakis rectangle's picker.
+  domainView_ = new ParamDomainView(&doc_, this);
+  domainView_->setObjectName("paramDomainView");
+  domainView_->setMinimumHeight(160);
+  domainView_->setSelectionModel(selection_);
+  domainView_->setNet(currentNet_->index());
+  connect(currentNet_, &CurrentNet::changed, domainView_, &ParamDomainView::setNet);
+  connect(domainView_, &ParamDomainView::rectangleSelected, analysisPanel_, &AnalysisPanel::setRectangle);
+  connect(analysisPanel_, &AnalysisPanel::rectangleChanged, domainView_,
+          [this](const ParamRect& r) { domainView_->setSelection(r); });
+  domainView_->setSelection(analysisPanel_->rectangle());
+  dock("dockDomain", tr("Parameter domain"), domainView_, Qt::LeftDockWidgetArea);
   scene_->setSelectionModel(selection_);
   toolsPanel_ = new ToolsPanel(&doc_, selection_, view_, scene_, this);
   toolsPanel_->setObjectName("toolsPanel");

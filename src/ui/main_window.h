@@ -27,6 +27,7 @@ class PhaseOnePanel;
 class SolverPanel;
 class ComparePanel;
 class AnalysisPanel;
+class ParamDomainView;
 class NetSelectionModel;
 class CurrentNet;
 class ToolsPanel;
@@ -103,6 +104,7 @@ class MainWindow : public QMainWindow {
   SolverPanel* solverPanel_ = nullptr;
   ComparePanel* comparePanel_ = nullptr;
   AnalysisPanel* analysisPanel_ = nullptr;
+  ParamDomainView* domainView_ = nullptr;
   ToolsPanel* toolsPanel_ = nullptr;
   NetSelectionModel* selection_ = nullptr;
   QComboBox* exampleBox_ = nullptr;

@@ -411,7 +411,8 @@ class TestMainWindow : public QObject {
     auto* bar = a->findChild<QProgressBar*>("budgetBar");
     QVERIFY(bar && bar->value() >= 0 && bar->value() <= 100);
     // A rubber band in the parameter-domain view selects whole cells.
-    ParamDomainView* domain = a->domainView();
+    ParamDomainView* domain = w_->findChild<ParamDomainView*>("paramDomainView");
+    QVERIFY(domain);
     w_->findChild<QDockWidget*>("dockAnalysis")->show();
     w_->findChild<QDockWidget*>("dockAnalysis")->raise();
     QTRY_VERIFY(domain->isVisible() && domain->width() > 50);
@@ -433,6 +434,9 @@ class TestMainWindow : public QObject {
     QVERIFY(!domain->grab().isNull());
     a->wholeNet();
     QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy(), 20000);
+    // The parameter-domain dock draws the rectangle the check judges, whoever set it.
+    QVERIFY(domain->selection().has_value());
+    QVERIFY(domain->selection()->i0 == a->rectangle().i0 && domain->selection()->j1 == a->rectangle().j1);
     a->setCurvatureColouring(true);
     QTRY_VERIFY(w_->scene()->guideColoured());
     a->setCurvatureColouring(false);
@@ -536,7 +540,8 @@ class TestMainWindow : public QObject {
     back.cellIds = thatCell;
     sel->setSelection(back);
     // The parameter domain draws it: the pixel at the cell changes when it is deselected.
-    ParamDomainView* domain = a->domainView();
+    ParamDomainView* domain = w_->findChild<ParamDomainView*>("paramDomainView");
+    QVERIFY(domain);
     w_->findChild<QDockWidget*>("dockAnalysis")->raise();
     QTRY_VERIFY(domain->isVisible());
     const QPoint cellPixel = domain->cellCentre(ij[0], ij[1]).toPoint();
