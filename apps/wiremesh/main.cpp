@@ -11,8 +11,8 @@
 
 #include "solvers/backend/openmp_wait_policy.h"
 
-#include "ui/main_window.h"
-#include "ui/vtk_view.h"
+#include "ui/app/main_window.h"
+#include "ui/views/vtk_view.h"
 
 int main(int argc, char** argv) {
   wm::ensurePassiveOpenMpWaiting(argv);  // before any OpenMP region

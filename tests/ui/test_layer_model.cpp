@@ -6,7 +6,7 @@
 #include "document/commands.h"
 #include "operations/document_actions.h"
 #include "test_support.h"
-#include "ui/layer_model.h"
+#include "ui/models/layer_model.h"
 
 using namespace wm;
 using namespace wm::ui;

@@ -21,28 +21,28 @@
 #include "test_support.h"
 #include "io/mesh_io.h"
 #include "spatial/guide_bvh.h"
-#include "ui/analysis_panel.h"
-#include "ui/compare_panel.h"
-#include "ui/design_scene.h"
-#include "ui/param_domain_view.h"
-#include "ui/phase_one_panel.h"
+#include "ui/panels/analysis_panel.h"
+#include "ui/panels/compare_panel.h"
+#include "ui/views/design_scene.h"
+#include "ui/views/param_domain_view.h"
+#include "ui/panels/phase_one_panel.h"
 #include <QLabel>
 #include <QProgressBar>
-#include "ui/solver_panel.h"
+#include "ui/panels/solver_panel.h"
 #include <QTableWidget>
 #include "design/net_edits.h"
 #include "solvers/problem/net_metrics.h"
-#include "ui/main_window.h"
-#include "ui/net_choice.h"
-#include "ui/current_net.h"
-#include "ui/selection_model.h"
-#include "ui/tools_panel.h"
+#include "ui/app/main_window.h"
+#include "ui/panels/net_choice.h"
+#include "ui/models/current_net.h"
+#include "ui/models/selection_model.h"
+#include "ui/panels/tools_panel.h"
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineF>
 #include <QSpinBox>
-#include "ui/vtk_view.h"
+#include "ui/views/vtk_view.h"
 
 using namespace wm;
 using namespace wm::ui;

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "analysis/design_analysis.h"
-#include "ui/background_job.h"
+#include "ui/models/background_job.h"
 
 class QCheckBox;
 class QChartView;

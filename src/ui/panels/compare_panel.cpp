@@ -1,5 +1,5 @@
-#include "ui/compare_panel.h"
-#include "ui/net_choice.h"
+#include "ui/panels/compare_panel.h"
+#include "ui/panels/net_choice.h"
 
 #include <QApplication>
 #include <QComboBox>

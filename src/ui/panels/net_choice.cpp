@@ -1,4 +1,4 @@
-#include "ui/net_choice.h"
+#include "ui/panels/net_choice.h"
 
 #include <algorithm>
 

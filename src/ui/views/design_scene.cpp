@@ -1,4 +1,4 @@
-#include "ui/design_scene.h"
+#include "ui/views/design_scene.h"
 
 #include <vtkActor.h>
 #include <vtkCellArray.h>
@@ -21,8 +21,8 @@
 
 #include "design/net_edits.h"
 #include "document/document.h"
-#include "ui/selection_model.h"
-#include "ui/vtk_view.h"
+#include "ui/models/selection_model.h"
+#include "ui/views/vtk_view.h"
 
 namespace wm::ui {
 

@@ -7,7 +7,7 @@
 #include <QComboBox>
 
 #include "document/document.h"
-#include "ui/current_net.h"
+#include "ui/models/current_net.h"
 
 namespace wm::ui {
 

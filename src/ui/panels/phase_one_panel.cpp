@@ -1,4 +1,4 @@
-#include "ui/phase_one_panel.h"
+#include "ui/panels/phase_one_panel.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -23,9 +23,9 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "ui/design_scene.h"
-#include "ui/vtk_view.h"
-#include "ui/operation_control.h"
+#include "ui/views/design_scene.h"
+#include "ui/views/vtk_view.h"
+#include "ui/app/operation_control.h"
 
 namespace wm::ui {
 namespace {

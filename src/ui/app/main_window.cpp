@@ -1,4 +1,4 @@
-#include "ui/main_window.h"
+#include "ui/app/main_window.h"
 
 #include <QAction>
 #include <QApplication>
@@ -24,20 +24,20 @@
 #include "design/example_guides.h"
 #include "report/analysis_report.h"
 #include "report/flattened_net.h"
-#include "ui/analysis_panel.h"
-#include "ui/compare_panel.h"
-#include "ui/current_net.h"
-#include "ui/design_scene.h"
-#include "ui/layer_model.h"
-#include "ui/net_choice.h"
-#include "ui/param_domain_view.h"
-#include "ui/phase_one_panel.h"
-#include "ui/selection_model.h"
-#include "ui/settings_panel.h"
-#include "ui/solver_panel.h"
-#include "ui/tools_panel.h"
-#include "ui/vtk_view.h"
-#include "ui/operation_control.h"
+#include "ui/panels/analysis_panel.h"
+#include "ui/panels/compare_panel.h"
+#include "ui/models/current_net.h"
+#include "ui/views/design_scene.h"
+#include "ui/models/layer_model.h"
+#include "ui/panels/net_choice.h"
+#include "ui/views/param_domain_view.h"
+#include "ui/panels/phase_one_panel.h"
+#include "ui/models/selection_model.h"
+#include "ui/panels/settings_panel.h"
+#include "ui/panels/solver_panel.h"
+#include "ui/panels/tools_panel.h"
+#include "ui/views/vtk_view.h"
+#include "ui/app/operation_control.h"
 
 namespace wm::ui {
 namespace {
@@ -517,7 +517,7 @@ void MainWindow::createDocks() {
 }
 
 void MainWindow::updateActionStates() {
-  // Each control says what it acts on where it is made (ui/operation_control.h).
+  // Each control says what it acts on where it is made (ui/app/operation_control.h).
   const bool hasNet = !doc_.nets().empty(), hasGuide = doc_.guide() != nullptr;
   for (QAction* a : findChildren<QAction*>()) {
     const ActsOn on = actsOn(a);

@@ -1,4 +1,4 @@
-#include "ui/current_net.h"
+#include "ui/models/current_net.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "ui/background_job.h"
+#include "ui/models/background_job.h"
 
 #include <QtConcurrent/QtConcurrentRun>
 

@@ -1,4 +1,4 @@
-#include "ui/param_domain_view.h"
+#include "ui/views/param_domain_view.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -10,7 +10,7 @@
 
 #include "design/net_edits.h"
 #include "report/flattened_net.h"
-#include "ui/selection_model.h"
+#include "ui/models/selection_model.h"
 
 namespace wm::ui {
 

@@ -1,4 +1,4 @@
-#include "ui/operation_control.h"
+#include "ui/app/operation_control.h"
 
 #include <QAbstractButton>
 #include <QAction>

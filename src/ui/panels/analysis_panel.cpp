@@ -1,4 +1,4 @@
-#include "ui/analysis_panel.h"
+#include "ui/panels/analysis_panel.h"
 
 #include <QCheckBox>
 #include <QFormLayout>
@@ -26,8 +26,8 @@
 #include "report/analysis_report.h"
 #include "spatial/guide_bvh.h"
 #include "spatial/guide_queries.h"
-#include "ui/design_scene.h"
-#include "ui/net_choice.h"
+#include "ui/views/design_scene.h"
+#include "ui/panels/net_choice.h"
 
 namespace wm::ui {
 

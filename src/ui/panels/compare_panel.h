@@ -11,7 +11,7 @@
 #include <memory>
 
 #include "analysis/solver_comparison.h"
-#include "ui/background_job.h"
+#include "ui/models/background_job.h"
 
 class QComboBox;
 class QDoubleSpinBox;

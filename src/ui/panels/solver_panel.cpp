@@ -1,5 +1,5 @@
-#include "ui/solver_panel.h"
-#include "ui/net_choice.h"
+#include "ui/panels/solver_panel.h"
+#include "ui/panels/net_choice.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -20,8 +20,8 @@
 #include <cmath>
 
 #include "spatial/self_intersections.h"
-#include "ui/design_scene.h"
-#include "ui/operation_control.h"
+#include "ui/views/design_scene.h"
+#include "ui/app/operation_control.h"
 
 namespace wm::ui {
 

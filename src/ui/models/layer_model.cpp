@@ -1,4 +1,4 @@
-#include "ui/layer_model.h"
+#include "ui/models/layer_model.h"
 
 #include "document/commands.h"
 

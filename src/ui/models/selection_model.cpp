@@ -1,4 +1,4 @@
-#include "ui/selection_model.h"
+#include "ui/models/selection_model.h"
 
 namespace wm::ui {
 

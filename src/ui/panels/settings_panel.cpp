@@ -1,4 +1,4 @@
-#include "ui/settings_panel.h"
+#include "ui/panels/settings_panel.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>

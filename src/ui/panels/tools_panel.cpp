@@ -1,4 +1,4 @@
-#include "ui/tools_panel.h"
+#include "ui/panels/tools_panel.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -18,9 +18,9 @@
 #include "design/net_selection.h"
 #include "operations/design_tools.h"
 #include "operations/paint_weights.h"
-#include "ui/design_scene.h"
-#include "ui/selection_model.h"
-#include "ui/vtk_view.h"
+#include "ui/views/design_scene.h"
+#include "ui/models/selection_model.h"
+#include "ui/views/vtk_view.h"
 
 namespace wm::ui {
 

@@ -13,7 +13,7 @@
 #include <vtkSmartPointer.h>
 
 #include "operations/design_tools.h"
-#include "ui/background_job.h"
+#include "ui/models/background_job.h"
 
 class QComboBox;
 class QLineEdit;

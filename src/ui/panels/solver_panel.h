@@ -14,7 +14,7 @@
 #include <memory>
 
 #include "solvers/backend/optimize_net.h"
-#include "ui/background_job.h"
+#include "ui/models/background_job.h"
 
 class QComboBox;
 class QDoubleSpinBox;

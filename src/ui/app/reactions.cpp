@@ -1,4 +1,4 @@
-#include "ui/reactions.h"
+#include "ui/app/reactions.h"
 
 #include "design/net_edits.h"
 

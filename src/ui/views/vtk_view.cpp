@@ -1,4 +1,4 @@
-#include "ui/vtk_view.h"
+#include "ui/views/vtk_view.h"
 
 #include <QCoreApplication>
 #include <QKeyEvent>

@@ -7,9 +7,9 @@
 #include <functional>
 
 #include "document/document.h"
-#include "ui/background_job.h"
-#include "ui/operation_control.h"
-#include "ui/reactions.h"
+#include "ui/models/background_job.h"
+#include "ui/app/operation_control.h"
+#include "ui/app/reactions.h"
 
 class QTreeView;
 class QUndoView;
