@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "analysis/curvature.h"
+#include "core/guide_mesh.h"
 #include "io/mesh_io.h"
 #include "core/error.h"
 #include "design/example_guides.h"

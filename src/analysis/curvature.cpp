@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/guide_mesh.h"
+
 namespace wm {
 
 VertexCurvature vertexCurvature(const GuideSurface& guide) {

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <map>
 #include <unordered_map>
+#include <utility>
 
 #include "core/error.h"
+#include "core/guide_mesh.h"
 #include "core/param_index.h"
 
 namespace wm {
@@ -15,6 +17,36 @@ std::string plural(size_t n, const char* what) {
 }
 
 }  // namespace
+
+GuideSurface::GuideSurface() : mesh_(std::make_unique<GuideMesh>()) {}
+GuideSurface::~GuideSurface() = default;
+GuideSurface::GuideSurface(const GuideSurface& o)
+    : mesh_(std::make_unique<GuideMesh>(*o.mesh_)),
+      vertexCount_(o.vertexCount_),
+      faceCount_(o.faceCount_),
+      bbox_(o.bbox_),
+      unit_(o.unit_),
+      sourceName_(o.sourceName_) {}
+GuideSurface::GuideSurface(GuideSurface&& o) noexcept
+    : mesh_(std::exchange(o.mesh_, std::make_unique<GuideMesh>())),
+      vertexCount_(std::exchange(o.vertexCount_, 0)),
+      faceCount_(std::exchange(o.faceCount_, 0)),
+      bbox_(o.bbox_),
+      unit_(std::move(o.unit_)),
+      sourceName_(std::move(o.sourceName_)) {}
+GuideSurface& GuideSurface::operator=(const GuideSurface& o) {
+  if (this != &o) *this = GuideSurface(o);
+  return *this;
+}
+GuideSurface& GuideSurface::operator=(GuideSurface&& o) noexcept {
+  std::swap(mesh_, o.mesh_);
+  std::swap(vertexCount_, o.vertexCount_);
+  std::swap(faceCount_, o.faceCount_);
+  std::swap(bbox_, o.bbox_);
+  std::swap(unit_, o.unit_);
+  std::swap(sourceName_, o.sourceName_);
+  return *this;
+}
 
 GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& sourceName,
                                     std::vector<std::string>* warnings) {
@@ -103,70 +135,72 @@ GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& source
   for (int v = 0; v < nv; ++v) {
     if (remap[v] < 0) continue;
     const Vec3& p = soup.vertices[v];
-    vh[remap[v]] = g.mesh_.add_vertex(GuideMesh::Point(p.x(), p.y(), p.z()));
+    vh[remap[v]] = g.mesh_->add_vertex(GuideMesh::Point(p.x(), p.y(), p.z()));
     g.bbox_.extend(p);
   }
   for (size_t f = 0; f < faces.size(); ++f) {
     const auto& t = faces[f];
-    auto fh = g.mesh_.add_face(vh[remap[t[0]]], vh[remap[t[1]]], vh[remap[t[2]]]);
+    auto fh = g.mesh_->add_face(vh[remap[t[0]]], vh[remap[t[1]]], vh[remap[t[2]]]);
     if (!fh.is_valid())
       fail("face " + std::to_string(f) + " makes a non-manifold vertex (two fans meet at one vertex)");
   }
   // A vertex where two fans of faces meet at a single point ("bowtie") is
   // representable but makes boundaries and curvature ambiguous there.
   size_t bowties = 0;
-  for (auto v : g.mesh_.vertices()) {
+  for (auto v : g.mesh_->vertices()) {
     int boundaryOut = 0;
-    for (auto he : g.mesh_.voh_range(v))
-      if (g.mesh_.is_boundary(he)) ++boundaryOut;
+    for (auto he : g.mesh_->voh_range(v))
+      if (g.mesh_->is_boundary(he)) ++boundaryOut;
     if (boundaryOut > 1) ++bowties;
   }
   if (bowties) warn(plural(bowties, "non-manifold vertex") + " where separate fans of faces touch (bowtie)");
-  g.mesh_.update_normals();
+  g.mesh_->update_normals();
+  g.vertexCount_ = static_cast<int>(g.mesh_->n_vertices());
+  g.faceCount_ = static_cast<int>(g.mesh_->n_faces());
   return g;
 }
 
 TriangleSoup GuideSurface::toSoup() const {
   TriangleSoup soup;
-  soup.vertices.reserve(mesh_.n_vertices());
+  soup.vertices.reserve(mesh_->n_vertices());
   for (int v = 0; v < vertexCount(); ++v) soup.vertices.push_back(position(v));
-  soup.faces.reserve(mesh_.n_faces());
+  soup.faces.reserve(mesh_->n_faces());
   for (int f = 0; f < faceCount(); ++f) soup.faces.push_back(faceVertices(f));
   return soup;
 }
 
 Vec3 GuideSurface::position(int v) const {
-  const auto& p = mesh_.point(GuideMesh::VertexHandle(v));
+  const auto& p = mesh_->point(GuideMesh::VertexHandle(v));
   return Vec3(p[0], p[1], p[2]);
 }
 
 Vec3 GuideSurface::vertexNormal(int v) const {
-  const auto& n = mesh_.normal(GuideMesh::VertexHandle(v));
+  const auto& n = mesh_->normal(GuideMesh::VertexHandle(v));
   return Vec3(n[0], n[1], n[2]);
 }
 
 Vec3 GuideSurface::faceNormal(int f) const {
-  const auto& n = mesh_.normal(GuideMesh::FaceHandle(f));
+  const auto& n = mesh_->normal(GuideMesh::FaceHandle(f));
   return Vec3(n[0], n[1], n[2]);
 }
 
 std::array<int, 3> GuideSurface::faceVertices(int f) const {
   std::array<int, 3> out{};
   int k = 0;
-  for (auto v : mesh_.fv_range(GuideMesh::FaceHandle(f))) out[k++] = v.idx();
+  for (auto v : mesh_->fv_range(GuideMesh::FaceHandle(f))) out[k++] = v.idx();
   return out;
 }
 
 int GuideSurface::boundaryLoopCount() const {
-  std::vector<char> visited(mesh_.n_halfedges(), 0);
+  std::vector<char> visited(mesh_->n_halfedges(), 0);
   int loops = 0;
-  for (auto he : mesh_.halfedges()) {
-    if (!mesh_.is_boundary(he) || visited[he.idx()]) continue;
+  for (auto he : mesh_->halfedges()) {
+    if (!mesh_->is_boundary(he) || visited[he.idx()]) continue;
     ++loops;
     auto h = he;
     do {
       visited[h.idx()] = 1;
-      h = mesh_.next_halfedge_handle(h);
+      h = mesh_->next_halfedge_handle(h);
     } while (h != he && !visited[h.idx()]);
   }
   return loops;

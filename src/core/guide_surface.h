@@ -1,12 +1,10 @@
 #pragma once
 // GuideSurface: the target ("guide form", §4) that the wire mesh approximates.
 //
-// A triangle mesh in an OpenMesh TriMesh with double-precision points and
+// A triangle mesh in an OpenMesh TriMesh (core/guide_mesh.h) with double-precision points and
 // per-vertex / per-face normals, validated on construction, and the model's
 // unit. Immutable once read: the weights W painted on it (§4.2.4) are the
 // design's (core/guide_weights.h, held in DocumentState).
-
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <array>
 #include <memory>
@@ -18,18 +16,16 @@
 
 namespace wm {
 
-struct GuideMeshTraits : public OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-  using Normal = OpenMesh::Vec3d;
-  VertexAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
-  FaceAttributes(OpenMesh::Attributes::Normal | OpenMesh::Attributes::Status);
-  EdgeAttributes(OpenMesh::Attributes::Status);
-};
-using GuideMesh = OpenMesh::TriMesh_ArrayKernelT<GuideMeshTraits>;
+class GuideMesh;  // core/guide_mesh.h: the OpenMesh TriMesh, for the few that walk it
 
 class GuideSurface {
  public:
-  GuideSurface() = default;
+  GuideSurface();
+  ~GuideSurface();
+  GuideSurface(const GuideSurface& other);
+  GuideSurface(GuideSurface&& other) noexcept;
+  GuideSurface& operator=(const GuideSurface& other);
+  GuideSurface& operator=(GuideSurface&& other) noexcept;
 
   // Validates and builds a guide from a triangle soup. `sourceName` (a file
   // path or "example:sphere") starts every message. Errors (throws
@@ -44,14 +40,15 @@ class GuideSurface {
   // Files: io/mesh_io.h (readGuideFile, writeGuideFile).
   TriangleSoup toSoup() const;
 
-  bool empty() const { return mesh_.n_faces() == 0; }
-  int vertexCount() const { return static_cast<int>(mesh_.n_vertices()); }
-  int faceCount() const { return static_cast<int>(mesh_.n_faces()); }
+  bool empty() const { return faceCount_ == 0; }
+  int vertexCount() const { return vertexCount_; }
+  int faceCount() const { return faceCount_; }
   Vec3 position(int v) const;
   Vec3 vertexNormal(int v) const;
   Vec3 faceNormal(int f) const;
   std::array<int, 3> faceVertices(int f) const;
-  const GuideMesh& mesh() const { return mesh_; }
+  // The half-edge structure (include core/guide_mesh.h to use it).
+  const GuideMesh& mesh() const { return *mesh_; }
   const BoundingBox& boundingBox() const { return bbox_; }
   // Number of closed boundary loops (0 for a closed surface).
   int boundaryLoopCount() const;
@@ -64,7 +61,8 @@ class GuideSurface {
   void setSourceName(const std::string& name) { sourceName_ = name; }
 
  private:
-  GuideMesh mesh_;
+  std::unique_ptr<GuideMesh> mesh_;  // never null; kept out of this header so OpenMesh stays out of its users
+  int vertexCount_ = 0, faceCount_ = 0;
   BoundingBox bbox_;
   std::string unit_ = "mm";
   std::string sourceName_;

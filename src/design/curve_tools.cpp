@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/guide_mesh.h"
 #include "core/guide_surface.h"
 #include "core/param_index.h"
 #include "spatial/guide_queries.h"

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/guide_mesh.h"
 #include "core/guide_surface.h"
 
 namespace wm {

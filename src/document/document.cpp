@@ -1,5 +1,7 @@
 #include "document/document.h"
 
+#include <QUndoStack>
+
 #include <cmath>
 
 #include "core/error.h"
@@ -20,8 +22,11 @@ void DesignSettings::validate() const {
                                               std::to_string(relaxFraction));
 }
 
-Document::Document(QObject* parent) : QObject(parent) {}
+Document::Document(QObject* parent) : QObject(parent), undoStack_(std::make_unique<QUndoStack>()) {}
 Document::~Document() = default;
+
+bool Document::isModified() const { return !undoStack_->isClean(); }
+void Document::push(QUndoCommand* command) { undoStack_->push(command); }
 
 bool Document::layerVisible(LayerKind kind, int index) const {
   switch (kind) {
@@ -43,8 +48,8 @@ void Document::reset(DocumentState state) {
   if (state.guide && !state.weights.fits(state.guide->vertexCount()))
     throw WireMeshError(ErrorKind::Usage, "the painted weights do not belong to this guide (a different vertex count)");
   state_ = std::move(state);
-  undoStack_.clear();
-  undoStack_.setClean();
+  undoStack_->clear();
+  undoStack_->setClean();
   emit documentReset();
   emit guideChanged();
   emit netsChanged();

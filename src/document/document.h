@@ -9,7 +9,6 @@
 
 #include <QObject>
 #include <QString>
-#include <QUndoStack>
 
 #include <memory>
 #include <string>
@@ -19,6 +18,9 @@
 #include "core/guide_curve.h"
 #include "core/guide_surface.h"
 #include "core/guide_weights.h"
+
+class QUndoCommand;
+class QUndoStack;
 
 namespace wm {
 
@@ -83,8 +85,8 @@ class Document : public QObject {
   explicit Document(QObject* parent = nullptr);
   ~Document() override;
 
-  QUndoStack* undoStack() { return &undoStack_; }
-  const QUndoStack* undoStack() const { return &undoStack_; }
+  QUndoStack* undoStack() { return undoStack_.get(); }
+  const QUndoStack* undoStack() const { return undoStack_.get(); }
 
   // --- reads ---
   const DocumentState& state() const { return state_; }
@@ -99,7 +101,7 @@ class Document : public QObject {
   // Path of the project file this document was loaded from / saved to.
   const QString& filePath() const { return filePath_; }
   void setFilePath(const QString& path);
-  bool isModified() const { return !undoStack_.isClean(); }
+  bool isModified() const;
 
   // Replaces the whole design (opening a project, File › New). Not undoable:
   // clears the undo stack and marks the document clean.
@@ -109,7 +111,7 @@ class Document : public QObject {
   void setLayerVisible(LayerKind kind, int index, bool visible);
 
   // Pushes a command (takes ownership) — the only way to change the design.
-  void push(QUndoCommand* command) { undoStack_.push(command); }
+  void push(QUndoCommand* command);
 
   // --- mutators for commands only (commands.cpp). Each emits its signal. ---
   void swapGuide(std::shared_ptr<GuideSurface>& guide, GuideSource& source, GuideWeights& weights);
@@ -136,7 +138,7 @@ class Document : public QObject {
 
  private:
   DocumentState state_;
-  QUndoStack undoStack_;
+  std::unique_ptr<QUndoStack> undoStack_;  // <QUndoStack> (Qt Gui) stays out of this header
   QString filePath_;
 };
 

@@ -1,5 +1,6 @@
 #include "spatial/guide_queries.h"
 
+#include "core/guide_mesh.h"
 #include "core/guide_surface.h"
 
 namespace wm {

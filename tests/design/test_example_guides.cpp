@@ -1,5 +1,6 @@
 // Built-in examples: every one is a valid guide of the stated topology and size.
 
+#include "core/guide_mesh.h"
 #include "design/example_guides.h"
 #include "test_support.h"
 

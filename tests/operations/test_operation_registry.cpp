@@ -3,6 +3,7 @@
 // declaration printed as help.
 
 #include <QJsonDocument>
+#include <QUndoStack>
 
 #include <set>
 #include <sstream>

@@ -20,6 +20,7 @@
 #include <QTreeView>
 #include <QUndoView>
 #include <QVBoxLayout>
+#include <QUndoStack>
 
 #include "design/example_guides.h"
 #include "report/analysis_report.h"
