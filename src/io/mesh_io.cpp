@@ -1,11 +1,9 @@
 #include "io/mesh_io.h"
 
-#include <OpenMesh/Core/IO/IOManager.hh>
-#include <OpenMesh/Core/IO/importer/BaseImporter.hh>
-#include <OpenMesh/Core/System/omstream.hh>
-
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -14,255 +12,16 @@
 #include <unistd.h>
 
 #include "core/error.h"
+#include "io/mesh_parsers.h"
 
 namespace wm {
 namespace {
-
-using OpenMesh::FaceHandle;
-using OpenMesh::HalfedgeHandle;
-using OpenMesh::VertexHandle;
-using OpenMesh::IO::BaseImporter;
-
-// An OpenMesh importer that records the raw vertex and face lists. Every
-// attribute a reader may offer (colours, normals, texture coordinates) is
-// ignored: a guide surface is geometry only.
-class SoupImporter final : public BaseImporter {
- public:
-  explicit SoupImporter(TriangleSoup& soup) : soup_(soup) {}
-
-  VertexHandle add_vertex(const OpenMesh::Vec3f& p) override {
-    return add_vertex(OpenMesh::Vec3d(p[0], p[1], p[2]));
-  }
-  VertexHandle add_vertex(const OpenMesh::Vec3d& p) override {
-    soup_.vertices.emplace_back(p[0], p[1], p[2]);
-    return VertexHandle(static_cast<int>(soup_.vertices.size()) - 1);
-  }
-  VertexHandle add_vertex() override { return add_vertex(OpenMesh::Vec3d(0, 0, 0)); }
-  HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
-
-  FaceHandle add_face(const VHandles& ids) override {
-    const int n = static_cast<int>(soup_.vertices.size());
-    for (const VertexHandle& vh : ids) {
-      if (vh.idx() < 0 || vh.idx() >= n) {
-        ++badIndexFaces_;
-        return FaceHandle();
-      }
-    }
-    if (ids.size() < 3) {
-      ++shortFaces_;
-      return FaceHandle();
-    }
-    // Fan triangulation keeps the polygon's orientation.
-    for (size_t k = 1; k + 1 < ids.size(); ++k) {
-      soup_.faces.push_back({ids[0].idx(), ids[k].idx(), ids[k + 1].idx()});
-    }
-    return FaceHandle(static_cast<int>(soup_.faces.size()) - 1);
-  }
-  FaceHandle add_face(HalfedgeHandle) override { return FaceHandle(); }
-
-  // Attributes we do not keep.
-  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<OpenMesh::Vec2f>&) override {}
-  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<OpenMesh::Vec3f>&) override {}
-  void set_face_texindex(FaceHandle, int) override {}
-  void set_point(VertexHandle vh, const OpenMesh::Vec3f& p) override {
-    if (vh.idx() >= 0 && vh.idx() < static_cast<int>(soup_.vertices.size()))
-      soup_.vertices[vh.idx()] = Vec3(p[0], p[1], p[2]);
-  }
-  void set_halfedge(VertexHandle, HalfedgeHandle) override {}
-  void set_normal(VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_normal(VertexHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(VertexHandle, const OpenMesh::Vec4f&) override {}
-  void set_texcoord(VertexHandle, const OpenMesh::Vec2f&) override {}
-  void set_status(VertexHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void set_next(HalfedgeHandle, HalfedgeHandle) override {}
-  void set_face(HalfedgeHandle, FaceHandle) override {}
-  void request_face_texcoords2D() override {}
-  void set_texcoord(HalfedgeHandle, const OpenMesh::Vec2f&) override {}
-  void set_texcoord(VertexHandle, const OpenMesh::Vec3f&) override {}
-  void set_texcoord(HalfedgeHandle, const OpenMesh::Vec3f&) override {}
-  void set_status(HalfedgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(OpenMesh::EdgeHandle, const OpenMesh::Vec4f&) override {}
-  void set_status(OpenMesh::EdgeHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void set_normal(FaceHandle, const OpenMesh::Vec3f&) override {}
-  void set_normal(FaceHandle, const OpenMesh::Vec3d&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec3uc&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec4uc&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec3f&) override {}
-  void set_color(FaceHandle, const OpenMesh::Vec4f&) override {}
-  void set_status(FaceHandle, const OpenMesh::Attributes::StatusInfo&) override {}
-  void add_texture_information(int, std::string) override {}
-
-  size_t n_vertices() const override { return soup_.vertices.size(); }
-  size_t n_faces() const override { return soup_.faces.size(); }
-  size_t n_edges() const override { return 0; }
-
-  int badIndexFaces() const { return badIndexFaces_; }
-  int shortFaces() const { return shortFaces_; }
-
- private:
-  TriangleSoup& soup_;
-  int badIndexFaces_ = 0;
-  int shortFaces_ = 0;
-};
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-// OpenMesh reports through the global omerr/omlog streams. While a file is
-// read we send them to a buffer (instead of stderr) and turn the text into
-// notes on the load; the mutex keeps concurrent reads from mixing messages.
-class CapturedOpenMeshLog {
- public:
-  CapturedOpenMeshLog() : lock_(mutex()) {
-    omerr().disconnect(std::cerr);
-    omlog().disconnect(std::cerr);
-    omout().disconnect(std::cout);
-    omerr().connect(buffer_);
-    omlog().connect(buffer_);
-    omout().connect(buffer_);
-  }
-  ~CapturedOpenMeshLog() {
-    omerr().flush();
-    omlog().flush();
-    omout().flush();
-    omerr().disconnect(buffer_);
-    omlog().disconnect(buffer_);
-    omout().disconnect(buffer_);
-    omerr().connect(std::cerr);
-  }
-  std::vector<std::string> lines() {
-    omerr().flush();
-    omlog().flush();
-    omout().flush();
-    std::vector<std::string> out;
-    std::istringstream in(buffer_.str());
-    for (std::string line; std::getline(in, line);) {
-      if (!line.empty()) out.push_back(line);
-    }
-    return out;
-  }
-
- private:
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-  std::ostringstream buffer_;
-};
-
-// OpenMesh's OFF and PLY readers trust the counts in the header: a file cut
-// short still yields that many vertices, read from a failed stream (garbage).
-// Check that the data can hold what the header promises before reading.
-// Returns an empty string when the file is long enough, else the problem.
-std::string truncationProblem(const std::string& path, const std::string& ext) {
-  std::ifstream in(path, std::ios::binary);
-  if (ext == ".off") {
-    std::string magic;
-    in >> magic;
-    if (magic.find("OFF") == std::string::npos || magic.find("BINARY") != std::string::npos) return {};
-    std::string next;
-    auto token = [&](std::string& t) {
-      while (in >> t) {
-        if (t[0] == '#') {
-          std::string rest;
-          std::getline(in, rest);
-          continue;
-        }
-        return true;
-      }
-      return false;
-    };
-    if (!token(next)) return "the header has no vertex count";
-    if (next == "BINARY") return {};
-    long long nv = 0, nf = 0;
-    try {
-      nv = std::stoll(next);
-      if (!token(next)) return "the header has no face count";
-      nf = std::stoll(next);
-    } catch (const std::exception&) {
-      return "the header's counts are not numbers";
-    }
-    if (nv < 0 || nf < 0) return "the header's counts are negative";
-    std::string edges;
-    token(edges);
-    long long tokens = 0;
-    for (std::string t; token(t);) ++tokens;
-    const long long needed = 3 * nv + 4 * nf;  // x y z per vertex; "3 a b c" per face at least
-    if (tokens < needed)
-      return "truncated: the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-             " faces, but the file ends early";
-    return {};
-  }
-  if (ext == ".ply") {
-    std::string line, format;
-    long long headerBytes = 0, minBytes = 0, minTokens = 0;
-    struct Element {
-      long long count = 0;
-      int scalarBytes = 0, scalars = 0, lists = 0, listCountBytes = 0, listItemBytes = 0;
-    };
-    std::vector<Element> elements;
-    auto typeSize = [](const std::string& t) {
-      if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-      if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-      if (t == "double" || t == "float64") return 8;
-      return 4;
-    };
-    while (std::getline(in, line)) {
-      headerBytes += static_cast<long long>(line.size()) + 1;
-      std::istringstream ls(line);
-      std::string word;
-      ls >> word;
-      if (word == "format") ls >> format;
-      else if (word == "element") {
-        Element e;
-        std::string name;
-        ls >> name >> e.count;
-        if (e.count < 0) return "an element count is negative";
-        elements.push_back(e);
-      } else if (word == "property" && !elements.empty()) {
-        std::string type;
-        ls >> type;
-        if (type == "list") {
-          std::string ct, it;
-          ls >> ct >> it;
-          ++elements.back().lists;
-          elements.back().listCountBytes += typeSize(ct);
-          elements.back().listItemBytes += 3 * typeSize(it);  // at least a triangle
-        } else {
-          ++elements.back().scalars;
-          elements.back().scalarBytes += typeSize(type);
-        }
-      } else if (word == "end_header") {
-        break;
-      }
-    }
-    for (const Element& e : elements) {
-      minTokens += e.count * (e.scalars + 4LL * e.lists);
-      minBytes += e.count * (e.scalarBytes + e.listCountBytes + e.listItemBytes);
-    }
-    if (format == "ascii") {
-      long long tokens = 0;
-      for (std::string t; in >> t;) ++tokens;
-      if (tokens < minTokens) return "truncated: the header announces more data than the file holds";
-    } else {
-      std::error_code ec;
-      const auto size = static_cast<long long>(std::filesystem::file_size(path, ec));
-      if (!ec && size - headerBytes < minBytes) return "truncated: the header announces more data than the file holds";
-    }
-    return {};
-  }
-  return {};
 }
 
 }  // namespace
@@ -277,60 +36,40 @@ bool isSupportedMeshFile(const std::string& path) {
   return std::find(exts.begin(), exts.end(), lowerExtension(path)) != exts.end();
 }
 
-TriangleSoup readTriangleSoup(const std::string& path, std::vector<std::string>* notes) {
+TriangleSoup readTriangleSoup(const std::string& path, std::vector<std::string>* notes, const ProgressCallback& progress) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throwFileError(ErrorKind::Io, path, "no such file");
   if (fs::is_directory(path, ec)) throwFileError(ErrorKind::Io, path, "is a directory, not a mesh file");
-  if (!isSupportedMeshFile(path))
+  MeshFormat format;
+  if (!meshFormatFromExtension(lowerExtension(path), &format))
     throwFileError(ErrorKind::Usage, path,
                    "unsupported mesh format '" + lowerExtension(path) + "' (use .obj, .off, .ply or .stl)");
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) throwFileError(ErrorKind::Io, path, "cannot be opened for reading");
+  // A FIFO or a device (/dev/zero) would be read forever.
+  if (!fs::is_regular_file(path, ec)) throwFileError(ErrorKind::Io, path, "is not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) throwFileError(ErrorKind::Io, path, "cannot be read (" + ec.message() + ")");
+  if (size == 0) throwFileError(ErrorKind::Parse, path, "file is empty");
+  if (size > kMaxMeshFileBytes)
+    throwFileError(ErrorKind::Usage, path,
+                   "is " + std::to_string(size >> 20) + " MiB, more than the " + std::to_string(kMaxMeshFileBytes >> 20) +
+                       " MiB a guide mesh may have");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throwFileError(ErrorKind::Io, path, std::string("cannot be opened for reading (") + std::strerror(errno) + ")");
+  std::string bytes(static_cast<size_t>(size), '\0');
+  // Read in slices so a large file can be cancelled while it loads (the
+  // first half of the progress; parsing is the second).
+  constexpr size_t kSlice = size_t(8) << 20;
+  for (size_t at = 0; at < bytes.size(); at += kSlice) {
+    const size_t n = std::min(kSlice, bytes.size() - at);
+    if (!in.read(bytes.data() + at, static_cast<std::streamsize>(n)))
+      throwFileError(ErrorKind::Io, path, "cannot be read to its end (it changed while it was read?)");
+    if (progress && !progress(0.5 * static_cast<double>(at + n) / static_cast<double>(bytes.size())))
+      throw WireMeshError(ErrorKind::Cancelled, path + ": reading cancelled");
   }
-  if (fs::file_size(path, ec) == 0) throwFileError(ErrorKind::Parse, path, "file is empty");
-
-  if (const std::string problem = truncationProblem(path, lowerExtension(path)); !problem.empty())
-    throwFileError(ErrorKind::Parse, path, problem);
-
-  TriangleSoup soup;
-  SoupImporter importer(soup);
-  OpenMesh::IO::Options options;
-  bool ok = false;
-  std::vector<std::string> log;
-  {
-    CapturedOpenMeshLog capture;
-    try {
-      ok = OpenMesh::IO::IOManager().read(path, importer, options);
-    } catch (const std::exception& e) {
-      ok = false;
-      log.push_back(e.what());
-    }
-    auto captured = capture.lines();
-    log.insert(log.end(), captured.begin(), captured.end());
-  }
-  auto joined = [&log]() {
-    std::string s;
-    for (size_t i = 0; i < log.size() && i < 3; ++i) s += (i ? "; " : " (") + log[i];
-    return s.empty() ? s : s + ")";
-  };
-  if (!ok) {
-    throwFileError(ErrorKind::Parse, path,
-                   "not a valid " + lowerExtension(path).substr(1) + " file or truncated" + joined());
-  }
-  if (importer.badIndexFaces() > 0) {
-    throwFileError(ErrorKind::Parse, path,
-                   std::to_string(importer.badIndexFaces()) +
-                       " face(s) refer to vertex indices that do not exist (wrong counts or corrupt file)");
-  }
-  if (notes) {
-    if (importer.shortFaces() > 0)
-      notes->push_back(path + ": ignored " + std::to_string(importer.shortFaces()) +
-                       " face(s) with fewer than three corners");
-    for (const auto& line : log) notes->push_back(path + ": reader: " + line);
-  }
-  return soup;
+  const ProgressCallback second = progress ? ProgressCallback([&progress](double f) { return progress(0.5 + 0.5 * f); })
+                                           : ProgressCallback();
+  return parseMesh(bytes, format, path, notes, second);
 }
 
 namespace {
@@ -419,8 +158,8 @@ void writeTriangleSoup(const std::string& path, const TriangleSoup& soup) {
   }
 }
 
-GuideSurface readGuideFile(const std::string& path, std::vector<std::string>* warnings) {
-  return GuideSurface::fromSoup(readTriangleSoup(path, warnings), path, warnings);
+GuideSurface readGuideFile(const std::string& path, std::vector<std::string>* warnings, const ProgressCallback& progress) {
+  return GuideSurface::fromSoup(readTriangleSoup(path, warnings, progress), path, warnings);
 }
 
 void writeGuideFile(const GuideSurface& guide, const std::string& path) { writeTriangleSoup(path, guide.toSoup()); }

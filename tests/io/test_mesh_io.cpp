@@ -1,6 +1,13 @@
 // Mesh IO: every supported format round-trips, and every kind of broken file
 // is rejected with an error that names the file and the problem.
 
+#include <QElapsedTimer>
+
+#include <cstring>
+
+#include <sys/resource.h>
+#include <sys/stat.h>
+
 #include "core/guide_surface.h"
 #include "design/example_guides.h"
 #include "io/mesh_io.h"
@@ -15,16 +22,16 @@ class TestMeshIo : public QObject {
   std::string path(const std::string& name) { return dir_.filePath(QString::fromStdString(name)).toStdString(); }
 
  private slots:
-  void roundTripKeepsTopologyAndFloatPrecision_data() {
+  void roundTripIsExact_data() {
     QTest::addColumn<QString>("ext");
     QTest::newRow("obj") << ".obj";
     QTest::newRow("off") << ".off";
     QTest::newRow("ply") << ".ply";
   }
-  // OpenMesh's readers parse coordinates in single precision: a mesh file keeps
-  // geometry to float accuracy (the project file is the exact store). Once read,
-  // writing and reading again is exact: our writers print 17 significant digits.
-  void roundTripKeepsTopologyAndFloatPrecision() {
+  // The text formats carry doubles both ways: our writers print 17
+  // significant digits and our parsers read them in double precision, so a
+  // guide written and read again is the same guide, bit for bit.
+  void roundTripIsExact() {
     QFETCH(QString, ext);
     const GuideSurface g = makeExampleGuide("facade", 10);
     const std::string p = path("rt" + ext.toStdString());
@@ -32,14 +39,8 @@ class TestMeshIo : public QObject {
     const GuideSurface back = readGuideFile(p);
     QCOMPARE(back.vertexCount(), g.vertexCount());
     QCOMPARE(back.faceCount(), g.faceCount());
-    const double tol = 1e-7 * g.boundingBox().diagonal();
-    for (int v = 0; v < g.vertexCount(); ++v) QVERIFY((back.position(v) - g.position(v)).norm() < tol);
+    for (int v = 0; v < g.vertexCount(); ++v) QVERIFY(back.position(v) == g.position(v));
     for (int f = 0; f < g.faceCount(); ++f) QVERIFY(back.faceVertices(f) == g.faceVertices(f));
-
-    const std::string p2 = path("rt2" + ext.toStdString());
-    writeGuideFile(back, p2);
-    const GuideSurface again = readGuideFile(p2);
-    for (int v = 0; v < g.vertexCount(); ++v) QVERIFY(again.position(v) == back.position(v));
   }
 
   void stlRoundTripKeepsSinglePrecisionAndTopology() {
@@ -136,6 +137,99 @@ class TestMeshIo : public QObject {
     // A complete file still passes.
     const auto ok = test::writeText(dir_, "ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     QCOMPARE(readTriangleSoup(ok).faces.size(), size_t(1));
+  }
+
+  // Hostile files (issue 14, items 5–10 and 14): each a few bytes, each refused
+  // with the file, the place and the problem named, quickly and without
+  // allocating what the header claims.
+  void hostileFilesAreRefusedBoundedAndNamed_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<int>("kind");
+    QTest::addColumn<QString>("says");
+    const int parse = static_cast<int>(ErrorKind::Parse), invalid = static_cast<int>(ErrorKind::Validation);
+    QTest::newRow("5: PLY property before any element")
+        << "p5.ply" << QByteArray("ply\nformat ascii 1.0\nproperty float x\nend_header\n") << parse << "line 3: a property before any element";
+    QTest::newRow("6: OBJ face '/1'") << "p6.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1\n") << parse
+                                     << "line 4: face corner '/1' is not a vertex index";
+    QTest::newRow("8: OFF valence 10^9") << "p8.off" << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n")
+                                        << parse << "line 6: face 0 announces 1000000000 corners, its line has 3 values";
+    QTest::newRow("8: OFF valence -3") << "p8b.off" << QByteArray("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n") << parse
+                                      << "line 6: face 0 starts with '-3', not a corner count";
+    QTest::newRow("8: OFF counts beyond the file") << "p8c.off" << QByteArray("OFF\n2000000000 2000000000 0\n0 0 0\n")
+                                                  << parse << "truncated: the header announces 2000000000 vertices";
+    QTest::newRow("9: PLY without end_header") << "p9.ply" << QByteArray("ply\nformat ascii 1.0\n") << parse
+                                              << "the header never ends";
+    QTest::newRow("10: ASCII PLY coordinate 'x'")
+        << "p10.ply"
+        << QByteArray("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\nx 0 0\n0 1 0\n3 0 1 2\n")
+        << parse << "line 11: vertex 1 (x): 'x' is not a number";
+    QTest::newRow("14: OFF NaN coordinate") << "nan.off" << QByteArray("OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 inf\n3 0 1 2\n")
+                                           << invalid << "line 4: 'nan' is not a finite coordinate";
+    QTest::newRow("14: OFF word as coordinate") << "letters.off" << QByteArray("OFF\n3 1 0\n0 0 0\nzero 0 0\n0 1 0\n3 0 1 2\n")
+                                               << parse << "line 4: 'zero' is not a number";
+    QByteArray stl(84, '\0');
+    const quint32 million = 1000000;
+    std::memcpy(stl.data() + 80, &million, 4);
+    stl.append(QByteArray(50 * 3, '\0'));
+    QTest::newRow("14: binary STL announcing 10^6 triangles")
+        << "short.stl" << stl << parse << "truncated: the header announces 1000000 triangles (50000084 bytes), the file has 234";
+    QTest::newRow("14: PLY unknown type") << "p14.ply"
+                                         << QByteArray("ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n")
+                                         << parse << "line 4: unknown property type 'quad'";
+    QTest::newRow("PLY element with rows and no properties")
+        << "p15.ply" << QByteArray("ply\nformat binary_little_endian 1.0\nelement junk 9000000000000000000\nend_header\n") << parse
+        << "has rows but no properties";
+    QTest::newRow("PLY list longer than the data")
+        << "p16.ply"
+        << QByteArray("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 1\nproperty list uint int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n")
+        << parse << "announces a list of 4000000000 items";
+    QTest::newRow("OBJ index past the end") << "p17.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n") << parse
+                                           << "line 4: a face refers to vertex 9, the file has 3 vertices";
+    QTest::newRow("binary data in an OBJ") << "p18.obj" << QByteArray("v 0 0 0\n\x01\x00\x02\n", 11) << parse
+                                          << "line 2: binary data (a NUL byte) in a text file";
+  }
+  void hostileFilesAreRefusedBoundedAndNamed() {
+    QFETCH(QString, name);
+    QFETCH(QByteArray, content);
+    QFETCH(int, kind);
+    QFETCH(QString, says);
+    const auto p = test::writeText(dir_, name.toStdString(), content.toStdString());
+    rusage before{};
+    getrusage(RUSAGE_SELF, &before);
+    QElapsedTimer clock;
+    clock.start();
+    WM_EXPECT_ERROR(readGuideFile(p), static_cast<ErrorKind>(kind), name.toStdString(), says.toStdString());
+    // A hang guard and an allocation guard, not a performance target.
+    QVERIFY2(clock.elapsed() < 1000, qPrintable(QString::number(clock.elapsed()) + " ms"));
+    rusage after{};
+    getrusage(RUSAGE_SELF, &after);
+    QVERIFY2(after.ru_maxrss - before.ru_maxrss < 100 * 1024, qPrintable(QString::number(after.ru_maxrss - before.ru_maxrss) + " KB"));
+  }
+
+  // A FIFO or a device would be read forever: only regular files are meshes.
+  void onlyRegularFilesAreRead() {
+    const std::string fifo = path("pipe.off");
+    QCOMPARE(mkfifo(fifo.c_str(), 0600), 0);
+    WM_EXPECT_ERROR(readTriangleSoup(fifo), ErrorKind::Io, "pipe.off", "not a regular file");
+  }
+
+  // The progress callback sees the read advance, and a false answer stops it.
+  void readingReportsProgressAndCanBeCancelled() {
+    const GuideSurface g = makeExampleGuide("sphere", 80);
+    const std::string p = path("sphere.off");
+    writeGuideFile(g, p);
+    std::vector<double> seen;
+    const TriangleSoup soup = readTriangleSoup(p, nullptr, [&](double f) -> bool {
+      seen.push_back(f);
+      return true;
+    });
+    QCOMPARE(static_cast<int>(soup.faces.size()), g.faceCount());
+    QVERIFY(seen.size() >= 2);
+    QVERIFY(std::is_sorted(seen.begin(), seen.end()) && seen.front() >= 0 && seen.back() <= 1);
+    WM_EXPECT_ERROR(readTriangleSoup(p, nullptr, [](double) { return false; }), ErrorKind::Cancelled, "sphere.off", "cancelled");
   }
 
   void nanCoordinatesAreRejected() {

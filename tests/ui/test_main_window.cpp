@@ -9,9 +9,11 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QProcess>
+#include <QProgressBar>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSettings>
+#include <QToolButton>
 #include <QStatusBar>
 
 #include "design/example_guides.h"
@@ -190,8 +192,14 @@ class TestMainWindow : public QObject {
     nextFile_ = QString::fromStdString(mesh);
     const int steps = doc->undoStack()->count();
     w_->action("actionImportGuide")->trigger();
+    // While it loads, the status bar shows how far and offers to stop.
+    auto* cancel = w_->findChild<QToolButton*>("loadCancelButton");
+    auto* progress = w_->findChild<QProgressBar*>("loadProgress");
+    QVERIFY(cancel && progress);
+    QVERIFY(!w_->isBusy() || (cancel->isVisible() && progress->isVisible()));
     QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
     QTRY_COMPARE(doc->undoStack()->count(), steps + 1);
+    QVERIFY(!cancel->isVisible() && !progress->isVisible());
     QCOMPARE(doc->guide()->boundaryLoopCount(), 0);
     doc->undoStack()->undo();
     QCOMPARE(doc->guide()->boundaryLoopCount(), 1);  // back to the cap

@@ -13,10 +13,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QTreeView>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -95,6 +98,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                  (pluginProblems.size() > 1 ? tr(" (and %1 more)").arg(pluginProblems.size() - 1) : QString()),
                              20000);
 
+  // Loading a file: how far it is, and a way to stop it (the reader polls).
+  loadProgress_ = new QProgressBar(this);
+  loadProgress_->setObjectName("loadProgress");
+  loadProgress_->setRange(0, 1000);
+  loadProgress_->setMaximumWidth(160);
+  loadProgress_->setTextVisible(false);
+  loadCancel_ = new QToolButton(this);
+  loadCancel_->setObjectName("loadCancelButton");
+  loadCancel_->setText(tr("Cancel"));
+  loadCancel_->setToolTip(tr("Stop reading the file; the design stays as it is"));
+  connect(loadCancel_, &QToolButton::clicked, this, [this] { loader_.requestStop(); });
+  statusBar()->addPermanentWidget(loadProgress_);
+  statusBar()->addPermanentWidget(loadCancel_);
+  loadProgress_->hide();
+  loadCancel_->hide();
+  loadTimer_ = new QTimer(this);
+  loadTimer_->setInterval(100);
+  connect(loadTimer_, &QTimer::timeout, this, [this] { loadProgress_->setValue(loadPermille_ ? loadPermille_->load() : 0); });
   statusGuide_ = new QLabel(this);
   statusBar()->addPermanentWidget(statusGuide_);
   connect(&doc_, &Document::guideChanged, this, [this] {
@@ -538,15 +559,32 @@ void MainWindow::openFile(const QString& path) {
   statusBar()->showMessage(tr("Loading %1…").arg(path));
   QApplication::setOverrideCursor(Qt::BusyCursor);
   loading_ = std::make_shared<LoadedFile>();
-  loader_.start([path, out = loading_](const std::atomic<bool>&) { *out = readFileForOpening(path); });
+  loadPermille_ = std::make_shared<std::atomic<int>>(0);
+  loadProgress_->setValue(0);
+  loadProgress_->show();
+  loadCancel_->show();
+  loadTimer_->start();
+  loader_.start([path, out = loading_, permille = loadPermille_](const std::atomic<bool>& stop) {
+    *out = readFileForOpening(path, [&stop, &permille](double f) {
+      permille->store(static_cast<int>(1000 * f));
+      return !stop.load();
+    });
+  });
 }
 
 bool MainWindow::isBusy() const { return loader_.isRunning(); }
 
 void MainWindow::fileLoaded() {
   QApplication::restoreOverrideCursor();
+  loadTimer_->stop();
+  loadProgress_->hide();
+  loadCancel_->hide();
   LoadedFile f = *loading_;
   if (!loader_.error().isEmpty()) f.error = loader_.error();  // readFileForOpening reports its own; this is the unexpected
+  if (f.cancelled) {
+    statusBar()->showMessage(tr("Stopped reading %1; the design is unchanged").arg(f.path), 8000);
+    return;
+  }
   if (!f.ok()) {
     statusBar()->showMessage(tr("Could not open %1").arg(f.path), 5000);
     reportError(f.error);

@@ -4,7 +4,9 @@
 
 #include <QMainWindow>
 
+#include <atomic>
 #include <functional>
+#include <memory>
 
 #include "document/document.h"
 #include "ui/models/background_job.h"
@@ -16,6 +18,9 @@ class QUndoView;
 class QMenu;
 class QLabel;
 class QComboBox;
+class QProgressBar;
+class QTimer;
+class QToolButton;
 
 namespace wm::ui {
 
@@ -111,6 +116,10 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* statusGuide_ = nullptr;
+  QProgressBar* loadProgress_ = nullptr;  // while a file loads, with loadCancel_
+  QToolButton* loadCancel_ = nullptr;
+  QTimer* loadTimer_ = nullptr;
+  std::shared_ptr<std::atomic<int>> loadPermille_;  // the reader's progress, 0…1000
   BackgroundJob loader_;                 // reads a file off the UI thread
   std::shared_ptr<LoadedFile> loading_;  // what it read
   QByteArray defaultState_;

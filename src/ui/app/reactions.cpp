@@ -19,7 +19,7 @@ namespace wm::ui {
 bool isProjectPath(const QString& path) { return QFileInfo(path).suffix().compare("wmd", Qt::CaseInsensitive) == 0; }
 bool isMeshPath(const QString& path) { return isSupportedMeshFile(path.toStdString()); }
 
-LoadedFile readFileForOpening(const QString& path) {
+LoadedFile readFileForOpening(const QString& path, const ProgressCallback& progress) {
   LoadedFile f;
   f.path = path;
   try {
@@ -29,11 +29,14 @@ LoadedFile readFileForOpening(const QString& path) {
     } else if (isMeshPath(path)) {
       f.kind = LoadedFile::Kind::Guide;
       std::vector<std::string> warnings;
-      f.guide = std::make_shared<GuideSurface>(readGuideFile(path.toStdString(), &warnings));
+      f.guide = std::make_shared<GuideSurface>(readGuideFile(path.toStdString(), &warnings, progress));
       for (const auto& w : warnings) f.warnings << QString::fromStdString(w);
     } else {
       f.error = path + QObject::tr(": not a project (.wmd) or a mesh (.obj, .off, .ply, .stl)");
     }
+  } catch (const WireMeshError& e) {
+    f.error = QString::fromStdString(e.what());
+    f.cancelled = e.kind() == ErrorKind::Cancelled;
   } catch (const std::exception& e) {
     f.error = QString::fromStdString(e.what());
   }

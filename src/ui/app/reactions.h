@@ -17,6 +17,7 @@
 
 #include "design/net_edits.h"
 #include "design/net_selection.h"
+#include "core/progress.h"
 #include "document/document.h"
 
 namespace wm::ui {
@@ -29,6 +30,7 @@ struct LoadedFile {
   std::shared_ptr<GuideSurface> guide;
   QStringList warnings;
   QString error;  // non-empty when reading failed; nothing is applied then
+  bool cancelled = false;  // the user stopped the read (error says so)
   bool ok() const { return error.isEmpty(); }
 };
 
@@ -36,7 +38,8 @@ bool isProjectPath(const QString& path);
 bool isMeshPath(const QString& path);
 
 // Thread-safe: reads a project (.wmd) or a mesh (.obj .off .ply .stl).
-LoadedFile readFileForOpening(const QString& path);
+// `progress` sees a mesh's read advance and cancels it by returning false.
+LoadedFile readFileForOpening(const QString& path, const ProgressCallback& progress = {});
 
 // UI thread: a project replaces the document (undo cleared); a mesh becomes
 // the guide through an undoable SetGuideCommand. Returns a status message.
