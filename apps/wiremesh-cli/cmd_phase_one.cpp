@@ -88,16 +88,18 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli integrate project.wmd -o out.wmd\n"
            "         (--cauchy A B | --zigzag C | --translation A B)   curve indices, from 0\n"
-           "         [--edge-length L] [--angle DEG] [--no-shear-limit] [--max-extent N] [--name N]\n\n"
+           "         [--edge-length L] [--angle DEG] [--no-shear-limit] [--max-extent N] [--max-cells N] [--name N]\n\n"
            "Phase I integration (paper 3.3): an interpolating net from two crossing curves\n"
            "(Cauchy) or a diagonal curve with angles (zig-zag; a closed loop gives a\n"
            "cylinder), or planar rhombi (translation surface). Prints the cells made and\n"
-           "why each front stopped.\n";
+           "why each front stopped. Data that could make more than --max-cells cells (default\n"
+           "1000000, estimated from the curves and l before integrating) is refused with the\n"
+           "estimate and an l that keeps under it.\n";
     return 0;
   }
   const Args args = parse(a, "integrate",
                           {"-o", "--output", "--cauchy", "--zigzag", "--translation", "--edge-length", "--angle",
-                           "--max-extent", "--name"},
+                           "--max-extent", "--max-cells", "--name"},
                           {"--no-shear-limit"});
   if (args.positional.empty()) usage("integrate: expects a project file");
   const std::string outPath = args.get("-o", args.get("--output"));
@@ -135,6 +137,7 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
   const std::vector<OptionField> options = {{"--edge-length", "edgeLength"},
                                             {"--angle", "angleDeg"},
                                             {"--max-extent", "maxExtent"},
+                                            {"--max-cells", "maxCells"},
                                             {"--name", "name"},
                                             {"--no-shear-limit", "respectShearLimit", false}};
   withOperationFields("integrate", integrate, options, doc, operationFields(args, integrate, options, fields), out,

@@ -91,13 +91,18 @@ std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide
   const double ell = net.edgeLength();
   // Live cells hashed by centroid on a grid of 2ℓ.
   const double h = 2 * ell;
+  // Clamped before the cast (a far or NaN point must not overflow it).
+  auto cell = [h](double x) { return static_cast<long long>(std::clamp(std::floor(x / h), -1e15, 1e15)); };
   auto key = [&](const Vec3& p) {
-    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / h)), static_cast<long long>(std::floor(p.y() / h)),
-                                    static_cast<long long>(std::floor(p.z() / h))};
+    return std::array<long long, 3>{cell(std::isnan(p.x()) ? 0 : p.x()), cell(std::isnan(p.y()) ? 0 : p.y()),
+                                    cell(std::isnan(p.z()) ? 0 : p.z())};
   };
   struct KeyHash {
     size_t operator()(const std::array<long long, 3>& k) const {
-      return static_cast<size_t>(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+      // Unsigned: the products wrap instead of overflowing.
+      return static_cast<size_t>(static_cast<unsigned long long>(k[0]) * 73856093ULL ^
+                                 static_cast<unsigned long long>(k[1]) * 19349663ULL ^
+                                 static_cast<unsigned long long>(k[2]) * 83492791ULL);
     }
   };
   std::unordered_map<std::array<long long, 3>, std::vector<int>, KeyHash> grid;

@@ -26,6 +26,10 @@
 
 namespace wm {
 
+// No tool makes a net of more cells than this: a mistyped ℓ or one
+// subdivision too many is refused instead of filling the machine.
+inline constexpr long long kMaxNetCells = 4000000;
+
 enum class NetTopology {
   Disk,      // open parameter domain
   Cylinder,  // the parameter domain is glued along period(): (i, j) ~ (i, j) + period (§3.3, Fig. 7)

@@ -30,7 +30,20 @@ struct BoundingBox {
   Vec3 size() const { return empty() ? Vec3::Zero() : Vec3(max - min); }
   Vec3 center() const { return empty() ? Vec3::Zero() : Vec3(0.5 * (min + max)); }
   double diagonal() const { return size().norm(); }
+  // How far p lies outside the box (0 inside; infinite for a NaN point or an empty box).
+  double distanceTo(const Vec3& p) const {
+    if (empty() || !std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      return std::numeric_limits<double>::infinity();
+    return (p - p.cwiseMax(min).cwiseMin(max)).norm();
+  }
+  // Whether p lies within `diagonals` of the box's diagonal from it: what a
+  // point of a design may be (a hostile file's 1e308 is not).
+  bool near(const Vec3& p, double diagonals) const { return distanceTo(p) <= diagonals * std::max(diagonal(), 1e-300); }
 };
+
+// How far from a guide a design's points may lie, in guide diagonals: a pick,
+// a stroke, a net vertex farther away is a mistake or a damaged file.
+inline constexpr double kFarFromGuide = 1000;
 
 inline bool isFinite(const Vec3& p) {
   return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());

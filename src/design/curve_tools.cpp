@@ -5,6 +5,7 @@
 #include <map>
 #include <unordered_map>
 
+#include "core/format.h"
 #include "core/error.h"
 #include "core/guide_mesh.h"
 #include "core/guide_surface.h"
@@ -133,8 +134,12 @@ GuideCurve planeSectionNear(const GuideSurface& guide, const Vec3& origin, const
 // ----------------------------------------------------------------- geodesics
 
 GuideCurve traceGeodesic(const GuideQueries& q, const Vec3& start, const Vec3& direction, double length) {
-  if (!(length > 0)) throw WireMeshError(ErrorKind::Usage, "geodesic: the length must be positive");
+  if (!(length > 0) || !std::isfinite(length)) throw WireMeshError(ErrorKind::Usage, "geodesic: the length must be positive and finite");
   const GuideSurface& g = q.guide();
+  if (!g.boundingBox().near(start, kFarFromGuide))
+    throw WireMeshError(ErrorKind::Usage, "geodesic: the start " + pointText(start) + " lies more than " +
+                                              numberText(kFarFromGuide) + " guide diagonals (" +
+                                              numberText(g.boundingBox().diagonal()) + ") from the guide");
   const GuideMesh& m = g.mesh();
   SurfacePoint sp = q.closestPoint(start);
   if (!sp.valid()) throw WireMeshError(ErrorKind::Usage, "geodesic: the guide is empty");
@@ -250,6 +255,22 @@ GuideCurve projectPolyline(const GuideQueries& q, const std::vector<Vec3>& picks
   c.kind = CurveKind::Polyline;
   c.closed = closed && picks.size() > 2;
   const size_t n = picks.size(), segs = c.closed ? n : n - 1;
+  // Picks come from a user, a recipe or a file: refuse what no curve on this
+  // guide can be before sampling it (a point 1e8 away would make 10¹¹ samples).
+  const BoundingBox& box = q.guide().boundingBox();
+  for (size_t k = 0; k < n; ++k)
+    if (!box.near(picks[k], kFarFromGuide))
+      throw WireMeshError(ErrorKind::Usage, "polyline: point " + std::to_string(k) + " at " + pointText(picks[k]) +
+                                                " lies more than " + numberText(kFarFromGuide) + " guide diagonals (" +
+                                                numberText(box.diagonal()) + ") from the guide");
+  if (maxSegment > 0) {
+    double samples = 0;
+    for (size_t k = 0; k < segs; ++k) samples += std::ceil((picks[(k + 1) % n] - picks[k]).norm() / maxSegment);
+    if (samples > kMaxCurveSamples)
+      throw WireMeshError(ErrorKind::Usage, "polyline: would make " + std::to_string(static_cast<long long>(samples)) +
+                                                " samples at spacing " + numberText(maxSegment) + ", more than " +
+                                                std::to_string(kMaxCurveSamples) + "; use a longer ℓ or a shorter polyline");
+  }
   for (size_t k = 0; k < segs; ++k) {
     const Vec3 a = picks[k], b = picks[(k + 1) % n];
     const int steps = maxSegment > 0 ? std::max(1, static_cast<int>(std::ceil((b - a).norm() / maxSegment))) : 1;

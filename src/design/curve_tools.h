@@ -25,9 +25,13 @@ GuideCurve planeSectionNear(const GuideSurface& guide, const Vec3& origin, const
 // triangles by unfolding; it ends early at the guide's boundary.
 GuideCurve traceGeodesic(const GuideQueries& q, const Vec3& start, const Vec3& direction, double length);
 
+// The most samples a curve tool makes (a polyline sampled at ℓ, a geodesic).
+inline constexpr long long kMaxCurveSamples = 1000000;
+
 // (iii) Picked points projected onto the guide; segments longer than
 // `maxSegment` (> 0) are subdivided and projected too, so the curve follows
-// the surface between picks.
+// the surface between picks. Throws WireMeshError(Usage) for a pick farther
+// than kFarFromGuide diagonals from the guide, or more than kMaxCurveSamples.
 GuideCurve projectPolyline(const GuideQueries& q, const std::vector<Vec3>& picks, bool closed,
                            double maxSegment = 0);
 

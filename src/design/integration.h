@@ -35,6 +35,10 @@ struct IntegrationOptions {
   // Empty: the diagonal curve's own angles, else `angle` everywhere.
   std::vector<double> angles;
   double angle = kPi / 2;
+  // The most cells an integration may make (estimated from the curves and ℓ
+  // before it starts): a mistyped ℓ is refused instead of filling the
+  // machine. Raise it (up to kMaxNetCells) when a net this large is meant.
+  long long maxCells = 1000000;
 };
 
 enum class FrontStop { NoIntersection, ShearLimit, GuideBoundary, ExtentReached, SeamMismatch };

@@ -71,6 +71,10 @@ std::vector<int> overlappingCells(const ChebyshevNet& net) {
 }
 
 ChebyshevNet subdivideNet(const ChebyshevNet& net) {
+  if (4LL * net.cellCount() > kMaxNetCells)
+    throw WireMeshError(ErrorKind::Usage, "subdivide: " + std::to_string(net.cellCount()) + " cells would become " +
+                                              std::to_string(4LL * net.cellCount()) + ", more than the " +
+                                              std::to_string(kMaxNetCells) + " a net may have");
   const ChebyshevNet::Period p = net.period();
   ChebyshevNet out(net.edgeLength() / 2, net.topology(), {2 * p[0], 2 * p[1]});
   // Even vertices first, at doubled coordinates, in the same order, so vertex

@@ -1,5 +1,6 @@
 #include "document/commands.h"
 
+#include "core/format.h"
 #include "core/error.h"
 
 namespace wm {
@@ -37,6 +38,10 @@ AddCurveCommand::AddCurveCommand(Document* doc, CurveLayer layer, int index)
     : doc_(doc), layer_(std::move(layer)), index_(index < 0 ? static_cast<int>(doc->curves().size()) : index) {
   if (index_ > static_cast<int>(doc->curves().size()))
     throw WireMeshError(ErrorKind::Usage, "add curve: position " + std::to_string(index_) + " is past the end");
+  // Recipes and the integrate operation name curves: two of one name would be ambiguous.
+  for (const CurveLayer& c : doc->curves())
+    if (c.name == layer_.name)
+      throw WireMeshError(ErrorKind::Usage, "add curve: a curve named '" + c.name + "' exists already; choose another name");
   setText(QStringLiteral("Add curve %1").arg(QString::fromStdString(layer_.name)));
 }
 
@@ -99,6 +104,13 @@ bool PaintWeightsCommand::mergeWith(const QUndoCommand* other) {
 SetSettingsCommand::SetSettingsCommand(Document* doc, DesignSettings settings)
     : doc_(doc), settings_(settings) {
   settings_.validate();
+  // An ℓ longer than the whole guide makes no cell: say so now, not as
+  // "made no cells" at the next integration.
+  if (const GuideSurface* g = doc->guide();
+      g && settings_.edgeLength != doc->settings().edgeLength && settings_.edgeLength > g->boundingBox().diagonal())
+    throw WireMeshError(ErrorKind::Usage, "settings: edge length ℓ = " + numberText(settings_.edgeLength) +
+                                              " is longer than the guide's diagonal (" +
+                                              numberText(g->boundingBox().diagonal()) + "): no cell would fit");
   setText(QStringLiteral("Change settings"));
 }
 
@@ -109,6 +121,10 @@ RenameLayerCommand::RenameLayerCommand(Document* doc, LayerKind kind, int index,
                                                : 0;
   if (index < 0 || index >= count)
     throw WireMeshError(ErrorKind::Usage, "rename: there is no such net or curve layer");
+  if (kind == LayerKind::Curve)
+    for (int k = 0; k < count; ++k)
+      if (k != index && doc->curves()[k].name == name_)
+        throw WireMeshError(ErrorKind::Usage, "rename: a curve named '" + name_ + "' exists already; choose another name");
   setText(QStringLiteral("Rename to %1").arg(QString::fromStdString(name_)));
 }
 

@@ -2,6 +2,7 @@
 
 #include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -20,6 +21,17 @@ void DesignSettings::validate() const {
   if (!(relaxFraction >= 0 && relaxFraction <= 1))
     throw WireMeshError(ErrorKind::Usage, "settings: the relaxed tools' allowance must lie in [0, 1] (0–100% of γmax), got " +
                                               std::to_string(relaxFraction));
+}
+
+std::string freeLayerName(const DocumentState& state, LayerKind kind, const std::string& stem) {
+  auto taken = [&](const std::string& name) {
+    if (kind == LayerKind::Curve)
+      return std::any_of(state.curves.begin(), state.curves.end(), [&](const CurveLayer& c) { return c.name == name; });
+    return std::any_of(state.nets.begin(), state.nets.end(), [&](const NetLayer& n) { return n.name == name; });
+  };
+  const size_t count = kind == LayerKind::Curve ? state.curves.size() : state.nets.size();
+  for (size_t k = count + 1;; ++k)
+    if (!taken(stem + " " + std::to_string(k))) return stem + " " + std::to_string(k);
 }
 
 Document::Document(QObject* parent) : QObject(parent), undoStack_(std::make_unique<QUndoStack>()) {}

@@ -79,6 +79,10 @@ struct DocumentState {
 
 enum class LayerKind { Guide, Curve, Net, Weights };
 
+// "curve 3": the stem and the first number no curve (or net) of `state` is
+// named yet, for a new layer's default name.
+std::string freeLayerName(const DocumentState& state, LayerKind kind, const std::string& stem);
+
 class Document : public QObject {
   Q_OBJECT
  public:

@@ -11,6 +11,7 @@
 
 #include <cmath>
 
+#include "core/format.h"
 #include "core/error.h"
 #include "io/json_reader.h"
 #include "io/mesh_io.h"
@@ -308,6 +309,16 @@ DocumentState projectFromJson(const QJsonObject& root, const QString& fileName, 
     const QString where = QStringLiteral("nets[%1]").arg(k);
     if (!nets[k].isObject()) r.fail(where, "expected an object");
     s.nets.push_back(readNet(r, nets[k].toObject(), where));
+    // A design lies at its guide: a vertex far beyond it (1e308) is damage,
+    // and would overflow the spatial hashes every tool builds on it.
+    if (s.guide)
+      for (int v = 0; v < s.nets.back().net.vertexCount(); ++v)
+        if (!s.guide->boundingBox().near(s.nets.back().net.position(v), kFarFromGuide))
+          throw WireMeshError(ErrorKind::Validation,
+                              (r.file() + ": " + where).toStdString() + ": vertex " + std::to_string(v) + " at " +
+                                  pointText(s.nets.back().net.position(v)) + " lies more than " +
+                                  numberText(kFarFromGuide) + " guide diagonals (" +
+                                  numberText(s.guide->boundingBox().diagonal()) + ") from the guide: the project is damaged");
   }
   return s;
 }

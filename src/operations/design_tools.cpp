@@ -1,5 +1,6 @@
 #include "operations/design_tools.h"
 
+#include "core/format.h"
 #include "core/error.h"
 #include "design/curve_tools.h"
 #include "document/commands.h"
@@ -64,6 +65,24 @@ IntegrationResult runIntegration(const DocumentState& state, const GuideContext*
                                                 " does not exist (the design has " + std::to_string(n) + " curves)");
     return state.curves[k].curve;
   };
+  // The most cells the data can make (each curve sampled at ℓ; a front grows
+  // at most maxExtent rows), checked before anything is integrated.
+  if (!(r.options.maxCells > 0 && r.options.maxCells <= kMaxNetCells))
+    throw WireMeshError(ErrorKind::Usage, "integration: the cell limit must lie within 1…" + std::to_string(kMaxNetCells));
+  {
+    const double ell = r.options.edgeLength, extent = 2.0 * r.options.maxExtent + 1;
+    auto samples = [&](int k) { return std::min(extent, std::ceil(curve(k, "first").length() / ell) + 1); };
+    const bool twoCurves = r.method != IntegrationMethod::ZigZag;
+    const double estimate = twoCurves ? samples(r.curveA) * samples(r.curveB) : 0.5 * samples(r.curveA) * samples(r.curveA);
+    if (ell > 0 && estimate > static_cast<double>(r.options.maxCells)) {
+      const double suggested = ell * std::sqrt(estimate / static_cast<double>(r.options.maxCells));
+      throw WireMeshError(ErrorKind::Usage,
+                          "integration: at ℓ = " + numberText(ell) + " these curves could make up to " +
+                              std::to_string(static_cast<long long>(estimate)) + " cells, more than the limit of " +
+                              std::to_string(r.options.maxCells) + "; use ℓ ≥ " + numberText(suggested) +
+                              ", a smaller maxExtent, or raise maxCells (up to " + std::to_string(kMaxNetCells) + ")");
+    }
+  }
   if (r.method == IntegrationMethod::Translation) return integrateTranslation(curve(r.curveA, "first"), curve(r.curveB, "second"), r.options);
   if (!context || !context->queries) throw WireMeshError(ErrorKind::Usage, "integration: there is no guide surface");
   if (r.method == IntegrationMethod::ZigZag) return integrateZigZag(*context->queries, curve(r.curveA, "diagonal"), r.options, progress);

@@ -189,7 +189,7 @@ std::vector<Operation> makeRegistry() {
         for (double d : call.r.doubles(call.r.array(call.op, call.where, "anglesDeg", true), call.where + ".anglesDeg"))
           req.angles.push_back(d * kPi / 180);
         const std::string name =
-            call.r.string(call.op, call.where, "name", QStringLiteral("curve %1").arg(call.doc.curves().size() + 1))
+            call.r.string(call.op, call.where, "name", QString::fromStdString(freeLayerName(call.doc.state(), LayerKind::Curve, "curve")))
                 .toStdString();
         GuideCurve c = buildCurve(*ctx->queries, req, call.doc.settings().edgeLength);
         call.log << "curve '" << name << "': " << curveKindName(c.kind) << ", " << c.points.size() << " points, length "
@@ -204,7 +204,10 @@ std::vector<Operation> makeRegistry() {
        p("curve", T::String, "the curve of zig-zag data, by name"), p("name", T::String, "the net’s name").byDefault("\"net N\""),
        p("edgeLength", T::Number, "ℓ for this net (model units)").byDefault("the design’s ℓ").within(0, kNoBound),
        p("respectShearLimit", T::Boolean, "stop at cells beyond γmax").byDefault("the design’s"),
-       p("maxExtent", T::Integer, "the largest |i|, |j| grown").byDefault("unbounded").within(0, kNoBound),
+       p("maxExtent", T::Integer, "the largest |i|, |j| grown").byDefault("1000").within(0, 1e6),
+       p("maxCells", T::Integer, "refuse data that could make more cells than this (estimated before integrating)")
+           .byDefault("1000000")
+           .within(1, static_cast<double>(kMaxNetCells)),
        p("angleDeg", T::Number, "the zig-zag’s constant angle (degrees)"),
        p("anglesDeg", T::Numbers, "the zig-zag’s angle per segment (degrees)")},
       [](const OperationContext& call) {
@@ -225,13 +228,15 @@ std::vector<Operation> makeRegistry() {
         req.options.edgeLength = call.r.numberOr(call.op, call.where, "edgeLength", req.options.edgeLength);
         req.options.respectShearLimit = call.r.boolean(call.op, call.where, "respectShearLimit", req.options.respectShearLimit);
         if (call.op.contains("maxExtent")) req.options.maxExtent = call.r.integer(call.op, call.where, "maxExtent");
+        if (call.op.contains("maxCells")) req.options.maxCells = call.r.integer(call.op, call.where, "maxCells");
         if (call.op.contains("angleDeg")) req.options.angle = call.r.number(call.op, call.where, "angleDeg") * kPi / 180;
         for (double d : call.r.doubles(call.r.array(call.op, call.where, "anglesDeg", true), call.where + ".anglesDeg"))
           req.options.angles.push_back(d * kPi / 180);
         const auto ctx = req.method == IntegrationMethod::Translation ? nullptr : guideContext(call.doc.state().guide);
         const IntegrationResult res = runIntegration(call.doc.state(), ctx.get(), req);
         const std::string name =
-            call.r.string(call.op, call.where, "name", QStringLiteral("net %1").arg(call.doc.nets().size() + 1)).toStdString();
+            call.r.string(call.op, call.where, "name", QString::fromStdString(freeLayerName(call.doc.state(), LayerKind::Net, "net")))
+                .toStdString();
         addIntegratedNet(call.doc, res, name);
         call.log << "integrate (" << method.toStdString() << ") → net '" << name << "': " << res.summary() << "\n";
         for (const auto& note : res.notes) call.log << "  note: " << note << "\n";

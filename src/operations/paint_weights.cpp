@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/format.h"
 #include "core/error.h"
 #include "core/guide_surface.h"
 #include "document/commands.h"
@@ -22,6 +23,22 @@ int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrus
   brush.validate();
   if (points.empty()) throw WireMeshError(ErrorKind::Usage, "paint weights: a stroke needs at least one point");
   if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "paint weights: there is no guide surface");
+  // A stroke comes from a mouse, a recipe or a file: refuse one no brush on
+  // this guide can paint before dabbing (a point at 1e9 would be 10¹⁰ dabs).
+  const BoundingBox& box = doc.guide()->boundingBox();
+  const double spacing = brush.radius / 4;
+  double dabs = 1;
+  for (size_t k = 0; k < points.size(); ++k) {
+    if (!box.near(points[k], kFarFromGuide))
+      throw WireMeshError(ErrorKind::Usage, "paint weights: point " + std::to_string(k) + " at " + pointText(points[k]) +
+                                                " lies more than " + numberText(kFarFromGuide) + " guide diagonals (" +
+                                                numberText(box.diagonal()) + ") from the guide");
+    if (k > 0) dabs += std::max(1.0, std::ceil((points[k] - points[k - 1]).norm() / spacing));
+  }
+  if (dabs > kMaxStrokeDabs)
+    throw WireMeshError(ErrorKind::Usage, "paint weights: the stroke would make " + std::to_string(static_cast<long long>(dabs)) +
+                                              " dabs of radius " + numberText(brush.radius) + ", more than " +
+                                              std::to_string(kMaxStrokeDabs) + "; use a larger radius or a shorter stroke");
   const auto ctx = guideContext(doc.state().guide);
   const int stroke = newStrokeId();
   std::set<int> touched;
@@ -33,7 +50,6 @@ int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrus
     doc.push(new PaintWeightsCommand(&doc, stroke, change));
   };
   dab(points.front());
-  const double spacing = brush.radius / 4;
   for (size_t k = 1; k < points.size(); ++k) {
     const Vec3 a = points[k - 1], b = points[k];
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));

@@ -14,9 +14,14 @@ namespace wm {
 // dab of the same stroke). Returns the number of vertices it changed.
 int paintDab(Document& doc, int strokeId, const Vec3& centre, const WeightBrush& brush);
 
+// The most dabs one stroke makes (a dab every radius/4 along it).
+inline constexpr long long kMaxStrokeDabs = 100000;
+
 // A whole stroke: dabs along the polyline through `points`, spaced a quarter
 // of the radius apart, each centre projected onto the guide, as one undo
-// step. Returns the vertices changed.
+// step. Returns the vertices changed. Throws WireMeshError(Usage) before
+// painting for a point farther than kFarFromGuide diagonals from the guide
+// or a stroke of more than kMaxStrokeDabs dabs.
 int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrush& brush);
 
 }  // namespace wm

@@ -172,6 +172,21 @@ class TestProjectFile : public QObject {
     expectLoadError(full.left(full.size() / 2), ErrorKind::Parse, "not valid JSON");  // truncated
   }
 
+  // A vertex far beyond the guide (1e308: hostile or damaged) is refused on
+  // load, before any tool hashes it.
+  void netsFarFromTheirGuideAreRefused() {
+    expectLoadError(edited([](QJsonObject& o) {
+                      QJsonArray nets = o["nets"].toArray();
+                      QJsonObject n = nets[0].toObject();
+                      QJsonArray positions = n["positions"].toArray();
+                      positions[0] = -1e308;
+                      n["positions"] = positions;
+                      nets[0] = n;
+                      o["nets"] = nets;
+                    }),
+                    ErrorKind::Validation, "nets[0]: vertex 0 at (-1e+308, ");
+  }
+
   void newerVersionsAreRefusedByName() {
     expectLoadError(edited([](QJsonObject& o) { o["version"] = 99; }), ErrorKind::Version, "newer");
   }

@@ -2,6 +2,7 @@
 // once, its fields checked against the declaration before it runs, and the
 // declaration printed as help.
 
+#include <QElapsedTimer>
 #include <QJsonDocument>
 #include <QUndoStack>
 
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "document/commands.h"
 #include "document/document.h"
 #include "operations/operation.h"
 #include "operations/recipe.h"
@@ -104,6 +106,52 @@ class TestOperationRegistry : public QObject {
     runRecipe(doc, recipeWith(R"({"op": "subdivide"})"), "r.json", log);
     QCOMPARE(doc.undoStack()->count(), steps + 1);
     QCOMPARE(doc.nets()[0].net.edgeLength(), 5.0);
+  }
+
+  // Hostile sizes (issue 14, items 11–13 and 15): an operation that would fill
+  // the machine is refused before it allocates, saying its estimate and what
+  // to change; each answer comes at once.
+  void sizesThatWouldFillTheMachineAreRefusedWithTheEstimate() {
+    Document doc;
+    std::ostringstream log;
+    runRecipe(doc, recipeWith(R"({"op": "example", "name": "cap"},
+                                 {"op": "curve", "name": "u", "plane": {"origin": [0, 0, 0], "normal": [0, 1, 0]}},
+                                 {"op": "curve", "name": "v", "plane": {"origin": [0, 0, 0], "normal": [1, 0, 0]}})"),
+              "r.json", log);
+    const int steps = doc.undoStack()->index();
+    QElapsedTimer clock;
+    clock.start();
+    // 13: ℓ = 0.001 on the cap would be millions of cells.
+    WM_EXPECT_ERROR(runRecipe(doc, recipeWith(R"({"op": "integrate", "curves": ["u", "v"], "edgeLength": 0.001})"), "r.json", log),
+                    ErrorKind::Usage, "could make up to", "more than the limit of 1000000", "use ℓ ≥");
+    // 11: a polyline point 1e8 away, and one that would be sampled millions of times.
+    WM_EXPECT_ERROR(runRecipe(doc, recipeWith(R"({"op": "curve", "polyline": {"points": [[0, 0, 0], [1e8, 0, 0]]}})"), "r.json", log),
+                    ErrorKind::Usage, "point 1 at (1e+08, 0, 0) lies more than 1000 guide diagonals");
+    runRecipe(doc, recipeWith(R"({"op": "settings", "edgeLength": 0.0001})"), "r.json", log);
+    WM_EXPECT_ERROR(
+        runRecipe(doc, recipeWith(R"({"op": "curve", "polyline": {"points": [[-100, 0, 0], [100, 0, 0], [-100, 0, 0], [100, 0, 0]]}})"),
+                  "r.json", log),
+        ErrorKind::Usage, "would make 24000000 samples", "more than 1000000");
+    doc.undoStack()->undo();
+    // 12: a stroke to 1e9, and one of a million dabs.
+    WM_EXPECT_ERROR(
+        runRecipe(doc, recipeWith(R"({"op": "paint", "points": [[0, 0, 0], [1e9, 0, 0]], "radius": 5})"), "r.json", log),
+        ErrorKind::Usage, "point 1 at (1e+09, 0, 0) lies more than");
+    WM_EXPECT_ERROR(
+        runRecipe(doc, recipeWith(R"({"op": "paint", "points": [[-100, 0, 0], [100, 0, 0]], "radius": 0.0001})"), "r.json", log),
+        ErrorKind::Usage, "the stroke would make", "dabs", "more than 100000");
+    // 15: an ℓ longer than the guide, and a second curve of one name.
+    WM_EXPECT_ERROR(runRecipe(doc, recipeWith(R"({"op": "settings", "edgeLength": 1e308})"), "r.json", log), ErrorKind::Usage,
+                    "ℓ = 1e+308 is longer than the guide's diagonal");
+    WM_EXPECT_ERROR(
+        runRecipe(doc, recipeWith(R"({"op": "curve", "name": "u", "plane": {"origin": [0, 0, 0], "normal": [1, 1, 0]}})"), "r.json", log),
+        ErrorKind::Usage, "a curve named 'u' exists already");
+    QVERIFY2(clock.elapsed() < 3000, qPrintable(QString::number(clock.elapsed()) + " ms"));
+    QCOMPARE(doc.undoStack()->index(), steps);  // nothing of it reached the design (the ℓ change was undone)
+    // A default name skips the names that are taken.
+    doc.push(new RenameLayerCommand(&doc, LayerKind::Curve, 0, "curve 3"));
+    runRecipe(doc, recipeWith(R"({"op": "curve", "plane": {"origin": [0, 0, 0], "normal": [1, 1, 0]}})"), "r.json", log);
+    QCOMPARE(doc.curves().back().name, std::string("curve 4"));
   }
 
   // The help is the declaration: every field, its type, range and default.

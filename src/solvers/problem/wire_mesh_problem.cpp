@@ -7,6 +7,7 @@
 
 #include <omp.h>
 
+#include "core/format.h"
 #include "core/error.h"
 #include "core/guide_surface.h"
 #include "spatial/guide_bvh.h"
@@ -24,6 +25,12 @@ void WireMeshProblem::build() {
   if (!(std::isfinite(net->edgeLength()) && net->edgeLength() > 0))
     throw WireMeshError(ErrorKind::Usage, "optimize: the net's edge length ℓ must be finite and > 0");
   const int nv = net->vertexCount();
+  if (guide)
+    for (int v = 0; v < nv; ++v)
+      if (!guide->boundingBox().near(net->position(v), kFarFromGuide))
+        throw WireMeshError(ErrorKind::Usage, "optimize: net vertex " + std::to_string(v) + " at " + pointText(net->position(v)) +
+                                                  " lies more than " + numberText(kFarFromGuide) + " guide diagonals (" +
+                                                  numberText(guide->boundingBox().diagonal()) + ") from the guide");
   vertexCount = nv;
   edgeLength = net->edgeLength();
   const auto live = net->liveVertexMask();

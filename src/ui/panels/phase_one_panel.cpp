@@ -300,7 +300,7 @@ void PhaseOnePanel::addCurve() {
     auto ctx = guideContext(snapshot.guide);
     GuideCurve curve = buildCurve(*ctx->queries, req, ell);
     return [curve, doc, self]() mutable {
-      const std::string name = "curve " + std::to_string(doc->curves().size() + 1);
+      const std::string name = freeLayerName(doc->state(), LayerKind::Curve, "curve");
       const QString text = tr("Added %1: %2, %3 points, length %4%5")
                                .arg(QString::fromStdString(name))
                                .arg(curveKindName(curve.kind))
