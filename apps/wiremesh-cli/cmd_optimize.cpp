@@ -6,7 +6,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <climits>
 #include <filesystem>
@@ -22,6 +21,7 @@
 #ifdef WM_HAVE_PLOTS
 #include "report/comparison_plots.h"
 #endif
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "document/project_file.h"
 #include "operations/operation.h"
@@ -187,9 +187,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
           << m.maxShearViolationDeg << "," << m.meanDeviation << "," << m.maxDeviation << "," << (m.exactDeviation ? 1 : 0)
           << "," << m.fairness << "," << m.closeness << "," << m.primalResidual << "," << m.dualResidual << "\n";
     const std::string text = csv.str();
-    QSaveFile f(QString::fromStdString(args.get("--log")));
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
-      throw WireMeshError(ErrorKind::Io, args.get("--log") + ": cannot be written");
+    writeFileAtomically(args.get("--log"), text);
   }
   const size_t crossingsBefore = findSelfIntersections(doc.nets()[req.net].net).size();
   const size_t crossingsAfter = findSelfIntersections(res.net).size();

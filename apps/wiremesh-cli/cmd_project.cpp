@@ -6,7 +6,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <climits>
 #include <filesystem>
@@ -19,6 +18,7 @@
 #include "analysis/curvature.h"
 #include "core/guide_mesh.h"
 #include "io/mesh_io.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "design/example_guides.h"
 #include "document/commands.h"
@@ -296,10 +296,8 @@ int cmdDemo(const std::vector<std::string>& a, std::ostream& out, std::ostream& 
   {
     std::ostringstream report;
     cmdInfo({projectPath}, report);
-    QSaveFile f(QString::fromStdString(infoPath));
     const std::string text = report.str();
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
-      throw WireMeshError(ErrorKind::Io, infoPath + ": cannot be written");
+    writeFileAtomically(infoPath, text);
     out << text;
   }
   (void)err;

@@ -5,13 +5,13 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace wm {
@@ -33,11 +33,7 @@ bool resetPeakResident() {
   return static_cast<bool>(f);
 }
 
-void writeAtomically(const QString& path, const std::string& text) {
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit())
-    throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written (" + f.errorString().toStdString() + ")");
-}
+void writeAtomically(const QString& path, const std::string& text) { writeFileAtomically(path.toStdString(), text); }
 
 QJsonObject metricsJson(const SolverMetrics& m) {
   return {{"iteration", m.iteration},

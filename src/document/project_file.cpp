@@ -6,11 +6,11 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <QUndoStack>
 
 #include <cmath>
 
+#include "core/atomic_file.h"
 #include "core/format.h"
 #include "core/error.h"
 #include "io/json_reader.h"
@@ -327,20 +327,8 @@ void saveProject(const DocumentState& state, const QString& path) {
   checkFinite(state);
   const QString dir = QFileInfo(path).absolutePath();
   const QByteArray bytes = QJsonDocument(projectToJson(state, dir)).toJson(QJsonDocument::Compact);
-  // QSaveFile writes a temporary file beside the target and renames it over
-  // the target on commit(): the old project survives any failure before that.
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly))
-    throw WireMeshError(ErrorKind::Io, (path + ": cannot be written (" + file.errorString() + ")").toStdString());
-  if (file.write(bytes) != bytes.size()) {
-    const QString err = file.errorString();
-    file.cancelWriting();
-    throw WireMeshError(ErrorKind::Io, (path + ": write failed (" + err + "); the previous file is unchanged").toStdString());
-  }
-  if (!file.commit())
-    throw WireMeshError(ErrorKind::Io,
-                        (path + ": could not be saved (" + file.errorString() + "); the previous file is unchanged")
-                            .toStdString());
+  // The old project survives any failure, and a kill leaves no partial file.
+  writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())));
 }
 
 DocumentState loadProject(const QString& path) {

@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "io/mesh_parsers.h"
 
@@ -127,35 +128,16 @@ void writeTriangleSoup(const std::string& path, const TriangleSoup& soup) {
     for (int c : f)
       if (c < 0 || c >= static_cast<int>(soup.vertices.size()))
         throwFileError(ErrorKind::Validation, path, "cannot write a face that refers to a missing vertex");
-  // Atomic: write a sibling temporary file, then rename it over the target, so
-  // a failed export never leaves a half-written file where a good one was.
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".wm-partial-" +
-                                                std::to_string(::getpid()));
+  // Composed in memory, written whole (core/atomic_file.h): a failed or
+  // killed export never leaves a half-written file where a good one was.
   const std::string ext = lowerExtension(path);
-  bool ok = false;
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (out) {
-      out.precision(17);  // shortest exact round trip of doubles needs ≤ 17 digits
-      if (ext == ".obj") writeObj(out, soup);
-      else if (ext == ".off") writeOff(out, soup);
-      else if (ext == ".ply") writePly(out, soup);
-      else writeStl(out, soup);
-      out.flush();
-      ok = static_cast<bool>(out);
-    }
-  }
-  std::error_code ec;
-  if (ok) {
-    fs::rename(temp, target, ec);
-    ok = !ec;
-  }
-  if (!ok) {
-    fs::remove(temp, ec);
-    throwFileError(ErrorKind::Io, path, "could not be written (directory missing or not writable?)");
-  }
+  std::ostringstream out(std::ios::binary);
+  out.precision(17);  // shortest exact round trip of doubles needs ≤ 17 digits
+  if (ext == ".obj") writeObj(out, soup);
+  else if (ext == ".off") writeOff(out, soup);
+  else if (ext == ".ply") writePly(out, soup);
+  else writeStl(out, soup);
+  writeFileAtomically(path, out.str());
 }
 
 GuideSurface readGuideFile(const std::string& path, std::vector<std::string>* warnings, const ProgressCallback& progress) {

@@ -13,22 +13,21 @@
 #include <QJsonObject>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
+#include <QBuffer>
 #include <QSvgGenerator>
 #include <QValueAxis>
 
 #include <cmath>
 #include <memory>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace wm::ui {
 namespace {
 
 void saveText(const QString& path, const QByteArray& bytes) {
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(bytes) < 0 || !f.commit())
-    throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written (" + f.errorString().toStdString() + ")");
+  writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())));
 }
 
 void paintChart(QPainter& painter, QChart* chart, const QRectF& target) {
@@ -48,11 +47,14 @@ QStringList writeFigure(QChart* chart, const QString& stem, int width, int heigh
     p.setRenderHint(QPainter::Antialiasing);
     paintChart(p, chart, QRectF(0, 0, width, height));
   }
-  QSaveFile png(stem + ".png");
-  if (!png.open(QIODevice::WriteOnly) || !image.save(&png, "PNG") || !png.commit())
-    throw WireMeshError(ErrorKind::Io, (stem + ".png").toStdString() + ": cannot be written");
-  QSaveFile svgFile(stem + ".svg");
-  if (!svgFile.open(QIODevice::WriteOnly)) throw WireMeshError(ErrorKind::Io, (stem + ".svg").toStdString() + ": cannot be written");
+  // Rendered into memory, then written whole (core/atomic_file.h): a full
+  // disk is an error, never a truncated figure.
+  QBuffer png;
+  png.open(QIODevice::WriteOnly);
+  if (!image.save(&png, "PNG")) throw WireMeshError(ErrorKind::Io, (stem + ".png").toStdString() + ": the PNG could not be encoded");
+  saveText(stem + ".png", png.data());
+  QBuffer svgFile;
+  svgFile.open(QIODevice::WriteOnly);
   QSvgGenerator svg;
   svg.setOutputDevice(&svgFile);
   svg.setSize(QSize(width, height));
@@ -61,7 +63,7 @@ QStringList writeFigure(QChart* chart, const QString& stem, int width, int heigh
     QPainter p(&svg);
     paintChart(p, chart, QRectF(0, 0, width, height));
   }
-  if (!svgFile.commit()) throw WireMeshError(ErrorKind::Io, (stem + ".svg").toStdString() + ": cannot be written");
+  saveText(stem + ".svg", svgFile.data());
   return {stem + ".png", stem + ".svg"};
 }
 
@@ -171,8 +173,8 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const ReportInfo& info,
   for (auto& [stem, chart] : figures) written << writeFigure(chart.get(), d.filePath(stem), width, height);
   {
     const QString path = d.filePath("report.pdf");
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written");
+    QBuffer f;
+    f.open(QIODevice::WriteOnly);
     QPdfWriter pdf(&f);
     pdf.setPageSize(QPageSize(QPageSize::A4));
     pdf.setPageOrientation(QPageLayout::Landscape);
@@ -185,7 +187,7 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const ReportInfo& info,
       paintChart(p, figures[k].second.get(), QRectF(0, 0, page.width(), page.height()));
     }
     p.end();
-    if (!f.commit()) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written");
+    saveText(path, f.data());
     written << path;
   }
   // Data: CSV per figure, JSON of everything.

@@ -8,7 +8,7 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QPainter>
-#include <QSaveFile>
+#include <QBuffer>
 #include <QSvgGenerator>
 #include <QValueAxis>
 
@@ -16,6 +16,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace wm::ui {
@@ -132,15 +133,16 @@ QStringList writeComparisonPlots(const SolverComparison& c, const QString& dir, 
       for (auto& ch : charts) raw.push_back(ch.get());
       paintGrid(painter, QRectF(0, 0, width, height), raw, 2);
       painter.end();
-      QSaveFile f(path);
-      if (!f.open(QIODevice::WriteOnly) || !image.save(&f, "PNG") || !f.commit())
-        throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written");
+      QBuffer f;
+      f.open(QIODevice::WriteOnly);
+      if (!image.save(&f, "PNG")) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": the PNG could not be encoded");
+      writeFileAtomically(path.toStdString(), std::string_view(f.data().constData(), static_cast<size_t>(f.data().size())));
       written << path;
     }
     {
       const QString path = d.filePath(QString(stem) + ".svg");
-      QSaveFile f(path);
-      if (!f.open(QIODevice::WriteOnly)) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written");
+      QBuffer f;
+      f.open(QIODevice::WriteOnly);
       QSvgGenerator svg;
       svg.setOutputDevice(&f);
       svg.setSize(QSize(width, height));
@@ -152,7 +154,7 @@ QStringList writeComparisonPlots(const SolverComparison& c, const QString& dir, 
       for (auto& ch : charts) raw.push_back(ch.get());
       paintGrid(painter, QRectF(0, 0, width, height), raw, 2);
       painter.end();
-      if (!f.commit()) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written");
+      writeFileAtomically(path.toStdString(), std::string_view(f.data().constData(), static_cast<size_t>(f.data().size())));
       written << path;
     }
   }

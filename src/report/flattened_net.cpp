@@ -4,13 +4,14 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
+#include <QBuffer>
 #include <QSvgGenerator>
 
 #include <algorithm>
 #include <climits>
 #include <cmath>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "design/net_edits.h"
 
@@ -109,8 +110,10 @@ FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path,
   info.wires = static_cast<int>(net.wireEdges().size());
   info.overlappingCells = static_cast<int>(overlappingCells(net).size());
   const double W = info.sheetWidth + 2 * info.margin, H = info.sheetHeight + 2 * info.margin;  // mm
-  QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly)) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written");
+  // Drawn into memory and written whole (core/atomic_file.h): a full disk is
+  // an error, never a truncated pattern on the cutting table.
+  QBuffer f;
+  f.open(QIODevice::WriteOnly);
   if (ext == "svg") {
     // 254 dots per inch: ten SVG user units per millimetre, so the file's
     // width and height come out in true millimetres.
@@ -132,7 +135,7 @@ FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path,
     QPainter p(&pdf);
     paintPattern(p, net, e, info, 10.0, options);
   }
-  if (!f.commit()) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": cannot be written");
+  writeFileAtomically(path.toStdString(), std::string_view(f.data().constData(), static_cast<size_t>(f.data().size())));
   return info;
 }
 
