@@ -150,22 +150,27 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
 // ---------------------------------------------------------------- run
 int cmdRun(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli run recipe.json [--on design.wmd] [-o out.wmd]\n\n"
+    out << "usage: wiremesh-cli run recipe.json [--on design.wmd] [-o out.wmd] [--force]\n\n"
            "Replays a design recipe (see data/recipes/ and src/operations/recipe.h) through the document\n"
            "commands the GUI uses and saves the project (to -o, or to the recipe's \"output\").\n"
            "--on starts from a saved project, so the Phase II operations (cut, reflect, translate,\n"
-           "subdivide, paint, optimize) apply to an existing design.\n";
+           "subdivide, paint, optimize) apply to an existing design.\n"
+           "A recipe may come from someone else, so what it writes itself (its \"output\" and\n"
+           "\"save\" paths) must be projects (.wmd) inside its own folder, and it replaces only\n"
+           "WireMesh projects there; --force lets it replace other files, -o saves anywhere.\n";
     return 0;
   }
-  const Args args = parse(a, "run", {"-o", "--output", "--on"}, {});
+  const Args args = parse(a, "run", {"-o", "--output", "--on"}, {"--force"});
   if (args.positional.size() != 1) usage("run: expects one recipe file");
   Document doc;
   if (args.has("--on")) {
     openProject(doc, QString::fromStdString(args.get("--on")));
     out << "opened " << args.get("--on") << ": " << doc.nets().size() << " net(s), " << doc.curves().size() << " curve(s)\n";
   }
-  const QString saved = runRecipeFile(doc, QString::fromStdString(args.positional[0]), out,
-                                      QString::fromStdString(args.get("-o", args.get("--output"))));
+  RecipeOptions options;
+  options.output = QString::fromStdString(args.get("-o", args.get("--output")));
+  options.overwriteAnything = args.has("--force");
+  const QString saved = runRecipeFile(doc, QString::fromStdString(args.positional[0]), out, options);
   if (saved.isEmpty()) out << "(the recipe saved nothing: add an \"output\" or a \"save\" operation, or -o)\n";
   return 0;
 }

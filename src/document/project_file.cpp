@@ -115,13 +115,23 @@ std::shared_ptr<GuideSurface> readGuide(const JsonReader& r, const QJsonObject& 
       throw WireMeshError(ErrorKind::Io, (r.file() + ": the guide mesh '" + rel + "' (looked for " + abs +
                                           ") does not exist; restore it next to the project")
                                              .toStdString());
+    // A project may come from anyone: its path must name a mesh file (a FIFO or
+    // /dev/zero would be hashed forever), and the answer to a wrong hash says
+    // only that it differs, not the hash of whatever file the path named.
+    const QFileInfo target(abs);
+    if (!target.isFile())  // follows a link to what it names
+      throw WireMeshError(ErrorKind::Io, (r.file() + ": the guide mesh '" + rel + "' is not a regular file").toStdString());
+    if (!isSupportedMeshFile(abs.toStdString()))
+      throw WireMeshError(ErrorKind::Parse,
+                          (r.file() + ": the guide mesh '" + rel + "' is not a mesh file (.obj, .off, .ply, .stl)").toStdString());
+    if (static_cast<unsigned long long>(target.size()) > kMaxMeshFileBytes)
+      throw WireMeshError(ErrorKind::Io, (r.file() + ": the guide mesh '" + rel + "' is larger than a guide may be").toStdString());
     const QString expected = r.string(g, where, "sha256");
     if (expected.isEmpty()) r.fail(where, "a referenced guide needs its 'sha256'");
-    const std::string actual = fileSha256(abs);
-    if (actual != expected.toStdString())
+    if (fileSha256(abs) != expected.toStdString())
       throw WireMeshError(ErrorKind::Mismatch, (r.file() + ": the guide mesh '" + rel +
-                                                "' has changed since the project was saved (SHA-256 " +
-                                                QString::fromStdString(actual) + ", expected " + expected + ")")
+                                                "' has changed since the project was saved (its SHA-256 differs from the "
+                                                "one recorded); restore the original or import the new mesh as the guide")
                                                    .toStdString());
     guide = std::make_shared<GuideSurface>(readGuideFile(abs.toStdString()));
     source->embed = false;

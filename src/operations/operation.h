@@ -85,7 +85,19 @@ struct OperationContext {
   const QDir& base;
   std::ostream& log;
   QString* saved = nullptr;
+  // Whose paths these are. A recipe may come from someone else: the paths it
+  // writes must stay in its own folder, name a .wmd, and replace only
+  // WireMesh projects unless the user allowed more (`run --force`). Paths a
+  // user typed (`apply save --path`) are written as given.
+  bool pathsFromRecipe = false;
+  bool overwriteAnything = false;
 };
+
+// Where a recipe may write `relative` (its "save" path or "output"): inside
+// `base`, the recipe's folder, a .wmd, and over an existing file only when
+// that is a WireMesh project or `overwriteAnything`. Returns the absolute
+// path; throws WireMeshError(Usage) naming the rule it breaks.
+QString recipeWritePath(const QDir& base, const QString& relative, bool overwriteAnything);
 
 struct Operation {
   std::string name;     // the recipe's "op", the CLI's `apply NAME`

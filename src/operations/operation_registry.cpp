@@ -1,5 +1,6 @@
 #include "operations/operation.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 
@@ -404,7 +405,9 @@ std::vector<Operation> makeRegistry() {
 
   add("save", "Save the design (File › Save): atomic, the old file is kept if the write fails.",
       {p("path", T::String, "the .wmd file, relative to the recipe").required()}, [](const OperationContext& call) {
-        const QString path = QDir::cleanPath(call.base.absoluteFilePath(call.r.string(call.op, call.where, "path")));
+        const QString given = call.r.string(call.op, call.where, "path");
+        const QString path = call.pathsFromRecipe ? recipeWritePath(call.base, given, call.overwriteAnything)
+                                                  : QDir::cleanPath(call.base.absoluteFilePath(given));
         saveDocument(call.doc, path);
         if (call.saved) *call.saved = path;
         call.log << "saved " << path.toStdString() << "\n";
@@ -608,6 +611,33 @@ void validateOperationFields(const Operation& operation, const JsonReader& r, co
   for (const OperationParameter& q : operation.parameters)
     if (q.isRequired && !op.contains(QString::fromStdString(q.name)))
       r.fail(where, QString::fromStdString("missing field '" + q.name + "'"));
+}
+
+QString recipeWritePath(const QDir& base, const QString& relative, bool overwriteAnything) {
+  auto refuse = [&](const QString& why) {
+    throw WireMeshError(ErrorKind::Usage, ("a recipe may not write '" + relative + "': " + why).toStdString());
+  };
+  if (QDir::isAbsolutePath(relative)) refuse("paths in a recipe are relative to its folder (give -o to save elsewhere)");
+  const QString folder = QDir::cleanPath(base.absolutePath());
+  const QString path = QDir::cleanPath(base.absoluteFilePath(relative));
+  if (!path.startsWith(folder + "/")) refuse("it lies outside the recipe's folder (give -o to save elsewhere)");
+  if (QFileInfo(path).suffix().toLower() != "wmd") refuse("a recipe saves projects (.wmd) only");
+  if (QFileInfo::exists(path) && !overwriteAnything) {
+    // A project says so in its "format" field (anywhere: the keys are sorted).
+    bool isProject = false;
+    QFile f(path);
+    if (QFileInfo(path).isFile() && f.open(QIODevice::ReadOnly)) {
+      const QByteArray mark = "\"format\":\"wiremesh-project\"";
+      QByteArray tail;
+      while (!isProject && !f.atEnd()) {
+        const QByteArray chunk = tail + f.read(1 << 20);
+        isProject = chunk.contains(mark);
+        tail = chunk.right(mark.size());
+      }
+    }
+    if (!isProject) refuse("it exists and is not a WireMesh project (run --force to replace it)");
+  }
+  return path;
 }
 
 void runOperation(const Operation& operation, const OperationContext& call) {

@@ -15,7 +15,7 @@
 namespace wm {
 
 QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipePath, std::ostream& log,
-                  const RecipeOperations& extra) {
+                  const RecipeOptions& options) {
   const JsonReader r(recipePath);
   if (root.value("format").toString() != kRecipeFormatName)
     r.fail({}, QStringLiteral("not a recipe (the 'format' field is not \"%1\")").arg(kRecipeFormatName));
@@ -30,13 +30,12 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
     const QString where = QStringLiteral("operations[%1] (%2)").arg(k).arg(op);
     try {
       if (const Operation* declared = findOperation(op.toStdString())) {
-        runOperation(*declared, OperationContext{doc, r, o, where, base, log, &saved});
-      } else if (auto it = extra.find(op.toStdString()); it != extra.end()) {
-        it->second(OperationContext{doc, r, o, where, base, log, &saved});
+        OperationContext call{doc, r, o, where, base, log, &saved};
+        call.pathsFromRecipe = true;
+        call.overwriteAnything = options.overwriteAnything;
+        runOperation(*declared, call);
       } else {
-        std::string known = operationNames();
-        for (const auto& [name, handler] : extra) known += ", " + name;
-        r.fail(where, "unknown operation '" + op + "' (known: " + QString::fromStdString(known) + ")");
+        r.fail(where, "unknown operation '" + op + "' (known: " + QString::fromStdString(operationNames()) + ")");
       }
     } catch (const WireMeshError& e) {
       const std::string msg = e.what();
@@ -45,16 +44,17 @@ QString runRecipe(Document& doc, const QJsonObject& root, const QString& recipeP
       throw WireMeshError(e.kind(), (recipePath + ": " + where + ": ").toStdString() + msg);
     }
   }
-  if (root.contains("output")) {
-    saved = QDir::cleanPath(base.absoluteFilePath(r.string(root, {}, "output")));
+  if (!options.output.isEmpty() || root.contains("output")) {
+    // The user's -o is written as given; the recipe's own "output" by the recipe rules.
+    saved = !options.output.isEmpty() ? QFileInfo(options.output).absoluteFilePath()
+                                      : recipeWritePath(base, r.string(root, {}, "output"), options.overwriteAnything);
     saveDocument(doc, saved);
     log << "saved " << saved.toStdString() << "\n";
   }
   return saved;
 }
 
-QString runRecipeFile(Document& doc, const QString& path, std::ostream& log, const QString& outputOverride,
-                      const RecipeOperations& extra) {
+QString runRecipeFile(Document& doc, const QString& path, std::ostream& log, const RecipeOptions& options) {
   QFile f(path);
   if (!f.exists()) throw WireMeshError(ErrorKind::Io, (path + ": no such file").toStdString());
   if (!f.open(QIODevice::ReadOnly)) throw WireMeshError(ErrorKind::Io, (path + ": cannot be read").toStdString());
@@ -65,9 +65,7 @@ QString runRecipeFile(Document& doc, const QString& path, std::ostream& log, con
                                                       .arg(err.error != QJsonParseError::NoError ? err.errorString() : "top level is not an object")
                                                       .arg(err.offset))
                                               .toStdString());
-  QJsonObject root = json.object();
-  if (!outputOverride.isEmpty()) root["output"] = QDir(QFileInfo(path).absolutePath()).relativeFilePath(QFileInfo(outputOverride).absoluteFilePath());
-  return runRecipe(doc, root, path, log, extra);
+  return runRecipe(doc, json.object(), path, log, options);
 }
 
 }  // namespace wm

@@ -42,16 +42,18 @@ namespace wm {
 
 inline constexpr const char* kRecipeFormatName = "wiremesh-recipe";
 
-// Operations beyond the registry's (operations/operation.h) that a front end
-// adds: name → handler, run like a declared one (fields unchecked).
-using RecipeContext = OperationContext;
-using RecipeOperations = std::map<std::string, std::function<void(const RecipeContext&)>>;
+// What the user said around a recipe (`wiremesh-cli run`).
+struct RecipeOptions {
+  QString output;                  // -o: where the design is saved, as given (else the recipe's "output")
+  bool overwriteAnything = false;  // --force: the recipe may replace files that are not WireMesh projects
+};
 
 // Runs every operation; writes one line per operation to `log`. Returns the
-// path the design was last saved to (empty if no save and no "output").
+// path the design was last saved to (empty if no save and no output).
+// A recipe writes only projects (.wmd) inside its own folder, and replaces
+// only WireMesh projects there (operations/operation.h, recipeWritePath).
 QString runRecipe(Document& doc, const QJsonObject& recipe, const QString& recipePath, std::ostream& log,
-                  const RecipeOperations& extra = {});
-QString runRecipeFile(Document& doc, const QString& recipePath, std::ostream& log,
-                      const QString& outputOverride = {}, const RecipeOperations& extra = {});
+                  const RecipeOptions& options = {});
+QString runRecipeFile(Document& doc, const QString& recipePath, std::ostream& log, const RecipeOptions& options = {});
 
 }  // namespace wm

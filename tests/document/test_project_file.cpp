@@ -13,6 +13,8 @@
 #include "operations/document_actions.h"
 #include "test_support.h"
 
+#include <sys/stat.h>
+
 using namespace wm;
 
 namespace {
@@ -129,7 +131,14 @@ class TestProjectFile : public QObject {
 
     // Changing the mesh file is detected by its hash…
     writeGuideFile(makeExampleGuide("cap", 7), mesh);
-    WM_EXPECT_ERROR(loadProject(path("ref.wmd")), ErrorKind::Mismatch, "ref.wmd", "meshes/guide.obj", "changed");
+    const std::string mismatch =
+        test::expectError([&] { loadProject(path("ref.wmd")); }, ErrorKind::Mismatch, {"ref.wmd", "meshes/guide.obj", "changed"});
+    QVERIFY2(mismatch.find(fileSha256(QString::fromStdString(mesh))) == std::string::npos,
+             "the message gives away the hash of the file the project points at");
+    // A path to something that is not a mesh file (a FIFO would be read forever) is refused at once.
+    QFile::remove(QString::fromStdString(mesh));
+    QCOMPARE(mkfifo(mesh.c_str(), 0600), 0);
+    WM_EXPECT_ERROR(loadProject(path("ref.wmd")), ErrorKind::Io, "ref.wmd", "meshes/guide.obj", "not a regular file");
     // …and a missing mesh is named.
     QFile::remove(QString::fromStdString(mesh));
     WM_EXPECT_ERROR(loadProject(path("ref.wmd")), ErrorKind::Io, "ref.wmd", "meshes/guide.obj", "does not exist");

@@ -2,6 +2,8 @@
 // runs, and a bad recipe names the operation and the field.
 
 #include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -45,7 +47,7 @@ class TestRecipe : public QObject {
     Document doc;
     std::ostringstream log;
     const QString out = dir_.filePath(recipe + ".wmd");
-    const QString saved = runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/" + recipe + ".json", log, out);
+    const QString saved = runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/" + recipe + ".json", log, {out});
     QCOMPARE(QFileInfo(saved).absoluteFilePath(), QFileInfo(out).absoluteFilePath());
     const DocumentState s = loadProject(out);
     QCOMPARE(s.nets.size(), size_t(1));
@@ -56,6 +58,42 @@ class TestRecipe : public QObject {
     QVERIFY(m.maxEdgeError < 1e-9);
     QCOMPARE(m.cornersOverLimit, 0);  // the recipes respect the shear limit
     QVERIFY(log.str().find("integrate") != std::string::npos);
+  }
+
+  // Issue 14 item 18: a recipe from someone else writes only projects inside
+  // its own folder and replaces only projects there; what the user says (-o,
+  // --force) goes.
+  void aRecipeWritesOnlyProjectsInItsOwnFolder() {
+    const QString folder = dir_.filePath("shared");
+    QDir().mkpath(folder);
+    auto recipe = [&](const QString& output) {
+      return test::writeText(dir_, "shared/r.json",
+                             (R"({"format": "wiremesh-recipe", "version": 1, "output": ")" + output +
+                              R"(", "operations": [{"op": "example", "name": "saddle"}]})")
+                                 .toStdString());
+    };
+    std::ostringstream log;
+    auto run = [&](const QString& output, const RecipeOptions& options = {}) {
+      Document doc;
+      return runRecipeFile(doc, QString::fromStdString(recipe(output)), log, options);
+    };
+    WM_EXPECT_ERROR(run("../outside.wmd"), ErrorKind::Usage, "'../outside.wmd'", "outside the recipe's folder");
+    WM_EXPECT_ERROR(run(dir_.filePath("abs.wmd")), ErrorKind::Usage, "relative to its folder");
+    WM_EXPECT_ERROR(run("notes.txt"), ErrorKind::Usage, "saves projects (.wmd) only");
+    const std::string victim = test::writeText(dir_, "shared/victim.wmd", "not a project, someone's notes\n");
+    WM_EXPECT_ERROR(run("victim.wmd"), ErrorKind::Usage, "exists and is not a WireMesh project", "--force");
+    {
+      QFile f(QString::fromStdString(victim));
+      QVERIFY(f.open(QIODevice::ReadOnly));
+      QCOMPARE(f.readAll(), QByteArray("not a project, someone's notes\n"));
+    }
+    QVERIFY(QFileInfo::exists(QFileInfo(run("victim.wmd", {{}, true})).filePath()));  // --force: replaced
+    QVERIFY(loadProject(QString::fromStdString(victim)).guide != nullptr);
+    QVERIFY(!run("victim.wmd").isEmpty());  // a project may be replaced (the recipe run again)
+    QVERIFY(!run("sub/../again.wmd").isEmpty());
+    // -o is the user's: anywhere.
+    QCOMPARE(run("../outside.wmd", {dir_.filePath("elsewhere.wmd")}), QFileInfo(dir_.filePath("elsewhere.wmd")).absoluteFilePath());
+    QVERIFY(!QFileInfo::exists(dir_.filePath("outside.wmd")));
   }
 
   void badRecipesNameTheOperationAndField() {

@@ -25,7 +25,9 @@ namespace {
 // The cap with a Cauchy net, as the shipped recipe builds it.
 void capDesign(Document& doc) {
   std::ostringstream log;
-  runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", log);
+  // Saved to a temporary folder, not next to the recipe in the source tree.
+  static QTemporaryDir out;
+  runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", log, {out.filePath("cap.wmd")});
 }
 }  // namespace
 
@@ -38,7 +40,7 @@ class TestOptimizeNet : public QObject {
   void coarseToFineLoopOnTheFacade() {
     Document doc;
     std::ostringstream log;
-    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/facade-coarse-to-fine.json", log, QDir::temp().filePath("c2f.wmd"));
+    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/facade-coarse-to-fine.json", log, {QDir::temp().filePath("c2f.wmd")});
     qInfo("%s", log.str().c_str());
     const std::string text = log.str();
     QVERIFY(text.find("reflect (relaxed)") != std::string::npos && text.find("subdivide net 0: ℓ = 12.5") != std::string::npos);
