@@ -1,10 +1,12 @@
 # Common settings for every WireMesh target: warnings and the sanitizer preset.
 
 function(wm_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12 reports a false positive inside OpenMesh's VectorT default
     # constructor (inlined std::vector::push_back of an uninitialised T()).
-    -Wno-maybe-uninitialized)
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   if(WM_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
@@ -17,6 +19,16 @@ if(WM_SANITIZE AND WM_SANITIZE_THREAD)
 endif()
 if(WM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The fuzz preset (clang): every library instrumented for libFuzzer's
+# coverage, with ASan and UBSan; the targets under tests/fuzz link the fuzzer.
+option(WM_BUILD_FUZZ "Build the libFuzzer targets under tests/fuzz (clang; the fuzz preset)" OFF)
+if(WM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WM_BUILD_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(WM_SANITIZE_THREAD)

@@ -14,6 +14,8 @@ PACKAGES=(
   libvtk9-dev libeigen3-dev libopenmesh-dev libceres-dev libsuitesparse-dev libtbb-dev
   # headless GL for GUI tests
   xvfb xauth libgl1-mesa-dri mesa-utils
+  # the fuzz preset: clang with libFuzzer and its OpenMP runtime
+  clang libomp-dev
 )
 
 SUDO=""

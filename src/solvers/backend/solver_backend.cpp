@@ -88,7 +88,8 @@ std::vector<std::string> optionsNotHonoured(const SolverBackend& backend, const 
   std::vector<std::string> out;
   if (options.timeLimitSeconds > 0 && !c.timeLimit) out.push_back("time limit");
   if (options.threads > 1 && !c.multiThreaded) out.push_back("threads");
-  for (const auto& [key, value] : options.backendOptions) {
+  for (const auto& option : options.backendOptions) {
+    const std::string& key = option.first;  // a named variable: lambdas cannot capture a structured binding in C++17
     const bool known = std::any_of(c.options.begin(), c.options.end(), [&](const BackendOption& b) { return b.key == key; });
     if (!known) out.push_back(key);
   }
