@@ -5,7 +5,10 @@
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QImage>
+#include <QElapsedTimer>
 #include <QProcess>
+
+#include <cstring>
 #include <QRegularExpression>
 #include <QXmlStreamReader>
 
@@ -30,6 +33,16 @@ Run cli(const QStringList& args, const QProcessEnvironment& env = QProcessEnviro
   p.waitForFinished(120000);
   return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
 }
+// The same, in at most 2 GiB of address space (`ulimit -v`): an input that
+// makes the program allocate what a header claims fails here.
+Run boundedCli(const QStringList& args) {
+  QProcess p;
+  QStringList quoted;
+  for (const QString& a : args) quoted << "'" + QString(a).replace("'", "'\\''") + "'";
+  p.start("bash", {"-c", "ulimit -v 2097152; exec '" WM_CLI_PATH "' " + quoted.join(' ')});
+  p.waitForFinished(120000);
+  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
 }  // namespace
 
 class TestCli : public QObject {
@@ -38,6 +51,84 @@ class TestCli : public QObject {
   QString path(const QString& n) { return dir_.filePath(n); }
 
  private slots:
+  // Issue 14, through the command line as a user meets it: every hostile
+  // input is answered with its own exit code and a message naming the file
+  // and the problem, within a second and 2 GiB — never a signal, a hang or
+  // an allocation the input asked for.
+  void hostileInputsAreAnsweredQuicklyInBoundedMemory() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("h.wmd")}).code, 0);
+    auto file = [&](const char* name, const QByteArray& bytes) {
+      QFile f(path(name));
+      f.open(QIODevice::WriteOnly);
+      f.write(bytes);
+      return path(name);
+    };
+    auto recipe = [&](const char* name, const char* operations) {
+      return file(name, QByteArray(R"({"format": "wiremesh-recipe", "version": 1, "operations": [{"op": "example", "name": "cap"}, )") +
+                            operations + "]}");
+    };
+    // 4 and 7: a project whose net has a vertex at 1e308 (optimize with paint, analyze).
+    {
+      QFile f(path("h.wmd"));
+      QVERIFY(f.open(QIODevice::ReadOnly));
+      QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+      QJsonArray nets = o["nets"].toArray();
+      QJsonObject n = nets[0].toObject();
+      QJsonArray positions = n["positions"].toArray();
+      positions[3] = -1e308;
+      positions[5] = 1e300;
+      n["positions"] = positions;
+      nets[0] = n;
+      o["nets"] = nets;
+      file("far.wmd", QJsonDocument(o).toJson());
+    }
+    QByteArray stl(84, '\0');
+    const quint32 million = 1000000;
+    std::memcpy(stl.data() + 80, &million, 4);
+    const struct {
+      const char* item;
+      QStringList args;
+      int code;
+      const char* says;
+    } cases[] = {
+        {"1", {"optimize", path("h.wmd"), "--iterations", "0", "-o", path("h0.wmd")}, 0, "no iterations requested"},
+        {"2", {"optimize", path("h.wmd"), "--threads", "100000", "-o", path("hx.wmd")}, 2, "--threads"},
+        {"4", {"optimize", path("far.wmd"), "-o", path("hx.wmd")}, 5, "vertex 1 at (-1e+308"},
+        {"7", {"analyze", path("far.wmd")}, 5, "the project is damaged"},
+        {"3", {"apply", "cut", "--on", path("h.wmd"), "--rect", "[-2000000000, 0, 2000000000, 5]", "-o", path("hx.wmd")}, 4, "at most 10^8 cells"},
+        {"5", {"info", file("p5.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n")}, 4, "a property before any element"},
+        {"6", {"info", file("p6.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf /1\n")}, 4, "'/1' is not a vertex index"},
+        {"8", {"info", file("p8.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n")}, 4, "announces 1000000000 corners"},
+        {"9", {"info", file("p9.ply", "ply\nformat ascii 1.0\n")}, 4, "the header never ends"},
+        {"10", {"info", file("p10.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                                         "end_header\nx 0 0\n")}, 4, "'x' is not a number"},
+        {"11", {"curve", path("h.wmd"), "--polyline", "0 0 100 100000000 0 0", "-o", path("hx.wmd")}, 2, "lies more than 1000 guide diagonals"},
+        {"12", {"apply", "paint", "--on", path("h.wmd"), "--points", "[[0, 0, 100], [1e9, 0, 0]]", "--radius", "5", "-o", path("hx.wmd")},
+         2, "lies more than 1000 guide diagonals"},
+        {"13", {"run", recipe("r13.json", R"({"op": "settings", "edgeLength": 0.001}, {"op": "curve", "name": "u", "plane": {"origin": [0, 0, 0], "normal": [0, 1, 0]}},
+                                             {"op": "curve", "name": "v", "plane": {"origin": [0, 0, 0], "normal": [1, 0, 0]}},
+                                             {"op": "integrate", "curves": ["u", "v"]})"), "-o", path("hx.wmd")},
+         2, "could make up to"},
+        {"14 NaN", {"info", file("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")}, 5, "'nan' is not a finite coordinate"},
+        {"14 word", {"info", file("letters.off", "OFF\n3 1 0\n0 0 0\nzero 0 0\n0 1 0\n3 0 1 2\n")}, 4, "'zero' is not a number"},
+        {"14 STL", {"info", file("short.stl", stl)}, 4, "announces 1000000 triangles"},
+        {"15 time", {"optimize", path("h.wmd"), "--time-limit", "-1", "-o", path("hx.wmd")}, 2, "--time-limit"},
+        {"15 ℓ", {"apply", "settings", "--on", path("h.wmd"), "--edgeLength", "1e308", "-o", path("hx.wmd")}, 2, "longer than the guide"},
+        {"16", {"export", path("h.wmd"), "-o", path("no/such/dir/p.svg")}, 3, "No such file or directory"},
+        {"18", {"run", file("r18.json", R"({"format": "wiremesh-recipe", "version": 1, "output": "../../x.wmd", "operations": []})")}, 2,
+         "outside the recipe's folder"},
+    };
+    for (const auto& c : cases) {
+      QElapsedTimer clock;
+      clock.start();
+      const Run r = boundedCli(c.args);
+      const QString what = QString("item %1: exit %2, %3").arg(c.item).arg(r.code).arg(r.err + r.out);
+      QVERIFY2(r.code == c.code, qPrintable(what));
+      QVERIFY2((r.err + r.out).contains(QString::fromUtf8(c.says)), qPrintable(what));
+      QVERIFY2(clock.elapsed() < 3000, qPrintable(what + QString(" — %1 ms").arg(clock.elapsed())));  // a hang guard
+    }
+  }
+
   void helpForEveryCommand() {
     for (const char* c : {"info", "new", "convert", "demo", "curve", "integrate", "run", "optimize", "backends", "compare", "analyze", "report", "export",
                           "apply", "operations"}) {
