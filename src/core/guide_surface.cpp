@@ -1,9 +1,13 @@
 #include "core/guide_surface.h"
 
 #include <algorithm>
+#include <iostream>
 #include <map>
+#include <mutex>
 #include <unordered_map>
 #include <utility>
+
+#include <OpenMesh/Core/System/omstream.hh>
 
 #include "core/error.h"
 #include "core/guide_mesh.h"
@@ -138,6 +142,14 @@ GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& source
     vh[remap[v]] = g.mesh_->add_vertex(GuideMesh::Point(p.x(), p.y(), p.z()));
     g.bbox_.extend(p);
   }
+  // A face OpenMesh cannot add is our error to report (below), not a line
+  // on stderr: its log is held back while the faces go in.
+  static std::mutex logMutex;
+  const std::lock_guard<std::mutex> quiet(logMutex);
+  ::omerr().disconnect(std::cerr);
+  struct Reconnect {
+    ~Reconnect() { ::omerr().connect(std::cerr); }
+  } reconnect;
   for (size_t f = 0; f < faces.size(); ++f) {
     const auto& t = faces[f];
     auto fh = g.mesh_->add_face(vh[remap[t[0]]], vh[remap[t[1]]], vh[remap[t[2]]]);

@@ -36,6 +36,12 @@ const wm::DocumentState& smallDesign() {
 }
 }  // namespace
 
+// The small design is made once, before fuzzing: not against the first input's time limit.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  (void)smallDesign();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const QJsonDocument json =
       QJsonDocument::fromJson(QByteArray::fromRawData(reinterpret_cast<const char*>(data), static_cast<qsizetype>(size)));
