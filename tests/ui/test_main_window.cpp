@@ -80,7 +80,7 @@ class TestMainWindow : public QObject {
     w_ = std::make_unique<MainWindow>();
     w_->setFileChooser([this](MainWindow::FileDialog) { return nextFile_; });
     w_->setMessageSink([this](const QString&, const QString& text) { errors_ << text; });
-    w_->setDiscardQuestion([] { return true; });
+    w_->setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
     w_->resize(1000, 700);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
@@ -158,6 +158,34 @@ class TestMainWindow : public QObject {
     w_->action("actionShowGuide")->trigger();
     doc->undoStack()->undo();
     QCOMPARE(w_->scene()->netActorCount(), 0);
+  }
+
+  // Unsaved work is asked about with Save as the answer Enter gives: Save
+  // keeps it before the new design replaces it, Cancel keeps the window as
+  // it is, Discard drops it.
+  void unsavedWorkIsSavedCancelledOrDiscarded() {
+    w_->action("actionNewExample_cap")->trigger();
+    Document* doc = w_->document();
+    doc->push(new AddNetCommand(doc, {"unsaved net", makePlanarRhombicNet(2, 2, 5.0, 1.2), true}));
+    QVERIFY(doc->isModified());
+    w_->setDiscardQuestion([] { return MainWindow::UnsavedChanges::Cancel; });
+    w_->action("actionNewExample_saddle")->trigger();
+    QCOMPARE(doc->nets().size(), size_t(1));  // cancelled: the design stays
+    nextFile_ = dir_.filePath("kept.wmd");
+    w_->setDiscardQuestion([] { return MainWindow::UnsavedChanges::Save; });
+    w_->action("actionNewExample_saddle")->trigger();
+    QVERIFY(QFile::exists(nextFile_));
+    QCOMPARE(loadProject(nextFile_).nets[0].name, std::string("unsaved net"));
+    QCOMPARE(doc->guide()->sourceName(), std::string("example:saddle"));
+    // A save that does not happen (the dialog cancelled) keeps the design too.
+    doc->push(new AddNetCommand(doc, {"second", makePlanarRhombicNet(2, 2, 5.0, 1.2), true}));
+    doc->setFilePath({});
+    nextFile_.clear();
+    w_->action("actionNewExample_cap")->trigger();
+    QCOMPARE(doc->guide()->sourceName(), std::string("example:saddle"));
+    w_->setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
+    w_->action("actionNewExample_cap")->trigger();
+    QCOMPARE(doc->guide()->sourceName(), std::string("example:cap"));
   }
 
   void savesAndOpensThroughTheRealActions() {

@@ -71,9 +71,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     return QString();
   };
   showError_ = [this](const QString& title, const QString& text) { QMessageBox::critical(this, title, text); };
+  // Save is the default: Enter keeps the work (as CAD tools ask).
   confirmDiscard_ = [this]() {
-    return QMessageBox::question(this, tr("Unsaved changes"), tr("The design has unsaved changes. Discard them?"),
-                                 QMessageBox::Discard | QMessageBox::Cancel) == QMessageBox::Discard;
+    const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("The design has unsaved changes. Save them first?"),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    return answer == QMessageBox::Save      ? UnsavedChanges::Save
+           : answer == QMessageBox::Discard ? UnsavedChanges::Discard
+                                            : UnsavedChanges::Cancel;
   };
 
   view_ = new VtkView(this);
@@ -610,7 +614,22 @@ bool MainWindow::saveTo(const QString& path) {
 
 void MainWindow::reportError(const QString& text) { showError_(tr("WireMesh Workbench"), text); }
 
-bool MainWindow::maybeDiscard() { return !doc_.isModified() || confirmDiscard_(); }
+bool MainWindow::maybeDiscard() {
+  if (!doc_.isModified()) return true;
+  switch (confirmDiscard_()) {
+    case UnsavedChanges::Discard:
+      return true;
+    case UnsavedChanges::Cancel:
+      return false;
+    case UnsavedChanges::Save: {
+      // Go on only once the work is safe: a cancelled dialog or a failed save stops.
+      QString p = doc_.filePath();
+      if (p.isEmpty()) p = chooseFile_(FileDialog::Save);
+      return !p.isEmpty() && saveTo(p);
+    }
+  }
+  return false;
+}
 
 void MainWindow::updateTitle() {
   const QString name = doc_.filePath().isEmpty() ? tr("untitled") : QFileInfo(doc_.filePath()).fileName();

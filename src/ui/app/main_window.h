@@ -59,7 +59,9 @@ class MainWindow : public QMainWindow {
   enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern };
   using FileChooser = std::function<QString(FileDialog)>;
   using MessageSink = std::function<void(const QString& title, const QString& text)>;
-  using DiscardQuestion = std::function<bool()>;  // true: discard unsaved changes
+  // What to do with unsaved changes before they would be replaced.
+  enum class UnsavedChanges { Save, Discard, Cancel };
+  using DiscardQuestion = std::function<UnsavedChanges()>;
   void setFileChooser(FileChooser f) { chooseFile_ = std::move(f); }
   void setMessageSink(MessageSink f) { showError_ = std::move(f); }
   void setDiscardQuestion(DiscardQuestion f) { confirmDiscard_ = std::move(f); }
