@@ -321,15 +321,24 @@ struct PlyElement {
   int line = 0;
 };
 
+// Which value is read ("vertex 12 (x)"), spelt out only for a message: the
+// readers are called once per value, so nothing is composed on success.
+struct PlyValueName {
+  const std::string& element;
+  long long row;
+  const std::string& property;
+  std::string text() const { return element + " " + std::to_string(row) + " (" + property + ")"; }
+};
+
 // Binary values, read with the file's byte order, never past the end.
 class BinaryCursor {
  public:
   BinaryCursor(std::string_view data, size_t offset, bool bigEndian, Reporter& rep)
       : data_(data), pos_(offset), big_(bigEndian), rep_(rep) {}
-  double read(PlyType t, const std::string& what) {
+  double read(PlyType t, const PlyValueName& what) {
     const size_t n = plySize(t);
     if (n > data_.size() - pos_)
-      rep_.fail("byte " + std::to_string(pos_), "truncated: the file ends inside " + what);
+      rep_.fail("byte " + std::to_string(pos_), "truncated: the file ends inside " + what.text());
     unsigned char b[8];
     std::memcpy(b, data_.data() + pos_, n);
     if (big_) std::reverse(b, b + n);  // to little endian: x86 and ARM hosts are
@@ -363,12 +372,12 @@ class AsciiValues {
  public:
   AsciiValues(std::string_view data, size_t offset, int firstLine, Reporter& rep)
       : data_(data), pos_(offset), line_(firstLine), rep_(rep) {}
-  double read(PlyType t, const std::string& what) {
+  double read(PlyType t, const PlyValueName& what) {
     while (pos_ < data_.size() && std::isspace(static_cast<unsigned char>(data_[pos_]))) {
       if (data_[pos_] == '\n') ++line_;
       ++pos_;
     }
-    if (pos_ >= data_.size()) rep_.fail({}, "truncated: the file ends before " + what);
+    if (pos_ >= data_.size()) rep_.fail({}, "truncated: the file ends before " + what.text());
     const size_t start = pos_;
     while (pos_ < data_.size() && !std::isspace(static_cast<unsigned char>(data_[pos_]))) ++pos_;
     rep_.at(pos_);
@@ -376,11 +385,11 @@ class AsciiValues {
     if (tok.find('\0') != std::string_view::npos) rep_.fail(lineAt(line_), "binary data (a NUL byte) in an ASCII PLY file");
     if (plyIsInteger(t)) {
       long long v = 0;
-      if (!parseInteger(tok, &v)) rep_.fail(lineAt(line_), what + ": " + shown(tok) + " is not a whole number");
+      if (!parseInteger(tok, &v)) rep_.fail(lineAt(line_), what.text() + ": " + shown(tok) + " is not a whole number");
       return static_cast<double>(v);
     }
     double v = 0;
-    if (!parseDouble(tok, &v)) rep_.fail(lineAt(line_), what + ": " + shown(tok) + " is not a number");
+    if (!parseDouble(tok, &v)) rep_.fail(lineAt(line_), what.text() + ": " + shown(tok) + " is not a number");
     return v;
   }
   size_t remaining() const { return pos_ >= data_.size() ? 0 : data_.size() - pos_; }
@@ -423,12 +432,11 @@ void readPlyBody(Values& in, const std::vector<PlyElement>& elements, bool ascii
       rep.fail(lineAt(e.line), "truncated: the header announces " + std::to_string(e.count) + " " + e.name +
                                    " rows, more than the " + std::to_string(in.remaining()) + " bytes of data can hold");
     if (isVertex) soup->vertices.reserve(soup->vertices.size() + static_cast<size_t>(e.count));
-    const std::string rowName = e.name + " ";
     for (long long r = 0; r < e.count; ++r) {
       Vec3 p = Vec3::Zero();
       for (int k = 0; k < static_cast<int>(e.properties.size()); ++k) {
         const PlyProperty& q = e.properties[k];
-        const std::string what = rowName + std::to_string(r) + " (" + q.name + ")";
+        const PlyValueName what{e.name, r, q.name};
         if (!q.isList) {
           const double v = in.read(q.type, what);
           if (k == ix) p.x() = v;
@@ -439,8 +447,8 @@ void readPlyBody(Values& in, const std::vector<PlyElement>& elements, bool ascii
         const double n = in.read(q.countType, what);
         const size_t itemBytes = ascii ? 2 : plySize(q.type);
         if (n < 0 || n != std::floor(n) || n * static_cast<double>(itemBytes) > static_cast<double>(in.remaining()) + (ascii ? 1 : 0))
-          rep.fail({}, (n < 0 || n != std::floor(n) ? what + ": a list length of " + std::to_string(n)
-                                                    : "truncated: " + what + " announces a list of " +
+          rep.fail({}, (n < 0 || n != std::floor(n) ? what.text() + ": a list length of " + std::to_string(n)
+                                                    : "truncated: " + what.text() + " announces a list of " +
                                                           std::to_string(static_cast<long long>(n)) + " items, more than the " +
                                                           std::to_string(in.remaining()) + " bytes left hold"));
         if (k == iList) corners.clear();
@@ -448,7 +456,7 @@ void readPlyBody(Values& in, const std::vector<PlyElement>& elements, bool ascii
           const double v = in.read(q.type, what);
           if (k != iList) continue;
           if (v < 0 || v >= static_cast<double>(soup->vertices.size()) || v != std::floor(v))
-            rep.fail({}, what + " refers to vertex " + std::to_string(static_cast<long long>(v)) + ", the file has " +
+            rep.fail({}, what.text() + " refers to vertex " + std::to_string(static_cast<long long>(v)) + ", the file has " +
                              std::to_string(soup->vertices.size()) + " vertices before it");
           corners.push_back(static_cast<int>(v));
         }
