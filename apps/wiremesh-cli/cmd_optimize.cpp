@@ -97,6 +97,38 @@ int cmdBackends(const std::vector<std::string>& a, std::ostream& out, std::ostre
   return 0;
 }
 
+// The optimize operation's request from a subcommand's options: they are its
+// fields (operations/operation.h), checked, ranged and read by its
+// declaration as a recipe's are. `optimize` and `compare` share it.
+static OptimizeRequest optimizeRequestFromOptions(const Args& args, Document& doc, const std::string& cmd, std::ostream& out) {
+  const Operation& optimize = *findOperation("optimize");
+  static const std::vector<OptionField> options = {{"--net", "net"},
+                                                   {"--iterations", "iterations"},
+                                                   {"--wfair", "wfair"},
+                                                   {"--shear-limit", "shearLimitDeg"},
+                                                   {"--tolerance", "edgeTolerance"},
+                                                   {"--shear-tolerance", "shearToleranceDeg"},
+                                                   {"--threads", "threads"},
+                                                   {"--penalty", "penalty"},
+                                                   {"--clearance", "clearance"},
+                                                   {"--time-limit", "timeLimit"},
+                                                   {"--backend", "backend"},
+                                                   {"--no-anderson", "anderson", false},
+                                                   {"--no-polish", "polish", false},
+                                                   {"--accept-infeasible", "acceptInfeasible", true}};
+  QJsonObject fields = operationFields(args, optimize, options);
+  if (args.has("--set")) {
+    SolverOptions set;
+    parseBackendOptions(args.get("--set"), cmd, &set);
+    QJsonObject byKey;
+    for (const auto& [key, value] : set.backendOptions) byKey[QString::fromStdString(key)] = value;
+    fields["options"] = byKey;
+  }
+  OptimizeRequest req;
+  withOperationFields(cmd, optimize, options, doc, fields, out, [&](const OperationContext& call) { req = optimizeRequestOf(call); });
+  return req;
+}
+
 // ---------------------------------------------------------------- optimize
 int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
@@ -135,34 +167,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   if (outPath.empty()) usage("optimize: missing -o out.wmd");
   Document doc;
   openProject(doc, QString::fromStdString(args.positional[0]));
-  // The options are the optimize operation's fields (operations/operation.h):
-  // checked, ranged and read by its declaration, as a recipe's are.
-  const Operation& optimize = *findOperation("optimize");
-  const std::vector<OptionField> options = {{"--net", "net"},
-                                            {"--iterations", "iterations"},
-                                            {"--wfair", "wfair"},
-                                            {"--shear-limit", "shearLimitDeg"},
-                                            {"--tolerance", "edgeTolerance"},
-                                            {"--shear-tolerance", "shearToleranceDeg"},
-                                            {"--threads", "threads"},
-                                            {"--penalty", "penalty"},
-                                            {"--clearance", "clearance"},
-                                            {"--time-limit", "timeLimit"},
-                                            {"--backend", "backend"},
-                                            {"--no-anderson", "anderson", false},
-                                            {"--no-polish", "polish", false},
-                                            {"--accept-infeasible", "acceptInfeasible", true}};
-  QJsonObject fields = operationFields(args, optimize, options);
-  if (args.has("--set")) {
-    SolverOptions set;
-    parseBackendOptions(args.get("--set"), "optimize", &set);
-    QJsonObject byKey;
-    for (const auto& [key, value] : set.backendOptions) byKey[QString::fromStdString(key)] = value;
-    fields["options"] = byKey;
-  }
-  OptimizeRequest req;
-  withOperationFields("optimize", optimize, options, doc, fields, out,
-                      [&](const OperationContext& call) { req = optimizeRequestOf(call); });
+  const OptimizeRequest req = optimizeRequestFromOptions(args, doc, "optimize", out);
   const SolverRegistry& registry = solverRegistry(err);
   for (const std::string& o : optionsNotHonoured(*registry.get(req.backend), req.solver))
     err << "wiremesh-cli: note: the " << req.backend << " backend does not use '" << o << "'\n";
@@ -252,18 +257,10 @@ int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostrea
   Document doc;
   openProject(doc, QString::fromStdString(args.positional[0]));
   ComparisonRequest req;
-  req.base = optimizeRequestFrom(doc.settings());
+  req.base = optimizeRequestFromOptions(args, doc, "compare", out);
   std::stringstream names(args.get("--solvers", "admm,ceres"));
   for (std::string n; std::getline(names, n, ',');)
     if (!n.empty()) req.backends.push_back(n);
-  if (args.has("--net")) req.base.net = integers(args, "--net", 1, "compare")[0];
-  if (args.has("--iterations")) req.base.solver.maxIterations = integers(args, "--iterations", 1, "compare")[0];
-  if (args.has("--time-limit")) req.base.solver.timeLimitSeconds = numbers(args, "--time-limit", 1, "compare")[0];
-  if (args.has("--tolerance")) req.base.solver.edgeTolerance = numbers(args, "--tolerance", 1, "compare")[0];
-  if (args.has("--wfair")) req.base.problem.fairnessWeight = numbers(args, "--wfair", 1, "compare")[0];
-  if (args.has("--shear-limit")) req.base.problem.shearLimit = numbers(args, "--shear-limit", 1, "compare")[0] * kPi / 180;
-  if (args.has("--threads")) req.base.solver.threads = integers(args, "--threads", 1, "compare")[0];
-  if (args.has("--set")) parseBackendOptions(args.get("--set"), "compare", &req.base.solver);
   const bool terminal = isatty(fileno(stdout));
   const SolverComparison c = compareBackends(doc.state(), req, solverRegistry(err), [&](const std::string& b, const SolverMetrics& m) {
     if (terminal && m.iteration % 10 == 0)
