@@ -224,7 +224,9 @@ class TestMainWindow : public QObject {
     auto* cancel = w_->findChild<QToolButton*>("loadCancelButton");
     auto* progress = w_->findChild<QProgressBar*>("loadProgress");
     QVERIFY(cancel && progress);
-    QVERIFY(!w_->isBusy() || (cancel->isVisible() && progress->isVisible()));
+    // They are shown before the read starts and hidden only when its result
+    // is taken on this thread, so they are up here however fast the read is.
+    QVERIFY(cancel->isVisible() && progress->isVisible());
     QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
     QTRY_COMPARE(doc->undoStack()->count(), steps + 1);
     QVERIFY(!cancel->isVisible() && !progress->isVisible());
