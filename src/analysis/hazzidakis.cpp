@@ -5,6 +5,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "analysis/curvature_budget.h"
 #include "core/error.h"
 #include "spatial/guide_bvh.h"
 
@@ -159,6 +160,23 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
   h.identityResidual = parts.netCurvature - (parts.hazzidakis + parts.skew);
   h.maxOppositeAngleGap = parts.maxGap;
   h.shearLimit = shearLimit;
+  {
+    auto weight = [](int k, int k0, int k1) { return k1 - k0 == 1 ? 0.0 : (k == k0 || k == k1 - 1 ? 0.5 : 1.0); };
+    ChebyshevNet block = net;  // the selected block alone, for its covered ∫K
+    for (int c = 0; c < block.cellCount(); ++c) block.setCellLive(c, false);
+    for (const auto& [ij, c] : cells) {
+      const NetCell& cell = net.cell(c);
+      const Vec3 p0 = net.position(cell.v[0]), p1 = net.position(cell.v[1]), p2 = net.position(cell.v[2]),
+                 p3 = net.position(cell.v[3]);
+      const double a = 0.5 * ((p1 - p0).cross(p2 - p0).norm() + (p2 - p0).cross(p3 - p0).norm());
+      h.blockArea += a;
+      h.dualArea += weight(cell.i, rect.i0, rect.i1) * weight(cell.j, rect.j0, rect.j1) * a;
+      block.setCellLive(c, true);
+    }
+    std::optional<GuideBvh> bvh;
+    if (guide) bvh.emplace(*guide);
+    h.blockNetCurvature = netCurvature(block, guide ? guideNormalField(*guide, *bvh) : SurfaceNormal{}).covered;
+  }
   if (guide) {
     std::optional<VertexCurvature> ownCurvature;
     if (!guideCurvature) ownCurvature = vertexCurvature(*guide);
@@ -182,12 +200,20 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
     h.guideCurvatureCells = cellsSum;
     h.guideResidual = dual - h.hazzidakis;
   }
-  h.curvatureUsed = h.guideCurvatureDual ? *h.guideCurvatureDual : h.hazzidakis;
+  // Without a guide the block's own value has only 3D boundary angles, first
+  // order in ℓ and poor on coarse nets (docs/analysis.md); Eq. 2's dual
+  // rectangle is then the better-measured region, and the verdict says so.
+  h.curvatureUsed = h.guideCurvatureCells ? *h.guideCurvatureCells : h.hazzidakis;
   const double K = std::abs(h.curvatureUsed);
   h.realizable = K < 2 * kPi;
   h.realizableWithinShearLimit = K <= 4 * shearLimit;
   std::ostringstream v;
-  v << "|∫K| = " << degrees(K) << " (" << (h.guideCurvatureDual ? "the guide's" : "2π − Σα, the net's") << "): ";
+  if (h.guideCurvatureCells)
+    v << "over the selected " << rect.width() << " × " << rect.height() << " cells, |∫K| = " << degrees(K)
+      << " (the guide's under them): ";
+  else
+    v << "over the dual rectangle of the selected " << rect.width() << " × " << rect.height() << " cells, |∫K| = " << degrees(K)
+      << " (2π − Σα; no guide to measure the block itself): ";
   if (!h.realizable)
     v << "no net whose boundary runs along these parameter lines can cover it (Hazzidakis: |∫K| < 360° is needed)";
   else if (!h.realizableWithinShearLimit)
@@ -204,31 +230,19 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
 std::optional<ParamRect> largestRealizableRectangle(const ChebyshevNet& net, int i, int j, double shearLimit) {
   const auto bounds = liveCellBounds(net);
   if (!bounds) return std::nullopt;
-  // Summed-area tables over the live cells' bounds, so each candidate costs
-  // O(1) instead of a pass over the net: live cells per (i, j), and the
-  // defect K_v at every vertex whose four cells are live (the same cells,
-  // last one wins on overlaps, and the same angles as identityParts).
+  // A summed-area table of the live cells over the live cells' bounds, so
+  // each candidate costs O(1) instead of a pass over the net (last cell wins
+  // on overlaps); the candidate's 2π − Σα reads its four corner cells.
   const int I0 = bounds->i0, J0 = bounds->j0, W = bounds->width(), H = bounds->height();
   std::vector<int> cellAt(static_cast<size_t>(W) * H, -1);
   for (int c = 0; c < net.cellCount(); ++c)
     if (net.cell(c).live) cellAt[static_cast<size_t>(net.cell(c).j - J0) * W + (net.cell(c).i - I0)] = c;
   auto cellOf = [&](int ci, int cj) { return cellAt[static_cast<size_t>(cj - J0) * W + (ci - I0)]; };
-  std::vector<double> liveSum(static_cast<size_t>(W + 1) * (H + 1), 0), kSum(liveSum.size(), 0);
+  std::vector<double> liveSum(static_cast<size_t>(W + 1) * (H + 1), 0);
   auto at = [&](std::vector<double>& s, int a, int b) -> double& { return s[static_cast<size_t>(b) * (W + 1) + a]; };
   for (int b = 0; b < H; ++b)
-    for (int a = 0; a < W; ++a) {
+    for (int a = 0; a < W; ++a)
       at(liveSum, a + 1, b + 1) = (cellOf(I0 + a, J0 + b) >= 0) + at(liveSum, a, b + 1) + at(liveSum, a + 1, b) - at(liveSum, a, b);
-      // Vertex (I0 + a, J0 + b) with cells SW (a−1, b−1), SE (a, b−1), NE (a, b), NW (a−1, b).
-      double K = 0;
-      if (a > 0 && b > 0) {
-        const int sw = cellOf(I0 + a - 1, J0 + b - 1), se = cellOf(I0 + a, J0 + b - 1), ne = cellOf(I0 + a, J0 + b),
-                  nw = cellOf(I0 + a - 1, J0 + b);
-        if (sw >= 0 && se >= 0 && ne >= 0 && nw >= 0)
-          K = 2 * kPi - cornerAngle(net, net.cell(sw), 2) - cornerAngle(net, net.cell(se), 3) - cornerAngle(net, net.cell(ne), 0) -
-              cornerAngle(net, net.cell(nw), 1);
-      }
-      at(kSum, a + 1, b + 1) = K + at(kSum, a, b + 1) + at(kSum, a + 1, b) - at(kSum, a, b);
-    }
   auto box = [&](std::vector<double>& s, int a0, int b0, int a1, int b1) {  // Σ over [a0, a1) × [b0, b1)
     return at(s, a1, b1) - at(s, a0, b1) - at(s, a1, b0) + at(s, a0, b0);
   };
@@ -236,8 +250,10 @@ std::optional<ParamRect> largestRealizableRectangle(const ChebyshevNet& net, int
     if (r.i0 < I0 || r.j0 < J0 || r.i1 > I0 + W || r.j1 > J0 + H || r.width() < 1 || r.height() < 1) return false;
     const int a0 = r.i0 - I0, b0 = r.j0 - J0, a1 = r.i1 - I0, b1 = r.j1 - J0;
     if (box(liveSum, a0, b0, a1, b1) != static_cast<double>(r.width()) * r.height()) return false;
-    // Interior vertices: i0 < i < i1, j0 < j < j1.
-    const double K = r.width() > 1 && r.height() > 1 ? box(kSum, a0 + 1, b0 + 1, a1, b1) : 0.0;
+    const double K = 2 * kPi - cornerAngle(net, net.cell(cellOf(r.i0, r.j0)), 0) -
+                     cornerAngle(net, net.cell(cellOf(r.i1 - 1, r.j0)), 1) -
+                     cornerAngle(net, net.cell(cellOf(r.i1 - 1, r.j1 - 1)), 2) -
+                     cornerAngle(net, net.cell(cellOf(r.i0, r.j1 - 1)), 3);
     return std::abs(K) <= 4 * shearLimit;
   };
   ParamRect r{i, j, i + 1, j + 1};

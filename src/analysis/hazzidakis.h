@@ -55,8 +55,18 @@ struct HazzidakisCheck {
   std::optional<double> guideCurvatureDual, guideCurvatureCells;
   int guideVertices = 0;        // guide vertices under the rectangle's cells
   double guideResidual = 0;     // guideCurvatureDual − hazzidakis (discretization)
+  // The two regions' areas (the net's cells, flat; dual: weights ½ on the
+  // side cells, ¼ on the corner cells) and the ∫K the net covers over the
+  // selected block (netCurvature's `covered` of the block alone: Gauss–Bonnet
+  // of its boundary wires, angles in the guide's tangent plane when a guide
+  // is given).
+  double blockArea = 0, dualArea = 0;
+  double blockNetCurvature = 0;
   double shearLimit = 0;        // γmax
-  double curvatureUsed = 0;     // the ∫K the verdict judges (the guide's dual-region value when measured, else 2π − Σα)
+  // The ∫K the verdict judges: over the block the user selected, the
+  // guide's under its cells; without a guide, Eq. 2's 2π − Σα (the dual
+  // rectangle: the block's own value is then only first order in ℓ).
+  double curvatureUsed = 0;
   bool realizable = false;      // |∫K| < 2π
   bool realizableWithinShearLimit = false;  // |∫K| ≤ 4 γmax
   std::string verdict;          // the two answers in words
@@ -75,9 +85,10 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
 std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide);
 
 // The largest rectangle (by cell count) containing cell (i, j) whose cells
-// are all live and whose |∫K| (the net's own, by the identity) stays within
-// 4 γmax — an automatic scan by growing sides greedily. Empty when the cell
-// itself is missing.
+// are all live and whose |2π − Σα| (Eq. 2 from its corner angles) stays
+// within 4 γmax — an automatic scan by growing sides greedily. Empty when the
+// cell itself is missing. (Not the vertex-defect sum: on skew cells it reads
+// ≈ 0 whatever the curvature, and the scan would run over everything.)
 std::optional<ParamRect> largestRealizableRectangle(const ChebyshevNet& net, int i, int j, double shearLimit);
 
 }  // namespace wm

@@ -6,10 +6,85 @@
 #include "design/curve_tools.h"
 #include "design/example_guides.h"
 #include "design/integration.h"
+#include "spatial/guide_bvh.h"
 #include "spatial/guide_queries.h"
 #include "test_support.h"
 
+#include <functional>
+
 using namespace wm;
+
+namespace {
+
+// The area of the spherical triangle (a, b, c) on the unit sphere (Van
+// Oosterom–Strackee), signed by orientation.
+double sphericalTriangleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double num = a.dot(b.cross(c));
+  const double den = 1 + a.dot(b) + b.dot(c) + c.dot(a);
+  return 2 * std::atan2(num, den);
+}
+
+// The oracle on a sphere of radius R: ∫K dA over the region the net's cells
+// span is its area / R², the area of the geodesic polygon through the net's
+// vertices pushed onto the sphere — computed cell by cell, exactly.
+double sphericalAreaOfCells(const ChebyshevNet& net) {
+  double area = 0;
+  for (const NetCell& c : net.cells()) {
+    if (!c.live) continue;
+    Vec3 p[4];
+    for (int k = 0; k < 4; ++k) p[k] = net.position(c.v[k]).normalized();
+    area += std::abs(sphericalTriangleArea(p[0], p[1], p[2]) + sphericalTriangleArea(p[0], p[2], p[3]));
+  }
+  return area;
+}
+
+// The oracle on the saddle z = (x² − y²)/(2r): K dA = −r² / (r² + x² + y²)² · r / sqrt(r² + x² + y²)… written
+// as K·√(1 + |∇z|²) dx dy and integrated over the cells' projections to the xy
+// plane (two triangles each, seven-point Gauss rule: exact to degree 5).
+double saddleCurvatureOfCells(const ChebyshevNet& net, double r) {
+  auto density = [r](double x, double y) {
+    const double g = 1 + (x * x + y * y) / (r * r);
+    return -1 / (r * r * g * g) * std::sqrt(g);
+  };
+  static const double w[7] = {0.225, 0.132394152788506, 0.132394152788506, 0.132394152788506,
+                              0.125939180544827, 0.125939180544827, 0.125939180544827};
+  static const double l[7][3] = {{1 / 3., 1 / 3., 1 / 3.},
+                                 {0.059715871789770, 0.470142064105115, 0.470142064105115},
+                                 {0.470142064105115, 0.059715871789770, 0.470142064105115},
+                                 {0.470142064105115, 0.470142064105115, 0.059715871789770},
+                                 {0.797426985353087, 0.101286507323456, 0.101286507323456},
+                                 {0.101286507323456, 0.797426985353087, 0.101286507323456},
+                                 {0.101286507323456, 0.101286507323456, 0.797426985353087}};
+  auto triangle = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const double area = 0.5 * std::abs((b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y()));
+    double sum = 0;
+    for (int k = 0; k < 7; ++k) {
+      const Vec3 q = l[k][0] * a + l[k][1] * b + l[k][2] * c;
+      sum += w[k] * density(q.x(), q.y());
+    }
+    return area * sum;
+  };
+  double total = 0;
+  for (const NetCell& c : net.cells()) {
+    if (!c.live) continue;
+    const Vec3 p0 = net.position(c.v[0]), p1 = net.position(c.v[1]), p2 = net.position(c.v[2]), p3 = net.position(c.v[3]);
+    total += triangle(p0, p1, p2) + triangle(p0, p2, p3);
+  }
+  return total;
+}
+
+// A Cauchy net from two orthogonal plane sections through `seed`, grown
+// `extent` model units (extent / ℓ generations) each way.
+ChebyshevNet crossNet(const GuideSurface& g, const Vec3& seed, const Vec3& n1, const Vec3& n2, double ell, double extent) {
+  const GuideQueries q(g);
+  IntegrationOptions o;
+  o.edgeLength = ell;
+  o.respectShearLimit = false;
+  o.maxExtent = static_cast<int>(std::lround(extent / ell));
+  return integrateCauchy(q, planeSectionNear(g, seed, n1, seed), planeSectionNear(g, seed, n2, seed), o).net;
+}
+
+}  // namespace
 
 class TestCurvatureBudget : public QObject {
   Q_OBJECT
@@ -59,6 +134,51 @@ class TestCurvatureBudget : public QObject {
     QVERIFY2(std::abs(b.covered->total - area / (R * R)) < 0.1 * area / (R * R),
              qPrintable(QString("%1 vs %2").arg(b.covered->total).arg(area / (R * R))));
     QVERIFY(std::abs(b.fractionOfShearBudget - b.covered->total / kPi) < 1e-12);
+  }
+
+  // The curvature the net covers (Σ K_v − Σ D_c with the boundary angles in
+  // the tangent plane) converges to the guide's ∫K dA over the net's cells as
+  // ℓ halves three times, at first order at least, to within 10⁻³; the
+  // vertex-defect sum alone does not on the saddle, where the skew cells hold
+  // the curvature. Oracles: the exact spherical area, the saddle's K dA
+  // integrated by quadrature.
+  void theCurvatureTheNetCoversConvergesToTheGuides() {
+    struct Case {
+      const char* name;
+      GuideSurface guide;
+      Vec3 seed, n1, n2;
+      std::function<double(const ChebyshevNet&)> exact;
+    };
+    const double R = kExampleSphereRadius;
+    std::vector<Case> cases;
+    cases.push_back({"sphere", makeExampleGuide("sphere", 256), Vec3(0, 0, R), Vec3(0, 1, 0), Vec3(1, 0, 0),
+                     [R](const ChebyshevNet& n) { return sphericalAreaOfCells(n) * (R * R) / (R * R); }});
+    cases.push_back({"saddle", makeExampleGuide("saddle", 240), Vec3::Zero(), Vec3(1, -1, 0), Vec3(1, 1, 0),
+                     [](const ChebyshevNet& n) { return saddleCurvatureOfCells(n, 150.0); }});
+    for (const Case& c : cases) {
+      double previous = -1;
+      for (const double ell : {16.0, 8.0, 4.0, 2.0}) {
+        const ChebyshevNet net = crossNet(c.guide, c.seed, c.n1, c.n2, ell, 64);
+        const GuideBvh bvh(c.guide);
+        const NetCurvature k = netCurvature(net, guideNormalField(c.guide, bvh));
+        const NetCurvature k3 = netCurvature(net);
+        const double exact = c.exact(net);
+        const double error = std::abs(k.covered - exact);
+        qInfo("%s ℓ = %g: covered %.6f (3D angles %.6f), vertex defects %.6f, exact %.6f, error %.2e (3D %.2e)", c.name, ell,
+              k.covered, k3.covered, k.total, exact, error, std::abs(k3.covered - exact));
+        QVERIFY2(std::abs(k3.covered - (k3.total - k3.cellDeficit)) < 1e-12, c.name);
+        // Each halving at least halves the error, down to the oracle's own
+        // floor (the guide is a polyhedron: 10⁻³ of the value).
+        const double floor = 1e-3 * std::abs(exact);
+        if (previous >= 0)
+          QVERIFY2(error <= std::max(0.55 * previous, floor), qPrintable(QString("%1 at ℓ = %2").arg(c.name).arg(ell)));
+        previous = error;
+        if (ell == 2.0) QVERIFY2(error <= floor, c.name);
+        // The paper's vertex-defect K is no estimate on the saddle: the skew
+        // cells hold the curvature.
+        if (std::string(c.name) == "saddle") QVERIFY(std::abs(k.total - exact) > 0.5 * std::abs(exact));
+      }
+    }
   }
 
   void aRegionMaskCountsItsVertices() {

@@ -14,6 +14,8 @@
 #include "spatial/guide_queries.h"
 #include "test_support.h"
 
+#include <map>
+
 using namespace wm;
 
 namespace {
@@ -71,6 +73,38 @@ double imageArea(const ChebyshevNet& net, const ParamRect& r, bool dual) {
     area += w(c.i, r.i0, r.i1) * w(c.j, r.j0, r.j1) * 0.5 * ((p1 - p0).cross(p2 - p0).norm() + (p2 - p0).cross(p3 - p0).norm());
   }
   return area;
+}
+
+// Exact areas on the unit sphere: the spherical triangle (Van Oosterom–
+// Strackee) and the geodesic quad (a, b, c, d), by two triangles.
+double sphericalQuadArea(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  auto tri = [](const Vec3& x, const Vec3& y, const Vec3& z) {
+    return 2 * std::atan2(x.dot(y.cross(z)), 1 + x.dot(y) + y.dot(z) + z.dot(x));
+  };
+  const Vec3 p = a.normalized(), q = b.normalized(), r = c.normalized(), t = d.normalized();
+  return std::abs(tri(p, q, r) + tri(p, r, t));
+}
+
+// The block of cells of `r`, pushed onto the unit sphere: the geodesic
+// polygon through its boundary vertices (cell by cell). The dual rectangle:
+// the geodesic polygon through the boundary cells' centres, tiled by the quads
+// of the four cell centres around each interior vertex.
+double exactBlockArea(const ChebyshevNet& net, const ParamRect& r) {
+  double a = 0;
+  for (const NetCell& c : net.cells())
+    if (c.live && c.i >= r.i0 && c.i < r.i1 && c.j >= r.j0 && c.j < r.j1)
+      a += sphericalQuadArea(net.position(c.v[0]), net.position(c.v[1]), net.position(c.v[2]), net.position(c.v[3]));
+  return a;
+}
+double exactDualArea(const ChebyshevNet& net, const ParamRect& r) {
+  std::map<std::pair<int, int>, Vec3> centre;
+  for (const NetCell& c : net.cells())
+    if (c.live) centre[{c.i, c.j}] = 0.25 * (net.position(c.v[0]) + net.position(c.v[1]) + net.position(c.v[2]) + net.position(c.v[3]));
+  double a = 0;
+  for (int i = r.i0 + 1; i < r.i1; ++i)
+    for (int j = r.j0 + 1; j < r.j1; ++j)
+      a += sphericalQuadArea(centre.at({i - 1, j - 1}), centre.at({i, j - 1}), centre.at({i, j}), centre.at({i - 1, j}));
+  return a;
 }
 
 struct IntegratedNet {
@@ -177,6 +211,39 @@ class TestHazzidakis : public QObject {
     }
   }
 
+  // Both regions, against exact spherical polygon areas on the sphere of
+  // radius R (∫K dA = area / R²): the block the user selected and the dual
+  // rectangle Eq. 2 measures. The check's flat areas agree to the chords'
+  // O(ℓ²/R²); the block's covered curvature is Gauss–Bonnet of its boundary
+  // and agrees to rounding; the guide's under each, to its vertex assignment;
+  // and the verdict is about the block.
+  void bothRegionsAgreeWithExactSphericalAreas() {
+    const double R = kExampleSphereRadius;
+    for (double ell : {12.0, 6.0}) {
+      const IntegratedNet n = sphereNet(ell, 160);
+      const int m = static_cast<int>(std::lround(36 / ell));
+      const ParamRect r{-m / 2, -m / 2, m, m - 1};
+      const HazzidakisCheck h = checkHazzidakis(n.net, r, kPi / 4, &n.guide);
+      const double block = exactBlockArea(n.net, r), dual = exactDualArea(n.net, r);
+      qInfo("ℓ = %g: block %.6f (flat %.6f, covered %.6f, guide %.6f), dual %.6f (flat %.6f, 2π − Σα %.6f, guide %.6f)", ell,
+            block, h.blockArea / (R * R), h.blockNetCurvature, *h.guideCurvatureCells, dual, h.dualArea / (R * R), h.hazzidakis,
+            *h.guideCurvatureDual);
+      QVERIFY(dual < 0.9 * block);  // two different regions
+      QVERIFY2(std::abs(h.blockArea / (R * R) - block) < 1e-2 * block, "block area");
+      QVERIFY2(std::abs(h.dualArea / (R * R) - dual) < 1e-2 * dual, "dual area");
+      QVERIFY2(std::abs(h.blockNetCurvature - block) < 1e-6 * block, "the block's covered curvature");
+      QVERIFY2(std::abs(h.hazzidakis - dual) < 1e-2 * dual, "2π − Σα");
+      QVERIFY2(std::abs(*h.guideCurvatureCells - block) < 0.05 * block, "the guide under the block");
+      QVERIFY2(std::abs(*h.guideCurvatureDual - dual) < 0.05 * dual, "the guide under the dual rectangle");
+      QCOMPARE(h.curvatureUsed, *h.guideCurvatureCells);
+      QVERIFY(QString::fromStdString(h.verdict).contains(QString("selected %1 × %2 cells").arg(r.width()).arg(r.height())));
+      // Without a guide the verdict judges Eq. 2's dual rectangle, and says so.
+      const HazzidakisCheck bare = checkHazzidakis(n.net, r, kPi / 4);
+      QCOMPARE(bare.curvatureUsed, bare.hazzidakis);
+      QVERIFY(QString::fromStdString(bare.verdict).contains("dual rectangle"));
+    }
+  }
+
   void verdictsFollowTheTwoBudgets() {
     // Planar: no curvature at all, realizable within any shear limit.
     const ChebyshevNet flat = makePlanarRhombicNet(5, 4, 1.0, kPi / 2 - 0.2);
@@ -206,16 +273,31 @@ class TestHazzidakis : public QObject {
     const auto r = largestRealizableRectangle(n.net, 0, 0, gammaMax);
     QVERIFY(r.has_value());
     const HazzidakisCheck h = checkHazzidakis(n.net, *r, gammaMax);
-    QVERIFY(std::abs(h.netCurvature) <= 4 * gammaMax);
+    QVERIFY(std::abs(h.hazzidakis) <= 4 * gammaMax);
     QVERIFY(r->width() * r->height() > 1);
     // No side can grow without leaving the budget or the live cells.
     for (const ParamRect& g : {ParamRect{r->i0 - 1, r->j0, r->i1, r->j1}, ParamRect{r->i0, r->j0, r->i1 + 1, r->j1},
                                ParamRect{r->i0, r->j0 - 1, r->i1, r->j1}, ParamRect{r->i0, r->j0, r->i1, r->j1 + 1}}) {
       try {
-        QVERIFY(std::abs(checkHazzidakis(n.net, g, gammaMax).netCurvature) > 4 * gammaMax);
+        QVERIFY(std::abs(checkHazzidakis(n.net, g, gammaMax).hazzidakis) > 4 * gammaMax);
       } catch (const WireMeshError&) {
       }
     }
+  }
+
+  // On the saddle the skew cells hold the curvature and Σ K_v reads ≈ 0 over
+  // any rectangle; the scan judges Eq. 2's corner angles, so a small γmax
+  // stops it well inside the net.
+  void theScanStopsOnTheSaddleToo() {
+    const IntegratedNet n = saddleNet(8);
+    const double gammaMax = 0.02;
+    const auto r = largestRealizableRectangle(n.net, 0, 0, gammaMax);
+    QVERIFY(r.has_value());
+    const HazzidakisCheck h = checkHazzidakis(n.net, *r, gammaMax, &n.guide);
+    QVERIFY(std::abs(h.hazzidakis) <= 4 * gammaMax);
+    QVERIFY2(r->width() * r->height() < n.net.liveCellCount() / 4,
+             qPrintable(QString("%1 of %2 cells").arg(r->width() * r->height()).arg(n.net.liveCellCount())));
+    QVERIFY(std::abs(*h.guideCurvatureDual) < 2 * 4 * gammaMax);  // the guide agrees it is near the budget
   }
 };
 
