@@ -15,6 +15,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "analysis/analysis_json.h"
 #include "analysis/curvature.h"
 #include "analysis/curvature_budget.h"
 #include "analysis/design_analysis.h"
@@ -37,10 +38,6 @@ namespace wm::cli {
 namespace {
 
 // ---------------------------------------------------------------- analyze
-QJsonObject totalsJson(const CurvatureTotals& t) {
-  return {{"total", t.total}, {"positive", t.positive}, {"negative", t.negative}, {"absolute", t.absolute}};
-}
-
 std::string radDeg(double rad) { return fmt(rad, 5) + " rad (" + fmt(rad * 180 / kPi, 4) + "°)"; }
 
 }  // namespace
@@ -51,14 +48,19 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
            "         [--box \"X0 Y0 Z0 X1 Y1 Z1\"] [--json]\n\n"
            "Realizability analysis (paper 3.1, 5). The curvature budget: the guide's total\n"
            "Gaussian curvature (sum of angle defects; positive, negative, absolute) over the whole\n"
-           "guide and under the net, the net's own K (sum of its vertex angle defects, as Table 1\n"
-           "reports), against 2*pi (Hazzidakis) and 4*gamma_max (within the shear limit).\n"
+           "guide and under the net; the curvature the net covers (Gauss-Bonnet of its boundary\n"
+           "wires) beside the paper's vertex-defect K of Table 1; against 2*pi (Hazzidakis) and\n"
+           "4*gamma_max (within the shear limit).\n"
            "--rect checks Hazzidakis' formula on the cells I0 <= i < I1, J0 <= j < J1: the corner\n"
-           "angles, 2*pi - sum(alpha), the net's curvature and the exact discrete identity's skew\n"
-           "term and residual, the guide's curvature under it, and the verdict in words. Without\n"
-           "--rect the net's whole parameter rectangle is checked when all its cells are live.\n"
+           "angles and 2*pi - sum(alpha) of the dual rectangle Eq. 2 measures, the block's own\n"
+           "curvature and area, the guide's curvature under each, the exact discrete identity's\n"
+           "skew term and residual, and the verdict about the block in words. Without --rect the\n"
+           "net's whole parameter rectangle is checked when all its cells are live.\n"
            "--scan finds the largest rectangle around cell (I, J) within the shear budget;\n"
-           "--box adds the guide's totals over the vertices inside a box.\n";
+           "--box adds the guide's totals over the vertices inside a box.\n"
+           "Also: the distributions, self-intersections (cell pairs and places), parametric\n"
+           "overlaps and the Table 1 row. --json writes the analysis schema (docs/analysis.md),\n"
+           "the same as the report's analysis.json.\n";
     return 0;
   }
   const Args args = parse(a, "analyze", {"--net", "--rect", "--scan", "--box"}, {"--json"});
@@ -75,121 +77,42 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     usage("analyze: the design has no net for --rect or --scan");
   }
   const double gammaMax = s.settings.shearLimit;
-  std::vector<char> region;  // --box: the guide vertices inside it
-  if (args.has("--box")) {
+  AnalysisExtras extras;
+  if (args.has("--box")) {  // the guide vertices inside it
     const auto v = numbers(args, "--box", 6, "analyze");
     BoundingBox box;
     box.extend(Vec3(v[0], v[1], v[2]));
     box.extend(Vec3(v[3], v[4], v[5]));
-    region.resize(s.guide->vertexCount());
+    extras.region.resize(s.guide->vertexCount());
     for (int k = 0; k < s.guide->vertexCount(); ++k) {
       const Vec3 p = s.guide->position(k);
-      region[k] = (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
+      extras.region[k] = (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
     }
   }
-  const CurvatureBudget b = curvatureBudget(*s.guide, net, gammaMax, region);
-  QJsonObject result{{"project", QString::fromStdString(args.positional[0])}, {"shearLimitDeg", gammaMax * 180 / kPi}};
-  QJsonObject budget{{"guide", totalsJson(b.guide)},
-                     {"hazzidakisBudget", b.hazzidakisBudget},
-                     {"shearBudget", b.shearBudget},
-                     {"fractionOfHazzidakis", b.fractionOfHazzidakis},
-                     {"fractionOfShearBudget", b.fractionOfShearBudget}};
-  if (b.covered) budget["underTheNet"] = totalsJson(*b.covered);
-  if (b.region) budget["region"] = totalsJson(*b.region);
-  if (b.net)
-    budget["net"] = QJsonObject{{"total", b.net->total},
-                                {"positive", b.net->positive},
-                                {"negative", b.net->negative},
-                                {"interiorVertices", b.net->interiorVertices},
-                                {"cellDeficit", b.net->cellDeficit}};
-  result["curvatureBudget"] = budget;
-  std::optional<HazzidakisCheck> h;
-  std::string hazzidakisNote;
-  if (net) {
-    ParamRect r;
-    if (args.has("--rect")) {
-      const auto v = integers(args, "--rect", 4, "analyze");
-      r = {v[0], v[1], v[2], v[3]};
-      h = checkHazzidakis(*net, r, gammaMax, s.guide.get());
-    } else if (const auto bounds = liveCellBounds(*net)) {
-      r = *bounds;
-      try {
-        h = checkHazzidakis(*net, r, gammaMax, s.guide.get());
-      } catch (const WireMeshError& e) {
-        hazzidakisNote = std::string("the net's parameter rectangle is not complete (") + e.what() + "); give --rect";
-      }
-    }
-  }
-  if (h) {
-    QJsonArray corners;
-    for (double c : h->cornerAngles) corners.append(c * 180 / kPi);
-    QJsonObject o{{"rect", QJsonArray{h->rect.i0, h->rect.j0, h->rect.i1, h->rect.j1}},
-                  {"cornerAnglesDeg", corners},
-                  {"hazzidakis", h->hazzidakis},
-                  {"netCurvature", h->netCurvature},
-                  {"skewTerm", h->skewTerm},
-                  {"identityResidual", h->identityResidual},
-                  {"realizable", h->realizable},
-                  {"realizableWithinShearLimit", h->realizableWithinShearLimit},
-                  {"verdict", QString::fromStdString(h->verdict)}};
-    if (h->guideCurvatureDual) {
-      o["guideCurvatureDual"] = *h->guideCurvatureDual;
-      o["guideCurvatureCells"] = *h->guideCurvatureCells;
-      o["guideResidual"] = h->guideResidual;
-    }
-    result["hazzidakis"] = o;
-  } else if (!hazzidakisNote.empty()) {
-    result["hazzidakisNote"] = QString::fromStdString(hazzidakisNote);
-  }
-  std::optional<NetDistributions> dist;
-  std::optional<Table1Row> row;
-  if (net) {
-    const auto ctx = guideContext(s.guide);
-    dist = netDistributions(*net, gammaMax, &ctx->queries->bvh());
-    row = table1Row(*net, gammaMax);
-    auto histogramJson = [](const Histogram& h) {
-      QJsonArray counts, pct;
-      for (int c : h.counts) counts.append(c);
-      for (double p : h.percentiles) pct.append(p);
-      return QJsonObject{{"lo", h.lo}, {"hi", h.hi}, {"counts", counts}, {"total", h.total}, {"mean", h.mean},
-                         {"min", h.min}, {"max", h.max}, {"percentiles50_90_95_99", pct}};
-    };
-    result["distributions"] = QJsonObject{{"shearDeg", histogramJson(dist->shear)},
-                                          {"deviation", histogramJson(dist->deviationHistogram)},
-                                          {"maxEdgeError", dist->maxEdgeError},
-                                          {"meanEdgeError", dist->meanEdgeError},
-                                          {"cornersOverLimit", dist->cornersOverLimit},
-                                          {"corners", dist->corners},
-                                          {"maxShearViolationDeg", dist->maxShearViolationDeg}};
-    result["parametricOverlapCells"] = static_cast<int>(overlappingCells(*net).size());
-    // §4.2.4 Fig. 15: where the net passes through itself, by cell pair and place.
-    const auto crossings = findSelfIntersections(*net);
-    QJsonArray crossingList;
-    for (const auto& pr : crossings) {
-      const Vec3 at = crossingLocation(*net, pr);
-      const NetCell &ca = net->cell(pr.first), &cb = net->cell(pr.second);
-      crossingList.append(QJsonObject{{"cells", QJsonArray{pr.first, pr.second}},
-                                      {"ij", QJsonArray{QJsonArray{ca.i, ca.j}, QJsonArray{cb.i, cb.j}}},
-                                      {"at", QJsonArray{at.x(), at.y(), at.z()}}});
-    }
-    result["selfIntersections"] = QJsonObject{{"pairs", static_cast<int>(crossings.size())},
-                                              {"cells", static_cast<int>(selfIntersectingCells(crossings).size())},
-                                              {"list", crossingList}};
-    result["table1"] = QJsonObject{{"vertices", row->vertices},   {"K", row->curvature},
-                                   {"shearLimitDeg", row->shearLimitDeg}, {"edgeLength", row->edgeLength},
-                                   {"cells", row->cells},          {"sheetWidth", row->sheetWidth},
-                                   {"sheetHeight", row->sheetHeight}};
-  }
-  std::optional<ParamRect> scanned;
   if (args.has("--scan")) {
     const auto v = integers(args, "--scan", 2, "analyze");
-    scanned = largestRealizableRectangle(*net, v[0], v[1], gammaMax);
-    result["scan"] = scanned ? QJsonValue(QJsonArray{scanned->i0, scanned->j0, scanned->i1, scanned->j1}) : QJsonValue();
+    extras.scanFrom = std::make_pair(v[0], v[1]);
+  }
+  std::optional<ParamRect> rect;
+  if (args.has("--rect")) {
+    const auto v = integers(args, "--rect", 4, "analyze");
+    rect = ParamRect{v[0], v[1], v[2], v[3]};
+  } else if (net) {
+    rect = liveCellBounds(*net);
+  }
+  AnalysisResult r = analyzeDesign(s, net ? netIndex : -1, rect, extras);
+  if (!r.hazzidakis && net) {
+    // An explicit rectangle that cannot be checked is the user's error; the
+    // default one (the whole net) is only a note.
+    if (args.has("--rect")) throw WireMeshError(ErrorKind::Usage, "analyze: --rect: " + r.hazzidakisError);
+    r.hazzidakisError = "the net's parameter rectangle is not complete (" + r.hazzidakisError + "); give --rect";
   }
   if (args.has("--json")) {
-    out << QJsonDocument(result).toJson(QJsonDocument::Indented).toStdString();
+    const QJsonObject json = analysisJson(r, analysisMeta(s, net ? netIndex : -1, args.positional[0], WM_VERSION));
+    out << QJsonDocument(json).toJson(QJsonDocument::Indented).toStdString();
     return 0;
   }
+  const CurvatureBudget& b = r.budget;
   out << "curvature budget (γmax = " << fmt(gammaMax * 180 / kPi, 4) << "°)\n"
       << "  guide:            K = " << radDeg(b.guide.total) << "; positive " << fmt(b.guide.positive, 5) << ", negative "
       << fmt(b.guide.negative, 5) << ", absolute " << fmt(b.guide.absolute, 5) << "\n";
@@ -200,60 +123,65 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     out << "  in the box:       K = " << radDeg(b.region->total) << "; positive " << fmt(b.region->positive, 5) << ", negative "
         << fmt(b.region->negative, 5) << ", absolute " << fmt(b.region->absolute, 5) << "\n";
   if (b.net)
-    out << "  the net's own K:  " << radDeg(b.net->total) << " (vertex angle defects, " << b.net->interiorVertices
-        << " interior vertices); the cells' angle deficit " << fmt(b.net->cellDeficit, 5) << " (curvature held in skew cells)\n";
+    out << "  the net covers:   K = " << radDeg(b.net->covered) << " (Gauss–Bonnet of its boundary wires, "
+        << b.net->boundaryVertices << " boundary vertices)\n"
+        << "  vertex defects:   K = " << radDeg(b.net->total) << " (Table 1's K, " << b.net->interiorVertices
+        << " interior vertices; not a curvature estimate: the skew cells' deficit " << fmt(b.net->cellDeficit, 5) << " is outside it)\n";
   out << "  budgets:          2π (Hazzidakis) " << fmt(100 * b.fractionOfHazzidakis, 3) << "% used; 4γmax = "
-      << radDeg(b.shearBudget) << ", " << fmt(100 * b.fractionOfShearBudget, 3) << "% used\n";
-  if (h) {
-    out << "Hazzidakis check, cells [" << h->rect.i0 << ", " << h->rect.i1 << ") × [" << h->rect.j0 << ", " << h->rect.j1
-        << ")\n  corner angles:    " << fmt(h->cornerAngles[0] * 180 / kPi, 5) << "°, " << fmt(h->cornerAngles[1] * 180 / kPi, 5)
-        << "°, " << fmt(h->cornerAngles[2] * 180 / kPi, 5) << "°, " << fmt(h->cornerAngles[3] * 180 / kPi, 5) << "°\n"
-        << "  2π − Σα:          " << radDeg(h->hazzidakis) << "\n"
-        << "  net Σ K_v:        " << radDeg(h->netCurvature) << " = 2π − Σα + skew term " << fmt(h->skewTerm, 4)
-        << " (identity residual " << fmt(h->identityResidual, 2) << ")\n";
-    if (h->guideCurvatureDual)
-      out << "  guide under it:   " << radDeg(*h->guideCurvatureDual) << " (dual rectangle; all its cells: "
-          << fmt(*h->guideCurvatureCells, 5) << "), residual against 2π − Σα " << fmt(h->guideResidual, 3) << "\n";
-    out << "  verdict:          " << h->verdict << "\n";
-  } else if (!hazzidakisNote.empty()) {
-    out << "Hazzidakis check: " << hazzidakisNote << "\n";
+      << radDeg(b.shearBudget) << ", " << fmt(100 * b.fractionOfShearBudget, 3) << "% used (by the guide under the net)\n";
+  if (r.hazzidakis) {
+    const HazzidakisCheck& h = *r.hazzidakis;
+    out << "Hazzidakis check, cells [" << h.rect.i0 << ", " << h.rect.i1 << ") × [" << h.rect.j0 << ", " << h.rect.j1
+        << ")\n  corner angles:    " << fmt(h.cornerAngles[0] * 180 / kPi, 5) << "°, " << fmt(h.cornerAngles[1] * 180 / kPi, 5)
+        << "°, " << fmt(h.cornerAngles[2] * 180 / kPi, 5) << "°, " << fmt(h.cornerAngles[3] * 180 / kPi, 5) << "°\n"
+        << "  selected block:   " << h.rect.width() * h.rect.height() << " cells, area " << fmt(h.blockArea, 5) << "; the net covers "
+        << radDeg(h.blockNetCurvature);
+    if (h.guideCurvatureCells) out << "; the guide under it " << radDeg(*h.guideCurvatureCells);
+    out << "\n  dual rectangle:   between the corner cells' centres (what Eq. 2 measures), area " << fmt(h.dualArea, 5)
+        << "; 2π − Σα = " << radDeg(h.hazzidakis);
+    if (h.guideCurvatureDual) out << "; the guide under it " << radDeg(*h.guideCurvatureDual);
+    out << "\n  identity:         Σ K_v " << fmt(h.netCurvature, 6) << " = 2π − Σα + skew term " << fmt(h.skewTerm, 4)
+        << " (residual " << fmt(h.identityResidual, 2) << ")\n"
+        << "  verdict:          " << h.verdict << "\n";
+  } else if (!r.hazzidakisError.empty() && net) {
+    out << "Hazzidakis check: " << r.hazzidakisError << "\n";
   }
-  if (dist) {
+  if (r.distributions) {
+    const NetDistributions& dist = *r.distributions;
     auto line = [&](const char* what, const Histogram& hh, const char* unit) {
       out << "  " << what << "mean " << fmt(hh.mean, 4) << unit << ", median " << fmt(hh.percentiles[0], 4) << unit << ", 95% "
           << fmt(hh.percentiles[2], 4) << unit << ", 99% " << fmt(hh.percentiles[3], 4) << unit << ", max " << fmt(hh.max, 4)
           << unit << " (" << hh.total << " vertices)\n";
     };
     out << "distributions\n";
-    line("shear |γ|:        ", dist->shear, "°");
-    line("deviation:        ", dist->deviationHistogram, "");
-    out << "  constraints:      max edge error " << fmt(100 * dist->maxEdgeError, 3) << "% (mean " << fmt(100 * dist->meanEdgeError, 3)
-        << "%), " << dist->cornersOverLimit << " of " << dist->corners << " corners beyond γmax (by up to "
-        << fmt(dist->maxShearViolationDeg, 3) << "°)\n";
-    out << "overlaps:           " << result["parametricOverlapCells"].toInt()
+    line("shear |γ|:        ", dist.shear, "°");
+    line("deviation:        ", dist.deviationHistogram, "");
+    out << "  constraints:      max edge error " << fmt(100 * dist.maxEdgeError, 3) << "% (mean " << fmt(100 * dist.meanEdgeError, 3)
+        << "%), " << dist.cornersOverLimit << " of " << dist.corners << " corners beyond γmax (by up to "
+        << fmt(dist.maxShearViolationDeg, 3) << "°)\n";
+    out << "overlaps:           " << r.parametricOverlapCells
         << " live cells share their (i, j) with another (parametric overlap; cut either side)\n";
-    const QJsonObject si = result["selfIntersections"].toObject();
-    const QJsonArray siList = si["list"].toArray();
-    out << "self-intersections: " << si["pairs"].toInt() << " crossing cell pairs (" << si["cells"].toInt() << " cells)";
-    constexpr int kListed = 10;
-    for (qsizetype k = 0; k < std::min<qsizetype>(siList.size(), kListed); ++k) {
-      const QJsonObject c = siList[k].toObject();
-      const QJsonArray ij = c["ij"].toArray(), at = c["at"].toArray();
-      out << (k == 0 ? "; " : ", ") << "(" << ij[0].toArray()[0].toInt() << ", " << ij[0].toArray()[1].toInt() << ")×("
-          << ij[1].toArray()[0].toInt() << ", " << ij[1].toArray()[1].toInt() << ") at (" << fmt(at[0].toDouble(), 4) << " "
-          << fmt(at[1].toDouble(), 4) << " " << fmt(at[2].toDouble(), 4) << ")";
+    const SelfIntersectionReport& si = *r.selfIntersections;
+    out << "self-intersections: " << si.pairs.size() << " crossing cell pairs (" << si.cells << " cells)";
+    constexpr size_t kListed = 10;
+    for (size_t k = 0; k < std::min(si.pairs.size(), kListed); ++k) {
+      const auto& ij = si.ij[k];
+      const Vec3& at = si.locations[k];
+      out << (k == 0 ? "; " : ", ") << "(" << ij[0] << ", " << ij[1] << ")×(" << ij[2] << ", " << ij[3] << ") at ("
+          << fmt(at.x(), 4) << " " << fmt(at.y(), 4) << " " << fmt(at.z(), 4) << ")";
     }
-    if (siList.size() > kListed) out << ", … (--json lists all)";
+    if (si.pairs.size() > kListed) out << ", … (--json lists all)";
     out << "\n";
-    out << "Table 1:            N = " << row->vertices << ", K = " << fmt(row->curvature, 4) << ", γmax = " << fmt(row->shearLimitDeg, 3)
-        << "°, ℓ = " << fmt(row->edgeLength, 4) << ", " << row->cells << " cells, sheet " << fmt(row->sheetWidth, 5) << " × "
-        << fmt(row->sheetHeight, 5) << "\n";
+    const Table1Row& row = *r.table1;
+    out << "Table 1:            N = " << row.vertices << ", K = " << fmt(row.curvature, 4) << ", γmax = " << fmt(row.shearLimitDeg, 3)
+        << "°, ℓ = " << fmt(row.edgeLength, 4) << ", " << row.cells << " cells, sheet " << fmt(row.sheetWidth, 5) << " × "
+        << fmt(row.sheetHeight, 5) << "\n";
   }
-  if (args.has("--scan"))
+  if (r.scanAsked)
     out << "largest rectangle within the shear budget: "
-        << (scanned ? "[" + std::to_string(scanned->i0) + ", " + std::to_string(scanned->i1) + ") × [" +
-                          std::to_string(scanned->j0) + ", " + std::to_string(scanned->j1) + ")"
-                    : std::string("none (the cell is missing or already over budget)"))
+        << (r.scanned ? "[" + std::to_string(r.scanned->i0) + ", " + std::to_string(r.scanned->i1) + ") × [" +
+                            std::to_string(r.scanned->j0) + ", " + std::to_string(r.scanned->j1) + ")"
+                      : std::string("none (the cell is missing or already over budget)"))
         << "\n";
   return 0;
 }
@@ -263,8 +191,10 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli report project.wmd -o DIR [--net K] [--rect \"I0 J0 I1 J1\"]\n\n"
            "Writes the realizability report into DIR with no display needed: the plots\n"
-           "(curvature budget, shear and deviation histograms) as PNG and SVG and all of them\n"
-           "in report.pdf, a self-contained report.html, and the data as CSV and analysis.json.\n"
+           "(curvature budget, shear and deviation histograms) as PNG and SVG; report.pdf, a\n"
+           "document with the design's metadata, the tables, a picture of the net on the guide,\n"
+           "the flattened pattern and the plots; a self-contained report.html; and the data as\n"
+           "CSV and analysis.json (the schema of analyze --json).\n"
            "The Hazzidakis check covers --rect, or the net's whole parameter rectangle.\n";
     return 0;
   }
@@ -286,9 +216,9 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
   }
   const AnalysisResult result = analyzeDesign(s, s.nets.empty() ? -1 : net, rect);
 #ifdef WM_HAVE_PLOTS
-  const QStringList files = ui::writeAnalysisReport(
-      result, {QFileInfo(path).fileName(), s.nets.empty() ? QString() : QString::fromStdString(s.nets[net].name)},
-      QString::fromStdString(dir));
+  const int analysed = s.nets.empty() ? -1 : net;
+  const QStringList files = ui::writeAnalysisReport(result, analysisMeta(s, analysed, args.positional[0], WM_VERSION), s, analysed,
+                                                    QString::fromStdString(dir));
   out << "wrote " << files.size() << " files to " << dir << " (open " << dir << "/report.html)\n";
   if (!result.hazzidakisError.empty()) out << "note: Hazzidakis check: " << result.hazzidakisError << "\n";
   return 0;

@@ -1,13 +1,16 @@
 #include "analysis/design_analysis.h"
 
 #include "core/error.h"
+#include "design/net_edits.h"
+#include "spatial/self_intersections.h"
 #include "spatial/guide_bvh.h"
 #include "spatial/guide_cache.h"
 #include "spatial/guide_queries.h"
 
 namespace wm {
 
-AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std::optional<ParamRect>& rect) {
+AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std::optional<ParamRect>& rect,
+                             const AnalysisExtras& extras) {
   AnalysisResult r;
   if (!state.guide) {
     r.hazzidakisError = "no guide surface";
@@ -21,7 +24,8 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   // expensive parts; both the budget and the check use them, computed once.
   const VertexCurvature k = vertexCurvature(g);
   const std::vector<int> nearest = net && net->liveCellCount() > 0 ? nearestCells(*net, g) : std::vector<int>{};
-  r.budget = curvatureBudget(g, net, gammaMax, {}, &k, net ? &nearest : nullptr);
+  const auto ctx = guideContext(state.guide);
+  r.budget = curvatureBudget(g, net, gammaMax, extras.region, &k, net ? &nearest : nullptr, &ctx->queries->bvh());
   std::vector<double> area(g.vertexCount(), 0);
   for (int f = 0; f < g.faceCount(); ++f) {
     const auto v = g.faceVertices(f);
@@ -34,9 +38,22 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
     r.hazzidakisError = "no net";
     return r;
   }
-  const auto ctx = guideContext(state.guide);
   r.distributions = netDistributions(*net, gammaMax, &ctx->queries->bvh());
   r.table1 = table1Row(*net, gammaMax);
+  SelfIntersectionReport si;
+  si.pairs = findSelfIntersections(*net);
+  for (const auto& pr : si.pairs) {
+    si.locations.push_back(crossingLocation(*net, pr));
+    const NetCell &a = net->cell(pr.first), &b = net->cell(pr.second);
+    si.ij.push_back({a.i, a.j, b.i, b.j});
+  }
+  si.cells = static_cast<int>(selfIntersectingCells(si.pairs).size());
+  r.selfIntersections = std::move(si);
+  r.parametricOverlapCells = static_cast<int>(overlappingCells(*net).size());
+  if (extras.scanFrom) {
+    r.scanAsked = true;
+    r.scanned = largestRealizableRectangle(*net, extras.scanFrom->first, extras.scanFrom->second, gammaMax);
+  }
   if (rect) {
     try {
       r.hazzidakis = checkHazzidakis(*net, *rect, gammaMax, &g, &k, &nearest);

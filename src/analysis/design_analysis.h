@@ -5,6 +5,7 @@
 // a colour map. Thread-safe: it reads only the state it is given, so the
 // workbench runs it off the UI thread and the CLI and reports call it as is.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,17 +17,36 @@
 
 namespace wm {
 
+// §4.2.4 Fig. 15: where the net passes through itself.
+struct SelfIntersectionReport {
+  std::vector<std::pair<int, int>> pairs;  // crossing cell pairs (cell indices)
+  std::vector<Vec3> locations;             // one point of each pair's crossing
+  std::vector<std::array<int, 4>> ij;      // the pair's parameter coordinates (i, j, i', j')
+  int cells = 0;                           // distinct cells in a crossing
+};
+
+// What the analysis is asked beyond the net and the rectangle.
+struct AnalysisExtras {
+  std::vector<char> region;                  // per guide vertex: the user's region (empty: none)
+  std::optional<std::pair<int, int>> scanFrom;  // largestRealizableRectangle around this cell
+};
+
 struct AnalysisResult {
   CurvatureBudget budget;
   std::optional<HazzidakisCheck> hazzidakis;
   std::string hazzidakisError;          // why there is no check (a missing cell, no net)
   std::optional<NetDistributions> distributions;
   std::optional<Table1Row> table1;
+  std::optional<SelfIntersectionReport> selfIntersections;  // with a net
+  int parametricOverlapCells = 0;       // live cells sharing their (i, j) with another (§4.2.3)
+  std::optional<ParamRect> scanned;     // the scan's answer, when asked and found
+  bool scanAsked = false;
   std::vector<double> curvatureDensity;  // per guide vertex: K_v / (its third of the incident area)
 };
 
 // `net` < 0 or no nets: the guide's budget only; no `rect`: no Hazzidakis check.
-AnalysisResult analyzeDesign(const DocumentState& state, int net, const std::optional<ParamRect>& rect);
+AnalysisResult analyzeDesign(const DocumentState& state, int net, const std::optional<ParamRect>& rect,
+                             const AnalysisExtras& extras = {});
 
 
 }  // namespace wm

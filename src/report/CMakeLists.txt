@@ -2,5 +2,5 @@
 # under the offscreen platform), shared by the workbench and wiremesh-cli.
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Svg)
 wm_add_library(wm_report
-  SOURCES analysis_report.cpp comparison_plots.cpp flattened_net.cpp
+  SOURCES analysis_report.cpp comparison_plots.cpp flattened_net.cpp net_picture.cpp
   PUBLIC_DEPS wm_analysis Qt6::Widgets Qt6::Charts Qt6::Svg)

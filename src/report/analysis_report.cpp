@@ -1,58 +1,74 @@
 #include "report/analysis_report.h"
 
+#include <QAreaSeries>
 #include <QBarCategoryAxis>
-#include <QBarSeries>
 #include <QBarSet>
+#include <QBuffer>
 #include <QChart>
 #include <QDir>
 #include <QGraphicsScene>
-#include <QHorizontalBarSeries>
+#include <QGraphicsSimpleTextItem>
+#include <QGraphicsTextItem>
+#include <QHorizontalStackedBarSeries>
 #include <QImage>
-#include <QJsonArray>
 #include <QJsonDocument>
-#include <QJsonObject>
+#include <QLegendMarker>
+#include <QLineSeries>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QBuffer>
 #include <QSvgGenerator>
+#include <QTextDocument>
 #include <QValueAxis>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "report/flattened_net.h"
+#include "report/net_picture.h"
 
 namespace wm::ui {
 namespace {
+
+constexpr double kDeg = 180 / kPi;
 
 void saveText(const QString& path, const QByteArray& bytes) {
   writeFileAtomically(path.toStdString(), std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())));
 }
 
-void paintChart(QPainter& painter, QChart* chart, const QRectF& target) {
+QByteArray pngBytes(const QImage& image, const QString& path) {
+  QBuffer png;
+  png.open(QIODevice::WriteOnly);
+  if (!image.save(&png, "PNG")) throw WireMeshError(ErrorKind::Io, path.toStdString() + ": the PNG could not be encoded");
+  return png.data();
+}
+
+// Lays the chart out at `logical` size (its fonts are sized for that) and
+// draws it scaled into `target`; an empty `logical` is the target's own size.
+void paintChart(QPainter& painter, QChart* chart, const QRectF& target, QSizeF logical = {}) {
+  if (logical.isEmpty()) logical = target.size();
   QGraphicsScene scene;
   scene.addItem(chart);
-  chart->resize(target.size());
-  scene.render(&painter, target, QRectF(QPointF(0, 0), target.size()));
+  chart->resize(logical);
+  scene.render(&painter, target, QRectF(QPointF(0, 0), logical));
   scene.removeItem(chart);
 }
 
-// One figure as PNG and SVG.
-QStringList writeFigure(QChart* chart, const QString& stem, int width, int height) {
+QImage chartImage(QChart* chart, int width, int height) {
   QImage image(width, height, QImage::Format_ARGB32);
   image.fill(Qt::white);
-  {
-    QPainter p(&image);
-    p.setRenderHint(QPainter::Antialiasing);
-    paintChart(p, chart, QRectF(0, 0, width, height));
-  }
-  // Rendered into memory, then written whole (core/atomic_file.h): a full
-  // disk is an error, never a truncated figure.
-  QBuffer png;
-  png.open(QIODevice::WriteOnly);
-  if (!image.save(&png, "PNG")) throw WireMeshError(ErrorKind::Io, (stem + ".png").toStdString() + ": the PNG could not be encoded");
-  saveText(stem + ".png", png.data());
+  QPainter p(&image);
+  p.setRenderHint(QPainter::Antialiasing);
+  paintChart(p, chart, QRectF(0, 0, width, height));
+  return image;
+}
+
+// One figure as PNG and SVG. Rendered into memory, then written whole
+// (core/atomic_file.h): a full disk is an error, never a truncated figure.
+QStringList writeFigure(QChart* chart, const QString& stem, int width, int height) {
+  saveText(stem + ".png", pngBytes(chartImage(chart, width, height), stem + ".png"));
   QBuffer svgFile;
   svgFile.open(QIODevice::WriteOnly);
   QSvgGenerator svg;
@@ -67,8 +83,29 @@ QStringList writeFigure(QChart* chart, const QString& stem, int width, int heigh
   return {stem + ".png", stem + ".svg"};
 }
 
-QString deg(double rad) { return QString::number(rad * 180 / kPi, 'f', 2) + "°"; }
+// Degrees with as many decimals as the size needs (none above 100°).
+QString degText(double deg) { return QString::number(deg, 'f', std::abs(deg) < 10 ? 2 : std::abs(deg) < 100 ? 1 : 0) + "°"; }
+QString deg(double rad) { return degText(rad * kDeg); }
+QString num(double v, int digits = 5) { return QString::number(v, 'g', digits); }
 QString esc(const QString& s) { return s.toHtmlEscaped(); }
+
+// A printf format with the decimals a tick step needs.
+QString tickFormat(double step) {
+  if (step < 1e-3 || step >= 1e7) return "%.3g";  // 1e-16, not 0.0000000000000001
+  const int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  return QString("%.%1f").arg(decimals);
+}
+
+void niceAxis(QValueAxis* axis, double lo, double hi, int targetTicks, bool integers) {
+  double step = niceTickStep(hi - lo, targetTicks);
+  if (integers) step = std::max(step, 1.0);
+  const double a = std::floor(lo / step + 1e-9) * step, b = std::ceil(hi / step - 1e-9) * step;
+  axis->setRange(a, b > a ? b : a + step);
+  axis->setTickType(QValueAxis::TicksDynamic);
+  axis->setTickAnchor(a);
+  axis->setTickInterval(step);
+  axis->setLabelFormat(integers ? QString("%d") : tickFormat(step));
+}
 
 QByteArray histogramCsv(const Histogram& h) {
   QByteArray out = "bin_lo,bin_hi,count\n";
@@ -78,99 +115,337 @@ QByteArray histogramCsv(const Histogram& h) {
   return out;
 }
 
-QJsonObject histogramJson(const Histogram& h) {
-  QJsonArray counts, pct;
-  for (int c : h.counts) counts.append(c);
-  for (double p : h.percentiles) pct.append(p);
-  return {{"lo", h.lo}, {"hi", h.hi}, {"counts", counts}, {"total", h.total}, {"mean", h.mean}, {"min", h.min}, {"max", h.max},
-          {"percentiles50_90_95_99", pct}};
-}
-
 }  // namespace
 
-QChart* makeHistogramChart(const Histogram& h, const QString& title, const QString& unit) {
+double niceTickStep(double span, int targetTicks) {
+  if (!(span > 0) || !std::isfinite(span)) return 1;
+  const double raw = span / std::max(1, targetTicks);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / p;
+  return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
+}
+
+QChart* makeHistogramChart(const Histogram& h, const QString& title, const QString& unit, const std::vector<ChartMarker>& markers,
+                           double minSpan) {
   auto* chart = new QChart;
   chart->setTitle(title);
-  chart->legend()->hide();
-  auto* set = new QBarSet(title);
-  set->setColor(QColor(31, 119, 180));
-  for (int c : h.counts) *set << c;
-  auto* series = new QBarSeries;
-  series->append(set);
-  series->setBarWidth(1.0);
-  chart->addSeries(series);
-  auto* x = new QBarCategoryAxis;
-  QStringList labels;
-  // Every fifth bin edge labelled; the others get distinct blank labels
-  // (categories must differ).
-  for (size_t b = 0; b < h.counts.size(); ++b)
-    labels << (b % (h.counts.size() >= 20 ? 10 : 5) == 0 ? QString::number(h.lo + b * h.binWidth(), 'g', 3)
-                                                         : QString(" ").repeated(static_cast<int>(b) + 1));
-  x->append(labels);
+  // The bins as one stepped outline filled down to zero, on a numeric axis.
+  auto* outline = new QLineSeries;
+  int top = 1;
+  const size_t bins = std::max<size_t>(h.counts.size(), 1);
+  QString name = QObject::tr("%1 vertices in %2 bins").arg(h.total).arg(h.counts.size());
+  if (h.hi - h.lo < minSpan / bins) {
+    // All of it narrower than one bin of the shown axis: one bar, and the
+    // legend says how narrow (a net on its guide: distances of 1e-16).
+    const double w = minSpan / bins;
+    outline->append(h.lo, 0);
+    outline->append(h.lo, h.total);
+    outline->append(h.lo + w, h.total);
+    outline->append(h.lo + w, 0);
+    top = std::max(top, h.total);
+    name = QObject::tr("all %1 vertices within [%2, %3]").arg(h.total).arg(num(h.min, 3), num(h.max, 3));
+  } else {
+    const double w = h.binWidth();
+    outline->append(h.lo, 0);
+    for (size_t b = 0; b < h.counts.size(); ++b) {
+      outline->append(h.lo + b * w, h.counts[b]);
+      outline->append(h.lo + (b + 1) * w, h.counts[b]);
+      top = std::max(top, h.counts[b]);
+    }
+    outline->append(h.hi, 0);
+  }
+  auto* area = new QAreaSeries(outline);
+  area->setName(name);
+  area->setColor(QColor(31, 119, 180));
+  area->setBorderColor(QColor(20, 80, 130));
+  chart->addSeries(area);
+  double xLo = h.lo, xHi = h.hi > h.lo ? h.hi : h.lo + 1;
+  for (const ChartMarker& m : markers) xLo = std::min(xLo, m.x), xHi = std::max(xHi, m.x + 0.04 * (xHi - xLo));
+  // Qt Charts drops an axis whose span is near rounding (a net lying on its
+  // guide: distances of 1e-16); the caller's floor keeps it readable.
+  xHi = std::max(xHi, xLo + minSpan);
+  auto* x = new QValueAxis;
   x->setTitleText(unit);
+  niceAxis(x, xLo, xHi, 8, false);
   auto* y = new QValueAxis;
   y->setTitleText(QObject::tr("vertices"));
-  y->setLabelFormat("%d");
+  niceAxis(y, 0, top * 1.05, 5, true);
   chart->addAxis(x, Qt::AlignBottom);
   chart->addAxis(y, Qt::AlignLeft);
-  series->attachAxis(x);
-  series->attachAxis(y);
-  int top = 1;
-  for (int c : h.counts) top = std::max(top, c);
-  y->setRange(0, top);
+  area->attachAxis(x);
+  area->attachAxis(y);
+  for (const ChartMarker& m : markers) {
+    auto* line = new QLineSeries;
+    line->setName(m.label);
+    line->append(m.x, 0);
+    line->append(m.x, y->max());
+    QPen pen(m.colour, 2.5, Qt::DashLine);
+    line->setPen(pen);
+    chart->addSeries(line);
+    line->attachAxis(x);
+    line->attachAxis(y);
+  }
+  chart->legend()->setAlignment(Qt::AlignBottom);
   return chart;
 }
 
 QChart* makeBudgetChart(const AnalysisResult& r) {
+  struct Bar {
+    QString name;
+    double degrees;
+    bool budget;
+  };
+  std::vector<Bar> bars;
+  const CurvatureBudget& b = r.budget;
+  bars.push_back({QObject::tr("guide, whole"), std::abs(b.guide.total) * kDeg, false});
+  if (b.covered) bars.push_back({QObject::tr("guide under the net"), std::abs(b.covered->total) * kDeg, false});
+  if (b.net) {
+    bars.push_back({QObject::tr("the net covers"), std::abs(b.net->covered) * kDeg, false});
+    bars.push_back({QObject::tr("net vertex defects (Table 1 K)"), std::abs(b.net->total) * kDeg, false});
+  }
+  if (r.hazzidakis) {
+    const HazzidakisCheck& h = *r.hazzidakis;
+    bars.push_back({QObject::tr("selected block"), std::abs(h.curvatureUsed) * kDeg, false});
+    bars.push_back({QObject::tr("dual rectangle 2π − Σα"), std::abs(h.hazzidakis) * kDeg, false});
+  }
+  bars.push_back({QObject::tr("budget 4γmax"), b.shearBudget * kDeg, true});
+  bars.push_back({QObject::tr("budget 2π"), 360, true});
+  // The scale: 2π and the budgets always readable; values beyond twice 2π
+  // are cut at the axis and their value goes in the label.
+  double largest = 360;
+  for (const Bar& bar : bars)
+    if (bar.degrees <= 720) largest = std::max(largest, bar.degrees);
+  const double step = niceTickStep(1.1 * largest, 8);
+  const double axisTop = std::ceil(1.1 * largest / step) * step;
   auto* chart = new QChart;
-  chart->setTitle(QObject::tr("Curvature budget: |∫K| against 4γmax and 2π (degrees)"));
+  chart->setTitle(QObject::tr("Curvature budget: |∫K| against 4γmax and 2π"));
   auto* measured = new QBarSet(QObject::tr("measured |∫K|"));
   measured->setColor(QColor(214, 39, 40));
   auto* budget = new QBarSet(QObject::tr("budget"));
   budget->setColor(QColor(150, 150, 150));
-  QStringList cats;
-  auto add = [&](const QString& name, double m, double b) {
-    cats << name;
-    *measured << m * 180 / kPi;
-    *budget << b * 180 / kPi;
-  };
-  add(QObject::tr("guide"), std::abs(r.budget.guide.total), 0);
-  if (r.budget.covered) add(QObject::tr("under the net"), std::abs(r.budget.covered->total), 0);
-  if (r.budget.net) add(QObject::tr("net's own K"), std::abs(r.budget.net->total), 0);
-  if (r.hazzidakis) add(QObject::tr("rectangle 2π − Σα"), std::abs(r.hazzidakis->hazzidakis), 0);
-  add(QObject::tr("4γmax"), 0, r.budget.shearBudget);
-  add(QObject::tr("2π"), 0, r.budget.hazzidakisBudget);
-  auto* series = new QHorizontalBarSeries;
+  QStringList categories;
+  // Bottom to top: reversed, so the chart reads top-down like the table.
+  for (auto it = bars.rbegin(); it != bars.rend(); ++it) {
+    const bool off = it->degrees > axisTop;
+    categories << QString("%1  %2%3").arg(it->name, degText(it->degrees), off ? QObject::tr(" (off scale)") : QString());
+    *measured << (it->budget ? 0.0 : std::min(it->degrees, axisTop));
+    *budget << (it->budget ? it->degrees : 0.0);
+  }
+  auto* series = new QHorizontalStackedBarSeries;
   series->append(measured);
   series->append(budget);
+  series->setBarWidth(0.7);
   chart->addSeries(series);
   auto* y = new QBarCategoryAxis;
-  y->append(cats);
+  y->append(categories);
   auto* x = new QValueAxis;
   x->setTitleText(QObject::tr("degrees"));
+  x->setRange(0, axisTop);
+  x->setTickType(QValueAxis::TicksDynamic);
+  x->setTickAnchor(0);
+  x->setTickInterval(step);
+  x->setLabelFormat(tickFormat(step));
   chart->addAxis(y, Qt::AlignLeft);
   chart->addAxis(x, Qt::AlignBottom);
   series->attachAxis(x);
   series->attachAxis(y);
-  double top = 360;
-  for (int k = 0; k < measured->count(); ++k) top = std::max(top, measured->at(k));
-  x->setRange(0, top * 1.05);
+  chart->legend()->setAlignment(Qt::AlignBottom);
   return chart;
 }
 
-QStringList writeAnalysisReport(const AnalysisResult& r, const ReportInfo& info, const QString& dir, int width, int height) {
+QStringList clippedChartTexts(QChart* chart, QSize size) {
+  QGraphicsScene scene;
+  scene.addItem(chart);
+  chart->resize(size);
+  // Lay out as rendering would.
+  QImage probe(size, QImage::Format_ARGB32);
+  {
+    QPainter p(&probe);
+    scene.render(&p, QRectF(QPointF(0, 0), size), QRectF(QPointF(0, 0), size));
+  }
+  QStringList out;
+  const QRectF bounds(QPointF(0, 0), size);
+  for (QGraphicsItem* item : scene.items()) {
+    if (!item->isVisible()) continue;
+    QString text;
+    if (auto* t = dynamic_cast<QGraphicsTextItem*>(item)) text = t->toPlainText();
+    else if (auto* s = dynamic_cast<QGraphicsSimpleTextItem*>(item)) text = s->text();
+    else continue;
+    if (text.isEmpty()) continue;
+    if (text.contains(QChar(0x2026)) || text.contains("...")) out << text + " (elided)";
+    else if (!bounds.adjusted(-1, -1, 1, 1).contains(item->sceneBoundingRect())) out << text + " (outside the figure)";
+  }
+  scene.removeItem(chart);
+  return out;
+}
+
+namespace {
+
+// Tables as HTML: the same markup goes into report.html and, through
+// QTextDocument, into report.pdf (its border attributes are what
+// QTextDocument draws; the page's CSS styles them in a browser).
+const char* kTable = "<table border=\"1\" cellspacing=\"0\" cellpadding=\"4\">";
+
+QString row(const QString& a, const QString& b) { return "<tr><td>" + a + "</td><td>" + b + "</td></tr>"; }
+
+QString designHtml(const AnalysisResult& r, const AnalysisMeta& m) {
+  QString h = "<h2>Design</h2>" + QString(kTable);
+  h += row("project", esc(QString::fromStdString(m.project)));
+  h += row("guide", esc(QString::fromStdString(m.guide)));
+  if (m.netIndex >= 0) h += row("net", esc(QString::fromStdString(m.netName)) + QString(" (net %1)").arg(m.netIndex));
+  h += row("edge length ℓ", num(m.edgeLength, 6) + " model units");
+  h += row("shear limit γmax", degText(m.shearLimit * kDeg));
+  h += row("generated", esc(QString::fromStdString(m.generated)) + ", WireMesh Workbench " + esc(QString::fromStdString(m.softwareVersion)));
+  h += "</table>";
+  if (r.table1) {
+    const Table1Row& t = *r.table1;
+    h += "<h2>Table 1 (§5)</h2>" + QString(kTable) +
+         "<tr><th>N (vertices)</th><th>K (vertex defects)</th><th>γmax</th><th>ℓ</th><th>cells</th><th>sheet (model units)</th></tr>"
+         "<tr><td>" +
+         QString::number(t.vertices) + "</td><td>" + deg(t.curvature) + "</td><td>" + degText(t.shearLimitDeg) + "</td><td>" +
+         num(t.edgeLength, 4) + "</td><td>" + QString::number(t.cells) + "</td><td>" + num(t.sheetWidth) + " × " +
+         num(t.sheetHeight) + "</td></tr></table>";
+  }
+  if (r.distributions) {
+    const NetDistributions& d = *r.distributions;
+    h += "<h2>Constraints and contacts</h2>" + QString(kTable);
+    h += row("edge-length error", QString("max %1%, mean %2%").arg(num(100 * d.maxEdgeError, 3), num(100 * d.meanEdgeError, 3)));
+    h += row("corners beyond γmax", QString("%1 of %2 (by up to %3)").arg(d.cornersOverLimit).arg(d.corners).arg(degText(d.maxShearViolationDeg)));
+    if (r.selfIntersections) {
+      const SelfIntersectionReport& si = *r.selfIntersections;
+      QString where;
+      for (size_t k = 0; k < std::min<size_t>(si.pairs.size(), 4); ++k) {
+        const auto& ij = si.ij[k];
+        const Vec3& at = si.locations[k];
+        where += QString("%1(%2, %3)×(%4, %5) at (%6 %7 %8)")
+                     .arg(k ? ", " : "; ")
+                     .arg(ij[0]).arg(ij[1]).arg(ij[2]).arg(ij[3])
+                     .arg(num(at.x(), 4), num(at.y(), 4), num(at.z(), 4));
+      }
+      if (si.pairs.size() > 4) where += ", … (analysis.json lists all)";
+      h += row("self-intersections", QString("%1 crossing cell pairs (%2 cells)").arg(si.pairs.size()).arg(si.cells) + esc(where));
+    }
+    h += row("parametric overlaps", QString("%1 live cells share their (i, j) with another").arg(r.parametricOverlapCells));
+    h += "</table>";
+  }
+  return h;
+}
+
+QString analysisHtml(const AnalysisResult& r) {
+  const CurvatureBudget& b = r.budget;
+  QString h = "<h2>Curvature budget (§3.1)</h2>" + QString(kTable) + "<tr><th>quantity</th><th>∫K</th></tr>";
+  h += row("guide, whole (total / positive / negative)", deg(b.guide.total) + " / " + deg(b.guide.positive) + " / " + deg(b.guide.negative));
+  if (b.covered) h += row("guide under the net", deg(b.covered->total));
+  if (b.region) h += row("guide in the region", deg(b.region->total));
+  if (b.net) {
+    h += row("the net covers (Gauss–Bonnet of its boundary wires)", deg(b.net->covered));
+    h += row("net vertex defects Σ K_v (Table 1's K); its skew cells' deficit", deg(b.net->total) + "; " + deg(b.net->cellDeficit));
+  }
+  h += row("budgets 4γmax / 2π", deg(b.shearBudget) + " / 360°");
+  h += row("share of 4γmax used by the guide under the net", QString::number(100 * b.fractionOfShearBudget, 'f', 1) + "%");
+  h += "</table>";
+  if (r.hazzidakis) {
+    const HazzidakisCheck& z = *r.hazzidakis;
+    h += "<h2>Hazzidakis check (§3.1, Eq. 2)</h2>" + QString(kTable);
+    h += "<tr><th></th><th>selected block</th><th>dual rectangle (what Eq. 2 measures)</th></tr>";
+    h += QString("<tr><td>region</td><td>cells [%1, %2) × [%3, %4): %5 cells</td><td>between the corner cells' centres</td></tr>")
+             .arg(z.rect.i0).arg(z.rect.i1).arg(z.rect.j0).arg(z.rect.j1).arg(z.rect.width() * z.rect.height());
+    h += "<tr><td>area (model units²)</td><td>" + num(z.blockArea) + "</td><td>" + num(z.dualArea) + "</td></tr>";
+    if (z.guideCurvatureCells)
+      h += "<tr><td>guide's ∫K under it</td><td>" + deg(*z.guideCurvatureCells) + "</td><td>" + deg(*z.guideCurvatureDual) + "</td></tr>";
+    h += "<tr><td>the net's value</td><td>" + deg(z.blockNetCurvature) + " (covers)</td><td>" + deg(z.hazzidakis) + " (2π − Σα)</td></tr>";
+    h += "</table>" + QString(kTable);
+    h += row("corner angles α", deg(z.cornerAngles[0]) + ", " + deg(z.cornerAngles[1]) + ", " + deg(z.cornerAngles[2]) + ", " + deg(z.cornerAngles[3]));
+    h += row("identity Σ K_v = 2π − Σα + skew term",
+             deg(z.netCurvature) + " (skew " + num(z.skewTerm, 4) + " rad, residual " + num(z.identityResidual, 2) + ")");
+    h += "</table><p><b>" + esc(QString::fromStdString(z.verdict)) + "</b></p>";
+  } else if (!r.hazzidakisError.empty()) {
+    h += "<h2>Hazzidakis check (§3.1, Eq. 2)</h2><p>" + esc(QString::fromStdString(r.hazzidakisError)) + "</p>";
+  }
+  if (r.distributions) {
+    const NetDistributions& d = *r.distributions;
+    auto stats = [](const Histogram& hh, const QString& unit) {
+      return QString("mean %1%5, median %2%5, 95% %3%5, max %4%5")
+          .arg(num(hh.mean, 4), num(hh.percentiles[0], 4), num(hh.percentiles[2], 4), num(hh.max, 4), unit);
+    };
+    h += "<h2>Distributions (Fig. 10)</h2>" + QString(kTable);
+    h += row("shear |γ| per vertex", esc(stats(d.shear, "°")));
+    h += row("distance to the guide per vertex", esc(stats(d.deviationHistogram, " model units")));
+    h += "</table>";
+  }
+  return h;
+}
+
+const char* kDocumentStyle = "body{font-family:sans-serif;font-size:10pt;color:#222} h1{font-size:16pt} h2{font-size:12pt;margin-top:10px}"
+                             " th{background:#eee;text-align:left} td,th{padding:3px 8px}";
+
+// Draws `html` into `box`, scaled down if it is taller than the box: nothing
+// runs off the page.
+void drawHtml(QPainter& p, const QString& html, const QRectF& box) {
+  QTextDocument doc;
+  doc.setDefaultStyleSheet(kDocumentStyle);
+  doc.setHtml(html);
+  doc.setTextWidth(box.width());
+  const double h = doc.size().height();
+  const double scale = h > box.height() ? box.height() / h : 1.0;
+  if (scale < 1) doc.setTextWidth(box.width() / scale);
+  p.save();
+  p.translate(box.topLeft());
+  p.scale(scale, scale);
+  doc.drawContents(&p);
+  p.restore();
+}
+
+void drawImageFitted(QPainter& p, const QImage& image, const QRectF& box) {
+  const QSizeF s = QSizeF(image.size()).scaled(box.size(), Qt::KeepAspectRatio);
+  p.drawImage(QRectF(box.topLeft() + QPointF((box.width() - s.width()) / 2, 0), s), image);
+}
+
+}  // namespace
+
+QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& meta, const DocumentState& state, int netIndex,
+                                const QString& dir, int width, int height) {
   if (!QDir().mkpath(dir)) throw WireMeshError(ErrorKind::Io, dir.toStdString() + ": the folder cannot be created");
   const QDir d(dir);
   QStringList written;
+  const ChebyshevNet* net =
+      netIndex >= 0 && netIndex < static_cast<int>(state.nets.size()) ? &state.nets[netIndex].net : nullptr;
+  const QString title = QObject::tr("Realizability report: %1").arg(QString::fromStdString(meta.project));
   // The figures: made once, drawn into PNG, SVG and the PDF.
-  std::vector<std::pair<QString, std::unique_ptr<QChart>>> figures;
-  figures.emplace_back("curvature_budget", makeBudgetChart(r));
+  struct Figure {
+    QString stem, caption;
+    std::unique_ptr<QChart> chart;
+  };
+  std::vector<Figure> figures;
+  figures.push_back({"curvature_budget",
+                     QObject::tr("Curvature budget: the guide's |∫K| (whole, under the net), what the net covers, the selected block "
+                                 "and Eq. 2's dual rectangle against 4γmax and 2π."),
+                     std::unique_ptr<QChart>(makeBudgetChart(r))});
   if (r.distributions) {
-    figures.emplace_back("shear_histogram", makeHistogramChart(r.distributions->shear, QObject::tr("Shear |γ| per vertex"), "degrees"));
-    figures.emplace_back("deviation_histogram", makeHistogramChart(r.distributions->deviationHistogram,
-                                                                   QObject::tr("Distance to the guide per vertex"), "model units"));
+    const double g = meta.shearLimit * kDeg;
+    figures.push_back({"shear_histogram", QObject::tr("Shear |γ| per vertex (mean over its live cells' corners); dashed: γmax."),
+                       std::unique_ptr<QChart>(makeHistogramChart(
+                           r.distributions->shear, QObject::tr("Shear |γ| per vertex"), QObject::tr("shear |γ| (degrees)"),
+                           {{g, QObject::tr("γmax = %1").arg(degText(g)), QColor(214, 39, 40)}}))});
+    figures.push_back({"deviation_histogram", QObject::tr("Exact distance of each vertex to the guide (closest points)."),
+                       std::unique_ptr<QChart>(makeHistogramChart(r.distributions->deviationHistogram,
+                                                                  QObject::tr("Distance to the guide per vertex"),
+                                                                  QObject::tr("distance (model units; ℓ = %1)").arg(num(meta.edgeLength, 4)),
+                                                                  {}, 1e-3 * meta.edgeLength))});
   }
-  for (auto& [stem, chart] : figures) written << writeFigure(chart.get(), d.filePath(stem), width, height);
+  for (Figure& f : figures) written << writeFigure(f.chart.get(), d.filePath(f.stem), width, height);
+  // The net on its guide and the flattened pattern, as pictures.
+  QImage picture, pattern;
+  if (net && net->liveCellCount() > 0) {
+    picture = renderNetPicture(state.guide.get(), *net, meta.shearLimit, QSize(1200, 900));
+    FlattenedNetOptions o;
+    o.caption = QString::fromStdString(meta.netName);
+    o.shadeShear = meta.shearLimit;
+    pattern = renderFlattenedNet(*net, QSize(1200, 900), o);
+    saveText(d.filePath("net.png"), pngBytes(picture, d.filePath("net.png")));
+    saveText(d.filePath("pattern.png"), pngBytes(pattern, d.filePath("pattern.png")));
+    written << d.filePath("net.png") << d.filePath("pattern.png");
+  }
   {
     const QString path = d.filePath("report.pdf");
     QBuffer f;
@@ -178,19 +453,47 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const ReportInfo& info,
     QPdfWriter pdf(&f);
     pdf.setPageSize(QPageSize(QPageSize::A4));
     pdf.setPageOrientation(QPageLayout::Landscape);
+    pdf.setPageMargins(QMarginsF(12, 10, 12, 10), QPageLayout::Millimeter);
     pdf.setResolution(150);
-    pdf.setTitle(QObject::tr("Realizability report: %1").arg(info.title));
+    pdf.setTitle(title);
+    pdf.setCreator("WireMesh Workbench " + QString::fromStdString(meta.softwareVersion));
     QPainter p(&pdf);
-    for (size_t k = 0; k < figures.size(); ++k) {
-      if (k > 0) pdf.newPage();
-      const QRect page = p.viewport();
-      paintChart(p, figures[k].second.get(), QRectF(0, 0, page.width(), page.height()));
+    const QRectF page(QPointF(0, 0), QSizeF(p.viewport().size()));
+    // Page 1: the title block and the design, the picture and the pattern.
+    const double titleHeight = 0.09 * page.height();
+    drawHtml(p, "<h1>" + esc(title) + "</h1>", QRectF(page.left(), page.top(), page.width(), titleHeight));
+    const QRectF body(page.left(), page.top() + titleHeight, page.width(), page.height() - titleHeight);
+    const bool pictures = !picture.isNull();
+    drawHtml(p, designHtml(r, meta), QRectF(body.left(), body.top(), pictures ? 0.52 * body.width() : body.width(), body.height()));
+    if (pictures) {
+      const QRectF right(body.left() + 0.55 * body.width(), body.top(), 0.45 * body.width(), body.height());
+      const double captionHeight = 0.05 * body.height();
+      const QRectF top(right.left(), right.top(), right.width(), 0.5 * right.height() - captionHeight);
+      drawImageFitted(p, picture, top);
+      drawHtml(p, "<p>" + QObject::tr("The net on the guide, cells shaded by shear (blue none, yellow at γmax, red beyond).") + "</p>",
+               QRectF(right.left(), top.bottom(), right.width(), captionHeight));
+      const QRectF bottom(right.left(), right.top() + 0.5 * right.height(), right.width(), 0.5 * right.height() - captionHeight);
+      drawImageFitted(p, pattern, bottom);
+      drawHtml(p, "<p>" + QObject::tr("The flattened pattern (the sheet to cut), shaded by shear.") + "</p>",
+               QRectF(right.left(), bottom.bottom(), right.width(), captionHeight));
+    }
+    // Page 2: the analysis tables.
+    pdf.newPage();
+    drawHtml(p, analysisHtml(r), page);
+    // Then one figure a page, with its caption.
+    for (Figure& fig : figures) {
+      pdf.newPage();
+      const double captionHeight = 0.06 * page.height();
+      // Laid out as the 1200-pixel PNG is, so the PDF's text has the PNG's proportions.
+      const QRectF target(page.left(), page.top(), page.width(), page.height() - captionHeight);
+      paintChart(p, fig.chart.get(), target, QSizeF(width, width * target.height() / target.width()));
+      drawHtml(p, "<p>" + esc(fig.caption) + "</p>", QRectF(page.left(), page.bottom() - captionHeight, page.width(), captionHeight));
     }
     p.end();
     saveText(path, f.data());
     written << path;
   }
-  // Data: CSV per figure, JSON of everything.
+  // Data: CSV per figure, JSON of everything (the `analyze --json` schema).
   const CurvatureBudget& b = r.budget;
   QByteArray budgetCsv = "quantity,radians\n";
   auto budgetRow = [&](const char* name, double v) { budgetCsv += QByteArray(name) + "," + QByteArray::number(v, 'g', 12) + "\n"; };
@@ -199,46 +502,42 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const ReportInfo& info,
   budgetRow("guide_negative", b.guide.negative);
   budgetRow("guide_absolute", b.guide.absolute);
   if (b.covered) budgetRow("under_net_total", b.covered->total);
-  if (b.net) budgetRow("net_own_K", b.net->total), budgetRow("net_cell_deficit", b.net->cellDeficit);
-  if (r.hazzidakis) budgetRow("rectangle_2pi_minus_sum_alpha", r.hazzidakis->hazzidakis);
+  if (b.net) {
+    budgetRow("net_covered", b.net->covered);
+    budgetRow("net_vertex_defects_K", b.net->total);
+    budgetRow("net_cell_deficit", b.net->cellDeficit);
+  }
+  if (r.hazzidakis) {
+    budgetRow("block_curvature_used", r.hazzidakis->curvatureUsed);
+    budgetRow("dual_rectangle_2pi_minus_sum_alpha", r.hazzidakis->hazzidakis);
+  }
   budgetRow("shear_budget_4_gamma_max", b.shearBudget);
   budgetRow("hazzidakis_budget_2pi", b.hazzidakisBudget);
   saveText(d.filePath("curvature_budget.csv"), budgetCsv);
   written << d.filePath("curvature_budget.csv");
-  QJsonObject root{{"format", "wiremesh-analysis"}, {"version", 1}, {"title", info.title}, {"net", info.netName}};
-  root["curvatureBudget"] = QJsonObject{{"guideTotal", b.guide.total},
-                                        {"guidePositive", b.guide.positive},
-                                        {"guideNegative", b.guide.negative},
-                                        {"underTheNet", b.covered ? QJsonValue(b.covered->total) : QJsonValue()},
-                                        {"netOwnK", b.net ? QJsonValue(b.net->total) : QJsonValue()},
-                                        {"shearBudget", b.shearBudget},
-                                        {"fractionOfShearBudget", b.fractionOfShearBudget}};
   if (r.distributions) {
     saveText(d.filePath("shear_histogram.csv"), histogramCsv(r.distributions->shear));
     saveText(d.filePath("deviation_histogram.csv"), histogramCsv(r.distributions->deviationHistogram));
     written << d.filePath("shear_histogram.csv") << d.filePath("deviation_histogram.csv");
-    root["shearHistogramDeg"] = histogramJson(r.distributions->shear);
-    root["deviationHistogram"] = histogramJson(r.distributions->deviationHistogram);
   }
   if (r.hazzidakis) {
     const HazzidakisCheck& h = *r.hazzidakis;
     QByteArray csv = "quantity,value\n";
+    auto line = [&](const char* name, double v) { csv += QByteArray(name) + "," + QByteArray::number(v, 'g', 12) + "\n"; };
     csv += "rect," + QByteArray::number(h.rect.i0) + " " + QByteArray::number(h.rect.j0) + " " + QByteArray::number(h.rect.i1) + " " +
            QByteArray::number(h.rect.j1) + "\n";
     for (int k = 0; k < 4; ++k) csv += "corner_angle_" + QByteArray::number(k) + "_rad," + QByteArray::number(h.cornerAngles[k], 'g', 12) + "\n";
-    csv += "two_pi_minus_sum_alpha," + QByteArray::number(h.hazzidakis, 'g', 12) + "\n";
-    csv += "net_sum_K_v," + QByteArray::number(h.netCurvature, 'g', 12) + "\n";
-    csv += "skew_term," + QByteArray::number(h.skewTerm, 'g', 12) + "\n";
-    csv += "identity_residual," + QByteArray::number(h.identityResidual, 'g', 6) + "\n";
-    if (h.guideCurvatureDual) csv += "guide_dual," + QByteArray::number(*h.guideCurvatureDual, 'g', 12) + "\n";
+    line("block_area", h.blockArea);
+    line("block_net_covered", h.blockNetCurvature);
+    if (h.guideCurvatureCells) line("block_guide", *h.guideCurvatureCells);
+    line("dual_area", h.dualArea);
+    line("dual_two_pi_minus_sum_alpha", h.hazzidakis);
+    if (h.guideCurvatureDual) line("dual_guide", *h.guideCurvatureDual);
+    line("net_sum_K_v", h.netCurvature);
+    line("skew_term", h.skewTerm);
+    line("identity_residual", h.identityResidual);
     saveText(d.filePath("hazzidakis.csv"), csv);
     written << d.filePath("hazzidakis.csv");
-    root["hazzidakis"] = QJsonObject{{"rect", QJsonArray{h.rect.i0, h.rect.j0, h.rect.i1, h.rect.j1}},
-                                     {"hazzidakis", h.hazzidakis},
-                                     {"netCurvature", h.netCurvature},
-                                     {"skewTerm", h.skewTerm},
-                                     {"identityResidual", h.identityResidual},
-                                     {"verdict", QString::fromStdString(h.verdict)}};
   }
   if (r.table1) {
     const Table1Row& t = *r.table1;
@@ -248,66 +547,22 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const ReportInfo& info,
                                            QByteArray::number(t.cells) + "," + QByteArray::number(t.sheetWidth, 'g', 10) + "," +
                                            QByteArray::number(t.sheetHeight, 'g', 10) + "\n");
     written << d.filePath("table1.csv");
-    root["table1"] = QJsonObject{{"vertices", t.vertices}, {"K", t.curvature}, {"shearLimitDeg", t.shearLimitDeg},
-                                 {"edgeLength", t.edgeLength}, {"cells", t.cells}, {"sheetWidth", t.sheetWidth},
-                                 {"sheetHeight", t.sheetHeight}};
   }
-  saveText(d.filePath("analysis.json"), QJsonDocument(root).toJson());
+  saveText(d.filePath("analysis.json"), QJsonDocument(analysisJson(r, meta)).toJson());
   written << d.filePath("analysis.json");
-  // The HTML page: tables and the figures beside it (relative names only).
-  QString html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
-                 esc(QObject::tr("Realizability report: %1").arg(info.title)) +
+  // The HTML page: the same tables and the figures beside it (relative names only).
+  QString html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + esc(title) +
                  "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
                  "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:4px 10px;text-align:left}"
-                 "img{max-width:100%;border:1px solid #ddd;margin:1em 0}.verdict{font-weight:bold}</style></head><body>\n";
-  html += "<h1>" + esc(QObject::tr("Realizability report: %1").arg(info.title)) + "</h1>\n";
-  if (!info.netName.isEmpty()) html += "<p>" + esc(QObject::tr("Net: %1").arg(info.netName)) + "</p>\n";
-  html += "<h2>Curvature budget</h2>\n<table><tr><th>quantity</th><th>∫K</th></tr>";
-  html += "<tr><td>guide (total / positive / negative)</td><td>" + deg(b.guide.total) + " / " + deg(b.guide.positive) + " / " +
-          deg(b.guide.negative) + "</td></tr>";
-  if (b.covered) html += "<tr><td>guide under the net</td><td>" + deg(b.covered->total) + "</td></tr>";
-  if (b.net) html += "<tr><td>the net's own K (vertex defects); its cells' deficit</td><td>" + deg(b.net->total) + "; " + deg(b.net->cellDeficit) + "</td></tr>";
-  html += "<tr><td>budgets 4γmax / 2π</td><td>" + deg(b.shearBudget) + " / 360°</td></tr>";
-  html += "<tr><td>share of 4γmax used</td><td>" + QString::number(100 * b.fractionOfShearBudget, 'f', 1) + "%</td></tr></table>\n";
-  html += "<img src=\"curvature_budget.png\" alt=\"curvature budget\">\n";
-  if (r.hazzidakis) {
-    const HazzidakisCheck& h = *r.hazzidakis;
-    html += "<h2>Hazzidakis check</h2>\n<p>" +
-            esc(QString("cells [%1, %2) × [%3, %4)").arg(h.rect.i0).arg(h.rect.i1).arg(h.rect.j0).arg(h.rect.j1)) + "</p><table>";
-    html += "<tr><td>corner angles</td><td>" + deg(h.cornerAngles[0]) + ", " + deg(h.cornerAngles[1]) + ", " + deg(h.cornerAngles[2]) +
-            ", " + deg(h.cornerAngles[3]) + "</td></tr>";
-    html += "<tr><td>2π − Σα</td><td>" + deg(h.hazzidakis) + "</td></tr>";
-    html += "<tr><td>net Σ K_v = 2π − Σα + skew term</td><td>" + deg(h.netCurvature) + " (skew " + QString::number(h.skewTerm, 'g', 4) +
-            ", residual " + QString::number(h.identityResidual, 'g', 2) + ")</td></tr>";
-    if (h.guideCurvatureDual) html += "<tr><td>guide under it (dual rectangle)</td><td>" + deg(*h.guideCurvatureDual) + "</td></tr>";
-    html += "</table>\n<p class=\"verdict\">" + esc(QString::fromStdString(h.verdict)) + "</p>\n";
-  } else if (!r.hazzidakisError.empty()) {
-    html += "<h2>Hazzidakis check</h2>\n<p>" + esc(QString::fromStdString(r.hazzidakisError)) + "</p>\n";
-  }
-  if (r.distributions) {
-    const NetDistributions& dist = *r.distributions;
-    auto stats = [&](const Histogram& h, const QString& unit) {
-      return QString("mean %1%5, median %2%5, 95%% %3%5, max %4%5")
-          .arg(h.mean, 0, 'g', 4).arg(h.percentiles[0], 0, 'g', 4).arg(h.percentiles[2], 0, 'g', 4).arg(h.max, 0, 'g', 4).arg(unit);
-    };
-    html += "<h2>Distributions</h2>\n<table><tr><td>shear |γ|</td><td>" + esc(stats(dist.shear, "°")) + "</td></tr>";
-    html += "<tr><td>deviation</td><td>" + esc(stats(dist.deviationHistogram, "")) + "</td></tr>";
-    html += "<tr><td>edge-length error</td><td>max " + QString::number(100 * dist.maxEdgeError, 'g', 3) + "%, mean " +
-            QString::number(100 * dist.meanEdgeError, 'g', 3) + "%</td></tr>";
-    html += "<tr><td>corners beyond γmax</td><td>" + QString::number(dist.cornersOverLimit) + " of " + QString::number(dist.corners) +
-            "</td></tr></table>\n<img src=\"shear_histogram.png\" alt=\"shear histogram\">\n"
-            "<img src=\"deviation_histogram.png\" alt=\"deviation histogram\">\n";
-  }
-  if (r.table1) {
-    const Table1Row& t = *r.table1;
-    html += "<h2>Table 1</h2>\n<table><tr><th>N</th><th>K</th><th>γmax</th><th>ℓ</th><th>cells</th><th>sheet</th></tr><tr><td>" +
-            QString::number(t.vertices) + "</td><td>" + QString::number(t.curvature, 'g', 4) + "</td><td>" +
-            QString::number(t.shearLimitDeg, 'g', 3) + "°</td><td>" + QString::number(t.edgeLength, 'g', 4) + "</td><td>" +
-            QString::number(t.cells) + "</td><td>" + QString::number(t.sheetWidth, 'g', 5) + " × " + QString::number(t.sheetHeight, 'g', 5) +
-            "</td></tr></table>\n";
-  }
+                 "th{background:#eee}img{max-width:100%;border:1px solid #ddd;margin:1em 0}.pics img{max-width:49%}</style></head><body>\n";
+  html += "<h1>" + esc(title) + "</h1>\n" + designHtml(r, meta) + "\n";
+  if (!picture.isNull())
+    html += "<div class=\"pics\"><img src=\"net.png\" alt=\"the net on the guide\"> <img src=\"pattern.png\" alt=\"the flattened "
+            "pattern\"></div>\n";
+  html += analysisHtml(r) + "\n";
+  for (const Figure& f : figures) html += "<figure><img src=\"" + f.stem + ".png\" alt=\"" + esc(f.stem) + "\"><figcaption>" + esc(f.caption) + "</figcaption></figure>\n";
   html += "<p>Data: <a href=\"analysis.json\">analysis.json</a>, <a href=\"curvature_budget.csv\">curvature_budget.csv</a>; "
-          "all figures in <a href=\"report.pdf\">report.pdf</a>.</p>\n</body></html>\n";
+          "the whole report in <a href=\"report.pdf\">report.pdf</a>.</p>\n</body></html>\n";
   saveText(d.filePath("report.html"), html.toUtf8());
   written << d.filePath("report.html");
   return written;

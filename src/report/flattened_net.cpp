@@ -22,7 +22,24 @@ struct Extent {
   int iMin = INT_MAX, jMin = INT_MAX, iMax = INT_MIN, jMax = INT_MIN;
 };
 
-// Paints the pattern with 1 model unit = `unit` device units, y up.
+// The largest font up to `pixels` in which `text` fits `width` (font metrics,
+// not a guess: a narrow sheet's caption shrinks instead of running off).
+QFont fittedFont(const QString& text, double pixels, double width, QPaintDevice* device) {
+  QFont font("Sans");
+  font.setPixelSize(std::max(1, static_cast<int>(pixels)));
+  // Metrics of the device drawn on: a screen's differ from an image's or a PDF's.
+  const double advance = QFontMetricsF(font, device).horizontalAdvance(text);
+  if (advance > width && advance > 0)
+    font.setPixelSize(std::max(1, static_cast<int>(std::floor(font.pixelSize() * width / advance))));
+  // Hinting makes small sizes wider than in proportion: step down until it fits.
+  while (font.pixelSize() > 1 && QFontMetricsF(font, device).horizontalAdvance(text) > width)
+    font.setPixelSize(font.pixelSize() - 1);
+  return font;
+}
+
+// Paints the pattern with 1 model unit = `unit` device units, y up. Pens and
+// text scale with the margin m (10 mm in files, a share of the sheet in
+// thumbnails) and never exceed a share of ℓ, so a fine net stays legible.
 void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const FlattenedNetInfo& info, double unit,
                   const FlattenedNetOptions& o) {
   const double ell = net.edgeLength(), m = info.margin;
@@ -42,31 +59,29 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
         p.setBrush(QColor(232, 238, 246));
       }
     } else {
-      p.setPen(QPen(QColor(150, 150, 150), 0.2 * unit, Qt::DashLine));
+      p.setPen(QPen(QColor(150, 150, 150), std::min(0.02 * m, 0.05 * ell) * unit, Qt::DashLine));
       p.setBrush(Qt::NoBrush);
     }
     p.drawRect(r);
   }
-  // Wires: the edges of live cells, once each.
-  p.setPen(QPen(QColor(20, 50, 110), 0.4 * unit, Qt::SolidLine, Qt::RoundCap));
+  // Wires: the edges of live cells, once each. At most a tenth of ℓ wide, so
+  // a fine net's wires do not paint over the cells' shading.
+  p.setPen(QPen(QColor(20, 50, 110), std::min(0.04 * m, 0.1 * ell) * unit, Qt::SolidLine, Qt::RoundCap));
   for (const WireEdge& w : net.wireEdges()) {
     const NetVertex &a = net.vertex(w.a), &b = net.vertex(w.b);
     p.drawLine(pt(a.i, a.j), pt(b.i, b.j));
   }
   // §4.2.3 parametric overlaps: crossed in red.
-  p.setPen(QPen(QColor(200, 0, 0), 0.5 * unit));
+  p.setPen(QPen(QColor(200, 0, 0), std::min(0.05 * m, 0.15 * ell) * unit));
   for (int k : overlappingCells(net)) {
     const NetCell& c = net.cell(k);
     p.drawLine(pt(c.i, c.j), pt(c.i + 1, c.j + 1));
     p.drawLine(pt(c.i + 1, c.j), pt(c.i, c.j + 1));
   }
   // The sheet's outline and its size.
-  p.setPen(QPen(Qt::black, 0.3 * unit));
+  p.setPen(QPen(Qt::black, 0.03 * m * unit));
   p.setBrush(Qt::NoBrush);
   p.drawRect(QRectF(m * unit, m * unit, info.sheetWidth * unit, info.sheetHeight * unit));
-  QFont font("Sans");
-  font.setPixelSize(std::max(1, static_cast<int>(4 * unit)));
-  p.setFont(font);
   p.setPen(Qt::black);
   const QString text = QObject::tr("sheet %1 × %2 (model units, mm), ℓ = %3, %4 live cells, %5 wires%6%7")
                            .arg(info.sheetWidth, 0, 'g', 6)
@@ -77,12 +92,39 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
                            .arg(o.shadeShear > 0 ? QObject::tr(", shaded by shear (yellow at %1°)").arg(o.shadeShear * 180 / kPi, 0, 'g', 4)
                                                  : QString())
                            .arg(o.caption.isEmpty() ? QString() : " — " + o.caption);
-  p.drawText(QPointF(m * unit, (m - 3) * unit), text);
+  const double width = (info.sheetWidth + 0.9 * m) * unit;  // from x = m to just inside the right margin
+  p.setFont(fittedFont(text, 0.4 * m * unit, width, p.device()));
+  p.drawText(QPointF(m * unit, 0.7 * m * unit), text);
+  if (o.shadeShear > 0) {
+    // The colour bar: |γ| from 0 to γmax, and the red beyond it.
+    const double x0 = m * unit, y0 = (1.15 * m + info.sheetHeight) * unit, h = 0.2 * m * unit;
+    const double w = std::min(info.sheetWidth, 6 * m) * unit * 0.8, beyond = w / 8;
+    constexpr int kSteps = 32;
+    p.setPen(Qt::NoPen);
+    for (int s = 0; s < kSteps; ++s) {
+      p.setBrush(shearColour((s + 0.5) / kSteps * o.shadeShear, o.shadeShear));
+      p.drawRect(QRectF(x0 + s * w / kSteps, y0, w / kSteps + 0.5, h));
+    }
+    p.setBrush(shearColour(2 * o.shadeShear, o.shadeShear));
+    p.drawRect(QRectF(x0 + w + beyond / 2, y0, beyond, h));
+    p.setPen(Qt::black);
+    const double deg = o.shadeShear * 180 / kPi;
+    const QString labels[3] = {QStringLiteral("0°"), QStringLiteral("γmax = %1°").arg(deg, 0, 'g', 4), QObject::tr("beyond")};
+    QFont small = fittedFont(labels[1], 0.22 * m * unit, w / 2, p.device());
+    p.setFont(small);
+    const double baseline = y0 + h + 0.24 * m * unit;
+    p.drawText(QPointF(x0, baseline), labels[0]);
+    const QFontMetricsF fm(small, p.device());
+    p.drawText(QPointF(x0 + w - fm.horizontalAdvance(labels[1]), baseline), labels[1]);
+    p.drawText(QPointF(x0 + w + beyond / 2, baseline), labels[2]);
+  }
   if (info.overlappingCells > 0) {
     p.setPen(QColor(200, 0, 0));
-    p.drawText(QPointF(m * unit, (m + info.sheetHeight + 6) * unit),
-               QObject::tr("%1 cells overlap in the parameter domain (crossed): cut one side away before cutting the sheet")
-                   .arg(info.overlappingCells));
+    const QString warning =
+        QObject::tr("%1 cells overlap in the parameter domain (crossed): cut one side away before cutting the sheet")
+            .arg(info.overlappingCells);
+    p.setFont(fittedFont(warning, 0.3 * m * unit, width, p.device()));
+    p.drawText(QPointF(m * unit, (info.sheetHeight + (o.shadeShear > 0 ? 1.9 : 1.6) * m) * unit), warning);
   }
 }
 
@@ -93,22 +135,46 @@ QColor shearColour(double shear, double shearLimit) {
   return shear > shearLimit ? QColor(215, 25, 25) : QColor::fromHsvF(0.66 - 0.51 * t, 0.85, 0.85 + 0.15 * t);
 }
 
-FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path, const FlattenedNetOptions& options) {
-  const QString ext = QFileInfo(path).suffix().toLower();
-  if (ext != "svg" && ext != "pdf")
-    throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the flattened net is written as .svg or .pdf");
+namespace {
+
+Extent measure(const ChebyshevNet& net, FlattenedNetInfo& info) {
   Extent e;
-  FlattenedNetInfo info;
   for (const NetCell& c : net.cells()) {
     e.iMin = std::min(e.iMin, c.i), e.jMin = std::min(e.jMin, c.j);
     e.iMax = std::max(e.iMax, c.i + 1), e.jMax = std::max(e.jMax, c.j + 1);
     (c.live ? info.liveCells : info.cutCells)++;
   }
-  if (info.liveCells == 0) throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the net has no live cells to flatten");
   info.sheetWidth = (e.iMax - e.iMin) * net.edgeLength();
   info.sheetHeight = (e.jMax - e.jMin) * net.edgeLength();
   info.wires = static_cast<int>(net.wireEdges().size());
   info.overlappingCells = static_cast<int>(overlappingCells(net).size());
+  return e;
+}
+
+}  // namespace
+
+QImage renderFlattenedNet(const ChebyshevNet& net, QSize size, const FlattenedNetOptions& options) {
+  FlattenedNetInfo info;
+  const Extent e = measure(net, info);
+  QImage image(size, QImage::Format_ARGB32);
+  image.fill(Qt::white);
+  if (info.liveCells == 0) return image;
+  // The margin in proportion to the sheet, so a small sheet is not a speck.
+  info.margin = 0.08 * std::max(info.sheetWidth, info.sheetHeight);
+  const double W = info.sheetWidth + 2 * info.margin, H = info.sheetHeight + 2 * info.margin;
+  const double unit = std::min(size.width() / W, size.height() / H);
+  QPainter p(&image);
+  paintPattern(p, net, e, info, unit, options);
+  return image;
+}
+
+FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path, const FlattenedNetOptions& options) {
+  const QString ext = QFileInfo(path).suffix().toLower();
+  if (ext != "svg" && ext != "pdf")
+    throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the flattened net is written as .svg or .pdf");
+  FlattenedNetInfo info;
+  const Extent e = measure(net, info);
+  if (info.liveCells == 0) throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the net has no live cells to flatten");
   const double W = info.sheetWidth + 2 * info.margin, H = info.sheetHeight + 2 * info.margin;  // mm
   // Drawn into memory and written whole (core/atomic_file.h): a full disk is
   // an error, never a truncated pattern on the cutting table.

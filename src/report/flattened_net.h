@@ -11,6 +11,8 @@
 // parameter-domain view, for reports.
 
 #include <QColor>
+#include <QImage>
+#include <QSize>
 #include <QString>
 
 #include "core/chebyshev_net.h"
@@ -33,6 +35,10 @@ struct FlattenedNetOptions {
 // = 1 mm). Throws WireMeshError: Usage for another extension or an empty net,
 // Io when the file cannot be written.
 FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path, const FlattenedNetOptions& options = {});
+
+// The same pattern drawn into an image of `size` (a thumbnail for reports),
+// the margin in proportion to the sheet.
+QImage renderFlattenedNet(const ChebyshevNet& net, QSize size, const FlattenedNetOptions& options = {});
 
 // The colour of a cell with mean |γ| `shear` against γmax: the shared scale
 // of the parameter-domain view and the shaded pattern.

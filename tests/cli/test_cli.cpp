@@ -411,7 +411,16 @@ class TestCli : public QObject {
     const QJsonObject h = o["hazzidakis"].toObject();
     // The exact discrete identity, and the budget's 4γmax for γmax = 45°.
     QVERIFY(std::abs(h["identityResidual"].toDouble()) < 1e-9);
-    QVERIFY(std::abs(h["netCurvature"].toDouble() - h["hazzidakis"].toDouble() - h["skewTerm"].toDouble()) < 1e-9);
+    QVERIFY(std::abs(h["netVertexDefects"].toDouble() - h["dualRectangle"].toObject()["twoPiMinusSumAlpha"].toDouble() -
+                     h["skewTerm"].toDouble()) < 1e-9);
+    // One versioned schema, the design it is about named in it.
+    QCOMPARE(o["format"].toString(), QString("wiremesh-analysis"));
+    QCOMPARE(o["version"].toInt(), 2);
+    QCOMPARE(o["design"].toObject()["net"].toObject()["index"].toInt(), 0);
+    QVERIFY(o["design"].toObject()["edgeLength"].toDouble() > 0);
+    // The verdict judges the block the user selected, the guide's curvature under it.
+    QCOMPARE(h["curvatureUsed"].toDouble(), h["block"].toObject()["guideCurvature"].toDouble());
+    QVERIFY(h["block"].toObject()["area"].toDouble() > h["dualRectangle"].toObject()["area"].toDouble());
     QVERIFY(std::abs(o["curvatureBudget"].toObject()["shearBudget"].toDouble() - kPi) < 1e-12);
     QVERIFY(h["realizableWithinShearLimit"].toBool());
     // A box around everything holds the whole guide's curvature.
@@ -469,7 +478,9 @@ class TestCli : public QObject {
     QVERIFY(pdf.open(QIODevice::ReadOnly));
     const QByteArray bytes = pdf.readAll();
     QVERIFY(bytes.startsWith("%PDF-"));
-    QCOMPARE(bytes.count("/Type /Page\n") + bytes.count("/Type /Page\r") + bytes.count("/Type /Page "), qsizetype(figures.size()));
+    // A title page with the design and its pictures, a page of tables, a page per figure.
+    QCOMPARE(bytes.count("/Type /Page\n") + bytes.count("/Type /Page\r") + bytes.count("/Type /Page "), qsizetype(figures.size() + 2));
+    for (const char* picture : {"net.png", "pattern.png"}) QVERIFY2(!QImage(d.filePath(picture)).isNull(), picture);
     QFile html(d.filePath("report.html"));
     QVERIFY(html.open(QIODevice::ReadOnly));
     const QString page = QString::fromUtf8(html.readAll());
@@ -483,8 +494,18 @@ class TestCli : public QObject {
     QVERIFY(refs >= 5);
     QFile json(d.filePath("analysis.json"));
     QVERIFY(json.open(QIODevice::ReadOnly));
-    const QJsonObject o = QJsonDocument::fromJson(json.readAll()).object();
+    QJsonObject o = QJsonDocument::fromJson(json.readAll()).object();
     QVERIFY(std::abs(o["hazzidakis"].toObject()["identityResidual"].toDouble()) < 1e-9);
+    // The report's analysis.json is what `analyze --json` writes, but for the time it was made.
+    const Run a = cli({"analyze", path("rep.wmd"), "--rect", "-3 -3 3 3", "--json"});
+    QJsonObject fromAnalyze = QJsonDocument::fromJson(a.out.toUtf8()).object();
+    for (QJsonObject* j : {&o, &fromAnalyze}) {
+      QJsonObject design = (*j)["design"].toObject();
+      QVERIFY(!design["generated"].toString().isEmpty());
+      design.remove("generated");
+      (*j)["design"] = design;
+    }
+    QCOMPARE(o, fromAnalyze);
   }
 #endif
 

@@ -245,11 +245,13 @@ void MainWindow::createFileMenu() {
     if (dir.isEmpty()) return;
     try {
       const int net = analysisPanel_->resultNet();
-      const QStringList files = writeAnalysisReport(
-          *analysisPanel_->result(),
-          {QFileInfo(doc_.filePath()).fileName().isEmpty() ? tr("untitled design") : QFileInfo(doc_.filePath()).fileName(),
-           net >= 0 && net < static_cast<int>(doc_.nets().size()) ? QString::fromStdString(doc_.nets()[net].name) : QString()},
-          dir);
+      const QString project =
+          QFileInfo(doc_.filePath()).fileName().isEmpty() ? tr("untitled design") : QFileInfo(doc_.filePath()).fileName();
+      const DocumentState& state = doc_.state();
+      const QStringList files =
+          writeAnalysisReport(*analysisPanel_->result(),
+                              analysisMeta(state, net, project.toStdString(), QApplication::applicationVersion().toStdString()),
+                              state, net, dir);
       statusBar()->showMessage(tr("Wrote the realizability report (%1 files) to %2").arg(files.size()).arg(dir), 10000);
     } catch (const std::exception& e) {
       reportError(QString::fromStdString(e.what()));
