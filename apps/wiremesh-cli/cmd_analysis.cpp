@@ -55,7 +55,8 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
            "angles and 2*pi - sum(alpha) of the dual rectangle Eq. 2 measures, the block's own\n"
            "curvature and area, the guide's curvature under each, the exact discrete identity's\n"
            "skew term and residual, and the verdict about the block in words. Without --rect the\n"
-           "net's whole parameter rectangle is checked when all its cells are live.\n"
+           "net's whole parameter rectangle is checked when all its cells are live, else the\n"
+           "largest live rectangle around its seed cell.\n"
            "--scan finds the largest rectangle around cell (I, J) within the shear budget;\n"
            "--box adds the guide's totals over the vertices inside a box.\n"
            "Also: the distributions, self-intersections (cell pairs and places), parametric\n"
@@ -98,14 +99,14 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     const auto v = integers(args, "--rect", 4, "analyze");
     rect = ParamRect{v[0], v[1], v[2], v[3]};
   } else if (net) {
-    rect = liveCellBounds(*net);
+    rect = defaultCheckRectangle(*net);
   }
   AnalysisResult r = analyzeDesign(s, net ? netIndex : -1, rect, extras);
   if (!r.hazzidakis && net) {
     // An explicit rectangle that cannot be checked is the user's error; the
     // default one (the whole net) is only a note.
     if (args.has("--rect")) throw WireMeshError(ErrorKind::Usage, "analyze: --rect: " + r.hazzidakisError);
-    r.hazzidakisError = "the net's parameter rectangle is not complete (" + r.hazzidakisError + "); give --rect";
+    r.hazzidakisError = "no rectangle of live cells to check (" + r.hazzidakisError + "); give --rect";
   }
   if (args.has("--json")) {
     const QJsonObject json = analysisJson(r, analysisMeta(s, net ? netIndex : -1, args.positional[0], WM_VERSION));
@@ -195,7 +196,8 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
            "document with the design's metadata, the tables, a picture of the net on the guide,\n"
            "the flattened pattern and the plots; a self-contained report.html; and the data as\n"
            "CSV and analysis.json (the schema of analyze --json).\n"
-           "The Hazzidakis check covers --rect, or the net's whole parameter rectangle.\n";
+           "The Hazzidakis check covers --rect, or the net's whole parameter rectangle (the\n"
+           "largest live rectangle around its seed when the net is not a full rectangle).\n";
     return 0;
   }
   const Args args = parse(a, "report", {"-o", "--output", "--net", "--rect"}, {});
@@ -212,7 +214,7 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
     const auto v = integers(args, "--rect", 4, "report");
     rect = ParamRect{v[0], v[1], v[2], v[3]};
   } else if (!s.nets.empty()) {
-    rect = liveCellBounds(s.nets[net].net);
+    rect = defaultCheckRectangle(s.nets[net].net);
   }
   const AnalysisResult result = analyzeDesign(s, s.nets.empty() ? -1 : net, rect);
 #ifdef WM_HAVE_PLOTS

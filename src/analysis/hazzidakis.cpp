@@ -1,6 +1,7 @@
 #include "analysis/hazzidakis.h"
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -225,6 +226,30 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
       << ", " << static_cast<int>(std::round(100 * K / (4 * shearLimit))) << "% of that budget)";
   h.verdict = v.str();
   return h;
+}
+
+std::optional<ParamRect> defaultCheckRectangle(const ChebyshevNet& net) {
+  const auto bounds = liveCellBounds(net);
+  if (!bounds) return std::nullopt;
+  long long live = 0;
+  const NetCell* seed = nullptr;
+  auto distance = [](const NetCell& c) { return std::abs(static_cast<long long>(c.i)) + std::abs(static_cast<long long>(c.j)); };
+  for (const NetCell& c : net.cells()) {
+    if (!c.live) continue;
+    ++live;
+    if (!seed || distance(c) < distance(*seed)) seed = &c;
+  }
+  // Overlapping cells count twice, so a full count alone does not prove every
+  // slot is live: the check itself decides.
+  if (live >= static_cast<long long>(bounds->width()) * bounds->height()) {
+    try {
+      rectangleCells(net, *bounds);
+      return bounds;
+    } catch (const WireMeshError&) {
+    }
+  }
+  // No budget: only liveness stops the growth.
+  return largestRealizableRectangle(net, seed->i, seed->j, std::numeric_limits<double>::infinity());
 }
 
 std::optional<ParamRect> largestRealizableRectangle(const ChebyshevNet& net, int i, int j, double shearLimit) {

@@ -84,6 +84,12 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
 // cell's two triangles, within ℓ), or −1.
 std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide);
 
+// The rectangle a check starts from when the user has chosen none: the
+// net's whole parameter rectangle when every cell of it is live, else the
+// largest all-live rectangle grown around the live cell nearest (0, 0) (the
+// seed of a Cauchy or zig-zag net). Empty for a net without live cells.
+std::optional<ParamRect> defaultCheckRectangle(const ChebyshevNet& net);
+
 // The largest rectangle (by cell count) containing cell (i, j) whose cells
 // are all live and whose |2π − Σα| (Eq. 2 from its corner angles) stays
 // within 4 γmax — an automatic scan by growing sides greedily. Empty when the

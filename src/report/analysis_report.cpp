@@ -253,6 +253,18 @@ QChart* makeBudgetChart(const AnalysisResult& r) {
   return chart;
 }
 
+void makeCompact(QChart* chart) {
+  chart->legend()->hide();
+  for (QAbstractAxis* a : chart->axes()) {
+    auto* v = qobject_cast<QValueAxis*>(a);
+    if (!v || v->tickType() != QValueAxis::TicksDynamic) continue;
+    const bool integers = v->labelFormat() == "%d";
+    // Long labels (1e-06) get fewer ticks.
+    const bool wide = v->labelFormat() == "%.3g";
+    niceAxis(v, v->min(), v->max(), wide ? 2 : 3, integers);
+  }
+}
+
 QStringList clippedChartTexts(QChart* chart, QSize size) {
   QGraphicsScene scene;
   scene.addItem(chart);

@@ -42,6 +42,10 @@ QChart* makeHistogramChart(const Histogram& h, const QString& title, const QStri
 // squashing the others. The caller owns it.
 QChart* makeBudgetChart(const AnalysisResult& r);
 
+// For a small view (the Realizability dock): no legend (the title says what
+// a marker is), about three ticks on each numeric axis.
+void makeCompact(QChart* chart);
+
 // The chart's texts that Qt Charts elided ("…") or that leave the chart when
 // laid out at `size` — empty for a report-ready figure (tests).
 QStringList clippedChartTexts(QChart* chart, QSize size);

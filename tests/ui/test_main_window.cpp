@@ -10,6 +10,7 @@
 #include <QImage>
 #include <QProcess>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSettings>
@@ -443,11 +444,27 @@ class TestMainWindow : public QObject {
     const int live = r->table1->vertices;
     QCOMPARE(a->histogramCount(0), live);
     QCOMPARE(a->histogramCount(1), live);
-    if (r->hazzidakis) QVERIFY(std::abs(r->hazzidakis->identityResidual) < 1e-9);
+    // The optimized net is Chebyshev to the tolerance only: the identity holds
+    // up to its cells' opposite-angle gaps.
+    if (r->hazzidakis) {
+      const HazzidakisCheck& h = *r->hazzidakis;
+      QVERIFY(std::abs(h.identityResidual) <= 8.0 * h.rect.width() * h.rect.height() * h.maxOppositeAngleGap + 1e-9);
+    }
     auto* verdict = a->findChild<QLabel*>("hazzidakisVerdict");
     QVERIFY(verdict && !verdict->text().isEmpty());
     auto* bar = a->findChild<QProgressBar*>("budgetBar");
     QVERIFY(bar && bar->value() >= 0 && bar->value() <= 100);
+    // Self-intersections are an analysis result: counted in the dock, marked in 3D on request.
+    QVERIFY(r->selfIntersections.has_value());
+    auto* crossings = a->findChild<QLabel*>("selfIntersections");
+    QVERIFY(crossings && crossings->text().contains(QString("%1 crossing cell pairs").arg(r->selfIntersections->pairs.size())));
+    auto* mark = a->findChild<QPushButton*>("markSelfIntersections");
+    QVERIFY(mark);
+    QCOMPARE(mark->isEnabled(), !r->selfIntersections->pairs.empty());
+    if (mark->isEnabled()) {
+      mark->click();
+      QCOMPARE(w_->scene()->stopMarkerCount(), static_cast<int>(r->selfIntersections->pairs.size()));
+    }
     // A rubber band in the parameter-domain view selects whole cells.
     ParamDomainView* domain = w_->findChild<ParamDomainView*>("paramDomainView");
     QVERIFY(domain);

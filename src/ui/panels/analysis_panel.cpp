@@ -49,6 +49,8 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   form->addRow(tr("Rectangle i0 j0 i1 j1"), rectRow);
   auto* buttons = new QHBoxLayout();
   auto* whole = new QPushButton(tr("Whole net"), this);
+  whole->setToolTip(tr("The net's whole parameter rectangle, or the largest rectangle of live cells around its seed when "
+                       "the net is not a full rectangle"));
   auto* scan = new QPushButton(tr("Largest around (i0, j0)"), this);
   scan->setToolTip(tr("Grow a rectangle around cell (i0, j0) while it stays live and within 4γmax"));
   buttons->addWidget(whole);
@@ -83,6 +85,26 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   table1_ = new QLabel(this);
   table1_->setWordWrap(true);
   layout->addWidget(table1_);
+  // §4.2.4 Fig. 15: where the net passes through itself, as an analysis result.
+  auto* crossingRow = new QHBoxLayout();
+  crossings_ = new QLabel(this);
+  crossings_->setObjectName("selfIntersections");
+  crossings_->setWordWrap(true);
+  crossings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  markCrossings_ = new QPushButton(tr("&Mark in 3D"), this);
+  markCrossings_->setObjectName("markSelfIntersections");
+  markCrossings_->setToolTip(tr("Mark the self-intersecting cells in the 3D view (red points)"));
+  markCrossings_->setEnabled(false);
+  crossingRow->addWidget(crossings_, 1);
+  crossingRow->addWidget(markCrossings_);
+  layout->addLayout(crossingRow);
+  connect(markCrossings_, &QPushButton::clicked, this, [this] {
+    if (!result_ || !result_->selfIntersections) return;
+    std::vector<std::pair<Vec3, int>> marks;
+    for (const Vec3& p : result_->selfIntersections->locations) marks.emplace_back(p, 1);
+    scene_->setStopMarkers(marks);
+    emit message(tr("Marked %1 self-intersections in red").arg(marks.size()));
+  });
   auto* charts = new QHBoxLayout();
   shearChart_ = new QChartView(this);
   deviationChart_ = new QChartView(this);
@@ -148,7 +170,19 @@ void AnalysisPanel::refresh() {
     again_ = true;  // one more pass with the newest design when this one ends
     return;
   }
-  const ParamRect r = rectangle();
+  ParamRect r = rectangle();
+  // No rectangle chosen yet: start from the whole net (or its largest live
+  // rectangle), not from an empty 0 0 0 0 the check would refuse.
+  if ((r.width() <= 0 || r.height() <= 0) && net_->currentIndex() >= 0 &&
+      net_->currentIndex() < static_cast<int>(doc_->nets().size()))
+    if (const auto d = defaultCheckRectangle(doc_->nets()[net_->currentIndex()].net)) {
+      r = *d;
+      for (auto [s, v] : {std::pair{i0_, r.i0}, std::pair{j0_, r.j0}, std::pair{i1_, r.i1}, std::pair{j1_, r.j1}}) {
+        const QSignalBlocker block(s);
+        s->setValue(v);
+      }
+      emit rectangleChanged(r);
+    }
   const std::optional<ParamRect> rect = r.width() > 0 && r.height() > 0 ? std::optional<ParamRect>(r) : std::nullopt;
   auto state = std::make_shared<DocumentState>(doc_->state());
   const int net = net_->currentIndex();
@@ -160,7 +194,7 @@ void AnalysisPanel::refresh() {
 void AnalysisPanel::wholeNet() {
   const int k = net_->currentIndex();
   if (k < 0 || k >= static_cast<int>(doc_->nets().size())) return;
-  if (const auto r = liveCellBounds(doc_->nets()[k].net)) setRectangle(*r);
+  if (const auto r = defaultCheckRectangle(doc_->nets()[k].net)) setRectangle(*r);
 }
 
 void AnalysisPanel::scanAroundCorner() {
@@ -197,7 +231,9 @@ void AnalysisPanel::show(const AnalysisResult& r) {
   auto deg = [](double rad) { return QString::number(rad * 180 / kPi, 'f', 1) + "°"; };
   QString text = tr("Guide: ∫K = %1 (positive %2, negative %3).").arg(deg(b.guide.total), deg(b.guide.positive), deg(b.guide.negative));
   if (b.covered) text += tr(" Under the net: %1.").arg(deg(b.covered->total));
-  if (b.net) text += tr(" The net's own K: %1 (its skew cells hold %2 more).").arg(deg(b.net->total), deg(b.net->cellDeficit));
+  if (b.net)
+    text += tr(" The net covers %1 (Gauss–Bonnet of its boundary wires); its vertex defects, Table 1's K, sum to %2.")
+                .arg(deg(b.net->covered), deg(b.net->total));
   text += tr(" Budgets: 2π = 360°, 4γmax = %1.").arg(deg(b.shearBudget));
   budgetText_->setText(text);
   budgetBar_->setValue(static_cast<int>(std::min(100.0, std::round(100 * b.fractionOfShearBudget))));
@@ -216,15 +252,17 @@ void AnalysisPanel::show(const AnalysisResult& r) {
       hazzidakis_->setItem(n, 0, new QTableWidgetItem(what));
       hazzidakis_->setItem(n, 1, new QTableWidgetItem(value));
     };
+    // Both regions: the block the user selected (the verdict's) and the dual
+    // rectangle between the corner cells' centres (what Eq. 2 measures).
+    row(tr("selected block"), tr("%1 cells, area %2").arg(h.rect.width() * h.rect.height()).arg(h.blockArea, 0, 'g', 5));
+    if (h.guideCurvatureCells) row(tr("  guide's ∫K under it"), deg(*h.guideCurvatureCells));
+    row(tr("  the net covers"), deg(h.blockNetCurvature));
+    row(tr("dual rectangle (Eq. 2)"), tr("area %1").arg(h.dualArea, 0, 'g', 5));
+    if (h.guideCurvatureDual) row(tr("  guide's ∫K under it"), deg(*h.guideCurvatureDual));
+    row(tr("  2π − Σα"), QString("%1 (%2 rad)").arg(deg(h.hazzidakis)).arg(h.hazzidakis, 0, 'g', 5));
     row(tr("corner angles α"), QString("%1, %2, %3, %4").arg(deg(h.cornerAngles[0]), deg(h.cornerAngles[1]), deg(h.cornerAngles[2]), deg(h.cornerAngles[3])));
-    row(tr("2π − Σα"), QString("%1 (%2 rad)").arg(deg(h.hazzidakis)).arg(h.hazzidakis, 0, 'g', 5));
-    row(tr("net Σ K_v"), QString("%1 (%2 rad)").arg(deg(h.netCurvature)).arg(h.netCurvature, 0, 'g', 5));
-    row(tr("skew term"), QString::number(h.skewTerm, 'g', 4));
-    row(tr("identity residual"), QString::number(h.identityResidual, 'g', 2));
-    if (h.guideCurvatureDual) {
-      row(tr("guide under it (dual)"), QString("%1 (%2 rad)").arg(deg(*h.guideCurvatureDual)).arg(*h.guideCurvatureDual, 0, 'g', 5));
-      row(tr("guide − (2π − Σα)"), QString::number(h.guideResidual, 'g', 3));
-    }
+    row(tr("identity Σ K_v = 2π − Σα + skew"),
+        tr("%1 = %2 + %3 (residual %4)").arg(deg(h.netCurvature), deg(h.hazzidakis)).arg(h.skewTerm, 0, 'g', 4).arg(h.identityResidual, 0, 'g', 2));
     verdict_->setText(QString::fromStdString(h.verdict));
   } else {
     verdict_->setText(r.hazzidakisError.empty() ? tr("Choose a rectangle of live cells (or Whole net).")
@@ -241,6 +279,22 @@ void AnalysisPanel::show(const AnalysisResult& r) {
                          .arg(r.table1->sheetHeight, 0, 'g', 5));
   else
     table1_->clear();
+  if (r.selfIntersections) {
+    const SelfIntersectionReport& si = *r.selfIntersections;
+    QString text = tr("Self-intersections: %1 crossing cell pairs (%2 cells)").arg(si.pairs.size()).arg(si.cells);
+    if (!si.pairs.empty()) {
+      const auto& ij = si.ij[0];
+      text += tr("; the first (%1, %2)×(%3, %4) at (%5, %6, %7)")
+                  .arg(ij[0]).arg(ij[1]).arg(ij[2]).arg(ij[3])
+                  .arg(si.locations[0].x(), 0, 'g', 4).arg(si.locations[0].y(), 0, 'g', 4).arg(si.locations[0].z(), 0, 'g', 4);
+    }
+    if (r.parametricOverlapCells > 0) text += tr(". Parametric overlaps: %1 cells").arg(r.parametricOverlapCells);
+    crossings_->setText(text);
+    markCrossings_->setEnabled(!si.pairs.empty());
+  } else {
+    crossings_->clear();
+    markCrossings_->setEnabled(false);
+  }
   for (QChartView* v : {shearChart_, deviationChart_}) {
     QChart* old = v->chart();
     v->setChart(new QChart);
@@ -248,10 +302,18 @@ void AnalysisPanel::show(const AnalysisResult& r) {
   }
   if (r.distributions) {
     QChart* old = shearChart_->chart();
-    shearChart_->setChart(makeHistogramChart(r.distributions->shear, tr("shear |γ| per vertex"), tr("degrees")));
+    const double g = doc_->settings().shearLimit * 180 / kPi;
+    QChart* shear = makeHistogramChart(r.distributions->shear, tr("shear |γ| (dashed: γmax)"), tr("degrees"),
+                                       {{g, tr("γmax = %1°").arg(g, 0, 'g', 3), QColor(214, 39, 40)}});
+    makeCompact(shear);
+    shearChart_->setChart(shear);
     delete old;
     old = deviationChart_->chart();
-    deviationChart_->setChart(makeHistogramChart(r.distributions->deviationHistogram, tr("distance to the guide"), tr("model units")));
+    const double ell = r.table1 ? r.table1->edgeLength : doc_->settings().edgeLength;
+    QChart* deviation =
+        makeHistogramChart(r.distributions->deviationHistogram, tr("distance to the guide"), tr("units"), {}, 1e-3 * ell);
+    makeCompact(deviation);
+    deviationChart_->setChart(deviation);
     delete old;
   }
 }

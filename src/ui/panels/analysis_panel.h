@@ -71,6 +71,8 @@ class AnalysisPanel : public QWidget {
   QTableWidget* hazzidakis_;
   QLabel* verdict_;
   QLabel* table1_;
+  QLabel* crossings_;             // self-intersections: count and first place
+  QPushButton* markCrossings_;    // marks them in 3D
   QChartView* shearChart_;
   QChartView* deviationChart_;
   QTimer* debounce_;

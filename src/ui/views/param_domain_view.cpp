@@ -138,7 +138,19 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
         p.drawLine(paramPoint(a[0], a[1]), paramPoint(b[0], b[1]));
       }
   }
-  if (selection_) drawSelection(*selection_, QColor(20, 20, 20));
+  if (selection_) {
+    // The block the user selected, and inside it (dashed) the dual rectangle
+    // between its corner cells' centres: the region Eq. 2's 2π − Σα measures.
+    drawSelection(*selection_, QColor(20, 20, 20));
+    const ParamRect& s = *selection_;
+    if (s.width() > 1 && s.height() > 1) {
+      const QRectF dual(f.x0 + (s.i0 + 0.5 - f.iMin) * f.scale, f.y0 - (s.j1 - 0.5 - f.jMin) * f.scale, (s.width() - 1) * f.scale,
+                        (s.height() - 1) * f.scale);
+      p.setPen(QPen(QColor(20, 20, 20), 1.5, Qt::DashLine));
+      p.setBrush(Qt::NoBrush);
+      p.drawRect(dual);
+    }
+  }
   if (dragFrom_) {
     p.setPen(QPen(QColor(0, 120, 215), 1, Qt::DashLine));
     p.drawRect(QRectF(*dragFrom_, dragTo_).normalized());

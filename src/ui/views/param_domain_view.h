@@ -4,7 +4,8 @@
 // cell's mean |γ| (blue → yellow at γmax, red beyond), deleted cells as grey
 // outlines, cells that share their (i, j) with another (parametric overlap,
 // §4.2.3) crossed in red. A rubber band selects an axis-aligned rectangle of
-// cells (snapped to whole cells), which the Hazzidakis check uses.
+// cells (snapped to whole cells), which the Hazzidakis check uses; the dual
+// rectangle Eq. 2 measures is drawn dashed inside it.
 //
 // It also edits the tools' shared selection (NetSelectionModel): a drag
 // selects the rectangle's cells (Ctrl adds them), a click one cell (Ctrl
