@@ -267,6 +267,25 @@ class TestHazzidakis : public QObject {
     WM_EXPECT_ERROR(checkHazzidakis(net, {2, 2, 2, 4}, kPi / 4), ErrorKind::Usage, "no cells");
   }
 
+  // With no rectangle chosen the check starts from the whole net, or, when a
+  // cell of its bounds is missing or cut, from the largest live rectangle
+  // around the cell nearest (0, 0) — one the check accepts.
+  void theDefaultRectangleIsTheWholeNetOrTheLargestLiveOne() {
+    ChebyshevNet net = makePlanarRhombicNet(8, 6, 1.0, kPi / 2);  // cells (0..7, 0..5)
+    const auto whole = defaultCheckRectangle(net);
+    QVERIFY(whole && whole->i0 == 0 && whole->j0 == 0 && whole->i1 == 8 && whole->j1 == 6);
+    for (int c = 0; c < net.cellCount(); ++c)
+      if (net.cell(c).i == 4 && net.cell(c).j == 2) net.setCellLive(c, false);
+    const auto part = defaultCheckRectangle(net);
+    QVERIFY(part.has_value());
+    QVERIFY(part->i0 <= 0 && part->j0 <= 0 && part->i1 > 0 && part->j1 > 0);  // holds the seed cell (0, 0)
+    QVERIFY(!(part->i0 <= 4 && 4 < part->i1 && part->j0 <= 2 && 2 < part->j1));  // not the cut cell
+    QVERIFY(part->width() * part->height() >= 4 * 6);  // columns 0..3 are all live
+    checkHazzidakis(net, *part, kPi / 4);              // accepted: no throw
+    for (int c = 0; c < net.cellCount(); ++c) net.setCellLive(c, false);
+    QVERIFY(!defaultCheckRectangle(net).has_value());
+  }
+
   void theLargestRealizableRectangleStaysWithinTheBudget() {
     const IntegratedNet n = sphereNet(8);
     const double gammaMax = 0.1;
