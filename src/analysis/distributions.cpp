@@ -83,14 +83,18 @@ Table1Row table1Row(const ChebyshevNet& net, double shearLimit) {
   r.edgeLength = net.edgeLength();
   r.cells = net.liveCellCount();
   const std::vector<char> live = net.liveVertexMask();
-  int iMin = 0, iMax = -1, jMin = 0, jMax = -1;
-  for (int v = 0; v < net.vertexCount(); ++v) {
-    if (!live[v]) continue;
-    const NetVertex& nv = net.vertex(v);
-    if (r.vertices++ == 0) iMin = iMax = nv.i, jMin = jMax = nv.j;
-    iMin = std::min(iMin, nv.i), iMax = std::max(iMax, nv.i), jMin = std::min(jMin, nv.j), jMax = std::max(jMax, nv.j);
+  for (int v = 0; v < net.vertexCount(); ++v) r.vertices += live[v] != 0;
+  // The sheet from the live cells' own (i, j), as the flattened pattern lays
+  // them: on a cylinder the seam's vertices carry one copy's coordinates, and
+  // their extent came out one cell short of the pattern's sheet.
+  bool any = false;
+  int iMin = 0, iMax = 0, jMin = 0, jMax = 0;
+  for (const NetCell& c : net.cells()) {
+    if (!c.live) continue;
+    if (!any) iMin = c.i, iMax = c.i + 1, jMin = c.j, jMax = c.j + 1, any = true;
+    iMin = std::min(iMin, c.i), iMax = std::max(iMax, c.i + 1), jMin = std::min(jMin, c.j), jMax = std::max(jMax, c.j + 1);
   }
-  if (r.vertices > 0) {
+  if (any) {
     r.sheetWidth = (iMax - iMin) * net.edgeLength();
     r.sheetHeight = (jMax - jMin) * net.edgeLength();
   }

@@ -8,6 +8,8 @@
 #include <QSvgGenerator>
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <climits>
 #include <cmath>
 
@@ -67,10 +69,7 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
   // Wires: the edges of live cells, once each. At most a tenth of ℓ wide, so
   // a fine net's wires do not paint over the cells' shading.
   p.setPen(QPen(QColor(20, 50, 110), std::min(0.04 * m, 0.1 * ell) * unit, Qt::SolidLine, Qt::RoundCap));
-  for (const WireEdge& w : net.wireEdges()) {
-    const NetVertex &a = net.vertex(w.a), &b = net.vertex(w.b);
-    p.drawLine(pt(a.i, a.j), pt(b.i, b.j));
-  }
+  for (const auto& [a, b] : patternWires(net)) p.drawLine(pt(a[0], a[1]), pt(b[0], b[1]));
   // §4.2.3 parametric overlaps: crossed in red.
   p.setPen(QPen(QColor(200, 0, 0), std::min(0.05 * m, 0.15 * ell) * unit));
   for (int k : overlappingCells(net)) {
@@ -129,6 +128,26 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
 }
 
 }  // namespace
+
+std::vector<std::pair<std::array<int, 2>, std::array<int, 2>>> patternWires(const ChebyshevNet& net) {
+  // Each side of a live cell's square, once: (i, j, 0) runs along i from
+  // (i, j), (i, j, 1) along j. From the cells' own (i, j), not the vertices':
+  // a cylinder's seam vertices carry one copy's coordinates, and wires drawn
+  // between them crossed the whole sheet.
+  std::set<std::array<int, 3>> sides;
+  for (const NetCell& c : net.cells()) {
+    if (!c.live) continue;
+    sides.insert({c.i, c.j, 0});
+    sides.insert({c.i, c.j + 1, 0});
+    sides.insert({c.i, c.j, 1});
+    sides.insert({c.i + 1, c.j, 1});
+  }
+  std::vector<std::pair<std::array<int, 2>, std::array<int, 2>>> out;
+  out.reserve(sides.size());
+  for (const auto& s : sides)
+    out.push_back({{s[0], s[1]}, s[2] == 0 ? std::array<int, 2>{s[0] + 1, s[1]} : std::array<int, 2>{s[0], s[1] + 1}});
+  return out;
+}
 
 QColor shearColour(double shear, double shearLimit) {
   const double t = std::clamp(shear / shearLimit, 0.0, 1.0);

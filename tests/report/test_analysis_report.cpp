@@ -21,6 +21,7 @@
 #include "design/curve_tools.h"
 #include "design/example_guides.h"
 #include "design/integration.h"
+#include "report/flattened_net.h"
 #include "report/net_picture.h"
 #include "spatial/guide_queries.h"
 #include "test_support.h"
@@ -137,6 +138,32 @@ class TestAnalysisReport : public QObject {
         (std::abs(c.red() - c.blue()) < 8 && std::abs(c.green() - c.blue()) < 8 ? grey : coloured)++;
       }
     QVERIFY2(coloured > 0.25 * img.width() * img.height(), qPrintable(QString("%1 coloured, %2 grey").arg(coloured).arg(grey)));
+  }
+
+  // A closed-loop zig-zag net is a cylinder (§3.3, Fig. 7): its pattern is the
+  // unrolled parameter domain, every wire one ℓ on the sheet (the seam's wires
+  // once ran diagonally across it), and its sheet is Table 1's.
+  void aCylindersPatternHasOnlyShortWiresAndTable1sSheet() {
+    const GuideSurface vase = makeExampleGuide("vase");
+    const GuideQueries q(vase);
+    IntegrationOptions o;
+    o.edgeLength = 7;
+    o.angle = 80 * kPi / 180;
+    const BoundingBox& box = vase.boundingBox();
+    const GuideCurve loop = planeSectionNear(vase, box.center(), Vec3::UnitZ(), box.center() + Vec3(box.size().x(), 0, 0));
+    const ChebyshevNet net = integrateZigZag(q, loop, o).net;
+    QCOMPARE(net.topology(), NetTopology::Cylinder);
+    const auto wires = patternWires(net);
+    QVERIFY(!wires.empty());
+    for (const auto& [a, b] : wires) {
+      const double length = net.edgeLength() * std::hypot(b[0] - a[0], b[1] - a[1]);
+      QVERIFY2(length <= net.edgeLength() * std::sqrt(2.0) + 1e-12, qPrintable(QString("(%1, %2)–(%3, %4)").arg(a[0]).arg(a[1]).arg(b[0]).arg(b[1])));
+    }
+    QTemporaryDir dir;
+    const FlattenedNetInfo info = writeFlattenedNet(net, QDir(dir.path()).filePath("p.svg"));
+    const Table1Row row = table1Row(net, kPi / 4);
+    QCOMPARE(info.sheetWidth, row.sheetWidth);
+    QCOMPARE(info.sheetHeight, row.sheetHeight);
   }
 
   void theReportPdfIsADocument() {
