@@ -304,8 +304,24 @@ Vec3 pointAt(const GuideCurve& c, const PolylinePosition& p) {
   return segA(c, p.segment) + p.t * (segB(c, p.segment) - segA(c, p.segment));
 }
 
+Vec3 onGuideAtDistance(const GuideQueries& q, const Vec3& from, const Vec3& guess, double d) {
+  Vec3 x = guess;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 u = x - from;
+    if (u.squaredNorm() == 0) break;
+    const Vec3 next = q.closestPoint(from + d * u.normalized()).point;
+    const bool settled = (next - x).norm() <= 1e-13 * d;
+    x = next;
+    if (settled) break;
+  }
+  // The last projection is on the guide; the chord it leaves is d to the
+  // fixed point's accuracy (the steps contract by about the chord's angle
+  // to the tangent plane).
+  return x;
+}
+
 std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePosition& startIn, bool forward,
-                                 const std::vector<double>& chords, int maxSamples) {
+                                 const std::vector<double>& chords, int maxSamples, const GuideQueries* guide) {
   if (chords.empty()) throw WireMeshError(ErrorKind::Usage, "resampling: no chord length given");
   for (double d : chords)
     if (!(d > 0)) throw WireMeshError(ErrorKind::Usage, "resampling: chord lengths must be positive");
@@ -335,7 +351,7 @@ std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePositi
             pos = {s, tau};
             // Land exactly on the sphere: correct the rounding of the root.
             const Vec3 p = a + tau * u;
-            cur = cur + d * (p - cur).normalized();
+            cur = guide ? onGuideAtDistance(*guide, cur, p, d) : Vec3(cur + d * (p - cur).normalized());
             found = true;
             break;
           }
@@ -351,7 +367,14 @@ std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePositi
       }
       if (curve.closed && segmentsWalked > nseg) break;
     }
-    if (!found) break;
+    if (!found) {
+      // An open curve's end just short of the next chord: the sample goes
+      // on along the end's direction, onto the guide.
+      const Vec3 end = curve.points.back();
+      if (guide && !curve.closed && (end - cur).norm() >= 0.95 * d && (end - cur).norm() < d)
+        out.push_back(onGuideAtDistance(*guide, cur, cur + d * (end - cur).normalized(), d));
+      break;
+    }
     out.push_back(cur);
   }
   return out;

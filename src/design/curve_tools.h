@@ -51,7 +51,21 @@ Vec3 pointAt(const GuideCurve& curve, const PolylinePosition& p);
 // use one length ℓ; diagonal data use d_k = 2ℓ·sin(θ_k/2). The first sample is
 // the start point. Stops at an open curve's end, after `maxSamples`, or — on a
 // closed curve — before passing the start again.
+//
+// With `guide`: every sample is moved onto the guide at the same chord from
+// the previous one (a polyline's samples otherwise lie on its chords, inside
+// a curved guide), and an open curve whose end lies less than 5% of a chord
+// short of the next sample still gets it, just past the end on the guide: the
+// chords' drift over a curve n·ℓ long (each chord spans a little more than ℓ
+// of the curve) would otherwise drop the last of its n + 1 samples (§3.3:
+// Cauchy data whose ends are the drape's corners).
 std::vector<Vec3> sampleByChords(const GuideCurve& curve, const PolylinePosition& start, bool forward,
-                                 const std::vector<double>& chords, int maxSamples = 100000);
+                                 const std::vector<double>& chords, int maxSamples = 100000,
+                                 const GuideQueries* guide = nullptr);
+
+// The point on the guide at distance `d` from `from`, nearest `guess` (a few
+// fixed-point steps x ← P(from + d·(x − from)/|x − from|); they converge
+// where the chord is nearly tangent to the guide, as every sample's is).
+Vec3 onGuideAtDistance(const GuideQueries& q, const Vec3& from, const Vec3& guess, double d);
 
 }  // namespace wm

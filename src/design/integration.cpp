@@ -237,10 +237,10 @@ CauchyAxes sampleCauchyAxes(const GuideCurve& a, const GuideCurve& b, const Inte
   auto half = [&](const GuideCurve& c) {
     return c.closed ? std::max(2, static_cast<int>(0.5 * c.length() / opt.edgeLength)) : 100000;
   };
-  ax.aPos = sampleByChords(a, pa, true, ell, half(a));
-  ax.aNeg = sampleByChords(a, pa, false, ell, half(a));
-  ax.bPos = sampleByChords(b, pb, true, ell, half(b));
-  ax.bNeg = sampleByChords(b, pb, false, ell, half(b));
+  ax.aPos = sampleByChords(a, pa, true, ell, half(a), q);
+  ax.aNeg = sampleByChords(a, pa, false, ell, half(a), q);
+  ax.bPos = sampleByChords(b, pb, true, ell, half(b), q);
+  ax.bNeg = sampleByChords(b, pb, false, ell, half(b), q);
   // One shared origin: curve a's crossing point.
   ax.bPos[0] = ax.bNeg[0] = ax.aPos[0];
   // Orient the (i, j) frame with the guide's normal: a × b along +n.

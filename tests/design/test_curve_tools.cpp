@@ -96,6 +96,51 @@ class TestCurveTools : public QObject {
     for (const Vec3& p : c.points) QVERIFY(q.closestPoint(p).distance < 1e-9);
   }
 
+  // A drape's start curve (KinDrape-style): a polyline of picks one ℓ apart
+  // along a great circle of a hemisphere, projected onto the guide and
+  // sampled at ℓ from its first pick. Every sample lies on the guide, every
+  // chord is ℓ, and the samples reach the curve's end: its last pick.
+  void polylineSamplesLieOnTheGuideAndReachTheEnd() {
+    const GuideSurface g = makeExampleGuide("sphere", 64);
+    const GuideQueries q(g);
+    const double R = kExampleSphereRadius, ell = R / 20;
+    for (int n : {12, 24}) {
+      for (const Vec3& axis : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0), Vec3(0, -1, 0)}) {
+        std::vector<Vec3> picks;
+        const double step = 2 * std::asin(ell / (2 * R));  // chord ℓ on the sphere of radius R
+        for (int k = 0; k <= n; ++k) picks.push_back(R * (std::cos(k * step) * Vec3(0, 0, 1) + std::sin(k * step) * axis));
+        const GuideCurve c = projectPolyline(q, picks, false, 0.25 * ell);
+        const auto samples = sampleByChords(c, {0, 0.0}, true, {ell}, 100000, &q);
+        double offGuide = 0, chordError = 0;
+        for (size_t k = 0; k < samples.size(); ++k) {
+          offGuide = std::max(offGuide, q.closestPoint(samples[k]).distance);
+          if (k > 0) chordError = std::max(chordError, std::abs((samples[k] - samples[k - 1]).norm() - ell));
+        }
+        const double end = (samples.back() - c.points.back()).norm();
+        QVERIFY2(samples.size() == static_cast<size_t>(n + 1), qPrintable(QString("%1 samples of %2").arg(samples.size()).arg(n + 1)));
+        QVERIFY2(end < 0.05 * ell, qPrintable(QString("the last sample %1 ℓ from the end").arg(end / ell)));
+        QVERIFY2(offGuide < 1e-12 * ell, qPrintable(QString("off the guide by %1 ℓ").arg(offGuide / ell)));
+        QVERIFY2(chordError < 1e-9 * ell, qPrintable(QString("chord error %1 ℓ").arg(chordError / ell)));
+        // Without the guide: one sample short, the old behaviour the guide mends.
+        QCOMPARE(sampleByChords(c, {0, 0.0}, true, {ell}).size(), static_cast<size_t>(n));
+      }
+    }
+    // Picks 4ℓ apart and not subdivided: the polyline's chords cut inside the
+    // sphere, and so did its samples; with the guide they lie on it.
+    std::vector<Vec3> picks;
+    for (int k = 0; k <= 6; ++k) picks.push_back(R * (std::cos(0.2 * k) * Vec3(0, 0, 1) + std::sin(0.2 * k) * Vec3(1, 0, 0)));
+    const GuideCurve coarse = projectPolyline(q, picks, false);
+    auto worst = [&](const std::vector<Vec3>& samples) {
+      double off = 0;
+      for (const Vec3& p : samples) off = std::max(off, q.closestPoint(p).distance);
+      return off;
+    };
+    QVERIFY(worst(sampleByChords(coarse, {0, 0.0}, true, {ell})) > 1e-3 * ell);
+    const auto onGuide = sampleByChords(coarse, {0, 0.0}, true, {ell}, 100000, &q);
+    QVERIFY2(worst(onGuide) < 1e-12 * ell, qPrintable(QString::number(worst(onGuide) / ell)));
+    for (size_t k = 1; k < onGuide.size(); ++k) QVERIFY(std::abs((onGuide[k] - onGuide[k - 1]).norm() - ell) < 1e-9 * ell);
+  }
+
   void chordSamplingHasExactChords() {
     const GuideSurface g = makeExampleGuide("sphere", 32);
     const GuideCurve c = planeSections(g, Vec3(0, 0, 30), Vec3(0, 0, 1))[0];
