@@ -125,6 +125,29 @@ class TestMainWindow : public QObject {
     }
   }
 
+  // The layout fits a 1366 × 768 laptop with every dock open, the 3D view
+  // takes most of the width (as in ParaView), and View › Reset layout brings
+  // that back after the user rearranged it.
+  void theWindowFitsALaptopAndTheViewComesFirst() {
+    MainWindow w;
+    w.setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
+    const QSize least = w.minimumSizeHint().expandedTo(w.minimumSize());
+    QVERIFY2(least.width() <= 1366 && least.height() <= 768, qPrintable(QString("%1 × %2").arg(least.width()).arg(least.height())));
+    w.resize(1366, 740);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    for (QDockWidget* d : w.findChildren<QDockWidget*>()) QVERIFY2(!d->isHidden(), qPrintable(d->objectName()));
+    auto share = [&w] { return double(w.view()->width()) / w.width(); };
+    QTRY_VERIFY2(share() >= 0.55, qPrintable(QString("the 3D view has %1 of the width").arg(share())));
+    // Rearranged (a dock floated, the right column widened), then reset.
+    w.findChild<QDockWidget*>("dockProperties")->setFloating(true);
+    w.resizeDocks({w.findChild<QDockWidget*>("dockSolver")}, {700}, Qt::Horizontal);
+    QTRY_VERIFY(share() < 0.5);
+    w.action("actionResetLayout")->trigger();
+    QTRY_VERIFY2(share() >= 0.55, qPrintable(QString("after reset: %1").arg(share())));
+    QVERIFY(!w.findChild<QDockWidget*>("dockProperties")->isFloating());
+  }
+
   void opensOnTheExampleAndDrawsTheGuide() {
     QVERIFY(w_->document()->guide() != nullptr);
     QCOMPARE(w_->document()->guide()->sourceName(), std::string("example:cap"));

@@ -15,6 +15,9 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QFormLayout>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -46,6 +49,8 @@
 namespace wm::ui {
 namespace {
 constexpr int kMaxRecentFiles = 8;
+// The docks' arrangement; a saved layout of another version is not restored.
+constexpr int kLayoutVersion = 2;
 const char* kMeshFilter = "Meshes (*.obj *.off *.ply *.stl)";
 const char* kProjectFilter = "WireMesh projects (*.wmd)";
 }  // namespace
@@ -53,7 +58,9 @@ const char* kProjectFilter = "WireMesh projects (*.wmd)";
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("MainWindow");
   setAcceptDrops(true);
-  resize(1280, 800);
+  // Most of the screen, never more than it (a 1366 × 768 laptop included).
+  const QRect screen = QGuiApplication::primaryScreen() ? QGuiApplication::primaryScreen()->availableGeometry() : QRect(0, 0, 1366, 768);
+  resize(std::max(1024, screen.width() * 9 / 10), std::max(700, screen.height() * 9 / 10));
 
   // Default hooks: real dialogs.
   chooseFile_ = [this](FileDialog kind) {
@@ -132,7 +139,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   newFromExampleReaction(doc_, "cap");
   exampleBox_->setCurrentText("cap");
-  defaultState_ = saveState();
+  defaultState_ = saveState(kLayoutVersion);
   restoreWindowState();
   updateTitle();
   statusBar()->showMessage(tr("Ready: example guide 'cap'. Drag a mesh or project here, or use File › Open."));
@@ -429,10 +436,23 @@ void MainWindow::createHelpMenu() {
 }
 
 void MainWindow::createDocks() {
+  // A panel goes into a scroll area, so a dock can be shorter than its form
+  // and the window fits a 1366 × 768 screen with every dock open; views
+  // (trees, lists, drawings) scroll or scale by themselves.
   auto dock = [this](const QString& name, const QString& title, QWidget* w, Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
-    d->setWidget(w);
+    if (qobject_cast<QAbstractScrollArea*>(w) || qobject_cast<ParamDomainView*>(w)) {
+      d->setWidget(w);
+    } else {
+      auto* scroll = new QScrollArea(d);
+      scroll->setObjectName(name + "Scroll");
+      scroll->setWidget(w);
+      scroll->setWidgetResizable(true);
+      scroll->setFrameShape(QFrame::NoFrame);
+      scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+      d->setWidget(scroll);
+    }
     addDockWidget(area, d);
     viewMenu_->addAction(d->toggleViewAction());
     return d;
@@ -445,7 +465,7 @@ void MainWindow::createDocks() {
   layerTree_->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   layerTree_->expandAll();
   connect(layerModel_, &QAbstractItemModel::modelReset, layerTree_, &QTreeView::expandAll);
-  dock("dockLayers", tr("Layers"), layerTree_, Qt::LeftDockWidgetArea);
+  auto* layersDock = dock("dockLayers", tr("Layers"), layerTree_, Qt::LeftDockWidgetArea);
 
   auto* tools = new QWidget(this);
   auto* tl = new QVBoxLayout(tools);
@@ -468,13 +488,13 @@ void MainWindow::createDocks() {
   tl->addWidget(useExample);
   tl->addWidget(importButton);
   tl->addStretch(1);
-  dock("dockTools", tr("Tools"), tools, Qt::LeftDockWidgetArea);
+  auto* toolsDock = dock("dockTools", tr("Guide"), tools, Qt::LeftDockWidgetArea);
 
   phaseOne_ = new PhaseOnePanel(&doc_, view_, scene_, this);
   phaseOne_->setObjectName("phaseOnePanel");
   connect(phaseOne_, &PhaseOnePanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
   connect(phaseOne_, &PhaseOnePanel::failed, this, &MainWindow::reportError);
-  auto* phaseDock = dock("dockPhaseOne", tr("Curves and integration"), phaseOne_, Qt::LeftDockWidgetArea);
+  auto* phaseDock = dock("dockPhaseOne", tr("Initial net"), phaseOne_, Qt::LeftDockWidgetArea);
   tabifyDockWidget(findChild<QDockWidget*>("dockTools"), phaseDock);
   phaseDock->raise();
 
@@ -488,7 +508,7 @@ void MainWindow::createDocks() {
   comparePanel_->setObjectName("comparePanel");
   connect(comparePanel_, &ComparePanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
   connect(comparePanel_, &ComparePanel::failed, this, &MainWindow::reportError);
-  auto* compareDock = dock("dockCompare", tr("Compare backends"), comparePanel_, Qt::RightDockWidgetArea);
+  auto* compareDock = dock("dockCompare", tr("Compare"), comparePanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(solverDock, compareDock);
   solverDock->raise();
 
@@ -516,7 +536,7 @@ void MainWindow::createDocks() {
   connect(analysisPanel_, &AnalysisPanel::rectangleChanged, domainView_,
           [this](const ParamRect& r) { domainView_->setSelection(r); });
   domainView_->setSelection(analysisPanel_->rectangle());
-  dock("dockDomain", tr("Parameter domain"), domainView_, Qt::LeftDockWidgetArea);
+  auto* domainDock = dock("dockDomain", tr("Parameter domain"), domainView_, Qt::LeftDockWidgetArea);
   scene_->setSelectionModel(selection_);
   toolsPanel_ = new ToolsPanel(&doc_, selection_, view_, scene_, this);
   toolsPanel_->setObjectName("toolsPanel");
@@ -536,12 +556,49 @@ void MainWindow::createDocks() {
   settingsPanel_ = new SettingsPanel(&doc_, this);
   settingsPanel_->setObjectName("settingsPanel");
   bindOperation(settingsPanel_, "settings");
-  dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);
+  auto* propertiesDock = dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);
 
   undoView_ = new QUndoView(doc_.undoStack(), this);
   undoView_->setObjectName("undoView");
   undoView_->setEmptyLabel(tr("<opened>"));
-  dock("dockHistory", tr("History"), undoView_, Qt::RightDockWidgetArea);
+  auto* historyDock = dock("dockHistory", tr("History"), undoView_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(propertiesDock, historyDock);
+  propertiesDock->raise();
+  // The left column in two groups, laid out afresh in order: the tools on
+  // top (Initial net in front), below them the parameter domain with the
+  // layers behind it.
+  for (QDockWidget* d : {layersDock, toolsDock, phaseDock, designDock, domainDock}) removeDockWidget(d);
+  addDockWidget(Qt::LeftDockWidgetArea, phaseDock);
+  tabifyDockWidget(phaseDock, designDock);
+  tabifyDockWidget(phaseDock, toolsDock);
+  addDockWidget(Qt::LeftDockWidgetArea, domainDock, Qt::Vertical);
+  tabifyDockWidget(domainDock, layersDock);
+  for (QDockWidget* d : {layersDock, toolsDock, phaseDock, designDock, domainDock}) d->show();
+  phaseDock->raise();
+  domainDock->raise();
+  layoutDocks_ = {phaseDock, solverDock};
+  // Compact forms: in a narrow dock a long label puts its field on the next
+  // line instead of pushing the dock wider.
+  for (QDockWidget* d : findChildren<QDockWidget*>())
+    for (QFormLayout* f : d->findChildren<QFormLayout*>()) f->setRowWrapPolicy(QFormLayout::WrapLongRows);
+}
+
+void MainWindow::applyDefaultDockSizes() {
+  // The 3D view first, as in ParaView: the two dock columns take 22% of the
+  // width each, the view the rest.
+  const int w = width();
+  resizeDocks(layoutDocks_, {std::max(220, w * 11 / 50), std::max(220, w * 11 / 50)}, Qt::Horizontal);
+}
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (shownOnce_) return;
+  shownOnce_ = true;
+  // A layout the user saved is theirs; the default one gets its proportions
+  // once the window has its size.
+  if (!restoredLayout_) applyDefaultDockSizes();
+  // Fit the camera once the view has its final size (after this event's layout).
+  QTimer::singleShot(0, view_, &VtkView::resetCamera);
 }
 
 void MainWindow::updateActionStates() {
@@ -665,21 +722,24 @@ void MainWindow::updateRecentMenu() {
 void MainWindow::restoreWindowState() {
   QSettings s;
   if (s.contains("window/geometry")) restoreGeometry(s.value("window/geometry").toByteArray());
-  if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+  // A layout saved by an older arrangement of the docks is not restored.
+  if (s.contains("window/state")) restoredLayout_ = restoreState(s.value("window/state").toByteArray(), kLayoutVersion);
 }
 
 void MainWindow::saveWindowState() {
   QSettings s;
   s.setValue("window/geometry", saveGeometry());
-  s.setValue("window/state", saveState());
+  s.setValue("window/state", saveState(kLayoutVersion));
 }
 
 void MainWindow::resetLayout() {
-  restoreState(defaultState_);
+  restoreState(defaultState_, kLayoutVersion);
   for (QDockWidget* d : findChildren<QDockWidget*>()) {
     d->setFloating(false);
     d->show();
   }
+  for (const char* front : {"dockPhaseOne", "dockSolver", "dockProperties"}) findChild<QDockWidget*>(front)->raise();
+  applyDefaultDockSizes();
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

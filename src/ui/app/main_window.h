@@ -75,6 +75,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void dragEnterEvent(QDragEnterEvent* e) override;
   void dropEvent(QDropEvent* e) override;
 
@@ -125,6 +126,9 @@ class MainWindow : public QMainWindow {
   BackgroundJob loader_;                 // reads a file off the UI thread
   std::shared_ptr<LoadedFile> loading_;  // what it read
   QByteArray defaultState_;
+  QList<QDockWidget*> layoutDocks_;  // one dock of each column, for the default widths
+  bool shownOnce_ = false, restoredLayout_ = false;
+  void applyDefaultDockSizes();
 
   FileChooser chooseFile_;
   MessageSink showError_;
