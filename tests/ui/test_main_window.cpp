@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QProcess>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QJsonDocument>
@@ -613,7 +614,31 @@ class TestMainWindow : public QObject {
     // Grow it into a region and back.
     w_->action("actionGrowSelection")->trigger();
     QVERIFY(w_->scene()->selectedCellCount() > 1);
+    // The selection is seen over the guide it lies on (the net is on a
+    // convex cap here: its cells are chords, inside the surface): the
+    // selection's pale yellow is in the frame, and goes with it (the shear
+    // bar's yellow stays).
+    auto yellow = [](const QImage& frame) {
+      // The framebuffer's alpha is what blending left (and its colours are
+      // not premultiplied by it): read the colours as the opaque widget
+      // shows them.
+      QImage f = frame;
+      f.reinterpretAsFormat(QImage::Format_RGB32);
+      int count = 0;
+      for (int y = 0; y < f.height(); y += 2)
+        for (int x = 0; x < f.width(); x += 2) {
+          const QColor c = f.pixelColor(x, y);
+          count += c.red() > 200 && c.green() > 180 && c.blue() < 160 && c.red() - c.blue() > 60;
+        }
+      return count;
+    };
+    QTest::qWait(100);
+    const int withSelection = yellow(v->grabFramebuffer());
     QVERIFY(sel->selection() == (NetSelection{{}, thatCell, {}}).grown(n));
+    sel->clear();
+    QTest::qWait(100);
+    const int without = yellow(v->grabFramebuffer());
+    QVERIFY2(withSelection - without > 30, qPrintable(QString("%1 yellow pixels with the selection, %2 without").arg(withSelection).arg(without)));
     NetSelection back;
     back.cellIds = thatCell;
     sel->setSelection(back);

@@ -1,6 +1,7 @@
 #include "ui/app/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -406,6 +407,18 @@ void MainWindow::createViewMenu() {
   connect(&doc_, &Document::layerVisibilityChanged, showGuide,
           [this, showGuide] { showGuide->setChecked(doc_.layerVisible(LayerKind::Guide)); });
   viewMenu_->addAction(showGuide);
+  // The guide's opacity: the net, the selection and the markers through it.
+  QMenu* opacity = viewMenu_->addMenu(tr("Guide &opacity"));
+  opacity->setObjectName("menuGuideOpacity");
+  auto* opacityGroup = new QActionGroup(this);
+  for (int percent : {100, 70, 40, 15}) {
+    QAction* a = opacity->addAction(tr("%1%").arg(percent));
+    a->setObjectName(QString("actionGuideOpacity%1").arg(percent));
+    a->setCheckable(true);
+    a->setChecked(percent == 100);
+    opacityGroup->addAction(a);
+    connect(a, &QAction::triggered, this, [this, percent] { scene_->setGuideOpacity(percent / 100.0); });
+  }
   QAction* showNets = make("actionShowNets", tr("Show all &nets"));
   connect(showNets, &QAction::triggered, this, [this] {
     for (int k = 0; k < static_cast<int>(doc_.nets().size()); ++k) doc_.setLayerVisible(LayerKind::Net, k, true);

@@ -117,13 +117,27 @@ vtkSmartPointer<vtkPolyData> cellsToPolyData(const ChebyshevNet& net, const std:
 }
 
 namespace {
+// What lies on the guide is drawn in front of it. A wire is a chord: between
+// two vertices on a convex guide it runs inside the surface by its sagitta
+// ℓ²κ/8, up to ~0.4% of the scene for a coarse net, which the polygon offset
+// of coincident surfaces (a few depth steps) does not cover. VTK moves lines
+// and points by 1.6e-5 of the depth range per unit; 300 units ≈ 0.5% of a
+// scene that fills the clipping range, still far less than any part's
+// thickness, so wires on the far side stay hidden.
+constexpr double kLiftUnits = -300;
+void liftAboveGuide(vtkMapper* mapper, double extraPolygonUnits = 0) {
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(0, kLiftUnits);
+  mapper->SetRelativeCoincidentTopologyPointOffsetParameter(kLiftUnits);
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, kLiftUnits + extraPolygonUnits);
+}
+
 vtkSmartPointer<vtkActor> flatActor(vtkPolyData* poly, double r, double g, double b, double opacity) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly);
   mapper->ScalarVisibilityOff();
   // Drawn over the wires and the guide they lie on.
-  mapper->SetResolveCoincidentTopologyToPolygonOffset();
-  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -2.0);
+  liftAboveGuide(mapper, -20);
   auto a = vtkSmartPointer<vtkActor>::New();
   a->SetMapper(mapper);
   a->GetProperty()->SetColor(r, g, b);
@@ -212,6 +226,12 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
 
 DesignScene::~DesignScene() = default;
 
+void DesignScene::setGuideOpacity(double opacity) {
+  guideOpacity_ = std::clamp(opacity, 0.05, 1.0);
+  if (guideActor_) guideActor_->GetProperty()->SetOpacity(guideOpacity_);
+  render();
+}
+
 bool DesignScene::guideShown() const { return guideActor_ && guideActor_->GetVisibility(); }
 
 void DesignScene::render() { view_->update(); }
@@ -270,7 +290,8 @@ void DesignScene::rebuildGuide() {
     guideBar_->SetVisibility(coloured || weightsShown_);
     mapper->SetInputData(poly);
     // Interpolating nets lie exactly on the guide: push the surface back in
-    // depth so the wires on it are not half hidden (z-fighting).
+    // depth too (z-fighting where a wire is on a facet), beside the lift of
+    // everything drawn on it (liftAboveGuide).
     mapper->SetResolveCoincidentTopologyToPolygonOffset();
     mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
     guideActor_ = vtkSmartPointer<vtkActor>::New();
@@ -279,7 +300,7 @@ void DesignScene::rebuildGuide() {
     p->SetColor(0.78, 0.80, 0.84);
     p->SetSpecular(0.2);
     p->SetSpecularPower(20);
-    p->SetOpacity(1.0);
+    p->SetOpacity(guideOpacity_);
     guideActor_->SetVisibility(doc_->layerVisible(LayerKind::Guide));
     view_->renderer()->AddActor(guideActor_);
   }
@@ -396,6 +417,7 @@ void DesignScene::rebuildNet(int index) {
   mapper->SetLookupTable(shearLut_);
   mapper->UseLookupTableScalarRangeOn();
   mapper->ScalarVisibilityOn();
+  liftAboveGuide(mapper);
   vtkActor* a = netActors_[index];
   a->SetMapper(mapper);
   a->GetProperty()->SetLineWidth(2.0);
@@ -418,6 +440,7 @@ void DesignScene::rebuildCurves() {
   for (const CurveLayer& c : doc_->curves()) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     mapper->SetInputData(curveToPolyData(c.curve));
+    liftAboveGuide(mapper);
     auto a = vtkSmartPointer<vtkActor>::New();
     a->SetMapper(mapper);
     a->GetProperty()->SetColor(0.95, 0.45, 0.05);
@@ -467,6 +490,7 @@ void DesignScene::setStopMarkers(const std::vector<std::pair<Vec3, int>>& marker
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(poly);
   mapper->SetColorModeToDirectScalars();
+  liftAboveGuide(mapper, -40);
   markerActor_ = vtkSmartPointer<vtkActor>::New();
   markerActor_->SetMapper(mapper);
   markerActor_->GetProperty()->SetPointSize(7);

@@ -48,6 +48,9 @@ class DesignScene : public QObject {
   ~DesignScene() override;
 
   int netActorCount() const { return static_cast<int>(netActors_.size()); }
+  // The guide's opacity (0.05 … 1): see the net and the selection through it.
+  void setGuideOpacity(double opacity);
+  double guideOpacity() const { return guideOpacity_; }
   int curveActorCount() const { return static_cast<int>(curveActors_.size()); }
   bool guideShown() const;
 
@@ -110,6 +113,7 @@ class DesignScene : public QObject {
   vtkSmartPointer<vtkLookupTable> guideLut_;
   vtkSmartPointer<vtkScalarBarActor> guideBar_;
   int markerCount_ = 0;
+  double guideOpacity_ = 1.0;
   bool weightsShown_ = false;
   vtkSmartPointer<vtkLookupTable> weightLut_;
   std::vector<vtkSmartPointer<vtkActor>> overlapActors_;
