@@ -1,6 +1,7 @@
 // wiremesh: the WireMesh Workbench desktop application.
 //   wiremesh [FILE]   opens a project (.wmd) or imports a guide mesh; with no
 //                     file it starts on the built-in example.
+//   --recipe FILE     then runs a recipe's operations on it (File › Run recipe).
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -31,9 +32,12 @@ int main(int argc, char** argv) {
   parser.addOption(screenshot);
   QCommandLineOption raiseDock("raise-dock", "Bring the dock NAME to the front (e.g. dockAnalysis, dockCompare).", "NAME");
   parser.addOption(raiseDock);
+  QCommandLineOption recipe("recipe", "Run the recipe FILE's operations on the design once it is open (File › Run recipe).", "FILE");
+  parser.addOption(recipe);
   parser.process(app);
 
   wm::ui::MainWindow window;
+  if (parser.isSet(screenshot)) window.setRestoreQuestion(nullptr);  // a picture, not a session
   window.show();
   if (!parser.positionalArguments().isEmpty()) window.openFile(parser.positionalArguments().first());
   if (parser.isSet(raiseDock)) {
@@ -43,6 +47,16 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr, "no dock named %s\n", qPrintable(parser.value(raiseDock)));
     }
+  }
+  if (parser.isSet(recipe)) {
+    // Once a file given on the command line has loaded.
+    auto* timer = new QTimer(&window);
+    QObject::connect(timer, &QTimer::timeout, &window, [&window, timer, path = parser.value(recipe)] {
+      if (window.isBusy()) return;
+      timer->stop();
+      window.runRecipe(path);
+    });
+    timer->start(200);
   }
   if (parser.isSet(screenshot)) {
     const QString out = parser.value(screenshot);

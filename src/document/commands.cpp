@@ -27,6 +27,12 @@ RemoveNetCommand::RemoveNetCommand(Document* doc, int index) : doc_(doc), index_
   setText(QStringLiteral("Remove net %1").arg(QString::fromStdString(doc->nets()[index].name)));
 }
 
+ReplaceStateCommand::ReplaceStateCommand(Document* doc, DocumentState state, const QString& text)
+    : QUndoCommand(text), doc_(doc), state_(std::move(state)) {
+  if (state_.guide && !state_.weights.fits(state_.guide->vertexCount()))
+    throw WireMeshError(ErrorKind::Usage, "the painted weights do not belong to this guide (a different vertex count)");
+}
+
 ReplaceNetCommand::ReplaceNetCommand(Document* doc, int index, ChebyshevNet net, const QString& text)
     : doc_(doc), index_(index), net_(std::move(net)) {
   if (index < 0 || index >= static_cast<int>(doc->nets().size()))

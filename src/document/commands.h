@@ -73,6 +73,19 @@ class ReplaceNetCommand : public QUndoCommand {
   ChebyshevNet net_;
 };
 
+// Replaces the whole design by another (a recipe run in the workbench, §4's
+// loop replayed as one undo step).
+class ReplaceStateCommand : public QUndoCommand {
+ public:
+  ReplaceStateCommand(Document* doc, DocumentState state, const QString& text);
+  void redo() override { doc_->swapState(state_); }
+  void undo() override { doc_->swapState(state_); }
+
+ private:
+  Document* doc_;
+  DocumentState state_;
+};
+
 class AddCurveCommand : public QUndoCommand {
  public:
   AddCurveCommand(Document* doc, CurveLayer layer, int index = -1);

@@ -123,6 +123,15 @@ CurveLayer Document::takeCurve(int index) {
   return layer;
 }
 
+void Document::swapState(DocumentState& state) {
+  std::swap(state_, state);
+  emit guideChanged();
+  emit weightsChanged();
+  emit netsChanged();
+  emit curvesChanged();
+  emit settingsChanged();
+}
+
 void Document::swapSettings(DesignSettings& settings) {
   std::swap(state_.settings, settings);
   emit settingsChanged();

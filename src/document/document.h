@@ -126,6 +126,7 @@ class Document : public QObject {
   void insertCurve(int index, CurveLayer layer);
   CurveLayer takeCurve(int index);
   void swapSettings(DesignSettings& settings);
+  void swapState(DocumentState& state);  // the whole design (a recipe run as one step)
   void renameLayer(LayerKind kind, int index, std::string& name);  // swaps names
 
  signals:

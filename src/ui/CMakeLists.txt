@@ -9,6 +9,7 @@ wm_add_library(wm_ui
     app/main_window.cpp
     app/operation_control.cpp
     app/reactions.cpp
+    models/autosave.cpp
     models/background_job.cpp
     models/current_net.cpp
     models/layer_model.cpp

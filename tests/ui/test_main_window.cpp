@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QProcess>
+#include <QTemporaryDir>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -37,6 +38,10 @@
 #include "design/net_edits.h"
 #include "solvers/problem/net_metrics.h"
 #include "ui/app/main_window.h"
+#include "ui/models/autosave.h"
+#include "document/project_file.h"
+
+#include <signal.h>
 #include "ui/panels/net_choice.h"
 #include "ui/models/current_net.h"
 #include "ui/models/selection_model.h"
@@ -83,6 +88,7 @@ class TestMainWindow : public QObject {
     w_->setFileChooser([this](MainWindow::FileDialog) { return nextFile_; });
     w_->setMessageSink([this](const QString&, const QString& text) { errors_ << text; });
     w_->setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
+    w_->setRestoreQuestion(nullptr);
     w_->resize(1000, 700);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
@@ -132,6 +138,7 @@ class TestMainWindow : public QObject {
   void theWindowFitsALaptopAndTheViewComesFirst() {
     MainWindow w;
     w.setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
+    w.setRestoreQuestion(nullptr);
     const QSize least = w.minimumSizeHint().expandedTo(w.minimumSize());
     QVERIFY2(least.width() <= 1366 && least.height() <= 768, qPrintable(QString("%1 × %2").arg(least.width()).arg(least.height())));
     w.resize(1366, 740);
@@ -147,6 +154,51 @@ class TestMainWindow : public QObject {
     w.action("actionResetLayout")->trigger();
     QTRY_VERIFY2(share() >= 0.55, qPrintable(QString("after reset: %1").arg(share())));
     QVERIFY(!w.findChild<QDockWidget*>("dockProperties")->isFloating());
+  }
+
+  // Crash recovery: a workbench that ran a recipe on a project and was
+  // killed (SIGKILL, no chance to save) left an autosave; restoring it gives
+  // the design the same recipe makes from the command line, unsaved, named
+  // after its project.
+  void anAutosaveSurvivesAKillAndRestoresTheDesign() {
+    QTemporaryDir tmp;
+    const QDir d(tmp.path());
+    QCOMPARE(QProcess::execute(WM_CLI_PATH, {"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", d.filePath("base.wmd")}), 0);
+    QFile recipe(d.filePath("edit.json"));
+    QVERIFY(recipe.open(QIODevice::WriteOnly));
+    recipe.write(R"({"format": "wiremesh-recipe", "version": 1, "operations": [
+        {"op": "cut", "rect": [-30, 6, 30, 30]},
+        {"op": "paint", "points": [[0, 0, 100]], "radius": 30, "strength": 1, "mode": "add"}]})");
+    recipe.close();
+    QCOMPARE(QProcess::execute(WM_CLI_PATH, {"run", d.filePath("edit.json"), "--on", d.filePath("base.wmd"), "-o",
+                                             d.filePath("expected.wmd")}), 0);
+    QProcess gui;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("WIREMESH_AUTOSAVE_SECONDS", "1");
+    env.insert("XDG_DATA_HOME", d.filePath("data"));
+    env.insert("XDG_CONFIG_HOME", d.filePath("config"));
+    gui.setProcessEnvironment(env);
+    gui.start(WM_GUI_PATH, {"--recipe", d.filePath("edit.json"), d.filePath("base.wmd")});
+    QVERIFY(gui.waitForStarted(10000));
+    const QString folder = d.filePath("data/WireMesh/WireMesh Workbench/autosave");
+    const QString copy = QDir(folder).filePath(QString("session-%1.wmd").arg(gui.processId()));
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(copy) && QFile::exists(QDir(folder).filePath(QString("session-%1.json").arg(gui.processId()))),
+                             60000);
+    QTest::qWait(1500);  // a second copy may be on its way: the kill can land mid-write, the rename keeps the last whole one
+    ::kill(static_cast<pid_t>(gui.processId()), SIGKILL);
+    QVERIFY(gui.waitForFinished(10000));
+    const auto left = Autosave::leftovers(folder);
+    QCOMPARE(left.size(), size_t(1));
+    QCOMPARE(left[0].project, QFileInfo(d.filePath("base.wmd")).absoluteFilePath());
+    Document restored;
+    QCOMPARE(Autosave::restore(restored, left[0]), QString());
+    QVERIFY(restored.isModified());
+    QCOMPARE(restored.filePath(), QFileInfo(d.filePath("base.wmd")).absoluteFilePath());
+    const DocumentState expected = loadProject(d.filePath("expected.wmd"));
+    QCOMPARE(restored.nets().size(), expected.nets.size());
+    for (size_t k = 0; k < expected.nets.size(); ++k) QVERIFY(restored.nets()[k].net == expected.nets[k].net);
+    QVERIFY(restored.weights() == expected.weights);
+    QVERIFY(Autosave::leftovers(folder).empty());  // restored: gone
   }
 
   void opensOnTheExampleAndDrawsTheGuide() {

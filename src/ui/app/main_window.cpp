@@ -1,6 +1,8 @@
 #include "ui/app/main_window.h"
 
 #include <QAction>
+#include <sstream>
+
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -46,6 +48,9 @@
 #include "ui/panels/tools_panel.h"
 #include "ui/views/vtk_view.h"
 #include "ui/app/operation_control.h"
+#include "ui/models/autosave.h"
+#include "operations/recipe.h"
+#include "document/commands.h"
 
 namespace wm::ui {
 namespace {
@@ -75,10 +80,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       case FileDialog::ExportReport: return QFileDialog::getExistingDirectory(this, tr("Export the realizability report to"));
       case FileDialog::ExportPattern:
         return QFileDialog::getSaveFileName(this, tr("Export the flattened net"), {}, tr("Cutting pattern (*.svg *.pdf)"));
+      case FileDialog::Recipe: return QFileDialog::getOpenFileName(this, tr("Run recipe"), {}, tr("Recipes (*.json)"));
+      case FileDialog::ExportNet:
+        return QFileDialog::getSaveFileName(this, tr("Export the net"), {}, tr("Net (*.obj *.ply *.vtk)"));
     }
     return QString();
   };
   showError_ = [this](const QString& title, const QString& text) { QMessageBox::critical(this, title, text); };
+  askRestore_ = [this](const QString& project, const QDateTime& written) {
+    const QString what = project.isEmpty() ? tr("an unsaved design") : tr("changes to %1").arg(project);
+    return QMessageBox::question(this, tr("Restore autosaved work?"),
+                                 tr("WireMesh Workbench did not close normally. Restore %1, autosaved at %2?")
+                                     .arg(what, written.toString()),
+                                 QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes) == QMessageBox::Yes;
+  };
   // Save is the default: Enter keeps the work (as CAD tools ask).
   confirmDiscard_ = [this]() {
     const auto answer = QMessageBox::question(this, tr("Unsaved changes"), tr("The design has unsaved changes. Save them first?"),
@@ -137,6 +152,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(&doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
   connect(&loader_, &BackgroundJob::finished, this, &MainWindow::fileLoaded);
+  autosave_ = new Autosave(&doc_, this);
+  connect(autosave_, &Autosave::written, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Autosaved a copy to %1").arg(path), 3000);
+  });
 
   newFromExampleReaction(doc_, "cap");
   exampleBox_->setCurrentText("cap");
@@ -231,6 +250,15 @@ void MainWindow::createFileMenu() {
     if (!p.isEmpty()) openFile(p);
   });
   file->addAction(actImport);
+  // §4's loop replayed from a file: the recipe's operations on this design,
+  // in the background, as one undo step.
+  QAction* actRecipe = make("actionRunRecipe", tr("&Run recipe…"), QKeySequence(tr("Ctrl+R")), nullptr, ActsOn::Nothing);
+  actRecipe->setStatusTip(tr("Run a recipe's operations (wiremesh-cli run) on this design, as one undo step"));
+  connect(actRecipe, &QAction::triggered, this, [this] {
+    const QString p = chooseFile_(FileDialog::Recipe);
+    if (!p.isEmpty()) runRecipe(p);
+  });
+  file->addAction(actRecipe);
   QMenu* exportMenu = file->addMenu(tr("&Export"));
   QAction* actExportGuide = make("actionExportGuide", tr("Guide mesh…"), {}, nullptr, ActsOn::Guide);
   connect(actExportGuide, &QAction::triggered, this, [this] {
@@ -612,6 +640,7 @@ void MainWindow::showEvent(QShowEvent* e) {
   if (!restoredLayout_) applyDefaultDockSizes();
   // Fit the camera once the view has its final size (after this event's layout).
   QTimer::singleShot(0, view_, &VtkView::resetCamera);
+  QTimer::singleShot(0, this, &MainWindow::offerRecovery);
 }
 
 void MainWindow::updateActionStates() {
@@ -761,7 +790,55 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     return;
   }
   saveWindowState();
+  autosave_->discard();  // a clean exit leaves nothing to recover
   e->accept();
+}
+
+void MainWindow::offerRecovery() {
+  if (!askRestore_) return;  // not asked (a screenshot run)
+  for (const Autosave::Leftover& l : Autosave::leftovers()) {
+    if (!askRestore_(l.project, l.written)) {
+      Autosave::remove(l);
+      continue;
+    }
+    const QString err = Autosave::restore(doc_, l);
+    if (!err.isEmpty()) {
+      reportError(tr("The autosaved design %1 could not be restored: %2").arg(l.autosave, err));
+      continue;
+    }
+    statusBar()->showMessage(tr("Restored the design autosaved at %1; save it to keep it").arg(l.written.toString()), 15000);
+    return;  // one design at a time; older leftovers stay for the next start
+  }
+}
+
+void MainWindow::runRecipe(const QString& path) {
+  if (recipeJob_.isRunning()) return;
+  auto state = std::make_shared<DocumentState>(doc_.state());
+  auto log = std::make_shared<std::string>();
+  const QString projectPath = doc_.filePath();
+  statusBar()->showMessage(tr("Running recipe %1…").arg(path));
+  // The recipe runs on a private document in the worker; the design takes
+  // its result as one command when it ends.
+  recipeJob_.start([state, log, path, projectPath](const std::atomic<bool>&) {
+    Document worker;
+    worker.reset(*state);
+    worker.setFilePath(projectPath);
+    std::ostringstream out;
+    runRecipeFile(worker, path, out);
+    *log = out.str();
+    *state = worker.state();
+  });
+  disconnect(&recipeJob_, nullptr, this, nullptr);
+  connect(&recipeJob_, &BackgroundJob::finished, this, [this, state, log, path] {
+    if (!recipeJob_.error().isEmpty()) {
+      reportError(tr("Recipe %1: %2").arg(path, recipeJob_.error()));
+      return;
+    }
+    doc_.push(new ReplaceStateCommand(&doc_, *state, tr("Run recipe %1").arg(QFileInfo(path).fileName())));
+    const QStringList lines = QString::fromStdString(*log).split('\n', Qt::SkipEmptyParts);
+    statusBar()->showMessage(tr("Ran recipe %1: %2").arg(QFileInfo(path).fileName(), lines.isEmpty() ? tr("no operations") : lines.last()),
+                             15000);
+  });
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {

@@ -20,11 +20,13 @@ class QLabel;
 class QComboBox;
 class QProgressBar;
 class QTimer;
+class QDateTime;
 class QToolButton;
 
 namespace wm::ui {
 
 class VtkView;
+class Autosave;
 class DesignScene;
 class LayerModel;
 class SettingsPanel;
@@ -56,7 +58,7 @@ class MainWindow : public QMainWindow {
   CurrentNet* currentNet() const { return currentNet_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
-  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern };
+  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern, Recipe, ExportNet };
   using FileChooser = std::function<QString(FileDialog)>;
   using MessageSink = std::function<void(const QString& title, const QString& text)>;
   // What to do with unsaved changes before they would be replaced.
@@ -65,6 +67,17 @@ class MainWindow : public QMainWindow {
   void setFileChooser(FileChooser f) { chooseFile_ = std::move(f); }
   void setMessageSink(MessageSink f) { showError_ = std::move(f); }
   void setDiscardQuestion(DiscardQuestion f) { confirmDiscard_ = std::move(f); }
+  // Whether to restore a crashed session's autosave (its project, when written).
+  using RestoreQuestion = std::function<bool(const QString& project, const QDateTime& written)>;
+  void setRestoreQuestion(RestoreQuestion f) { askRestore_ = std::move(f); }
+  // Offers what crashed sessions left (on first show; tests call it directly).
+  void offerRecovery();
+
+  // Runs a recipe's operations on the design in the background, as one undo
+  // step (File › Run recipe, `wiremesh --recipe`); returns at once.
+  void runRecipe(const QString& path);
+  bool recipeRunning() const { return recipeJob_.isRunning(); }
+  Autosave* autosave() const { return autosave_; }
 
   // Opens a project or imports a mesh in the background; returns at once.
   void openFile(const QString& path);
@@ -134,6 +147,9 @@ class MainWindow : public QMainWindow {
   MessageSink showError_;
   CurrentNet* currentNet_ = nullptr;
   DiscardQuestion confirmDiscard_;
+  RestoreQuestion askRestore_;
+  Autosave* autosave_ = nullptr;
+  BackgroundJob recipeJob_;
 };
 
 }  // namespace wm::ui
