@@ -39,6 +39,7 @@
 #include "solvers/problem/net_metrics.h"
 #include "ui/app/main_window.h"
 #include "ui/models/autosave.h"
+#include "ui/panels/settings_panel.h"
 #include "document/project_file.h"
 
 #include <signal.h>
@@ -199,6 +200,32 @@ class TestMainWindow : public QObject {
     for (size_t k = 0; k < expected.nets.size(); ++k) QVERIFY(restored.nets()[k].net == expected.nets[k].net);
     QVERIFY(restored.weights() == expected.weights);
     QVERIFY(Autosave::leftovers(folder).empty());  // restored: gone
+  }
+
+  // One source of truth: γmax edited in the Optimizer dock is the design's
+  // γmax, one undo step, shown by the Properties dock too; undo restores both.
+  void theOptimizerAndPropertiesEditTheSameSettings() {
+    Document* doc = w_->document();
+    const double before = doc->settings().shearLimit;
+    const int steps = doc->undoStack()->count();
+    auto* optimizerShear = w_->findChild<QDoubleSpinBox*>("optimizerShearLimit");
+    QVERIFY(optimizerShear);
+    optimizerShear->setValue(40);
+    emit optimizerShear->editingFinished();
+    QVERIFY(std::abs(doc->settings().shearLimit - 40 * kPi / 180) < 1e-12);
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QVERIFY(std::abs(w_->findChild<SettingsPanel*>()->shearLimitEditor()->value() - 40) < 1e-9);
+    emit optimizerShear->editingFinished();  // no change, no second command
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    // And the other way: w_fair from Properties shows in the Optimizer.
+    doc->undoStack()->undo();
+    QCOMPARE(doc->settings().shearLimit, before);
+    QVERIFY(std::abs(optimizerShear->value() - before * 180 / kPi) < 1e-9);
+    DesignSettings s = doc->settings();
+    s.fairnessWeight = 0.25;
+    doc->push(new SetSettingsCommand(doc, s));
+    QCOMPARE(w_->findChild<QDoubleSpinBox*>("optimizerFairness")->value(), 0.25);
+    doc->undoStack()->undo();
   }
 
   void opensOnTheExampleAndDrawsTheGuide() {

@@ -1,4 +1,6 @@
 #include "ui/panels/solver_panel.h"
+
+#include "document/commands.h"
 #include "ui/panels/net_choice.h"
 
 #include <QApplication>
@@ -135,6 +137,27 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   };
   connect(doc_, &Document::settingsChanged, this, syncSettings);
   syncSettings();
+  // One source of truth: w_fair, γmax and the iteration budget are the
+  // design's settings (the Properties dock shows them too); an edit here is
+  // one undoable settings command, and both docks follow the document.
+  fairness_->setObjectName("optimizerFairness");
+  shear_->setObjectName("optimizerShearLimit");
+  iterations_->setObjectName("optimizerIterations");
+  auto commit = [this] {
+    DesignSettings s = doc_->settings();
+    if (std::abs(fairness_->value() - s.fairnessWeight) > 0.5e-4) s.fairnessWeight = fairness_->value();
+    if (std::abs(shear_->value() - s.shearLimit * 180 / kPi) > 0.5e-2) s.shearLimit = shear_->value() * kPi / 180;
+    if (iterations_->value() != std::max(1, s.iterations)) s.iterations = iterations_->value();
+    if (s == doc_->settings()) return;
+    try {
+      doc_->push(new SetSettingsCommand(doc_, s));
+    } catch (const std::exception& e) {
+      emit failed(QString::fromStdString(e.what()));
+    }
+  };
+  connect(fairness_, &QDoubleSpinBox::editingFinished, this, commit);
+  connect(shear_, &QDoubleSpinBox::editingFinished, this, commit);
+  connect(iterations_, &QSpinBox::editingFinished, this, commit);
   runButton_->setEnabled(net_->count() > 0);
 }
 
