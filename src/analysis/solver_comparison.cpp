@@ -86,7 +86,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
                                   if (progress && !progress(run.backend, m)) cancelled = true;
                                   return !cancelled;
                                 });
-    if (cancelled) throw WireMeshError(ErrorKind::Cancelled, "compare: cancelled");
+    run.stopped = cancelled;
     const double peak = std::max(sampled, peakReset ? residentMiB("VmHWM") : 0.0);
     run.peakMemoryMiB = std::max(0.0, peak - base);
     for (const SolverMetrics& m : run.result.history)
@@ -98,6 +98,10 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
     run.net = *prepared.problem.net;
     for (int v = 0; v < run.net.vertexCount(); ++v) run.net.setPosition(v, run.result.positions[v]);
     c.runs.push_back(std::move(run));
+    if (cancelled) {
+      c.cancelled = true;
+      break;
+    }
   }
   for (size_t i = 0; i < c.runs.size(); ++i)
     for (size_t j = i + 1; j < c.runs.size(); ++j) {

@@ -32,6 +32,7 @@ struct BackendRun {
   int toleranceIteration = -1;           // first iteration within the report tolerances
   double toleranceSeconds = -1;
   std::vector<std::string> notHonoured;  // options this backend ignored
+  bool stopped = false;                  // cancelled part way: the result is where it got
 };
 
 struct ResultDistance {
@@ -46,13 +47,17 @@ struct SolverComparison {
   double reportEdgeTolerance = 0.01, reportShearToleranceDeg = 1.0;
   std::vector<BackendRun> runs;
   std::vector<ResultDistance> distances;  // every pair of runs
+  // Cancelled: the runs that finished, then the one that was stopped
+  // (`stopped`); the backends after it did not run.
+  bool cancelled = false;
 };
 
-// Called per iteration of each run; returning false cancels the comparison.
+// Called per iteration of each run; returning false stops the comparison:
+// what ran is returned, marked (cancelling is not an error).
 using ComparisonProgress = std::function<bool(const std::string& backend, const SolverMetrics& m)>;
 
 // Throws WireMeshError: Usage (no guide, no net, unknown backend — the message
-// lists the registered ones), Numerical (a backend failed), Cancelled.
+// lists the registered ones), Numerical (a backend failed).
 SolverComparison compareBackends(const DocumentState& state, const ComparisonRequest& request,
                                  const SolverRegistry& registry, const ComparisonProgress& progress = {});
 

@@ -533,6 +533,27 @@ class TestMainWindow : public QObject {
     doc->undoStack()->undo();
   }
 
+  // Stopping a comparison is not an error: the backend that finished keeps
+  // its row (and can be kept), the stopped one is marked, no dialog.
+  void aStoppedComparisonKeepsWhatFinished() {
+    ComparePanel* cmp = w_->comparePanel();
+    cmp->setBackends({"admm", "ceres"});
+    cmp->setIterations(100000);
+    const int errorsBefore = errors_.size();
+    cmp->run();
+    auto* status = cmp->findChild<QLabel*>("compareStatus");
+    QVERIFY(status);
+    QTRY_VERIFY_WITH_TIMEOUT(status->text().startsWith("ceres:"), 60000);  // ADMM is done, Ceres runs
+    cmp->stop();
+    QTRY_VERIFY_WITH_TIMEOUT(!cmp->isRunning(), 60000);
+    QVERIFY2(cmp->comparison() && cmp->comparison()->cancelled, qPrintable(cmp->lastMessage()));
+    QCOMPARE(cmp->table()->rowCount(), 2);
+    QCOMPARE(cmp->table()->item(0, 0)->text(), QString("admm"));
+    QCOMPARE(cmp->table()->item(1, 0)->text(), QString("ceres (stopped)"));
+    QVERIFY(cmp->lastMessage().startsWith("Stopped during ceres"));
+    QCOMPARE(errors_.size(), errorsBefore);
+  }
+
   // The realizability dock recomputes in the background after edits: budget,
   // Hazzidakis check of the whole net, histograms of every vertex, and the
   // curvature colour map on the guide.

@@ -2,6 +2,8 @@
 #include "ui/panels/net_choice.h"
 
 #include <QApplication>
+
+#include <chrono>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -64,6 +66,7 @@ ComparePanel::ComparePanel(Document* doc, QWidget* parent) : QWidget(parent), do
   status_ = new QLabel(tr("Runs every ticked backend on the same problem: same net, guide, distance grid, weights and start."),
                        this);
   status_->setWordWrap(true);
+  status_->setObjectName("compareStatus");
   layout->addWidget(status_);
   table_ = new QTableWidget(0, 11, this);
   table_->setObjectName("compareTable");
@@ -137,8 +140,15 @@ void ComparePanel::run() {
   QPointer<ComparePanel> self(this);
   auto pending = pending_;
   job_.start([state, req, self, pending](const std::atomic<bool>& stop) {
+      // Progress by the clock, not by iteration counts: a Ceres iteration can
+      // take seconds, ADMM's a millisecond.
+      auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+      std::string lastBackend;
       *pending = compareBackends(*state, req, SolverRegistry::global(), [&](const std::string& b, const SolverMetrics& m) {
-        if (m.iteration % 10 == 0)
+        const auto now = std::chrono::steady_clock::now();
+        if (b != lastBackend || now - last > std::chrono::milliseconds(200)) {
+          last = now;
+          lastBackend = b;
           QMetaObject::invokeMethod(
               qApp,
               [self, b, m] {
@@ -149,6 +159,7 @@ void ComparePanel::run() {
                                              .arg(100 * m.maxEdgeError, 0, 'g', 3));
               },
               Qt::QueuedConnection);
+        }
         return !stop.load();
       });
   });
@@ -167,6 +178,7 @@ void ComparePanel::finished() {
   }
   comparison_ = pending_;
   const SolverComparison& c = *comparison_;
+
   table_->setRowCount(static_cast<int>(c.runs.size()));
   for (int row = 0; row < static_cast<int>(c.runs.size()); ++row) {
     const BackendRun& r = c.runs[row];
@@ -178,6 +190,7 @@ void ComparePanel::finished() {
                                QString::number(r.result.iterations), QString::number(r.peakMemoryMiB, 'g', 4),
                                r.toleranceIteration < 0 ? tr("never") : QString::number(r.toleranceSeconds, 'g', 3)};
     for (int col = 0; col < cells.size(); ++col) table_->setItem(row, col, new QTableWidgetItem(cells[col]));
+    if (r.stopped) table_->item(row, 0)->setText(QString::fromStdString(r.backend) + tr(" (stopped)"));
     table_->item(row, 0)->setToolTip(QString::fromStdString(r.title + ", " + r.version + "; " + r.result.stopReason));
   }
   QStringList dist;
@@ -203,6 +216,11 @@ void ComparePanel::finished() {
   exportButton_->setEnabled(true);
   showPlot();
   lastMessage_ = tr("Compared %n backend(s) on net %1", nullptr, static_cast<int>(c.runs.size())).arg(net_->itemText(c.net));
+  // Stopping is not an error: what finished stays, the stopped run is marked.
+  if (c.cancelled)
+    lastMessage_ = tr("Stopped during %1; %2 finished run(s) kept, the stopped one shown where it got")
+                       .arg(c.runs.empty() ? QString("?") : QString::fromStdString(c.runs.back().backend))
+                       .arg(c.runs.size() - 1);
   status_->setText(lastMessage_);
   emit message(lastMessage_);
 }
