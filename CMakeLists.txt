@@ -31,7 +31,8 @@ if(WM_BUILD_GUI)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonColor FiltersCore FiltersSources
     RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
-    InteractionStyle InteractionWidgets)
+    InteractionStyle InteractionWidgets
+    IOLegacy)  # only the GUI test: it reads exported nets back with VTK's own reader
 endif()
 if(WM_BUILD_TESTS)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)

@@ -30,6 +30,7 @@
 #include "core/error.h"
 #include "design/net_edits.h"
 #include "document/project_file.h"
+#include "io/net_export.h"
 
 #include <unistd.h>
 
@@ -233,7 +234,11 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
 // ---------------------------------------------------------------- export
 int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf [--net K] [--shear]\n\n"
+    out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf [--net K] [--shear]\n"
+           "       wiremesh-cli export project.wmd -o net.obj|net.ply|net.vtk [--net K]\n\n"
+           "With .obj, .ply or .vtk: the 3D net as wires (line segments between its live\n"
+           "vertices) for CAD or ParaView; PLY and VTK carry each vertex's mean shear in\n"
+           "degrees and its (i, j), and each wire's direction.\n\n"
            "Writes the flattened net (the wire mesh before it is sheared onto the guide: a square\n"
            "grid of pitch l) at true scale, 1 model unit = 1 mm: the sheet's outline and size,\n"
            "the live cells, cut cells dashed, and the wires, ready to cut. Cells in a parametric\n"
@@ -244,11 +249,17 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   const Args args = parse(a, "export", {"-o", "--output", "--net"}, {"--shear"});
   if (args.positional.size() != 1) usage("export: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
-  if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf");
+  if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf|net.obj|net.ply|net.vtk");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
   const int net = args.has("--net") ? integers(args, "--net", 1, "export")[0] : 0;
   if (net < 0 || net >= static_cast<int>(s.nets.size()))
     usage("export: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
+  if (isNetExportFile(outPath)) {
+    const NetExportInfo info = writeNetFile(s.nets[net].net, outPath);
+    out << "wrote " << outPath << ": " << info.vertices << " vertices, " << info.wires << " wires (edge length "
+        << fmt(s.nets[net].net.edgeLength(), 6) << ")\n";
+    return 0;
+  }
 #ifdef WM_HAVE_PLOTS
   ui::FlattenedNetOptions options;
   options.caption = QString::fromStdString(s.nets[net].name);

@@ -39,9 +39,14 @@
 #include "solvers/problem/net_metrics.h"
 #include "ui/app/main_window.h"
 #include "ui/models/autosave.h"
+#include "io/net_export.h"
 #include "ui/panels/settings_panel.h"
 #include "document/project_file.h"
 
+#include <vtkPolyDataReader.h>
+#include <vtkPolyData.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
 #include <signal.h>
 #include "ui/panels/net_choice.h"
 #include "ui/models/current_net.h"
@@ -226,6 +231,28 @@ class TestMainWindow : public QObject {
     doc->push(new SetSettingsCommand(doc, s));
     QCOMPARE(w_->findChild<QDoubleSpinBox*>("optimizerFairness")->value(), 0.25);
     doc->undoStack()->undo();
+  }
+
+  // The net exported for ParaView is read back by VTK's own legacy reader:
+  // every live vertex, every wire, the shear array (File › Export › Net).
+  void theExportedNetIsReadByVtk() {
+    const auto& nets = w_->document()->nets();
+    const ChebyshevNet n =
+        !nets.empty() && nets[0].net.liveCellCount() > 0 ? nets[0].net : makePlanarRhombicNet(5, 4, 3.0, kPi / 2 - 0.25);
+    QTemporaryDir dir;
+    nextFile_ = dir.filePath("net.vtk");
+    const std::vector<char> mask = n.liveVertexMask();
+    const int live = static_cast<int>(std::count(mask.begin(), mask.end(), 1));
+    const NetExportInfo info = writeNetFile(n, nextFile_.toStdString());
+    QCOMPARE(info.vertices, live);
+    auto reader = vtkSmartPointer<vtkPolyDataReader>::New();
+    reader->SetFileName(qPrintable(nextFile_));
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    QCOMPARE(static_cast<int>(poly->GetNumberOfPoints()), live);
+    QCOMPARE(static_cast<int>(poly->GetNumberOfLines()), static_cast<int>(n.wireEdges().size()));
+    QVERIFY(poly->GetPointData()->GetArray("shear_deg") != nullptr);
+    QVERIFY(w_->action("actionExportNet") != nullptr);
   }
 
   void opensOnTheExampleAndDrawsTheGuide() {

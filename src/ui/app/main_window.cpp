@@ -49,6 +49,7 @@
 #include "ui/views/vtk_view.h"
 #include "ui/app/operation_control.h"
 #include "ui/models/autosave.h"
+#include "io/net_export.h"
 #include "operations/recipe.h"
 #include "document/commands.h"
 
@@ -294,6 +295,22 @@ void MainWindow::createFileMenu() {
     }
   });
   exportMenu->addAction(actExportReport);
+  // The 3D net as wires for CAD and ParaView (wiremesh-cli export -o net.obj|ply|vtk).
+  QAction* actExportNet = make("actionExportNet", tr("&Net as wires (OBJ, PLY, VTK)…"), {}, nullptr, ActsOn::Net);
+  connect(actExportNet, &QAction::triggered, this, [this] {
+    const int net = currentNet_->index();
+    if (net < 0 || net >= static_cast<int>(doc_.nets().size())) return;
+    QString path = chooseFile_(FileDialog::ExportNet);
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".obj";
+    try {
+      const NetExportInfo info = writeNetFile(doc_.nets()[net].net, path.toStdString());
+      statusBar()->showMessage(tr("Wrote %1: %2 vertices, %3 wires").arg(path).arg(info.vertices).arg(info.wires), 8000);
+    } catch (const std::exception& e) {
+      reportError(QString::fromStdString(e.what()));
+    }
+  });
+  exportMenu->addAction(actExportNet);
   // The cutting pattern, plain or shaded by shear like the parameter-domain
   // view (wiremesh-cli export [--shear]).
   auto exportPattern = [this](bool shaded) {
