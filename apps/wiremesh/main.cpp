@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
       dock->show();
       dock->raise();
     } else {
-      std::fprintf(stderr, "no dock named %s\n", qPrintable(parser.value(raiseDock)));
+      std::fprintf(stderr, "wiremesh: --raise-dock: no dock named %s\n", qPrintable(parser.value(raiseDock)));
+      return 2;  // a usage error, as wiremesh-cli's
     }
   }
   if (parser.isSet(recipe)) {

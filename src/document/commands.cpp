@@ -1,5 +1,7 @@
 #include "document/commands.h"
 
+#include <QStringList>
+
 #include "core/format.h"
 #include "core/error.h"
 
@@ -8,14 +10,14 @@ namespace wm {
 SetGuideCommand::SetGuideCommand(Document* doc, std::shared_ptr<GuideSurface> guide, GuideSource source)
     : doc_(doc), guide_(std::move(guide)), source_(std::move(source)) {
   const std::string name = guide_ ? guide_->sourceName() : std::string("none");
-  setText(QStringLiteral("Set guide %1").arg(QString::fromStdString(name)));
+  setText(QStringLiteral("Set the guide to “%1”").arg(QString::fromStdString(name)));
 }
 
 AddNetCommand::AddNetCommand(Document* doc, NetLayer layer, int index)
     : doc_(doc), layer_(std::move(layer)), index_(index < 0 ? static_cast<int>(doc->nets().size()) : index) {
   if (index_ > static_cast<int>(doc->nets().size()))
     throw WireMeshError(ErrorKind::Usage, "add net: position " + std::to_string(index_) + " is past the end");
-  setText(QStringLiteral("Add net %1").arg(QString::fromStdString(layer_.name)));
+  setText(QStringLiteral("Add the net “%1”").arg(QString::fromStdString(layer_.name)));
 }
 
 void AddNetCommand::redo() { doc_->insertNet(index_, std::move(layer_)); }
@@ -24,7 +26,7 @@ void AddNetCommand::undo() { layer_ = doc_->takeNet(index_); }
 RemoveNetCommand::RemoveNetCommand(Document* doc, int index) : doc_(doc), index_(index) {
   if (index < 0 || index >= static_cast<int>(doc->nets().size()))
     throw WireMeshError(ErrorKind::Usage, "remove net: there is no net " + std::to_string(index));
-  setText(QStringLiteral("Remove net %1").arg(QString::fromStdString(doc->nets()[index].name)));
+  setText(QStringLiteral("Remove the net “%1”").arg(QString::fromStdString(doc->nets()[index].name)));
 }
 
 ReplaceStateCommand::ReplaceStateCommand(Document* doc, DocumentState state, const QString& text)
@@ -48,7 +50,7 @@ AddCurveCommand::AddCurveCommand(Document* doc, CurveLayer layer, int index)
   for (const CurveLayer& c : doc->curves())
     if (c.name == layer_.name)
       throw WireMeshError(ErrorKind::Usage, "add curve: a curve named '" + c.name + "' exists already; choose another name");
-  setText(QStringLiteral("Add curve %1").arg(QString::fromStdString(layer_.name)));
+  setText(QStringLiteral("Add the curve “%1”").arg(QString::fromStdString(layer_.name)));
 }
 
 void AddCurveCommand::redo() { doc_->insertCurve(index_, std::move(layer_)); }
@@ -57,7 +59,7 @@ void AddCurveCommand::undo() { layer_ = doc_->takeCurve(index_); }
 RemoveCurveCommand::RemoveCurveCommand(Document* doc, int index) : doc_(doc), index_(index) {
   if (index < 0 || index >= static_cast<int>(doc->curves().size()))
     throw WireMeshError(ErrorKind::Usage, "remove curve: there is no curve " + std::to_string(index));
-  setText(QStringLiteral("Remove curve %1").arg(QString::fromStdString(doc->curves()[index].name)));
+  setText(QStringLiteral("Remove the curve “%1”").arg(QString::fromStdString(doc->curves()[index].name)));
 }
 
 PaintWeightsCommand::PaintWeightsCommand(Document* doc, int strokeId, const std::map<int, double>& newWeights)
@@ -71,7 +73,7 @@ PaintWeightsCommand::PaintWeightsCommand(Document* doc, int strokeId, const std:
       throw WireMeshError(ErrorKind::Usage, "paint weights: weights must be finite and non-negative");
     change_[v] = {doc->weights().at(v), w};
   }
-  setText(QStringLiteral("Paint weights"));
+  setText(QStringLiteral("Paint closeness weights W"));
 }
 
 void PaintWeightsCommand::redo() {
@@ -117,7 +119,21 @@ SetSettingsCommand::SetSettingsCommand(Document* doc, DesignSettings settings)
     throw WireMeshError(ErrorKind::Usage, "settings: edge length ℓ = " + numberText(settings_.edgeLength) +
                                               " is longer than the guide's diagonal (" +
                                               numberText(g->boundingBox().diagonal()) + "): no cell would fit");
-  setText(QStringLiteral("Change settings"));
+  // Say what changed, as a sentence: "Set γmax 45° → 40°, w_fair 0.1 → 0.2".
+  const DesignSettings& was = doc->settings();
+  QStringList parts;
+  auto deg = [](double rad) { return QString::number(rad * 180 / kPi, 'g', 4) + "°"; };
+  auto num = [](double v) { return QString::number(v, 'g', 6); };
+  if (settings_.edgeLength != was.edgeLength) parts << QStringLiteral("ℓ %1 → %2").arg(num(was.edgeLength), num(settings_.edgeLength));
+  if (settings_.shearLimit != was.shearLimit) parts << QStringLiteral("γmax %1 → %2").arg(deg(was.shearLimit), deg(settings_.shearLimit));
+  if (settings_.fairnessWeight != was.fairnessWeight)
+    parts << QStringLiteral("w_fair %1 → %2").arg(num(was.fairnessWeight), num(settings_.fairnessWeight));
+  if (settings_.iterations != was.iterations) parts << QStringLiteral("iterations %1 → %2").arg(was.iterations).arg(settings_.iterations);
+  if (settings_.respectShearLimit != was.respectShearLimit)
+    parts << (settings_.respectShearLimit ? QStringLiteral("integration stops at γmax") : QStringLiteral("integration passes γmax"));
+  if (settings_.relaxFraction != was.relaxFraction)
+    parts << QStringLiteral("relaxed tools %1% → %2%").arg(num(100 * was.relaxFraction), num(100 * settings_.relaxFraction));
+  setText(parts.isEmpty() ? QStringLiteral("Keep the settings") : QStringLiteral("Set ") + parts.join(", "));
 }
 
 RenameLayerCommand::RenameLayerCommand(Document* doc, LayerKind kind, int index, std::string name)
@@ -131,7 +147,7 @@ RenameLayerCommand::RenameLayerCommand(Document* doc, LayerKind kind, int index,
     for (int k = 0; k < count; ++k)
       if (k != index && doc->curves()[k].name == name_)
         throw WireMeshError(ErrorKind::Usage, "rename: a curve named '" + name_ + "' exists already; choose another name");
-  setText(QStringLiteral("Rename to %1").arg(QString::fromStdString(name_)));
+  setText(QStringLiteral("Rename to “%1”").arg(QString::fromStdString(name_)));
 }
 
 }  // namespace wm

@@ -25,5 +25,7 @@ wm_add_library(wm_ui
     views/param_domain_view.cpp
     views/vtk_view.cpp
   PUBLIC_DEPS wm_operations wm_report Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Charts ${VTK_LIBRARIES})
+# Help › User guide finds docs/ in the source tree of a build that is not installed.
+target_compile_definitions(wm_ui PRIVATE WM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # VTK's object factories (OpenGL2 rendering, FreeType text) must be registered.
 vtk_module_autoinit(TARGETS wm_ui MODULES ${VTK_LIBRARIES})

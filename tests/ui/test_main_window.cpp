@@ -10,6 +10,11 @@
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QMenuBar>
+#include <QMenu>
+#include <QMap>
+#include <QMessageBox>
+#include <QTimer>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -44,6 +49,8 @@
 #include "document/project_file.h"
 
 #include <vtkPolyDataReader.h>
+#include <vtkCamera.h>
+#include <vtkPropCollection.h>
 #include <vtkPolyData.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
@@ -253,6 +260,85 @@ class TestMainWindow : public QObject {
     QCOMPARE(static_cast<int>(poly->GetNumberOfLines()), static_cast<int>(n.wireEdges().size()));
     QVERIFY(poly->GetPointData()->GetArray("shear_deg") != nullptr);
     QVERIFY(w_->action("actionExportNet") != nullptr);
+  }
+
+  // Every menu's entries have distinct mnemonics (Alt+letter reaches one
+  // entry), and every top-level menu has one.
+  void mnemonicsAreUniqueInEveryMenu() {
+    auto mnemonic = [](const QString& text) -> QChar {
+      for (qsizetype k = 0; k + 1 < text.size(); ++k)
+        if (text[k] == '&') {
+          if (text[k + 1] == '&') {
+            ++k;
+            continue;
+          }
+          return text[k + 1].toLower();
+        }
+      return QChar();
+    };
+    QStringList clashes;
+    auto check = [&](const QString& where, const QList<QAction*>& actions) {
+      QMap<QChar, QString> seen;
+      for (QAction* a : actions) {
+        if (a->isSeparator() || !a->isVisible()) continue;
+        const QChar m = mnemonic(a->text());
+        if (m.isNull()) continue;
+        if (seen.contains(m)) clashes << QString("%1: '%2' and '%3' share %4").arg(where, seen[m], a->text(), m);
+        seen[m] = a->text();
+      }
+    };
+    check("menu bar", w_->menuBar()->actions());
+    for (QAction* top : w_->menuBar()->actions()) {
+      QVERIFY2(!mnemonic(top->text()).isNull(), qPrintable(top->text() + " has no mnemonic"));
+      if (QMenu* m = top->menu()) {
+        check(top->text(), m->actions());
+        for (QMenu* sub : m->findChildren<QMenu*>()) check(top->text() + " › " + sub->title(), sub->actions());
+      }
+    }
+    QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join("\n")));
+  }
+
+  // View conventions: standard views look along the axes, the projection
+  // toggles, orientation axes sit in a corner renderer, the screenshot is the
+  // 3D view's frame as a PNG, and F1 lists the shortcuts.
+  void standardViewsProjectionScreenshotAndShortcuts() {
+    VtkView* v = w_->view();
+    vtkCamera* cam = v->renderer()->GetActiveCamera();
+    auto direction = [cam] {
+      double d[3];
+      cam->GetDirectionOfProjection(d);
+      return Vec3(d[0], d[1], d[2]);
+    };
+    w_->action("actionViewPlusZ")->trigger();
+    QVERIFY((direction() - Vec3(0, 0, -1)).norm() < 1e-9);  // from +z, looking down
+    w_->action("actionViewMinusX")->trigger();
+    QVERIFY((direction() - Vec3(1, 0, 0)).norm() < 1e-9);
+    w_->action("actionViewIsometric")->trigger();
+    QVERIFY((direction() + Vec3(1, -1, 1).normalized()).norm() < 1e-9);
+    w_->action("actionParallelProjection")->setChecked(true);
+    QVERIFY(v->parallelProjection());
+    w_->action("actionParallelProjection")->setChecked(false);
+    QVERIFY(!v->parallelProjection());
+    QVERIFY(v->axesRenderer() && v->axesRenderer()->GetViewProps()->GetNumberOfItems() == 1);
+    QTemporaryDir dir;
+    nextFile_ = dir.filePath("view");
+    w_->action("actionSaveScreenshot")->trigger();
+    const QImage shot(dir.filePath("view.png"));
+    QVERIFY(!shot.isNull());
+    QCOMPARE(shot.size(), v->size() * v->devicePixelRatio());
+    QVERIFY(foregroundFraction(shot) > 0.01);
+    w_->action("actionResetCamera")->trigger();
+    // The shortcut list is made from the actions: it names Undo's and a standard view's keys.
+    bool listed = false;
+    QTimer::singleShot(200, [&listed] {
+      for (QWidget* t : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QMessageBox*>(t); box && box->objectName() == "shortcutsDialog") {
+          listed = box->text().contains("Isometric") && box->text().contains("Undo") && box->text().contains("Ctrl+4");
+          box->close();
+        }
+    });
+    w_->action("actionShortcuts")->trigger();
+    QVERIFY(listed);
   }
 
   void opensOnTheExampleAndDrawsTheGuide() {

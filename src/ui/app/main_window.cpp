@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <sstream>
+#include <tuple>
 
 #include <QActionGroup>
 #include <QApplication>
@@ -18,6 +19,8 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QDesktopServices>
+#include <QUrl>
 #include <QFormLayout>
 #include <QScreen>
 #include <QScrollArea>
@@ -73,14 +76,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   chooseFile_ = [this](FileDialog kind) {
     switch (kind) {
       case FileDialog::Open:
+        // Projects and meshes together first: a user opening a scan should see it.
         return QFileDialog::getOpenFileName(this, tr("Open"), {},
-                                            QString("%1;;%2;;All files (*)").arg(kProjectFilter, kMeshFilter));
+                                            QString("%1;;%2;;%3;;All files (*)").arg(tr("Projects and meshes (*.wmd *.obj *.off *.ply *.stl)"),
+                                                                                  kProjectFilter, kMeshFilter));
       case FileDialog::Save: return QFileDialog::getSaveFileName(this, tr("Save project"), doc_.filePath(), kProjectFilter);
       case FileDialog::ImportGuide: return QFileDialog::getOpenFileName(this, tr("Import guide"), {}, kMeshFilter);
       case FileDialog::ExportGuide: return QFileDialog::getSaveFileName(this, tr("Export guide"), {}, kMeshFilter);
       case FileDialog::ExportReport: return QFileDialog::getExistingDirectory(this, tr("Export the realizability report to"));
       case FileDialog::ExportPattern:
         return QFileDialog::getSaveFileName(this, tr("Export the flattened net"), {}, tr("Cutting pattern (*.svg *.pdf)"));
+      case FileDialog::Screenshot:
+        return QFileDialog::getSaveFileName(this, tr("Save screenshot"), {}, tr("PNG image (*.png)"));
       case FileDialog::Recipe: return QFileDialog::getOpenFileName(this, tr("Run recipe"), {}, tr("Recipes (*.json)"));
       case FileDialog::ExportNet:
         return QFileDialog::getSaveFileName(this, tr("Export the net"), {}, tr("Net (*.obj *.ply *.vtk)"));
@@ -196,7 +203,7 @@ void MainWindow::createActions() {
   createHelpMenu();
   QToolBar* tb = addToolBar(tr("Main"));
   tb->setObjectName("toolbarMain");
-  for (const char* name : {"actionOpen", "actionSave", "actionUndo", "actionRedo", "actionResetCamera"}) tb->addAction(action(name));
+  for (const char* name : {"actionOpen", "actionSave", "actionUndoButton", "actionRedoButton", "actionResetCamera"}) tb->addAction(action(name));
   updateRecentMenu();
 }
 
@@ -211,7 +218,7 @@ void MainWindow::createFileMenu() {
     if (!err.isEmpty()) reportError(err);
   });
   file->addAction(actNew);
-  QMenu* newFrom = file->addMenu(tr("New from &example"));
+  QMenu* newFrom = file->addMenu(tr("New from e&xample"));
   for (const auto& e : exampleGuides()) {
     QAction* a = newFrom->addAction(QString::fromStdString(e.name) + " — " + QString::fromStdString(e.description));
     a->setObjectName("actionNewExample_" + QString::fromStdString(e.name));
@@ -253,7 +260,7 @@ void MainWindow::createFileMenu() {
   file->addAction(actImport);
   // §4's loop replayed from a file: the recipe's operations on this design,
   // in the background, as one undo step.
-  QAction* actRecipe = make("actionRunRecipe", tr("&Run recipe…"), QKeySequence(tr("Ctrl+R")), nullptr, ActsOn::Nothing);
+  QAction* actRecipe = make("actionRunRecipe", tr("Run re&cipe…"), QKeySequence(tr("Ctrl+R")), nullptr, ActsOn::Nothing);
   actRecipe->setStatusTip(tr("Run a recipe's operations (wiremesh-cli run) on this design, as one undo step"));
   connect(actRecipe, &QAction::triggered, this, [this] {
     const QString p = chooseFile_(FileDialog::Recipe);
@@ -355,6 +362,22 @@ void MainWindow::createEditMenu() {
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+  // The toolbar's Undo and Redo keep their width: the command they would
+  // undo is in the tooltip, not the label (the toolbar jumped after every edit).
+  for (auto [name, label, isUndo] : {std::tuple{"actionUndoButton", tr("Undo"), true}, std::tuple{"actionRedoButton", tr("Redo"), false}}) {
+    auto* a = new QAction(label, this);
+    a->setObjectName(name);
+    QUndoStack* stack = doc_.undoStack();
+    auto update = [a, stack, isUndo] {
+      a->setEnabled(isUndo ? stack->canUndo() : stack->canRedo());
+      const QString text = isUndo ? stack->undoText() : stack->redoText();
+      a->setToolTip(text.isEmpty() ? a->text() : tr("%1: %2").arg(a->text(), text));
+    };
+    connect(stack, &QUndoStack::indexChanged, a, update);
+    connect(stack, &QUndoStack::cleanChanged, a, update);
+    connect(a, &QAction::triggered, stack, isUndo ? &QUndoStack::undo : &QUndoStack::redo);
+    update();
+  }
 }
 
 void MainWindow::createNetMenu() {
@@ -475,6 +498,37 @@ void MainWindow::createViewMenu() {
   viewMenu_->addAction(showNets);
   viewMenu_->addAction(hideNets);
   viewMenu_->addSeparator();
+  // Standard views and the projection, as in ParaView and FreeCAD.
+  QMenu* views = viewMenu_->addMenu(tr("&Standard views"));
+  views->setObjectName("menuStandardViews");
+  const std::tuple<const char*, QString, VtkView::StandardView, const char*> standard[] = {
+      {"actionViewPlusX", tr("From &+X"), VtkView::StandardView::PlusX, "Ctrl+1"},
+      {"actionViewMinusX", tr("From &−X"), VtkView::StandardView::MinusX, "Ctrl+Shift+1"},
+      {"actionViewPlusY", tr("From +&Y"), VtkView::StandardView::PlusY, "Ctrl+2"},
+      {"actionViewMinusY", tr("From −Y (&front)"), VtkView::StandardView::MinusY, "Ctrl+Shift+2"},
+      {"actionViewPlusZ", tr("From +&Z (top)"), VtkView::StandardView::PlusZ, "Ctrl+3"},
+      {"actionViewMinusZ", tr("From −Z (&bottom)"), VtkView::StandardView::MinusZ, "Ctrl+Shift+3"},
+      {"actionViewIsometric", tr("&Isometric"), VtkView::StandardView::Isometric, "Ctrl+4"}};
+  for (const auto& [name, text, view, key] : standard) {
+    QAction* a = make(name, text, QKeySequence(tr(key)));
+    connect(a, &QAction::triggered, this, [this, v = view] { view_->setStandardView(v); });
+    views->addAction(a);
+  }
+  QAction* parallel = make("actionParallelProjection", tr("&Parallel projection"), QKeySequence(tr("Ctrl+5")));
+  parallel->setCheckable(true);
+  connect(parallel, &QAction::toggled, this, [this](bool on) { view_->setParallelProjection(on); });
+  viewMenu_->addAction(parallel);
+  QAction* shot = make("actionSaveScreenshot", tr("Save screensho&t…"), QKeySequence(tr("Ctrl+Shift+S")));
+  connect(shot, &QAction::triggered, this, [this] {
+    QString p = chooseFile_(FileDialog::Screenshot);
+    if (p.isEmpty()) return;
+    if (QFileInfo(p).suffix().isEmpty()) p += ".png";
+    const QImage img = view_->snapshot();
+    if (img.isNull() || !img.save(p)) reportError(tr("%1: the screenshot could not be written").arg(p));
+    else statusBar()->showMessage(tr("Saved the 3D view (%1 × %2) to %3").arg(img.width()).arg(img.height()).arg(p), 8000);
+  });
+  viewMenu_->addAction(shot);
+  viewMenu_->addSeparator();
   QAction* actLayout = make("actionResetLayout", tr("Reset &layout"));
   connect(actLayout, &QAction::triggered, this, &MainWindow::resetLayout);
   viewMenu_->addAction(actLayout);
@@ -490,6 +544,36 @@ void MainWindow::createHelpMenu() {
                           "Garg et al., <i>Wire Mesh Design</i>, SIGGRAPH 2014.")
                            .arg(QApplication::applicationVersion()));
   });
+  // Every shortcut, listed from the actions themselves (so the list is never stale).
+  QAction* keys = makeAction("actionShortcuts", tr("&Keyboard shortcuts"), QKeySequence(tr("F1")));
+  connect(keys, &QAction::triggered, this, [this] {
+    QString html = "<table cellpadding=3>";
+    QList<QAction*> all = findChildren<QAction*>();
+    std::sort(all.begin(), all.end(), [](QAction* a, QAction* b) { return a->text() < b->text(); });
+    for (QAction* a : all)
+      if (!a->shortcut().isEmpty())
+        html += "<tr><td><b>" + a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped() + "</b></td><td>" +
+                QString(a->text()).remove('&').toHtmlEscaped() + "</td></tr>";
+    html += "</table><p>" + tr("In the 3D view: left drag rotates, middle drag pans, the wheel zooms; in Select and Paint "
+                               "mode Alt+left drag rotates.") + "</p>";
+    QMessageBox box(QMessageBox::NoIcon, tr("Keyboard shortcuts"), html, QMessageBox::Close, this);
+    box.setObjectName("shortcutsDialog");
+    box.setTextFormat(Qt::RichText);
+    box.exec();
+  });
+  help->addAction(keys);
+  // The manual: the docs beside the program or in the source tree.
+  QAction* manual = makeAction("actionManual", tr("&User guide"));
+  connect(manual, &QAction::triggered, this, [this] {
+    for (const QString& candidate : {QApplication::applicationDirPath() + "/../share/doc/wiremesh/design-loop.md",
+                                     QStringLiteral(WM_SOURCE_DIR "/docs/design-loop.md")})
+      if (QFileInfo::exists(candidate)) {
+        QDesktopServices::openUrl(QUrl::fromLocalFile(QFileInfo(candidate).absoluteFilePath()));
+        return;
+      }
+    statusBar()->showMessage(tr("The user guide (docs/design-loop.md) is not installed beside the program"), 8000);
+  });
+  help->addAction(manual);
   help->addAction(about);
 }
 
@@ -538,7 +622,16 @@ void MainWindow::createDocks() {
   useExample->setObjectName("useExampleButton");
   connect(useExample, &QPushButton::clicked, this, [this] {
     const QString err = useExampleGuideReaction(doc_, exampleBox_->currentText());
-    if (!err.isEmpty()) reportError(err);
+    if (!err.isEmpty()) {
+      reportError(err);
+      return;
+    }
+    // The nets stay where they were: say so, since they now float off the new guide.
+    if (!doc_.nets().empty())
+      statusBar()->showMessage(tr("Guide replaced; the %n net(s) stay where they were (off the new guide): remove them or "
+                                  "undo (Ctrl+Z)",
+                                  nullptr, static_cast<int>(doc_.nets().size())),
+                               15000);
   });
   auto* importButton = new QPushButton(tr("Import guide…"), tools);
   connect(importButton, &QPushButton::clicked, action("actionImportGuide"), &QAction::trigger);

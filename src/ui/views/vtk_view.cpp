@@ -7,6 +7,7 @@
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
+#include <vtkAxesActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellPicker.h>
@@ -100,6 +101,20 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   lights->SetKeyLightIntensity(0.85);
   lights->AddLightsToRenderer(renderer_);
 
+  // Orientation axes in the lower-left corner (ParaView's convention): a
+  // renderer of its own on the top layer, its camera turned with the main one
+  // in paintGL, taking no mouse input.
+  window_->SetNumberOfLayers(2);
+  axesRenderer_ = vtkSmartPointer<vtkRenderer>::New();
+  axesRenderer_->SetLayer(1);
+  axesRenderer_->SetViewport(0.0, 0.0, 0.14, 0.2);
+  axesRenderer_->InteractiveOff();
+  vtkNew<vtkAxesActor> axes;
+  axes->SetShaftTypeToCylinder();
+  axes->SetTotalLength(1.0, 1.0, 1.0);
+  axesRenderer_->AddActor(axes);
+  window_->AddRenderer(axesRenderer_);
+
   auto observe = [this](vtkObject* obj, unsigned long event) {
     vtkNew<vtkCallbackCommand> cb;
     cb->SetClientData(this);
@@ -187,6 +202,7 @@ void VtkView::paintGL() {
     window_->SetSize(pw, ph);
     interactor_->SetSize(pw, ph);
   }
+  syncAxesCamera();
   window_->SetReadyForRendering(true);
   // Qt touches GL state between our frames; VTK caches state, so resync it.
   window_->GetState()->Reset();
@@ -194,6 +210,56 @@ void VtkView::paintGL() {
   window_->Render();
   window_->GetState()->Pop();
   window_->SetReadyForRendering(false);
+}
+
+void VtkView::syncAxesCamera() {
+  vtkCamera* main = renderer_->GetActiveCamera();
+  vtkCamera* cam = axesRenderer_->GetActiveCamera();
+  double dir[3];
+  main->GetDirectionOfProjection(dir);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetPosition(-4 * dir[0], -4 * dir[1], -4 * dir[2]);
+  cam->SetViewUp(main->GetViewUp());
+  cam->ParallelProjectionOn();
+  cam->SetParallelScale(1.6);
+  axesRenderer_->ResetCameraClippingRange();
+}
+
+void VtkView::setStandardView(StandardView v) {
+  // From where the camera looks: along the axis towards the origin (+X: from
+  // the +x side), z up except when looking along z (then y up).
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  double pos[3] = {0, 0, 0}, up[3] = {0, 0, 1};
+  switch (v) {
+    case StandardView::PlusX: pos[0] = 1; break;
+    case StandardView::MinusX: pos[0] = -1; break;
+    case StandardView::PlusY: pos[1] = 1; break;
+    case StandardView::MinusY: pos[1] = -1; break;
+    case StandardView::PlusZ: pos[2] = 1, up[1] = 1, up[2] = 0; break;
+    case StandardView::MinusZ: pos[2] = -1, up[1] = 1, up[2] = 0; break;
+    case StandardView::Isometric: pos[0] = 1, pos[1] = -1, pos[2] = 1; break;
+  }
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetPosition(pos);
+  cam->SetViewUp(up);
+  renderer_->ResetCamera();
+  update();
+}
+
+void VtkView::setParallelProjection(bool on) {
+  renderer_->GetActiveCamera()->SetParallelProjection(on);
+  renderer_->ResetCamera();
+  update();
+}
+
+bool VtkView::parallelProjection() const { return renderer_->GetActiveCamera()->GetParallelProjection() != 0; }
+
+QImage VtkView::snapshot() {
+  // The framebuffer's alpha is what blending left and its colours are not
+  // premultiplied by it: read them as the opaque widget shows them.
+  QImage frame = grabFramebuffer();
+  frame.reinterpretAsFormat(QImage::Format_RGB32);
+  return frame.convertToFormat(QImage::Format_RGB32);
 }
 
 void VtkView::resetCamera() {

@@ -10,6 +10,7 @@
 
 #include <QOpenGLWidget>
 
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
 class vtkGenericOpenGLRenderWindow;
@@ -34,6 +35,15 @@ class VtkView : public QOpenGLWidget {
   static void setDefaultSurfaceFormat();
 
   void resetCamera();
+  // View conventions of ParaView/FreeCAD: looking from +X, −X, … along an axis
+  // or from an isometric corner; perspective or parallel projection.
+  enum class StandardView { PlusX, MinusX, PlusY, MinusY, PlusZ, MinusZ, Isometric };
+  void setStandardView(StandardView v);
+  void setParallelProjection(bool on);
+  bool parallelProjection() const;
+  // The rendered frame as the window shows it (RGB), for File › Save screenshot.
+  QImage snapshot();
+  vtkRenderer* axesRenderer() const { return axesRenderer_; }
 
   // While pick mode is on, a left click picks the visible surface under the
   // cursor and emits pointPicked (in world coordinates) instead of rotating.
@@ -88,6 +98,8 @@ class VtkView : public QOpenGLWidget {
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkRenderer> axesRenderer_;  // the orientation axes in the corner
+  void syncAxesCamera();
   bool glReady_ = false;
   bool pickMode_ = false;
   ToolMode toolMode_ = ToolMode::Navigate;
