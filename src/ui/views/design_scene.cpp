@@ -195,8 +195,12 @@ DesignScene::DesignScene(Document* doc, VtkView* view, QObject* parent)
     tp->ShadowOff();
     tp->BoldOff();
     tp->ItalicOff();
-    tp->SetFontSize(12);
+    tp->SetFontSize(13);
   }
+  // The font sizes as set (≥ 9 pt on screen), not scaled down with the bar:
+  // the tick labels came out 3 px tall in a small view.
+  shearBar_->UnconstrainedFontSizeOn();
+  guideBar_->UnconstrainedFontSizeOn();
   shearBar_->SetVisibility(false);
   view_->renderer()->AddActor2D(shearBar_);
   // Weights: white (W = 0, ignored) to deep green (the largest W).
