@@ -204,6 +204,10 @@ void MainWindow::createActions() {
   QToolBar* tb = addToolBar(tr("Main"));
   tb->setObjectName("toolbarMain");
   for (const char* name : {"actionOpen", "actionSave", "actionUndoButton", "actionRedoButton", "actionResetCamera"}) tb->addAction(action(name));
+  // The modes and the views a user switches between most, one click away.
+  tb->addSeparator();
+  for (const char* name : {"actionSelectMode", "actionPaintWeights", "actionViewIsometric", "actionViewPlusZ"})
+    if (QAction* a = action(name)) tb->addAction(a);
   updateRecentMenu();
 }
 
