@@ -22,6 +22,7 @@
 #include "design/example_guides.h"
 #include "solvers/admm/admm_solver.h"
 #include "spatial/guide_bvh.h"
+#include "core/resident_memory.h"
 #include "standard_problem.h"
 
 using namespace wm;
@@ -56,8 +57,8 @@ int main(int argc, char** argv) {
   const StandardGuide standard;
   const GuideSurface& guide = standard.guide;
   std::printf("guide: unit sphere, %d triangles; exact closest points (BVH, warm-started)\n\n", guide.faceCount());
-  std::printf("| N | vertices | threads | Anderson | setup+factor (s) | ms / iteration | iters to 1%% | s to 1%% | iters to 0.1%% | s to 0.1%% | peak MiB |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| N | vertices | threads | Anderson | setup+factor (s) | ms / iteration | iters to 1%% | s to 1%% | iters to 0.1%% | s to 0.1%% | peak MiB | solver MiB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes) {
     const ChebyshevNet net = sphereGridNet(n);
     std::vector<Vec3> start;
@@ -75,6 +76,9 @@ int main(int argc, char** argv) {
         s.shearToleranceDeg = 1.0;
         s.stepTolerance = 1e9;  // stop on the constraint tolerances alone
         s.penalty = penalty;
+        // The solver's own share: its peak above what the problem already holds.
+        const bool peakReset = resetPeakResident();
+        const double base = residentMiB("VmRSS");
         const auto t0 = std::chrono::steady_clock::now();
         AdmmSolver solver(p, s);
         const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -87,8 +91,9 @@ int main(int argc, char** argv) {
         });
         if (it01 < 0 && r.converged) it01 = r.iterations, s01 = r.solveSeconds;
         const double perIt = 1e3 * r.solveSeconds / std::max(1, r.iterations);
-        std::printf("| %d | %d | %d | %s | %.2f | %.2f | %d | %.3f | %d | %.3f | %.0f |\n", n, net.vertexCount(), threads,
-                    anderson ? "yes" : "no", setup + r.setupSeconds, perIt, it1, s1, it01, s01, peakMiB());
+        const double own = peakReset ? residentMiB("VmHWM") - base : -1;
+        std::printf("| %d | %d | %d | %s | %.2f | %.2f | %d | %.3f | %d | %.3f | %.0f | %.0f |\n", n, net.vertexCount(), threads,
+                    anderson ? "yes" : "no", setup + r.setupSeconds, perIt, it1, s1, it01, s01, peakMiB(), own);
         const double k = 1e3 / std::max(1, r.iterations);
         std::fprintf(stderr, "    N=%d threads=%d AA=%d per iteration (ms): project %.2f, dual %.2f, rhs %.2f, targets %.2f, back-solve %.2f, metrics %.2f, Anderson %.2f, separation %.2f (%d lists)\n",
                      n, threads, anderson, k * r.tProject, k * r.tDual, k * r.tRhs, k * r.tTargets, k * r.tBacksolve, k * r.tMeasure, k * r.tAnderson,

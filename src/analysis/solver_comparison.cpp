@@ -13,25 +13,10 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/resident_memory.h"
 
 namespace wm {
 namespace {
-
-// Resident memory now, and a reset of the kernel's high-water mark so VmHWM
-// measures one run (Linux; elsewhere the sampled RSS is the measure).
-double residentMiB(const char* field) {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  const std::string key = std::string(field) + ":";
-  while (std::getline(f, line))
-    if (line.rfind(key, 0) == 0) return std::stod(line.substr(key.size())) / 1024.0;  // kB
-  return 0;
-}
-bool resetPeakResident() {
-  std::ofstream f("/proc/self/clear_refs");
-  f << "5";
-  return static_cast<bool>(f);
-}
 
 void writeAtomically(const QString& path, const std::string& text) { writeFileAtomically(path.toStdString(), text); }
 
