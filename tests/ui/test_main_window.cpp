@@ -315,6 +315,12 @@ class TestMainWindow : public QObject {
     QVERIFY((direction() - Vec3(1, 0, 0)).norm() < 1e-9);
     w_->action("actionViewIsometric")->trigger();
     QVERIFY((direction() + Vec3(1, -1, 1).normalized()).norm() < 1e-9);
+    // The shear colour range follows γmax unless set.
+    QCOMPARE(w_->scene()->shearColourTop(), w_->document()->settings().shearLimit * 180 / kPi);
+    w_->scene()->setShearColourTop(20);
+    QCOMPARE(w_->scene()->shearColourTop(), 20.0);
+    w_->scene()->setShearColourTop(0);
+    QCOMPARE(w_->scene()->shearColourTop(), w_->document()->settings().shearLimit * 180 / kPi);
     w_->action("actionParallelProjection")->setChecked(true);
     QVERIFY(v->parallelProjection());
     w_->action("actionParallelProjection")->setChecked(false);

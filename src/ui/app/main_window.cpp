@@ -22,6 +22,7 @@
 #include <QDesktopServices>
 #include <QUrl>
 #include <QFormLayout>
+#include <QInputDialog>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -518,6 +519,16 @@ void MainWindow::createViewMenu() {
     connect(a, &QAction::triggered, this, [this, v = view] { view_->setStandardView(v); });
     views->addAction(a);
   }
+  // The colour map's range: yellow at γmax by default, or at an angle the user picks.
+  QAction* range = make("actionShearColourRange", tr("Shear colour &range…"));
+  connect(range, &QAction::triggered, this, [this] {
+    bool ok = false;
+    const double top = QInputDialog::getDouble(this, tr("Shear colour range"),
+                                               tr("Yellow at (degrees; red beyond it; 0 follows γmax):"),
+                                               scene_->shearColourTop(), 0, 89, 1, &ok);
+    if (ok) scene_->setShearColourTop(top);
+  });
+  viewMenu_->addAction(range);
   QAction* parallel = make("actionParallelProjection", tr("&Parallel projection"), QKeySequence(tr("Ctrl+5")));
   parallel->setCheckable(true);
   connect(parallel, &QAction::toggled, this, [this](bool on) { view_->setParallelProjection(on); });

@@ -526,8 +526,19 @@ void DesignScene::clearStopMarkers() {
   render();
 }
 
+void DesignScene::setShearColourTop(double degrees) {
+  shearColourTop_ = std::max(0.0, degrees);
+  updateShearRange();
+}
+
+double DesignScene::shearColourTop() const {
+  return shearColourTop_ > 0 ? shearColourTop_ : doc_->settings().shearLimit * 180.0 / kPi;
+}
+
 void DesignScene::updateShearRange() {
-  shearLut_->SetTableRange(0.0, doc_->settings().shearLimit * 180.0 / kPi);
+  // Yellow at the top of the range, red beyond it: γmax unless the user set
+  // another top (to see how shear spreads well inside the limit).
+  shearLut_->SetTableRange(0.0, shearColourTop());
   shearLut_->Build();
   render();
 }

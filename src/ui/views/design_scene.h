@@ -50,6 +50,10 @@ class DesignScene : public QObject {
   int netActorCount() const { return static_cast<int>(netActors_.size()); }
   // The guide's opacity (0.05 … 1): see the net and the selection through it.
   void setGuideOpacity(double opacity);
+  // The shear colour map's top in degrees (yellow there, red beyond); 0:
+  // follow the design's γmax.
+  void setShearColourTop(double degrees);
+  double shearColourTop() const;
   double guideOpacity() const { return guideOpacity_; }
   int curveActorCount() const { return static_cast<int>(curveActors_.size()); }
   bool guideShown() const;
@@ -114,6 +118,7 @@ class DesignScene : public QObject {
   vtkSmartPointer<vtkScalarBarActor> guideBar_;
   int markerCount_ = 0;
   double guideOpacity_ = 1.0;
+  double shearColourTop_ = 0;  // 0: γmax
   bool weightsShown_ = false;
   vtkSmartPointer<vtkLookupTable> weightLut_;
   std::vector<vtkSmartPointer<vtkActor>> overlapActors_;
