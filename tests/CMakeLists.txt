@@ -36,6 +36,7 @@ wm_add_test(test_net_edits design/test_net_edits.cpp LIBS wm_operations LABELS u
 wm_add_test(test_net_selection design/test_net_selection.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_weight_brush design/test_weight_brush.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_recipe operations/test_recipe.cpp LIBS wm_operations LABELS unit)
+wm_add_test(test_design_tools operations/test_design_tools.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_operation_registry operations/test_operation_registry.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_example_guides design/test_example_guides.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_net_metrics solvers/test_net_metrics.cpp LIBS wm_solvers LABELS unit)

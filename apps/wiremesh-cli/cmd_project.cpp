@@ -210,8 +210,10 @@ int cmdNew(const std::vector<std::string>& a, std::ostream& out, std::ostream& e
     newDocumentWithExample(doc, args.get("--example"));
   } else {
     std::vector<std::string> warnings;
-    importGuide(doc, args.get("--guide"), &warnings, args.has("--embed"));
+    std::string fitted;
+    importGuide(doc, args.get("--guide"), &warnings, args.has("--embed"), &fitted);
     for (const auto& w : warnings) err << w << "\n";
+    if (!fitted.empty() && !args.has("--edge-length")) out << "note: " << fitted << "\n";
   }
   DesignSettings s = doc.settings();
   if (args.has("--edge-length")) s.edgeLength = numbers(args, "--edge-length", 1, "new")[0];

@@ -1,5 +1,7 @@
 #include "operations/design_tools.h"
 
+#include <limits>
+
 #include "core/format.h"
 #include "core/error.h"
 #include "design/curve_tools.h"
@@ -65,6 +67,24 @@ IntegrationResult runIntegration(const DocumentState& state, const GuideContext*
                                                 " does not exist (the design has " + std::to_string(n) + " curves)");
     return state.curves[k].curve;
   };
+  // ℓ against the curves: a curve shorter than 2ℓ gives fewer than two
+  // samples each way and the net no cell (a unit-size scan under ℓ = 10 said
+  // only "made no cells … 1 samples"). Say which curve, and an ℓ that fits.
+  if (r.method != IntegrationMethod::Translation) {
+    const double ell = r.options.edgeLength;
+    std::vector<int> used{r.curveA};
+    if (r.method == IntegrationMethod::Cauchy) used.push_back(r.curveB);
+    double shortest = std::numeric_limits<double>::infinity();
+    int shortestCurve = -1;
+    for (int k : used)
+      if (curve(k, "first").length() < shortest) shortest = curve(k, "first").length(), shortestCurve = k;
+    // A Cauchy axis runs both ways from the crossing, a zig-zag diagonal one way: two chords either way.
+    if (shortestCurve >= 0 && ell > 0 && shortest < 2 * ell)
+      throw WireMeshError(ErrorKind::Usage,
+                          "integration: ℓ = " + numberText(ell) + " is too long for curve '" + state.curves[shortestCurve].name +
+                              "' (length " + numberText(shortest) + "): it makes no cell; use ℓ ≤ " +
+                              numberText(shortest / 20) + " (a twentieth of the curve) or longer curves");
+  }
   // The most cells the data can make (each curve sampled at ℓ; a front grows
   // at most maxExtent rows), checked before anything is integrated.
   if (!(r.options.maxCells > 0 && r.options.maxCells <= kMaxNetCells))

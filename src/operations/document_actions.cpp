@@ -6,16 +6,52 @@
 
 #include "design/example_guides.h"
 #include "document/commands.h"
+#include "core/format.h"
 #include "io/mesh_io.h"
+
+#include <QUndoStack>
 
 namespace wm {
 
-void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings, bool embed) {
+namespace {
+double twoDigits(double x) {
+  const double scale = std::pow(10.0, std::floor(std::log10(x)) - 1);
+  return std::round(x / scale) * scale;
+}
+}  // namespace
+
+double suggestedEdgeLength(const GuideSurface& guide) {
+  return twoDigits(std::max(1e-12, guide.boundingBox().diagonal() / 60.0));
+}
+
+std::string fitEdgeLengthToGuide(Document& doc) {
+  const GuideSurface* g = doc.guide();
+  if (!g) return {};
+  const double diagonal = g->boundingBox().diagonal(), ell = doc.settings().edgeLength;
+  if (ell <= diagonal / 4 && ell >= diagonal / 2000) return {};
+  DesignSettings s = doc.settings();
+  s.edgeLength = suggestedEdgeLength(*g);
+  doc.push(new SetSettingsCommand(&doc, s));
+  return "ℓ = " + numberText(ell) + " did not fit a guide of diagonal " + numberText(diagonal) + "; ℓ is now " +
+         numberText(s.edgeLength) + " (about the diagonal / 60)";
+}
+
+void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings, bool embed, std::string* note) {
   auto guide = std::make_shared<GuideSurface>(readGuideFile(path, warnings));
   GuideSource source;
   source.filePath = QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString();
   source.embed = embed;
-  doc.push(new SetGuideCommand(&doc, std::move(guide), source));
+  // One undo step: the guide and, if it needs one, the ℓ that fits it.
+  doc.undoStack()->beginMacro(QString("Import the guide “%1”").arg(QFileInfo(QString::fromStdString(path)).fileName()));
+  try {
+    doc.push(new SetGuideCommand(&doc, std::move(guide), source));
+    const std::string fitted = fitEdgeLengthToGuide(doc);
+    if (note) *note = fitted;
+  } catch (...) {
+    doc.undoStack()->endMacro();
+    throw;
+  }
+  doc.undoStack()->endMacro();
 }
 
 void useExampleGuide(Document& doc, const std::string& name, int resolution) {

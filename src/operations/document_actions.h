@@ -14,8 +14,19 @@ namespace wm {
 // WireMeshError and leaves the document unchanged. Warnings from validation
 // are appended to `warnings`. `embed`: store the geometry in the project
 // (else path + hash).
+// The new guide's ℓ: when the design's ℓ is implausible for it (above a
+// quarter or below 1/2000 of its diagonal — a unit-size scan under the
+// default ℓ = 10), the import sets ℓ to about diagonal / 60 in the same undo
+// step and `note` says so.
 void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings = nullptr,
-                 bool embed = false);
+                 bool embed = false, std::string* note = nullptr);
+
+// ℓ for a guide of this size: about diagonal / 60, two significant digits.
+double suggestedEdgeLength(const GuideSurface& guide);
+
+// Pushes a SetSettingsCommand with suggestedEdgeLength when the design's ℓ is
+// implausible for its guide; returns what it did ("" when nothing).
+std::string fitEdgeLengthToGuide(Document& doc);
 
 // Pushes a SetGuideCommand with a built-in example (example_guides.h).
 void useExampleGuide(Document& doc, const std::string& name, int resolution = 0);

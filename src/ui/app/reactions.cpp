@@ -1,5 +1,7 @@
 #include "ui/app/reactions.h"
 
+#include <QUndoStack>
+
 #include "design/net_edits.h"
 
 #include <QFileInfo>
@@ -53,11 +55,22 @@ QString applyLoadedFile(Document& doc, LoadedFile& file) {
   GuideSource source;
   source.filePath = QFileInfo(file.path).absoluteFilePath().toStdString();
   source.embed = false;
+  // One undo step: the guide and, if it needs one, an ℓ that fits it.
+  doc.undoStack()->beginMacro(QObject::tr("Import the guide “%1”").arg(QFileInfo(file.path).fileName()));
   doc.push(new SetGuideCommand(&doc, file.guide, source));
-  return QObject::tr("Imported guide %1 (%2 vertices, %3 faces)")
-      .arg(file.path)
-      .arg(file.guide->vertexCount())
-      .arg(file.guide->faceCount());
+  std::string fitted;
+  try {
+    fitted = fitEdgeLengthToGuide(doc);
+  } catch (const std::exception& e) {
+    fitted = e.what();  // ℓ stays; the message says why
+  }
+  doc.undoStack()->endMacro();
+  QString msg = QObject::tr("Imported guide %1 (%2 vertices, %3 faces)")
+                    .arg(file.path)
+                    .arg(file.guide->vertexCount())
+                    .arg(file.guide->faceCount());
+  if (!fitted.empty()) msg += "; " + QString::fromStdString(fitted);
+  return msg;
 }
 
 namespace {
