@@ -788,9 +788,11 @@ class TestMainWindow : public QObject {
     QTemporaryDir dir;
     w_->setFileChooser([&](MainWindow::FileDialog) { return dir.filePath("pattern.svg"); });
     w_->action("actionExportPattern")->trigger();
+    QTRY_VERIFY(!w_->exportRunning());  // written off the UI thread
     QVERIFY(QFileInfo(dir.filePath("pattern.svg")).size() > 1000);
     w_->setFileChooser([&](MainWindow::FileDialog) { return dir.filePath("shaded.pdf"); });
     w_->action("actionExportPatternShear")->trigger();
+    QTRY_VERIFY(!w_->exportRunning());
     QVERIFY(QFileInfo(dir.filePath("shaded.pdf")).size() > 1000);
   }
 

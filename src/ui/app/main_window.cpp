@@ -315,12 +315,11 @@ void MainWindow::createFileMenu() {
     QString path = chooseFile_(FileDialog::ExportNet);
     if (path.isEmpty()) return;
     if (QFileInfo(path).suffix().isEmpty()) path += ".obj";
-    try {
-      const NetExportInfo info = writeNetFile(doc_.nets()[net].net, path.toStdString());
-      statusBar()->showMessage(tr("Wrote %1: %2 vertices, %3 wires").arg(path).arg(info.vertices).arg(info.wires), 8000);
-    } catch (const std::exception& e) {
-      reportError(QString::fromStdString(e.what()));
-    }
+    auto info = std::make_shared<NetExportInfo>();
+    runExport(tr("Writing %1…").arg(path), [net = doc_.nets()[net].net, path, info] { *info = writeNetFile(net, path.toStdString()); },
+              [this, path, info] {
+                statusBar()->showMessage(tr("Wrote %1: %2 vertices, %3 wires").arg(path).arg(info->vertices).arg(info->wires), 8000);
+              });
   });
   exportMenu->addAction(actExportNet);
   // The cutting pattern, plain or shaded by shear like the parameter-domain
@@ -333,17 +332,18 @@ void MainWindow::createFileMenu() {
     }
     const QString path = chooseFile_(FileDialog::ExportPattern);
     if (path.isEmpty()) return;
-    try {
-      FlattenedNetOptions o;
-      o.caption = QString::fromStdString(doc_.nets()[net].name);
-      if (shaded) o.shadeShear = doc_.settings().shearLimit;
-      const FlattenedNetInfo info = writeFlattenedNet(doc_.nets()[net].net, path, o);
-      QString msg = tr("Wrote %1: sheet %2 × %3 mm").arg(path).arg(info.sheetWidth).arg(info.sheetHeight);
-      if (info.overlappingCells > 0) msg += tr("; %1 cells overlap (crossed): cut one side away first").arg(info.overlappingCells);
-      statusBar()->showMessage(msg, 10000);
-    } catch (const std::exception& e) {
-      reportError(QString::fromStdString(e.what()));
-    }
+    FlattenedNetOptions o;
+    o.caption = QString::fromStdString(doc_.nets()[net].name);
+    if (shaded) o.shadeShear = doc_.settings().shearLimit;
+    auto info = std::make_shared<FlattenedNetInfo>();
+    // Drawn off the UI thread (QPainter on an SVG or PDF device), from a copy.
+    runExport(tr("Writing %1…").arg(path), [net = doc_.nets()[net].net, path, o, info] { *info = writeFlattenedNet(net, path, o); },
+              [this, path, info] {
+                QString msg = tr("Wrote %1: sheet %2 × %3 mm").arg(path).arg(info->sheetWidth).arg(info->sheetHeight);
+                if (info->overlappingCells > 0)
+                  msg += tr("; %1 cells overlap (crossed): cut one side away first").arg(info->overlappingCells);
+                statusBar()->showMessage(msg, 10000);
+              });
   };
   QAction* actExportPattern = make("actionExportPattern", tr("Flattened net (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actExportPattern, &QAction::triggered, this, [=] { exportPattern(false); });
@@ -917,6 +917,20 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   saveWindowState();
   autosave_->discard();  // a clean exit leaves nothing to recover
   e->accept();
+}
+
+void MainWindow::runExport(const QString& busy, std::function<void()> work, std::function<void()> done) {
+  if (exportJob_.isRunning()) {
+    statusBar()->showMessage(tr("An export is still being written; try again in a moment."), 5000);
+    return;
+  }
+  statusBar()->showMessage(busy);
+  disconnect(&exportJob_, nullptr, this, nullptr);
+  connect(&exportJob_, &BackgroundJob::finished, this, [this, done = std::move(done)] {
+    if (!exportJob_.error().isEmpty()) reportError(exportJob_.error());
+    else done();
+  });
+  exportJob_.start([work = std::move(work)](const std::atomic<bool>&) { work(); });
 }
 
 void MainWindow::offerRecovery() {

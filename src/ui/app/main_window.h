@@ -77,6 +77,7 @@ class MainWindow : public QMainWindow {
   // step (File › Run recipe, `wiremesh --recipe`); returns at once.
   void runRecipe(const QString& path);
   bool recipeRunning() const { return recipeJob_.isRunning(); }
+  bool exportRunning() const { return exportJob_.isRunning(); }
   Autosave* autosave() const { return autosave_; }
 
   // Opens a project or imports a mesh in the background; returns at once.
@@ -150,6 +151,8 @@ class MainWindow : public QMainWindow {
   RestoreQuestion askRestore_;
   Autosave* autosave_ = nullptr;
   BackgroundJob recipeJob_;
+  BackgroundJob exportJob_;  // pattern and net files, written off the UI thread
+  void runExport(const QString& busy, std::function<void()> work, std::function<void()> done);
 };
 
 }  // namespace wm::ui
