@@ -315,6 +315,11 @@ class TestMainWindow : public QObject {
     QVERIFY((direction() - Vec3(1, 0, 0)).norm() < 1e-9);
     w_->action("actionViewIsometric")->trigger();
     QVERIFY((direction() + Vec3(1, -1, 1).normalized()).norm() < 1e-9);
+    // Wires as tubes: the net's actor draws polygons instead of lines, and back.
+    w_->action("actionWireTubes")->setChecked(true);
+    QVERIFY(w_->scene()->wireTubes());
+    w_->action("actionWireTubes")->setChecked(false);
+    QVERIFY(!w_->scene()->wireTubes());
     // The shear colour range follows γmax unless set.
     QCOMPARE(w_->scene()->shearColourTop(), w_->document()->settings().shearLimit * 180 / kPi);
     w_->scene()->setShearColourTop(20);

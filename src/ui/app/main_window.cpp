@@ -519,6 +519,10 @@ void MainWindow::createViewMenu() {
     connect(a, &QAction::triggered, this, [this, v = view] { view_->setStandardView(v); });
     views->addAction(a);
   }
+  QAction* tubes = make("actionWireTubes", tr("Wires as t&ubes"));
+  tubes->setCheckable(true);
+  connect(tubes, &QAction::toggled, this, [this](bool on) { scene_->setWireTubes(on); });
+  viewMenu_->addAction(tubes);
   // The colour map's range: yellow at γmax by default, or at an angle the user picks.
   QAction* range = make("actionShearColourRange", tr("Shear colour &range…"));
   connect(range, &QAction::triggered, this, [this] {

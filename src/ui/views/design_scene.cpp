@@ -11,6 +11,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkTubeFilter.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -414,10 +415,29 @@ void DesignScene::rebuildSelection() {
   render();
 }
 
+void DesignScene::setWireTubes(bool on) {
+  if (tubes_ == on) return;
+  tubes_ = on;
+  for (int k = 0; k < static_cast<int>(netActors_.size()); ++k) rebuildNet(k);
+}
+
 void DesignScene::rebuildNet(int index) {
   if (index < 0 || index >= static_cast<int>(netActors_.size())) return;
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputData(netToPolyData(doc_->nets()[index].net));
+  const ChebyshevNet& net = doc_->nets()[index].net;
+  if (tubes_) {
+    // Wires as tubes of radius ℓ/12: solid wire, seen from any side, and
+    // standing out of the guide wherever the chord's sagitta is smaller.
+    auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+    tube->SetInputData(netToPolyData(net));
+    tube->SetRadius(net.edgeLength() / 12);
+    tube->SetNumberOfSides(8);
+    tube->CappingOff();
+    tube->Update();
+    mapper->SetInputData(tube->GetOutput());
+  } else {
+    mapper->SetInputData(netToPolyData(net));
+  }
   mapper->SetLookupTable(shearLut_);
   mapper->UseLookupTableScalarRangeOn();
   mapper->ScalarVisibilityOn();
@@ -425,7 +445,7 @@ void DesignScene::rebuildNet(int index) {
   vtkActor* a = netActors_[index];
   a->SetMapper(mapper);
   a->GetProperty()->SetLineWidth(2.0);
-  a->GetProperty()->SetLighting(false);
+  a->GetProperty()->SetLighting(tubes_);  // tubes are shaded; lines stay flat colours
   a->SetVisibility(doc_->layerVisible(LayerKind::Net, index));
   // §4.2.3: overlaps highlighted, never prevented.
   if (overlapActors_[index]) view_->renderer()->RemoveActor(overlapActors_[index]);

@@ -50,6 +50,9 @@ class DesignScene : public QObject {
   int netActorCount() const { return static_cast<int>(netActors_.size()); }
   // The guide's opacity (0.05 … 1): see the net and the selection through it.
   void setGuideOpacity(double opacity);
+  // Wires drawn as tubes (radius ℓ/12) instead of lines.
+  void setWireTubes(bool on);
+  bool wireTubes() const { return tubes_; }
   // The shear colour map's top in degrees (yellow there, red beyond); 0:
   // follow the design's γmax.
   void setShearColourTop(double degrees);
@@ -119,6 +122,7 @@ class DesignScene : public QObject {
   int markerCount_ = 0;
   double guideOpacity_ = 1.0;
   double shearColourTop_ = 0;  // 0: γmax
+  bool tubes_ = false;
   bool weightsShown_ = false;
   vtkSmartPointer<vtkLookupTable> weightLut_;
   std::vector<vtkSmartPointer<vtkActor>> overlapActors_;
