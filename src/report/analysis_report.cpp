@@ -415,8 +415,21 @@ void drawImageFitted(QPainter& p, const QImage& image, const QRectF& box) {
 
 }  // namespace
 
+ReportPictures renderReportPictures(const DocumentState& state, int netIndex, double shearLimit, const std::string& netName) {
+  ReportPictures p;
+  if (netIndex < 0 || netIndex >= static_cast<int>(state.nets.size())) return p;
+  const ChebyshevNet& net = state.nets[netIndex].net;
+  if (net.liveCellCount() == 0) return p;
+  p.net = renderNetPicture(state.guide.get(), net, shearLimit, QSize(1200, 900));
+  FlattenedNetOptions o;
+  o.caption = QString::fromStdString(netName);
+  o.shadeShear = shearLimit;
+  p.pattern = renderFlattenedNet(net, QSize(1200, 900), o);
+  return p;
+}
+
 QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& meta, const DocumentState& state, int netIndex,
-                                const QString& dir, int width, int height) {
+                                const QString& dir, int width, int height, const ReportPictures* given) {
   if (!QDir().mkpath(dir)) throw WireMeshError(ErrorKind::Io, dir.toStdString() + ": the folder cannot be created");
   const QDir d(dir);
   QStringList written;
@@ -447,13 +460,9 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& met
   }
   for (Figure& f : figures) written << writeFigure(f.chart.get(), d.filePath(f.stem), width, height);
   // The net on its guide and the flattened pattern, as pictures.
-  QImage picture, pattern;
-  if (net && net->liveCellCount() > 0) {
-    picture = renderNetPicture(state.guide.get(), *net, meta.shearLimit, QSize(1200, 900));
-    FlattenedNetOptions o;
-    o.caption = QString::fromStdString(meta.netName);
-    o.shadeShear = meta.shearLimit;
-    pattern = renderFlattenedNet(*net, QSize(1200, 900), o);
+  const ReportPictures pictures = given ? *given : renderReportPictures(state, netIndex, meta.shearLimit, meta.netName);
+  const QImage &picture = pictures.net, &pattern = pictures.pattern;
+  if (net && !picture.isNull()) {
     saveText(d.filePath("net.png"), pngBytes(picture, d.filePath("net.png")));
     saveText(d.filePath("pattern.png"), pngBytes(pattern, d.filePath("pattern.png")));
     written << d.filePath("net.png") << d.filePath("pattern.png");

@@ -9,6 +9,7 @@
 // (offscreen).
 
 #include <QColor>
+#include <QImage>
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -50,11 +51,19 @@ void makeCompact(QChart* chart);
 // laid out at `size` — empty for a report-ready figure (tests).
 QStringList clippedChartTexts(QChart* chart, QSize size);
 
+// The report's two pictures: the net on its guide and the shaded pattern.
+// QImage only, so any thread may make them (the workbench renders them off
+// the UI thread, then writes the report there: Qt Charts wants the GUI thread).
+struct ReportPictures {
+  QImage net, pattern;  // null when there is no net with live cells
+};
+ReportPictures renderReportPictures(const DocumentState& state, int net, double shearLimit, const std::string& netName);
+
 // Writes the report into `dir` (created if needed, files replaced
 // atomically) and returns the files written. `state` and `net` give the
-// picture and the pattern (net < 0: none). Throws WireMeshError(Io) naming a
-// file that cannot be written.
+// picture and the pattern (net < 0: none), rendered here unless `pictures`
+// is given. Throws WireMeshError(Io) naming a file that cannot be written.
 QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& meta, const DocumentState& state, int net,
-                                const QString& dir, int width = 1200, int height = 800);
+                                const QString& dir, int width = 1200, int height = 800, const ReportPictures* pictures = nullptr);
 
 }  // namespace wm::ui

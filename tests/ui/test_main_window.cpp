@@ -759,7 +759,8 @@ class TestMainWindow : public QObject {
     QTemporaryDir dir;
     w_->setFileChooser([&](MainWindow::FileDialog) { return dir.path(); });
     w_->action("actionExportReport")->trigger();
-    QVERIFY(QFile::exists(dir.filePath("report.html")));
+    QTRY_VERIFY(!w_->exportRunning());  // the pictures are drawn off the UI thread
+    QTRY_VERIFY(QFile::exists(dir.filePath("report.html")));
     QVERIFY(QFile::exists(dir.filePath("report.pdf")));
     QVERIFY(!QImage(dir.filePath("shear_histogram.png")).isNull());
   }

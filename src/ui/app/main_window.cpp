@@ -292,19 +292,25 @@ void MainWindow::createFileMenu() {
     }
     const QString dir = chooseFile_(FileDialog::ExportReport);
     if (dir.isEmpty()) return;
-    try {
-      const int net = analysisPanel_->resultNet();
-      const QString project =
-          QFileInfo(doc_.filePath()).fileName().isEmpty() ? tr("untitled design") : QFileInfo(doc_.filePath()).fileName();
-      const DocumentState& state = doc_.state();
-      const QStringList files =
-          writeAnalysisReport(*analysisPanel_->result(),
-                              analysisMeta(state, net, project.toStdString(), QApplication::applicationVersion().toStdString()),
-                              state, net, dir);
-      statusBar()->showMessage(tr("Wrote the realizability report (%1 files) to %2").arg(files.size()).arg(dir), 10000);
-    } catch (const std::exception& e) {
-      reportError(QString::fromStdString(e.what()));
-    }
+    const int net = analysisPanel_->resultNet();
+    const QString project =
+        QFileInfo(doc_.filePath()).fileName().isEmpty() ? tr("untitled design") : QFileInfo(doc_.filePath()).fileName();
+    // The design and the analysis as they are now; the pictures (the heavy,
+    // QImage-only part) are drawn off the UI thread, the charts and files here.
+    auto state = std::make_shared<DocumentState>(doc_.state());
+    auto result = std::make_shared<AnalysisResult>(*analysisPanel_->result());
+    const AnalysisMeta meta = analysisMeta(*state, net, project.toStdString(), QApplication::applicationVersion().toStdString());
+    auto pictures = std::make_shared<ReportPictures>();
+    runExport(tr("Drawing the realizability report…"),
+              [state, net, meta, pictures] { *pictures = renderReportPictures(*state, net, meta.shearLimit, meta.netName); },
+              [this, state, result, meta, pictures, net, dir] {
+                try {
+                  const QStringList files = writeAnalysisReport(*result, meta, *state, net, dir, 1200, 800, pictures.get());
+                  statusBar()->showMessage(tr("Wrote the realizability report (%1 files) to %2").arg(files.size()).arg(dir), 10000);
+                } catch (const std::exception& e) {
+                  reportError(QString::fromStdString(e.what()));
+                }
+              });
   });
   exportMenu->addAction(actExportReport);
   // The 3D net as wires for CAD and ParaView (wiremesh-cli export -o net.obj|ply|vtk).
