@@ -209,6 +209,8 @@ void MainWindow::createActions() {
   tb->addSeparator();
   for (const char* name : {"actionSelectMode", "actionPaintWeights", "actionViewIsometric", "actionViewPlusZ"})
     if (QAction* a = action(name)) tb->addAction(a);
+  action("actionViewIsometric")->setIconText(tr("Isometric"));
+  action("actionViewPlusZ")->setIconText(tr("Top"));
   updateRecentMenu();
 }
 
@@ -412,6 +414,7 @@ void MainWindow::createNetMenu() {
   };
   auto net = [this] { return selection_->net(); };
   QAction* selectMode = make("actionSelectMode", tr("Select in the 3D view"), QKeySequence(tr("F2")));
+  selectMode->setIconText(tr("Select"));  // the toolbar's short label
   selectMode->setCheckable(true);
   QAction* clearSelection = make("actionClearSelection", tr("Clear the selection"), QKeySequence(tr("Ctrl+Shift+A")));
   connect(clearSelection, &QAction::triggered, selection_, &NetSelectionModel::clear);
@@ -436,6 +439,7 @@ void MainWindow::createNetMenu() {
   QAction* subdivide = make("actionSubdivide", tr("Subdivide"), QKeySequence(tr("Ctrl+Shift+D")), "subdivide");
   connect(subdivide, &QAction::triggered, this, [=] { netEdit(subdivideReaction(doc_, net())); });
   QAction* paint = make("actionPaintWeights", tr("Paint weights on the guide"), QKeySequence(tr("F3")), "paint", ActsOn::Guide);
+  paint->setIconText(tr("Paint W"));
   paint->setCheckable(true);
   QAction* resetWeights = make("actionResetWeights", tr("Reset weights (W = 1)"), {}, nullptr, ActsOn::Guide);
   connect(resetWeights, &QAction::triggered, this, [=] { netEdit(resetWeightsReaction(doc_)); });
@@ -755,8 +759,15 @@ void MainWindow::createDocks() {
   layoutDocks_ = {phaseDock, solverDock};
   // Compact forms: in a narrow dock a long label puts its field on the next
   // line instead of pushing the dock wider.
-  for (QDockWidget* d : findChildren<QDockWidget*>())
+  for (QDockWidget* d : findChildren<QDockWidget*>()) {
     for (QFormLayout* f : d->findChildren<QFormLayout*>()) f->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    // A combo as wide as its longest entry ("Cauchy (two crossing curves)")
+    // set the docks' minimum width; it shows the entry elided instead.
+    for (QComboBox* c : d->findChildren<QComboBox*>()) {
+      c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+      c->setMinimumContentsLength(10);
+    }
+  }
 }
 
 void MainWindow::applyDefaultDockSizes() {

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -36,18 +37,21 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   auto* form = new QFormLayout();
   net_ = new NetChoice(doc_, this);
   form->addRow(tr("Net"), net_);
-  auto* rectRow = new QHBoxLayout();
+  // Two rows (i0 j0 / i1 j1), so the dock stays narrow.
+  auto* rectRow = new QGridLayout();
+  int slot = 0;
   for (QSpinBox** s : {&i0_, &j0_, &i1_, &j1_}) {
     *s = new QSpinBox(this);
     (*s)->setRange(-100000, 100000);
-    rectRow->addWidget(*s);
+    rectRow->addWidget(*s, slot / 2, slot % 2);
+    ++slot;
   }
   i0_->setToolTip(tr("i0: first cell column"));
   j0_->setToolTip(tr("j0: first cell row"));
   i1_->setToolTip(tr("i1: one past the last cell column"));
   j1_->setToolTip(tr("j1: one past the last cell row"));
   form->addRow(tr("Rectangle i0 j0 i1 j1"), rectRow);
-  auto* buttons = new QHBoxLayout();
+  auto* buttons = new QVBoxLayout();
   auto* whole = new QPushButton(tr("Whole net"), this);
   whole->setToolTip(tr("The net's whole parameter rectangle, or the largest rectangle of live cells around its seed when "
                        "the net is not a full rectangle"));
@@ -56,7 +60,8 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   buttons->addWidget(whole);
   buttons->addWidget(scan);
   form->addRow(QString(), buttons);
-  colourMap_ = new QCheckBox(tr("Colour the guide by Gaussian curvature"), this);
+  colourMap_ = new QCheckBox(tr("Colour the guide by K"), this);
+  colourMap_->setToolTip(tr("Colour the guide by its Gaussian curvature K (angle defect per area)"));
   colourMap_->setObjectName("curvatureColourMap");
   form->addRow(QString(), colourMap_);
   layout->addLayout(form);

@@ -75,7 +75,8 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   closed_ = new QCheckBox(tr("closed loop"), curveBox);
   angles_ = new QLineEdit(curveBox);
   angles_->setPlaceholderText(tr("zig-zag angles in degrees (optional)"));
-  planeWidgetToggle_ = new QCheckBox(tr("show plane widget (drag to place the plane)"), curveBox);
+  planeWidgetToggle_ = new QCheckBox(tr("show the plane widget"), curveBox);
+  planeWidgetToggle_->setToolTip(tr("Show the plane in 3D; drag it to place the plane section"));
   planeWidgetToggle_->setObjectName("planeWidgetToggle");
   pick_ = new QPushButton(tr("Pick on the guide"), curveBox);
   pick_->setCheckable(true);
