@@ -766,6 +766,7 @@ void MainWindow::createDocks() {
     for (QComboBox* c : d->findChildren<QComboBox*>()) {
       c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
       c->setMinimumContentsLength(10);
+      c->setMinimumWidth(90);  // the cached minimum size hint still holds the longest entry
     }
   }
 }
