@@ -262,6 +262,19 @@ class TestMainWindow : public QObject {
     QVERIFY(w_->action("actionExportNet") != nullptr);
   }
 
+  // No two actions share a shortcut (Qt would run neither).
+  void shortcutsAreUnambiguous() {
+    QMap<QString, QString> seen;
+    QStringList clashes;
+    for (QAction* a : w_->findChildren<QAction*>())
+      for (const QKeySequence& k : a->shortcuts()) {
+        const QString key = k.toString();
+        if (seen.contains(key) && seen[key] != a->objectName()) clashes << key + ": " + seen[key] + " and " + a->objectName();
+        seen[key] = a->objectName();
+      }
+    QVERIFY2(clashes.isEmpty(), qPrintable(clashes.join("; ")));
+  }
+
   // Every menu's entries have distinct mnemonics (Alt+letter reaches one
   // entry), and every top-level menu has one.
   void mnemonicsAreUniqueInEveryMenu() {

@@ -267,7 +267,7 @@ void MainWindow::createFileMenu() {
   file->addAction(actImport);
   // §4's loop replayed from a file: the recipe's operations on this design,
   // in the background, as one undo step.
-  QAction* actRecipe = make("actionRunRecipe", tr("Run re&cipe…"), QKeySequence(tr("Ctrl+R")), nullptr, ActsOn::Nothing);
+  QAction* actRecipe = make("actionRunRecipe", tr("Run re&cipe…"), {}, nullptr, ActsOn::Nothing);
   actRecipe->setStatusTip(tr("Run a recipe's operations (wiremesh-cli run) on this design, as one undo step"));
   connect(actRecipe, &QAction::triggered, this, [this] {
     const QString p = chooseFile_(FileDialog::Recipe);
@@ -547,7 +547,7 @@ void MainWindow::createViewMenu() {
   parallel->setCheckable(true);
   connect(parallel, &QAction::toggled, this, [this](bool on) { view_->setParallelProjection(on); });
   viewMenu_->addAction(parallel);
-  QAction* shot = make("actionSaveScreenshot", tr("Save screensho&t…"), QKeySequence(tr("Ctrl+Shift+S")));
+  QAction* shot = make("actionSaveScreenshot", tr("Save screensho&t…"), QKeySequence(tr("Ctrl+Alt+S")));
   connect(shot, &QAction::triggered, this, [this] {
     QString p = chooseFile_(FileDialog::Screenshot);
     if (p.isEmpty()) return;
