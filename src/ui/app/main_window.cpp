@@ -176,6 +176,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() {
   loader_.wait();
+  // Destroyed, not crashed: a screenshot run or a test leaves no autosave behind.
+  autosave_->discard();
   // Views, models and docks read the document: destroy them while it still
   // exists (members die before QWidget's destructor deletes the children).
   qDeleteAll(findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly));  // panels first: they use the scene

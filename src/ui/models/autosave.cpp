@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <memory>
 
+#include <cerrno>
 #include <signal.h>
 
 #include "core/atomic_file.h"
