@@ -56,7 +56,7 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   }
   if (rect) {
     try {
-      r.hazzidakis = checkHazzidakis(*net, *rect, gammaMax, &g, &k, &nearest);
+      r.hazzidakis = checkHazzidakis(*net, *rect, gammaMax, &g, &k, &nearest, &ctx->queries->bvh());
     } catch (const WireMeshError& e) {
       r.hazzidakisError = e.what();
     }

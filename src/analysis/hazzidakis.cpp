@@ -149,7 +149,8 @@ std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide
 }
 
 HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, double shearLimit, const GuideSurface* guide,
-                                const VertexCurvature* guideCurvature, const std::vector<int>* nearestGiven) {
+                                const VertexCurvature* guideCurvature, const std::vector<int>* nearestGiven,
+                                const GuideBvh* bvhGiven) {
   const auto cells = rectangleCells(net, rect);
   const IdentityParts parts = identityParts(net, rect, cells);
   HazzidakisCheck h;
@@ -174,8 +175,9 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
       h.dualArea += weight(cell.i, rect.i0, rect.i1) * weight(cell.j, rect.j0, rect.j1) * a;
       block.setCellLive(c, true);
     }
-    std::optional<GuideBvh> bvh;
-    if (guide) bvh.emplace(*guide);
+    std::optional<GuideBvh> ownBvh;
+    if (guide && !bvhGiven) ownBvh.emplace(*guide);
+    const GuideBvh* bvh = bvhGiven ? bvhGiven : ownBvh ? &*ownBvh : nullptr;
     h.blockNetCurvature = netCurvature(block, guide ? guideNormalField(*guide, *bvh) : SurfaceNormal{}).covered;
   }
   if (guide) {

@@ -26,6 +26,8 @@
 
 namespace wm {
 
+class GuideBvh;
+
 // Cells (i, j) with i0 ≤ i < i1 and j0 ≤ j < j1 (cell coordinates are those
 // of the cell's corner v[0]).
 struct ParamRect {
@@ -76,9 +78,11 @@ struct HazzidakisCheck {
 // of it is present and live ("cell (i, j) is missing / cut").
 // `guideCurvature` and `nearest` (nearestCells of this net and guide) may be
 // given when the caller has them already; they are computed otherwise.
+// `bvh` (the guide's, for the block's boundary angles in the tangent plane)
+// likewise; the analysis passes the guide context's instead of building one.
 HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, double shearLimit,
                                 const GuideSurface* guide = nullptr, const VertexCurvature* guideCurvature = nullptr,
-                                const std::vector<int>* nearest = nullptr);
+                                const std::vector<int>* nearest = nullptr, const GuideBvh* bvh = nullptr);
 
 // For every guide vertex, the live net cell nearest to it (distance to the
 // cell's two triangles, within ℓ), or −1.
