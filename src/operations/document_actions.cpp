@@ -70,9 +70,7 @@ void newDocumentWithExample(Document& doc, const std::string& name) {
   state.guideSource.embed = true;
   // A sensible starting resolution: about 1/20 of the guide's size, rounded
   // to two significant digits so it reads well in the panels.
-  const double raw = std::max(1e-3, state.guide->boundingBox().diagonal() / 20.0);
-  const double scale = std::pow(10.0, std::floor(std::log10(raw)) - 1);
-  state.settings.edgeLength = std::round(raw / scale) * scale;
+  state.settings.edgeLength = twoDigits(std::max(1e-3, state.guide->boundingBox().diagonal() / 20.0));
   doc.reset(std::move(state));
   doc.setFilePath({});
 }
