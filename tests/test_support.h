@@ -12,8 +12,15 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/geometry.h"
 
 namespace wm::test {
+
+// The signed area of the spherical triangle (a, b, c) of unit vectors (Van
+// Oosterom–Strackee): an exact oracle for curvature on spheres.
+inline double sphericalTriangleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return 2 * std::atan2(a.dot(b.cross(c)), 1 + a.dot(b) + b.dot(c) + c.dot(a));
+}
 
 inline std::string writeText(const QTemporaryDir& dir, const std::string& name, const std::string& text) {
   const std::string path = dir.filePath(QString::fromStdString(name)).toStdString();

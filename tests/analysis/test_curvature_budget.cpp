@@ -16,14 +16,6 @@ using namespace wm;
 
 namespace {
 
-// The area of the spherical triangle (a, b, c) on the unit sphere (Van
-// Oosterom–Strackee), signed by orientation.
-double sphericalTriangleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const double num = a.dot(b.cross(c));
-  const double den = 1 + a.dot(b) + b.dot(c) + c.dot(a);
-  return 2 * std::atan2(num, den);
-}
-
 // The oracle on a sphere of radius R: ∫K dA over the region the net's cells
 // span is its area / R², the area of the geodesic polygon through the net's
 // vertices pushed onto the sphere — computed cell by cell, exactly.
@@ -33,7 +25,7 @@ double sphericalAreaOfCells(const ChebyshevNet& net) {
     if (!c.live) continue;
     Vec3 p[4];
     for (int k = 0; k < 4; ++k) p[k] = net.position(c.v[k]).normalized();
-    area += std::abs(sphericalTriangleArea(p[0], p[1], p[2]) + sphericalTriangleArea(p[0], p[2], p[3]));
+    area += std::abs(test::sphericalTriangleArea(p[0], p[1], p[2]) + test::sphericalTriangleArea(p[0], p[2], p[3]));
   }
   return area;
 }

@@ -75,14 +75,11 @@ double imageArea(const ChebyshevNet& net, const ParamRect& r, bool dual) {
   return area;
 }
 
-// Exact areas on the unit sphere: the spherical triangle (Van Oosterom–
-// Strackee) and the geodesic quad (a, b, c, d), by two triangles.
+// The exact area of the geodesic quad (a, b, c, d) on the unit sphere, by two
+// spherical triangles.
 double sphericalQuadArea(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  auto tri = [](const Vec3& x, const Vec3& y, const Vec3& z) {
-    return 2 * std::atan2(x.dot(y.cross(z)), 1 + x.dot(y) + y.dot(z) + z.dot(x));
-  };
   const Vec3 p = a.normalized(), q = b.normalized(), r = c.normalized(), t = d.normalized();
-  return std::abs(tri(p, q, r) + tri(p, r, t));
+  return std::abs(test::sphericalTriangleArea(p, q, r) + test::sphericalTriangleArea(p, r, t));
 }
 
 // The block of cells of `r`, pushed onto the unit sphere: the geodesic
