@@ -328,17 +328,27 @@ class TestMainWindow : public QObject {
     QVERIFY((direction() - Vec3(1, 0, 0)).norm() < 1e-9);
     w_->action("actionViewIsometric")->trigger();
     QVERIFY((direction() + Vec3(1, -1, 1).normalized()).norm() < 1e-9);
-    // Wires as tubes: the net's actor draws polygons instead of lines, and back.
+    // Wires as tubes: the net's actor draws polygons instead of lines, and back
+    // (on a net of our own when the design has none yet).
+    Document* doc = w_->document();
+    const bool added = doc->nets().empty();
+    if (added) doc->push(new AddNetCommand(doc, NetLayer{"tubes", makePlanarRhombicNet(4, 4, 10.0, kPi / 2), true}));
+    QVERIFY(w_->scene()->netDrawnLines(0) > 0 && w_->scene()->netDrawnPolygons(0) == 0);
     w_->action("actionWireTubes")->setChecked(true);
     QVERIFY(w_->scene()->wireTubes());
+    QVERIFY(w_->scene()->netDrawnPolygons(0) > 0 && w_->scene()->netDrawnLines(0) == 0);
     w_->action("actionWireTubes")->setChecked(false);
     QVERIFY(!w_->scene()->wireTubes());
+    QVERIFY(w_->scene()->netDrawnLines(0) > 0 && w_->scene()->netDrawnPolygons(0) == 0);
+    if (added) doc->undoStack()->undo();
     // The shear colour range follows γmax unless set.
     QCOMPARE(w_->scene()->shearColourTop(), w_->document()->settings().shearLimit * 180 / kPi);
+    QCOMPARE(w_->scene()->shearColourMapTop(), w_->document()->settings().shearLimit * 180 / kPi);
     w_->scene()->setShearColourTop(20);
     QCOMPARE(w_->scene()->shearColourTop(), 20.0);
+    QCOMPARE(w_->scene()->shearColourMapTop(), 20.0);  // the lookup table itself
     w_->scene()->setShearColourTop(0);
-    QCOMPARE(w_->scene()->shearColourTop(), w_->document()->settings().shearLimit * 180 / kPi);
+    QCOMPARE(w_->scene()->shearColourMapTop(), w_->document()->settings().shearLimit * 180 / kPi);
     w_->action("actionParallelProjection")->setChecked(true);
     QVERIFY(v->parallelProjection());
     w_->action("actionParallelProjection")->setChecked(false);
@@ -858,12 +868,7 @@ class TestMainWindow : public QObject {
     // convex cap here: its cells are chords, inside the surface): the
     // selection's pale yellow is in the frame, and goes with it (the shear
     // bar's yellow stays).
-    auto yellow = [](const QImage& frame) {
-      // The framebuffer's alpha is what blending left (and its colours are
-      // not premultiplied by it): read the colours as the opaque widget
-      // shows them.
-      QImage f = frame;
-      f.reinterpretAsFormat(QImage::Format_RGB32);
+    auto yellow = [](const QImage& f) {
       int count = 0;
       for (int y = 0; y < f.height(); y += 2)
         for (int x = 0; x < f.width(); x += 2) {
@@ -873,11 +878,11 @@ class TestMainWindow : public QObject {
       return count;
     };
     QTest::qWait(100);
-    const int withSelection = yellow(v->grabFramebuffer());
+    const int withSelection = yellow(v->snapshot());
     QVERIFY(sel->selection() == (NetSelection{{}, thatCell, {}}).grown(n));
     sel->clear();
     QTest::qWait(100);
-    const int without = yellow(v->grabFramebuffer());
+    const int without = yellow(v->snapshot());
     QVERIFY2(withSelection - without > 30, qPrintable(QString("%1 yellow pixels with the selection, %2 without").arg(withSelection).arg(without)));
     NetSelection back;
     back.cellIds = thatCell;

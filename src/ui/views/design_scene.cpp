@@ -415,6 +415,20 @@ void DesignScene::rebuildSelection() {
   render();
 }
 
+int DesignScene::netDrawnLines(int index) const {
+  if (index < 0 || index >= static_cast<int>(netActors_.size()) || !netActors_[index]->GetMapper()) return 0;
+  auto* poly = vtkPolyData::SafeDownCast(netActors_[index]->GetMapper()->GetInput());
+  return poly ? static_cast<int>(poly->GetNumberOfLines()) : 0;
+}
+
+int DesignScene::netDrawnPolygons(int index) const {
+  if (index < 0 || index >= static_cast<int>(netActors_.size()) || !netActors_[index]->GetMapper()) return 0;
+  auto* poly = vtkPolyData::SafeDownCast(netActors_[index]->GetMapper()->GetInput());
+  return poly ? static_cast<int>(poly->GetNumberOfPolys() + poly->GetNumberOfStrips()) : 0;
+}
+
+double DesignScene::shearColourMapTop() const { return shearLut_->GetTableRange()[1]; }
+
 void DesignScene::setWireTubes(bool on) {
   if (tubes_ == on) return;
   tubes_ = on;

@@ -53,6 +53,11 @@ class DesignScene : public QObject {
   // Wires drawn as tubes (radius ℓ/12) instead of lines.
   void setWireTubes(bool on);
   bool wireTubes() const { return tubes_; }
+  // What net `index`'s actor draws: line segments and polygons (tubes).
+  int netDrawnLines(int index) const;
+  int netDrawnPolygons(int index) const;
+  // The top of the shear colour map's range as the lookup table holds it (degrees).
+  double shearColourMapTop() const;
   // The shear colour map's top in degrees (yellow there, red beyond); 0:
   // follow the design's γmax.
   void setShearColourTop(double degrees);
