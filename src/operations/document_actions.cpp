@@ -36,13 +36,10 @@ std::string fitEdgeLengthToGuide(Document& doc) {
          numberText(s.edgeLength) + " (about the diagonal / 60)";
 }
 
-void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings, bool embed, std::string* note) {
-  auto guide = std::make_shared<GuideSurface>(readGuideFile(path, warnings));
-  GuideSource source;
-  source.filePath = QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString();
-  source.embed = embed;
+void setImportedGuide(Document& doc, std::shared_ptr<GuideSurface> guide, const GuideSource& source, std::string* note) {
   // One undo step: the guide and, if it needs one, the ℓ that fits it.
-  doc.undoStack()->beginMacro(QString("Import the guide “%1”").arg(QFileInfo(QString::fromStdString(path)).fileName()));
+  doc.undoStack()->beginMacro(
+      QString("Import the guide “%1”").arg(QFileInfo(QString::fromStdString(source.filePath)).fileName()));
   try {
     doc.push(new SetGuideCommand(&doc, std::move(guide), source));
     const std::string fitted = fitEdgeLengthToGuide(doc);
@@ -52,6 +49,14 @@ void importGuide(Document& doc, const std::string& path, std::vector<std::string
     throw;
   }
   doc.undoStack()->endMacro();
+}
+
+void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings, bool embed, std::string* note) {
+  auto guide = std::make_shared<GuideSurface>(readGuideFile(path, warnings));
+  GuideSource source;
+  source.filePath = QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString();
+  source.embed = embed;
+  setImportedGuide(doc, std::move(guide), source, note);
 }
 
 void useExampleGuide(Document& doc, const std::string& name, int resolution) {

@@ -3,6 +3,7 @@
 // recipes: each turns user intent into document commands (never touching the
 // document state directly), so all three front ends behave identically.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ namespace wm {
 // step and `note` says so.
 void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings = nullptr,
                  bool embed = false, std::string* note = nullptr);
+
+// Pushes a SetGuideCommand with a guide already read (the workbench reads in
+// the background), with the same ℓ fitting and one undo step as importGuide.
+void setImportedGuide(Document& doc, std::shared_ptr<GuideSurface> guide, const GuideSource& source, std::string* note = nullptr);
 
 // ℓ for a guide of this size: about diagonal / 60, two significant digits.
 double suggestedEdgeLength(const GuideSurface& guide);

@@ -1,7 +1,5 @@
 #include "ui/app/reactions.h"
 
-#include <QUndoStack>
-
 #include "design/net_edits.h"
 
 #include <QFileInfo>
@@ -55,16 +53,12 @@ QString applyLoadedFile(Document& doc, LoadedFile& file) {
   GuideSource source;
   source.filePath = QFileInfo(file.path).absoluteFilePath().toStdString();
   source.embed = false;
-  // One undo step: the guide and, if it needs one, an ℓ that fits it.
-  doc.undoStack()->beginMacro(QObject::tr("Import the guide “%1”").arg(QFileInfo(file.path).fileName()));
-  doc.push(new SetGuideCommand(&doc, file.guide, source));
-  std::string fitted;
+  std::string fitted;  // the import and, if it needs one, an ℓ that fits: one undo step
   try {
-    fitted = fitEdgeLengthToGuide(doc);
+    setImportedGuide(doc, file.guide, source, &fitted);
   } catch (const std::exception& e) {
-    fitted = e.what();  // ℓ stays; the message says why
+    return QString::fromStdString(e.what());  // what was pushed stays one undo step
   }
-  doc.undoStack()->endMacro();
   QString msg = QObject::tr("Imported guide %1 (%2 vertices, %3 faces)")
                     .arg(file.path)
                     .arg(file.guide->vertexCount())
