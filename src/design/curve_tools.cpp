@@ -371,8 +371,15 @@ std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePositi
       // An open curve's end just short of the next chord: the sample goes
       // on along the end's direction, onto the guide.
       const Vec3 end = curve.points.back();
-      if (guide && !curve.closed && (end - cur).norm() >= 0.95 * d && (end - cur).norm() < d)
-        out.push_back(onGuideAtDistance(*guide, cur, cur + d * (end - cur).normalized(), d));
+      if (guide && !curve.closed && (end - cur).norm() >= 0.95 * d && (end - cur).norm() < d) {
+        // Only where the guide goes on: at an open guide's boundary the foot
+        // stops short, and a short chord would break the net's exactness.
+        const Vec3 straight = cur + d * (end - cur).normalized();
+        const Vec3 x = onGuideAtDistance(*guide, cur, straight, d);
+        // The chord exact, and the sample where the curve would go on (not
+        // slid sideways along a boundary to find a point at distance d).
+        if (std::abs((x - cur).norm() - d) <= 1e-9 * d && (x - straight).norm() <= 0.05 * d) out.push_back(x);
+      }
       break;
     }
     out.push_back(cur);

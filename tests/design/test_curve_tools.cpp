@@ -4,6 +4,7 @@
 #include "design/curve_tools.h"
 #include "design/example_guides.h"
 #include "spatial/guide_queries.h"
+#include "core/triangle_soup.h"
 #include "test_support.h"
 
 using namespace wm;
@@ -139,6 +140,26 @@ class TestCurveTools : public QObject {
     const auto onGuide = sampleByChords(coarse, {0, 0.0}, true, {ell}, 100000, &q);
     QVERIFY2(worst(onGuide) < 1e-12 * ell, qPrintable(QString::number(worst(onGuide) / ell)));
     for (size_t k = 1; k < onGuide.size(); ++k) QVERIFY(std::abs((onGuide[k] - onGuide[k - 1]).norm() - ell) < 1e-9 * ell);
+  }
+
+  // At an open guide's boundary the curve's end gets no extra sample past
+  // it: the guide stops there, and a short chord would break the net. A flat
+  // 100 × 100 square, a straight curve from its centre to its edge 2% short
+  // of a whole number of chords: the end is within 5%, and past it is no
+  // guide.
+  void noSampleIsAddedBeyondAnOpenGuidesBoundary() {
+    TriangleSoup soup;
+    soup.vertices = {Vec3(-50, -50, 0), Vec3(50, -50, 0), Vec3(50, 50, 0), Vec3(-50, 50, 0)};
+    soup.faces = {{0, 1, 2}, {0, 2, 3}};
+    const GuideSurface g = GuideSurface::fromSoup(soup, "square");
+    const GuideQueries q(g);
+    const double ell = 50.0 / (5 - 0.02);  // 4.98 chords from the centre to the edge x = 50
+    GuideCurve c;
+    c.kind = CurveKind::Polyline;
+    for (int k = 0; k <= 10; ++k) c.points.push_back(Vec3(5.0 * k, 0, 0));
+    const auto samples = sampleByChords(c, {0, 0.0}, true, {ell}, 100000, &q);
+    QCOMPARE(samples.size(), size_t(5));  // the centre and four chords; no fifth past the edge
+    for (size_t i = 1; i < samples.size(); ++i) QVERIFY(std::abs((samples[i] - samples[i - 1]).norm() - ell) < 1e-9 * ell);
   }
 
   void chordSamplingHasExactChords() {
