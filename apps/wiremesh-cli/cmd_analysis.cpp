@@ -240,7 +240,7 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
            "vertices) for CAD or ParaView; PLY and VTK carry each vertex's mean shear in\n"
            "degrees and its (i, j), and each wire's direction.\n\n"
            "Writes the flattened net (the wire mesh before it is sheared onto the guide: a square\n"
-           "grid of pitch l) at true scale, 1 model unit = 1 mm: the sheet's outline and size,\n"
+           "grid of pitch l) at true scale in the guide's unit: the sheet's outline and size,\n"
            "the live cells, cut cells dashed, and the wires, ready to cut. Cells in a parametric\n"
            "overlap are crossed in red and counted. --shear shades each live cell by its mean\n"
            "shear against the design's gamma_max (blue none, yellow at the limit, red beyond).\n";
@@ -264,8 +264,10 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   ui::FlattenedNetOptions options;
   options.caption = QString::fromStdString(s.nets[net].name);
   if (args.has("--shear")) options.shadeShear = s.settings.shearLimit;
+  if (s.guide) options.unit = s.guide->lengthUnit();
   const ui::FlattenedNetInfo info = ui::writeFlattenedNet(s.nets[net].net, QString::fromStdString(outPath), options);
-  out << "wrote " << outPath << ": sheet " << fmt(info.sheetWidth, 6) << " × " << fmt(info.sheetHeight, 6) << " mm, "
+  out << "wrote " << outPath << ": sheet " << fmt(info.sheetWidth, 6) << " × " << fmt(info.sheetHeight, 6) << " "
+      << unitSymbol(info.unit) << ", "
       << info.liveCells << " live cells, " << info.cutCells << " cut, " << info.wires << " wires\n";
   if (info.overlappingCells > 0)
     out << "warning: " << info.overlappingCells

@@ -193,29 +193,49 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
 int cmdNew(const std::vector<std::string>& a, std::ostream& out, std::ostream& err) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli new (--guide FILE | --example NAME) -o project.wmd [--embed]\n"
-           "                        [--edge-length L] [--shear-limit DEG]\n\n"
+           "                        [--unit U] [--scale S] [--to U] [--edge-length L] [--shear-limit DEG]\n\n"
            "Creates a project with a guide surface. A guide file is referenced by relative\n"
-           "path and SHA-256 unless --embed copies its geometry into the project.\nExamples:\n";
+           "path and SHA-256 unless --embed copies its geometry into the project.\n\n"
+           "Units (mm, cm, m, in): the guide's numbers are in the unit its file declares\n"
+           "(\"# unit: m\" in OBJ/OFF, \"comment unit m\" in PLY, UNITS=m in an STL header),\n"
+           "else in --unit, else taken as mm (with a note). --scale multiplies every\n"
+           "coordinate; --to converts to another unit (--unit m --to mm: x 1000). The\n"
+           "design's l, deviations and exported sizes are in the guide's unit. Without\n"
+           "--edge-length, l is about the guide's diagonal / 60 (and the note says so).\nExamples:\n";
     for (const auto& e : exampleGuides()) out << "  " << std::left << std::setw(8) << e.name << e.description << "\n";
     return 0;
   }
   const Args args =
-      parse(a, "new", {"--guide", "--example", "-o", "--output", "--edge-length", "--shear-limit"}, {"--embed"});
+      parse(a, "new", {"--guide", "--example", "-o", "--output", "--edge-length", "--shear-limit", "--unit", "--scale", "--to"},
+            {"--embed"});
   if (!args.positional.empty()) usage("new: unexpected argument '" + args.positional[0] + "'");
   const std::string outPath = args.get("-o", args.get("--output"));
   if (outPath.empty()) usage("new: missing -o project.wmd");
   if (args.has("--guide") == args.has("--example")) usage("new: give exactly one of --guide FILE or --example NAME");
   Document doc;
+  GuideImportOptions options;
+  if (args.has("--unit")) options.unit = lengthUnitOrThrow(args.get("--unit"), "new: --unit");
+  if (args.has("--to")) options.convertTo = lengthUnitOrThrow(args.get("--to"), "new: --to");
+  if (args.has("--scale")) options.scale = numbers(args, "--scale", 1, "new")[0];
+  if (!(options.scale > 0)) usage("new: --scale must be a positive number");
+  DesignSettings s;
   if (args.has("--example")) {
+    if (options.unit || options.convertTo || args.has("--scale"))
+      usage("new: --unit, --scale and --to apply to a --guide file (the examples are in mm)");
     newDocumentWithExample(doc, args.get("--example"));
+    s = doc.settings();
   } else {
     std::vector<std::string> warnings;
-    std::string fitted;
-    importGuide(doc, args.get("--guide"), &warnings, args.has("--embed"), &fitted);
+    importGuide(doc, args.get("--guide"), &warnings, args.has("--embed"), nullptr, options);
     for (const auto& w : warnings) err << w << "\n";
-    if (!fitted.empty() && !args.has("--edge-length")) out << "note: " << fitted << "\n";
+    s = doc.settings();
+    // A new design: ℓ from the guide's size, whatever the default was.
+    const GuideSurface& g = *doc.guide();
+    s.edgeLength = suggestedEdgeLength(g);
+    if (!args.has("--edge-length"))
+      out << "note: ℓ = " << lengthText(s.edgeLength, g.lengthUnit()) << ", about the diagonal ("
+          << lengthText(g.boundingBox().diagonal(), g.lengthUnit()) << ") / 60; set --edge-length to change it\n";
   }
-  DesignSettings s = doc.settings();
   if (args.has("--edge-length")) s.edgeLength = numbers(args, "--edge-length", 1, "new")[0];
   if (args.has("--shear-limit")) s.shearLimit = numbers(args, "--shear-limit", 1, "new")[0] * kPi / 180;
   if (!(s == doc.settings())) doc.push(new SetSettingsCommand(&doc, s));

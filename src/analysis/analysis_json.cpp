@@ -32,7 +32,10 @@ AnalysisMeta analysisMeta(const DocumentState& state, int net, const std::string
     m.netIndex = net;
     m.netName = state.nets[net].name;
   }
-  if (state.guide) m.guide = state.guide->sourceName();
+  if (state.guide) {
+    m.guide = state.guide->sourceName();
+    m.unit = state.guide->unit();
+  }
   // The net's own ℓ: the settings' is only what the next new net gets.
   m.edgeLength = m.netIndex >= 0 ? state.nets[net].net.edgeLength() : state.settings.edgeLength;
   m.shearLimit = state.settings.shearLimit;
@@ -46,6 +49,7 @@ QJsonObject analysisJson(const AnalysisResult& r, const AnalysisMeta& meta) {
   QJsonObject design{{"project", q(meta.project)},
                      {"guide", q(meta.guide)},
                      {"edgeLength", meta.edgeLength},
+                     {"unit", q(meta.unit)},
                      {"shearLimitDeg", meta.shearLimit * kDeg},
                      {"software", q(meta.softwareVersion)},
                      {"generated", q(meta.generated)}};

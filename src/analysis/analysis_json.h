@@ -19,7 +19,8 @@ struct AnalysisMeta {
   std::string netName;          // empty: no net
   int netIndex = -1;
   std::string guide;            // the guide's source name
-  double edgeLength = 0;        // ℓ
+  double edgeLength = 0;        // ℓ, in `unit`
+  std::string unit = "mm";      // the guide's length unit: every length of the analysis is in it
   double shearLimit = 0;        // γmax, radians
   std::string softwareVersion;  // the writing program's version
   std::string generated;        // when (ISO 8601, UTC)

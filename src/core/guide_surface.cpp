@@ -1,6 +1,9 @@
 #include "core/guide_surface.h"
 
+#include "core/format.h"
+
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -30,13 +33,15 @@ GuideSurface::GuideSurface(const GuideSurface& o)
       faceCount_(o.faceCount_),
       bbox_(o.bbox_),
       unit_(o.unit_),
+      unitDeclared_(o.unitDeclared_),
       sourceName_(o.sourceName_) {}
 GuideSurface::GuideSurface(GuideSurface&& o) noexcept
     : mesh_(std::exchange(o.mesh_, std::make_unique<GuideMesh>())),
       vertexCount_(std::exchange(o.vertexCount_, 0)),
       faceCount_(std::exchange(o.faceCount_, 0)),
       bbox_(o.bbox_),
-      unit_(std::move(o.unit_)),
+      unit_(o.unit_),
+      unitDeclared_(o.unitDeclared_),
       sourceName_(std::move(o.sourceName_)) {}
 GuideSurface& GuideSurface::operator=(const GuideSurface& o) {
   if (this != &o) *this = GuideSurface(o);
@@ -48,6 +53,7 @@ GuideSurface& GuideSurface::operator=(GuideSurface&& o) noexcept {
   std::swap(faceCount_, o.faceCount_);
   std::swap(bbox_, o.bbox_);
   std::swap(unit_, o.unit_);
+  std::swap(unitDeclared_, o.unitDeclared_);
   std::swap(sourceName_, o.sourceName_);
   return *this;
 }
@@ -135,6 +141,10 @@ GuideSurface GuideSurface::fromSoup(TriangleSoup soup, const std::string& source
 
   GuideSurface g;
   g.sourceName_ = sourceName;
+  if (soup.unit) {
+    g.unit_ = *soup.unit;
+    g.unitDeclared_ = true;
+  }
   std::vector<GuideMesh::VertexHandle> vh(next);
   for (int v = 0; v < nv; ++v) {
     if (remap[v] < 0) continue;
@@ -178,7 +188,20 @@ TriangleSoup GuideSurface::toSoup() const {
   for (int v = 0; v < vertexCount(); ++v) soup.vertices.push_back(position(v));
   soup.faces.reserve(mesh_->n_faces());
   for (int f = 0; f < faceCount(); ++f) soup.faces.push_back(faceVertices(f));
+  soup.unit = unit_;
   return soup;
+}
+
+GuideSurface scaledGuide(const GuideSurface& guide, double factor) {
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw WireMeshError(ErrorKind::Usage, guide.sourceName() + ": a scale factor must be a positive number, not " +
+                                              numberText(factor));
+  TriangleSoup soup = guide.toSoup();
+  for (Vec3& p : soup.vertices) p *= factor;
+  soup.unit.reset();  // the unit stays what the guide had, declared or not
+  GuideSurface g = GuideSurface::fromSoup(std::move(soup), guide.sourceName());
+  g.setUnit(guide.lengthUnit());
+  return g;
 }
 
 Vec3 GuideSurface::position(int v) const {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/length_unit.h"
 #include "core/triangle_soup.h"
 
 namespace wm {
@@ -53,9 +54,14 @@ class GuideSurface {
   // Number of closed boundary loops (0 for a closed surface).
   int boundaryLoopCount() const;
 
-  // Length unit of the coordinates ("mm" by default).
-  const std::string& unit() const { return unit_; }
-  void setUnit(const std::string& unit) { unit_ = unit; }
+  // Length unit of the coordinates (millimetres unless the file or the user
+  // said otherwise); ℓ and every length of the design are in it.
+  LengthUnit lengthUnit() const { return unit_; }
+  std::string unit() const { return unitSymbol(unit_); }
+  void setUnit(LengthUnit unit) { unit_ = unit; }
+  // Whether the unit came from the file's own metadata (fromSoup with a
+  // declared unit) rather than being assumed.
+  bool unitDeclared() const { return unitDeclared_; }
   // Where the geometry came from: a file path or "example:NAME".
   const std::string& sourceName() const { return sourceName_; }
   void setSourceName(const std::string& name) { sourceName_ = name; }
@@ -64,8 +70,13 @@ class GuideSurface {
   std::unique_ptr<GuideMesh> mesh_;  // never null; kept out of this header so OpenMesh stays out of its users
   int vertexCount_ = 0, faceCount_ = 0;
   BoundingBox bbox_;
-  std::string unit_ = "mm";
+  LengthUnit unit_ = LengthUnit::Millimetre;
+  bool unitDeclared_ = false;
   std::string sourceName_;
 };
+
+// The guide with every coordinate multiplied by `factor` > 0 (a unit
+// conversion or a user's scale on import), same unit, source and topology.
+GuideSurface scaledGuide(const GuideSurface& guide, double factor);
 
 }  // namespace wm

@@ -29,8 +29,9 @@ struct GuideSource {
   std::string filePath;     // absolute path of the mesh file it was read from; empty if none
   std::string exampleName;  // built-in example it was generated from; empty if none
   bool embed = true;        // store the geometry in the project (else path + hash)
+  double scale = 1.0;       // the file's coordinates were multiplied by this on import (a unit conversion, a user's scale)
   bool operator==(const GuideSource& o) const {
-    return filePath == o.filePath && exampleName == o.exampleName && embed == o.embed;
+    return filePath == o.filePath && exampleName == o.exampleName && embed == o.embed && scale == o.scale;
   }
 };
 

@@ -134,12 +134,21 @@ std::shared_ptr<GuideSurface> readGuide(const JsonReader& r, const QJsonObject& 
                                                 "one recorded); restore the original or import the new mesh as the guide")
                                                    .toStdString());
     guide = std::make_shared<GuideSurface>(readGuideFile(abs.toStdString()));
+    // The import's scale (a unit conversion) is applied again to the file's
+    // coordinates, so the design sees what it saw when it was saved.
+    const double scale = r.numberOr(g, where, "scale", 1.0);
+    if (!(scale > 0)) r.fail(where + ".scale", "must be a positive number");
+    if (scale != 1.0) *guide = scaledGuide(*guide, scale);
     source->embed = false;
     source->filePath = abs.toStdString();
+    source->scale = scale;
   } else {
     r.fail(where, "needs either 'embedded' geometry or a 'path'");
   }
-  guide->setUnit(r.string(g, where, "unit", "mm").toStdString());
+  const QString unit = r.string(g, where, "unit", "mm");
+  const auto parsed = parseLengthUnit(unit.toStdString());
+  if (!parsed) r.fail(where + ".unit", "unknown unit '" + unit + "' (use " + QString::fromStdString(knownUnitsText()) + ")");
+  guide->setUnit(*parsed);
   return guide;
 }
 
@@ -242,6 +251,7 @@ QJsonObject projectToJson(const DocumentState& s, const QString& projectDir) {
       const QString abs = QString::fromStdString(s.guideSource.filePath);
       go["path"] = QDir(projectDir).relativeFilePath(abs);
       go["sha256"] = QString::fromStdString(fileSha256(abs));
+      if (s.guideSource.scale != 1.0) go["scale"] = s.guideSource.scale;
     }
     root["guide"] = go;
   }

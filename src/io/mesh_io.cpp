@@ -70,7 +70,9 @@ TriangleSoup readTriangleSoup(const std::string& path, std::vector<std::string>*
   }
   const ProgressCallback second = progress ? ProgressCallback([&progress](double f) { return progress(0.5 + 0.5 * f); })
                                            : ProgressCallback();
-  return parseMesh(bytes, format, path, notes, second);
+  TriangleSoup soup = parseMesh(bytes, format, path, notes, second);
+  soup.unit = declaredUnit(bytes);  // "# unit: m" and the like (core/length_unit.h)
+  return soup;
 }
 
 namespace {
@@ -80,18 +82,23 @@ namespace {
 void writeObj(std::ostream& out, const TriangleSoup& soup) {
   out << "# WireMesh Workbench guide: " << soup.vertices.size() << " vertices, " << soup.faces.size()
       << " faces\n";
+  if (soup.unit) out << "# unit: " << unitSymbol(*soup.unit) << "\n";
   for (const Vec3& p : soup.vertices) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   for (const auto& f : soup.faces) out << "f " << f[0] + 1 << ' ' << f[1] + 1 << ' ' << f[2] + 1 << '\n';
 }
 
 void writeOff(std::ostream& out, const TriangleSoup& soup) {
-  out << "OFF\n" << soup.vertices.size() << ' ' << soup.faces.size() << " 0\n";
+  out << "OFF\n";
+  if (soup.unit) out << "# unit: " << unitSymbol(*soup.unit) << "\n";
+  out << soup.vertices.size() << ' ' << soup.faces.size() << " 0\n";
   for (const Vec3& p : soup.vertices) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   for (const auto& f : soup.faces) out << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
 }
 
 void writePly(std::ostream& out, const TriangleSoup& soup) {
-  out << "ply\nformat ascii 1.0\ncomment WireMesh Workbench guide\n"
+  out << "ply\nformat ascii 1.0\ncomment WireMesh Workbench guide\n";
+  if (soup.unit) out << "comment unit " << unitSymbol(*soup.unit) << "\n";
+  out
       << "element vertex " << soup.vertices.size() << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "element face " << soup.faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
   for (const Vec3& p : soup.vertices) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
@@ -100,7 +107,10 @@ void writePly(std::ostream& out, const TriangleSoup& soup) {
 
 // Binary STL (little endian, as the format defines; x86 and ARM hosts are).
 void writeStl(std::ostream& out, const TriangleSoup& soup) {
-  char header[80] = "WireMesh Workbench guide (binary STL)";
+  char header[80] = {};
+  const std::string title = std::string("WireMesh Workbench guide (binary STL)") +
+                            (soup.unit ? std::string(" UNITS=") + unitSymbol(*soup.unit) : std::string());
+  title.copy(header, sizeof header - 1);
   out.write(header, sizeof header);
   const std::uint32_t n = static_cast<std::uint32_t>(soup.faces.size());
   out.write(reinterpret_cast<const char*>(&n), 4);

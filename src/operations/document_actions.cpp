@@ -6,6 +6,7 @@
 
 #include "design/example_guides.h"
 #include "document/commands.h"
+#include "core/error.h"
 #include "core/format.h"
 #include "io/mesh_io.h"
 
@@ -51,12 +52,71 @@ void setImportedGuide(Document& doc, std::shared_ptr<GuideSurface> guide, const 
   doc.undoStack()->endMacro();
 }
 
-void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings, bool embed, std::string* note) {
-  auto guide = std::make_shared<GuideSurface>(readGuideFile(path, warnings));
+std::shared_ptr<GuideSurface> applyImportOptions(GuideSurface read, const GuideImportOptions& options, GuideSource* source,
+                                                 std::vector<std::string>* notes) {
+  const std::string name = read.sourceName();
+  if (!(options.scale > 0) || !std::isfinite(options.scale))
+    throw WireMeshError(ErrorKind::Usage, name + ": the scale must be a positive number, not " + numberText(options.scale));
+  auto note = [&](const std::string& n) {
+    if (notes) notes->push_back(name + ": " + n);
+  };
+  if (options.unit) {
+    if (read.unitDeclared() && read.lengthUnit() != *options.unit)
+      note(std::string("the file says its unit is ") + unitSymbol(read.lengthUnit()) + "; taken as " +
+           unitSymbol(*options.unit) + " as asked");
+    read.setUnit(*options.unit);
+  } else if (!read.unitDeclared()) {
+    note(std::string("the file does not declare its unit; its numbers are taken as ") + unitSymbol(read.lengthUnit()) +
+         " (say which with --unit, or Guide unit in the workbench)");
+  }
+  double factor = options.scale;
+  LengthUnit unit = read.lengthUnit();
+  if (options.convertTo) {
+    factor *= unitConversion(unit, *options.convertTo);
+    unit = *options.convertTo;
+  }
+  auto guide = std::make_shared<GuideSurface>(factor == 1.0 ? std::move(read) : scaledGuide(read, factor));
+  guide->setUnit(unit);
+  if (factor != 1.0) note("scaled by " + numberText(factor) + " (unit " + unitSymbol(unit) + ")");
+  if (source) source->scale *= factor;
+  return guide;
+}
+
+void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings, bool embed, std::string* note,
+                 const GuideImportOptions& options) {
   GuideSource source;
   source.filePath = QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString();
   source.embed = embed;
+  auto guide = applyImportOptions(readGuideFile(path, warnings), options, &source, warnings);
   setImportedGuide(doc, std::move(guide), source, note);
+}
+
+double conversionFactorTo(const Document& doc, LengthUnit unit) {
+  if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "the design has no guide, so it has no unit to convert");
+  return unitConversion(doc.guide()->lengthUnit(), unit);
+}
+
+void scaleDesign(Document& doc, double factor, std::optional<LengthUnit> unit) {
+  if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "scale: the design has no guide");
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw WireMeshError(ErrorKind::Usage, "scale: the factor must be a positive number, not " + numberText(factor));
+  DocumentState s = doc.state();
+  const std::string from = s.guide->unit();
+  auto guide = std::make_shared<GuideSurface>(factor == 1.0 ? *s.guide : scaledGuide(*s.guide, factor));
+  if (unit) guide->setUnit(*unit);
+  s.guide = std::move(guide);
+  s.guideSource.scale *= factor;
+  for (CurveLayer& c : s.curves)
+    for (Vec3& p : c.curve.points) p *= factor;
+  for (NetLayer& n : s.nets) {
+    n.net.setEdgeLength(n.net.edgeLength() * factor);
+    for (int v = 0; v < n.net.vertexCount(); ++v) n.net.setPosition(v, n.net.position(v) * factor);
+  }
+  s.settings.edgeLength *= factor;
+  const std::string to = s.guide->unit();
+  const QString text = unit && from != to ? QString("Convert the design from %1 to %2").arg(QString::fromStdString(from), QString::fromStdString(to))
+                                          : QString("Scale the design by %1").arg(QString::fromStdString(numberText(factor)));
+  doc.push(new ReplaceStateCommand(&doc, std::move(s), text));
 }
 
 void useExampleGuide(Document& doc, const std::string& name, int resolution) {

@@ -4,12 +4,40 @@
 // document state directly), so all three front ends behave identically.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "document/document.h"
 
 namespace wm {
+
+// How a mesh file's numbers become the guide's (issue: units and scale).
+// The unit is the file's own declaration (core/length_unit.h: declaredUnit)
+// unless `unit` says otherwise; then the coordinates are multiplied by
+// `scale` and, with `convertTo`, converted to that unit (a scan in metres
+// designed in millimetres: unit m, convertTo mm, factor 1000).
+struct GuideImportOptions {
+  std::optional<LengthUnit> unit;       // what the file's numbers are in (overrides the file)
+  double scale = 1.0;                   // > 0: multiplies every coordinate
+  std::optional<LengthUnit> convertTo;  // the guide's unit after the import
+};
+
+// The guide `read` from a file under `options`: its unit set, scaled. The
+// factor applied is added to `source->scale`. Notes say what was assumed or
+// changed ("… does not declare its unit; its numbers are taken as mm").
+// Throws WireMeshError(Usage) for a scale that is not a positive number.
+std::shared_ptr<GuideSurface> applyImportOptions(GuideSurface read, const GuideImportOptions& options, GuideSource* source,
+                                                 std::vector<std::string>* notes);
+
+// The whole design multiplied by `factor` > 0 — guide, curves, nets and ℓ —
+// with the guide's unit then `unit` (if given): a unit change
+// that keeps the part's physical size (mm → m: factor 0.001), or a resize.
+// Shear, γmax and W do not change. Pushes one ReplaceStateCommand.
+// Throws WireMeshError(Usage) without a guide or for a bad factor.
+void scaleDesign(Document& doc, double factor, std::optional<LengthUnit> unit = std::nullopt);
+// The factor and unit for "convert the design to `unit`" (the guide's unit to it).
+double conversionFactorTo(const Document& doc, LengthUnit unit);
 
 // Reads a mesh file and pushes a SetGuideCommand. On error throws
 // WireMeshError and leaves the document unchanged. Warnings from validation
@@ -20,7 +48,7 @@ namespace wm {
 // default ℓ = 10), the import sets ℓ to about diagonal / 60 in the same undo
 // step and `note` says so.
 void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings = nullptr,
-                 bool embed = false, std::string* note = nullptr);
+                 bool embed = false, std::string* note = nullptr, const GuideImportOptions& options = {});
 
 // Pushes a SetGuideCommand with a guide already read (the workbench reads in
 // the background), with the same ℓ fitting and one undo step as importGuide.

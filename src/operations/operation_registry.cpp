@@ -17,6 +17,7 @@
 #include "document/commands.h"
 #include "document/project_file.h"
 #include "operations/design_tools.h"
+#include "core/format.h"
 #include "operations/document_actions.h"
 #include "operations/net_operations.h"
 #include "operations/paint_weights.h"
@@ -26,6 +27,13 @@ namespace wm {
 namespace {
 
 constexpr double kNoBound = std::numeric_limits<double>::infinity();
+
+// The unit symbols a recipe may name (core/length_unit.h).
+std::vector<std::string> unitChoices() {
+  std::vector<std::string> out;
+  for (LengthUnit u : allLengthUnits()) out.push_back(unitSymbol(u));
+  return out;
+}
 
 Vec3 vec3(const JsonReader& r, const QJsonObject& o, const QString& where, const char* key) {
   const std::vector<double> v = r.doubles(r.array(o, where, key), JsonReader::join(where, key));
@@ -109,11 +117,19 @@ std::vector<Operation> makeRegistry() {
 
   add("open-guide", "Import a guide surface from OBJ, OFF, PLY or STL (File › Import guide).",
       {p("path", T::String, "the mesh file, relative to the recipe").required(),
-       p("embed", T::Boolean, "store the guide inside the project instead of referencing the file").byDefault("false")},
+       p("embed", T::Boolean, "store the guide inside the project instead of referencing the file").byDefault("false"),
+       p("unit", T::String, "what the file’s numbers are in").byDefault("what the file declares, else mm").oneOf(unitChoices()),
+       p("scale", T::Number, "multiplies every coordinate").byDefault("1").within(0, kNoBound),
+       p("to", T::String, "convert to this unit on import").byDefault("the file’s unit").oneOf(unitChoices())},
       [](const OperationContext& call) {
         const QString path = QDir::cleanPath(call.base.absoluteFilePath(call.r.string(call.op, call.where, "path")));
         std::vector<std::string> warnings;
-        importGuide(call.doc, path.toStdString(), &warnings, call.r.boolean(call.op, call.where, "embed", false));
+        GuideImportOptions options;
+        if (call.op.contains("unit")) options.unit = parseLengthUnit(call.r.string(call.op, call.where, "unit").toStdString());
+        if (call.op.contains("to")) options.convertTo = parseLengthUnit(call.r.string(call.op, call.where, "to").toStdString());
+        options.scale = call.r.numberOr(call.op, call.where, "scale", 1.0);
+        if (!(options.scale > 0)) call.r.fail(call.where + ".scale", "must be a positive number");
+        importGuide(call.doc, path.toStdString(), &warnings, call.r.boolean(call.op, call.where, "embed", false), nullptr, options);
         for (const auto& w : warnings) call.log << w << "\n";
         call.log << "guide " << path.toStdString() << "\n";
       });
@@ -124,6 +140,27 @@ std::vector<Operation> makeRegistry() {
         openProject(call.doc, path);
         call.log << "opened " << path.toStdString() << ": " << call.doc.nets().size() << " net(s), " << call.doc.curves().size()
                  << " curve(s)\n";
+      });
+
+  add("scale", "Scale the whole design (guide, curves, nets, ℓ), or convert it to another unit at the same physical size (Edit › Scale design).",
+      {p("factor", T::Number, "multiplies every length").byDefault("1, or the conversion with `to`").within(0, kNoBound),
+       p("to", T::String, "the unit the design is converted to (its lengths multiplied by the conversion)").oneOf(unitChoices()),
+       p("unit", T::String, "only relabel: the guide’s numbers are in this unit (no scaling)").oneOf(unitChoices())},
+      [](const OperationContext& call) {
+        if (call.op.contains("to") && call.op.contains("unit"))
+          call.r.fail(call.where, "give either 'to' (convert) or 'unit' (relabel), not both");
+        std::optional<LengthUnit> unit;
+        double factor = call.r.numberOr(call.op, call.where, "factor", 1.0);
+        if (!(factor > 0)) call.r.fail(call.where + ".factor", "must be a positive number");
+        if (call.op.contains("to")) {
+          unit = parseLengthUnit(call.r.string(call.op, call.where, "to").toStdString());
+          factor *= conversionFactorTo(call.doc, *unit);
+        } else if (call.op.contains("unit")) {
+          unit = parseLengthUnit(call.r.string(call.op, call.where, "unit").toStdString());
+        }
+        scaleDesign(call.doc, factor, unit);
+        call.log << "scaled by " << numberText(factor) << "; unit " << call.doc.guide()->unit() << ", ℓ = "
+                 << numberText(call.doc.settings().edgeLength) << "\n";
       });
 
   add("settings",

@@ -305,14 +305,14 @@ QString designHtml(const AnalysisResult& r, const AnalysisMeta& m) {
   h += row("project", esc(QString::fromStdString(m.project)));
   h += row("guide", esc(QString::fromStdString(m.guide)));
   if (m.netIndex >= 0) h += row("net", esc(QString::fromStdString(m.netName)) + QString(" (net %1)").arg(m.netIndex));
-  h += row("edge length ℓ", num(m.edgeLength, 6) + " model units");
+  h += row("edge length ℓ", num(m.edgeLength, 6) + " " + esc(QString::fromStdString(m.unit)));
   h += row("shear limit γmax", degText(m.shearLimit * kDeg));
   h += row("generated", esc(QString::fromStdString(m.generated)) + ", WireMesh Workbench " + esc(QString::fromStdString(m.softwareVersion)));
   h += "</table>";
   if (r.table1) {
     const Table1Row& t = *r.table1;
     h += "<h2>Table 1 (§5)</h2>" + QString(kTable) +
-         "<tr><th>N (vertices)</th><th>K (vertex defects)</th><th>γmax</th><th>ℓ</th><th>cells</th><th>sheet (model units)</th></tr>"
+         "<tr><th>N (vertices)</th><th>K (vertex defects)</th><th>γmax</th><th>ℓ</th><th>cells</th><th>sheet (" + esc(QString::fromStdString(m.unit)) + ")</th></tr>"
          "<tr><td>" +
          QString::number(t.vertices) + "</td><td>" + deg(t.curvature) + "</td><td>" + degText(t.shearLimitDeg) + "</td><td>" +
          num(t.edgeLength, 4) + "</td><td>" + QString::number(t.cells) + "</td><td>" + num(t.sheetWidth) + " × " +
@@ -343,7 +343,8 @@ QString designHtml(const AnalysisResult& r, const AnalysisMeta& m) {
   return h;
 }
 
-QString analysisHtml(const AnalysisResult& r) {
+QString analysisHtml(const AnalysisResult& r, const AnalysisMeta& m) {
+  const QString unit = esc(QString::fromStdString(m.unit));
   const CurvatureBudget& b = r.budget;
   QString h = "<h2>Curvature budget (§3.1)</h2>" + QString(kTable) + "<tr><th>quantity</th><th>∫K</th></tr>";
   h += row("guide, whole (total / positive / negative)", deg(b.guide.total) + " / " + deg(b.guide.positive) + " / " + deg(b.guide.negative));
@@ -362,7 +363,7 @@ QString analysisHtml(const AnalysisResult& r) {
     h += "<tr><th></th><th>selected block</th><th>dual rectangle (what Eq. 2 measures)</th></tr>";
     h += QString("<tr><td>region</td><td>cells [%1, %2) × [%3, %4): %5 cells</td><td>between the corner cells' centres</td></tr>")
              .arg(z.rect.i0).arg(z.rect.i1).arg(z.rect.j0).arg(z.rect.j1).arg(z.rect.width() * z.rect.height());
-    h += "<tr><td>area (model units²)</td><td>" + num(z.blockArea) + "</td><td>" + num(z.dualArea) + "</td></tr>";
+    h += "<tr><td>area (" + unit + "²)</td><td>" + num(z.blockArea) + "</td><td>" + num(z.dualArea) + "</td></tr>";
     if (z.guideCurvatureCells)
       h += "<tr><td>guide's ∫K under it</td><td>" + deg(*z.guideCurvatureCells) + "</td><td>" + deg(*z.guideCurvatureDual) + "</td></tr>";
     h += "<tr><td>the net's value</td><td>" + deg(z.blockNetCurvature) + " (covers)</td><td>" + deg(z.hazzidakis) + " (2π − Σα)</td></tr>";
@@ -382,7 +383,7 @@ QString analysisHtml(const AnalysisResult& r) {
     };
     h += "<h2>Distributions (Fig. 10)</h2>" + QString(kTable);
     h += row("shear |γ| per vertex", esc(stats(d.shear, "°")));
-    h += row("distance to the guide per vertex", esc(stats(d.deviationHistogram, " model units")));
+    h += row("distance to the guide per vertex", esc(stats(d.deviationHistogram, " " + QString::fromStdString(m.unit))));
     h += "</table>";
   }
   return h;
@@ -424,6 +425,7 @@ ReportPictures renderReportPictures(const DocumentState& state, int netIndex, do
   FlattenedNetOptions o;
   o.caption = QString::fromStdString(netName);
   o.shadeShear = shearLimit;
+  if (state.guide) o.unit = state.guide->lengthUnit();
   p.pattern = renderFlattenedNet(net, QSize(1200, 900), o);
   return p;
 }
@@ -455,7 +457,7 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& met
     figures.push_back({"deviation_histogram", QObject::tr("Exact distance of each vertex to the guide (closest points)."),
                        std::unique_ptr<QChart>(makeHistogramChart(r.distributions->deviationHistogram,
                                                                   QObject::tr("Distance to the guide per vertex"),
-                                                                  QObject::tr("distance (model units; ℓ = %1)").arg(num(meta.edgeLength, 4)),
+                                                                  QObject::tr("distance (%2; ℓ = %1 %2)").arg(num(meta.edgeLength, 4), QString::fromStdString(meta.unit)),
                                                                   {}, 1e-3 * meta.edgeLength))});
   }
   for (Figure& f : figures) written << writeFigure(f.chart.get(), d.filePath(f.stem), width, height);
@@ -500,7 +502,7 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& met
     }
     // Page 2: the analysis tables.
     pdf.newPage();
-    drawHtml(p, analysisHtml(r), page);
+    drawHtml(p, analysisHtml(r, meta), page);
     // Then one figure a page, with its caption.
     for (Figure& fig : figures) {
       pdf.newPage();
@@ -580,7 +582,7 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& met
   if (!picture.isNull())
     html += "<div class=\"pics\"><img src=\"net.png\" alt=\"the net on the guide\"> <img src=\"pattern.png\" alt=\"the flattened "
             "pattern\"></div>\n";
-  html += analysisHtml(r) + "\n";
+  html += analysisHtml(r, meta) + "\n";
   for (const Figure& f : figures) html += "<figure><img src=\"" + f.stem + ".png\" alt=\"" + esc(f.stem) + "\"><figcaption>" + esc(f.caption) + "</figcaption></figure>\n";
   html += "<p>Data: <a href=\"analysis.json\">analysis.json</a>, <a href=\"curvature_budget.csv\">curvature_budget.csv</a>; "
           "the whole report in <a href=\"report.pdf\">report.pdf</a>.</p>\n</body></html>\n";

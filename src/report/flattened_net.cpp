@@ -82,7 +82,8 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
   p.setBrush(Qt::NoBrush);
   p.drawRect(QRectF(m * unit, m * unit, info.sheetWidth * unit, info.sheetHeight * unit));
   p.setPen(Qt::black);
-  const QString text = QObject::tr("sheet %1 × %2 (model units, mm), ℓ = %3, %4 live cells, %5 wires%6%7")
+  const QString u = QString::fromLatin1(unitSymbol(info.unit));
+  const QString text = QObject::tr("sheet %1 × %2 %8, ℓ = %3 %8, %4 live cells, %5 wires%6%7")
                            .arg(info.sheetWidth, 0, 'g', 6)
                            .arg(info.sheetHeight, 0, 'g', 6)
                            .arg(ell, 0, 'g', 6)
@@ -90,7 +91,8 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
                            .arg(info.wires)
                            .arg(o.shadeShear > 0 ? QObject::tr(", shaded by shear (yellow at %1°)").arg(o.shadeShear * 180 / kPi, 0, 'g', 4)
                                                  : QString())
-                           .arg(o.caption.isEmpty() ? QString() : " — " + o.caption);
+                           .arg(o.caption.isEmpty() ? QString() : " — " + o.caption)
+                           .arg(u);
   const double width = (info.sheetWidth + 0.9 * m) * unit;  // from x = m to just inside the right margin
   p.setFont(fittedFont(text, 0.4 * m * unit, width, p.device()));
   p.drawText(QPointF(m * unit, 0.7 * m * unit), text);
@@ -156,8 +158,10 @@ QColor shearColour(double shear, double shearLimit) {
 
 namespace {
 
-Extent measure(const ChebyshevNet& net, FlattenedNetInfo& info) {
+Extent measure(const ChebyshevNet& net, FlattenedNetInfo& info, LengthUnit unit) {
   Extent e;
+  info.unit = unit;
+  info.margin = 10.0 / millimetresPer(unit);  // 10 mm on the page, whatever the unit
   for (const NetCell& c : net.cells()) {
     e.iMin = std::min(e.iMin, c.i), e.jMin = std::min(e.jMin, c.j);
     e.iMax = std::max(e.iMax, c.i + 1), e.jMax = std::max(e.jMax, c.j + 1);
@@ -174,7 +178,7 @@ Extent measure(const ChebyshevNet& net, FlattenedNetInfo& info) {
 
 QImage renderFlattenedNet(const ChebyshevNet& net, QSize size, const FlattenedNetOptions& options) {
   FlattenedNetInfo info;
-  const Extent e = measure(net, info);
+  const Extent e = measure(net, info, options.unit);
   QImage image(size, QImage::Format_ARGB32);
   image.fill(Qt::white);
   if (info.liveCells == 0) return image;
@@ -192,9 +196,10 @@ FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path,
   if (ext != "svg" && ext != "pdf")
     throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the flattened net is written as .svg or .pdf");
   FlattenedNetInfo info;
-  const Extent e = measure(net, info);
+  const Extent e = measure(net, info, options.unit);
   if (info.liveCells == 0) throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the net has no live cells to flatten");
-  const double W = info.sheetWidth + 2 * info.margin, H = info.sheetHeight + 2 * info.margin;  // mm
+  const double W = info.sheetWidth + 2 * info.margin, H = info.sheetHeight + 2 * info.margin;  // in the design's unit
+  const double mm = millimetresPer(options.unit);  // page millimetres per design unit
   // Drawn into memory and written whole (core/atomic_file.h): a full disk is
   // an error, never a truncated pattern on the cutting table.
   QBuffer f;
@@ -205,7 +210,7 @@ FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path,
     QSvgGenerator svg;
     svg.setOutputDevice(&f);
     svg.setResolution(254);
-    const double unit = 10.0;
+    const double unit = 10.0 * mm;
     svg.setSize(QSize(static_cast<int>(std::lround(W * unit)), static_cast<int>(std::lround(H * unit))));
     svg.setViewBox(QRectF(0, 0, W * unit, H * unit));
     svg.setTitle(QObject::tr("Flattened wire-mesh net"));
@@ -213,12 +218,12 @@ FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path,
     paintPattern(p, net, e, info, unit, options);
   } else {
     QPdfWriter pdf(&f);
-    pdf.setPageSize(QPageSize(QSizeF(W, H), QPageSize::Millimeter, QObject::tr("sheet")));
+    pdf.setPageSize(QPageSize(QSizeF(W * mm, H * mm), QPageSize::Millimeter, QObject::tr("sheet")));
     pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
     pdf.setResolution(254);  // 10 device units per millimetre
     pdf.setTitle(QObject::tr("Flattened wire-mesh net"));
     QPainter p(&pdf);
-    paintPattern(p, net, e, info, 10.0, options);
+    paintPattern(p, net, e, info, 10.0 * mm, options);
   }
   writeFileAtomically(path.toStdString(), std::string_view(f.data().constData(), static_cast<size_t>(f.data().size())));
   return info;

@@ -3,8 +3,8 @@
 // scale: the wire mesh before it is sheared onto the guide is a square grid
 // of pitch ℓ, so cell (i, j) is the square [iℓ, (i+1)ℓ] × [jℓ, (j+1)ℓ] of the
 // sheet. Drawn: the sheet's outline and size, the live cells' grid, cut cells
-// dashed, and the wires (edges of live cells) — in millimetres when the
-// design's unit is mm. Cells in a parametric overlap (§4.2.3) are crossed in
+// dashed, and the wires (edges of live cells) — at true scale in the
+// design's unit (a design in metres exports a sheet 1000× the millimetres). Cells in a parametric overlap (§4.2.3) are crossed in
 // red and counted in the caption: such a design cannot be cut from one sheet
 // until one side is cut away. Optionally each live cell is shaded by its
 // mean |γ| (blue none → yellow at γmax, red beyond), as in the workbench's
@@ -19,12 +19,14 @@
 #include <QString>
 
 #include "core/chebyshev_net.h"
+#include "core/length_unit.h"
 
 namespace wm::ui {
 
 struct FlattenedNetInfo {
-  double sheetWidth = 0, sheetHeight = 0;  // model units (mm)
-  double margin = 10;                      // around the sheet, for the caption
+  double sheetWidth = 0, sheetHeight = 0;  // in `unit`
+  double margin = 10;                      // around the sheet, for the caption (in `unit`; 10 mm in files)
+  LengthUnit unit = LengthUnit::Millimetre;
   int wires = 0, liveCells = 0, cutCells = 0;
   int overlappingCells = 0;  // live cells sharing their (i, j) with another
 };
@@ -32,10 +34,11 @@ struct FlattenedNetInfo {
 struct FlattenedNetOptions {
   QString caption;          // appended to the size line (the net's name)
   double shadeShear = 0;    // > 0: shade live cells by mean |γ| against this γmax (radians)
+  LengthUnit unit = LengthUnit::Millimetre;  // what the net's lengths are in (the guide's unit)
 };
 
-// Writes `path` as SVG or PDF (by its extension) at true scale (1 model unit
-// = 1 mm). Throws WireMeshError: Usage for another extension or an empty net,
+// Writes `path` as SVG or PDF (by its extension) at true scale: one unit of
+// `options.unit` is that many millimetres on the page. Throws WireMeshError: Usage for another extension or an empty net,
 // Io when the file cannot be written.
 FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path, const FlattenedNetOptions& options = {});
 

@@ -92,6 +92,8 @@ class TestMainWindow : public QObject {
   std::unique_ptr<MainWindow> w_;
   QStringList errors_;
   QString nextFile_;
+  QString nextUnit_;        // the answer to a unit question ("" cancels)
+  QStringList unitQuestions_;
 
  private slots:
   void initTestCase() {
@@ -102,6 +104,10 @@ class TestMainWindow : public QObject {
     w_->setMessageSink([this](const QString&, const QString& text) { errors_ << text; });
     w_->setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
     w_->setRestoreQuestion(nullptr);
+    w_->setUnitQuestion([this](const QString& q, const QString&) {
+      unitQuestions_ << q;
+      return nextUnit_;
+    });
     w_->resize(1000, 700);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
@@ -484,6 +490,42 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->guide()->boundaryLoopCount(), 0);
     doc->undoStack()->undo();
     QCOMPARE(doc->guide()->boundaryLoopCount(), 1);  // back to the cap
+  }
+
+  // A mesh that does not say its unit is asked about (as CAD importers
+  // ask); the answer becomes the guide's unit, a cancel imports nothing.
+  // Edit › Convert units then keeps the part's physical size.
+  void aGuideWithoutAUnitIsAskedAboutAndConvertsUndoably() {
+    Document* doc = w_->document();
+    TriangleSoup soup = makeExampleGuide("torus", 10).toSoup();
+    for (Vec3& p : soup.vertices) p /= 1000;  // a torus of 0.2 m
+    soup.unit.reset();
+    const std::string mesh = dir_.filePath("unitless.obj").toStdString();
+    writeTriangleSoup(mesh, soup);
+    const int steps = doc->undoStack()->index();
+    unitQuestions_.clear();
+    nextUnit_.clear();  // cancel
+    w_->openFile(QString::fromStdString(mesh));
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(unitQuestions_.size(), 1);
+    QVERIFY(unitQuestions_[0].contains("unitless.obj"));
+    QCOMPARE(doc->undoStack()->index(), steps);
+    nextUnit_ = "m";
+    w_->openFile(QString::fromStdString(mesh));
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(doc->undoStack()->index(), steps + 1);
+    QCOMPARE(doc->guide()->unit(), std::string("m"));
+    const double diagonal = doc->guide()->boundingBox().diagonal(), ell = doc->settings().edgeLength;
+    QVERIFY2(ell < diagonal / 10 && ell > diagonal / 200, qPrintable(QString::number(ell)));  // fitted, in metres
+    nextUnit_ = "mm";
+    w_->action("actionConvertUnits")->trigger();
+    QCOMPARE(doc->guide()->unit(), std::string("mm"));
+    QVERIFY(std::abs(doc->guide()->boundingBox().diagonal() - 1000 * diagonal) < 1e-9 * diagonal * 1000);
+    QVERIFY(std::abs(doc->settings().edgeLength - 1000 * ell) < 1e-9 * ell * 1000);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->guide()->unit(), std::string("m"));
+    QCOMPARE(doc->guide()->boundingBox().diagonal(), diagonal);
+    doc->undoStack()->undo();
   }
 
   void badFilesShowAnErrorAndChangeNothing() {

@@ -35,6 +35,7 @@
 #include <QVBoxLayout>
 #include <QUndoStack>
 
+#include "core/format.h"
 #include "design/example_guides.h"
 #include "report/analysis_report.h"
 #include "report/flattened_net.h"
@@ -96,6 +97,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     return QString();
   };
   showError_ = [this](const QString& title, const QString& text) { QMessageBox::critical(this, title, text); };
+  askUnit_ = [this](const QString& question, const QString& current) {
+    QStringList units;
+    for (LengthUnit u : allLengthUnits()) units << QString::fromLatin1(unitSymbol(u));
+    bool ok = false;
+    const QString u = QInputDialog::getItem(this, tr("Length unit"), question, units, std::max(0, static_cast<int>(units.indexOf(current))), false, &ok);
+    return ok ? u : QString();
+  };
+  askNumber_ = [this](const QString& question, double current) -> std::optional<double> {
+    bool ok = false;
+    const double v = QInputDialog::getDouble(this, tr("Scale design"), question, current, 1e-9, 1e9, 6, &ok);
+    return ok ? std::optional<double>(v) : std::nullopt;
+  };
   askRestore_ = [this](const QString& project, const QDateTime& written) {
     const QString what = project.isEmpty() ? tr("an unsaved design") : tr("changes to %1").arg(project);
     return QMessageBox::question(this, tr("Restore autosaved work?"),
@@ -345,11 +358,12 @@ void MainWindow::createFileMenu() {
     FlattenedNetOptions o;
     o.caption = QString::fromStdString(doc_.nets()[net].name);
     if (shaded) o.shadeShear = doc_.settings().shearLimit;
+    if (doc_.guide()) o.unit = doc_.guide()->lengthUnit();
     auto info = std::make_shared<FlattenedNetInfo>();
     // Drawn off the UI thread (QPainter on an SVG or PDF device), from a copy.
     runExport(tr("Writing %1…").arg(path), [net = doc_.nets()[net].net, path, o, info] { *info = writeFlattenedNet(net, path, o); },
               [this, path, info] {
-                QString msg = tr("Wrote %1: sheet %2 × %3 mm").arg(path).arg(info->sheetWidth).arg(info->sheetHeight);
+                QString msg = tr("Wrote %1: sheet %2 × %3 %4").arg(path).arg(info->sheetWidth).arg(info->sheetHeight).arg(unitSymbol(info->unit));
                 if (info->overlappingCells > 0)
                   msg += tr("; %1 cells overlap (crossed): cut one side away first").arg(info->overlappingCells);
                 statusBar()->showMessage(msg, 10000);
@@ -393,6 +407,45 @@ void MainWindow::createEditMenu() {
     connect(a, &QAction::triggered, stack, isUndo ? &QUndoStack::undo : &QUndoStack::redo);
     update();
   }
+  edit->addSeparator();
+  // Units and scale: the whole design at once (guide, curves, nets, ℓ), one
+  // undo step, as the recipe's "scale" operation and wiremesh-cli apply.
+  auto scaleAction = [this](const QString& name, const QString& text) {
+    return makeAction(name, text, {}, "scale", ActsOn::Guide);
+  };
+  QAction* actConvert = scaleAction("actionConvertUnits", tr("Con&vert units…"));
+  connect(actConvert, &QAction::triggered, this, [this] {
+    if (!doc_.guide()) return;
+    const QString from = QString::fromStdString(doc_.guide()->unit());
+    const QString u = askUnit_(tr("Convert the design from %1 to (the part keeps its physical size):").arg(from), from);
+    if (u.isEmpty() || u == from) return;
+    const QString err = errorText([&] {
+      const LengthUnit to = *parseLengthUnit(u.toStdString());
+      scaleDesign(doc_, conversionFactorTo(doc_, to), to);
+    });
+    if (!err.isEmpty()) reportError(err);
+    else statusBar()->showMessage(tr("The design is now in %1 (ℓ = %2 %1)").arg(u).arg(doc_.settings().edgeLength), 8000);
+  });
+  edit->addAction(actConvert);
+  QAction* actUnit = scaleAction("actionGuideUnit", tr("Guide uni&t…"));
+  connect(actUnit, &QAction::triggered, this, [this] {
+    if (!doc_.guide()) return;
+    const QString from = QString::fromStdString(doc_.guide()->unit());
+    const QString u = askUnit_(tr("The guide's numbers are in (relabels; nothing is scaled):"), from);
+    if (u.isEmpty() || u == from) return;
+    const QString err = errorText([&] { scaleDesign(doc_, 1.0, parseLengthUnit(u.toStdString())); });
+    if (!err.isEmpty()) reportError(err);
+  });
+  edit->addAction(actUnit);
+  QAction* actScale = scaleAction("actionScaleDesign", tr("Sc&ale design…"));
+  connect(actScale, &QAction::triggered, this, [this] {
+    if (!doc_.guide()) return;
+    const auto factor = askNumber_(tr("Multiply every length of the design (guide, curves, nets, ℓ) by:"), 1.0);
+    if (!factor || *factor == 1.0) return;
+    const QString err = errorText([&] { scaleDesign(doc_, *factor); });
+    if (!err.isEmpty()) reportError(err);
+  });
+  edit->addAction(actScale);
 }
 
 void MainWindow::createNetMenu() {
@@ -844,7 +897,20 @@ void MainWindow::fileLoaded() {
     reportError(f.error);
     return;
   }
-  const QString msg = applyLoadedFile(doc_, f);
+  GuideImportOptions options;
+  if (f.kind == LoadedFile::Kind::Guide && f.guide && !f.guide->unitDeclared()) {
+    // The file does not say what its numbers are: ask, as CAD importers do.
+    const QString diagonal = QString::fromStdString(numberText(f.guide->boundingBox().diagonal()));
+    const QString u = askUnit_(tr("%1 does not say its unit. Its bounding box has a diagonal of %2. "
+                                  "What are its numbers in?").arg(QFileInfo(f.path).fileName(), diagonal),
+                               QStringLiteral("mm"));
+    if (u.isEmpty()) {
+      statusBar()->showMessage(tr("Import of %1 cancelled; the design is unchanged").arg(f.path), 8000);
+      return;
+    }
+    options.unit = parseLengthUnit(u.toStdString());
+  }
+  const QString msg = applyLoadedFile(doc_, f, options);
   addRecentFile(f.path);
   statusBar()->showMessage(f.warnings.isEmpty() ? msg : msg + " — " + f.warnings.join("; "), 8000);
 }

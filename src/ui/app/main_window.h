@@ -7,6 +7,7 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "document/document.h"
 #include "ui/models/background_job.h"
@@ -70,6 +71,13 @@ class MainWindow : public QMainWindow {
   // Whether to restore a crashed session's autosave (its project, when written).
   using RestoreQuestion = std::function<bool(const QString& project, const QDateTime& written)>;
   void setRestoreQuestion(RestoreQuestion f) { askRestore_ = std::move(f); }
+  // Asks for a length unit (a guide whose file does not say, Edit › Convert
+  // units): its symbol ("mm", "cm", "m", "in"), or empty when cancelled.
+  using UnitQuestion = std::function<QString(const QString& question, const QString& current)>;
+  void setUnitQuestion(UnitQuestion f) { askUnit_ = std::move(f); }
+  // Asks for a positive number (Edit › Scale design); nullopt when cancelled.
+  using NumberQuestion = std::function<std::optional<double>(const QString& question, double current)>;
+  void setNumberQuestion(NumberQuestion f) { askNumber_ = std::move(f); }
   // Offers what crashed sessions left (on first show; tests call it directly).
   void offerRecovery();
 
@@ -149,6 +157,8 @@ class MainWindow : public QMainWindow {
   CurrentNet* currentNet_ = nullptr;
   DiscardQuestion confirmDiscard_;
   RestoreQuestion askRestore_;
+  UnitQuestion askUnit_;
+  NumberQuestion askNumber_;
   Autosave* autosave_ = nullptr;
   BackgroundJob recipeJob_;
   BackgroundJob exportJob_;  // pattern and net files, written off the UI thread

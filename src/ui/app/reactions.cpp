@@ -43,7 +43,7 @@ LoadedFile readFileForOpening(const QString& path, const ProgressCallback& progr
   return f;
 }
 
-QString applyLoadedFile(Document& doc, LoadedFile& file) {
+QString applyLoadedFile(Document& doc, LoadedFile& file, const GuideImportOptions& options) {
   if (!file.ok()) return file.error;
   if (file.kind == LoadedFile::Kind::Project) {
     doc.reset(std::move(*file.project));
@@ -54,7 +54,9 @@ QString applyLoadedFile(Document& doc, LoadedFile& file) {
   source.filePath = QFileInfo(file.path).absoluteFilePath().toStdString();
   source.embed = false;
   std::string fitted;  // the import and, if it needs one, an ℓ that fits: one undo step
+  std::vector<std::string> notes;
   try {
+    file.guide = applyImportOptions(*file.guide, options, &source, &notes);
     setImportedGuide(doc, file.guide, source, &fitted);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());  // what was pushed stays one undo step
@@ -63,38 +65,28 @@ QString applyLoadedFile(Document& doc, LoadedFile& file) {
                     .arg(file.path)
                     .arg(file.guide->vertexCount())
                     .arg(file.guide->faceCount());
+  msg += QObject::tr(", in %1").arg(QString::fromStdString(file.guide->unit()));
+  for (const std::string& n : notes) msg += "; " + QString::fromStdString(n);
   if (!fitted.empty()) msg += "; " + QString::fromStdString(fitted);
   return msg;
 }
 
-namespace {
-// Runs an operation that reports failure by throwing; returns its message.
-template <class F>
-QString errorOf(F&& f) {
-  try {
-    f();
-    return {};
-  } catch (const std::exception& e) {
-    return QString::fromStdString(e.what());
-  }
-}
-}  // namespace
 
 QString saveProjectReaction(Document& doc, const QString& path) {
-  return errorOf([&] { saveDocument(doc, path); });
+  return errorText([&] { saveDocument(doc, path); });
 }
 
 QString exportGuideReaction(const Document& doc, const QString& path) {
   if (!doc.guide()) return QObject::tr("There is no guide surface to export.");
-  return errorOf([&] { writeGuideFile(*doc.guide(), path.toStdString()); });
+  return errorText([&] { writeGuideFile(*doc.guide(), path.toStdString()); });
 }
 
 QString newFromExampleReaction(Document& doc, const QString& exampleName) {
-  return errorOf([&] { newDocumentWithExample(doc, exampleName.toStdString()); });
+  return errorText([&] { newDocumentWithExample(doc, exampleName.toStdString()); });
 }
 
 QString useExampleGuideReaction(Document& doc, const QString& exampleName) {
-  return errorOf([&] { useExampleGuide(doc, exampleName.toStdString()); });
+  return errorText([&] { useExampleGuide(doc, exampleName.toStdString()); });
 }
 
 namespace {
@@ -170,7 +162,7 @@ NetEditOutcome translateReaction(Document& doc, int net, const std::optional<Bou
   o.limits.relaxFraction = doc.settings().relaxFraction;
   o.maxRows = rows;
   TranslationResult r;
-  const QString err = errorOf([&] { r = translateInDocument(doc, net, *run, profile, o); });
+  const QString err = errorText([&] { r = translateInDocument(doc, net, *run, profile, o); });
   if (!err.isEmpty()) return {false, err};
   QString msg = QObject::tr("Translational surface (%1): %2 cell(s) in up to %3 row(s) along '%4'")
                     .arg(relaxed ? QObject::tr("relaxed") : QObject::tr("strict"))

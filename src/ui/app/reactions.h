@@ -19,6 +19,7 @@
 #include "design/net_selection.h"
 #include "core/progress.h"
 #include "document/document.h"
+#include "operations/document_actions.h"
 
 namespace wm::ui {
 
@@ -42,8 +43,21 @@ bool isMeshPath(const QString& path);
 LoadedFile readFileForOpening(const QString& path, const ProgressCallback& progress = {});
 
 // UI thread: a project replaces the document (undo cleared); a mesh becomes
-// the guide through an undoable SetGuideCommand. Returns a status message.
-QString applyLoadedFile(Document& doc, LoadedFile& file);
+// the guide through an undoable SetGuideCommand, its unit and scale from
+// `options` (operations/document_actions.h). Returns a status message.
+QString applyLoadedFile(Document& doc, LoadedFile& file, const GuideImportOptions& options = {});
+
+// Runs `f`, an operation that reports failure by throwing; returns its
+// message, or an empty string when it succeeded.
+template <class F>
+QString errorText(F&& f) {
+  try {
+    f();
+    return {};
+  } catch (const std::exception& e) {
+    return QString::fromStdString(e.what());
+  }
+}
 
 // Each returns an empty string on success or the error message (the document
 // and the files on disk are unchanged on failure).
