@@ -12,6 +12,8 @@ PACKAGES=(
   libgl-dev libglx-dev libegl-dev
   # geometry and numerics
   libvtk9-dev libeigen3-dev libopenmesh-dev libceres-dev libsuitesparse-dev libtbb-dev
+  # fabrication: DXF through dxflib; ezdxf (Debian's python3) reads it back in tests; GNU parallel runs sweep shards
+  libdxflib-dev python3-ezdxf parallel
   # headless GL for GUI tests
   xvfb xauth libgl1-mesa-dri mesa-utils
   # the fuzz preset: clang with libFuzzer and its OpenMP runtime

@@ -30,6 +30,7 @@
 #include "core/error.h"
 #include "design/net_edits.h"
 #include "document/project_file.h"
+#include "fabrication/pattern_dxf.h"
 #include "io/net_export.h"
 
 #include <unistd.h>
@@ -234,7 +235,7 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
 // ---------------------------------------------------------------- export
 int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf [--net K] [--shear]\n"
+    out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf|pattern.dxf [--net K] [--shear]\n"
            "       wiremesh-cli export project.wmd -o net.obj|net.ply|net.vtk [--net K]\n\n"
            "With .obj, .ply or .vtk: the 3D net as wires (line segments between its live\n"
            "vertices) for CAD or ParaView; PLY and VTK carry each vertex's mean shear in\n"
@@ -243,17 +244,31 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
            "grid of pitch l) at true scale in the guide's unit: the sheet's outline and size,\n"
            "the live cells, cut cells dashed, and the wires, ready to cut. Cells in a parametric\n"
            "overlap are crossed in red and counted. --shear shades each live cell by its mean\n"
-           "shear against the design's gamma_max (blue none, yellow at the limit, red beyond).\n";
+           "shear against the design's gamma_max (blue none, yellow at the limit, red beyond).\n\n"
+           "With .dxf: the same pattern for a cutting table or CAD, in the guide's unit\n"
+           "($INSUNITS), on layers SHEET, LIVE_CELLS (the cut path), WIRES (one line per\n"
+           "straight run), CUT_CELLS, OVERLAPS and LABELS.\n";
     return 0;
   }
   const Args args = parse(a, "export", {"-o", "--output", "--net"}, {"--shear"});
   if (args.positional.size() != 1) usage("export: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
-  if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf|net.obj|net.ply|net.vtk");
+  if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf|pattern.dxf|net.obj|net.ply|net.vtk");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
   const int net = args.has("--net") ? integers(args, "--net", 1, "export")[0] : 0;
   if (net < 0 || net >= static_cast<int>(s.nets.size()))
     usage("export: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
+  if (QFileInfo(QString::fromStdString(outPath)).suffix().toLower() == "dxf") {
+    const LengthUnit unit = s.guide ? s.guide->lengthUnit() : LengthUnit::Millimetre;
+    const PatternDxfInfo info = writePatternDxf(s.nets[net].net, unit, outPath, s.nets[net].name);
+    out << "wrote " << outPath << ": sheet " << fmt(info.sheetWidth, 6) << " × " << fmt(info.sheetHeight, 6) << " "
+        << unitSymbol(unit) << " ($INSUNITS " << dxfInsUnits(unit) << "), " << info.liveCells << " live cells, "
+        << info.outlineLoops << " cut loop(s), " << info.wireRuns << " wire runs\n";
+    if (info.overlappingCells > 0)
+      out << "warning: " << info.overlappingCells
+          << " cells overlap in the parameter domain (layer OVERLAPS); cut one side away before cutting the sheet\n";
+    return 0;
+  }
   if (isNetExportFile(outPath)) {
     const NetExportInfo info = writeNetFile(s.nets[net].net, outPath);
     out << "wrote " << outPath << ": " << info.vertices << " vertices, " << info.wires << " wires (edge length "

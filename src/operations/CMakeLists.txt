@@ -3,4 +3,4 @@
 # painting, optimize, and the recipe runner over them.
 wm_add_library(wm_operations
   SOURCES design_tools.cpp document_actions.cpp net_operations.cpp operation_registry.cpp paint_weights.cpp recipe.cpp
-  PUBLIC_DEPS wm_analysis)
+  PUBLIC_DEPS wm_fabrication)

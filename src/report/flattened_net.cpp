@@ -16,13 +16,12 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "design/net_edits.h"
+#include "fabrication/flat_pattern.h"
 
 namespace wm::ui {
 namespace {
 
-struct Extent {
-  int iMin = INT_MAX, jMin = INT_MAX, iMax = INT_MIN, jMax = INT_MIN;
-};
+using Extent = SheetExtent;
 
 // The largest font up to `pixels` in which `text` fits `width` (font metrics,
 // not a guess: a narrow sheet's caption shrinks instead of running off).
@@ -131,26 +130,6 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
 
 }  // namespace
 
-std::vector<std::pair<std::array<int, 2>, std::array<int, 2>>> patternWires(const ChebyshevNet& net) {
-  // Each side of a live cell's square, once: (i, j, 0) runs along i from
-  // (i, j), (i, j, 1) along j. From the cells' own (i, j), not the vertices':
-  // a cylinder's seam vertices carry one copy's coordinates, and wires drawn
-  // between them crossed the whole sheet.
-  std::set<std::array<int, 3>> sides;
-  for (const NetCell& c : net.cells()) {
-    if (!c.live) continue;
-    sides.insert({c.i, c.j, 0});
-    sides.insert({c.i, c.j + 1, 0});
-    sides.insert({c.i, c.j, 1});
-    sides.insert({c.i + 1, c.j, 1});
-  }
-  std::vector<std::pair<std::array<int, 2>, std::array<int, 2>>> out;
-  out.reserve(sides.size());
-  for (const auto& s : sides)
-    out.push_back({{s[0], s[1]}, s[2] == 0 ? std::array<int, 2>{s[0] + 1, s[1]} : std::array<int, 2>{s[0], s[1] + 1}});
-  return out;
-}
-
 QColor shearColour(double shear, double shearLimit) {
   const double t = std::clamp(shear / shearLimit, 0.0, 1.0);
   return shear > shearLimit ? QColor(215, 25, 25) : QColor::fromHsvF(0.66 - 0.51 * t, 0.85, 0.85 + 0.15 * t);
@@ -159,16 +138,13 @@ QColor shearColour(double shear, double shearLimit) {
 namespace {
 
 Extent measure(const ChebyshevNet& net, FlattenedNetInfo& info, LengthUnit unit) {
-  Extent e;
+  const Extent e = sheetExtent(net);
   info.unit = unit;
   info.margin = 10.0 / millimetresPer(unit);  // 10 mm on the page, whatever the unit
-  for (const NetCell& c : net.cells()) {
-    e.iMin = std::min(e.iMin, c.i), e.jMin = std::min(e.jMin, c.j);
-    e.iMax = std::max(e.iMax, c.i + 1), e.jMax = std::max(e.jMax, c.j + 1);
-    (c.live ? info.liveCells : info.cutCells)++;
-  }
-  info.sheetWidth = (e.iMax - e.iMin) * net.edgeLength();
-  info.sheetHeight = (e.jMax - e.jMin) * net.edgeLength();
+  info.liveCells = net.liveCellCount();
+  info.cutCells = net.cellCount() - info.liveCells;
+  info.sheetWidth = e.width() * net.edgeLength();
+  info.sheetHeight = e.height() * net.edgeLength();
   info.wires = static_cast<int>(net.wireEdges().size());
   info.overlappingCells = static_cast<int>(overlappingCells(net).size());
   return e;

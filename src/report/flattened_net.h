@@ -46,10 +46,6 @@ FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path,
 // the margin in proportion to the sheet.
 QImage renderFlattenedNet(const ChebyshevNet& net, QSize size, const FlattenedNetOptions& options = {});
 
-// The wires the pattern draws, in sheet coordinates (i, j): every side of a
-// live cell's square once. Each is one ℓ long on the sheet (tests).
-std::vector<std::pair<std::array<int, 2>, std::array<int, 2>>> patternWires(const ChebyshevNet& net);
-
 // The colour of a cell with mean |γ| `shear` against γmax: the shared scale
 // of the parameter-domain view and the shaded pattern.
 QColor shearColour(double shear, double shearLimit);

@@ -1,11 +1,11 @@
 # The house plan as a test: every file under src/<package>/ may include only
 # its own package and the packages below it (docs/architecture.md):
 #
-#   core ← io, spatial ← design ← document ← solvers ← analysis ← operations ← report ← ui
+#   core ← io, spatial ← design ← document ← solvers ← analysis ← fabrication ← operations ← report ← ui
 #
 # io and spatial stand side by side and do not include each other. Plugins
 # see the solvers and what is below them. Run: cmake -DSOURCE_DIR=<repo> -P check_layering.cmake
-set(levels core=0 io=1 spatial=1 design=2 document=3 solvers=4 analysis=5 operations=6 report=7 ui=8)
+set(levels core=0 io=1 spatial=1 design=2 document=3 solvers=4 analysis=5 fabrication=6 operations=7 report=8 ui=9)
 foreach(entry IN LISTS levels)
   string(REPLACE "=" ";" kv "${entry}")
   list(GET kv 0 name)

@@ -556,6 +556,39 @@ class TestCli : public QObject {
              qPrintable(QString("%1 against %2").arg(fills(path("shaded.svg"))).arg(fills(path("pattern.svg")))));
   }
 
+  // Units end to end: the cap design converted to metres exports the same
+  // physical sheet — the SVG's page is still 212 mm, the DXF says metres and
+  // its sheet is 0.192 m — and the CLI's lines say the unit.
+  void aDesignInMetresExportsTheSameSheetInMetres() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("mm.wmd")}).code, 0);
+    Run r = cli({"apply", "scale", "--on", path("mm.wmd"), "--to", "m", "-o", path("m.wmd")});
+    QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+    r = cli({"export", path("m.wmd"), "-o", path("m.svg")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("sheet 0.192 × 0.192 m,"), qPrintable(r.out));
+    QFile svg(path("m.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    QVERIFY(QString::fromUtf8(svg.readAll()).contains("width=\"212mm\""));
+    r = cli({"export", path("m.wmd"), "-o", path("m.dxf")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("sheet 0.192 × 0.192 m ($INSUNITS 6)"), qPrintable(r.out));
+    const Run info = cli({"info", path("m.wmd"), "--json"});
+    const QJsonObject o = QJsonDocument::fromJson(info.out.toUtf8()).object();
+    QCOMPARE(o["guide"].toObject()["unit"].toString(), QString("m"));
+    QVERIFY(std::abs(o["edgeLength"].toDouble() - 0.008) < 1e-15);
+    // A unit-less scan imported as metres and converted to millimetres.
+    TriangleSoup soup = makeExampleGuide("cap", 8).toSoup();
+    for (Vec3& p : soup.vertices) p /= 1000;
+    soup.unit.reset();
+    writeTriangleSoup(path("scan.obj").toStdString(), soup);
+    r = cli({"new", "--guide", path("scan.obj"), "--unit", "m", "--to", "mm", "-o", path("scan.wmd")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("note: ℓ = ") && r.out.contains(" mm, about the diagonal"), qPrintable(r.out));
+    QCOMPARE(cli({"new", "--guide", path("scan.obj"), "--unit", "parsec", "-o", path("x.wmd")}).code, 2);
+    r = cli({"new", "--guide", path("scan.obj"), "-o", path("assumed.wmd")});
+    QVERIFY2(r.err.contains("does not declare its unit"), qPrintable(r.err));
+  }
+
   // §4.2.3: a design with parametric overlaps exports with the overlapping
   // cells crossed and a warning, and the CLI says so.
   void exportWarnsOfParametricOverlaps() {

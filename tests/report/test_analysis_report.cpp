@@ -3,6 +3,7 @@
 // budget scale that a huge value cannot squash, and a PDF that is a document
 // (title page, tables, figures) with the pictures of the net and the pattern.
 
+#include "fabrication/flat_pattern.h"
 #include "report/analysis_report.h"
 
 #include <QApplication>

@@ -865,6 +865,15 @@ class TestMainWindow : public QObject {
     w_->action("actionExportPatternShear")->trigger();
     QTRY_VERIFY(!w_->exportRunning());
     QVERIFY(QFileInfo(dir.filePath("shaded.pdf")).size() > 1000);
+    // … and the DXF for the cutting table: its header says the guide's unit.
+    w_->setFileChooser([&](MainWindow::FileDialog kind) { return kind == MainWindow::FileDialog::ExportDxf ? dir.filePath("cut") : QString(); });
+    w_->action("actionExportPatternDxf")->trigger();
+    QTRY_VERIFY(!w_->exportRunning());
+    QFile dxf(dir.filePath("cut.dxf"));
+    QVERIFY(dxf.open(QIODevice::ReadOnly));
+    const QString text = QString::fromLatin1(dxf.readAll());
+    QVERIFY(text.contains(QRegularExpression("\\$INSUNITS\\s+70\\s+4\\s")));  // the cap is in mm
+    QVERIFY(text.contains("LIVE_CELLS"));
   }
 
   // Picking in the 3D view (Select mode) and clicking in the parameter

@@ -54,6 +54,7 @@
 #include "ui/views/vtk_view.h"
 #include "ui/app/operation_control.h"
 #include "ui/models/autosave.h"
+#include "fabrication/pattern_dxf.h"
 #include "io/net_export.h"
 #include "operations/recipe.h"
 #include "document/commands.h"
@@ -93,6 +94,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       case FileDialog::Recipe: return QFileDialog::getOpenFileName(this, tr("Run recipe"), {}, tr("Recipes (*.json)"));
       case FileDialog::ExportNet:
         return QFileDialog::getSaveFileName(this, tr("Export the net"), {}, tr("Net (*.obj *.ply *.vtk)"));
+      case FileDialog::ExportDxf:
+        return QFileDialog::getSaveFileName(this, tr("Export the cutting pattern"), {}, tr("DXF drawing (*.dxf)"));
     }
     return QString();
   };
@@ -333,11 +336,9 @@ void MainWindow::createFileMenu() {
   // The 3D net as wires for CAD and ParaView (wiremesh-cli export -o net.obj|ply|vtk).
   QAction* actExportNet = make("actionExportNet", tr("&Net as wires (OBJ, PLY, VTK)…"), {}, nullptr, ActsOn::Net);
   connect(actExportNet, &QAction::triggered, this, [this] {
-    const int net = currentNet_->index();
-    if (net < 0 || net >= static_cast<int>(doc_.nets().size())) return;
-    QString path = chooseFile_(FileDialog::ExportNet);
-    if (path.isEmpty()) return;
-    if (QFileInfo(path).suffix().isEmpty()) path += ".obj";
+    int net = -1;
+    QString path;
+    if (!chooseNetExport(FileDialog::ExportNet, "obj", &net, &path)) return;
     auto info = std::make_shared<NetExportInfo>();
     runExport(tr("Writing %1…").arg(path), [net = doc_.nets()[net].net, path, info] { *info = writeNetFile(net, path.toStdString()); },
               [this, path, info] {
@@ -372,6 +373,31 @@ void MainWindow::createFileMenu() {
   QAction* actExportPattern = make("actionExportPattern", tr("Flattened net (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actExportPattern, &QAction::triggered, this, [=] { exportPattern(false); });
   exportMenu->addAction(actExportPattern);
+  // For the cutting table and CAD: DXF at true scale in the guide's unit
+  // (wiremesh-cli export -o pattern.dxf).
+  QAction* actExportDxf = make("actionExportPatternDxf", tr("Flattened net for cutting (DXF)…"), {}, nullptr, ActsOn::Net);
+  connect(actExportDxf, &QAction::triggered, this, [this] {
+    int net = -1;
+    QString path;
+    if (!chooseNetExport(FileDialog::ExportDxf, "dxf", &net, &path)) return;
+    const LengthUnit unit = doc_.guide() ? doc_.guide()->lengthUnit() : LengthUnit::Millimetre;
+    auto info = std::make_shared<PatternDxfInfo>();
+    runExport(tr("Writing %1…").arg(path),
+              [net = doc_.nets()[net].net, name = doc_.nets()[net].name, unit, path, info] {
+                *info = writePatternDxf(net, unit, path.toStdString(), name);
+              },
+              [this, path, info, unit] {
+                statusBar()->showMessage(tr("Wrote %1: sheet %2 × %3 %4, %5 cut loop(s), %6 wire runs")
+                                             .arg(path)
+                                             .arg(info->sheetWidth)
+                                             .arg(info->sheetHeight)
+                                             .arg(unitSymbol(unit))
+                                             .arg(info->outlineLoops)
+                                             .arg(info->wireRuns),
+                                         10000);
+              });
+  });
+  exportMenu->addAction(actExportDxf);
   QAction* actExportShaded = make("actionExportPatternShear", tr("Flattened net shaded by shear (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actExportShaded, &QAction::triggered, this, [=] { exportPattern(true); });
   exportMenu->addAction(actExportShaded);
@@ -925,6 +951,18 @@ bool MainWindow::saveTo(const QString& path) {
   }
   addRecentFile(p);
   statusBar()->showMessage(tr("Saved %1").arg(p), 5000);
+  return true;
+}
+
+bool MainWindow::chooseNetExport(FileDialog kind, const char* suffix, int* net, QString* path) {
+  *net = currentNet_->index();
+  if (*net < 0 || *net >= static_cast<int>(doc_.nets().size())) {
+    statusBar()->showMessage(tr("There is no net to export."), 5000);
+    return false;
+  }
+  *path = chooseFile_(kind);
+  if (path->isEmpty()) return false;
+  if (QFileInfo(*path).suffix().isEmpty()) *path += QStringLiteral(".") + QLatin1String(suffix);
   return true;
 }
 

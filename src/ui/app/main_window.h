@@ -59,7 +59,7 @@ class MainWindow : public QMainWindow {
   CurrentNet* currentNet() const { return currentNet_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
-  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern, Recipe, ExportNet, Screenshot };
+  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern, Recipe, ExportNet, Screenshot, ExportDxf };
   using FileChooser = std::function<QString(FileDialog)>;
   using MessageSink = std::function<void(const QString& title, const QString& text)>;
   // What to do with unsaved changes before they would be replaced.
@@ -122,6 +122,9 @@ class MainWindow : public QMainWindow {
   bool maybeDiscard();
   bool saveTo(const QString& path);
   void reportError(const QString& text);
+  // The current net and a file for exporting it (`suffix` added when the
+  // name has none); false when there is no net or the user cancelled.
+  bool chooseNetExport(FileDialog kind, const char* suffix, int* net, QString* path);
 
   Document doc_;
   VtkView* view_ = nullptr;
