@@ -32,7 +32,7 @@ if(WM_BUILD_GUI)
     CommonCore CommonDataModel CommonColor FiltersCore FiltersSources
     RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
     InteractionStyle InteractionWidgets
-    IOLegacy)  # only the GUI test: it reads exported nets back with VTK's own reader
+    IOLegacy IOXML)  # only tests: they read exported nets back with VTK's own readers
 endif()
 if(WM_BUILD_TESTS)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)

@@ -74,6 +74,8 @@ if(WM_BUILD_GUI)
   wm_add_test(test_main_window ui/test_main_window.cpp LIBS wm_ui LABELS gui)
   target_compile_definitions(test_main_window PRIVATE WM_GUI_PATH="$<TARGET_FILE:wiremesh>")
   target_link_libraries(test_main_window PRIVATE VTK::IOLegacy)
+  # The FE hand-off read back with VTK's own XML readers.
+  wm_add_test(test_fe_export fabrication/test_fe_export.cpp LIBS wm_fabrication VTK::IOXML LABELS unit)
   add_dependencies(test_main_window wiremesh wiremesh-cli)
 endif()
 

@@ -30,6 +30,7 @@
 #include "core/error.h"
 #include "design/net_edits.h"
 #include "document/project_file.h"
+#include "fabrication/fe_export.h"
 #include "fabrication/pattern_dxf.h"
 #include "io/net_export.h"
 
@@ -236,6 +237,7 @@ int cmdReport(const std::vector<std::string>& a, std::ostream& out) {
 int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli export project.wmd -o pattern.svg|pattern.pdf|pattern.dxf [--net K] [--shear]\n"
+           "       wiremesh-cli export project.wmd -o net.vtu|net.vtp|net.inp [--net K]\n"
            "       wiremesh-cli export project.wmd -o net.obj|net.ply|net.vtk [--net K]\n\n"
            "With .obj, .ply or .vtk: the 3D net as wires (line segments between its live\n"
            "vertices) for CAD or ParaView; PLY and VTK carry each vertex's mean shear in\n"
@@ -245,6 +247,11 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
            "the live cells, cut cells dashed, and the wires, ready to cut. Cells in a parametric\n"
            "overlap are crossed in red and counted. --shear shades each live cell by its mean\n"
            "shear against the design's gamma_max (blue none, yellow at the limit, red beyond).\n\n"
+           "With .vtu, .vtp or .inp: the net for FE and ParaView, one quad shell element per\n"
+           "live cell with its two wire directions, shear (degrees) and distance from the\n"
+           "guide; per node shear, deviation, edge error and W. .vtp also writes the guide\n"
+           "with its W as STEM-guide.vtp; .inp is an Abaqus include (*NODE, *ELEMENT S4,\n"
+           "ELSET=NET, ORIENTATION=WIRES from a per-element *DISTRIBUTION).\n\n"
            "With .dxf: the same pattern for a cutting table or CAD, in the guide's unit\n"
            "($INSUNITS), on layers SHEET, LIVE_CELLS (the cut path), WIRES (one line per\n"
            "straight run), CUT_CELLS, OVERLAPS and LABELS.\n";
@@ -253,7 +260,7 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   const Args args = parse(a, "export", {"-o", "--output", "--net"}, {"--shear"});
   if (args.positional.size() != 1) usage("export: expects one project file");
   const std::string outPath = args.get("-o", args.get("--output"));
-  if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf|pattern.dxf|net.obj|net.ply|net.vtk");
+  if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf|pattern.dxf|net.obj|net.ply|net.vtk|net.vtu|net.vtp|net.inp");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
   const int net = args.has("--net") ? integers(args, "--net", 1, "export")[0] : 0;
   if (net < 0 || net >= static_cast<int>(s.nets.size()))
@@ -267,6 +274,17 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
     if (info.overlappingCells > 0)
       out << "warning: " << info.overlappingCells
           << " cells overlap in the parameter domain (layer OVERLAPS); cut one side away before cutting the sheet\n";
+    return 0;
+  }
+  if (isFeExportFile(outPath)) {
+    const LengthUnit unit = s.guide ? s.guide->lengthUnit() : LengthUnit::Millimetre;
+    const auto ctx = s.guide ? guideContext(s.guide) : nullptr;
+    const FeExportInfo info = writeFeFile(s.nets[net].net, s.guide.get(), ctx ? &ctx->queries->bvh() : nullptr, s.weights, unit, outPath);
+    for (const std::string& f : info.files)
+      out << "wrote " << f << (f == outPath ? ": " + std::to_string(info.nodes) + " nodes, " + std::to_string(info.elements) +
+                                                  " quad elements with wire directions, shear and deviation (" + unitSymbol(unit) + ")"
+                                            : std::string(": the guide with its W"))
+          << "\n";
     return 0;
   }
   if (isNetExportFile(outPath)) {

@@ -589,6 +589,21 @@ class TestCli : public QObject {
     QVERIFY2(r.err.contains("does not declare its unit"), qPrintable(r.err));
   }
 
+  // The FE hand-off from the command line: each format names its counts
+  // and the unit; the .vtp brings the guide along.
+  void exportWritesTheNetForFe() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("fe.wmd")}).code, 0);
+    for (const char* ext : {"vtu", "inp"}) {
+      const Run r = cli({"export", path("fe.wmd"), "-o", path(QString("fe.") + ext)});
+      QVERIFY2(r.code == 0, qPrintable(r.err));
+      QVERIFY2(r.out.contains(" nodes, ") && r.out.contains("quad elements") && r.out.contains("(mm)"), qPrintable(r.out));
+    }
+    const Run r = cli({"export", path("fe.wmd"), "-o", path("fe.vtp")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(QFile::exists(path("fe-guide.vtp")));
+    QVERIFY2(r.out.contains("fe-guide.vtp: the guide with its W"), qPrintable(r.out));
+  }
+
   // §4.2.3: a design with parametric overlaps exports with the overlapping
   // cells crossed and a warning, and the CLI says so.
   void exportWarnsOfParametricOverlaps() {

@@ -865,15 +865,21 @@ class TestMainWindow : public QObject {
     w_->action("actionExportPatternShear")->trigger();
     QTRY_VERIFY(!w_->exportRunning());
     QVERIFY(QFileInfo(dir.filePath("shaded.pdf")).size() > 1000);
+    // Each export through its own dialog kind; returns what it wrote.
+    auto exportThrough = [&](MainWindow::FileDialog want, const QString& name, const char* action, const QString& written) {
+      w_->setFileChooser([&](MainWindow::FileDialog kind) { return kind == want ? dir.filePath(name) : QString(); });
+      w_->action(action)->trigger();
+      [&] { QTRY_VERIFY(!w_->exportRunning()); }();
+      QFile f(dir.filePath(written));
+      return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+    };
     // … and the DXF for the cutting table: its header says the guide's unit.
-    w_->setFileChooser([&](MainWindow::FileDialog kind) { return kind == MainWindow::FileDialog::ExportDxf ? dir.filePath("cut") : QString(); });
-    w_->action("actionExportPatternDxf")->trigger();
-    QTRY_VERIFY(!w_->exportRunning());
-    QFile dxf(dir.filePath("cut.dxf"));
-    QVERIFY(dxf.open(QIODevice::ReadOnly));
-    const QString text = QString::fromLatin1(dxf.readAll());
+    const QString text = exportThrough(MainWindow::FileDialog::ExportDxf, "cut", "actionExportPatternDxf", "cut.dxf");
     QVERIFY(text.contains(QRegularExpression("\\$INSUNITS\\s+70\\s+4\\s")));  // the cap is in mm
     QVERIFY(text.contains("LIVE_CELLS"));
+    // … and the net for FE: an Abaqus include with one S4 element per live cell.
+    const QString deck = exportThrough(MainWindow::FileDialog::ExportFe, "fe.inp", "actionExportFe", "fe.inp");
+    QCOMPARE(deck.count(QRegularExpression("^\\*\\* WIRE \\d", QRegularExpression::MultilineOption)), doc->nets()[net].net.liveCellCount());
   }
 
   // Picking in the 3D view (Select mode) and clicking in the parameter

@@ -54,7 +54,10 @@
 #include "ui/views/vtk_view.h"
 #include "ui/app/operation_control.h"
 #include "ui/models/autosave.h"
+#include "fabrication/fe_export.h"
 #include "fabrication/pattern_dxf.h"
+#include "spatial/guide_cache.h"
+#include "spatial/guide_queries.h"
 #include "io/net_export.h"
 #include "operations/recipe.h"
 #include "document/commands.h"
@@ -94,6 +97,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       case FileDialog::Recipe: return QFileDialog::getOpenFileName(this, tr("Run recipe"), {}, tr("Recipes (*.json)"));
       case FileDialog::ExportNet:
         return QFileDialog::getSaveFileName(this, tr("Export the net"), {}, tr("Net (*.obj *.ply *.vtk)"));
+      case FileDialog::ExportFe:
+        return QFileDialog::getSaveFileName(this, tr("Export the net for FE"), {},
+                                            tr("VTK unstructured grid (*.vtu);;VTK poly data with the guide (*.vtp);;Abaqus input (*.inp)"));
       case FileDialog::ExportDxf:
         return QFileDialog::getSaveFileName(this, tr("Export the cutting pattern"), {}, tr("DXF drawing (*.dxf)"));
     }
@@ -346,6 +352,28 @@ void MainWindow::createFileMenu() {
               });
   });
   exportMenu->addAction(actExportNet);
+  // For FE and ParaView: shell elements with their wire directions, shear and
+  // deviation (wiremesh-cli export -o net.vtu|vtp|inp).
+  QAction* actExportFe = make("actionExportFe", tr("Net for &FE (VTU, VTP, Abaqus INP)…"), {}, nullptr, ActsOn::Net);
+  connect(actExportFe, &QAction::triggered, this, [this] {
+    int net = -1;
+    QString path;
+    if (!chooseNetExport(FileDialog::ExportFe, "vtu", &net, &path)) return;
+    auto state = std::make_shared<DocumentState>(doc_.state());
+    auto info = std::make_shared<FeExportInfo>();
+    runExport(tr("Writing %1…").arg(path),
+              [state, net, path, info] {
+                const auto ctx = state->guide ? guideContext(state->guide) : nullptr;
+                *info = writeFeFile(state->nets[net].net, state->guide.get(), ctx ? &ctx->queries->bvh() : nullptr, state->weights,
+                                    state->guide ? state->guide->lengthUnit() : LengthUnit::Millimetre, path.toStdString());
+              },
+              [this, path, info] {
+                statusBar()->showMessage(
+                    tr("Wrote %1: %2 nodes, %3 elements with wire directions (%4 files)").arg(path).arg(info->nodes).arg(info->elements).arg(info->files.size()),
+                    8000);
+              });
+  });
+  exportMenu->addAction(actExportFe);
   // The cutting pattern, plain or shaded by shear like the parameter-domain
   // view (wiremesh-cli export [--shear]).
   auto exportPattern = [this](bool shaded) {
