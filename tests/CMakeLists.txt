@@ -42,6 +42,7 @@ wm_add_test(test_operation_registry operations/test_operation_registry.cpp LIBS 
 wm_add_test(test_example_guides design/test_example_guides.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_flat_pattern fabrication/test_flat_pattern.cpp LIBS wm_fabrication LABELS unit)
 wm_add_test(test_pattern_dxf fabrication/test_pattern_dxf.cpp LIBS wm_fabrication LABELS unit)
+wm_add_test(test_roll_layout fabrication/test_roll_layout.cpp LIBS wm_fabrication LABELS unit)
 target_link_libraries(test_pattern_dxf PRIVATE PkgConfig::DXFLIB)  # dxflib's own reader reads our file back
 wm_add_test(test_net_metrics solvers/test_net_metrics.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_anderson solvers/test_anderson.cpp LIBS wm_solvers LABELS unit)

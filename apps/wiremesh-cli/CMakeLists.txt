@@ -1,4 +1,4 @@
-add_executable(wiremesh-cli main.cpp cli_commands.cpp cli_support.cpp cmd_analysis.cpp cmd_operations.cpp cmd_optimize.cpp
+add_executable(wiremesh-cli main.cpp cli_commands.cpp cli_support.cpp cmd_analysis.cpp cmd_fabrication.cpp cmd_operations.cpp cmd_optimize.cpp
                             cmd_phase_one.cpp cmd_project.cpp)
 target_link_libraries(wiremesh-cli PRIVATE wm_operations)
 target_compile_definitions(wiremesh-cli PRIVATE WM_VERSION="${PROJECT_VERSION}")

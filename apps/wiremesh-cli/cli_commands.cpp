@@ -22,7 +22,8 @@ void printHelp(std::ostream& out) {
          "  compare  run several solver backends on one problem; report table, data and plots\n"
          "  analyze  realizability: curvature budget, Hazzidakis check, largest realizable rectangle\n"
          "  report   the realizability report: PNG/SVG/PDF plots, HTML, CSV and JSON\n"
-         "  export   the flattened net at true scale as SVG or PDF, ready to cut\n"
+         "  export   the flattened net at true scale (SVG, PDF, DXF), the 3D net (OBJ, PLY, VTK), FE meshes (VTU, VTP, INP)\n"
+         "  sheets   the net on a roll of given width: fits, or sheets cut along wires, seams, roll used and waste\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  operations  every design operation a recipe or apply runs, with its fields\n"
          "  apply    run one design operation on a project (the recipe's operations from the command line)\n"
@@ -60,6 +61,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "analyze") return cmdAnalyze(rest, out);
   if (cmd == "report") return cmdReport(rest, out);
   if (cmd == "export") return cmdExport(rest, out);
+  if (cmd == "sheets") return cmdSheets(rest, out);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

@@ -1,6 +1,8 @@
 // wiremesh-cli: what every subcommand shares: the argument parser, number formatting, the solver registry.
 #include "cli_support.h"
 
+#include "document/document.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -165,6 +167,13 @@ void withOperationFields(const std::string& cmd, const Operation& operation, con
         throw WireMeshError(ErrorKind::Usage, head + o.option + rest.substr(o.field.size()));
     throw WireMeshError(e.kind() == ErrorKind::Parse ? ErrorKind::Usage : e.kind(), msg);
   }
+}
+
+int netOption(const Args& args, const DocumentState& state, const std::string& cmd) {
+  const int net = args.has("--net") ? integers(args, "--net", 1, cmd)[0] : 0;
+  if (net < 0 || net >= static_cast<int>(state.nets.size()))
+    usage(cmd + ": there is no net " + std::to_string(net) + " (the design has " + std::to_string(state.nets.size()) + ")");
+  return net;
 }
 
 }  // namespace wm::cli

@@ -20,6 +20,7 @@ struct SolverOptions;
 struct Operation;
 struct OperationContext;
 class Document;
+struct DocumentState;
 }  // namespace wm
 
 namespace wm::cli {
@@ -51,6 +52,9 @@ bool isProjectFile(const std::string& path);
 // `count` numbers (or integers within ±10⁹) from one option's text.
 std::vector<double> numbers(const Args& args, const std::string& opt, size_t count, const std::string& cmd);
 std::vector<int> integers(const Args& args, const std::string& opt, size_t count, const std::string& cmd);
+// --net K (default 0), checked against the design's nets: a usage error
+// "CMD: there is no net K (the design has N)" otherwise.
+int netOption(const Args& args, const DocumentState& state, const std::string& cmd);
 // The registry with its plugins; problems with plugins are reported once.
 const SolverRegistry& solverRegistry(std::ostream& err);
 // "key=value,key=value" into backend options.
@@ -93,5 +97,6 @@ int cmdCompare(const std::vector<std::string>& a, std::ostream& out, std::ostrea
 int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out);
 int cmdReport(const std::vector<std::string>& a, std::ostream& out);
 int cmdExport(const std::vector<std::string>& a, std::ostream& out);
+int cmdSheets(const std::vector<std::string>& a, std::ostream& out);
 
 }  // namespace wm::cli

@@ -262,9 +262,7 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
   const std::string outPath = args.get("-o", args.get("--output"));
   if (outPath.empty()) usage("export: missing -o pattern.svg|pattern.pdf|pattern.dxf|net.obj|net.ply|net.vtk|net.vtu|net.vtp|net.inp");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
-  const int net = args.has("--net") ? integers(args, "--net", 1, "export")[0] : 0;
-  if (net < 0 || net >= static_cast<int>(s.nets.size()))
-    usage("export: there is no net " + std::to_string(net) + " (the design has " + std::to_string(s.nets.size()) + ")");
+  const int net = netOption(args, s, "export");
   if (QFileInfo(QString::fromStdString(outPath)).suffix().toLower() == "dxf") {
     const LengthUnit unit = s.guide ? s.guide->lengthUnit() : LengthUnit::Millimetre;
     const PatternDxfInfo info = writePatternDxf(s.nets[net].net, unit, outPath, s.nets[net].name);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/format.h"
@@ -63,6 +64,24 @@ LengthUnit lengthUnitOrThrow(std::string_view text, const std::string& what) {
   if (const auto u = parseLengthUnit(text)) return *u;
   throw WireMeshError(ErrorKind::Usage,
                       what + ": unknown unit '" + std::string(text) + "' (use " + knownUnitsText() + ")");
+}
+
+double parseLengthIn(std::string_view text, LengthUnit designUnit, const std::string& what) {
+  const std::string t(text);
+  size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(t, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || !std::isfinite(value))
+    throw WireMeshError(ErrorKind::Usage, what + ": '" + t + "' is not a length (a number, optionally with mm, cm, m or in)");
+  std::string rest = t.substr(used);
+  rest.erase(0, rest.find_first_not_of(" \t"));
+  rest.erase(rest.find_last_not_of(" \t") + 1);
+  if (rest.empty()) return value;
+  return value * unitConversion(lengthUnitOrThrow(rest, what), designUnit);
 }
 
 std::string lengthText(double value, LengthUnit unit) { return numberText(value) + " " + unitSymbol(unit); }

@@ -30,6 +30,11 @@ LengthUnit lengthUnitOrThrow(std::string_view text, const std::string& what);
 std::string knownUnitsText();
 const std::vector<LengthUnit>& allLengthUnits();
 
+// A length the user typed, in `designUnit`: "1200" (already in it), "1.2 m",
+// "1200mm", "48in". Throws WireMeshError(Usage) "<what>: …" for anything
+// that is not a finite number with an optional known unit.
+double parseLengthIn(std::string_view text, LengthUnit designUnit, const std::string& what);
+
 // A length as messages show it: six significant digits and the symbol ("2.5 mm").
 std::string lengthText(double value, LengthUnit unit);
 

@@ -3,6 +3,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DXFLIB REQUIRED IMPORTED_TARGET GLOBAL dxflib)
 wm_add_library(wm_fabrication
-  SOURCES fe_export.cpp flat_pattern.cpp pattern_dxf.cpp
+  SOURCES fe_export.cpp flat_pattern.cpp pattern_dxf.cpp roll_layout.cpp
   PUBLIC_DEPS wm_analysis
   PRIVATE_DEPS PkgConfig::DXFLIB)

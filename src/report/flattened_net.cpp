@@ -8,6 +8,7 @@
 #include <QSvgGenerator>
 
 #include <algorithm>
+#include <functional>
 #include <array>
 #include <set>
 #include <climits>
@@ -167,42 +168,156 @@ QImage renderFlattenedNet(const ChebyshevNet& net, QSize size, const FlattenedNe
   return image;
 }
 
-FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path, const FlattenedNetOptions& options) {
+namespace {
+
+// Writes an SVG or PDF page of W × H design units at true scale (`mm` page
+// millimetres per unit), drawn by `paint` with the device units per design
+// unit. Composed in memory and written whole (core/atomic_file.h): a full
+// disk is an error, never a truncated drawing on the cutting table.
+void writeTrueScale(const QString& path, double W, double H, double mm, const QString& title,
+                    const std::function<void(QPainter&, double)>& paint) {
   const QString ext = QFileInfo(path).suffix().toLower();
-  if (ext != "svg" && ext != "pdf")
-    throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the flattened net is written as .svg or .pdf");
-  FlattenedNetInfo info;
-  const Extent e = measure(net, info, options.unit);
-  if (info.liveCells == 0) throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the net has no live cells to flatten");
-  const double W = info.sheetWidth + 2 * info.margin, H = info.sheetHeight + 2 * info.margin;  // in the design's unit
-  const double mm = millimetresPer(options.unit);  // page millimetres per design unit
-  // Drawn into memory and written whole (core/atomic_file.h): a full disk is
-  // an error, never a truncated pattern on the cutting table.
   QBuffer f;
   f.open(QIODevice::WriteOnly);
+  // 254 dots per inch: ten device units per millimetre, so an SVG's width
+  // and height come out in true millimetres.
+  const double unit = 10.0 * mm;
   if (ext == "svg") {
-    // 254 dots per inch: ten SVG user units per millimetre, so the file's
-    // width and height come out in true millimetres.
     QSvgGenerator svg;
     svg.setOutputDevice(&f);
     svg.setResolution(254);
-    const double unit = 10.0 * mm;
     svg.setSize(QSize(static_cast<int>(std::lround(W * unit)), static_cast<int>(std::lround(H * unit))));
     svg.setViewBox(QRectF(0, 0, W * unit, H * unit));
-    svg.setTitle(QObject::tr("Flattened wire-mesh net"));
+    svg.setTitle(title);
     QPainter p(&svg);
-    paintPattern(p, net, e, info, unit, options);
+    paint(p, unit);
   } else {
     QPdfWriter pdf(&f);
     pdf.setPageSize(QPageSize(QSizeF(W * mm, H * mm), QPageSize::Millimeter, QObject::tr("sheet")));
     pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-    pdf.setResolution(254);  // 10 device units per millimetre
-    pdf.setTitle(QObject::tr("Flattened wire-mesh net"));
+    pdf.setResolution(254);
+    pdf.setTitle(title);
     QPainter p(&pdf);
-    paintPattern(p, net, e, info, 10.0 * mm, options);
+    paint(p, unit);
   }
   writeFileAtomically(path.toStdString(), std::string_view(f.data().constData(), static_cast<size_t>(f.data().size())));
+}
+
+void requireVectorExtension(const QString& path, const char* what) {
+  const QString ext = QFileInfo(path).suffix().toLower();
+  if (ext != "svg" && ext != "pdf") throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": " + what + " is written as .svg or .pdf");
+}
+
+}  // namespace
+
+FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path, const FlattenedNetOptions& options) {
+  requireVectorExtension(path, "the flattened net");
+  FlattenedNetInfo info;
+  const Extent e = measure(net, info, options.unit);
+  if (info.liveCells == 0) throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the net has no live cells to flatten");
+  const double W = info.sheetWidth + 2 * info.margin, H = info.sheetHeight + 2 * info.margin;  // in the design's unit
+  writeTrueScale(path, W, H, millimetresPer(options.unit), QObject::tr("Flattened wire-mesh net"),
+                 [&](QPainter& p, double unit) { paintPattern(p, net, e, info, unit, options); });
   return info;
+}
+
+namespace {
+
+QColor sheetColour(int k) {
+  static const QColor palette[] = {QColor(166, 206, 227), QColor(178, 223, 138), QColor(251, 154, 153), QColor(253, 191, 111),
+                                   QColor(202, 178, 214), QColor(255, 255, 153), QColor(141, 211, 199), QColor(217, 217, 217)};
+  return palette[k % 8];
+}
+
+}  // namespace
+
+void writeRollLayout(const ChebyshevNet& net, const RollLayout& layout, LengthUnit unit, const QString& path, const QString& caption) {
+  requireVectorExtension(path, "the roll layout");
+  if (layout.sheets.empty()) throw WireMeshError(ErrorKind::Usage, path.toStdString() + ": the layout has no sheets");
+  const double ell = net.edgeLength(), m = 10.0 / millimetresPer(unit), R = layout.roll.width;
+  const SheetExtent e = sheetExtent(net);
+  const double netW = e.width() * ell, netH = e.height() * ell;
+  const double W = std::max(netW, layout.lengthUsed) + 2 * m;
+  const double H = netH + R + 4 * m + 0.012 * (std::max(netW, layout.lengthUsed) + netH + R);  // room for the caption
+  const QString u = QString::fromLatin1(unitSymbol(unit));
+  writeTrueScale(path, W, H, millimetresPer(unit), QObject::tr("Wire-mesh roll layout"), [&](QPainter& p, double s) {
+    p.setRenderHint(QPainter::Antialiasing);
+    const double pen = std::min(0.03 * m, 0.1 * ell) * s;
+    // The net, each cell in its sheet's colour, the seams in red.
+    auto net2page = [&](double i, double j) { return QPointF((m + (i - e.iMin) * ell) * s, (m + netH - (j - e.jMin) * ell) * s); };
+    for (size_t k = 0; k < layout.sheets.size(); ++k) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(sheetColour(static_cast<int>(k)));
+      for (const auto& c : layout.sheets[k].cells) p.drawRect(QRectF(net2page(c[0], c[1] + 1), net2page(c[0] + 1, c[1])));
+    }
+    p.setPen(QPen(QColor(200, 0, 0), std::max(3 * pen, 0.003 * std::max(W, H) * s), Qt::SolidLine, Qt::RoundCap));
+    for (const RollSeam& seam : layout.seams) {
+      if (seam.direction == 0) p.drawLine(net2page(seam.from, seam.line), net2page(seam.to, seam.line));
+      else p.drawLine(net2page(seam.line, seam.from), net2page(seam.line, seam.to));
+    }
+    // Each sheet's number at its middle cell, as on the roll.
+    const double labelSize = std::max(0.5 * m, 0.015 * std::max(W, H));
+    QFont numbers("Sans");
+    numbers.setPixelSize(std::max(1, static_cast<int>(labelSize * s)));
+    p.setFont(numbers);
+    p.setPen(Qt::black);
+    for (size_t k = 0; k < layout.sheets.size(); ++k) {
+      const auto& c = layout.sheets[k].cells[layout.sheets[k].cells.size() / 2];
+      p.drawText(net2page(c[0], c[1]), QString::number(k + 1));
+    }
+    // The roll below, its length running to the right: each sheet's cells in
+    // the roll's frame (turned 45° on the bias, 90° when laid turned).
+    const double top = netH + 2.5 * m;
+    const double captionSize = std::max(0.4 * m, 0.012 * std::max(W, H));
+    p.setPen(QPen(Qt::black, pen));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(QRectF(m * s, top * s, layout.lengthUsed * s, R * s));
+    const bool bias = layout.roll.wires == WireOrientation::Bias;
+    const double r2 = std::sqrt(2.0);
+    const double textSize = labelSize;  // readable on the whole drawing, not only at true scale
+    const QFont& font = numbers;
+    for (size_t k = 0; k < layout.sheets.size(); ++k) {
+      const RollSheet& sh = layout.sheets[k];
+      // Frame coordinates (a across, b along) of a grid point, then the
+      // sheet's box in them, so it can be placed at (x, y).
+      auto frame = [&](double i, double j) {
+        const double x = i * ell, y = j * ell;
+        return bias ? std::array<double, 2>{(y - x) / r2, (x + y) / r2} : std::array<double, 2>{x, y};
+      };
+      double a0 = 1e300, a1 = -1e300, b0 = 1e300;
+      for (const auto& c : sh.cells)
+        for (int di = 0; di < 2; ++di)
+          for (int dj = 0; dj < 2; ++dj) {
+            const auto f = frame(c[0] + di, c[1] + dj);
+            a0 = std::min(a0, f[0]), a1 = std::max(a1, f[0]), b0 = std::min(b0, f[1]);
+          }
+      auto roll2page = [&](double i, double j) {
+        const auto f = frame(i, j);
+        const double across = sh.turned ? f[1] - b0 : f[0] - a0, along = sh.turned ? a1 - f[0] : f[1] - b0;
+        return QPointF((m + sh.y + along) * s, (top + sh.x + across) * s);
+      };
+      p.setPen(Qt::NoPen);  // cell outlines at a fine ℓ would paint the sheet dark
+      p.setBrush(sheetColour(static_cast<int>(k)));
+      for (const auto& c : sh.cells)
+        p.drawPolygon(QPolygonF({roll2page(c[0], c[1]), roll2page(c[0] + 1, c[1]), roll2page(c[0] + 1, c[1] + 1), roll2page(c[0], c[1] + 1)}));
+      p.setPen(Qt::black);
+      p.setFont(font);
+      p.drawText(QPointF((m + sh.y + 0.2 * textSize) * s, (top + sh.x + 1.1 * textSize) * s), QString::number(k + 1));
+    }
+    const QString text = QObject::tr("roll %1 %2 wide, wires %3: %4 sheet(s), %5 seam(s) of %6 %2, %7 %2 of roll, waste %8%%9")
+                             .arg(R, 0, 'g', 6)
+                             .arg(u)
+                             .arg(QString::fromLatin1(wireOrientationName(layout.roll.wires)))
+                             .arg(layout.sheets.size())
+                             .arg(layout.seams.size())
+                             .arg(layout.seamLength(), 0, 'g', 5)
+                             .arg(layout.lengthUsed, 0, 'g', 6)
+                             .arg(100 * layout.wasteFraction(), 0, 'f', 1)
+                             .arg(caption.isEmpty() ? QString() : " — " + caption);
+    p.setPen(Qt::black);
+    p.setFont(fittedFont(text, captionSize * s, (W - 2 * m) * s, p.device()));
+    p.drawText(QPointF(m * s, (top + R + 0.5 * m + captionSize) * s), text);
+  });
 }
 
 }  // namespace wm::ui

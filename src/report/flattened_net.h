@@ -20,6 +20,7 @@
 
 #include "core/chebyshev_net.h"
 #include "core/length_unit.h"
+#include "fabrication/roll_layout.h"
 
 namespace wm::ui {
 
@@ -45,6 +46,12 @@ FlattenedNetInfo writeFlattenedNet(const ChebyshevNet& net, const QString& path,
 // The same pattern drawn into an image of `size` (a thumbnail for reports),
 // the margin in proportion to the sheet.
 QImage renderFlattenedNet(const ChebyshevNet& net, QSize size, const FlattenedNetOptions& options = {});
+
+// A roll layout (fabrication/roll_layout.h) drawn at true scale as SVG or
+// PDF: the flattened net with each cell in its sheet's colour and the seams
+// in red, and below it the roll with the sheets laid as planned, numbered,
+// and a caption with the roll used and the waste.
+void writeRollLayout(const ChebyshevNet& net, const RollLayout& layout, LengthUnit unit, const QString& path, const QString& caption = {});
 
 // The colour of a cell with mean |γ| `shear` against γmax: the shared scale
 // of the parameter-domain view and the shaded pattern.

@@ -589,6 +589,27 @@ class TestCli : public QObject {
     QVERIFY2(r.err.contains("does not declare its unit"), qPrintable(r.err));
   }
 
+  // The roll: the cap's 192 mm sheet fits a 200 mm roll whole; on a 100 mm
+  // roll it is cut along wires into sheets no wider than the roll.
+  void sheetsFitsTheNetOnARoll() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("roll.wmd")}).code, 0);
+    Run r = cli({"sheets", path("roll.wmd"), "--roll-width", "200"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("fits across the roll as one sheet"), qPrintable(r.out));
+    r = cli({"sheets", path("roll.wmd"), "--roll-width", "10cm", "--json", "-o", path("roll.svg")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(o["rollWidth"].toDouble(), 100.0);
+    QVERIFY(!o["fitsWhole"].toBool());
+    QVERIFY(o["sheets"].toArray().size() >= 2);
+    for (const QJsonValue& v : o["sheets"].toArray()) QVERIFY(v.toObject()["across"].toDouble() <= 100 + 1e-9);
+    QVERIFY(o["seamLength"].toDouble() > 0);
+    QVERIFY(o["rollLengthUsed"].toDouble() * 100 >= o["netArea"].toDouble());
+    QVERIFY(QFileInfo(path("roll.svg")).size() > 1000);
+    QCOMPARE(cli({"sheets", path("roll.wmd"), "--roll-width", "5"}).code, 2);  // narrower than ℓ = 8
+    QCOMPARE(cli({"sheets", path("roll.wmd"), "--roll-width", "wide"}).code, 2);
+  }
+
   // The FE hand-off from the command line: each format names its counts
   // and the unit; the .vtp brings the guide along.
   void exportWritesTheNetForFe() {

@@ -879,6 +879,16 @@ class TestMainWindow : public QObject {
     QVERIFY(text.contains("LIVE_CELLS"));
     // … and the net for FE: an Abaqus include with one S4 element per live cell.
     const QString deck = exportThrough(MainWindow::FileDialog::ExportFe, "fe.inp", "actionExportFe", "fe.inp");
+    // … and the roll layout: a roll narrower than the sheet makes several;
+    // one narrower than a cell is an error shown to the user.
+    const double ell = doc->nets()[net].net.edgeLength();
+    w_->setNumberQuestion([&](const QString&, double) { return std::optional<double>(6.5 * ell); });
+    QVERIFY(exportThrough(MainWindow::FileDialog::ExportRollLayout, "roll.svg", "actionExportRollLayout", "roll.svg").contains("<svg"));
+    errors_.clear();
+    w_->setNumberQuestion([&](const QString&, double) { return std::optional<double>(0.5 * ell); });
+    exportThrough(MainWindow::FileDialog::ExportRollLayout, "thin.svg", "actionExportRollLayoutBias", "thin.svg");
+    QTRY_COMPARE(errors_.size(), 1);  // reported when the job's end reaches the UI thread
+    QVERIFY2(errors_[0].contains("narrower than one cell"), qPrintable(errors_[0]));
     QCOMPARE(deck.count(QRegularExpression("^\\*\\* WIRE \\d", QRegularExpression::MultilineOption)), doc->nets()[net].net.liveCellCount());
   }
 

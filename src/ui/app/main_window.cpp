@@ -100,6 +100,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       case FileDialog::ExportFe:
         return QFileDialog::getSaveFileName(this, tr("Export the net for FE"), {},
                                             tr("VTK unstructured grid (*.vtu);;VTK poly data with the guide (*.vtp);;Abaqus input (*.inp)"));
+      case FileDialog::ExportRollLayout:
+        return QFileDialog::getSaveFileName(this, tr("Export the roll layout"), {}, tr("Roll layout (*.svg *.pdf)"));
       case FileDialog::ExportDxf:
         return QFileDialog::getSaveFileName(this, tr("Export the cutting pattern"), {}, tr("DXF drawing (*.dxf)"));
     }
@@ -426,6 +428,43 @@ void MainWindow::createFileMenu() {
               });
   });
   exportMenu->addAction(actExportDxf);
+  // The net on a roll of given width: fits, or sheets cut along wires with
+  // their seams, laid for the shortest roll (wiremesh-cli sheets).
+  auto exportRollLayout = [this](WireOrientation wires) {
+    int net = -1;
+    QString path;
+    const double ell = doc_.settings().edgeLength;
+    const QString unit = doc_.guide() ? QString::fromStdString(doc_.guide()->unit()) : QStringLiteral("mm");
+    const auto width = askNumber_(tr("Roll width (%1), the wires %2:").arg(unit, wires == WireOrientation::Bias ? tr("on the bias") : tr("straight")),
+                                  100 * ell);
+    if (!width || !chooseNetExport(FileDialog::ExportRollLayout, "svg", &net, &path)) return;
+    auto layout = std::make_shared<RollLayout>();
+    const LengthUnit u = doc_.guide() ? doc_.guide()->lengthUnit() : LengthUnit::Millimetre;
+    RollSpec roll;
+    roll.width = *width;
+    roll.wires = wires;
+    runExport(tr("Planning the roll layout…"),
+              [n = doc_.nets()[net].net, name = QString::fromStdString(doc_.nets()[net].name), roll, u, path, layout] {
+                *layout = planRollLayout(n, roll);
+                writeRollLayout(n, *layout, u, path, name);
+              },
+              [this, path, layout, unit] {
+                statusBar()->showMessage(tr("Wrote %1: %2 sheet(s), %3 seam(s), %4 %5 of roll, waste %6%")
+                                             .arg(path)
+                                             .arg(layout->sheets.size())
+                                             .arg(layout->seams.size())
+                                             .arg(layout->lengthUsed)
+                                             .arg(unit)
+                                             .arg(100 * layout->wasteFraction(), 0, 'f', 1),
+                                         12000);
+              });
+  };
+  QAction* actRoll = make("actionExportRollLayout", tr("Roll layout, wires straight (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
+  connect(actRoll, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Straight); });
+  exportMenu->addAction(actRoll);
+  QAction* actRollBias = make("actionExportRollLayoutBias", tr("Roll layout, wires on the bias (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
+  connect(actRollBias, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Bias); });
+  exportMenu->addAction(actRollBias);
   QAction* actExportShaded = make("actionExportPatternShear", tr("Flattened net shaded by shear (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actExportShaded, &QAction::triggered, this, [=] { exportPattern(true); });
   exportMenu->addAction(actExportShaded);

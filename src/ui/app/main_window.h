@@ -59,7 +59,7 @@ class MainWindow : public QMainWindow {
   CurrentNet* currentNet() const { return currentNet_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
-  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern, Recipe, ExportNet, Screenshot, ExportDxf, ExportFe };
+  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern, Recipe, ExportNet, Screenshot, ExportDxf, ExportFe, ExportRollLayout };
   using FileChooser = std::function<QString(FileDialog)>;
   using MessageSink = std::function<void(const QString& title, const QString& text)>;
   // What to do with unsaved changes before they would be replaced.
