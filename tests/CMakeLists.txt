@@ -38,6 +38,7 @@ wm_add_test(test_net_selection design/test_net_selection.cpp LIBS wm_design LABE
 wm_add_test(test_weight_brush design/test_weight_brush.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_recipe operations/test_recipe.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_design_tools operations/test_design_tools.cpp LIBS wm_operations LABELS unit)
+wm_add_test(test_seed_sweep operations/test_seed_sweep.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_operation_registry operations/test_operation_registry.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_example_guides design/test_example_guides.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_flat_pattern fabrication/test_flat_pattern.cpp LIBS wm_fabrication LABELS unit)

@@ -23,6 +23,7 @@ void printHelp(std::ostream& out) {
          "  analyze  realizability: curvature budget, Hazzidakis check, largest realizable rectangle\n"
          "  report   the realizability report: PNG/SVG/PDF plots, HTML, CSV and JSON\n"
          "  export   the flattened net at true scale (SVG, PDF, DXF), the 3D net (OBJ, PLY, VTK), FE meshes (VTU, VTP, INP)\n"
+         "  sweep    the seed explorer: seeds x start angles, what each net covers; shards, merge, pick\n"
          "  sheets   the net on a roll of given width: fits, or sheets cut along wires, seams, roll used and waste\n"
          "  run      replay a design recipe (JSON) and save the project\n"
          "  operations  every design operation a recipe or apply runs, with its fields\n"
@@ -62,6 +63,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   if (cmd == "report") return cmdReport(rest, out);
   if (cmd == "export") return cmdExport(rest, out);
   if (cmd == "sheets") return cmdSheets(rest, out);
+  if (cmd == "sweep") return cmdSweep(rest, out);
   usage("unknown command '" + cmd + "' (try wiremesh-cli --help)");
 }
 

@@ -98,5 +98,6 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out);
 int cmdReport(const std::vector<std::string>& a, std::ostream& out);
 int cmdExport(const std::vector<std::string>& a, std::ostream& out);
 int cmdSheets(const std::vector<std::string>& a, std::ostream& out);
+int cmdSweep(const std::vector<std::string>& a, std::ostream& out);
 
 }  // namespace wm::cli

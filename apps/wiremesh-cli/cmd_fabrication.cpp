@@ -1,6 +1,8 @@
-// wiremesh-cli: sheets (the net on a roll of wire mesh).
+// wiremesh-cli: sheets (the net on a roll of wire mesh) and sweep (the seed explorer).
 #include "cli_support.h"
 
+#include <QElapsedTimer>
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -8,10 +10,13 @@
 #include <iomanip>
 #include <ostream>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/format.h"
 #include "core/length_unit.h"
 #include "document/project_file.h"
 #include "fabrication/roll_layout.h"
+#include "operations/seed_sweep.h"
 #ifdef WM_HAVE_PLOTS
 #include "report/flattened_net.h"
 #endif
@@ -117,6 +122,123 @@ int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
       << "material: " << fmt(l.materialArea, 6) << " " << u << "², net " << fmt(l.netArea, 6) << " " << u << "², waste "
       << fmt(l.waste, 6) << " " << u << "² (" << fmt(100 * l.wasteFraction(), 3) << "%)\n";
   if (!outPath.empty()) out << "wrote " << outPath << "\n";
+  return 0;
+}
+
+}  // namespace wm::cli
+
+// ---------------------------------------------------------------- sweep
+namespace wm::cli {
+
+namespace {
+
+std::string readText(const std::string& path) {
+  QFile f(QString::fromStdString(path));
+  if (!f.exists()) throw WireMeshError(ErrorKind::Io, path + ": no such file");
+  if (!f.open(QIODevice::ReadOnly)) throw WireMeshError(ErrorKind::Io, path + ": cannot be read");
+  return f.readAll().toStdString();
+}
+
+void printBest(const std::vector<SweepSample>& samples, std::ostream& out) {
+  int ok = 0;
+  for (const SweepSample& s : samples) ok += s.status == "ok";
+  out << samples.size() << " samples, " << ok << " made a net\n";
+  const int best = bestSample(samples);
+  if (best < 0) return;
+  const SweepSample& b = samples[best];
+  out << "best: sample " << b.index << " at " << pointText(b.seed) << ", angle " << fmt(b.angleDeg, 4) << "°: covers "
+      << fmt(b.coveredArea, 6) << " within γmax (" << fmt(100 * b.targetFraction, 4) << "% of the target), " << b.liveCells
+      << " cells, peak shear " << fmt(b.peakShearDeg, 4) << "°, sheet " << fmt(b.sheetWidth, 5) << " × " << fmt(b.sheetHeight, 5)
+      << "\n";
+}
+
+}  // namespace
+
+int cmdSweep(const std::vector<std::string>& a, std::ostream& out) {
+  if (wantsHelp(a)) {
+    out << "usage: wiremesh-cli sweep plan.json -o results.csv [--shard K/N] [--threads T]\n"
+           "       wiremesh-cli sweep merge part.csv... -o results.csv\n"
+           "       wiremesh-cli sweep pick plan.json (--sample K | --best results.csv) -o design.wmd\n\n"
+           "The seed explorer: for every seed point and start angle of the plan, draws the\n"
+           "start curves (Cauchy: two plane sections through the seed; zig-zag: a loop),\n"
+           "integrates a net (and optimizes it with \"optimize\": N) and records the area it\n"
+           "covers within gamma_max, the share of the target region, peak and mean shear and\n"
+           "the sheet size, one CSV row per sample. It runs on all cores (--threads).\n"
+           "--shard K/N runs the K-th of N independent parts (sample k is in part k mod N\n"
+           "+ 1); 'sweep merge' joins the parts into the rows a single run writes, so a\n"
+           "sweep runs as a Slurm job array or under GNU parallel unchanged\n"
+           "(docs/fabrication.md). 'sweep pick' turns a sample, or the best one of a result,\n"
+           "into a design: the start curves and the net.\n\n"
+           "plan.json: {\"project\": \"design.wmd\" (or \"guide\": \"mesh.off\", \"unit\": \"mm\"),\n"
+           "  \"tool\": \"cauchy\"|\"zigzag\", \"seeds\": {\"grid\": [NX, NY], \"from\": \"+z\"} or\n"
+           "  {\"points\": [[x, y, z], ...]}, \"angles\": {\"from\": 0, \"to\": 90, \"count\": 4} or\n"
+           "  [deg, ...], \"crossingDeg\": 90, \"axis\": [0, 0, 1], \"edgeLength\": L,\n"
+           "  \"shearLimitDeg\": 45, \"optimize\": 0, \"target\": [x0, y0, z0, x1, y1, z1]}\n";
+    return 0;
+  }
+  if (!a.empty() && a[0] == "merge") {
+    const Args args = parse(std::vector<std::string>(a.begin() + 1, a.end()), "sweep merge", {"-o", "--output"}, {});
+    const std::string outPath = args.get("-o", args.get("--output"));
+    if (outPath.empty() || args.positional.empty()) usage("sweep merge: expects part.csv... -o results.csv");
+    std::vector<std::vector<SweepSample>> parts;
+    for (const std::string& p : args.positional) parts.push_back(parseSweepCsv(readText(p), p));
+    const std::vector<SweepSample> all = mergeSweeps(parts);
+    writeFileAtomically(outPath, sweepCsv(all));
+    out << "wrote " << outPath << ": " << all.size() << " samples from " << parts.size() << " parts\n";
+    printBest(all, out);
+    return 0;
+  }
+  if (!a.empty() && a[0] == "pick") {
+    const Args args = parse(std::vector<std::string>(a.begin() + 1, a.end()), "sweep pick", {"-o", "--output", "--sample", "--best"}, {});
+    const std::string outPath = args.get("-o", args.get("--output"));
+    if (outPath.empty() || args.positional.size() != 1) usage("sweep pick: expects plan.json (--sample K | --best results.csv) -o design.wmd");
+    if (args.has("--sample") == args.has("--best")) usage("sweep pick: give exactly one of --sample K or --best results.csv");
+    const SweepPlan plan = readSweepPlan(QString::fromStdString(args.positional[0]));
+    int index = 0;
+    if (args.has("--sample")) {
+      index = integers(args, "--sample", 1, "sweep pick")[0];
+    } else {
+      const std::vector<SweepSample> rows = parseSweepCsv(readText(args.get("--best")), args.get("--best"));
+      const int best = bestSample(rows);
+      if (best < 0) throw WireMeshError(ErrorKind::Validation, args.get("--best") + ": no sample made a net");
+      index = rows[best].index;
+    }
+    Document doc;
+    doc.reset(sampleDesign(plan, index));
+    saveDocument(doc, QString::fromStdString(outPath));
+    out << "wrote " << outPath << ": sample " << index << ", net of " << doc.nets().back().net.liveCellCount() << " cells\n";
+    return 0;
+  }
+  const Args args = parse(a, "sweep", {"-o", "--output", "--shard", "--threads"}, {});
+  if (args.positional.size() != 1) usage("sweep: expects one plan.json");
+  const std::string outPath = args.get("-o", args.get("--output"));
+  if (outPath.empty()) usage("sweep: missing -o results.csv");
+  int shard = 1, shards = 1;
+  if (args.has("--shard")) {
+    const std::string s = args.get("--shard");
+    const size_t slash = s.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      size_t used = 0;
+      shard = std::stoi(s.substr(0, slash), &used);
+      if (used != slash) throw std::invalid_argument("K");
+      shards = std::stoi(s.substr(slash + 1), &used);
+      if (used != s.size() - slash - 1) throw std::invalid_argument("N");
+    } catch (const std::exception&) {
+      usage("sweep: --shard expects K/N (e.g. 2/8), not '" + s + "'");
+    }
+  }
+  const int threads = args.has("--threads") ? integers(args, "--threads", 1, "sweep")[0] : 0;
+  if (threads < 0 || threads > 1024) usage("sweep: --threads expects 0 (all cores) … 1024");
+  const SweepPlan plan = readSweepPlan(QString::fromStdString(args.positional[0]));
+  QElapsedTimer clock;
+  clock.start();
+  const std::vector<SweepSample> rows = runSweep(plan, shard, shards, threads);
+  const double seconds = clock.elapsed() / 1000.0;
+  writeFileAtomically(outPath, sweepCsv(rows));
+  out << "wrote " << outPath << ": shard " << shard << "/" << shards << " of " << plan.sampleCount() << " samples in "
+      << fmt(seconds, 3) << " s (" << fmt(rows.size() / std::max(seconds, 1e-9), 3) << " samples/s)\n";
+  printBest(rows, out);
   return 0;
 }
 

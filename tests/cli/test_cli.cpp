@@ -610,6 +610,41 @@ class TestCli : public QObject {
     QCOMPARE(cli({"sheets", path("roll.wmd"), "--roll-width", "wide"}).code, 2);
   }
 
+  // A sweep that outgrows one machine: one plan as 3 shards run by GNU
+  // parallel (as a Slurm array would run them), merged, equals the single
+  // run row for row; the best row becomes a design with one command.
+  void aSweepRunsAsShardsUnderGnuParallelAndMergesToTheSingleRun() {
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("sweep.wmd")}).code, 0);
+    QFile plan(path("plan.json"));
+    QVERIFY(plan.open(QIODevice::WriteOnly));
+    plan.write(R"({"project": "sweep.wmd", "tool": "cauchy", "seeds": {"grid": [3, 3]}, "angles": {"from": 0, "to": 60, "count": 3}})");
+    plan.close();
+    Run r = cli({"sweep", path("plan.json"), "-o", path("single.csv"), "--threads", "2"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("samples/s") && r.out.contains("best: sample"), qPrintable(r.out));
+    QProcess parallel;
+    parallel.start("parallel", {"--will-cite", "-j", "2", WM_CLI_PATH, "sweep", path("plan.json"), "--threads", "1", "--shard", "{}/3", "-o",
+                                path("part{}.csv"), ":::", "1", "2", "3"});
+    QVERIFY(parallel.waitForFinished(120000));
+    QVERIFY2(parallel.exitStatus() == QProcess::NormalExit && parallel.exitCode() == 0,
+             qPrintable("GNU parallel (scripts/install-deps.sh installs it): " + parallel.readAllStandardError()));
+    r = cli({"sweep", "merge", path("part1.csv"), path("part2.csv"), path("part3.csv"), "-o", path("merged.csv")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    auto slurp = [](const QString& f) {
+      QFile file(f);
+      return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+    };
+    QVERIFY(!slurp(path("single.csv")).isEmpty());
+    QCOMPARE(slurp(path("merged.csv")), slurp(path("single.csv")));
+    r = cli({"sweep", "pick", path("plan.json"), "--best", path("merged.csv"), "-o", path("best.wmd")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    const Run info = cli({"info", path("best.wmd"), "--json"});
+    QCOMPARE(QJsonDocument::fromJson(info.out.toUtf8()).object()["nets"].toArray().size(), 1);
+    QCOMPARE(cli({"sweep", path("plan.json"), "--shard", "3/2", "-o", path("x.csv")}).code, 2);
+    QCOMPARE(cli({"sweep", path("plan.json"), "--shard", "two", "-o", path("x.csv")}).code, 2);
+    QCOMPARE(cli({"sweep", "merge", path("part1.csv"), path("part1.csv"), "-o", path("x.csv")}).code, 5);
+  }
+
   // The FE hand-off from the command line: each format names its counts
   // and the unit; the .vtp brings the guide along.
   void exportWritesTheNetForFe() {

@@ -1,0 +1,114 @@
+// The seed explorer against what a user would otherwise do by hand: the
+// README's cap recipe places its seed at the apex; the sweep's sample at the
+// apex reproduces that net exactly, and the best sample of a grid covers at
+// least as much. Shards merged equal the single run row for row, whatever
+// the thread count, and a picked sample is the design the row describes.
+
+#include <QDir>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <sstream>
+
+#include "core/error.h"
+#include "operations/recipe.h"
+#include "operations/seed_sweep.h"
+#include "test_support.h"
+
+using namespace wm;
+
+namespace {
+
+std::string plan(const QTemporaryDir& dir, const std::string& body) {
+  return test::writeText(dir, "plan.json", "{\"project\": \"cap.wmd\", " + body + "}");
+}
+
+}  // namespace
+
+class TestSeedSweep : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  ChebyshevNet handPlaced_;
+
+ private slots:
+  void initTestCase() {
+    Document doc;
+    std::ostringstream log;
+    RecipeOptions o;
+    o.output = dir_.filePath("cap.wmd");
+    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", log, o);
+    handPlaced_ = doc.nets().at(0).net;
+  }
+
+  void theSampleAtTheRecipesSeedIsTheRecipesNet() {
+    const SweepPlan p = readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"points\": [[0, 0, 100]]}, \"angles\": [0]")));
+    QCOMPARE(p.sampleCount(), 1);
+    const std::vector<SweepSample> rows = runSweep(p);
+    QCOMPARE(rows[0].status, std::string("ok"));
+    QCOMPARE(rows[0].liveCells, handPlaced_.liveCellCount());
+    const DocumentState d = sampleDesign(p, 0);
+    QCOMPARE(d.curves.size(), size_t(2));
+    QCOMPARE(d.nets.back().net.liveCellCount(), handPlaced_.liveCellCount());
+    QVERIFY(rows[0].peakShearDeg <= 45 + 1e-9);
+    QVERIFY(rows[0].targetFraction > 0 && rows[0].targetFraction <= 1);
+  }
+
+  void theBestSeedOfAGridCoversAtLeastTheHandPlacedOne() {
+    const SweepPlan apex = readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"points\": [[0, 0, 100]]}, \"angles\": [0]")));
+    const double hand = runSweep(apex)[0].coveredArea;
+    const SweepPlan grid =
+        readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"grid\": [5, 5]}, \"angles\": {\"from\": 0, \"to\": 45, \"count\": 4}")));
+    QVERIFY(grid.sampleCount() >= 60);
+    const std::vector<SweepSample> rows = runSweep(grid);
+    const int best = bestSample(rows);
+    QVERIFY(best >= 0);
+    QVERIFY2(rows[best].coveredArea >= hand * (1 - 1e-12), qPrintable(QString("%1 < %2").arg(rows[best].coveredArea).arg(hand)));
+    // The best row's design covers what the row says.
+    const SweepPlan one = grid;
+    const DocumentState d = sampleDesign(one, rows[best].index);
+    QCOMPARE(d.nets.back().net.liveCellCount(), rows[best].liveCells);
+  }
+
+  void shardsMergedEqualTheSingleRunWhateverTheThreads() {
+    const SweepPlan p =
+        readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"grid\": [3, 3]}, \"angles\": {\"from\": 0, \"to\": 60, \"count\": 3}")));
+    const std::string single = sweepCsv(runSweep(p, 1, 1, 1));
+    std::vector<std::vector<SweepSample>> parts;
+    for (int k = 1; k <= 3; ++k) parts.push_back(parseSweepCsv(sweepCsv(runSweep(p, k, 3, 2)), "part"));
+    QCOMPARE(sweepCsv(mergeSweeps(parts)), single);
+    QCOMPARE(sweepCsv(runSweep(p, 1, 1, 2)), single);
+    parts.push_back(parts[0]);
+    WM_EXPECT_ERROR(mergeSweeps(parts), ErrorKind::Validation, "in two parts");
+  }
+
+  void theZigZagToolSweepsLoopsRoundTheVase() {
+    Document doc;
+    std::ostringstream log;
+    RecipeOptions o;
+    o.output = dir_.filePath("vase.wmd");
+    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", log, o);
+    const std::string path = test::writeText(dir_, "vase-plan.json",
+                                             "{\"project\": \"vase.wmd\", \"tool\": \"zigzag\", \"axis\": [0, 0, 1],"
+                                             " \"seeds\": {\"grid\": [3, 1], \"from\": \"-y\"}, \"angles\": [0, 10]}");
+    const std::vector<SweepSample> rows = runSweep(readSweepPlan(QString::fromStdString(path)));
+    QVERIFY(!rows.empty());
+    QVERIFY(bestSample(rows) >= 0);
+    QVERIFY(rows[bestSample(rows)].liveCells > 50);
+  }
+
+  void badPlansNameTheFileAndTheField() {
+    WM_EXPECT_ERROR(readSweepPlan(QString::fromStdString(plan(dir_, "\"angles\": [0]"))), ErrorKind::Parse, "plan.json", "seeds");
+    WM_EXPECT_ERROR(readSweepPlan(QString::fromStdString(plan(dir_, "\"tool\": \"spiral\", \"seeds\": {\"points\": [[0,0,100]]}"))),
+                    ErrorKind::Parse, "tool", "spiral");
+    WM_EXPECT_ERROR(readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"grid\": [0, 3]}"))), ErrorKind::Parse, "seeds.grid");
+    WM_EXPECT_ERROR(readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"grid\": [3, 3], \"from\": \"up\"}"))), ErrorKind::Parse,
+                    "seeds.from");
+    const SweepPlan p = readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"points\": [[0, 0, 100]]}")));
+    WM_EXPECT_ERROR(runSweep(p, 4, 3), ErrorKind::Usage, "shard 4/3");
+    WM_EXPECT_ERROR(sampleDesign(p, 7), ErrorKind::Usage, "no sample 7");
+    WM_EXPECT_ERROR(parseSweepCsv("index,x\n", "r.csv"), ErrorKind::Parse, "r.csv", "line 1");
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSeedSweep)
+#include "test_seed_sweep.moc"
