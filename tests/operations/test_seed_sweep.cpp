@@ -23,6 +23,16 @@ std::string plan(const QTemporaryDir& dir, const std::string& body) {
   return test::writeText(dir, "plan.json", "{\"project\": \"cap.wmd\", " + body + "}");
 }
 
+// Runs a shipped recipe, saving its design into `dir` as `output`.
+DocumentState shippedRecipe(const QTemporaryDir& dir, const char* recipe, const char* output) {
+  Document doc;
+  std::ostringstream log;
+  RecipeOptions o;
+  o.output = dir.filePath(output);
+  runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/" + recipe, log, o);
+  return doc.state();
+}
+
 }  // namespace
 
 class TestSeedSweep : public QObject {
@@ -31,14 +41,7 @@ class TestSeedSweep : public QObject {
   ChebyshevNet handPlaced_;
 
  private slots:
-  void initTestCase() {
-    Document doc;
-    std::ostringstream log;
-    RecipeOptions o;
-    o.output = dir_.filePath("cap.wmd");
-    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", log, o);
-    handPlaced_ = doc.nets().at(0).net;
-  }
+  void initTestCase() { handPlaced_ = shippedRecipe(dir_, "cap.json", "cap.wmd").nets.at(0).net; }
 
   void theSampleAtTheRecipesSeedIsTheRecipesNet() {
     const SweepPlan p = readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"points\": [[0, 0, 100]]}, \"angles\": [0]")));
@@ -82,11 +85,7 @@ class TestSeedSweep : public QObject {
   }
 
   void theZigZagToolSweepsLoopsRoundTheVase() {
-    Document doc;
-    std::ostringstream log;
-    RecipeOptions o;
-    o.output = dir_.filePath("vase.wmd");
-    runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/vase.json", log, o);
+    shippedRecipe(dir_, "vase.json", "vase.wmd");
     const std::string path = test::writeText(dir_, "vase-plan.json",
                                              "{\"project\": \"vase.wmd\", \"tool\": \"zigzag\", \"axis\": [0, 0, 1],"
                                              " \"seeds\": {\"grid\": [3, 1], \"from\": \"-y\"}, \"angles\": [0, 10]}");
