@@ -204,7 +204,8 @@ int cmdSweep(const std::vector<std::string>& a, std::ostream& out) {
       index = rows[best].index;
     }
     Document doc;
-    doc.reset(sampleDesign(plan, index));
+    doc.reset(plan.design);
+    useSweepSample(doc, plan, index);
     saveDocument(doc, QString::fromStdString(outPath));
     out << "wrote " << outPath << ": sample " << index << ", net of " << doc.nets().back().net.liveCellCount() << " cells\n";
     return 0;

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <atomic>
@@ -17,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/format.h"
+#include "document/commands.h"
 #include "document/project_file.h"
 #include "fabrication/flat_pattern.h"
 #include "io/json_reader.h"
@@ -46,14 +48,9 @@ std::pair<Vec3, Vec3> tangentFrame(const Vec3& n) {
   return {t1, n.cross(t1)};
 }
 
-// Seeds on a grid over the guide seen from the side `from` ("+z", "-x", …):
-// rays cast from beyond the bounding box along the view direction; a grid
+// Rays cast from beyond the bounding box along the view direction; a grid
 // point whose ray misses the guide gives no seed.
-std::vector<Vec3> gridSeeds(const JsonReader& r, const GuideQueries& q, int nx, int ny, const QString& from, const QString& where) {
-  if (from.size() != 2 || (from[0] != '+' && from[0] != '-') || !QString("xyz").contains(from[1]))
-    r.fail(where + ".from", "expected one of +x, -x, +y, -y, +z, -z");
-  const int axis = QString("xyz").indexOf(from[1]);
-  const double sign = from[0] == '+' ? 1 : -1;
+std::vector<Vec3> gridSeeds(const GuideQueries& q, int nx, int ny, int axis, double sign) {
   const BoundingBox& b = q.guide().boundingBox();
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
   std::vector<Vec3> seeds;
@@ -70,6 +67,14 @@ std::vector<Vec3> gridSeeds(const JsonReader& r, const GuideQueries& q, int nx, 
       if (hit.valid()) seeds.push_back(hit.point);
     }
   return seeds;
+}
+
+// "+z" → (2, +1); false for anything else.
+bool viewSide(const std::string& from, int* axis, double* sign) {
+  if (from.size() != 2 || (from[0] != '+' && from[0] != '-') || std::string("xyz").find(from[1]) == std::string::npos) return false;
+  *axis = static_cast<int>(std::string("xyz").find(from[1]));
+  *sign = from[0] == '+' ? 1 : -1;
+  return true;
 }
 
 // Area of a live cell as two triangles.
@@ -158,6 +163,14 @@ ChebyshevNet sampleNet(const SweepPlan& plan, const GuideContext* ctx, DocumentS
 
 }  // namespace
 
+std::vector<Vec3> sweepGridSeeds(const std::shared_ptr<GuideSurface>& guide, int nx, int ny, const std::string& from) {
+  int axis = 2;
+  double sign = 1;
+  if (!viewSide(from, &axis, &sign)) throw WireMeshError(ErrorKind::Usage, "sweep: seen from '" + from + "'? (+x, -x, +y, -y, +z or -z)");
+  if (nx < 1 || ny < 1 || nx > 1000 || ny > 1000) throw WireMeshError(ErrorKind::Usage, "sweep: a seed grid is 1…1000 each way");
+  return gridSeeds(*guideContext(guide)->queries, nx, ny, axis, sign);
+}
+
 SweepPlan readSweepPlan(const QString& path) {
   QFile f(path);
   if (!f.exists()) throw WireMeshError(ErrorKind::Io, (path + ": no such file").toStdString());
@@ -230,8 +243,11 @@ SweepPlan readSweepPlan(const QString& path) {
   } else if (seeds.contains("grid")) {
     const std::vector<int> g = r.ints(r.array(seeds, "seeds", "grid"), "seeds.grid");
     if (g.size() != 2 || g[0] < 1 || g[1] < 1 || g[0] > 1000 || g[1] > 1000) r.fail("seeds.grid", "expected [nx, ny], each 1…1000");
-    const auto ctx = guideContext(plan.design.guide);
-    plan.seeds = gridSeeds(r, *ctx->queries, g[0], g[1], r.string(seeds, "seeds", "from", "+z"), "seeds");
+    int axis = 2;
+    double sign = 1;
+    if (!viewSide(r.string(seeds, "seeds", "from", "+z").toStdString(), &axis, &sign))
+      r.fail("seeds.from", "expected one of +x, -x, +y, -y, +z, -z");
+    plan.seeds = gridSeeds(*guideContext(plan.design.guide)->queries, g[0], g[1], axis, sign);
   } else {
     r.fail("seeds", "expected 'grid' or 'points'");
   }
@@ -323,6 +339,23 @@ DocumentState sampleDesign(const SweepPlan& plan, int index) {
   const ChebyshevNet net = sampleNet(plan, ctx.get(), s);
   s.nets.push_back(NetLayer{"sample " + std::to_string(index), net, true});
   return s;
+}
+
+int useSweepSample(Document& doc, const SweepPlan& plan, int index) {
+  if (doc.guide() != plan.design.guide.get() && doc.guide() && plan.design.guide &&
+      doc.guide()->vertexCount() != plan.design.guide->vertexCount())
+    throw WireMeshError(ErrorKind::Usage, "sweep: the sample was planned on another guide");
+  DocumentState s = sampleDesign(plan, index);  // may throw: the document is untouched
+  doc.undoStack()->beginMacro(QString("Use the seed of sample %1").arg(index));
+  for (CurveLayer& c : s.curves) {
+    c.name = freeLayerName(doc.state(), LayerKind::Curve, c.name);
+    doc.push(new AddCurveCommand(&doc, std::move(c)));
+  }
+  NetLayer net = std::move(s.nets.back());
+  net.name = freeLayerName(doc.state(), LayerKind::Net, net.name);
+  doc.push(new AddNetCommand(&doc, std::move(net)));
+  doc.undoStack()->endMacro();
+  return static_cast<int>(doc.nets().size()) - 1;
 }
 
 int bestSample(const std::vector<SweepSample>& samples) {

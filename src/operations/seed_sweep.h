@@ -42,6 +42,10 @@ struct SweepPlan {
 // naming the file and the field (Parse, Usage) or the project's own errors.
 SweepPlan readSweepPlan(const QString& path);
 
+// Seeds on an nx × ny grid over the guide seen from `from` ("+z": from
+// above): where rays along the view first meet the guide.
+std::vector<Vec3> sweepGridSeeds(const std::shared_ptr<GuideSurface>& guide, int nx, int ny, const std::string& from);
+
 struct SweepSample {
   int index = 0;                 // in the plan's numbering
   Vec3 seed = Vec3::Zero();      // on the guide
@@ -64,6 +68,11 @@ std::vector<SweepSample> runSweep(const SweepPlan& plan, int shard = 1, int shar
 // (one loop for the zig-zag) and the sample's net, as a document state
 // (wiremesh-cli sweep pick, the explorer's "Use this seed").
 DocumentState sampleDesign(const SweepPlan& plan, int index);
+
+// Adds sample `index`'s start curves and net to `doc` (whose guide must be
+// the plan's) as one undo step named after the sample; returns the net's
+// index. The explorer's "Use this seed" and `wiremesh-cli sweep pick`.
+int useSweepSample(Document& doc, const SweepPlan& plan, int index);
 
 // The sample with the largest covered area (ties: the lower index); -1 if
 // no sample made a net.

@@ -639,7 +639,10 @@ class TestCli : public QObject {
     r = cli({"sweep", "pick", path("plan.json"), "--best", path("merged.csv"), "-o", path("best.wmd")});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     const Run info = cli({"info", path("best.wmd"), "--json"});
-    QCOMPARE(QJsonDocument::fromJson(info.out.toUtf8()).object()["nets"].toArray().size(), 1);
+    // The plan's project keeps its own net; the sample's is added beside it.
+    const QJsonArray nets = QJsonDocument::fromJson(info.out.toUtf8()).object()["nets"].toArray();
+    QCOMPARE(nets.size(), 2);
+    QVERIFY(nets[1].toObject()["name"].toString().startsWith("sample "));
     QCOMPARE(cli({"sweep", path("plan.json"), "--shard", "3/2", "-o", path("x.csv")}).code, 2);
     QCOMPARE(cli({"sweep", path("plan.json"), "--shard", "two", "-o", path("x.csv")}).code, 2);
     QCOMPARE(cli({"sweep", "merge", path("part1.csv"), path("part1.csv"), "-o", path("x.csv")}).code, 5);

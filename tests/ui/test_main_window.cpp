@@ -33,6 +33,7 @@
 #include "spatial/guide_bvh.h"
 #include "ui/panels/analysis_panel.h"
 #include "ui/panels/compare_panel.h"
+#include "ui/panels/seed_explorer_panel.h"
 #include "ui/views/design_scene.h"
 #include "ui/views/param_domain_view.h"
 #include "ui/panels/phase_one_panel.h"
@@ -490,6 +491,30 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->guide()->boundaryLoopCount(), 0);
     doc->undoStack()->undo();
     QCOMPARE(doc->guide()->boundaryLoopCount(), 1);  // back to the cap
+  }
+
+  // The seed explorer runs off the UI thread, draws its map on the guide and
+  // turns the best sample into curves and a net, one undo step.
+  void theSeedExplorerMapsSeedsAndUsesTheBest() {
+    Document* doc = w_->document();
+    QVERIFY(doc->guide());
+    SeedExplorerPanel* p = w_->seedExplorer();
+    p->setGrid(3, 3);
+    p->setAngles(0, 45, 2);
+    p->run();
+    QVERIFY(p->isRunning() || !p->samples().empty());
+    QTRY_VERIFY_WITH_TIMEOUT(!p->isRunning(), 60000);
+    QVERIFY2(!p->samples().empty(), qPrintable(p->lastMessage()));
+    QVERIFY(w_->scene()->seedMapCount() > 0);
+    const int index = doc->undoStack()->index();
+    const size_t nets = doc->nets().size(), curves = doc->curves().size();
+    QVERIFY2(p->useSelected() >= 0, qPrintable(p->lastMessage()));
+    QCOMPARE(doc->nets().size(), nets + 1);
+    QCOMPARE(doc->curves().size(), curves + 2);
+    QCOMPARE(doc->undoStack()->index(), index + 1);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->nets().size(), nets);
+    QCOMPARE(doc->curves().size(), curves);
   }
 
   // A mesh that does not say its unit is asked about (as CAD importers

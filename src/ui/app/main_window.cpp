@@ -41,6 +41,7 @@
 #include "report/flattened_net.h"
 #include "ui/panels/analysis_panel.h"
 #include "ui/panels/compare_panel.h"
+#include "ui/panels/seed_explorer_panel.h"
 #include "ui/models/current_net.h"
 #include "ui/views/design_scene.h"
 #include "ui/models/layer_model.h"
@@ -66,7 +67,7 @@ namespace wm::ui {
 namespace {
 constexpr int kMaxRecentFiles = 8;
 // The docks' arrangement; a saved layout of another version is not restored.
-constexpr int kLayoutVersion = 2;
+constexpr int kLayoutVersion = 3;  // 3: the Seed explorer dock
 const char* kMeshFilter = "Meshes (*.obj *.off *.ply *.stl)";
 const char* kProjectFilter = "WireMesh projects (*.wmd)";
 }  // namespace
@@ -845,6 +846,14 @@ void MainWindow::createDocks() {
   connect(analysisPanel_, &AnalysisPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
   auto* analysisDock = dock("dockAnalysis", tr("Realizability"), analysisPanel_, Qt::RightDockWidgetArea);
   tabifyDockWidget(compareDock, analysisDock);
+  // The seed explorer beside them: its map is drawn on the guide.
+  seedExplorer_ = new SeedExplorerPanel(&doc_, this);
+  seedExplorer_->setObjectName("seedExplorerPanel");
+  seedExplorer_->setMapSink([this](const std::vector<std::pair<Vec3, double>>& map) { scene_->setSeedMap(map); });
+  connect(seedExplorer_, &SeedExplorerPanel::message, this, [this](const QString& m) { statusBar()->showMessage(m, 15000); });
+  connect(&doc_, &Document::guideChanged, this, [this] { scene_->setSeedMap({}); });
+  auto* seedsDock = dock("dockSeeds", tr("Seed explorer"), seedExplorer_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(analysisDock, seedsDock);
   solverDock->raise();
 
   // One current net for every dock and the Phase II selection; the parameter

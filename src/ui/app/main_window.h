@@ -34,6 +34,7 @@ class SettingsPanel;
 class PhaseOnePanel;
 class SolverPanel;
 class ComparePanel;
+class SeedExplorerPanel;
 class AnalysisPanel;
 class ParamDomainView;
 class NetSelectionModel;
@@ -53,6 +54,7 @@ class MainWindow : public QMainWindow {
   PhaseOnePanel* phaseOnePanel() const { return phaseOne_; }
   SolverPanel* solverPanel() const { return solverPanel_; }
   ComparePanel* comparePanel() const { return comparePanel_; }
+  SeedExplorerPanel* seedExplorer() const { return seedExplorer_; }
   AnalysisPanel* analysisPanel() const { return analysisPanel_; }
   ToolsPanel* toolsPanel() const { return toolsPanel_; }
   NetSelectionModel* selectionModel() const { return selection_; }
@@ -136,6 +138,7 @@ class MainWindow : public QMainWindow {
   PhaseOnePanel* phaseOne_ = nullptr;
   SolverPanel* solverPanel_ = nullptr;
   ComparePanel* comparePanel_ = nullptr;
+  SeedExplorerPanel* seedExplorer_ = nullptr;
   AnalysisPanel* analysisPanel_ = nullptr;
   ParamDomainView* domainView_ = nullptr;
   ToolsPanel* toolsPanel_ = nullptr;

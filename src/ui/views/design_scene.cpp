@@ -1,5 +1,9 @@
 #include "ui/views/design_scene.h"
 
+#include <QColor>
+
+#include <array>
+
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -506,20 +510,19 @@ void DesignScene::updateVisibility() {
   render();
 }
 
-void DesignScene::setStopMarkers(const std::vector<std::pair<Vec3, int>>& markers) {
-  clearStopMarkers();
-  if (markers.empty()) return;
+namespace {
+
+// Points drawn as lit-less spheres of `size` pixels in their own colours,
+// lifted above the guide (markers and the seed map).
+vtkSmartPointer<vtkActor> pointsActor(const std::vector<Vec3>& at, const std::vector<std::array<unsigned char, 3>>& rgb, double size) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
   auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
   colors->SetNumberOfComponents(3);
-  colors->SetName("reason");
-  const unsigned char palette[5][3] = {{200, 0, 200}, {230, 20, 20}, {255, 140, 0}, {120, 120, 120}, {90, 90, 90}};
-  for (const auto& [p, reason] : markers) {
-    const vtkIdType id = points->InsertNextPoint(p.data());
+  for (size_t k = 0; k < at.size(); ++k) {
+    const vtkIdType id = points->InsertNextPoint(at[k].data());
     verts->InsertNextCell(1, &id);
-    const int r = std::clamp(reason, 0, 4);
-    colors->InsertNextTypedTuple(palette[r]);
+    colors->InsertNextTypedTuple(rgb[k].data());
   }
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
@@ -529,13 +532,47 @@ void DesignScene::setStopMarkers(const std::vector<std::pair<Vec3, int>>& marker
   mapper->SetInputData(poly);
   mapper->SetColorModeToDirectScalars();
   liftAboveGuide(mapper, -40);
-  markerActor_ = vtkSmartPointer<vtkActor>::New();
-  markerActor_->SetMapper(mapper);
-  markerActor_->GetProperty()->SetPointSize(7);
-  markerActor_->GetProperty()->SetRenderPointsAsSpheres(true);
-  markerActor_->GetProperty()->SetLighting(false);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetPointSize(size);
+  actor->GetProperty()->SetRenderPointsAsSpheres(true);
+  actor->GetProperty()->SetLighting(false);
+  return actor;
+}
+
+}  // namespace
+
+void DesignScene::setStopMarkers(const std::vector<std::pair<Vec3, int>>& markers) {
+  clearStopMarkers();
+  if (markers.empty()) return;
+  const std::array<unsigned char, 3> palette[5] = {{200, 0, 200}, {230, 20, 20}, {255, 140, 0}, {120, 120, 120}, {90, 90, 90}};
+  std::vector<Vec3> at;
+  std::vector<std::array<unsigned char, 3>> rgb;
+  for (const auto& [p, reason] : markers) {
+    at.push_back(p);
+    rgb.push_back(palette[std::clamp(reason, 0, 4)]);
+  }
+  markerActor_ = pointsActor(at, rgb, 7);
   view_->renderer()->AddActor(markerActor_);
   markerCount_ = static_cast<int>(markers.size());
+  render();
+}
+
+void DesignScene::setSeedMap(const std::vector<std::pair<Vec3, double>>& seeds) {
+  if (seedActor_) view_->renderer()->RemoveActor(seedActor_);
+  seedActor_ = nullptr;
+  seedCount_ = static_cast<int>(seeds.size());
+  if (!seeds.empty()) {
+    std::vector<Vec3> at;
+    std::vector<std::array<unsigned char, 3>> rgb;
+    for (const auto& [p, share] : seeds) {
+      at.push_back(p);
+      const QColor c = QColor::fromHsvF(0.66 - 0.5 * std::clamp(share, 0.0, 1.0), 0.9, 0.95);
+      rgb.push_back({static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()), static_cast<unsigned char>(c.blue())});
+    }
+    seedActor_ = pointsActor(at, rgb, 14);
+    view_->renderer()->AddActor(seedActor_);
+  }
   render();
 }
 

@@ -71,6 +71,11 @@ class DesignScene : public QObject {
   // second intersection, grey extent or seam. Cleared by clearStopMarkers().
   void setStopMarkers(const std::vector<std::pair<Vec3, int>>& positionsAndReasons);
   void clearStopMarkers();
+  // The seed explorer's map: each seed as a large point coloured by the
+  // share of the target its best net covers (blue none → yellow all); an
+  // empty list removes it.
+  void setSeedMap(const std::vector<std::pair<Vec3, double>>& seedsAndShare);
+  int seedMapCount() const { return seedCount_; }
 
   // Live preview while a solver runs: draw net `index` at `positions`
   // (one per net vertex) without touching the document.
@@ -125,6 +130,8 @@ class DesignScene : public QObject {
   vtkSmartPointer<vtkLookupTable> guideLut_;
   vtkSmartPointer<vtkScalarBarActor> guideBar_;
   int markerCount_ = 0;
+  vtkSmartPointer<vtkActor> seedActor_;
+  int seedCount_ = 0;
   double guideOpacity_ = 1.0;
   double shearColourTop_ = 0;  // 0: γmax
   bool tubes_ = false;
