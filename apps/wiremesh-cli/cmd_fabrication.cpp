@@ -19,6 +19,7 @@
 #include "operations/seed_sweep.h"
 #ifdef WM_HAVE_PLOTS
 #include "report/flattened_net.h"
+#include "report/net_picture.h"
 #endif
 
 namespace wm::cli {
@@ -156,7 +157,7 @@ void printBest(const std::vector<SweepSample>& samples, std::ostream& out) {
 
 int cmdSweep(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli sweep plan.json -o results.csv [--shard K/N] [--threads T]\n"
+    out << "usage: wiremesh-cli sweep plan.json -o results.csv [--shard K/N] [--threads T] [--map map.png]\n"
            "       wiremesh-cli sweep merge part.csv... -o results.csv\n"
            "       wiremesh-cli sweep pick plan.json (--sample K | --best results.csv) -o design.wmd\n\n"
            "The seed explorer: for every seed point and start angle of the plan, draws the\n"
@@ -164,6 +165,7 @@ int cmdSweep(const std::vector<std::string>& a, std::ostream& out) {
            "integrates a net (and optimizes it with \"optimize\": N) and records the area it\n"
            "covers within gamma_max, the share of the target region, peak and mean shear and\n"
            "the sheet size, one CSV row per sample. It runs on all cores (--threads).\n"
+           "--map draws the seeds on the guide coloured by the share they cover.\n"
            "--shard K/N runs the K-th of N independent parts (sample k is in part k mod N\n"
            "+ 1); 'sweep merge' joins the parts into the rows a single run writes, so a\n"
            "sweep runs as a Slurm job array or under GNU parallel unchanged\n"
@@ -210,7 +212,7 @@ int cmdSweep(const std::vector<std::string>& a, std::ostream& out) {
     out << "wrote " << outPath << ": sample " << index << ", net of " << doc.nets().back().net.liveCellCount() << " cells\n";
     return 0;
   }
-  const Args args = parse(a, "sweep", {"-o", "--output", "--shard", "--threads"}, {});
+  const Args args = parse(a, "sweep", {"-o", "--output", "--shard", "--threads", "--map"}, {});
   if (args.positional.size() != 1) usage("sweep: expects one plan.json");
   const std::string outPath = args.get("-o", args.get("--output"));
   if (outPath.empty()) usage("sweep: missing -o results.csv");
@@ -240,6 +242,16 @@ int cmdSweep(const std::vector<std::string>& a, std::ostream& out) {
   out << "wrote " << outPath << ": shard " << shard << "/" << shards << " of " << plan.sampleCount() << " samples in "
       << fmt(seconds, 3) << " s (" << fmt(rows.size() / std::max(seconds, 1e-9), 3) << " samples/s)\n";
   printBest(rows, out);
+  if (args.has("--map")) {
+#ifdef WM_HAVE_PLOTS
+    const QString map = QString::fromStdString(args.get("--map"));
+    if (!ui::renderSeedMap(*plan.design.guide, rows, QSize(1600, 1200)).save(map))
+      throw WireMeshError(ErrorKind::Io, args.get("--map") + ": the map cannot be written (use .png or .jpg)");
+    out << "wrote " << args.get("--map") << "\n";
+#else
+    usage("sweep: this build has no drawing support for --map (WM_BUILD_GUI=OFF)");
+#endif
+  }
   return 0;
 }
 

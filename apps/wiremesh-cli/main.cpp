@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<QCoreApplication> app;
 #ifdef WM_HAVE_PLOTS
   if (argc > 1 && (std::string(argv[1]) == "compare" || std::string(argv[1]) == "report" || std::string(argv[1]) == "export" ||
-                   std::string(argv[1]) == "sheets")) {
+                   std::string(argv[1]) == "sheets" || std::string(argv[1]) == "sweep")) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     app = std::make_unique<QApplication>(argc, argv);
   }

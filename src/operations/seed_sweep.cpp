@@ -347,12 +347,15 @@ int useSweepSample(Document& doc, const SweepPlan& plan, int index) {
     throw WireMeshError(ErrorKind::Usage, "sweep: the sample was planned on another guide");
   DocumentState s = sampleDesign(plan, index);  // may throw: the document is untouched
   doc.undoStack()->beginMacro(QString("Use the seed of sample %1").arg(index));
+  auto taken = [](const auto& layers, const std::string& name) {
+    return std::any_of(layers.begin(), layers.end(), [&](const auto& l) { return l.name == name; });
+  };
   for (CurveLayer& c : s.curves) {
-    c.name = freeLayerName(doc.state(), LayerKind::Curve, c.name);
+    if (taken(doc.curves(), c.name)) c.name = freeLayerName(doc.state(), LayerKind::Curve, c.name);
     doc.push(new AddCurveCommand(&doc, std::move(c)));
   }
   NetLayer net = std::move(s.nets.back());
-  net.name = freeLayerName(doc.state(), LayerKind::Net, net.name);
+  if (taken(doc.nets(), net.name)) net.name = freeLayerName(doc.state(), LayerKind::Net, net.name);
   doc.push(new AddNetCommand(&doc, std::move(net)));
   doc.undoStack()->endMacro();
   return static_cast<int>(doc.nets().size()) - 1;

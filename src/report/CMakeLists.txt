@@ -3,4 +3,4 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets Charts Svg)
 wm_add_library(wm_report
   SOURCES analysis_report.cpp comparison_plots.cpp flattened_net.cpp net_picture.cpp
-  PUBLIC_DEPS wm_fabrication Qt6::Widgets Qt6::Charts Qt6::Svg)
+  PUBLIC_DEPS wm_operations Qt6::Widgets Qt6::Charts Qt6::Svg)

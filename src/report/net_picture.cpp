@@ -1,5 +1,12 @@
 #include "report/net_picture.h"
 
+#include <QPainter>
+
+#include "core/format.h"
+
+#include <array>
+#include <map>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -47,6 +54,14 @@ class Raster {
     }
   }
 
+  // A screen-space disk at one depth (a marker on the surface).
+  void disk(const Vec3& c, double radius, QRgb colour) {
+    const int r = static_cast<int>(std::ceil(radius));
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx)
+        if (dx * dx + dy * dy <= radius * radius) plot(static_cast<int>(c.x()) + dx, static_cast<int>(c.y()) + dy, c.z(), colour);
+  }
+
   QImage image() const {
     QImage out(w_, h_, QImage::Format_RGB32);
     for (int y = 0; y < h_; ++y) std::copy_n(rgb_.begin() + static_cast<size_t>(y) * w_, w_, reinterpret_cast<QRgb*>(out.scanLine(y)));
@@ -68,7 +83,8 @@ class Raster {
 
 }  // namespace
 
-QImage renderNetPicture(const GuideSurface* guide, const ChebyshevNet& net, double shearLimit, QSize size) {
+QImage renderNetPicture(const GuideSurface* guide, const ChebyshevNet& net, double shearLimit, QSize size,
+                        const std::vector<std::pair<Vec3, QColor>>& dots) {
   // The view: principal axes of the net (else the guide), so the picture
   // faces the design whatever its placement; an isometric direction in that
   // frame, framing the net with a quarter of its size around it.
@@ -154,7 +170,59 @@ QImage renderNetPicture(const GuideSurface* guide, const ChebyshevNet& net, doub
     if (outline)
       for (int i = 0; i < 4; ++i) raster.line(q[i] + 0.5 * bias, q[(i + 1) % 4] + 0.5 * bias, wire);
   }
+  // Markers on the surface: drawn where the surface in front does not hide
+  // them (a depth bias of 2% of the picture's extent).
+  const double radius = 0.012 * std::min(W, H);
+  for (const auto& [p, colour] : dots) raster.disk(project(p) + Vec3(0, 0, -0.02 * extent), radius, colour.rgb());
   return raster.image().scaled(size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
+}
+
+QColor seedShareColour(double share) { return QColor::fromHsvF(0.66 - 0.5 * std::clamp(share, 0.0, 1.0), 0.9, 0.95); }
+
+QImage renderSeedMap(const GuideSurface& guide, const std::vector<SweepSample>& samples, QSize size) {
+  // Per seed, the best share over its angles.
+  std::map<std::array<double, 3>, std::pair<Vec3, double>> perSeed;
+  for (const SweepSample& s : samples) {
+    auto& e = perSeed[{s.seed.x(), s.seed.y(), s.seed.z()}];
+    e.first = s.seed;
+    e.second = std::max(e.second, s.status == "ok" ? s.targetFraction : 0.0);
+  }
+  const int best = bestSample(samples);
+  std::vector<std::pair<Vec3, QColor>> dots;
+  for (const auto& [key, v] : perSeed) dots.emplace_back(v.first, seedShareColour(v.second));
+  const int bar = std::max(40, size.height() / 10);
+  const QImage picture = renderNetPicture(&guide, ChebyshevNet(1.0), kPi / 4, QSize(size.width(), size.height() - bar), dots);
+  QImage out(size, QImage::Format_RGB32);
+  out.fill(Qt::white);
+  QPainter p(&out);
+  p.drawImage(0, 0, picture);
+  p.setRenderHint(QPainter::Antialiasing);
+  const int x0 = size.width() / 20, w = size.width() / 3, y0 = size.height() - bar + bar / 6, h = bar / 4;
+  for (int k = 0; k < w; ++k) {
+    p.setPen(seedShareColour(static_cast<double>(k) / w));
+    p.drawLine(x0 + k, y0, x0 + k, y0 + h);
+  }
+  QFont font("Sans");
+  font.setPixelSize(std::max(8, bar / 4));
+  p.setFont(font);
+  p.setPen(Qt::black);
+  p.drawText(QPointF(x0, y0 + h + font.pixelSize() * 1.1), "0%");
+  p.drawText(QPointF(x0 + w - 4 * font.pixelSize(), y0 + h + font.pixelSize() * 1.1), QObject::tr("100% of the target"));
+  if (best >= 0) {
+    // The caption across the top, shrunk to fit the width.
+    const SweepSample& b = samples[best];
+    const QString caption = QObject::tr("%1 seeds; best: sample %2 at %3, angle %4°, %5% covered within γmax")
+                                .arg(perSeed.size())
+                                .arg(b.index)
+                                .arg(QString::fromStdString(pointText(b.seed)))
+                                .arg(b.angleDeg, 0, 'g', 4)
+                                .arg(100 * b.targetFraction, 0, 'f', 1);
+    const double fit = QFontMetricsF(font, &out).horizontalAdvance(caption);
+    if (fit > 0.9 * size.width()) font.setPixelSize(std::max(6, static_cast<int>(font.pixelSize() * 0.9 * size.width() / fit)));
+    p.setFont(font);
+    p.drawText(QPointF(x0, font.pixelSize() * 1.4), caption);
+  }
+  return out;
 }
 
 }  // namespace wm::ui

@@ -619,8 +619,15 @@ class TestCli : public QObject {
     QVERIFY(plan.open(QIODevice::WriteOnly));
     plan.write(R"({"project": "sweep.wmd", "tool": "cauchy", "seeds": {"grid": [3, 3]}, "angles": {"from": 0, "to": 60, "count": 3}})");
     plan.close();
-    Run r = cli({"sweep", path("plan.json"), "-o", path("single.csv"), "--threads", "2"});
+    Run r = cli({"sweep", path("plan.json"), "-o", path("single.csv"), "--threads", "2", "--map", path("map.png")});
     QVERIFY2(r.code == 0, qPrintable(r.err));
+    // The map: the guide with the seeds coloured by their share (blue to yellow).
+    const QImage map(path("map.png"));
+    QCOMPARE(map.size(), QSize(1600, 1200));
+    int coloured = 0;
+    for (int y = 0; y < map.height(); y += 4)
+      for (int x = 0; x < map.width(); x += 4) coloured += QColor(map.pixel(x, y)).saturation() > 150;
+    QVERIFY2(coloured > 50, qPrintable(QString::number(coloured)));
     QVERIFY2(r.out.contains("samples/s") && r.out.contains("best: sample"), qPrintable(r.out));
     QProcess parallel;
     parallel.start("parallel", {"--will-cite", "-j", "2", WM_CLI_PATH, "sweep", path("plan.json"), "--threads", "1", "--shard", "{}/3", "-o",

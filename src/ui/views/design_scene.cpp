@@ -1,5 +1,7 @@
 #include "ui/views/design_scene.h"
 
+#include "report/net_picture.h"
+
 #include <QColor>
 
 #include <array>
@@ -567,7 +569,7 @@ void DesignScene::setSeedMap(const std::vector<std::pair<Vec3, double>>& seeds) 
     std::vector<std::array<unsigned char, 3>> rgb;
     for (const auto& [p, share] : seeds) {
       at.push_back(p);
-      const QColor c = QColor::fromHsvF(0.66 - 0.5 * std::clamp(share, 0.0, 1.0), 0.9, 0.95);
+      const QColor c = seedShareColour(share);  // the report figure's scale
       rgb.push_back({static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()), static_cast<unsigned char>(c.blue())});
     }
     seedActor_ = pointsActor(at, rgb, 14);
