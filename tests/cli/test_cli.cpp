@@ -643,6 +643,23 @@ class TestCli : public QObject {
     };
     QVERIFY(!slurp(path("single.csv")).isEmpty());
     QCOMPARE(slurp(path("merged.csv")), slurp(path("single.csv")));
+    // docs/sweep-slurm.sh as a Slurm array's three tasks would run it.
+    for (int task = 1; task <= 3; ++task) {
+      QProcess slurm;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      env.insert("PATH", QFileInfo(WM_CLI_PATH).absolutePath() + ":" + env.value("PATH"));
+      env.insert("SLURM_ARRAY_TASK_COUNT", "3");
+      env.insert("SLURM_ARRAY_TASK_ID", QString::number(task));
+      env.insert("SLURM_ARRAY_TASK_MIN", "1");
+      slurm.setProcessEnvironment(env);
+      slurm.setWorkingDirectory(dir_.path());
+      slurm.start("bash", {QString(WM_TEST_DATA_DIR) + "/../docs/sweep-slurm.sh", path("plan.json")});
+      QVERIFY(slurm.waitForFinished(60000));
+      QVERIFY2(slurm.exitCode() == 0, qPrintable(slurm.readAllStandardError()));
+    }
+    r = cli({"sweep", "merge", path("sweep-part-1.csv"), path("sweep-part-2.csv"), path("sweep-part-3.csv"), "-o", path("slurm.csv")});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QCOMPARE(slurp(path("slurm.csv")), slurp(path("single.csv")));
     r = cli({"sweep", "pick", path("plan.json"), "--best", path("merged.csv"), "-o", path("best.wmd")});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     const Run info = cli({"info", path("best.wmd"), "--json"});
