@@ -56,9 +56,9 @@ int main(int argc, char** argv) {
   };
   std::vector<Case> cases;
   cases.push_back({"cap (example), ℓ = 1.6", planOn(std::make_shared<GuideSurface>(makeExampleGuide("cap")), 1.6, 4, 4)});
-  const std::string mushroom = std::string(WM_SOURCE_DIR) + "/../shared/meshes/mushroom.off";
+  const std::string mushroom = std::string(WM_SOURCE_DIR) + "/data/meshes/cgal/mushroom.off";
   if (access(mushroom.c_str(), R_OK) == 0)
-    cases.push_back({"mushroom (../shared), ℓ = 0.01", planOn(std::make_shared<GuideSurface>(readGuideFile(mushroom)), 0.01, 4, 4)});
+    cases.push_back({"mushroom (data/meshes/cgal), ℓ = 0.01", planOn(std::make_shared<GuideSurface>(readGuideFile(mushroom)), 0.01, 4, 4)});
   std::printf("| guide | samples | mean cells per net | threads | beside | seconds | samples/s |\n|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
     std::vector<SweepSample> rows = runSweep(c.plan, 1, 1, 2);  // warm: the guide's BVH is built once, not in the first row

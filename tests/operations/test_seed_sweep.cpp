@@ -11,6 +11,9 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "design/example_guides.h"
+#include "document/commands.h"
+#include "operations/document_actions.h"
 #include "operations/recipe.h"
 #include "operations/seed_sweep.h"
 #include "test_support.h"
@@ -93,6 +96,41 @@ class TestSeedSweep : public QObject {
     QVERIFY(!rows.empty());
     QVERIFY(bestSample(rows) >= 0);
     QVERIFY(rows[bestSample(rows)].liveCells > 50);
+  }
+
+  // The default ℓ of a new design (examples: diagonal / 20; imported
+  // meshes: diagonal / 60) makes a real net — at least 100 cells — from
+  // some seed of a small grid, on every example and on the seven real
+  // meshes of data/meshes/cgal (unit-size scans, closed and open, genus 0–2).
+  void theDefaultEdgeLengthMakesANetOnEveryExampleAndRealMesh() {
+    std::vector<std::pair<std::string, DocumentState>> designs;
+    for (const auto& e : exampleGuides()) {
+      Document doc;
+      newDocumentWithExample(doc, e.name);
+      designs.emplace_back(e.name, doc.state());
+    }
+    const QDir meshes(QString(WM_TEST_DATA_DIR) + "/meshes/cgal");
+    const QStringList files = meshes.entryList({"*.off"});
+    QCOMPARE(files.size(), 7);
+    for (const QString& f : files) {
+      Document doc;
+      importGuide(doc, meshes.filePath(f).toStdString());
+      DesignSettings s = doc.settings();
+      s.edgeLength = suggestedEdgeLength(*doc.guide());  // what `new --guide` sets
+      doc.push(new SetSettingsCommand(&doc, s));
+      designs.emplace_back(f.toStdString(), doc.state());
+    }
+    for (auto& [name, design] : designs) {
+      SweepPlan p;
+      p.design = design;
+      p.seeds = sweepGridSeeds(design.guide, 3, 3, "+z");
+      p.anglesDeg = {0, 45};
+      const std::vector<SweepSample> rows = runSweep(p);
+      const int best = bestSample(rows);
+      QVERIFY2(best >= 0 && rows[best].liveCells >= 100,
+               qPrintable(QString::fromStdString(name) + ": " + QString::number(best >= 0 ? rows[best].liveCells : 0) + " cells at ℓ = " +
+                          QString::number(design.settings.edgeLength)));
+    }
   }
 
   void badPlansNameTheFileAndTheField() {
