@@ -70,6 +70,7 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
   const Args args = parse(a, "analyze", {"--net", "--rect", "--scan", "--box"}, {"--json"});
   if (args.positional.size() != 1) usage("analyze: expects one project file");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
+  const std::string unit = s.guide ? s.guide->unit() : std::string("mm");  // every length printed is in it
   if (!s.guide) usage("analyze: " + args.positional[0] + " has no guide surface");
   const int netIndex = args.has("--net") ? integers(args, "--net", 1, "analyze")[0] : 0;
   const ChebyshevNet* net = nullptr;
@@ -178,8 +179,8 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     out << "\n";
     const Table1Row& row = *r.table1;
     out << "Table 1:            N = " << row.vertices << ", K = " << fmt(row.curvature, 4) << ", γmax = " << fmt(row.shearLimitDeg, 3)
-        << "°, ℓ = " << fmt(row.edgeLength, 4) << ", " << row.cells << " cells, sheet " << fmt(row.sheetWidth, 5) << " × "
-        << fmt(row.sheetHeight, 5) << "\n";
+        << "°, ℓ = " << fmt(row.edgeLength, 4) << " " << unit << ", " << row.cells << " cells, sheet " << fmt(row.sheetWidth, 5)
+        << " × " << fmt(row.sheetHeight, 5) << " " << unit << "\n";
   }
   if (r.scanAsked)
     out << "largest rectangle within the shear budget: "

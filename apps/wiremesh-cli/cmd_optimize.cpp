@@ -202,7 +202,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   out << "optimized net " << req.net << " (" << req.backend << "): " << res.result.iterations << " iterations in " << fmt(res.result.solveSeconds, 3)
       << " s (" << res.result.stopReason << "); max edge error " << fmt(100 * m.maxEdgeError, 3) << "%, shear violation "
       << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
-      << fmt(m.maxDeviation, 4) << ", objective " << fmt(m.objective(), 6) << "; " << crossingsAfter << " self-intersections (" << crossingsBefore << " at the start); wrote "
+      << fmt(m.maxDeviation, 4) << " " << (doc.guide() ? doc.guide()->unit() : std::string("mm")) << ", objective " << fmt(m.objective(), 6) << "; " << crossingsAfter << " self-intersections (" << crossingsBefore << " at the start); wrote "
       << outPath << "\n";
   if (!res.result.details.empty()) {
     out << "  " << req.backend << ":";

@@ -174,14 +174,15 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
         << fmt(r["absoluteCurvature"].toDouble()) << ")\n";
   }
   if (result.contains("nets")) {
-    out << "settings:            ℓ = " << fmt(result["edgeLength"].toDouble()) << ", γmax = "
+    const std::string u = " " + result["guide"].toObject()["unit"].toString("mm").toStdString();
+    out << "settings:            ℓ = " << fmt(result["edgeLength"].toDouble()) << u << ", γmax = "
         << fmt(result["shearLimitDeg"].toDouble()) << "°\n"
         << "curves:              " << result["curves"].toInt() << "\n";
     for (const QJsonValue& v : result["nets"].toArray()) {
       const QJsonObject n = v.toObject();
       out << "net '" << n["name"].toString().toStdString() << "' (" << n["topology"].toString().toStdString()
           << "): " << n["vertices"].toInt() << " vertices, " << n["liveCells"].toInt() << "/" << n["cells"].toInt()
-          << " live cells, ℓ = " << fmt(n["edgeLength"].toDouble()) << ", max edge error "
+          << " live cells, ℓ = " << fmt(n["edgeLength"].toDouble()) << u << ", max edge error "
           << fmt(100 * n["maxEdgeError"].toDouble(), 3) << "%, max |γ| " << fmt(n["maxAbsShearDeg"].toDouble(), 4)
           << "°, over γmax by " << fmt(n["maxShearViolationDeg"].toDouble(), 3) << "°\n";
     }

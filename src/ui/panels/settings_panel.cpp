@@ -70,8 +70,8 @@ void SettingsPanel::refresh() {
   const GuideSurface* g = doc_->guide();
   const QString unit = g ? QString::fromStdString(g->unit()) : QStringLiteral("mm");
   edgeLength_->setSuffix(" " + unit);
-  // The suffix and the tooltip say the same unit: the guide's (mm unless its
-  // project says otherwise; issue 17 brings units for imported meshes).
+  // The suffix and the tooltip say the same unit: the guide's (from its
+  // file, the user's answer on import, or Edit › Convert units).
   edgeLength_->setToolTip(tr("ℓ: the length of every wire segment, in the guide's unit (%1)").arg(unit));
   guideInfo_->setText(g ? tr("%1\n%2 vertices, %3 faces, diagonal %4 %5")
                               .arg(QString::fromStdString(g->sourceName()))
