@@ -52,34 +52,36 @@ void setImportedGuide(Document& doc, std::shared_ptr<GuideSurface> guide, const 
   doc.undoStack()->endMacro();
 }
 
-std::shared_ptr<GuideSurface> applyImportOptions(GuideSurface read, const GuideImportOptions& options, GuideSource* source,
-                                                 std::vector<std::string>* notes) {
-  const std::string name = read.sourceName();
+std::shared_ptr<GuideSurface> applyImportOptions(std::shared_ptr<GuideSurface> read, const GuideImportOptions& options,
+                                                 GuideSource* source, std::vector<std::string>* notes) {
+  const std::string name = read->sourceName();
   if (!(options.scale > 0) || !std::isfinite(options.scale))
     throw WireMeshError(ErrorKind::Usage, name + ": the scale must be a positive number, not " + numberText(options.scale));
   auto note = [&](const std::string& n) {
     if (notes) notes->push_back(name + ": " + n);
   };
   if (options.unit) {
-    if (read.unitDeclared() && read.lengthUnit() != *options.unit)
-      note(std::string("the file says its unit is ") + unitSymbol(read.lengthUnit()) + "; taken as " +
+    if (read->unitDeclared() && read->lengthUnit() != *options.unit)
+      note(std::string("the file says its unit is ") + unitSymbol(read->lengthUnit()) + "; taken as " +
            unitSymbol(*options.unit) + " as asked");
-    read.setUnit(*options.unit);
-  } else if (!read.unitDeclared()) {
-    note(std::string("the file does not declare its unit; its numbers are taken as ") + unitSymbol(read.lengthUnit()) +
+    read->setUnit(*options.unit);
+  } else if (!read->unitDeclared()) {
+    note(std::string("the file does not declare its unit; its numbers are taken as ") + unitSymbol(read->lengthUnit()) +
          " (say which with --unit, or Guide unit in the workbench)");
   }
   double factor = options.scale;
-  LengthUnit unit = read.lengthUnit();
+  LengthUnit unit = read->lengthUnit();
   if (options.convertTo) {
     factor *= unitConversion(unit, *options.convertTo);
     unit = *options.convertTo;
   }
-  auto guide = std::make_shared<GuideSurface>(factor == 1.0 ? std::move(read) : scaledGuide(read, factor));
-  guide->setUnit(unit);
-  if (factor != 1.0) note("scaled by " + numberText(factor) + " (unit " + unitSymbol(unit) + ")");
+  if (factor != 1.0) {
+    read = std::make_shared<GuideSurface>(scaledGuide(*read, factor));
+    note("scaled by " + numberText(factor) + " (unit " + unitSymbol(unit) + ")");
+  }
+  read->setUnit(unit);
   if (source) source->scale *= factor;
-  return guide;
+  return read;
 }
 
 void importGuide(Document& doc, const std::string& path, std::vector<std::string>* warnings, bool embed, std::string* note,
@@ -87,7 +89,7 @@ void importGuide(Document& doc, const std::string& path, std::vector<std::string
   GuideSource source;
   source.filePath = QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString();
   source.embed = embed;
-  auto guide = applyImportOptions(readGuideFile(path, warnings), options, &source, warnings);
+  auto guide = applyImportOptions(std::make_shared<GuideSurface>(readGuideFile(path, warnings)), options, &source, warnings);
   setImportedGuide(doc, std::move(guide), source, note);
 }
 

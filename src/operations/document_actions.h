@@ -27,8 +27,10 @@ struct GuideImportOptions {
 // factor applied is added to `source->scale`. Notes say what was assumed or
 // changed ("… does not declare its unit; its numbers are taken as mm").
 // Throws WireMeshError(Usage) for a scale that is not a positive number.
-std::shared_ptr<GuideSurface> applyImportOptions(GuideSurface read, const GuideImportOptions& options, GuideSource* source,
-                                                 std::vector<std::string>* notes);
+// `read` is the caller's own (not yet in a document): its unit is set in
+// place, and only a scale makes a new guide.
+std::shared_ptr<GuideSurface> applyImportOptions(std::shared_ptr<GuideSurface> read, const GuideImportOptions& options,
+                                                 GuideSource* source, std::vector<std::string>* notes);
 
 // The whole design multiplied by `factor` > 0 — guide, curves, nets and ℓ —
 // with the guide's unit then `unit` (if given): a unit change

@@ -105,9 +105,13 @@ DocumentState withStartCurves(const SweepPlan& plan, const GuideQueries& q, int 
   const Vec3 n = q.guide().faceNormal(foot.face);
   if (seedOut) *seedOut = seed;
   if (angleOut) *angleOut = plan.anglesDeg[index % nA];
-  DocumentState s = plan.design;
-  s.curves.clear();
-  s.nets.clear();
+  // The design's guide, weights and settings, without its curves and nets
+  // (a project's own 55k-vertex net is not copied for every sample).
+  DocumentState s;
+  s.guide = plan.design.guide;
+  s.guideSource = plan.design.guideSource;
+  s.settings = plan.design.settings;
+  s.weights = plan.design.weights;
   const double ell = s.settings.edgeLength;
   auto section = [&](const Vec3& normal, const char* name) {
     CurveRequest c;
@@ -342,9 +346,10 @@ DocumentState sampleDesign(const SweepPlan& plan, int index) {
 }
 
 int useSweepSample(Document& doc, const SweepPlan& plan, int index) {
-  if (doc.guide() != plan.design.guide.get() && doc.guide() && plan.design.guide &&
-      doc.guide()->vertexCount() != plan.design.guide->vertexCount())
-    throw WireMeshError(ErrorKind::Usage, "sweep: the sample was planned on another guide");
+  // The guide is immutable and shared: the same object, or the sweep was
+  // made on another (or a rescaled) guide and its seeds mean nothing here.
+  if (doc.state().guide != plan.design.guide)
+    throw WireMeshError(ErrorKind::Usage, "sweep: the design's guide changed since the seeds were explored; explore them again");
   DocumentState s = sampleDesign(plan, index);  // may throw: the document is untouched
   doc.undoStack()->beginMacro(QString("Use the seed of sample %1").arg(index));
   auto taken = [](const auto& layers, const std::string& name) {

@@ -503,8 +503,8 @@ class TestMainWindow : public QObject {
     p->setAngles(0, 45, 2);
     p->run();
     QVERIFY(p->isRunning() || !p->samples().empty());
-    QTRY_VERIFY_WITH_TIMEOUT(!p->isRunning(), 60000);
-    QVERIFY2(!p->samples().empty(), qPrintable(p->lastMessage()));
+    // The job ends on its thread before its result reaches the panel on this one.
+    QTRY_VERIFY_WITH_TIMEOUT(!p->isRunning() && !p->samples().empty(), 60000);
     QVERIFY(w_->scene()->seedMapCount() > 0);
     const int index = doc->undoStack()->index();
     const size_t nets = doc->nets().size(), curves = doc->curves().size();
@@ -760,7 +760,8 @@ class TestMainWindow : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(status->text().startsWith("ceres:"), 60000);  // ADMM is done, Ceres runs
     cmp->stop();
     QTRY_VERIFY_WITH_TIMEOUT(!cmp->isRunning(), 60000);
-    QVERIFY2(cmp->comparison() && cmp->comparison()->cancelled, qPrintable(cmp->lastMessage()));
+    // Under load the job's end reaches the panel a moment after the job stops.
+    QTRY_VERIFY2_WITH_TIMEOUT(cmp->comparison() && cmp->comparison()->cancelled, qPrintable(cmp->lastMessage()), 20000);
     QCOMPARE(cmp->table()->rowCount(), 2);
     QCOMPARE(cmp->table()->item(0, 0)->text(), QString("admm"));
     QCOMPARE(cmp->table()->item(1, 0)->text(), QString("ceres (stopped)"));

@@ -56,7 +56,7 @@ QString applyLoadedFile(Document& doc, LoadedFile& file, const GuideImportOption
   std::string fitted;  // the import and, if it needs one, an ℓ that fits: one undo step
   std::vector<std::string> notes;
   try {
-    file.guide = applyImportOptions(*file.guide, options, &source, &notes);
+    file.guide = applyImportOptions(file.guide, options, &source, &notes);  // the loader's own guide: no copy
     setImportedGuide(doc, file.guide, source, &fitted);
   } catch (const std::exception& e) {
     return QString::fromStdString(e.what());  // what was pushed stays one undo step

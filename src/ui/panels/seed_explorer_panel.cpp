@@ -101,6 +101,13 @@ SeedExplorerPanel::SeedExplorerPanel(Document* doc, QWidget* parent) : QWidget(p
   connect(use_, &QPushButton::clicked, this, [this] { useSelected(); });
   connect(table_, &QTableWidget::cellDoubleClicked, this, [this] { useSelected(); });
   connect(&job_, &BackgroundJob::finished, this, &SeedExplorerPanel::finished);
+  // Samples of another guide mean nothing on this one.
+  connect(doc_, &Document::guideChanged, this, [this] {
+    plan_.reset();
+    samples_.clear();
+    table_->setRowCount(0);
+    use_->setEnabled(false);
+  });
   auto* tick = new QTimer(this);
   tick->setInterval(200);
   connect(tick, &QTimer::timeout, this, [this] {
