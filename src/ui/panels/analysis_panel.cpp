@@ -259,10 +259,11 @@ void AnalysisPanel::show(const AnalysisResult& r) {
     };
     // Both regions: the block the user selected (the verdict's) and the dual
     // rectangle between the corner cells' centres (what Eq. 2 measures).
-    row(tr("selected block"), tr("%1 cells, area %2").arg(h.rect.width() * h.rect.height()).arg(h.blockArea, 0, 'g', 5));
+    const QString u = doc_->guide() ? QString::fromStdString(doc_->guide()->unit()) : QStringLiteral("mm");
+    row(tr("selected block"), tr("%1 cells, area %2 %3²").arg(h.rect.width() * h.rect.height()).arg(h.blockArea, 0, 'g', 5).arg(u));
     if (h.guideCurvatureCells) row(tr("  guide's ∫K under it"), deg(*h.guideCurvatureCells));
     row(tr("  the net covers"), deg(h.blockNetCurvature));
-    row(tr("dual rectangle (Eq. 2)"), tr("area %1").arg(h.dualArea, 0, 'g', 5));
+    row(tr("dual rectangle (Eq. 2)"), tr("area %1 %2²").arg(h.dualArea, 0, 'g', 5).arg(u));
     if (h.guideCurvatureDual) row(tr("  guide's ∫K under it"), deg(*h.guideCurvatureDual));
     row(tr("  2π − Σα"), QString("%1 (%2 rad)").arg(deg(h.hazzidakis)).arg(h.hazzidakis, 0, 'g', 5));
     row(tr("corner angles α"), QString("%1, %2, %3, %4").arg(deg(h.cornerAngles[0]), deg(h.cornerAngles[1]), deg(h.cornerAngles[2]), deg(h.cornerAngles[3])));
@@ -274,14 +275,15 @@ void AnalysisPanel::show(const AnalysisResult& r) {
                                                 : QString::fromStdString(r.hazzidakisError));
   }
   if (r.table1)
-    table1_->setText(tr("Table 1: N = %1, K = %2, γmax = %3°, ℓ = %4, %5 cells, sheet %6 × %7")
+    table1_->setText(tr("Table 1: N = %1, K = %2, γmax = %3°, ℓ = %4 %8, %5 cells, sheet %6 × %7 %8")
                          .arg(r.table1->vertices)
                          .arg(r.table1->curvature, 0, 'g', 4)
                          .arg(r.table1->shearLimitDeg, 0, 'g', 3)
                          .arg(r.table1->edgeLength, 0, 'g', 4)
                          .arg(r.table1->cells)
                          .arg(r.table1->sheetWidth, 0, 'g', 5)
-                         .arg(r.table1->sheetHeight, 0, 'g', 5));
+                         .arg(r.table1->sheetHeight, 0, 'g', 5)
+                         .arg(doc_->guide() ? QString::fromStdString(doc_->guide()->unit()) : QStringLiteral("mm")));
   else
     table1_->clear();
   if (r.selfIntersections) {
@@ -316,7 +318,8 @@ void AnalysisPanel::show(const AnalysisResult& r) {
     old = deviationChart_->chart();
     const double ell = r.table1 ? r.table1->edgeLength : doc_->settings().edgeLength;
     QChart* deviation =
-        makeHistogramChart(r.distributions->deviationHistogram, tr("distance to the guide"), tr("units"), {}, 1e-3 * ell);
+        makeHistogramChart(r.distributions->deviationHistogram, tr("distance to the guide"),
+                           doc_->guide() ? QString::fromStdString(doc_->guide()->unit()) : QStringLiteral("mm"), {}, 1e-3 * ell);
     makeCompact(deviation);
     deviationChart_->setChart(deviation);
     delete old;

@@ -182,6 +182,10 @@ double SolverPanel::backendOption(const std::string& key) const {
   return 0;
 }
 
+QString SolverPanel::lengthUnit() const {
+  return doc_->guide() ? QString::fromStdString(doc_->guide()->unit()) : QStringLiteral("mm");
+}
+
 void SolverPanel::setBackendOption(const std::string& key, double value) {
   optionValues_[key] = value;
   rebuildBackendOptions();
@@ -255,11 +259,12 @@ void SolverPanel::addPoint(const SolverMetrics& m) {
     }
   if (plotHi_ > 0)
     yAxis_->setRange(std::pow(10, std::floor(std::log10(plotLo_))), std::pow(10, std::ceil(std::log10(plotHi_))));
-  status_->setText(tr("iteration %1: edge error %2%, shear +%3°, mean deviation %4")
+  status_->setText(tr("iteration %1: edge error %2%, shear +%3°, mean deviation %4 %5")
                        .arg(m.iteration)
                        .arg(100 * m.maxEdgeError, 0, 'g', 3)
                        .arg(m.maxShearViolationDeg, 0, 'g', 3)
-                       .arg(m.meanDeviation, 0, 'g', 3));
+                       .arg(m.meanDeviation, 0, 'g', 3)
+                       .arg(lengthUnit()));
 }
 
 void SolverPanel::run() {
@@ -339,14 +344,15 @@ void SolverPanel::finished() {
   scene_->setStopMarkers(marks);
   lastSelfIntersections_ = static_cast<int>(crossings.size());
   const SolverMetrics& m = r.history.back();
-  lastMessage_ = tr("Optimized with %1 in %2 iterations (%3, %4 s): edge error %5%, shear +%6°, mean deviation %7")
+  lastMessage_ = tr("Optimized with %1 in %2 iterations (%3, %4 s): edge error %5%, shear +%6°, mean deviation %7 %8")
                      .arg(QString::fromStdString(r.backend))
                      .arg(r.iterations)
                      .arg(QString::fromStdString(r.stopReason))
                      .arg(r.solveSeconds, 0, 'g', 3)
                      .arg(100 * m.maxEdgeError, 0, 'g', 3)
                      .arg(m.maxShearViolationDeg, 0, 'g', 3)
-                     .arg(m.meanDeviation, 0, 'g', 3);
+                     .arg(m.meanDeviation, 0, 'g', 3)
+                     .arg(lengthUnit());
   lastMessage_ += tr("; %n self-intersection(s)", nullptr, lastSelfIntersections_);
   // Feasible or told: a result outside the constraint tolerances is kept (it
   // is undoable) but marked, here in red and in History's entry.

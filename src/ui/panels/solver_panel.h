@@ -63,6 +63,7 @@ class SolverPanel : public QWidget {
   void failed(const QString& text);
 
  private:
+  QString lengthUnit() const;  // the guide's unit symbol, for lengths in messages
   void rebuildBackendOptions();
   void addPoint(const SolverMetrics& m);
   void finished();
