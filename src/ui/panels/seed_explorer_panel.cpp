@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -26,8 +27,9 @@ SeedExplorerPanel::SeedExplorerPanel(Document* doc, QWidget* parent) : QWidget(p
   auto* form = new QFormLayout;
   tool_ = new QComboBox(this);
   tool_->setObjectName("sweepTool");
-  tool_->addItem(tr("Cauchy (two crossing curves)"), "cauchy");
-  tool_->addItem(tr("Zig-zag (a loop)"), "zigzag");
+  tool_->addItem(tr("Cauchy"), "cauchy");
+  tool_->addItem(tr("Zig-zag"), "zigzag");
+  tool_->setToolTip(tr("Cauchy: two plane sections crossing at the seed; zig-zag: one loop through it"));
   form->addRow(tr("Tool"), tool_);
   auto* grid = new QHBoxLayout;
   nx_ = new QSpinBox(this);
@@ -41,9 +43,10 @@ SeedExplorerPanel::SeedExplorerPanel(Document* doc, QWidget* parent) : QWidget(p
   ny_->setObjectName("sweepGridY");
   from_ = new QComboBox(this);
   from_->setObjectName("sweepFrom");
-  for (const char* f : {"+z", "-z", "+x", "-x", "+y", "-y"}) from_->addItem(tr("seen from %1").arg(f), f);
-  grid->addWidget(from_);
+  for (const char* f : {"+z", "-z", "+x", "-x", "+y", "-y"}) from_->addItem(tr("from %1").arg(f), f);
+  from_->setToolTip(tr("The grid covers the guide as seen from this side: each seed is where a ray from there meets it"));
   form->addRow(tr("Seed grid"), grid);
+  form->addRow(tr("Seen"), from_);
   auto* angles = new QHBoxLayout;
   angleFrom_ = new QDoubleSpinBox(this);
   angleTo_ = new QDoubleSpinBox(this);
@@ -56,9 +59,9 @@ SeedExplorerPanel::SeedExplorerPanel(Document* doc, QWidget* parent) : QWidget(p
   angleCount_ = new QSpinBox(this);
   angleCount_->setRange(1, 360);
   angleCount_->setValue(4);
-  angleCount_->setSuffix(tr(" angles"));
-  angles->addWidget(angleCount_);
+  angleCount_->setToolTip(tr("How many start angles, evenly from the first to the last"));
   form->addRow(tr("Start angle"), angles);
+  form->addRow(tr("Angles"), angleCount_);
   optimize_ = new QSpinBox(this);
   optimize_->setRange(0, 10000);
   optimize_->setSpecialValueText(tr("integrate only"));
@@ -72,10 +75,10 @@ SeedExplorerPanel::SeedExplorerPanel(Document* doc, QWidget* parent) : QWidget(p
   use_ = new QPushButton(tr("Use this seed"), this);
   use_->setObjectName("sweepUse");
   use_->setEnabled(false);
-  auto* buttons = new QHBoxLayout;
-  buttons->addWidget(run_);
-  buttons->addWidget(stop_);
-  buttons->addWidget(use_);
+  auto* buttons = new QGridLayout;  // two rows: the dock is narrow
+  buttons->addWidget(run_, 0, 0);
+  buttons->addWidget(stop_, 0, 1);
+  buttons->addWidget(use_, 1, 0, 1, 2);
   progress_ = new QProgressBar(this);
   progress_->hide();
   summary_ = new QLabel(tr("Sweeps the seed and the start angle: each sample is a net; the table lists them by the area they cover within γmax."), this);
@@ -87,6 +90,7 @@ SeedExplorerPanel::SeedExplorerPanel(Document* doc, QWidget* parent) : QWidget(p
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->hide();
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setMinimumHeight(160);
 
   auto* layout = new QVBoxLayout(this);
