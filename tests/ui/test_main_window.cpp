@@ -506,6 +506,13 @@ class TestMainWindow : public QObject {
     // The job ends on its thread before its result reaches the panel on this one.
     QTRY_VERIFY_WITH_TIMEOUT(!p->isRunning() && !p->samples().empty(), 60000);
     QVERIFY(w_->scene()->seedMapCount() > 0);
+    // … and the same map as a report figure, drawn off the UI thread.
+    QTemporaryDir dir;
+    w_->setFileChooser([&](MainWindow::FileDialog kind) { return kind == MainWindow::FileDialog::ExportSeedMap ? dir.filePath("seeds") : QString(); });
+    w_->action("actionExportSeedMap")->trigger();
+    QTRY_VERIFY(!w_->exportRunning() && QFile::exists(dir.filePath("seeds.png")));
+    QCOMPARE(QImage(dir.filePath("seeds.png")).size(), QSize(1600, 1200));
+    w_->setFileChooser([this](MainWindow::FileDialog) { return nextFile_; });  // the suite's own again
     const int index = doc->undoStack()->index();
     const size_t nets = doc->nets().size(), curves = doc->curves().size();
     QVERIFY2(p->useSelected() >= 0, qPrintable(p->lastMessage()));

@@ -39,6 +39,7 @@
 #include "design/example_guides.h"
 #include "report/analysis_report.h"
 #include "report/flattened_net.h"
+#include "report/net_picture.h"
 #include "ui/panels/analysis_panel.h"
 #include "ui/panels/compare_panel.h"
 #include "ui/panels/seed_explorer_panel.h"
@@ -101,6 +102,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
       case FileDialog::ExportFe:
         return QFileDialog::getSaveFileName(this, tr("Export the net for FE"), {},
                                             tr("VTK unstructured grid (*.vtu);;VTK poly data with the guide (*.vtp);;Abaqus input (*.inp)"));
+      case FileDialog::ExportSeedMap:
+        return QFileDialog::getSaveFileName(this, tr("Export the seed map"), {}, tr("PNG image (*.png)"));
       case FileDialog::ExportRollLayout:
         return QFileDialog::getSaveFileName(this, tr("Export the roll layout"), {}, tr("Roll layout (*.svg *.pdf)"));
       case FileDialog::ExportDxf:
@@ -466,6 +469,25 @@ void MainWindow::createFileMenu() {
   QAction* actRollBias = make("actionExportRollLayoutBias", tr("Roll layout, wires on the bias (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actRollBias, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Bias); });
   exportMenu->addAction(actRollBias);
+  // The Seed explorer's latest result as a report figure (wiremesh-cli sweep --map).
+  QAction* actSeedMap = make("actionExportSeedMap", tr("Seed map (PNG)…"), {}, nullptr, ActsOn::Guide);
+  connect(actSeedMap, &QAction::triggered, this, [this] {
+    if (seedExplorer_->samples().empty()) {
+      statusBar()->showMessage(tr("Explore the seeds first (the Seed explorer dock)."), 5000);
+      return;
+    }
+    QString path = chooseFile_(FileDialog::ExportSeedMap);
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".png";
+    auto image = std::make_shared<QImage>();
+    runExport(tr("Drawing the seed map…"),
+              [guide = doc_.state().guide, samples = seedExplorer_->samples(), image] { *image = renderSeedMap(*guide, samples, QSize(1600, 1200)); },
+              [this, path, image] {
+                if (!image->save(path)) reportError(tr("%1: the seed map cannot be written").arg(path));
+                else statusBar()->showMessage(tr("Wrote %1").arg(path), 8000);
+              });
+  });
+  exportMenu->addAction(actSeedMap);
   QAction* actExportShaded = make("actionExportPatternShear", tr("Flattened net shaded by shear (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
   connect(actExportShaded, &QAction::triggered, this, [=] { exportPattern(true); });
   exportMenu->addAction(actExportShaded);

@@ -61,7 +61,7 @@ class MainWindow : public QMainWindow {
   CurrentNet* currentNet() const { return currentNet_; }
 
   // Hooks that tests replace so no modal dialog ever blocks them.
-  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern, Recipe, ExportNet, Screenshot, ExportDxf, ExportFe, ExportRollLayout };
+  enum class FileDialog { Open, Save, ImportGuide, ExportGuide, ExportReport, ExportPattern, Recipe, ExportNet, Screenshot, ExportDxf, ExportFe, ExportRollLayout, ExportSeedMap };
   using FileChooser = std::function<QString(FileDialog)>;
   using MessageSink = std::function<void(const QString& title, const QString& text)>;
   // What to do with unsaved changes before they would be replaced.
