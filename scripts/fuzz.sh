@@ -13,7 +13,7 @@ cmake --build --preset fuzz
 ctest --preset fuzz -j 2
 [ "$seconds" = 0 ] && exit 0
 status=0
-for target in fuzz_mesh fuzz_project fuzz_recipe; do
+for target in fuzz_mesh fuzz_project fuzz_recipe fuzz_sweep; do
   corpus="build/fuzz/corpus/$target" findings="build/fuzz/findings/$target"
   mkdir -p "$corpus" "$findings"
   cp -n tests/fuzz/corpus/"$target"/* "$corpus"/ 2>/dev/null || true  # the seeds; the repo's copy stays as it is
