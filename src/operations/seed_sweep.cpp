@@ -88,7 +88,7 @@ double targetArea(const GuideSurface& g, const std::optional<BoundingBox>& box) 
   for (int f = 0; f < g.faceCount(); ++f) {
     const auto t = g.faceVertices(f);
     const Vec3 a = g.position(t[0]), b = g.position(t[1]), c = g.position(t[2]);
-    if (box && !box->distanceTo((a + b + c) / 3) == 0) continue;
+    if (box && box->distanceTo((a + b + c) / 3) > 0) continue;  // centroid outside the target
     area += 0.5 * (b - a).cross(c - a).norm();
   }
   return area;
@@ -304,7 +304,7 @@ std::vector<SweepSample> runSweep(const SweepPlan& plan, int shard, int shards, 
           if (plan.target) {
             Vec3 mid = Vec3::Zero();
             for (int v : c.v) mid += net.position(v) / 4;
-            if (!plan.target->distanceTo(mid) == 0) continue;
+            if (plan.target->distanceTo(mid) > 0) continue;
           }
           s.targetFraction += a;
         }

@@ -75,6 +75,23 @@ class TestSeedSweep : public QObject {
     QCOMPARE(d.nets.back().net.liveCellCount(), rows[best].liveCells);
   }
 
+  // A target region: the share is of the guide's area inside the box, and a
+  // net's cells outside the box do not count towards it. The cap's net at
+  // the apex covers the centre, so a box round the apex is covered more
+  // fully than the whole guide, and a box far from any net not at all.
+  void theTargetShareCountsOnlyTheTargetRegion() {
+    const std::string seed = "\"seeds\": {\"points\": [[0, 0, 100]]}, \"angles\": [0]";
+    const SweepSample whole = runSweep(readSweepPlan(QString::fromStdString(plan(dir_, seed))))[0];
+    const SweepSample centre =
+        runSweep(readSweepPlan(QString::fromStdString(plan(dir_, seed + ", \"target\": [-30, -30, 0, 30, 30, 200]"))))[0];
+    const SweepSample away =
+        runSweep(readSweepPlan(QString::fromStdString(plan(dir_, seed + ", \"target\": [500, 500, 0, 600, 600, 200]"))))[0];
+    QCOMPARE(centre.coveredArea, whole.coveredArea);  // the area covered does not depend on the target
+    QVERIFY2(centre.targetFraction > whole.targetFraction, qPrintable(QString("%1 vs %2").arg(centre.targetFraction).arg(whole.targetFraction)));
+    QVERIFY(centre.targetFraction > 0.9 && centre.targetFraction <= 1);
+    QCOMPARE(away.targetFraction, 0.0);
+  }
+
   void shardsMergedEqualTheSingleRunWhateverTheThreads() {
     const SweepPlan p =
         readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"grid\": [3, 3]}, \"angles\": {\"from\": 0, \"to\": 60, \"count\": 3}")));
