@@ -62,7 +62,7 @@ QJsonObject layoutJson(const RollLayout& l, LengthUnit unit) {
 
 int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
-    out << "usage: wiremesh-cli sheets project.wmd --roll-width W [--bias] [--gap G] [--net K]\n"
+    out << "usage: wiremesh-cli sheets project.wmd --roll-width W [--bias] [--gap G] [--net K] [--save-material]\n"
            "                          [-o layout.svg|layout.pdf] [--json]\n\n"
            "Wire mesh comes on rolls of a fixed width. Says whether the flattened net fits\n"
            "across the roll (the wires straight along its edges, or --bias at 45 degrees);\n"
@@ -70,10 +70,12 @@ int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
            "each sheet and each seam between two sheets (the wire line and its run), lays\n"
            "the sheets on the roll for the shortest length and reports the roll used, the\n"
            "material and the waste. W and G are lengths in the guide's unit, or with their\n"
-           "own (\"1.2m\", \"48in\"). -o draws the sheets on the net and on the roll.\n";
+           "own (\"1.2m\", \"48in\"). -o draws the sheets on the net and on the roll.\n"
+           "--save-material also cuts a net that fits when sheets use less roll (seams\n"
+           "for material: a cross-shaped net wastes most of its bounding box).\n";
     return 0;
   }
-  const Args args = parse(a, "sheets", {"--roll-width", "--gap", "--net", "-o", "--output"}, {"--bias", "--json"});
+  const Args args = parse(a, "sheets", {"--roll-width", "--gap", "--net", "-o", "--output"}, {"--bias", "--json", "--save-material"});
   if (args.positional.size() != 1) usage("sheets: expects one project file");
   if (!args.has("--roll-width")) usage("sheets: missing --roll-width W");
   const DocumentState s = loadProject(QString::fromStdString(args.positional[0]));
@@ -83,6 +85,7 @@ int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
   roll.width = parseLengthIn(args.get("--roll-width"), unit, "sheets: --roll-width");
   if (args.has("--gap")) roll.gap = parseLengthIn(args.get("--gap"), unit, "sheets: --gap");
   roll.wires = args.has("--bias") ? WireOrientation::Bias : WireOrientation::Straight;
+  roll.splitToSave = args.has("--save-material");
   const ChebyshevNet& n = s.nets[net].net;
   const RollLayout l = planRollLayout(n, roll);
   const std::string outPath = args.get("-o", args.get("--output"));
@@ -100,8 +103,10 @@ int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
   const char* u = unitSymbol(unit);
   out << "roll " << fmt(roll.width, 6) << " " << u << " wide, wires " << wireOrientationName(roll.wires)
       << (roll.gap > 0 ? ", " + fmt(roll.gap, 4) + " " + u + " between sheets" : std::string()) << "\n";
-  if (l.fitsWhole)
+  if (l.fitsWhole && l.sheets.size() == 1)
     out << "the net fits across the roll as one sheet\n";
+  else if (l.fitsWhole)
+    out << "the net fits across the roll whole, but " << l.sheets.size() << " sheets cut along wires use less roll\n";
   else
     out << "the net does not fit across the roll: cut along wires into " << l.sheets.size() << " sheets\n";
   out << "\n sheet  cells   across × along (" << u << ")        on the roll at (across, along)\n";

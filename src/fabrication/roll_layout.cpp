@@ -165,11 +165,13 @@ RollLayout planRollLayout(const ChebyshevNet& net, const RollSpec& roll) {
   RollLayout best;
   best.roll = roll;
   best.netArea = static_cast<double>(cells.size()) * ell * ell;
-  auto consider = [&](std::vector<std::vector<Cell>> parts, bool whole) {
+  const auto whole = footprint(cells, roll.wires, ell);
+  const bool fits = std::min(whole[0], whole[1]) <= roll.width * (1 + 1e-12);
+  auto consider = [&](std::vector<std::vector<Cell>> parts) {
     RollLayout l;
     l.roll = roll;
     l.netArea = best.netArea;
-    l.fitsWhole = whole;
+    l.fitsWhole = fits;
     for (auto& p : parts) {
       RollSheet s;
       s.box = {INT_MAX, INT_MAX, INT_MIN, INT_MIN};
@@ -187,24 +189,23 @@ RollLayout planRollLayout(const ChebyshevNet& net, const RollSpec& roll) {
         (std::abs(l.lengthUsed - best.lengthUsed) <= 1e-12 * best.lengthUsed && l.sheets.size() < best.sheets.size()))
       best = std::move(l);
   };
-  const auto whole = footprint(cells, roll.wires, ell);
-  if (std::min(whole[0], whole[1]) <= roll.width * (1 + 1e-12)) {
-    consider({cells}, true);
+  if (fits) consider({cells});
+  if (fits && !roll.splitToSave) {
+    // one sheet, no seams
   } else if (roll.wires == WireOrientation::Straight) {
     // Strips of k cells cut along i-lines (or j-lines), offsets tried.
     const int k = static_cast<int>(std::floor(roll.width / ell * (1 + 1e-12)));
     for (int d = 0; d < 2; ++d)
       for (int t = 0; t < std::min(k, 16); ++t) {
         const int offset = t * k / std::min(k, 16);
-        consider(pieces(cells, [&](const Cell& c) { return std::array<int, 2>{floorDiv(c[d] - offset, k), 0}; }), false);
+        consider(pieces(cells, [&](const Cell& c) { return std::array<int, 2>{floorDiv(c[d] - offset, k), 0}; }));
       }
   } else {
     // Square blocks of s cells: a block's j − i spans 2s, √2·s·ℓ across.
     const int s = std::max(1, static_cast<int>(std::floor(roll.width / cellWidth * (1 + 1e-12))));
     for (int t = 0; t < std::min(s, 8); ++t) {
       const int offset = t * s / std::min(s, 8);
-      consider(pieces(cells, [&](const Cell& c) { return std::array<int, 2>{floorDiv(c[0] - offset, s), floorDiv(c[1] - offset, s)}; }),
-               false);
+      consider(pieces(cells, [&](const Cell& c) { return std::array<int, 2>{floorDiv(c[0] - offset, s), floorDiv(c[1] - offset, s)}; }));
     }
   }
   best.seams = seamsOf(best.sheets, ell);

@@ -28,6 +28,9 @@ struct RollSpec {
   double width = 0;  // across the roll, in the design's unit
   WireOrientation wires = WireOrientation::Straight;
   double gap = 0;    // kept between sheets on the roll (a saw kerf, handling), ≥ 0
+  // Also cut a net that fits whole when sheets use less roll (seams for
+  // material: a cross-shaped net wastes most of its bounding box).
+  bool splitToSave = false;
 };
 
 struct RollSheet {
@@ -48,7 +51,7 @@ struct RollSeam {
 
 struct RollLayout {
   RollSpec roll;
-  bool fitsWhole = false;      // one sheet: the net fits across the roll as it is
+  bool fitsWhole = false;      // the net fits across the roll as it is (one sheet, unless splitToSave found a shorter layout)
   std::vector<RollSheet> sheets;
   std::vector<RollSeam> seams;
   double lengthUsed = 0;       // of the roll

@@ -123,6 +123,26 @@ class TestRollLayout : public QObject {
     checkLayout(round, planRollLayout(round, {20.0, WireOrientation::Bias, 0.5}));
   }
 
+  // An L of 40 × 40 cells (arms 10 wide) fits a 40-wide roll whole, 40
+  // long and mostly waste; cut along a wire line it lies in 30 of roll.
+  void seamsForMaterialWhenAskedOnly() {
+    ChebyshevNet l = makePlanarRhombicNet(40, 40, 1.0, kPi / 2);
+    for (int c = 0; c < l.cellCount(); ++c)
+      if (l.cell(c).i >= 10 && l.cell(c).j >= 10) l.setCellLive(c, false);
+    RollSpec roll{40.0};
+    const RollLayout whole = planRollLayout(l, roll);
+    QVERIFY(whole.fitsWhole);
+    QCOMPARE(whole.sheets.size(), size_t(1));
+    QCOMPARE(whole.lengthUsed, 40.0);
+    roll.splitToSave = true;
+    const RollLayout cut = planRollLayout(l, roll);
+    checkLayout(l, cut);
+    QVERIFY(cut.fitsWhole);
+    QVERIFY(cut.sheets.size() >= 2);
+    QVERIFY2(cut.lengthUsed <= 30 + 1e-9, qPrintable(QString::number(cut.lengthUsed)));
+    QVERIFY(cut.waste < whole.waste);
+  }
+
   void impossibleRollsAreRefused() {
     const ChebyshevNet net = roundPart(5);
     WM_EXPECT_ERROR(planRollLayout(net, {1.0}), ErrorKind::Usage, "narrower than one cell");

@@ -917,6 +917,7 @@ class TestMainWindow : public QObject {
     const double ell = doc->nets()[net].net.edgeLength();
     w_->setNumberQuestion([&](const QString&, double) { return std::optional<double>(6.5 * ell); });
     QVERIFY(exportThrough(MainWindow::FileDialog::ExportRollLayout, "roll.svg", "actionExportRollLayout", "roll.svg").contains("<svg"));
+    QVERIFY(exportThrough(MainWindow::FileDialog::ExportRollLayout, "least.svg", "actionExportRollLayoutSave", "least.svg").contains("<svg"));
     errors_.clear();
     w_->setNumberQuestion([&](const QString&, double) { return std::optional<double>(0.5 * ell); });
     exportThrough(MainWindow::FileDialog::ExportRollLayout, "thin.svg", "actionExportRollLayoutBias", "thin.svg");

@@ -434,7 +434,7 @@ void MainWindow::createFileMenu() {
   exportMenu->addAction(actExportDxf);
   // The net on a roll of given width: fits, or sheets cut along wires with
   // their seams, laid for the shortest roll (wiremesh-cli sheets).
-  auto exportRollLayout = [this](WireOrientation wires) {
+  auto exportRollLayout = [this](WireOrientation wires, bool splitToSave) {
     int net = -1;
     QString path;
     const double ell = doc_.settings().edgeLength;
@@ -447,6 +447,7 @@ void MainWindow::createFileMenu() {
     RollSpec roll;
     roll.width = *width;
     roll.wires = wires;
+    roll.splitToSave = splitToSave;
     runExport(tr("Planning the roll layout…"),
               [n = doc_.nets()[net].net, name = QString::fromStdString(doc_.nets()[net].name), roll, u, path, layout] {
                 *layout = planRollLayout(n, roll);
@@ -464,10 +465,14 @@ void MainWindow::createFileMenu() {
               });
   };
   QAction* actRoll = make("actionExportRollLayout", tr("Roll layout, wires straight (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
-  connect(actRoll, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Straight); });
+  connect(actRoll, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Straight, false); });
   exportMenu->addAction(actRoll);
+  // Seams for material (wiremesh-cli sheets --save-material).
+  QAction* actRollSave = make("actionExportRollLayoutSave", tr("Roll layout, least roll with seams (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
+  connect(actRollSave, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Straight, true); });
+  exportMenu->addAction(actRollSave);
   QAction* actRollBias = make("actionExportRollLayoutBias", tr("Roll layout, wires on the bias (SVG, PDF)…"), {}, nullptr, ActsOn::Net);
-  connect(actRollBias, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Bias); });
+  connect(actRollBias, &QAction::triggered, this, [=] { exportRollLayout(WireOrientation::Bias, false); });
   exportMenu->addAction(actRollBias);
   // The Seed explorer's latest result as a report figure (wiremesh-cli sweep --map).
   QAction* actSeedMap = make("actionExportSeedMap", tr("Seed map (PNG)…"), {}, nullptr, ActsOn::Guide);
