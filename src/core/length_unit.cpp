@@ -68,16 +68,14 @@ LengthUnit lengthUnitOrThrow(std::string_view text, const std::string& what) {
 
 double parseLengthIn(std::string_view text, LengthUnit designUnit, const std::string& what) {
   const std::string t(text);
-  size_t used = 0;
+  // The number (as files mean it: no locale), then an optional unit.
+  size_t end = 0;
+  while (end < t.size() && std::string_view("+-0123456789.eE").find(t[end]) != std::string_view::npos) ++end;
+  // An exponent sign belongs to the number only after e/E ("1e-3m"); "2-in" is not a length.
   double value = 0;
-  try {
-    value = std::stod(t, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || !std::isfinite(value))
+  if (!parseDouble(std::string_view(t).substr(0, end), &value) || !std::isfinite(value))
     throw WireMeshError(ErrorKind::Usage, what + ": '" + t + "' is not a length (a number, optionally with mm, cm, m or in)");
-  std::string rest = t.substr(used);
+  std::string rest = t.substr(end);
   rest.erase(0, rest.find_first_not_of(" \t"));
   rest.erase(rest.find_last_not_of(" \t") + 1);
   if (rest.empty()) return value;

@@ -1,5 +1,7 @@
 #include "io/mesh_parsers.h"
 
+#include "core/format.h"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -53,21 +55,6 @@ std::string shown(std::string_view t) {
   for (char c : t.substr(0, 24)) out += (static_cast<unsigned char>(c) >= 32 && static_cast<unsigned char>(c) < 127) ? c : '?';
   if (t.size() > 24) out += "…";
   return "'" + out + "'";
-}
-
-// A whole token as a double (std::from_chars: no locale, no partial parse).
-bool parseDouble(std::string_view t, double* out) {
-  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
-  if (t.empty()) return false;
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), *out);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
-}
-
-bool parseInteger(std::string_view t, long long* out) {
-  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
-  if (t.empty()) return false;
-  const auto r = std::from_chars(t.data(), t.data() + t.size(), *out);
-  return r.ec == std::errc() && r.ptr == t.data() + t.size();
 }
 
 // A coordinate: a finite number, or an error that says which and why.

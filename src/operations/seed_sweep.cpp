@@ -8,6 +8,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <climits>
 #include <atomic>
 #include <cmath>
 #include <iomanip>
@@ -400,23 +401,26 @@ std::vector<SweepSample> parseSweepCsv(const std::string& text, const std::strin
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
     if (f.size() != 13) throw WireMeshError(ErrorKind::Parse, source + ": line " + std::to_string(lineNo) + ": expected 13 fields");
-    try {
-      SweepSample s;
-      s.index = std::stoi(f[0]);
-      s.seed = Vec3(std::stod(f[1]), std::stod(f[2]), std::stod(f[3]));
-      s.angleDeg = std::stod(f[4]);
-      s.status = f[5];
-      s.liveCells = std::stoi(f[6]);
-      s.coveredArea = std::stod(f[7]);
-      s.targetFraction = std::stod(f[8]);
-      s.peakShearDeg = std::stod(f[9]);
-      s.meanShearDeg = std::stod(f[10]);
-      s.sheetWidth = std::stod(f[11]);
-      s.sheetHeight = std::stod(f[12]);
-      out.push_back(s);
-    } catch (const std::exception&) {
-      throw WireMeshError(ErrorKind::Parse, source + ": line " + std::to_string(lineNo) + ": a field is not a number");
-    }
+    // Numbers as written (17 digits, no locale), read the same way on any machine.
+    SweepSample s;
+    long long index = 0, cells = 0;
+    constexpr int kNumeric[10] = {1, 2, 3, 4, 7, 8, 9, 10, 11, 12};  // the fields that are reals
+    double v[10];
+    bool ok = parseInteger(f[0], &index) && parseInteger(f[6], &cells) && index >= 0 && index <= INT_MAX && cells >= 0 && cells <= INT_MAX;
+    for (int k = 0; ok && k < 10; ++k) ok = parseDouble(f[kNumeric[k]], &v[k]);
+    if (!ok) throw WireMeshError(ErrorKind::Parse, source + ": line " + std::to_string(lineNo) + ": a field is not a number");
+    s.index = static_cast<int>(index);
+    s.seed = Vec3(v[0], v[1], v[2]);
+    s.angleDeg = v[3];
+    s.status = f[5];
+    s.liveCells = static_cast<int>(cells);
+    s.coveredArea = v[4];
+    s.targetFraction = v[5];
+    s.peakShearDeg = v[6];
+    s.meanShearDeg = v[7];
+    s.sheetWidth = v[8];
+    s.sheetHeight = v[9];
+    out.push_back(s);
   }
   return out;
 }

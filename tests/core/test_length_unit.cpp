@@ -47,6 +47,18 @@ class TestLengthUnit : public QObject {
     }
   }
 
+  // Typed lengths: the number as files mean it (a point, whatever the
+  // user's locale), then an optional unit.
+  void typedLengthsAreReadWithTheirUnit() {
+    QCOMPARE(parseLengthIn("1200", LengthUnit::Millimetre, "w"), 1200.0);
+    QCOMPARE(parseLengthIn("1.2 m", LengthUnit::Millimetre, "w"), 1200.0);
+    QCOMPARE(parseLengthIn("48in", LengthUnit::Inch, "w"), 48.0);
+    QCOMPARE(parseLengthIn("2.54cm", LengthUnit::Inch, "w"), 1.0);
+    QCOMPARE(parseLengthIn("1e3mm", LengthUnit::Metre, "w"), 1.0);
+    for (const char* bad : {"", "m", "1,2 m", "wide", "1.2 furlong", "nan", "1e999"})
+      WM_EXPECT_ERROR(parseLengthIn(bad, LengthUnit::Millimetre, "sheets: --roll-width"), ErrorKind::Usage, "sheets: --roll-width");
+  }
+
   // What files say in their own words; a word that merely contains "unit"
   // ("community") or a unit past the header is not a declaration.
   void declaredUnitsAreFoundInHeadersOnly() {
