@@ -8,6 +8,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <atomic>
 #include <cmath>
@@ -106,13 +107,7 @@ DocumentState withStartCurves(const SweepPlan& plan, const GuideQueries& q, int 
   const Vec3 n = q.guide().faceNormal(foot.face);
   if (seedOut) *seedOut = seed;
   if (angleOut) *angleOut = plan.anglesDeg[index % nA];
-  // The design's guide, weights and settings, without its curves and nets
-  // (a project's own 55k-vertex net is not copied for every sample).
-  DocumentState s;
-  s.guide = plan.design.guide;
-  s.guideSource = plan.design.guideSource;
-  s.settings = plan.design.settings;
-  s.weights = plan.design.weights;
+  DocumentState s = sweepBase(plan.design);
   const double ell = s.settings.edgeLength;
   auto section = [&](const Vec3& normal, const char* name) {
     CurveRequest c;
@@ -174,6 +169,16 @@ std::vector<Vec3> sweepGridSeeds(const std::shared_ptr<GuideSurface>& guide, int
   if (!viewSide(from, &axis, &sign)) throw WireMeshError(ErrorKind::Usage, "sweep: seen from '" + from + "'? (+x, -x, +y, -y, +z or -z)");
   if (nx < 1 || ny < 1 || nx > 1000 || ny > 1000) throw WireMeshError(ErrorKind::Usage, "sweep: a seed grid is 1…1000 each way");
   return gridSeeds(*guideContext(guide)->queries, nx, ny, axis, sign);
+}
+
+DocumentState sweepBase(const DocumentState& design) {
+  DocumentState s;
+  s.guide = design.guide;
+  s.guideSource = design.guideSource;
+  s.guideVisible = design.guideVisible;
+  s.settings = design.settings;
+  s.weights = design.weights;
+  return s;
 }
 
 SweepPlan readSweepPlan(const QString& path) {
@@ -365,6 +370,19 @@ int useSweepSample(Document& doc, const SweepPlan& plan, int index) {
   doc.push(new AddNetCommand(&doc, std::move(net)));
   doc.undoStack()->endMacro();
   return static_cast<int>(doc.nets().size()) - 1;
+}
+
+std::vector<std::pair<Vec3, double>> seedShares(const std::vector<SweepSample>& samples) {
+  std::map<std::array<double, 3>, std::pair<Vec3, double>> perSeed;  // ordered: the same map on every run
+  for (const SweepSample& s : samples) {
+    auto& e = perSeed[{s.seed.x(), s.seed.y(), s.seed.z()}];
+    e.first = s.seed;
+    e.second = std::max(e.second, s.status == "ok" ? s.targetFraction : 0.0);
+  }
+  std::vector<std::pair<Vec3, double>> out;
+  out.reserve(perSeed.size());
+  for (auto& [key, v] : perSeed) out.push_back(v);
+  return out;
 }
 
 int bestSample(const std::vector<SweepSample>& samples) {

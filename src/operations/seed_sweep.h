@@ -38,6 +38,11 @@ struct SweepPlan {
   int sampleCount() const { return static_cast<int>(seeds.size() * anglesDeg.size()); }
 };
 
+// The design's guide, its source, weights and settings without its curves
+// and nets: what every sample starts from (a project's own 55k-vertex net
+// is not copied for each).
+DocumentState sweepBase(const DocumentState& design);
+
 // Reads a plan; relative paths are relative to it. Throws WireMeshError
 // naming the file and the field (Parse, Usage) or the project's own errors.
 SweepPlan readSweepPlan(const QString& path);
@@ -73,6 +78,10 @@ DocumentState sampleDesign(const SweepPlan& plan, int index);
 // the plan's) as one undo step named after the sample; returns the net's
 // index. The explorer's "Use this seed" and `wiremesh-cli sweep pick`.
 int useSweepSample(Document& doc, const SweepPlan& plan, int index);
+
+// Per seed, the largest share of the target any of its angles covered (a
+// sample without a net counts 0): the map the dock and the figure draw.
+std::vector<std::pair<Vec3, double>> seedShares(const std::vector<SweepSample>& samples);
 
 // The sample with the largest covered area (ties: the lower index); -1 if
 // no sample made a net.

@@ -180,16 +180,10 @@ QImage renderNetPicture(const GuideSurface* guide, const ChebyshevNet& net, doub
 QColor seedShareColour(double share) { return QColor::fromHsvF(0.66 - 0.5 * std::clamp(share, 0.0, 1.0), 0.9, 0.95); }
 
 QImage renderSeedMap(const GuideSurface& guide, const std::vector<SweepSample>& samples, QSize size) {
-  // Per seed, the best share over its angles.
-  std::map<std::array<double, 3>, std::pair<Vec3, double>> perSeed;
-  for (const SweepSample& s : samples) {
-    auto& e = perSeed[{s.seed.x(), s.seed.y(), s.seed.z()}];
-    e.first = s.seed;
-    e.second = std::max(e.second, s.status == "ok" ? s.targetFraction : 0.0);
-  }
+  const auto perSeed = seedShares(samples);
   const int best = bestSample(samples);
   std::vector<std::pair<Vec3, QColor>> dots;
-  for (const auto& [key, v] : perSeed) dots.emplace_back(v.first, seedShareColour(v.second));
+  for (const auto& [seed, share] : perSeed) dots.emplace_back(seed, seedShareColour(share));
   const int bar = std::max(40, size.height() / 10);
   const QImage picture = renderNetPicture(&guide, ChebyshevNet(1.0), kPi / 4, QSize(size.width(), size.height() - bar), dots);
   QImage out(size, QImage::Format_RGB32);

@@ -95,7 +95,17 @@ class TestSeedSweep : public QObject {
   void shardsMergedEqualTheSingleRunWhateverTheThreads() {
     const SweepPlan p =
         readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"grid\": [3, 3]}, \"angles\": {\"from\": 0, \"to\": 60, \"count\": 3}")));
-    const std::string single = sweepCsv(runSweep(p, 1, 1, 1));
+    const std::vector<SweepSample> rows = runSweep(p, 1, 1, 1);
+    const std::string single = sweepCsv(rows);
+    // The map: one entry per seed, its best share over the angles.
+    const auto shares = seedShares(rows);
+    QCOMPARE(shares.size(), p.seeds.size());
+    for (const auto& [seed, share] : shares) {
+      double best = 0;
+      for (const SweepSample& r : rows)
+        if (r.seed == seed && r.status == "ok") best = std::max(best, r.targetFraction);
+      QCOMPARE(share, best);
+    }
     std::vector<std::vector<SweepSample>> parts;
     for (int k = 1; k <= 3; ++k) parts.push_back(parseSweepCsv(sweepCsv(runSweep(p, k, 3, 2)), "part"));
     QCOMPARE(sweepCsv(mergeSweeps(parts)), single);

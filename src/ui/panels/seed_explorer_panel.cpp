@@ -150,9 +150,7 @@ void SeedExplorerPanel::run() {
   // The plan from the design as it is now; the seeds and the nets are made
   // in the background.
   auto plan = std::make_shared<SweepPlan>();
-  plan->design = doc_->state();
-  plan->design.curves.clear();
-  plan->design.nets.clear();
+  plan->design = sweepBase(doc_->state());  // not a copy of every net on this thread
   plan->method = tool_->currentData().toString() == "zigzag" ? IntegrationMethod::ZigZag : IntegrationMethod::Cauchy;
   const int count = angleCount_->value();
   for (int k = 0; k < count; ++k)
@@ -194,16 +192,7 @@ void SeedExplorerPanel::finished() {
   samples_ = *result_;
   fillTable();
   use_->setEnabled(bestSample(samples_) >= 0);
-  // The map: per seed the best share any angle reached.
-  std::map<std::array<double, 3>, std::pair<Vec3, double>> perSeed;
-  for (const SweepSample& s : samples_) {
-    auto& e = perSeed[{s.seed.x(), s.seed.y(), s.seed.z()}];
-    e.first = s.seed;
-    e.second = std::max(e.second, s.status == "ok" ? s.targetFraction : 0.0);
-  }
-  std::vector<std::pair<Vec3, double>> map;
-  for (auto& [k, v] : perSeed) map.push_back(v);
-  if (mapSink_) mapSink_(map);
+  if (mapSink_) mapSink_(seedShares(samples_));
   const int best = bestSample(samples_);
   if (best < 0) {
     say(tr("No sample made a net; try a finer ℓ or other seeds."));
