@@ -48,6 +48,37 @@ double brushFalloff(double d, double radius);
 std::map<int, double> brushDab(const GuideSurface& guide, const GuideWeights& weights, const Vec3& centre,
                                const WeightBrush& brush);
 
+// A stroke's dabs applied in memory, one after another, each to W as the
+// dabs before it left it. From the second dab on, the guide's vertices are
+// bucketed once into cells of the brush's radius, so a dab costs the vertices near it, not the whole
+// guide: a recipe's stroke of 10⁴ dabs across a 10⁵-vertex scan stays in
+// milliseconds (every dab scanning every vertex took seconds).
+class BrushStroke {
+ public:
+  // Throws WireMeshError(Usage) for an impossible brush.
+  BrushStroke(const GuideSurface& guide, const GuideWeights& start, const WeightBrush& brush);
+  // One dab at `centre` (a point on the guide). Returns the vertices it changed.
+  int dab(const Vec3& centre);
+  // vertex → W after the dabs so far, for every vertex whose W differs from the start.
+  std::map<int, double> changed() const;
+
+ private:
+  double weightNow(int v) const;
+  void bucketVertices();  // from the second dab on
+  template <class Visit>
+  void forVerticesNear(const Vec3& centre, Visit&& visit) const;
+
+  const GuideSurface& guide_;
+  GuideWeights start_;
+  WeightBrush brush_;
+  std::map<int, double> now_;  // W where a dab changed it
+  Vec3 origin_ = Vec3::Zero();
+  double cell_ = 1;
+  int dabs_ = 0;
+  bool bucketed_ = false;
+  std::vector<std::pair<unsigned long long, int>> buckets_;  // (cell key, vertex), sorted
+};
+
 // A fresh stroke id: the GUI takes one per mouse press, recipes one per stroke.
 int newStrokeId();
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "core/format.h"
 #include "core/error.h"
@@ -39,15 +38,16 @@ int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrus
     throw WireMeshError(ErrorKind::Usage, "paint weights: the stroke would make " + std::to_string(static_cast<long long>(dabs)) +
                                               " dabs of radius " + numberText(brush.radius) + ", more than " +
                                               std::to_string(kMaxStrokeDabs) + "; use a larger radius or a shorter stroke");
+  // The dabs run in memory (BrushStroke) and the stroke is pushed as one
+  // command: a dab per command rewrote all of W each time.
   const auto ctx = guideContext(doc.state().guide);
-  const int stroke = newStrokeId();
-  std::set<int> touched;
+  BrushStroke stroke(*doc.guide(), doc.weights(), brush);
+  int hintFace = -1;
   auto dab = [&](const Vec3& p) {
-    const Vec3 c = ctx->queries->closestPoint(p).point;  // the brush rides on the guide
-    const std::map<int, double> change = brushDab(*doc.guide(), doc.weights(), c, brush);
-    if (change.empty()) return;
-    for (const auto& [v, w] : change) touched.insert(v);
-    doc.push(new PaintWeightsCommand(&doc, stroke, change));
+    // The brush rides on the guide; the previous dab's foot bounds the search.
+    const SurfacePoint foot = ctx->queries->bvh().closestPointNear(p, hintFace);
+    hintFace = foot.face;
+    stroke.dab(foot.point);
   };
   dab(points.front());
   for (size_t k = 1; k < points.size(); ++k) {
@@ -55,7 +55,9 @@ int paintStroke(Document& doc, const std::vector<Vec3>& points, const WeightBrus
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
     for (int m = 1; m <= n; ++m) dab(a + (b - a) * (static_cast<double>(m) / n));
   }
-  return static_cast<int>(touched.size());
+  const std::map<int, double> change = stroke.changed();
+  if (!change.empty()) doc.push(new PaintWeightsCommand(&doc, newStrokeId(), change));
+  return static_cast<int>(change.size());
 }
 
 }  // namespace wm

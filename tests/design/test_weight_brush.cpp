@@ -7,6 +7,7 @@
 
 #include <sstream>
 
+#include "core/guide_mesh.h"
 #include "design/example_guides.h"
 #include "design/weight_brush.h"
 #include "document/commands.h"
@@ -107,6 +108,70 @@ class TestWeightBrush : public QObject {
     // Two strokes are two steps.
     paintStroke(*doc, {a}, b);
     QCOMPARE(doc->undoStack()->count(), steps + 2);
+  }
+
+  void aStrokeOfSmallDabsEqualsDabbingEveryVertexOneDabAfterAnother() {
+    // The reference: each dab scans every vertex of the guide and applies
+    // the falloff formula to W as the dabs before it left it (for smoothing,
+    // the one-ring mean before the dab). BrushStroke visits only the cells
+    // near each centre, here a radius of 1/40 of the guide.
+    const GuideSurface guide = makeExampleGuide("cap");
+    const GuideMesh& mesh = guide.mesh();
+    const double r = guide.boundingBox().diagonal() / 40;
+    std::vector<double> start(guide.vertexCount(), 1.0);
+    for (int v = 0; v < guide.vertexCount(); v += 7) start[v] = 1 + (v % 5);
+    const GuideWeights painted(start, guide.vertexCount());
+    for (BrushMode mode : {BrushMode::Add, BrushMode::Subtract, BrushMode::Smooth}) {
+      WeightBrush b;
+      b.mode = mode;
+      b.radius = r;
+      b.strength = 0.6;
+      b.maxWeight = 4;
+      BrushStroke stroke(guide, painted, b);
+      std::vector<double> w = start;
+      for (int d = 0; d < 60; ++d) {
+        const Vec3 c = guide.position((d * 97) % guide.vertexCount()) + Vec3(0.3 * r, 0, 0) * (d % 3);
+        stroke.dab(c);
+        std::vector<double> next = w;
+        for (int v = 0; v < guide.vertexCount(); ++v) {
+          const double f = brushFalloff((guide.position(v) - c).norm(), r);
+          if (f <= 0) continue;
+          double ring = 0;
+          int n = 0;
+          for (auto vv = mesh.cvv_iter(mesh.vertex_handle(v)); vv.is_valid(); ++vv, ++n) ring += w[vv->idx()];
+          const double step = mode == BrushMode::Add ? b.strength * f
+                              : mode == BrushMode::Subtract ? -b.strength * f
+                                                            : b.strength * f * (ring / n - w[v]);
+          next[v] = std::clamp(w[v] + step, 0.0, b.maxWeight);
+        }
+        w = next;
+      }
+      const std::map<int, double> got = stroke.changed();
+      int differing = 0;
+      for (int v = 0; v < guide.vertexCount(); ++v) {
+        const auto it = got.find(v);
+        const double mine = it != got.end() ? it->second : start[v];
+        QVERIFY2(std::abs(mine - w[v]) < 1e-12, qPrintable(QString("%1: vertex %2: %3 against %4").arg(brushModeName(mode)).arg(v).arg(mine).arg(w[v])));
+        if (w[v] != start[v]) ++differing;
+      }
+      QVERIFY(differing > 20);
+      QCOMPARE(static_cast<int>(got.size()), differing);
+    }
+  }
+
+  void aLongStrokeFromFarOffTheGuideIsPaintedAsOneStep() {
+    // A recipe's stroke that starts 600 diagonals away: 12,000 dabs, each
+    // projected onto the guide. Before dabs ran in memory every dab rewrote
+    // all of W (the fuzzer found it taking 8.8 s under ASan).
+    std::unique_ptr<Document> doc(capDocument());
+    WeightBrush b;
+    b.radius = 20;
+    b.strength = 1.5;
+    const int steps = doc->undoStack()->count();
+    const int touched = paintStroke(*doc, {Vec3(-61001, 0, 80), Vec3(0, 0, 100), Vec3(60, 0, 80)}, b);
+    QVERIFY(touched > 100);
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QVERIFY(doc->weights().isPainted());
   }
 
   void impossibleBrushesAreRefusedByName() {
