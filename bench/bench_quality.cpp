@@ -136,7 +136,7 @@ Row rowOf(const OptimizeOutcome& out, const WireSeparation& start) {
 
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
-  QString meshes = QStringLiteral(WM_SOURCE_DIR "/../shared/meshes");
+  QString meshes = QStringLiteral(WM_SOURCE_DIR "/data/meshes/cgal");  // the CGAL meshes of ../shared/meshes, vendored
   bool large = false;
   int budget = 20000, referenceBudget = 5000;
   std::string only;  // run the cases whose name contains this
@@ -151,6 +151,7 @@ int main(int argc, char** argv) {
     else if (a == "--only" && k + 1 < argc) only = argv[++k];
     else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = std::stoi(argv[++k]);
     else if (a == "--time-limit" && k + 1 < argc) admmTimeLimit = std::stod(argv[++k]);
+    else if (a == "--admm-only") ceresVertexLimit = 0;
   }
   const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),

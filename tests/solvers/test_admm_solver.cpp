@@ -136,6 +136,7 @@ class TestAdmmSolver : public QObject {
     const Fixture f = capFixture();
     const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
     AdmmSettings s;
+    s.newton = false;  // the first-order iteration's own stopping rule
     s.maxIterations = 30;
     const AdmmResult shortRun = AdmmSolver(p, s).solve(perturbed(f.net, 1.0, 3));
     QVERIFY(!shortRun.converged);
@@ -160,6 +161,7 @@ class TestAdmmSolver : public QObject {
     AdmmResult results[2];
     for (bool anderson : {false, true}) {
       AdmmSettings s;
+      s.newton = false;  // the iteration's own fixed point (the cap's symmetry lets Newton slide the net round it)
       s.maxIterations = 3000;
       s.anderson = anderson;
       s.edgeTolerance = 1e-4;

@@ -29,6 +29,8 @@ class AdmmBackend final : public SolverBackend {
          "the paper's global step (w_fair·FᵀF factored) instead of the linearized one"},
         {"clearance", "Wire clearance (× ℓ)", 0.1, 0, 1, false,
          "wires of cells that share no vertex stay this far apart, so the run makes no self-intersection; 0: off"},
+        {"newton", "Newton refinement", 1, 0, 1, true,
+         "after the iterations, Gauss–Newton steps on the augmented Lagrangian to the stationary point (kept when feasible and lower)"},
     };
     return c;
   }
@@ -47,6 +49,14 @@ class AdmmBackend final : public SolverBackend {
     out.details = {{"penalty μ", solver.penalty()},
                    {"factorization (s)", r.factorSeconds},
                    {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};
+    if (r.refinement.attempted) {
+      out.details.emplace_back("Newton steps", r.refinement.steps);
+      out.details.emplace_back("Newton (s)", r.refinement.seconds);
+      if (r.refinement.accepted)
+        out.details.emplace_back("Newton objective change %", 100 * (r.refinement.objectiveAfter / r.refinement.objectiveBefore - 1));
+      else
+        out.details.emplace_back("Newton result not kept: " + r.refinement.rejected, 1);
+    }
     if (s.clearance > 0) {
       out.details.emplace_back("wire contacts pushed apart", r.separationPushes);
       out.details.emplace_back("kept iterates that crossed the net", r.crossingsRejected);

@@ -30,6 +30,7 @@ AdmmSettings AdmmSettings::from(const SolverOptions& o) {
   s.penalty = o.option("penalty", 0);
   s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
   s.clearance = o.option("clearance", s.clearance);
+  s.newton = o.option("newton", 1) != 0;
   return s;
 }
 namespace {
@@ -590,6 +591,22 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       }
     }
     result.newCrossings = bestIteration == safeIteration ? 0 : newCrossings(best);
+  }
+  // The first-order iteration's tail is slow (its objective falls linearly);
+  // from its feasible point Newton's method reaches the stationary point in
+  // a few steps, and is kept only when it is better and admissible.
+  if (s_.newton && s_.maxIterations > 0 && result.stopReason.rfind("cancelled", 0) != 0 &&
+      result.stopReason.rfind("time limit", 0) != 0) {
+    RefinementSettings rs;
+    rs.threads = threads;
+    // At most half as long again as the iterations took (or what is left of
+    // the time limit): the stage must not double a run.
+    rs.timeLimitSeconds = std::max(1.0, 0.5 * since(tSolve));
+    if (s_.timeLimitSeconds > 0) rs.timeLimitSeconds = std::min(rs.timeLimitSeconds, std::max(1e-3, s_.timeLimitSeconds - since(tSolve)));
+    CrossingGuard guard;
+    if (separation) guard = crossesItself;
+    result.refinement = refineToStationaryPoint(p_, best, s_, rs, guard);
+    if (result.refinement.accepted) result.stopReason += ", then refined (Newton)";
   }
   result.positions = best;
   // The last entry describes the kept positions, so every run ends on a

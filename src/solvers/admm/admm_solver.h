@@ -32,6 +32,7 @@
 
 #include "core/progress.h"
 #include "solvers/linear/dissected_cholesky.h"
+#include "solvers/backend/newton_refinement.h"
 #include "solvers/backend/solver_backend.h"
 
 namespace wm {
@@ -53,6 +54,10 @@ struct AdmmSettings : SolverOptions {
   // every global step (solvers/admm/wire_separation.h), and the iterate kept is
   // one with no self-intersection the start did not have; 0: neither.
   double clearance = 0.1;
+  // After the iterations, a Newton stage to the stationary point
+  // (solvers/backend/newton_refinement.h); its result is kept only when it is
+  // feasible, lower and crosses no wires.
+  bool newton = true;
 
   static AdmmSettings from(const SolverOptions& options);
 };
@@ -65,6 +70,7 @@ struct AdmmResult : SolveResult {
   int separationRebuilds = 0;         // times the contact list was made anew
   int crossingsRejected = 0;          // kept iterates replaced because they crossed the net through itself
   int newCrossings = 0;               // of the result: crossing pairs neither the start's nor inside its overlaps
+  RefinementReport refinement;        // the Newton stage (attempted = false when it did not run)
   // Where the time went (seconds over the whole run), for benchmarks.
   double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0, tSeparation = 0;
 };

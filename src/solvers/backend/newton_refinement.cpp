@@ -1,0 +1,416 @@
+#include "solvers/backend/newton_refinement.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <unordered_map>
+
+#include "spatial/self_intersections.h"
+
+namespace wm {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// One constraint row's gradient: up to three net vertices.
+struct Row {
+  std::array<int, 3> vertex{};
+  std::array<Vec3, 3> grad{};
+  int count = 0;
+  double value = 0;  // c(x) (edges) or h(x) (corners)
+};
+
+// The block structure of H + ρJᵀJ on the variables, analysed once: a 3 × 3
+// block per pair of variables that share an edge, a fairness triple or a
+// cell corner, stored as the lower triangle of a 3n × 3n matrix.
+class BlockSystem {
+ public:
+  // `coupled` per corner: whether its diagonal pair (i, k) is in the
+  // pattern (only corners that can become active need it; it is a third of
+  // the factor's fill).
+  BlockSystem(const WireMeshProblem& p, const std::vector<char>& coupled) : n_(static_cast<int>(p.vertexOf.size())) {
+    auto pairOf = [&](int a, int b) {
+      const int va = p.variableOf[a], vb = p.variableOf[b];
+      if (va < 0 || vb < 0) return -1;
+      const long long key = static_cast<long long>(std::max(va, vb)) * n_ + std::min(va, vb);
+      const auto [it, fresh] = index_.emplace(key, static_cast<int>(pairs_.size()));
+      if (fresh) pairs_.push_back({std::max(va, vb), std::min(va, vb)});
+      return it->second;
+    };
+    for (int v = 0; v < n_; ++v) pairOf(p.vertexOf[v], p.vertexOf[v]);  // the diagonal blocks are pairs 0 … n − 1
+    for (const auto& e : p.edges) edgePair_.push_back(pairOf(e[0], e[1]));
+    for (const auto& t : p.triples) triplePairs_.push_back({pairOf(t[0], t[1]), pairOf(t[1], t[2]), pairOf(t[0], t[2])});
+    for (size_t k = 0; k < p.corners.size(); ++k) {
+      const auto& c = p.corners[k];
+      cornerPairs_.push_back({pairOf(c[0], c[1]), pairOf(c[1], c[2]), coupled[k] ? pairOf(c[0], c[2]) : -1});
+    }
+    index_.clear();
+    // The pattern, then where each block's entries sit in it.
+    std::vector<Eigen::Triplet<double, int>> entries;
+    entries.reserve(pairs_.size() * 9);
+    for (const auto& [a, b] : pairs_)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          if (a != b || r >= c) entries.emplace_back(3 * a + r, 3 * b + c, 0.0);
+    matrix_.resize(3 * n_, 3 * n_);
+    matrix_.setFromTriplets(entries.begin(), entries.end());
+    matrix_.makeCompressed();
+    slots_.assign(pairs_.size() * 9, -1);
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      const auto [a, b] = pairs_[k];
+      for (int c = 0; c < 3; ++c) {
+        const int col = 3 * b + c;
+        const int* begin = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col];
+        const int* end = matrix_.innerIndexPtr() + matrix_.outerIndexPtr()[col + 1];
+        for (int r = 0; r < 3; ++r) {
+          if (a == b && r < c) continue;
+          const int* at = std::lower_bound(begin, end, 3 * a + r);
+          slots_[9 * k + 3 * r + c] = static_cast<int>(at - matrix_.innerIndexPtr());
+        }
+      }
+    }
+    blocks_.assign(pairs_.size(), Eigen::Matrix3d::Zero());
+  }
+
+  int edgePair(int e) const { return edgePair_[e]; }
+  const std::array<int, 3>& triplePairs(int t) const { return triplePairs_[t]; }
+  const std::array<int, 3>& cornerPairs(int c) const { return cornerPairs_[c]; }
+  // The pair's variables, the larger first.
+  const std::pair<int, int>& pair(int k) const { return pairs_[k]; }
+
+  void clear() { std::fill(blocks_.begin(), blocks_.end(), Eigen::Matrix3d::Zero()); }
+  Eigen::Matrix3d& diagonal(int variable) { return blocks_[variable]; }
+  // Adds M = ∂²/∂x_a∂x_b to the pair's block (stored as rows of the larger variable).
+  void add(int pairIndex, int a, const Eigen::Matrix3d& m) {
+    if (pairIndex < 0) return;
+    if (pairs_[pairIndex].first == a) blocks_[pairIndex] += m;
+    else blocks_[pairIndex] += m.transpose();
+  }
+  // Writes the blocks into the matrix, `damping` added to the diagonal.
+  const SparseMatrix& assemble(double damping) {
+    double* values = matrix_.valuePtr();
+    for (size_t k = 0; k < pairs_.size(); ++k)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          if (slots_[9 * k + 3 * r + c] >= 0)
+            values[slots_[9 * k + 3 * r + c]] = blocks_[k](r, c) + (static_cast<int>(k) < n_ && r == c ? damping : 0);
+    return matrix_;
+  }
+  const SparseMatrix& pattern() const { return matrix_; }
+
+ private:
+  int n_;
+  std::unordered_map<long long, int> index_;
+  std::vector<std::pair<int, int>> pairs_;
+  std::vector<int> edgePair_;
+  std::vector<std::array<int, 3>> triplePairs_, cornerPairs_;
+  SparseMatrix matrix_;
+  std::vector<int> slots_;
+  std::vector<Eigen::Matrix3d> blocks_;
+};
+
+// The constraint rows at x: c = ‖xi − xj‖ − ℓ per edge, h = ℓ(|cos θ| − sin γmax) per corner.
+Row edgeRow(const std::array<int, 2>& e, const std::vector<Vec3>& x, double ell) {
+  Row r;
+  const Vec3 d = x[e[0]] - x[e[1]];
+  const double len = d.norm();
+  r.count = 2;
+  r.vertex = {e[0], e[1], 0};
+  r.value = len - ell;
+  if (len > 0) r.grad = {d / len, -d / len, Vec3::Zero()};
+  return r;
+}
+
+Row cornerRow(const std::array<int, 3>& c, const std::vector<Vec3>& x, double ell, double sinLimit) {
+  Row r;
+  r.count = 3;
+  r.vertex = c;
+  const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
+  const double la = a.norm(), lb = b.norm();
+  if (!(la > 0 && lb > 0)) {
+    r.value = -ell;  // degenerate: never active
+    return r;
+  }
+  const double f = a.dot(b) / (la * lb);
+  const double s = f >= 0 ? 1.0 : -1.0;
+  const Vec3 fa = b / (la * lb) - f * a / (la * la), fb = a / (la * lb) - f * b / (lb * lb);
+  r.value = ell * (std::abs(f) - sinLimit);
+  r.grad = {s * ell * fa, -s * ell * (fa + fb), s * ell * fb};
+  return r;
+}
+
+}  // namespace
+
+RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
+                                         const RefinementSettings& s, const CrossingGuard& crossesItself) {
+  RefinementReport report;
+  const auto t0 = Clock::now();
+  const int nv = static_cast<int>(x.size());
+  const int n = static_cast<int>(p.vertexOf.size());
+  const int threads = effectiveThreads(s.threads);
+  const SolverMetrics before = measure(p, x, nullptr, threads);
+  report.objectiveBefore = report.objectiveAfter = before.objective();
+  if (n == 0 || n > kMaxRefinementVariables) return report;
+  if (!isFeasible(before, o) && (before.maxEdgeError > 0.02 || before.maxShearViolationDeg > 2)) return report;
+  report.attempted = true;
+
+  const double ell = p.net->edgeLength();
+  const double wFair = p.settings.fairnessWeight, wClose = p.settings.closenessWeight;
+  const double sinLimit = std::sin(p.settings.shearLimit);
+  const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
+  // Wire tensions λ_e (for the constraints' curvature) and the corners held
+  // at γmax: those at or beyond it, dropped when their multiplier says the
+  // corner wants to come back inside.
+  std::vector<double> tension(ne, 0);
+  std::vector<char> active(nc, 0);
+  const double nearLimit = std::sin(std::max(0.0, p.settings.shearLimit - 0.02 * kPi / 180));
+
+  // A large penalty makes (H + ρJᵀJ)Δx = −(g + ρJᵀc) the SQP step: it meets
+  // the linearized constraints up to ‖H‖/ρ, and ρ(c + JΔx) are the multipliers.
+  const double hScale = std::max(1e-300, 2 * wClose + 12 * wFair);
+  const double rho = s.penaltyScale * hScale;
+
+  std::vector<Vec3> y = x;
+  std::vector<GuideFoot> feet(nv);
+  // The objective at z (its feet stored), and the violation measure the
+  // acceptance compares: max(edge error / tolerance, shear excess / tolerance).
+  auto objectiveAt = [&](const std::vector<Vec3>& z, std::vector<GuideFoot>& zFeet) {
+    double fair = 0, close = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fair)
+    for (int k = 0; k < static_cast<int>(p.triples.size()); ++k) {
+      const auto& t = p.triples[k];
+      fair += (z[t[0]] - 2 * z[t[1]] + z[t[2]]).squaredNorm();
+    }
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads) reduction(+ : close)
+    for (int k = 0; k < n; ++k) {
+      const int v = p.vertexOf[k];
+      zFeet[v] = p.projection.project(z[v], zFeet[v].face);
+      close += wClose * zFeet[v].weight * zFeet[v].distance * zFeet[v].distance;
+    }
+    return wFair * fair + close;
+  };
+  auto violation = [&](const SolverMetrics& m) {
+    return std::max(m.maxEdgeError / o.edgeTolerance, m.maxShearViolationDeg / o.shearToleranceDeg);
+  };
+  auto markViolatedCorners = [&](const std::vector<Vec3>& z) {
+    int added = 0;
+    for (int c = 0; c < nc; ++c)
+      if (!active[c] && cornerRow(p.corners[c], z, ell, nearLimit).value > 0) active[c] = 1, ++added;
+    return added;
+  };
+  markViolatedCorners(y);
+
+  // The pattern couples the corners within 5° of γmax; a corner beyond that
+  // which becomes active makes it anew.
+  std::vector<char> coupled(nc, 0);
+  const double coupledLimit = std::sin(std::max(0.0, p.settings.shearLimit - 5 * kPi / 180));
+  auto coupleNearCorners = [&](const std::vector<Vec3>& z) {
+    for (int c = 0; c < nc; ++c)
+      if (active[c] || cornerRow(p.corners[c], z, ell, coupledLimit).value > 0) coupled[c] = 1;
+  };
+  coupleNearCorners(y);
+  auto system = std::make_unique<BlockSystem>(p, coupled);
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver;
+  solver.analyzePattern(system->pattern());
+  Eigen::VectorXd gradient(3 * n), step(3 * n);
+  double objective = objectiveAt(y, feet);
+  double currentViolation = violation(before);
+  std::vector<std::pair<int, int>> startPairs;
+  if (!crossesItself) startPairs = findSelfIntersections(*p.net, x);
+  auto crosses = [&](const std::vector<Vec3>& z) {
+    return crossesItself ? crossesItself(z) : newSelfIntersections(startPairs, findSelfIntersections(*p.net, z)) > 0;
+  };
+  std::vector<Row> rows;
+  double kappa = 1e-6;  // the Levenberg–Marquardt damping, × H's scale
+  for (int it = 0; it < s.maxSteps; ++it) {
+    if (s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds) break;
+    // g and the Hessian of the Lagrangian (Gauss–Newton for the closeness,
+    // the wires' curvature where they pull) plus ρJᵀJ.
+    system->clear();
+    gradient.setZero();
+    auto addGradient = [&](int v, const Vec3& g) {
+      const int k = p.variableOf[v];
+      if (k >= 0) gradient.segment<3>(3 * k) += g;
+    };
+    const double coef[3] = {1, -2, 1};
+    const int ends[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+    for (int t = 0; t < static_cast<int>(p.triples.size()); ++t) {
+      const auto& tr = p.triples[t];
+      const Vec3 r = y[tr[0]] - 2 * y[tr[1]] + y[tr[2]];
+      for (int a = 0; a < 3; ++a) {
+        addGradient(tr[a], 2 * wFair * coef[a] * r);
+        const int ka = p.variableOf[tr[a]];
+        if (ka >= 0) system->diagonal(ka) += 2 * wFair * coef[a] * coef[a] * Eigen::Matrix3d::Identity();
+      }
+      const auto& pr = system->triplePairs(t);
+      for (int q = 0; q < 3; ++q)
+        system->add(pr[q], p.variableOf[tr[ends[q][0]]], 2 * wFair * coef[ends[q][0]] * coef[ends[q][1]] * Eigen::Matrix3d::Identity());
+    }
+    for (int k = 0; k < n; ++k) {
+      const int v = p.vertexOf[k];
+      const GuideFoot& foot = feet[v];
+      const double w = wClose * foot.weight;
+      gradient.segment<3>(3 * k) += 2 * w * (y[v] - foot.point);
+      system->diagonal(k) += 2 * w * p.projection.displacementJacobian(foot);
+    }
+    rows.clear();
+    std::vector<int> rowPairs;  // three per row (edges: one used)
+    for (int e = 0; e < ne; ++e) {
+      rows.push_back(edgeRow(p.edges[e], y, ell));
+      rowPairs.insert(rowPairs.end(), {system->edgePair(e), -1, -1});
+      const double len = (y[p.edges[e][0]] - y[p.edges[e][1]]).norm();
+      if (tension[e] > 0 && len > 0) {
+        const Vec3 u = rows.back().grad[0];
+        const Eigen::Matrix3d k = tension[e] / len * (Eigen::Matrix3d::Identity() - u * u.transpose());
+        const int k0 = p.variableOf[p.edges[e][0]], k1 = p.variableOf[p.edges[e][1]];
+        if (k0 >= 0) system->diagonal(k0) += k;
+        if (k1 >= 0) system->diagonal(k1) += k;
+        if (k0 >= 0 && k1 >= 0) system->add(system->edgePair(e), k0, -k);
+      }
+    }
+    std::vector<int> cornerOfRow(rows.size(), -1);
+    for (int c = 0; c < nc; ++c)
+      if (active[c]) {
+        Row r = cornerRow(p.corners[c], y, ell, sinLimit);
+        rows.push_back(r);
+        cornerOfRow.push_back(c);
+        const auto& pr = system->cornerPairs(c);
+        rowPairs.insert(rowPairs.end(), pr.begin(), pr.end());
+      }
+    for (size_t q = 0; q < rows.size(); ++q) {
+      const Row& r = rows[q];
+      for (int a = 0; a < r.count; ++a) {
+        addGradient(r.vertex[a], rho * r.value * r.grad[a]);
+        const int ka = p.variableOf[r.vertex[a]];
+        if (ka >= 0) system->diagonal(ka) += rho * r.grad[a] * r.grad[a].transpose();
+      }
+      for (int e = 0; e < (r.count == 2 ? 1 : 3); ++e)
+        system->add(rowPairs[3 * q + e], p.variableOf[r.vertex[ends[e][0]]], rho * r.grad[ends[e][0]] * r.grad[ends[e][1]].transpose());
+    }
+    // The multipliers of the step: λ = ρ(c + JΔx).
+    auto multiplier = [&](const Row& r) {
+      double lin = r.value;
+      for (int a = 0; a < r.count; ++a) {
+        const int ka = p.variableOf[r.vertex[a]];
+        if (ka >= 0) lin += r.grad[a].dot(step.segment<3>(3 * ka));
+      }
+      return rho * lin;
+    };
+    // The second-order correction: the constraints are curved, so a step
+    // leaves them by O(‖Δx‖²/ℓ); the same factor moves the trial back onto
+    // their linearization, (H + ρJᵀJ + κI)d = −ρJᵀc(trial) with J at y.
+    Eigen::VectorXd correctionRhs(3 * n), correction(3 * n);
+    auto correct = [&](std::vector<Vec3>& z) {
+      correctionRhs.setZero();
+      for (size_t q = 0; q < rows.size(); ++q) {
+        const Row& r = rows[q];
+        const double c = q < static_cast<size_t>(ne) ? (z[r.vertex[0]] - z[r.vertex[1]]).norm() - ell
+                                                     : cornerRow(p.corners[cornerOfRow[q]], z, ell, sinLimit).value;
+        for (int a = 0; a < r.count; ++a) {
+          const int ka = p.variableOf[r.vertex[a]];
+          if (ka >= 0) correctionRhs.segment<3>(3 * ka) -= rho * c * r.grad[a];
+        }
+      }
+      correction = solver.solve(correctionRhs);
+      if (!correction.allFinite()) return;
+      for (int k = 0; k < n; ++k) z[p.vertexOf[k]] += correction.segment<3>(3 * k);
+    };
+    // Levenberg–Marquardt: κ (in units of H's scale) shortens the step until
+    // the trial lowers f and stays as feasible as y (or within half the
+    // tolerances); a step that only fails by pushing corners past γmax
+    // makes them active and is taken again with the same κ.
+    std::vector<Vec3> trial(y);
+    std::vector<GuideFoot> trialFeet(feet);
+    double trialObjective = 0, trialViolation = 0;
+    bool accepted = false, grew = false;
+    for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
+      solver.factorize(system->assemble(kappa * hScale));
+      ++report.factorizations;
+      if (solver.info() != Eigen::Success) {
+        kappa *= 10;
+        continue;
+      }
+      step = solver.solve(-gradient);
+      if (!step.allFinite()) {
+        kappa *= 10;
+        continue;
+      }
+      for (int k = 0; k < n; ++k) trial[p.vertexOf[k]] = y[p.vertexOf[k]] + step.segment<3>(3 * k);
+      for (int pass = 0; pass < 2; ++pass) correct(trial);
+      trialObjective = objectiveAt(trial, trialFeet);
+      trialViolation = violation(measure(p, trial, &trialFeet, threads));
+      if (trialObjective < objective && trialViolation <= std::max(currentViolation, 0.5)) {
+        accepted = true;
+        break;
+      }
+      if (trialObjective < objective && markViolatedCorners(trial) > 0) {
+        grew = true;
+        break;
+      }
+      kappa *= 4;
+    }
+    if (grew) {
+      bool missing = false;
+      for (int c = 0; c < nc; ++c) missing = missing || (active[c] && !coupled[c]);
+      if (missing) {
+        coupleNearCorners(trial);
+        for (int c = 0; c < nc; ++c) coupled[c] = coupled[c] || active[c];
+        system = std::make_unique<BlockSystem>(p, coupled);
+        solver.analyzePattern(system->pattern());
+      }
+      continue;
+    }
+    if (!accepted) {
+      if (report.steps == 0) report.rejected = "no step lowers the objective";
+      break;
+    }
+    kappa = std::max(1e-6, kappa / 3);
+    // Wires must not pass through each other: the last step that would
+    // make them is not taken, and the refinement ends there.
+    if (crosses(trial)) {
+      report.stoppedAtCrossing = true;
+      break;
+    }
+    ++report.steps;
+    double maxMove = 0;
+    for (int k = 0; k < n; ++k) maxMove = std::max(maxMove, (trial[p.vertexOf[k]] - y[p.vertexOf[k]]).norm());
+    for (int e = 0; e < ne; ++e) tension[e] = multiplier(rows[e]);
+    // A corner whose multiplier is negative wants back inside γmax.
+    for (size_t q = ne; q < rows.size(); ++q)
+      if (multiplier(rows[q]) < 0) active[cornerOfRow[q]] = 0;
+    const double change = (objective - trialObjective) / std::max(objective, 1e-300);
+    y.swap(trial);
+    feet.swap(trialFeet);
+    objective = trialObjective;
+    currentViolation = trialViolation;
+    if (maxMove <= s.stepTolerance * ell || change <= s.objectiveTolerance) break;
+  }
+  report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (report.steps == 0) return report;
+  for (const Vec3& v : y)
+    if (!isFinite(v)) {
+      report.rejected = "not finite";
+      return report;
+    }
+  const SolverMetrics after = measure(p, y, nullptr, threads);
+  if (!isFeasible(after, o)) {
+    report.rejected = "infeasible (" + infeasibilityText(after, o) + ")";
+    return report;
+  }
+  if (isFeasible(before, o) && !(after.objective() < before.objective())) {
+    report.rejected = "higher objective";
+    return report;
+  }
+  report.accepted = true;
+  report.objectiveAfter = after.objective();
+  x.swap(y);
+  report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace wm

@@ -1,0 +1,74 @@
+#pragma once
+// §4.2.4 solved to its stationary point: a second-order stage after ADMM.
+//
+// ADMM converges linearly, and its objective's tail is slow: on a 20k-vertex
+// bull net it stopped 1.5% above the local optimum after 5,000 iterations,
+// and each of them is first order. From ADMM's feasible point the constrained
+// optimum is near, and Newton's method gets there in a handful of steps.
+//
+// The method of multipliers on the constraints, each inner problem taken by
+// one damped Gauss–Newton step:
+//
+//   L_ρ(x, λ) = f(x) + Σ_c (ρ/2)·(c(x) + λ_c/ρ)²         (edges, c = ‖xi − xj‖ − ℓ)
+//                    + Σ_a (ρ/2)·max(0, h_a(x) + λ_a/ρ)²  (corners, h = ℓ(|cos θ| − sin γmax) ≤ 0)
+//
+//   (H + ρ JᵀJ + δD) Δx = −∇L_ρ,   then   λ ← λ + ρ·c(x + Δx)  (λ_a ≥ 0),
+//
+// with H the Gauss–Newton Hessian of f: the fairness term's exact 2·w_fair·FᵀF
+// and the closeness term's 2W·∂D/∂x (D = x − P(x), the guide's normal
+// projector at a face's interior), the same model Ceres' reference uses.
+// A backtracking line search on L_ρ keeps each step a descent, δ grows when
+// a step fails. The system is 3 × variables, factored by CHOLMOD's
+// supernodal Cholesky, its pattern analysed once.
+//
+// Every step is checked for wires crossing that the start did not cross and
+// the refinement ends before one that would; the result replaces x only
+// when it meets the tolerances and lowers the objective: a refinement never
+// makes a result worse.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "solvers/backend/solver_backend.h"
+
+namespace wm {
+
+// The factor of a 20k-vertex net holds about 10⁷ entries and takes 0.8 s
+// (2 cores); its fill grows like n log n, so beyond this many variables the
+// stage is skipped (the 230k target keeps the solver within 1 GiB).
+inline constexpr int kMaxRefinementVariables = 60000;
+
+struct RefinementSettings {
+  int maxSteps = 25;
+  double penaltyScale = 1e6;    // ρ = this × the scale of H (2W + 12 w_fair)
+  double stepTolerance = 1e-6;  // stop when no vertex moves more than this × ℓ …
+  double objectiveTolerance = 1e-7;  // … or the objective changes by less than this, relative
+  double timeLimitSeconds = 0;  // 0: none
+  int threads = 0;
+};
+
+struct RefinementReport {
+  bool attempted = false;
+  bool accepted = false;  // x was replaced
+  int steps = 0;          // steps taken
+  int factorizations = 0; // of the Newton system (a rejected step costs one more)
+  double objectiveBefore = 0, objectiveAfter = 0;
+  double seconds = 0;
+  bool stoppedAtCrossing = false;  // the next step would have crossed wires
+  std::string rejected;   // why the result was not kept ("infeasible", "higher objective", …)
+};
+
+// Whether positions cross wires that must not cross (ADMM passes its
+// separation's test, which lets the start's overlapping sheets slide).
+using CrossingGuard = std::function<bool(const std::vector<Vec3>&)>;
+
+// Refines x (one position per net vertex) towards the constrained optimum of
+// `problem`; x is replaced only by a feasible, better, crossing-free result.
+// Without a guard, a result is crossing-free when it has no self-intersecting
+// cell pair that x had not.
+RefinementReport refineToStationaryPoint(const WireMeshProblem& problem, std::vector<Vec3>& x,
+                                         const SolverOptions& options, const RefinementSettings& settings = {},
+                                         const CrossingGuard& crossesItself = {});
+
+}  // namespace wm

@@ -1,0 +1,153 @@
+// The Newton refinement after ADMM (§4.2.4 to its stationary point): from
+// ADMM's converged net it lowers the objective and lands where the KKT
+// conditions hold — ∇f + Jᵀλ = 0 for the edge rows and the corners at γmax,
+// λ the least-squares multipliers — far more closely than ADMM's first-order
+// stop; it keeps the constraints, leaves pins alone, never returns a worse
+// net, and stops before a step its crossing guard refuses.
+
+#include <Eigen/Dense>
+
+#include "solver_fixtures.h"
+#include "solvers/admm/admm_solver.h"
+#include "solvers/backend/newton_refinement.h"
+#include "test_support.h"
+
+using namespace wm;
+using namespace wm::test;
+
+namespace {
+
+// ‖∇f + Jᵀλ‖ / ‖∇f‖ over the variables, λ by least squares, the rows every
+// edge and every corner within 10⁻³° of γmax (the active inequalities).
+double kktResidual(const WireMeshProblem& p, const std::vector<Vec3>& x) {
+  const int n = static_cast<int>(p.vertexOf.size());
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * n);
+  auto add = [&](int v, const Vec3& d) {
+    if (p.variableOf[v] >= 0) g.segment<3>(3 * p.variableOf[v]) += d;
+  };
+  const double w = p.settings.fairnessWeight;
+  for (const auto& t : p.triples) {
+    const Vec3 r = x[t[0]] - 2 * x[t[1]] + x[t[2]];
+    add(t[0], 2 * w * r);
+    add(t[1], -4 * w * r);
+    add(t[2], 2 * w * r);
+  }
+  for (int k = 0; k < n; ++k) {
+    const int v = p.vertexOf[k];
+    const GuideFoot foot = p.projection.project(x[v]);
+    add(v, 2 * p.settings.closenessWeight * foot.weight * (x[v] - foot.point));
+  }
+  std::vector<Eigen::VectorXd> rows;
+  for (const auto& e : p.edges) {
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(3 * n);
+    const Vec3 u = (x[e[0]] - x[e[1]]).normalized();
+    if (p.variableOf[e[0]] >= 0) r.segment<3>(3 * p.variableOf[e[0]]) = u;
+    if (p.variableOf[e[1]] >= 0) r.segment<3>(3 * p.variableOf[e[1]]) = -u;
+    rows.push_back(r);
+  }
+  for (const auto& c : p.corners) {
+    const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
+    const double f = a.dot(b) / (a.norm() * b.norm());
+    if (std::asin(std::min(1.0, std::abs(f))) < p.settings.shearLimit - 1e-3 * kPi / 180) continue;
+    const Vec3 fa = b / (a.norm() * b.norm()) - f * a / a.squaredNorm(), fb = a / (a.norm() * b.norm()) - f * b / b.squaredNorm();
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(3 * n);
+    const int idx[3] = {c[0], c[1], c[2]};
+    const Vec3 grads[3] = {fa, -(fa + fb), fb};
+    for (int q = 0; q < 3; ++q)
+      if (p.variableOf[idx[q]] >= 0) r.segment<3>(3 * p.variableOf[idx[q]]) += grads[q];
+    rows.push_back(r);
+  }
+  Eigen::MatrixXd jt(3 * n, static_cast<int>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k) jt.col(static_cast<int>(k)) = rows[k];
+  const Eigen::VectorXd lambda = jt.colPivHouseholderQr().solve(-g);
+  return (g + jt * lambda).norm() / g.norm();
+}
+
+AdmmResult admmToConvergence(const WireMeshProblem& p, const std::vector<Vec3>& start) {
+  AdmmSettings s;
+  s.maxIterations = 20000;
+  s.newton = false;
+  s.threads = 1;
+  return AdmmSolver(p, s).solve(start);
+}
+
+}  // namespace
+
+class TestNewtonRefinement : public QObject {
+  Q_OBJECT
+ private slots:
+  // The cap net shaken, pulled by fairness against closeness: ADMM converges
+  // feasible; the refinement is lower still, feasible, and at least five
+  // times nearer the KKT conditions.
+  void fromAdmmsConvergedNetItReachesTheStationaryPoint() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const AdmmResult admm = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3));
+    SolverOptions o;
+    const SolverMetrics before = measure(p, admm.positions);
+    QVERIFY2(isFeasible(before, o), infeasibilityText(before, o).c_str());
+    std::vector<Vec3> x = admm.positions;
+    const RefinementReport r = refineToStationaryPoint(p, x, o);
+    QVERIFY(r.attempted);
+    QVERIFY2(r.accepted, r.rejected.c_str());
+    const SolverMetrics after = measure(p, x);
+    QVERIFY2(isFeasible(after, o), infeasibilityText(after, o).c_str());
+    QVERIFY(after.objective() < before.objective());
+    QCOMPARE(r.objectiveAfter, after.objective());
+    const double kktBefore = kktResidual(p, admm.positions), kktAfter = kktResidual(p, x);
+    QVERIFY2(kktAfter < 0.2 * kktBefore, qPrintable(QString("KKT residual %1 → %2").arg(kktBefore).arg(kktAfter)));
+  }
+
+  // Pinned vertices are not variables: they stay bit for bit.
+  void pinsStayPut() {
+    const Fixture f = capFixture();
+    const std::vector<int> pins{0, 5, 17};
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, pins});
+    const std::vector<Vec3> start = perturbed(f.net, 0.05 * f.net.edgeLength(), 4, pins);
+    std::vector<Vec3> x = admmToConvergence(p, start).positions;
+    const std::vector<Vec3> admm = x;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{});
+    QVERIFY2(r.accepted, r.rejected.c_str());
+    QVERIFY(maxDistance(x, admm) > 0);
+    for (int v : pins) QVERIFY(x[v] == start[v]);
+  }
+
+  // An exact Chebyshev net on its guide with w_fair = 0 is optimal
+  // (objective 0, up to rounding): it is a fixed point, no vertex moves by
+  // 10⁻⁶ ℓ.
+  void anOptimalNetIsAFixedPoint() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.0, 1.0, kPi / 4, {}});
+    std::vector<Vec3> x = positions(f.net);
+    const std::vector<Vec3> exact = x;
+    refineToStationaryPoint(p, x, SolverOptions{});
+    QVERIFY2(maxDistance(x, exact) <= 1e-6 * f.net.edgeLength(), qPrintable(QString::number(maxDistance(x, exact))));
+  }
+
+  // A guard that refuses every step: the refinement stops before the first
+  // and the net is ADMM's, unchanged.
+  void aStepTheCrossingGuardRefusesIsNotTaken() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    std::vector<Vec3> x = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3)).positions;
+    const std::vector<Vec3> admm = x;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, {}, [](const std::vector<Vec3>&) { return true; });
+    QVERIFY(r.stoppedAtCrossing);
+    QVERIFY(!r.accepted);
+    QVERIFY(x == admm);
+  }
+
+  // Far outside the constraints it does not try (that is ADMM's work).
+  void aFarInfeasibleStartIsNotRefined() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    std::vector<Vec3> x = perturbed(f.net, 0.2 * f.net.edgeLength(), 5);
+    const std::vector<Vec3> start = x;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{});
+    QVERIFY(!r.attempted);
+    QVERIFY(x == start);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestNewtonRefinement)
+#include "test_newton_refinement.moc"
