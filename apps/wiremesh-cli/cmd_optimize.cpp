@@ -155,6 +155,9 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
            "ADMM keeps the wires of cells that share no vertex C x l apart (default 0.1;\n"
            "0: off), so a start free of self-intersections ends free of them; the ones\n"
            "the start had are left to the design (analyze lists them).\n"
+           "ADMM's iterations end with up to 40 Newton steps towards the stationary\n"
+           "point (nets up to 60,000 vertices), kept only when feasible, lower and free of\n"
+           "new self-intersections (--set newton=0: not).\n"
            "--iterations 0 measures the start.\n";
     return 0;
   }

@@ -87,7 +87,10 @@ class TestNewtonRefinement : public QObject {
     const SolverMetrics before = measure(p, admm.positions);
     QVERIFY2(isFeasible(before, o), infeasibilityText(before, o).c_str());
     std::vector<Vec3> x = admm.positions;
-    const RefinementReport r = refineToStationaryPoint(p, x, o);
+    RefinementSettings rs;
+    rs.maxSteps = 100;
+    rs.objectiveTolerance = 0;
+    const RefinementReport r = refineToStationaryPoint(p, x, o, rs);
     QVERIFY(r.attempted);
     QVERIFY2(r.accepted, r.rejected.c_str());
     const SolverMetrics after = measure(p, x);
@@ -135,6 +138,32 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(r.stoppedAtCrossing);
     QVERIFY(!r.accepted);
     QVERIFY(x == admm);
+  }
+
+  // The ADMM backend ends with the stage by default, says so in its stop
+  // reason and details, and lands lower than with `newton` = 0.
+  void theAdmmBackendEndsWithItUnlessTurnedOff() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const std::vector<Vec3> start = perturbed(f.net, 0.05 * f.net.edgeLength(), 3);
+    const auto admm = SolverRegistry::global().get("admm");
+    SolverOptions o;
+    o.maxIterations = 20000;
+    o.threads = 1;
+    const SolveResult with = admm->solve(p, start, o, {});
+    o.backendOptions["newton"] = 0;
+    const SolveResult without = admm->solve(p, start, o, {});
+    QVERIFY2(with.stopReason.find("refined (Newton)") != std::string::npos, with.stopReason.c_str());
+    QVERIFY2(without.stopReason.find("Newton") == std::string::npos, without.stopReason.c_str());
+    auto hasDetail = [](const SolveResult& r) {
+      for (const auto& [label, value] : r.details)
+        if (label.rfind("Newton steps", 0) == 0) return value > 0;
+      return false;
+    };
+    QVERIFY(hasDetail(with));
+    QVERIFY(!hasDetail(without));
+    QVERIFY(with.history.back().objective() < without.history.back().objective());
+    QVERIFY(isFeasible(with.history.back(), o));
   }
 
   // Far outside the constraints it does not try (that is ADMM's work).

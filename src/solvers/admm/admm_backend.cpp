@@ -50,7 +50,8 @@ class AdmmBackend final : public SolverBackend {
                    {"factorization (s)", r.factorSeconds},
                    {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};
     if (r.refinement.attempted) {
-      out.details.emplace_back("Newton steps", r.refinement.steps);
+      out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
+      out.details.emplace_back("Newton factorizations", r.refinement.factorizations);
       out.details.emplace_back("Newton (s)", r.refinement.seconds);
       if (r.refinement.accepted)
         out.details.emplace_back("Newton objective change %", 100 * (r.refinement.objectiveAfter / r.refinement.objectiveBefore - 1));

@@ -163,10 +163,10 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   const double wFair = p.settings.fairnessWeight, wClose = p.settings.closenessWeight;
   const double sinLimit = std::sin(p.settings.shearLimit);
   const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
-  // Wire tensions λ_e (for the constraints' curvature) and the corners held
-  // at γmax: those at or beyond it, dropped when their multiplier says the
-  // corner wants to come back inside.
-  std::vector<double> tension(ne, 0);
+  // The multipliers: wire tensions λ_e (also for the constraints' curvature)
+  // and λ_a of the corners held at γmax — those at or beyond it, dropped
+  // when λ_a < 0 says the corner wants to come back inside.
+  std::vector<double> tension(ne, 0), cornerLambda(nc, 0);
   std::vector<char> active(nc, 0);
   const double nearLimit = std::sin(std::max(0.0, p.settings.shearLimit - 0.02 * kPi / 180));
 
@@ -228,7 +228,11 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   std::vector<Row> rows;
   double kappa = 1e-6;  // the Levenberg–Marquardt damping, × H's scale
   for (int it = 0; it < s.maxSteps; ++it) {
-    if (s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds) break;
+    if (s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds) {
+      report.stop = "time limit";
+      break;
+    }
+    report.stop = "step limit";
     // g and the Hessian of the Lagrangian (Gauss–Newton for the closeness,
     // the wires' curvature where they pull) plus ρJᵀJ.
     system->clear();
@@ -282,24 +286,27 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
         const auto& pr = system->cornerPairs(c);
         rowPairs.insert(rowPairs.end(), pr.begin(), pr.end());
       }
+    auto lambdaOf = [&](size_t q) { return q < static_cast<size_t>(ne) ? tension[q] : cornerLambda[cornerOfRow[q]]; };
     for (size_t q = 0; q < rows.size(); ++q) {
       const Row& r = rows[q];
+      // ∇L_ρ = ∇f + Σ (λ + ρc)∇c: the step solves for λ's change.
       for (int a = 0; a < r.count; ++a) {
-        addGradient(r.vertex[a], rho * r.value * r.grad[a]);
+        addGradient(r.vertex[a], (lambdaOf(q) + rho * r.value) * r.grad[a]);
         const int ka = p.variableOf[r.vertex[a]];
         if (ka >= 0) system->diagonal(ka) += rho * r.grad[a] * r.grad[a].transpose();
       }
       for (int e = 0; e < (r.count == 2 ? 1 : 3); ++e)
         system->add(rowPairs[3 * q + e], p.variableOf[r.vertex[ends[e][0]]], rho * r.grad[ends[e][0]] * r.grad[ends[e][1]].transpose());
     }
-    // The multipliers of the step: λ = ρ(c + JΔx).
-    auto multiplier = [&](const Row& r) {
+    // The multipliers after the step: λ + ρ(c + JΔx).
+    auto multiplier = [&](size_t q) {
+      const Row& r = rows[q];
       double lin = r.value;
       for (int a = 0; a < r.count; ++a) {
         const int ka = p.variableOf[r.vertex[a]];
         if (ka >= 0) lin += r.grad[a].dot(step.segment<3>(3 * ka));
       }
-      return rho * lin;
+      return lambdaOf(q) + rho * lin;
     };
     // The second-order correction: the constraints are curved, so a step
     // leaves them by O(‖Δx‖²/ℓ); the same factor moves the trial back onto
@@ -321,13 +328,23 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
       for (int k = 0; k < n; ++k) z[p.vertexOf[k]] += correction.segment<3>(3 * k);
     };
     // Levenberg–Marquardt: κ (in units of H's scale) shortens the step until
-    // the trial lowers f and stays as feasible as y (or within half the
-    // tolerances); a step that only fails by pushing corners past γmax
+    // the trial lowers the exact ℓ1 merit φ = f + ν·Σ|c| (ν above the step's
+    // largest multiplier, so restoring the constraints counts as progress
+    // even where f rises) and stays as feasible as y, or within half the
+    // tolerances; a step that only fails by pushing corners past γmax
     // makes them active and is taken again with the same κ.
     std::vector<Vec3> trial(y);
     std::vector<GuideFoot> trialFeet(feet);
     double trialObjective = 0, trialViolation = 0;
-    bool accepted = false, grew = false;
+    bool accepted = false, grew = false, crossed = false;
+    auto constraintSum = [&](const std::vector<Vec3>& z) {
+      double sum = 0;
+      for (size_t q = 0; q < rows.size(); ++q)
+        sum += std::abs(q < static_cast<size_t>(ne) ? (z[rows[q].vertex[0]] - z[rows[q].vertex[1]]).norm() - ell
+                                                    : cornerRow(p.corners[cornerOfRow[q]], z, ell, sinLimit).value);
+      return sum;
+    };
+    const double startSum = constraintSum(y);
     for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
       solver.factorize(system->assemble(kappa * hScale));
       ++report.factorizations;
@@ -340,15 +357,24 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
         kappa *= 10;
         continue;
       }
+      double nu = 0;
+      for (size_t q = 0; q < rows.size(); ++q) nu = std::max(nu, std::abs(multiplier(q)));
+      nu = 1.5 * nu + 1e-300;  // an exact penalty needs ν above every multiplier
       for (int k = 0; k < n; ++k) trial[p.vertexOf[k]] = y[p.vertexOf[k]] + step.segment<3>(3 * k);
       for (int pass = 0; pass < 2; ++pass) correct(trial);
       trialObjective = objectiveAt(trial, trialFeet);
       trialViolation = violation(measure(p, trial, &trialFeet, threads));
-      if (trialObjective < objective && trialViolation <= std::max(currentViolation, 0.5)) {
-        accepted = true;
-        break;
+      const bool lower = trialObjective + nu * constraintSum(trial) < objective + nu * startSum;
+      if (lower && trialViolation <= std::max(currentViolation, 0.5)) {
+        // Wires must not pass through each other: a step that would make
+        // them cross is shortened like one that does not descend.
+        if (!crosses(trial)) {
+          accepted = true;
+          break;
+        }
+        crossed = true;
       }
-      if (trialObjective < objective && markViolatedCorners(trial) > 0) {
+      if (lower && markViolatedCorners(trial) > 0) {
         grew = true;
         break;
       }
@@ -366,29 +392,34 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
       continue;
     }
     if (!accepted) {
-      if (report.steps == 0) report.rejected = "no step lowers the objective";
+      report.stoppedAtCrossing = crossed;
+      report.stop = crossed ? "every shorter step would cross wires too" : "no step lowers the merit";
+      if (report.steps == 0) report.rejected = crossed ? "every step crossed wires" : "no step lowers the objective";
       break;
     }
     kappa = std::max(1e-6, kappa / 3);
-    // Wires must not pass through each other: the last step that would
-    // make them is not taken, and the refinement ends there.
-    if (crosses(trial)) {
-      report.stoppedAtCrossing = true;
-      break;
-    }
     ++report.steps;
     double maxMove = 0;
     for (int k = 0; k < n; ++k) maxMove = std::max(maxMove, (trial[p.vertexOf[k]] - y[p.vertexOf[k]]).norm());
-    for (int e = 0; e < ne; ++e) tension[e] = multiplier(rows[e]);
+    std::vector<double> next(rows.size());
+    for (size_t q = 0; q < rows.size(); ++q) next[q] = multiplier(q);
+    for (int e = 0; e < ne; ++e) tension[e] = next[e];
     // A corner whose multiplier is negative wants back inside γmax.
-    for (size_t q = ne; q < rows.size(); ++q)
-      if (multiplier(rows[q]) < 0) active[cornerOfRow[q]] = 0;
+    for (size_t q = ne; q < rows.size(); ++q) {
+      cornerLambda[cornerOfRow[q]] = std::max(0.0, next[q]);
+      if (next[q] < 0) active[cornerOfRow[q]] = 0;
+    }
     const double change = (objective - trialObjective) / std::max(objective, 1e-300);
     y.swap(trial);
     feet.swap(trialFeet);
     objective = trialObjective;
     currentViolation = trialViolation;
-    if (maxMove <= s.stepTolerance * ell || change <= s.objectiveTolerance) break;
+    // Done when the steps stop mattering, with the constraints well inside
+    // the tolerances (a tenth) so the result is not left on their edge.
+    if ((maxMove <= s.stepTolerance * ell || std::abs(change) <= s.objectiveTolerance) && currentViolation <= 0.1) {
+      report.stop = "converged";
+      break;
+    }
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (report.steps == 0) return report;

@@ -22,7 +22,7 @@
 // supernodal Cholesky, its pattern analysed once.
 //
 // Every step is checked for wires crossing that the start did not cross and
-// the refinement ends before one that would; the result replaces x only
+// shortened until it does not (the refinement ends when none is short enough); the result replaces x only
 // when it meets the tolerances and lowers the objective: a refinement never
 // makes a result worse.
 
@@ -40,10 +40,10 @@ namespace wm {
 inline constexpr int kMaxRefinementVariables = 60000;
 
 struct RefinementSettings {
-  int maxSteps = 25;
+  int maxSteps = 40;
   double penaltyScale = 1e6;    // ρ = this × the scale of H (2W + 12 w_fair)
   double stepTolerance = 1e-6;  // stop when no vertex moves more than this × ℓ …
-  double objectiveTolerance = 1e-7;  // … or the objective changes by less than this, relative
+  double objectiveTolerance = 1e-9;  // … or the objective changes by less than this, relative
   double timeLimitSeconds = 0;  // 0: none
   int threads = 0;
 };
@@ -55,7 +55,8 @@ struct RefinementReport {
   int factorizations = 0; // of the Newton system (a rejected step costs one more)
   double objectiveBefore = 0, objectiveAfter = 0;
   double seconds = 0;
-  bool stoppedAtCrossing = false;  // the next step would have crossed wires
+  bool stoppedAtCrossing = false;  // it ended because every step it tried would cross wires
+  std::string stop;       // why the steps ended: "converged", "step limit", "time limit", …
   std::string rejected;   // why the result was not kept ("infeasible", "higher objective", …)
 };
 
