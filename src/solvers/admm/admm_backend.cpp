@@ -53,6 +53,7 @@ class AdmmBackend final : public SolverBackend {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
       out.details.emplace_back("Newton factorizations", r.refinement.factorizations);
       out.details.emplace_back("Newton (s)", r.refinement.seconds);
+      out.details.emplace_back("Newton factorizing (s)", r.refinement.factorSeconds);
       if (r.refinement.accepted)
         out.details.emplace_back("Newton objective change %", 100 * (r.refinement.objectiveAfter / r.refinement.objectiveBefore - 1));
       else

@@ -603,8 +603,16 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // the time limit): the stage must not double a run.
     rs.timeLimitSeconds = std::max(1.0, 0.5 * since(tSolve));
     if (s_.timeLimitSeconds > 0) rs.timeLimitSeconds = std::min(rs.timeLimitSeconds, std::max(1e-3, s_.timeLimitSeconds - since(tSolve)));
+    // The stage has no contacts of its own: a step is refused when it crosses
+    // wires or brings any watched contact closer than the clearance (its
+    // sides read at ADMM's result, which holds them; tolerance 5% of δ).
     CrossingGuard guard;
-    if (separation) guard = crossesItself;
+    if (separation)
+      guard = [&](const std::vector<Vec3>& xs) {
+        if (crossesItself(xs)) return true;
+        std::vector<Vec3> pushed = xs;
+        return separation->enforce(pushed, best).maxPush > 0.05 * separation->clearance();
+      };
     result.refinement = refineToStationaryPoint(p_, best, s_, rs, guard);
     if (result.refinement.accepted) result.stopReason += ", then refined (Newton)";
   }

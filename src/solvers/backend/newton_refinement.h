@@ -54,14 +54,15 @@ struct RefinementReport {
   int steps = 0;          // steps taken
   int factorizations = 0; // of the Newton system (a rejected step costs one more)
   double objectiveBefore = 0, objectiveAfter = 0;
-  double seconds = 0;
+  double seconds = 0, factorSeconds = 0;
   bool stoppedAtCrossing = false;  // it ended because every step it tried would cross wires
   std::string stop;       // why the steps ended: "converged", "step limit", "time limit", …
   std::string rejected;   // why the result was not kept ("infeasible", "higher objective", …)
 };
 
 // Whether positions cross wires that must not cross (ADMM passes its
-// separation's test, which lets the start's overlapping sheets slide).
+// separation's test, which lets the start's overlapping sheets slide, and
+// also refuses wires brought closer than its clearance δ).
 using CrossingGuard = std::function<bool(const std::vector<Vec3>&)>;
 
 // Refines x (one position per net vertex) towards the constrained optimum of
