@@ -604,15 +604,26 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     rs.timeLimitSeconds = std::max(1.0, 0.5 * since(tSolve));
     if (s_.timeLimitSeconds > 0) rs.timeLimitSeconds = std::min(rs.timeLimitSeconds, std::max(1e-3, s_.timeLimitSeconds - since(tSolve)));
     // The stage has no contacts of its own: a step is refused when it crosses
-    // wires or brings any watched contact closer than the clearance (its
-    // sides read at ADMM's result, which holds them; tolerance 5% of δ).
+    // wires or brings a watched contact nearer than the clearance by more
+    // than ADMM's result does (sides read there; tolerance 5% of δ: the kept
+    // iterate may hold a contact a little inside δ, where the overlapping
+    // sheets of a start slide over each other).
+    // Where no contact ever came within δ during the run (the bull's meeting
+    // quadrants slide in the start's overlaps, which are not watched), the
+    // crossing test alone guards: the contact test there refused nearly
+    // every step.
     CrossingGuard guard;
-    if (separation)
-      guard = [&](const std::vector<Vec3>& xs) {
+    if (separation && result.separationPushes == 0) {
+      guard = crossesItself;
+    } else if (separation) {
+      std::vector<Vec3> pushed = best;
+      const double baseline = separation->enforce(pushed, best).maxPush;
+      guard = [&, baseline](const std::vector<Vec3>& xs) {
         if (crossesItself(xs)) return true;
-        std::vector<Vec3> pushed = xs;
-        return separation->enforce(pushed, best).maxPush > 0.05 * separation->clearance();
+        std::vector<Vec3> trialPushed = xs;
+        return separation->enforce(trialPushed, best).maxPush > baseline + 0.05 * separation->clearance();
       };
+    }
     result.refinement = refineToStationaryPoint(p_, best, s_, rs, guard);
     if (result.refinement.accepted) result.stopReason += ", then refined (Newton)";
   }

@@ -43,7 +43,7 @@ struct RefinementSettings {
   int maxSteps = 40;
   double penaltyScale = 1e6;    // ρ = this × the scale of H (2W + 12 w_fair)
   double stepTolerance = 1e-6;  // stop when no vertex moves more than this × ℓ …
-  double objectiveTolerance = 1e-9;  // … or the objective changes by less than this, relative
+  double objectiveTolerance = 1e-6;  // … or the objective changes by less than this, relative (the standard sphere gains 10⁻⁶ a step at the end)
   double timeLimitSeconds = 0;  // 0: none
   int threads = 0;
 };
