@@ -2,29 +2,29 @@
 // §4.2.4 solved to its stationary point: a second-order stage after ADMM.
 //
 // ADMM converges linearly, and its objective's tail is slow: on a 20k-vertex
-// bull net it stopped 1.5% above the local optimum after 5,000 iterations,
-// and each of them is first order. From ADMM's feasible point the constrained
-// optimum is near, and Newton's method gets there in a handful of steps.
+// bull net it stopped 1.5% above the local optimum after 5,000 iterations.
+// From ADMM's feasible point the constrained optimum is near; second-order
+// steps take it there (the bull: +0.91% after 14 steps, docs/performance.md).
 //
-// The method of multipliers on the constraints, each inner problem taken by
-// one damped Gauss–Newton step:
+// Active-set SQP by a large penalty: with the rows R every edge
+// (c = ‖xi − xj‖ − ℓ) and every corner held at γmax (h = ℓ(|cos θ| − sin γmax)),
 //
-//   L_ρ(x, λ) = f(x) + Σ_c (ρ/2)·(c(x) + λ_c/ρ)²         (edges, c = ‖xi − xj‖ − ℓ)
-//                    + Σ_a (ρ/2)·max(0, h_a(x) + λ_a/ρ)²  (corners, h = ℓ(|cos θ| − sin γmax) ≤ 0)
+//   (H + ρJᵀJ + κI) Δx = −(∇f + Σ_R (λ + ρc)∇c),   λ ← λ + ρ(c + JΔx),
 //
-//   (H + ρ JᵀJ + δD) Δx = −∇L_ρ,   then   λ ← λ + ρ·c(x + Δx)  (λ_a ≥ 0),
-//
-// with H the Gauss–Newton Hessian of f: the fairness term's exact 2·w_fair·FᵀF
-// and the closeness term's 2W·∂D/∂x (D = x − P(x), the guide's normal
-// projector at a face's interior), the same model Ceres' reference uses.
-// A backtracking line search on L_ρ keeps each step a descent, δ grows when
-// a step fails. The system is 3 × variables, factored by CHOLMOD's
-// supernodal Cholesky, its pattern analysed once.
+// H the fairness term's exact 2·w_fair·FᵀF, the closeness term's Gauss–Newton
+// 2W·∂D/∂x (D = x − P(x), the guide's normal projector on a face; the model
+// Ceres' reference uses) and the wires' curvature λ(I − uuᵀ)/‖d‖ where they
+// pull. ρ = 10⁶ × H's scale makes Δx meet the linearized constraints to
+// ‖H‖/ρ. Two second-order corrections on the same factor bring a step back
+// onto the curved constraints; the exact ℓ1 merit f + ν·Σ|c| decides, with
+// a Levenberg–Marquardt κ that grows on failure. Corners pushed past γmax
+// join R, corners whose λ turns negative leave it. The 3n × 3n system is
+// factored by CHOLMOD's supernodal Cholesky, its pattern analysed once.
 //
 // Every step is checked for wires crossing that the start did not cross and
-// shortened until it does not (the refinement ends when none is short enough); the result replaces x only
-// when it meets the tolerances and lowers the objective: a refinement never
-// makes a result worse.
+// shortened until it does not (the refinement ends when none is short
+// enough); the result replaces x only when it meets the tolerances and
+// lowers the objective: a refinement never makes a result worse.
 
 #include <functional>
 #include <string>
@@ -34,7 +34,7 @@
 
 namespace wm {
 
-// The factor of a 20k-vertex net holds about 10⁷ entries and takes 0.8 s
+// The factor of a 20k-vertex net holds about 10⁷ entries and takes 0.73 s
 // (2 cores); its fill grows like n log n, so beyond this many variables the
 // stage is skipped (the 230k target keeps the solver within 1 GiB).
 inline constexpr int kMaxRefinementVariables = 60000;
