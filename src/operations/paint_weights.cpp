@@ -12,8 +12,14 @@
 namespace wm {
 
 int paintDab(Document& doc, int strokeId, const Vec3& centre, const WeightBrush& brush) {
+  return paintDabs(doc, strokeId, {centre}, brush);
+}
+
+int paintDabs(Document& doc, int strokeId, const std::vector<Vec3>& centres, const WeightBrush& brush) {
   if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "paint weights: there is no guide surface");
-  const std::map<int, double> change = brushDab(*doc.guide(), doc.weights(), centre, brush);
+  BrushStroke stroke(*doc.guide(), doc.weights(), brush);
+  for (const Vec3& c : centres) stroke.dab(c);
+  const std::map<int, double> change = stroke.changed();
   if (!change.empty()) doc.push(new PaintWeightsCommand(&doc, strokeId, change));
   return static_cast<int>(change.size());
 }

@@ -13,6 +13,10 @@ namespace wm {
 // One dab into the document (a PaintWeightsCommand, merged with the previous
 // dab of the same stroke). Returns the number of vertices it changed.
 int paintDab(Document& doc, int strokeId, const Vec3& centre, const WeightBrush& brush);
+// Several dabs of one stroke in order (a mouse move's fill-in), applied in
+// memory and pushed as one command merged into the stroke. Returns the
+// vertices changed.
+int paintDabs(Document& doc, int strokeId, const std::vector<Vec3>& centres, const WeightBrush& brush);
 
 // The most dabs one stroke makes (a dab every radius/4 along it).
 inline constexpr long long kMaxStrokeDabs = 100000;

@@ -174,6 +174,28 @@ class TestWeightBrush : public QObject {
     QVERIFY(doc->weights().isPainted());
   }
 
+  void dabsPaintedTogetherEqualDabsPaintedOneByOne() {
+    // The mouse's fill-in: several dabs in one command give the W of the
+    // same dabs pushed one at a time, and both merge into the stroke's one step.
+    std::unique_ptr<Document> one(capDocument()), together(capDocument());
+    WeightBrush b;
+    b.radius = 12;
+    b.strength = 0.4;
+    std::vector<Vec3> centres;
+    for (int k = 0; k < 9; ++k) centres.push_back(one->guide()->position((k * 131) % one->guide()->vertexCount()));
+    const int steps = one->undoStack()->count();
+    const int strokeA = newStrokeId(), strokeB = newStrokeId();
+    for (const Vec3& c : centres) paintDab(*one, strokeA, c, b);
+    paintDabs(*together, strokeB, {centres.begin(), centres.begin() + 4}, b);
+    paintDabs(*together, strokeB, {centres.begin() + 4, centres.end()}, b);
+    const int n = one->guide()->vertexCount();
+    const std::vector<double> a = one->weights().values(n), c = together->weights().values(n);
+    for (int v = 0; v < n; ++v) QVERIFY2(std::abs(a[v] - c[v]) < 1e-12, qPrintable(QString::number(v)));
+    QVERIFY(one->weights().isPainted());
+    QCOMPARE(one->undoStack()->count(), steps + 1);
+    QCOMPARE(together->undoStack()->count(), steps + 1);
+  }
+
   void impossibleBrushesAreRefusedByName() {
     std::unique_ptr<Document> doc(capDocument());
     WeightBrush b;

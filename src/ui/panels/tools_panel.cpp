@@ -326,7 +326,7 @@ void ToolsPanel::dab(const QPointF& pos) {
       centres.push_back(ctx->queries->closestPoint(*lastDab_ + (hit.point - *lastDab_) * (static_cast<double>(k) / steps)).point);
   }
   try {
-    for (const Vec3& c : centres) paintDab(*doc_, stroke_, c, b);
+    paintDabs(*doc_, stroke_, centres, b);  // one command and one redraw per mouse move
     lastDab_ = hit.point;
   } catch (const std::exception& e) {
     emit message(QString::fromStdString(e.what()));
