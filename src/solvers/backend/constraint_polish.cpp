@@ -3,54 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solvers/problem/constraint_rows.h"
+
 namespace wm {
 namespace {
 
-struct Row {
-  std::array<int, 3> v{};      // net vertices (count of them used)
-  std::array<Vec3, 3> g{};     // ∂c/∂x_v
-  int count = 0;
-  double c = 0;                // the residual
-};
+using Row = ConstraintRow;
 
 struct RowSet {
   std::vector<Row> rows;
 };
 
-// The active rows at x: every edge, and every corner beyond γmax.
+// The active rows at x: every edge, and every corner beyond γmax, its target
+// 0.01° inside (solvers/problem/constraint_rows.h).
 RowSet activeRows(const WireMeshProblem& p, const std::vector<Vec3>& x) {
   RowSet s;
   const double ell = p.net->edgeLength();
   s.rows.reserve(p.edges.size());
   for (const auto& e : p.edges) {
-    const Vec3 d = x[e[0]] - x[e[1]];
-    const double len = d.norm();
-    if (!(len > 0)) continue;
-    Row r;
-    r.count = 2;
-    r.v = {e[0], e[1], 0};
-    r.g[0] = d / len;
-    r.g[1] = -d / len;
-    r.c = len - ell;
-    s.rows.push_back(r);
+    Row r = edgeRow(e, x, ell);
+    if (r.grad[0].squaredNorm() > 0) s.rows.push_back(r);
   }
-  // |π/2 − θ| ≤ γmax ⟺ |cos θ| ≤ sin γmax; the target sits 0.01° inside.
   const double limit = std::sin(std::max(0.0, p.settings.shearLimit - 0.01 * kPi / 180));
-  const double violated = std::sin(p.settings.shearLimit);
+  const double violated = ell * (std::sin(p.settings.shearLimit) - limit);  // the row's value at γmax
   for (const auto& c : p.corners) {
-    const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
-    const double la = a.norm(), lb = b.norm();
-    if (!(la > 0 && lb > 0)) continue;
-    const double f = a.dot(b) / (la * lb);
-    if (std::abs(f) <= violated) continue;
-    // f = cos θ; ∂f/∂a = b/(|a||b|) − f a/|a|², ∂f/∂b likewise; rows scaled by ℓ.
-    const Vec3 fa = b / (la * lb) - f * a / (la * la), fb = a / (la * lb) - f * b / (lb * lb);
-    Row r;
-    r.count = 3;
-    r.v = {c[0], c[1], c[2]};
-    r.g = {ell * fa, -ell * (fa + fb), ell * fb};
-    r.c = ell * (f - std::copysign(limit, f));
-    s.rows.push_back(r);
+    Row r = cornerRow(c, x, ell, limit);
+    if (r.value > violated) s.rows.push_back(r);
   }
   return s;
 }
@@ -74,23 +52,23 @@ PolishReport polishConstraints(const WireMeshProblem& p, std::vector<Vec3>& x, c
     std::vector<double> diag(R, 0), lambda(R, 0), res(R), z(R), dir(R), q(R);
     for (int r = 0; r < R; ++r)
       for (int k = 0; k < s.rows[r].count; ++k)
-        if (movable(s.rows[r].v[k])) diag[r] += s.rows[r].g[k].squaredNorm();
+        if (movable(s.rows[r].vertex[k])) diag[r] += s.rows[r].grad[k].squaredNorm();
     std::vector<Vec3> jt(nv);
     auto applyJJt = [&](const std::vector<double>& in, std::vector<double>& out) {
       std::fill(jt.begin(), jt.end(), Vec3::Zero());
       for (int r = 0; r < R; ++r)
         for (int k = 0; k < s.rows[r].count; ++k)
-          if (movable(s.rows[r].v[k])) jt[s.rows[r].v[k]] += in[r] * s.rows[r].g[k];
+          if (movable(s.rows[r].vertex[k])) jt[s.rows[r].vertex[k]] += in[r] * s.rows[r].grad[k];
       for (int r = 0; r < R; ++r) {
         double sum = 0;
-        for (int k = 0; k < s.rows[r].count; ++k) sum += s.rows[r].g[k].dot(jt[s.rows[r].v[k]]);
+        for (int k = 0; k < s.rows[r].count; ++k) sum += s.rows[r].grad[k].dot(jt[s.rows[r].vertex[k]]);
         out[r] = sum;
       }
     };
     // CG on (J Jᵀ) λ = −c from λ = 0.
     double rz = 0, rhsNorm = 0;
     for (int r = 0; r < R; ++r) {
-      res[r] = -s.rows[r].c;
+      res[r] = -s.rows[r].value;
       rhsNorm += res[r] * res[r];
       z[r] = diag[r] > 0 ? res[r] / diag[r] : 0;
       dir[r] = z[r];
@@ -119,7 +97,7 @@ PolishReport polishConstraints(const WireMeshProblem& p, std::vector<Vec3>& x, c
     std::fill(jt.begin(), jt.end(), Vec3::Zero());
     for (int r = 0; r < R; ++r)
       for (int k = 0; k < s.rows[r].count; ++k)
-        if (movable(s.rows[r].v[k])) jt[s.rows[r].v[k]] += lambda[r] * s.rows[r].g[k];
+        if (movable(s.rows[r].vertex[k])) jt[s.rows[r].vertex[k]] += lambda[r] * s.rows[r].grad[k];
     for (int v = 0; v < nv; ++v) y[v] += jt[v];
     ++report.steps;
     m = measure(p, y, nullptr, effectiveThreads(o.threads));

@@ -9,6 +9,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "solvers/problem/constraint_rows.h"
 #include "spatial/self_intersections.h"
 
 namespace wm {
@@ -17,13 +18,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
-// One constraint row's gradient: up to three net vertices.
-struct Row {
-  std::array<int, 3> vertex{};
-  std::array<Vec3, 3> grad{};
-  int count = 0;
-  double value = 0;  // c(x) (edges) or h(x) (corners)
-};
+using Row = ConstraintRow;
 
 // The block structure of H + ρJᵀJ on the variables, analysed once: a 3 × 3
 // block per pair of variables that share an edge, a fairness triple or a
@@ -113,36 +108,6 @@ class BlockSystem {
   std::vector<int> slots_;
   std::vector<Eigen::Matrix3d> blocks_;
 };
-
-// The constraint rows at x: c = ‖xi − xj‖ − ℓ per edge, h = ℓ(|cos θ| − sin γmax) per corner.
-Row edgeRow(const std::array<int, 2>& e, const std::vector<Vec3>& x, double ell) {
-  Row r;
-  const Vec3 d = x[e[0]] - x[e[1]];
-  const double len = d.norm();
-  r.count = 2;
-  r.vertex = {e[0], e[1], 0};
-  r.value = len - ell;
-  if (len > 0) r.grad = {d / len, -d / len, Vec3::Zero()};
-  return r;
-}
-
-Row cornerRow(const std::array<int, 3>& c, const std::vector<Vec3>& x, double ell, double sinLimit) {
-  Row r;
-  r.count = 3;
-  r.vertex = c;
-  const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
-  const double la = a.norm(), lb = b.norm();
-  if (!(la > 0 && lb > 0)) {
-    r.value = -ell;  // degenerate: never active
-    return r;
-  }
-  const double f = a.dot(b) / (la * lb);
-  const double s = f >= 0 ? 1.0 : -1.0;
-  const Vec3 fa = b / (la * lb) - f * a / (la * la), fb = a / (la * lb) - f * b / (lb * lb);
-  r.value = ell * (std::abs(f) - sinLimit);
-  r.grad = {s * ell * fa, -s * ell * (fa + fb), s * ell * fb};
-  return r;
-}
 
 }  // namespace
 
