@@ -166,6 +166,33 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(isFeasible(with.history.back(), o));
   }
 
+  // The run's callback is asked after every Newton step: returning false
+  // (the Optimizer dock's Stop) ends the stage at once, and what it has is
+  // kept only if it is feasible and lower, as ever.
+  void aStopDuringTheStageEndsIt() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const std::vector<Vec3> start = perturbed(f.net, 0.05 * f.net.edgeLength(), 3);
+    AdmmSettings s;
+    s.maxIterations = 20000;
+    s.threads = 1;
+    int newtonCalls = 0;
+    // One thread: the same iterations every run, so the first run says where
+    // ADMM ends and the Newton steps begin.
+    const AdmmResult first = AdmmSolver(p, s).solve(start);
+    const int admmIterations = first.iterations;
+    const AdmmResult stopped = AdmmSolver(p, s).solve(start, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
+      if (m.iteration <= admmIterations && newtonCalls == 0) return true;
+      ++newtonCalls;
+      return m.iteration < admmIterations + 2;
+    });
+    QCOMPARE(stopped.refinement.stop, std::string("stopped"));
+    QCOMPARE(stopped.refinement.steps, 2);
+    QCOMPARE(newtonCalls, 2);
+    QVERIFY(first.refinement.steps > 2);
+    QVERIFY(isFeasible(stopped.history.back(), s));
+  }
+
   // Far outside the constraints it does not try (that is ADMM's work).
   void aFarInfeasibleStartIsNotRefined() {
     const Fixture f = capFixture();

@@ -30,7 +30,7 @@ class AdmmBackend final : public SolverBackend {
         {"clearance", "Wire clearance (× ℓ)", 0.1, 0, 1, false,
          "wires of cells that share no vertex stay this far apart, so the run makes no self-intersection; 0: off"},
         {"newton", "Newton refinement", 1, 0, 1, true,
-         "after the iterations, Gauss–Newton steps on the augmented Lagrangian to the stationary point (kept when feasible and lower)"},
+         "after the iterations, SQP (Newton) steps to the stationary point, kept when feasible, lower and free of new crossings"},
     };
     return c;
   }

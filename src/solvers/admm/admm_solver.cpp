@@ -624,8 +624,21 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         return separation->enforce(trialPushed, best).maxPush > baseline + 0.05 * separation->clearance();
       };
     }
+    // The run's callback sees the steps too: a Stop is honoured and the
+    // convergence plot goes on through them.
+    if (callback) {
+      const int lastIteration = result.history.empty() ? 0 : result.history.back().iteration;
+      rs.proceed = [&, lastIteration](int step, const std::vector<Vec3>& y) {
+        SolverMetrics m = measure(p_, y, nullptr, threads);
+        m.iteration = lastIteration + step;
+        m.seconds = since(tSolve);
+        m.penalty = mu_;
+        return callback(m, y);
+      };
+    }
     result.refinement = refineToStationaryPoint(p_, best, s_, rs, guard);
-    if (result.refinement.accepted) result.stopReason += ", then refined (Newton)";
+    if (result.refinement.accepted)
+      result.stopReason += result.refinement.stop == "stopped" ? ", then refined (Newton, stopped)" : ", then refined (Newton)";
   }
   result.positions = best;
   // The last entry describes the kept positions, so every run ends on a

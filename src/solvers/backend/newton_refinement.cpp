@@ -385,6 +385,10 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     feet.swap(trialFeet);
     objective = trialObjective;
     currentViolation = trialViolation;
+    if (s.proceed && !s.proceed(report.steps, y)) {
+      report.stop = "stopped";
+      break;
+    }
     // Done when the steps stop mattering, with the constraints well inside
     // the tolerances (a tenth) so the result is not left on their edge.
     if ((maxMove <= s.stepTolerance * ell || std::abs(change) <= s.objectiveTolerance) && currentViolation <= 0.1) {

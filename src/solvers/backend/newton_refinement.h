@@ -46,6 +46,9 @@ struct RefinementSettings {
   double objectiveTolerance = 1e-6;  // … or the objective changes by less than this, relative (the standard sphere gains 10⁻⁶ a step at the end)
   double timeLimitSeconds = 0;  // 0: none
   int threads = 0;
+  // Called after every step taken (its count, the positions); returning
+  // false stops the stage there (the Optimizer dock's Stop, progress).
+  std::function<bool(int step, const std::vector<Vec3>& y)> proceed;
 };
 
 struct RefinementReport {
