@@ -291,6 +291,29 @@ class TestAdmmSolver : public QObject {
     for (int v : pins) QVERIFY(r.positions[v] == start[v]);
   }
 
+  // A warm start (the coarse levels' result) is one iterate among others:
+  // the design's own start, exact and at the optimum (w_fair = 0), is kept
+  // when the run from the warm start ends worse; a warm start through
+  // itself is never the fallback, and the run's crossings are counted
+  // against the design's start.
+  void theDesignsStartBeatsAWorseWarmStart() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.0, 1.0, kPi / 4, {}});
+    AdmmSettings s;
+    s.maxIterations = 3;
+    s.newton = false;
+    s.warmStart = true;
+    const std::vector<Vec3> design = positions(f.net), warm = perturbed(f.net, 1.5, 21);
+    const AdmmResult r = AdmmSolver(p, s).solve(warm, {}, &design);
+    QVERIFY(r.positions == design);
+    QVERIFY2(r.stopReason.find("design's own start") != std::string::npos, r.stopReason.c_str());
+    QCOMPARE(r.newCrossings, 0);
+
+    // Without it, the same three iterations keep an iterate of the warm run.
+    const AdmmResult alone = AdmmSolver(p, s).solve(warm);
+    QVERIFY(alone.positions != design);
+  }
+
   void cancellationStopsAtOnceAndKeepsTheBestIterate() {
     const Fixture f = capFixture();
     const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});

@@ -224,9 +224,11 @@ ConstraintLayout layOutConstraints(const WireMeshProblem& p, bool fairnessInMatr
 
 }  // namespace
 
-AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCallback& callback) {
+AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCallback& callback,
+                             const std::vector<Vec3>* original) {
   const auto tStart = Clock::now();
-  if (static_cast<int>(start.size()) != p_.net->vertexCount())
+  if (static_cast<int>(start.size()) != p_.net->vertexCount() ||
+      (original && static_cast<int>(original->size()) != p_.net->vertexCount()))
     throw WireMeshError(ErrorKind::Usage, "optimize: one start position per net vertex is needed");
   for (const Vec3& v : start)
     if (!isFinite(v))
@@ -407,11 +409,15 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   std::vector<Vec3> best = x;
   int bestIteration = 0;
   const SolverMetrics startMetrics = measure(p_, x, &feet, threads);
-  separationActive = s_.clearance > 0 && startMetrics.maxEdgeError <= kSeparationEdgeError;
+  // The design's own start decides the contacts and owns the crossings: a
+  // warm start made from it is an iterate like any other.
+  const std::vector<Vec3>& designStart = original ? *original : x;
+  const SolverMetrics designMetrics = original ? measure(p_, *original, nullptr, threads) : startMetrics;
+  separationActive = s_.clearance > 0 && designMetrics.maxEdgeError <= kSeparationEdgeError;
   if (separationActive) {
     std::vector<char> movable(x.size(), 0);
     for (int v : p_.vertexOf) movable[v] = 1;
-    separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, x, threads);
+    separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, designStart, threads);
   }
   bool bestFeasible = feasible(startMetrics);
   double bestMerit = merit(startMetrics), bestObjective = startMetrics.objective();
@@ -441,6 +447,12 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     return separation->newCrossings(findSelfIntersections(*p_.net, xs));
   };
   auto crossesItself = [&](const std::vector<Vec3>& xs) { return newCrossings(xs) > 0; };
+  if (separation && original && crossesItself(x)) {
+    // A warm start through itself is no fallback; the design's start is.
+    safe = *original;
+    safeIteration = -1;
+    safeFeasible = feasible(designMetrics);
+  }
 
   // Anderson acceleration on the state (x, u) (Zhang et al. 2019, safeguarded).
   std::optional<AndersonAcceleration> aa;
@@ -558,6 +570,21 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         stationary = d1 * rho / (1 - rho) <= s_.objectiveTolerance * f;
       }
     }
+    // A warm start (the coarse level's solution carried to this one, §
+    // coarse-to-fine): the iterate starts near the optimum with no
+    // constraint forces yet (u = 0), and while they build up the dual
+    // residual stays at 0.005–0.02 for hundreds of iterations and the
+    // objective drifts up (the 15k sphere: +0.5% at iteration 100, +1.2% at
+    // 650). The kept iterate is the best feasible one, so once a window
+    // brings no decrease worth the name, the run stops.
+    if (s_.warmStart && k >= kWindow && feasible(m)) {
+      const double f = std::max(std::abs(m.objective()), objectiveFloor);
+      if (objectives[k - kWindow] - objectives[k] <= s_.objectiveTolerance * f) {
+        result.converged = true;
+        result.stopReason = "converged (no decrease over " + std::to_string(kWindow) + " iterations of a warm start)";
+        break;
+      }
+    }
     if (feasible(m) && stationary && moved <= s_.stepTolerance * ell) {
       result.converged = true;
       result.stopReason = "converged";
@@ -591,6 +618,12 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       }
     }
     result.newCrossings = bestIteration == safeIteration ? 0 : newCrossings(best);
+  }
+  if (original && feasible(designMetrics) && (!bestFeasible || designMetrics.objective() < bestObjective)) {
+    best = *original;
+    bestFeasible = true;
+    bestObjective = designMetrics.objective();
+    result.stopReason += "; the design's own start was better and is kept";
   }
   // The first-order iteration's tail is slow (its objective falls linearly);
   // from its feasible point Newton's method reaches the stationary point in

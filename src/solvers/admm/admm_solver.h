@@ -58,6 +58,10 @@ struct AdmmSettings : SolverOptions {
   // (solvers/backend/newton_refinement.h); its result is kept only when it is
   // feasible, lower and crosses no wires.
   bool newton = true;
+  // The start is a coarse level's solution carried to this net (solvers/admm/
+  // coarse_to_fine.h): near the optimum, so a feasible run also stops when a
+  // window of iterations no longer lowers the objective.
+  bool warmStart = false;
 
   static AdmmSettings from(const SolverOptions& options);
 };
@@ -82,7 +86,13 @@ class AdmmSolver {
 
   // Runs from `start` (per net vertex). Throws WireMeshError(Numerical) when the
   // iteration produces NaN/Inf or diverges; nothing is changed then.
-  AdmmResult solve(const std::vector<Vec3>& start, const IterationCallback& callback = {});
+  // `original` (optional): the positions the design started from when
+  // `start` was made from them (the coarse levels' solution carried up,
+  // solvers/admm/coarse_to_fine.h). Crossings and overlaps are then theirs,
+  // whether the wire contacts run is decided on them, and the result is
+  // never worse than they are.
+  AdmmResult solve(const std::vector<Vec3>& start, const IterationCallback& callback = {},
+                   const std::vector<Vec3>* original = nullptr);
 
   double penalty() const { return mu_; }
 
