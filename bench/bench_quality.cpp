@@ -14,6 +14,8 @@
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
 //                                   [--time-limit S]    (ADMM stops after S seconds)
+//                                   [--admm-only]       (no Ceres rows)
+//                                   [--set KEY=VALUE]   (an ADMM backend option, e.g. coarseToFine=0)
 
 #include <QCoreApplication>
 #include <QDir>
@@ -24,6 +26,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -141,7 +144,8 @@ int main(int argc, char** argv) {
   int budget = 20000, referenceBudget = 5000;
   std::string only;  // run the cases whose name contains this
   int ceresVertexLimit = 100000;
-  double admmTimeLimit = 0;  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
+  double admmTimeLimit = 0;
+  std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
@@ -152,6 +156,12 @@ int main(int argc, char** argv) {
     else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = std::stoi(argv[++k]);
     else if (a == "--time-limit" && k + 1 < argc) admmTimeLimit = std::stod(argv[++k]);
     else if (a == "--admm-only") ceresVertexLimit = 0;
+    else if (a == "--set" && k + 1 < argc) {
+      const std::string kv = argv[++k];
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos) throw std::runtime_error("--set wants key=value, not " + kv);
+      admmSet[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+    }
   }
   const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
@@ -194,6 +204,7 @@ int main(int argc, char** argv) {
     SolverOptions admmOptions;
     admmOptions.maxIterations = budget;
     admmOptions.timeLimitSeconds = admmTimeLimit;
+    admmOptions.backendOptions = admmSet;
     try {
       // ADMM as the user runs it; then its result handed to Ceres.
       const OptimizeOutcome admm = optimize(state, "admm", admmOptions);

@@ -54,6 +54,8 @@ wm_add_test(test_guide_projection solvers/test_guide_projection.cpp LIBS wm_solv
 wm_add_test(test_constraint_polish solvers/test_constraint_polish.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_newton_refinement solvers/test_newton_refinement.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_net_coarsening solvers/test_net_coarsening.cpp LIBS wm_operations LABELS unit)
+wm_add_test(test_coarse_to_fine solvers/test_coarse_to_fine.cpp LIBS wm_operations LABELS unit)
+target_include_directories(test_coarse_to_fine PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # the standard problem
 wm_add_test(test_optimize_net solvers/test_optimize_net.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_box_pairs spatial/test_box_pairs.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_self_intersections spatial/test_self_intersections.cpp LIBS wm_design LABELS unit)

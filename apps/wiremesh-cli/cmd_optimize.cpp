@@ -158,6 +158,9 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
            "ADMM's iterations end with up to 40 Newton steps towards the stationary\n"
            "point (nets up to 60,000 vertices), kept only when feasible, lower and free of\n"
            "new self-intersections (--set newton=0: not).\n"
+           "A start that is not a net (edge error over 1%) of 4000 variables or more is\n"
+           "first solved on coarse levels of the net (every other vertex, 2 x l), and the\n"
+           "run starts from their result (--set coarseToFine=0: never, 2: every start).\n"
            "--iterations 0 measures the start.\n";
     return 0;
   }

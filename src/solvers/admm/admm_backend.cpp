@@ -1,11 +1,15 @@
 #include "solvers/admm/admm_backend.h"
 
 #include "solvers/admm/admm_solver.h"
+#include "solvers/admm/coarse_to_fine.h"
 
 namespace wm {
 namespace {
 
 constexpr size_t kSmallProblemVariables = 2000;
+// Coarse levels are made while a level has this many variables, so a net of
+// twice as many has at least one (the 15k sphere: 3721 and 961 vertices).
+constexpr int kCoarseLevelVariables = 2000;
 
 class AdmmBackend final : public SolverBackend {
  public:
@@ -31,6 +35,9 @@ class AdmmBackend final : public SolverBackend {
          "wires of cells that share no vertex stay this far apart, so the run makes no self-intersection; 0: off"},
         {"newton", "Newton refinement", 1, 0, 1, true,
          "after the iterations, SQP (Newton) steps to the stationary point, kept when feasible, lower and free of new crossings"},
+        {"coarseToFine", "Coarse-to-fine start", 1, 0, 2, false,
+         "solve coarse levels of the net (every other vertex, 2ℓ) first and start from their result: 0 never, "
+         "1 when the start is not a net (edge error over 1%) and has 4000 variables or more, 2 for every start of that size"},
     };
     return c;
   }
@@ -42,13 +49,49 @@ class AdmmBackend final : public SolverBackend {
     // waiting, solvers/backend/openmp_wait_policy.h): the facade's 204-vertex Phase II
     // start took 3.69 s on 2 threads and 1.67 s on 1.
     s.threads = o.threads > 0 || problem.vertexOf.size() >= kSmallProblemVariables ? effectiveThreads(o.threads) : 1;
+    // Coarse levels first where the start is far from a net
+    // (solvers/admm/coarse_to_fine.h).
+    const int coarseMode = static_cast<int>(o.option("coarseToFine", 1));
+    CoarseToFineReport levels;
+    std::vector<Vec3> warm;
+    if (coarseMode > 0) {
+      CoarseToFineSettings cs;
+      cs.minLevelVariables = kCoarseLevelVariables;
+      if (coarseMode == 2) cs.startEdgeError = 0;
+      warm = coarseToFineStart(problem, start, s, cs, callback, &levels);
+    }
+    int levelIterations = 0;
+    for (const CoarseLevelReport& l : levels.levels) levelIterations += l.iterations;
+    s.warmStart = levels.used;
+    if (levels.cancelled) s.maxIterations = 0;
+    if (s.timeLimitSeconds > 0 && !levels.levels.empty())
+      s.timeLimitSeconds = std::max(1e-3, s.timeLimitSeconds - levels.seconds);
+    // The plot goes on from the levels' iterations and time.
+    IterationCallback fineCallback = callback;
+    if (callback && !levels.levels.empty())
+      fineCallback = [&](const SolverMetrics& m, const std::vector<Vec3>& x) {
+        SolverMetrics shown = m;
+        shown.iteration += levelIterations;
+        shown.seconds += levels.seconds;
+        return callback(shown, x);
+      };
     AdmmSolver solver(problem, s);
-    AdmmResult r = solver.solve(start, callback);
+    AdmmResult r = levels.used ? solver.solve(warm, fineCallback, &start) : solver.solve(start, fineCallback);
+    r.setupSeconds += levels.seconds;
+    if (levels.cancelled) r.stopReason = "cancelled (in the coarse levels)";
+    else if (levels.used) r.stopReason += " (from the coarse levels)";
     SolveResult out = std::move(r);  // ADMM's statistics go in as details
     out.backend = name();
     out.details = {{"penalty μ", solver.penalty()},
                    {"factorization (s)", r.factorSeconds},
                    {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};
+    if (!levels.levels.empty()) {
+      out.details.emplace_back("coarse levels", static_cast<double>(levels.levels.size()));
+      out.details.emplace_back("coarsest level vertices", levels.levels.front().vertices);
+      out.details.emplace_back("coarse level iterations", levelIterations);
+      out.details.emplace_back("coarse levels (s)", levels.seconds);
+      if (!levels.used && !levels.cancelled) out.details.emplace_back("coarse levels not used: " + levels.skipped, 1);
+    }
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
       out.details.emplace_back("Newton factorizations", r.refinement.factorizations);

@@ -1,0 +1,165 @@
+// The optimizer from the coarse levels up: a start far from a net (a grid
+// lifted onto the sphere) is solved on every-other-vertex levels first, and
+// the fine run from their result reaches the optimum of the run from the
+// start itself in far fewer iterations; an exact net comes back as it was,
+// pins stay, a net start is left alone, and a cancelled or failed climb
+// returns the design's start.
+
+#include "solver_fixtures.h"
+#include "standard_problem.h"
+#include "solvers/admm/coarse_to_fine.h"
+#include "test_support.h"
+
+using namespace wm;
+using namespace wm::test;
+
+namespace {
+
+// The standard problem's start (bench/standard_problem.h), small: an n × n
+// grid over [−0.69, 0.69]² lifted onto the unit sphere (edge errors up to
+// 150%), ℓ its mean edge.
+Fixture liftedGrid(int n) {
+  Fixture f;
+  attachGuide(f, bench::unitSphereGuide());
+  f.net = bench::sphereGridNet(n);
+  return f;
+}
+
+AdmmSettings settings() {
+  AdmmSettings s;
+  s.maxIterations = 20000;
+  s.threads = 1;
+  return s;
+}
+
+CoarseToFineSettings small() {
+  CoarseToFineSettings cs;
+  cs.minLevelVariables = 400;
+  return cs;
+}
+
+}  // namespace
+
+class TestCoarseToFine : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void aLiftedGridReachesItsOwnOptimumInFarFewerFineIterations() {
+    // 45 × 45 = 2025 vertices, levels of 529 and 144.
+    const Fixture f = liftedGrid(45);
+    WireMeshProblemSettings ps;
+    ps.fairnessWeight = 0.1;
+    const WireMeshProblem p = problemFor(f, ps);
+    const std::vector<Vec3> start = positions(f.net);
+    AdmmSettings s = settings();
+    AdmmSolver cold(p, s);
+    const AdmmResult fromStart = cold.solve(start);
+    QVERIFY(fromStart.converged);
+
+    CoarseToFineReport rep;
+    const std::vector<Vec3> warm = coarseToFineStart(p, start, s, small(), {}, &rep);
+    QVERIFY2(rep.used, rep.skipped.c_str());
+    QCOMPARE(static_cast<int>(rep.levels.size()), 2);
+    QCOMPARE(rep.levels[0].vertices, 144);  // coarsest first
+    QCOMPARE(rep.levels[1].vertices, 529);
+    // The carried start is nearly a net already (the grid was 150% off).
+    const SolverMetrics mw = measure(p, warm);
+    QVERIFY2(mw.maxEdgeError < 0.01, qPrintable(QString::number(mw.maxEdgeError)));
+    QVERIFY(mw.maxShearViolationDeg < 1);
+
+    s.warmStart = true;
+    AdmmSolver fine(p, s);
+    const AdmmResult fromLevels = fine.solve(warm, {}, &start);
+    const SolverMetrics& a = fromStart.history.back();
+    const SolverMetrics& b = fromLevels.history.back();
+    QVERIFY(b.maxEdgeError <= s.edgeTolerance && b.maxShearViolationDeg <= s.shearToleranceDeg);
+    QVERIFY2(b.objective() <= 1.01 * a.objective(),
+             qPrintable(QString("%1 against %2").arg(b.objective()).arg(a.objective())));
+    QVERIFY2(2 * fromLevels.iterations < fromStart.iterations,
+             qPrintable(QString("%1 against %2 iterations").arg(fromLevels.iterations).arg(fromStart.iterations)));
+    QCOMPARE(fromLevels.newCrossings, 0);
+  }
+
+  void anExactNetOnItsPlaneComesBackAsItWas() {
+    // w_fair = 0 and a planar rhombic net on its plane: every level is an
+    // exact net at the optimum (objective 0), so the climb returns the start.
+    Fixture f = pinnedPlaneFixture(24, 5, kPi / 2 - 0.3);
+    WireMeshProblemSettings ps;
+    ps.fairnessWeight = 0;
+    const WireMeshProblem p = problemFor(f, ps);
+    const std::vector<Vec3> start = positions(f.net);
+    CoarseToFineSettings cs = small();
+    cs.minLevelVariables = 100;
+    cs.startEdgeError = 0;  // every start, nets too
+    CoarseToFineReport rep;
+    const std::vector<Vec3> warm = coarseToFineStart(p, start, settings(), cs, {}, &rep);
+    QVERIFY2(rep.used, rep.skipped.c_str());
+    QVERIFY(!rep.levels.empty());
+    QVERIFY2(maxDistance(warm, start) <= 1e-6 * f.net.edgeLength(), qPrintable(QString::number(maxDistance(warm, start))));
+  }
+
+  void pinsStayBitForBitAndEveryLevelHasThem() {
+    // 41 × 41: levels of 441 and 121 vertices. Pins at three corners are
+    // vertices of both; (21, 21) is of neither, so with it no level is made.
+    const Fixture f = liftedGrid(41);
+    WireMeshProblemSettings ps;
+    ps.pinned = {0, 40, 41 * 41 - 1};
+    const WireMeshProblem p = problemFor(f, ps);
+    const std::vector<Vec3> start = positions(f.net);
+    CoarseToFineReport rep;
+    const std::vector<Vec3> warm = coarseToFineStart(p, start, settings(), small(), {}, &rep);
+    QVERIFY2(rep.used, rep.skipped.c_str());
+    QCOMPARE(static_cast<int>(rep.levels.size()), 2);
+    for (int v : ps.pinned) QCOMPARE(warm[v], start[v]);
+    QVERIFY(measure(p, warm).maxEdgeError < 0.02);
+
+    ps.pinned.push_back(21 * 41 + 21);
+    const WireMeshProblem q = problemFor(f, ps);
+    coarseToFineStart(q, start, settings(), small(), {}, &rep);
+    QVERIFY(!rep.used && rep.levels.empty());
+    QVERIFY2(rep.skipped.find("pins") != std::string::npos, rep.skipped.c_str());
+  }
+
+  void aNetStartIsLeftAlone() {
+    // An exact Phase I net: a coarse level of it is no net (chords of two
+    // bent edges are short of 2ℓ), so by default it is not tried.
+    const Fixture f = capFixture(4);
+    const WireMeshProblem p = problemFor(f);
+    QVERIFY(p.vertexOf.size() >= 800);
+    const std::vector<Vec3> start = positions(f.net);
+    CoarseToFineReport rep;
+    const std::vector<Vec3> warm = coarseToFineStart(p, start, settings(), small(), {}, &rep);
+    QVERIFY(!rep.used);
+    QVERIFY(rep.levels.empty());
+    QVERIFY2(rep.skipped.find("net already") != std::string::npos, rep.skipped.c_str());
+    QCOMPARE(warm, start);
+  }
+
+  void aCancelledOrFailedClimbReturnsTheDesignsStart() {
+    const Fixture f = liftedGrid(45);
+    const WireMeshProblem p = problemFor(f);
+    const std::vector<Vec3> start = positions(f.net);
+    CoarseToFineReport rep;
+    int calls = 0;
+    const std::vector<Vec3> cancelled = coarseToFineStart(
+        p, start, settings(), small(),
+        [&](const SolverMetrics&, const std::vector<Vec3>& x) {
+          ++calls;
+          return x.size() == start.size() && calls < 5;  // the fine net's positions, then Stop
+        },
+        &rep);
+    QVERIFY(rep.cancelled && !rep.used);
+    QCOMPARE(calls, 5);
+    QCOMPARE(cancelled, start);
+
+    CoarseToFineSettings cs = small();
+    cs.maxLevelIterations = 2;  // the coarsest level cannot become a net
+    const std::vector<Vec3> failed = coarseToFineStart(p, start, settings(), cs, {}, &rep);
+    QVERIFY(!rep.used);
+    QVERIFY2(rep.skipped.find("infeasible") != std::string::npos, rep.skipped.c_str());
+    QCOMPARE(failed, start);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCoarseToFine)
+#include "test_coarse_to_fine.moc"
