@@ -108,7 +108,7 @@ class TestNetCoarsening : public QObject {
 
     // Displacement d(i, j) = (i, 2j, i − j)·0.01: bilinear interpolation is
     // exact for it inside the covered range 0 ≤ i ≤ 6, 0 ≤ j ≤ 4.
-    auto field = [](int i, int j) { return Vec3(i, 2.0 * j, i - j) * 0.01; };
+    auto field = [](int i, int j) -> Vec3 { return Vec3(i, 2.0 * j, i - j) * 0.01; };  // a Vec3, not an expression of a temporary
     for (int c = 0; c < coarse->net.vertexCount(); ++c) {
       const NetVertex& f = fine.vertex(coarse->fineOf[c]);
       c1[c] = c0[c] + field(f.i, f.j);
