@@ -1,7 +1,8 @@
 // The optimizer from the coarse levels up: a start far from a net (a grid
 // lifted onto the sphere) is solved on every-other-vertex levels first, and
 // the fine run from their result reaches the optimum of the run from the
-// start itself in far fewer iterations; an exact net comes back as it was,
+// start itself in far fewer iterations, with the wire contacts the grid
+// could not have; an exact net comes back as it was,
 // pins stay, a net start is left alone, and a cancelled or failed climb
 // returns the design's start.
 
@@ -78,6 +79,10 @@ class TestCoarseToFine : public QObject {
     QVERIFY2(2 * fromLevels.iterations < fromStart.iterations,
              qPrintable(QString("%1 against %2 iterations").arg(fromLevels.iterations).arg(fromStart.iterations)));
     QCOMPARE(fromLevels.newCrossings, 0);
+    // The grid is no net, so its own run has no wire contacts; the run from
+    // the levels' net has them, on that net's sides.
+    QVERIFY(fromLevels.contactsFromWarmStart);
+    QVERIFY(!fromStart.contactsFromWarmStart);
   }
 
   void anExactNetOnItsPlaneComesBackAsItWas() {

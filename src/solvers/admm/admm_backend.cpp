@@ -91,6 +91,7 @@ class AdmmBackend final : public SolverBackend {
       out.details.emplace_back("coarse level iterations", levelIterations);
       out.details.emplace_back("coarse levels (s)", levels.seconds);
       if (!levels.used && !levels.cancelled) out.details.emplace_back("coarse levels not used: " + levels.skipped, 1);
+      if (r.contactsFromWarmStart) out.details.emplace_back("wire contacts from the coarse levels' net", 1);
     }
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);

@@ -409,16 +409,26 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   std::vector<Vec3> best = x;
   int bestIteration = 0;
   const SolverMetrics startMetrics = measure(p_, x, &feet, threads);
-  // The design's own start decides the contacts and owns the crossings: a
-  // warm start made from it is an iterate like any other.
-  const std::vector<Vec3>& designStart = original ? *original : x;
+  // The design's own start owns the crossings and decides the contacts: a
+  // warm start made from it is an iterate like any other. Except where the
+  // design's start is far from a net (the lifted grid: no contacts, above)
+  // and the warm start is a net that crosses nothing the design's start did
+  // not: then the contacts hold the warm start's sides, so the fine run of
+  // a coarse-to-fine climb keeps its wires apart.
+  std::vector<char> movable(x.size(), 0);
+  for (int v : p_.vertexOf) movable[v] = 1;
+  const std::vector<Vec3>* sides = original ? original : &x;
   const SolverMetrics designMetrics = original ? measure(p_, *original, nullptr, threads) : startMetrics;
   separationActive = s_.clearance > 0 && designMetrics.maxEdgeError <= kSeparationEdgeError;
-  if (separationActive) {
-    std::vector<char> movable(x.size(), 0);
-    for (int v : p_.vertexOf) movable[v] = 1;
-    separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, designStart, threads);
+  if (s_.clearance > 0 && original && !separationActive && startMetrics.maxEdgeError <= kSeparationEdgeError) {
+    const WireSeparation design(*p_.net, movable, s_.clearance * ell, *original, threads);
+    if (design.newCrossings(findSelfIntersections(*p_.net, x)) == 0) {
+      separationActive = true;
+      sides = &x;
+      result.contactsFromWarmStart = true;
+    }
   }
+  if (separationActive) separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, *sides, threads);
   bool bestFeasible = feasible(startMetrics);
   double bestMerit = merit(startMetrics), bestObjective = startMetrics.objective();
   auto consider = [&](const SolverMetrics& m) {

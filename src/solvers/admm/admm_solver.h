@@ -74,6 +74,7 @@ struct AdmmResult : SolveResult {
   int separationRebuilds = 0;         // times the contact list was made anew
   int crossingsRejected = 0;          // kept iterates replaced because they crossed the net through itself
   int newCrossings = 0;               // of the result: crossing pairs neither the start's nor inside its overlaps
+  bool contactsFromWarmStart = false; // the contacts held a warm start's sides (the design's start was no net)
   RefinementReport refinement;        // the Newton stage (attempted = false when it did not run)
   // Where the time went (seconds over the whole run), for benchmarks.
   double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0, tSeparation = 0;
