@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "core/resident_memory.h"
 #include "document/document.h"
 #include "operations/recipe.h"
 #include "solvers/backend/optimize_net.h"
@@ -207,7 +208,14 @@ int main(int argc, char** argv) {
     admmOptions.backendOptions = admmSet;
     try {
       // ADMM as the user runs it; then its result handed to Ceres.
+      // The run's own memory (docs/performance.md): the high-water mark
+      // above the resident size before it, the problem's construction
+      // included; −1 where the kernel does not let the mark be reset.
+      const bool peakReset = resetPeakResident();
+      const double residentBefore = residentMiB("VmRSS");
       const OptimizeOutcome admm = optimize(state, "admm", admmOptions);
+      std::fprintf(stderr, "%s: the ADMM run's own peak %.0f MiB\n", c.name.c_str(),
+                   peakReset ? residentMiB("VmHWM") - residentBefore : -1.0);
       DocumentState afterAdmm = state;
       afterAdmm.nets[0].net = admm.net;
       SolverOptions refOptions;

@@ -420,7 +420,11 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   const std::vector<Vec3>* sides = original ? original : &x;
   const SolverMetrics designMetrics = original ? measure(p_, *original, nullptr, threads) : startMetrics;
   separationActive = s_.clearance > 0 && designMetrics.maxEdgeError <= kSeparationEdgeError;
-  if (s_.clearance > 0 && original && !separationActive && startMetrics.maxEdgeError <= kSeparationEdgeError) {
+  // Up to 100k variables: at 230k the contact lists take 215 MB (peak 1441
+  // MB against 1226), which the solver's 1 GiB budget there has no room for.
+  constexpr size_t kMaxWarmContactVariables = 100000;
+  if (s_.clearance > 0 && original && !separationActive && startMetrics.maxEdgeError <= kSeparationEdgeError &&
+      p_.vertexOf.size() <= kMaxWarmContactVariables) {
     const WireSeparation design(*p_.net, movable, s_.clearance * ell, *original, threads);
     if (design.newCrossings(findSelfIntersections(*p_.net, x)) == 0) {
       separationActive = true;

@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <memory>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "solvers/problem/net_coarsening.h"
 
 namespace wm {
@@ -91,9 +95,10 @@ std::vector<Vec3> carryUp(const WireMeshProblem& finer, const CoarseNet& coarse,
 
 }  // namespace
 
-std::vector<Vec3> coarseToFineStart(const WireMeshProblem& p, const std::vector<Vec3>& start, const AdmmSettings& s,
-                                    const CoarseToFineSettings& cs, const IterationCallback& callback,
-                                    CoarseToFineReport* report) {
+namespace {
+
+std::vector<Vec3> climb(const WireMeshProblem& p, const std::vector<Vec3>& start, const AdmmSettings& s,
+                        const CoarseToFineSettings& cs, const IterationCallback& callback, CoarseToFineReport* report) {
   const auto t0 = Clock::now();
   CoarseToFineReport local;
   CoarseToFineReport& rep = report ? *report : local;
@@ -161,13 +166,16 @@ std::vector<Vec3> coarseToFineStart(const WireMeshProblem& p, const std::vector<
     const Level& level = *levels[k];
     AdmmSettings ls = s;
     ls.warmStart = k + 1 < static_cast<int>(levels.size());
-    // The Newton stage on the larger warm levels: it takes each to its
+    // The Newton stage on the middle warm levels: it takes each to its
     // stationary point, so the next starts near its own (on the 230k sphere
-    // the fine run then took 119 iterations instead of 595: 34 s instead of
-    // 93 s). On small levels it costs more than it saves (the 15k sphere:
-    // 4.1 s with it on the 3721-vertex level, 2.3 s without), and the
-    // coarsest level's ADMM converges on its own.
-    ls.newton = s.newton && ls.warmStart && static_cast<int>(level.problem.vertexOf.size()) >= cs.minNewtonVariables;
+    // the fine run then took 119–133 iterations instead of 595: 30–34 s
+    // instead of 93 s). On small levels it costs more than it saves (the
+    // 15k sphere: 4.1 s with it on the 3721-vertex level, 2.3 s without);
+    // on the 57,600-vertex level of the 230k sphere it took 12 s and 20 MiB
+    // of the 1 GiB peak for nothing (30.3 s without it, objective 0.5%
+    // lower). The coarsest level's ADMM converges on its own.
+    const int levelVariables = static_cast<int>(level.problem.vertexOf.size());
+    ls.newton = s.newton && ls.warmStart && levelVariables >= cs.minNewtonVariables && levelVariables <= cs.maxNewtonVariables;
     ls.maxIterations = std::min(s.maxIterations, cs.maxLevelIterations);
     // Below a few thousand variables an iteration is shorter than waking a
     // second thread (solvers/admm/admm_backend.cpp).
@@ -206,6 +214,22 @@ std::vector<Vec3> coarseToFineStart(const WireMeshProblem& p, const std::vector<
                 degrees(mw.maxShearViolationDeg) + " over)");
   rep.used = true;
   rep.seconds = since(t0);
+  return x;
+}
+
+}  // namespace
+
+std::vector<Vec3> coarseToFineStart(const WireMeshProblem& p, const std::vector<Vec3>& start, const AdmmSettings& s,
+                                    const CoarseToFineSettings& cs, const IterationCallback& callback,
+                                    CoarseToFineReport* report) {
+  std::vector<Vec3> x = climb(p, start, s, cs, callback, report);
+#ifdef __GLIBC__
+  // The levels' solvers are gone, but glibc keeps what they freed (their
+  // megabyte blocks raise its mmap threshold, so later ones come from the
+  // heap): at 230k the fine run then peaked 42 MiB higher. Give it back
+  // before the fine solver is built.
+  malloc_trim(0);
+#endif
   return x;
 }
 

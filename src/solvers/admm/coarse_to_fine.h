@@ -50,9 +50,10 @@ struct CoarseToFineSettings {
   // A level may take at most this many iterations; one that ends infeasible
   // ends the climb (the design's start is used).
   int maxLevelIterations = 3000;
-  // The warm levels of at least this many variables end with the Newton
-  // stage (when the run has it).
+  // The warm levels of this many variables end with the Newton stage (when
+  // the run has it).
   int minNewtonVariables = 8000;
+  int maxNewtonVariables = 30000;
   // The start carried to the finest net is used only within these.
   double maxWarmEdgeError = 0.02, maxWarmShearDeg = 2.0;
 };
