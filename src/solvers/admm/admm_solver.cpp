@@ -584,8 +584,8 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         stationary = d1 * rho / (1 - rho) <= s_.objectiveTolerance * f;
       }
     }
-    // A warm start (the coarse level's solution carried to this one, §
-    // coarse-to-fine): the iterate starts near the optimum with no
+    // A warm start (the coarse level's solution carried to this one,
+    // solvers/admm/coarse_to_fine.h): the iterate starts near the optimum with no
     // constraint forces yet (u = 0), and while they build up the dual
     // residual stays at 0.005–0.02 for hundreds of iterations and the
     // objective drifts up (the 15k sphere: +0.5% at iteration 100, +1.2% at
@@ -637,6 +637,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     best = *original;
     bestFeasible = true;
     bestObjective = designMetrics.objective();
+    result.newCrossings = 0;  // the design's start is the reference
     result.stopReason += "; the design's own start was better and is kept";
   }
   // The first-order iteration's tail is slow (its objective falls linearly);
