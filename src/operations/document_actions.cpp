@@ -98,11 +98,11 @@ double conversionFactorTo(const Document& doc, LengthUnit unit) {
   return unitConversion(doc.guide()->lengthUnit(), unit);
 }
 
-void scaleDesign(Document& doc, double factor, std::optional<LengthUnit> unit) {
-  if (!doc.guide()) throw WireMeshError(ErrorKind::Usage, "scale: the design has no guide");
+ScaledDesign scaledDesign(const DocumentState& state, double factor, std::optional<LengthUnit> unit) {
+  if (!state.guide) throw WireMeshError(ErrorKind::Usage, "scale: the design has no guide");
   if (!(factor > 0) || !std::isfinite(factor))
     throw WireMeshError(ErrorKind::Usage, "scale: the factor must be a positive number, not " + numberText(factor));
-  DocumentState s = doc.state();
+  DocumentState s = state;
   const std::string from = s.guide->unit();
   auto guide = std::make_shared<GuideSurface>(factor == 1.0 ? *s.guide : scaledGuide(*s.guide, factor));
   if (unit) guide->setUnit(*unit);
@@ -116,9 +116,14 @@ void scaleDesign(Document& doc, double factor, std::optional<LengthUnit> unit) {
   }
   s.settings.edgeLength *= factor;
   const std::string to = s.guide->unit();
-  const QString text = unit && from != to ? QString("Convert the design from %1 to %2").arg(QString::fromStdString(from), QString::fromStdString(to))
-                                          : QString("Scale the design by %1").arg(QString::fromStdString(numberText(factor)));
-  doc.push(new ReplaceStateCommand(&doc, std::move(s), text));
+  QString text = unit && from != to ? QString("Convert the design from %1 to %2").arg(QString::fromStdString(from), QString::fromStdString(to))
+                                    : QString("Scale the design by %1").arg(QString::fromStdString(numberText(factor)));
+  return {std::move(s), std::move(text)};
+}
+
+void scaleDesign(Document& doc, double factor, std::optional<LengthUnit> unit) {
+  ScaledDesign scaled = scaledDesign(doc.state(), factor, unit);
+  doc.push(new ReplaceStateCommand(&doc, std::move(scaled.state), scaled.text));
 }
 
 void useExampleGuide(Document& doc, const std::string& name, int resolution) {

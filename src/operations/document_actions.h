@@ -38,6 +38,14 @@ std::shared_ptr<GuideSurface> applyImportOptions(std::shared_ptr<GuideSurface> r
 // Shear, γmax and W do not change. Pushes one ReplaceStateCommand.
 // Throws WireMeshError(Usage) without a guide or for a bad factor.
 void scaleDesign(Document& doc, double factor, std::optional<LengthUnit> unit = std::nullopt);
+// The same as a value: the scaled state and the command's text, without a
+// document, so the workbench can make it off the UI thread (rebuilding a
+// large guide takes a while) and push it when done.
+struct ScaledDesign {
+  DocumentState state;
+  QString text;
+};
+ScaledDesign scaledDesign(const DocumentState& state, double factor, std::optional<LengthUnit> unit = std::nullopt);
 // The factor and unit for "convert the design to `unit`" (the guide's unit to it).
 double conversionFactorTo(const Document& doc, LengthUnit unit);
 

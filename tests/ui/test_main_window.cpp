@@ -550,13 +550,31 @@ class TestMainWindow : public QObject {
     const double diagonal = doc->guide()->boundingBox().diagonal(), ell = doc->settings().edgeLength;
     QVERIFY2(ell < diagonal / 10 && ell > diagonal / 200, qPrintable(QString::number(ell)));  // fitted, in metres
     nextUnit_ = "mm";
-    w_->action("actionConvertUnits")->trigger();
-    QCOMPARE(doc->guide()->unit(), std::string("mm"));
+    w_->action("actionConvertUnits")->trigger();  // off the UI thread, one command when done
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(doc->guide()->unit(), std::string("mm"));
     QVERIFY(std::abs(doc->guide()->boundingBox().diagonal() - 1000 * diagonal) < 1e-9 * diagonal * 1000);
     QVERIFY(std::abs(doc->settings().edgeLength - 1000 * ell) < 1e-9 * ell * 1000);
     doc->undoStack()->undo();
     QCOMPARE(doc->guide()->unit(), std::string("m"));
     QCOMPARE(doc->guide()->boundingBox().diagonal(), diagonal);
+
+    // An edit made while the design is being scaled wins: the scale, made
+    // from the state before it, is dropped with a message, the edit stays.
+    // (The job's end is handled by the event loop, so the edit below always
+    // comes first.)
+    errors_.clear();
+    const int before = doc->undoStack()->index();
+    w_->action("actionConvertUnits")->trigger();
+    QVERIFY(w_->isBusy());
+    doc->push(new AddCurveCommand(doc, {"meanwhile", GuideCurve{CurveKind::Polyline, {Vec3(0, 0, 0), Vec3(0.01, 0, 0)}, false, {}}, true}));
+    QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
+    QTRY_COMPARE(errors_.size(), 1);
+    QVERIFY2(errors_[0].contains("changed while it was being scaled"), qPrintable(errors_[0]));
+    QCOMPARE(doc->guide()->unit(), std::string("m"));
+    QCOMPARE(doc->undoStack()->index(), before + 1);
+    QCOMPARE(doc->curves().back().name, std::string("meanwhile"));
+    doc->undoStack()->undo();
     doc->undoStack()->undo();
   }
 

@@ -542,10 +542,11 @@ void MainWindow::createEditMenu() {
     if (u.isEmpty() || u == from) return;
     const QString err = errorText([&] {
       const LengthUnit to = *parseLengthUnit(u.toStdString());
-      scaleDesign(doc_, conversionFactorTo(doc_, to), to);
+      scaleInBackground(conversionFactorTo(doc_, to), to, [this, u] {
+        statusBar()->showMessage(tr("The design is now in %1 (ℓ = %2 %1)").arg(u).arg(doc_.settings().edgeLength), 8000);
+      });
     });
     if (!err.isEmpty()) reportError(err);
-    else statusBar()->showMessage(tr("The design is now in %1 (ℓ = %2 %1)").arg(u).arg(doc_.settings().edgeLength), 8000);
   });
   edit->addAction(actConvert);
   QAction* actUnit = scaleAction("actionGuideUnit", tr("Guide uni&t…"));
@@ -554,7 +555,7 @@ void MainWindow::createEditMenu() {
     const QString from = QString::fromStdString(doc_.guide()->unit());
     const QString u = askUnit_(tr("The guide's numbers are in (relabels; nothing is scaled):"), from);
     if (u.isEmpty() || u == from) return;
-    const QString err = errorText([&] { scaleDesign(doc_, 1.0, parseLengthUnit(u.toStdString())); });
+    const QString err = errorText([&] { scaleInBackground(1.0, parseLengthUnit(u.toStdString()), {}); });
     if (!err.isEmpty()) reportError(err);
   });
   edit->addAction(actUnit);
@@ -563,8 +564,7 @@ void MainWindow::createEditMenu() {
     if (!doc_.guide()) return;
     const auto factor = askNumber_(tr("Multiply every length of the design (guide, curves, nets, ℓ) by:"), 1.0);
     if (!factor || *factor == 1.0) return;
-    const QString err = errorText([&] { scaleDesign(doc_, *factor); });
-    if (!err.isEmpty()) reportError(err);
+    scaleInBackground(*factor, std::nullopt, {});
   });
   edit->addAction(actScale);
 }
@@ -1008,7 +1008,43 @@ void MainWindow::openFile(const QString& path) {
   });
 }
 
-bool MainWindow::isBusy() const { return loader_.isRunning(); }
+bool MainWindow::isBusy() const { return loader_.isRunning() || scaleJob_.isRunning(); }
+
+// Units and scale rebuild the guide (0.31 s for the 22k-vertex mushroom
+// design; a scan of a million triangles would freeze the window), so the
+// scaled state is made off the UI thread and pushed as one command when it
+// is done. A design edit meanwhile wins: the scale, made from the state
+// before it, is dropped and the user told.
+void MainWindow::scaleInBackground(double factor, std::optional<LengthUnit> unit, std::function<void()> done) {
+  if (scaleJob_.isRunning()) {
+    statusBar()->showMessage(tr("The design is still being scaled"), 4000);
+    return;
+  }
+  auto scaled = std::make_shared<ScaledDesign>();
+  auto state = std::make_shared<DocumentState>(doc_.state());
+  auto edited = std::make_shared<bool>(false);
+  const QMetaObject::Connection watch =
+      connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [edited] { *edited = true; });
+  QApplication::setOverrideCursor(Qt::BusyCursor);
+  statusBar()->showMessage(tr("Scaling the design…"));
+  scaleJob_.start([scaled, state, factor, unit](const std::atomic<bool>&) { *scaled = scaledDesign(*state, factor, unit); });
+  disconnect(&scaleJob_, nullptr, this, nullptr);
+  connect(&scaleJob_, &BackgroundJob::finished, this, [this, scaled, edited, watch, done = std::move(done)] {
+    disconnect(watch);
+    QApplication::restoreOverrideCursor();
+    statusBar()->clearMessage();
+    if (!scaleJob_.error().isEmpty()) {
+      reportError(scaleJob_.error());
+      return;
+    }
+    if (*edited) {
+      reportError(tr("The design changed while it was being scaled, so nothing was scaled; run it again."));
+      return;
+    }
+    doc_.push(new ReplaceStateCommand(&doc_, std::move(scaled->state), scaled->text));
+    if (done) done();
+  });
+}
 
 void MainWindow::fileLoaded() {
   QApplication::restoreOverrideCursor();

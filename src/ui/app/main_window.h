@@ -167,6 +167,8 @@ class MainWindow : public QMainWindow {
   NumberQuestion askNumber_;
   Autosave* autosave_ = nullptr;
   BackgroundJob recipeJob_;
+  BackgroundJob scaleJob_;  // Convert units, Guide unit, Scale design
+  void scaleInBackground(double factor, std::optional<LengthUnit> unit, std::function<void()> done);
   BackgroundJob exportJob_;  // pattern and net files, written off the UI thread
   void runExport(const QString& busy, std::function<void()> work, std::function<void()> done);
 };
