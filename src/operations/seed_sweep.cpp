@@ -351,12 +351,24 @@ DocumentState sampleDesign(const SweepPlan& plan, int index) {
   return s;
 }
 
-int useSweepSample(Document& doc, const SweepPlan& plan, int index) {
-  // The guide is immutable and shared: the same object, or the sweep was
-  // made on another (or a rescaled) guide and its seeds mean nothing here.
+namespace {
+
+// The guide is immutable and shared: the same object, or the sweep was made
+// on another (or a rescaled) guide and its seeds mean nothing here.
+void checkSweepGuide(const Document& doc, const SweepPlan& plan) {
   if (doc.state().guide != plan.design.guide)
     throw WireMeshError(ErrorKind::Usage, "sweep: the design's guide changed since the seeds were explored; explore them again");
-  DocumentState s = sampleDesign(plan, index);  // may throw: the document is untouched
+}
+
+}  // namespace
+
+int useSweepSample(Document& doc, const SweepPlan& plan, int index) {
+  checkSweepGuide(doc, plan);
+  return addSweepSample(doc, plan, index, sampleDesign(plan, index));  // may throw: the document is untouched
+}
+
+int addSweepSample(Document& doc, const SweepPlan& plan, int index, DocumentState s) {
+  checkSweepGuide(doc, plan);
   doc.undoStack()->beginMacro(QString("Use the seed of sample %1").arg(index));
   auto taken = [](const auto& layers, const std::string& name) {
     return std::any_of(layers.begin(), layers.end(), [&](const auto& l) { return l.name == name; });

@@ -78,6 +78,9 @@ DocumentState sampleDesign(const SweepPlan& plan, int index);
 // the plan's) as one undo step named after the sample; returns the net's
 // index. The explorer's "Use this seed" and `wiremesh-cli sweep pick`.
 int useSweepSample(Document& doc, const SweepPlan& plan, int index);
+// Its second half: adds `sample` (sampleDesign(plan, index), made perhaps on
+// another thread) to `doc`, after the same guide check.
+int addSweepSample(Document& doc, const SweepPlan& plan, int index, DocumentState sample);
 
 // Per seed, the largest share of the target any of its angles covered (a
 // sample without a net counts 0): the map the dock and the figure draw.

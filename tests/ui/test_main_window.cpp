@@ -515,7 +515,10 @@ class TestMainWindow : public QObject {
     w_->setFileChooser([this](MainWindow::FileDialog) { return nextFile_; });  // the suite's own again
     const int index = doc->undoStack()->index();
     const size_t nets = doc->nets().size(), curves = doc->curves().size();
-    QVERIFY2(p->useSelected() >= 0, qPrintable(p->lastMessage()));
+    QVERIFY2(p->useSelected(), qPrintable(p->lastMessage()));
+    QVERIFY(p->isUsing());  // the net is made off the UI thread
+    QTRY_VERIFY_WITH_TIMEOUT(!p->isUsing() && doc->nets().size() == nets + 1, 30000);
+    QVERIFY2(p->lastMessage().startsWith("Added"), qPrintable(p->lastMessage()));
     QCOMPARE(doc->nets().size(), nets + 1);
     QCOMPARE(doc->curves().size(), curves + 2);
     QCOMPARE(doc->undoStack()->index(), index + 1);

@@ -232,26 +232,44 @@ void SeedExplorerPanel::fillTable() {
   if (!order.empty()) table_->selectRow(0);
 }
 
-int SeedExplorerPanel::useSelected() {
+bool SeedExplorerPanel::useSelected() {
   if (!plan_ || samples_.empty()) {
     say(tr("Explore the seeds first."));
-    return -1;
+    return false;
+  }
+  if (useJob_.isRunning()) {
+    say(tr("Still making the last seed's net."));
+    return false;
   }
   int index = -1;
   if (QTableWidgetItem* item = table_->currentItem()) index = item->data(Qt::UserRole).toInt();
   if (index < 0) {
     const int best = bestSample(samples_);
-    if (best < 0) return -1;
+    if (best < 0) return false;
     index = samples_[best].index;
   }
-  try {
-    const int net = useSweepSample(*doc_, *plan_, index);
-    say(tr("Added the curves and the net of sample %1.").arg(index));
-    return net;
-  } catch (const std::exception& e) {
-    say(QString::fromStdString(e.what()));
-    return -1;
-  }
+  // The sample's net is integrated (and optimized) again: off the UI thread.
+  auto plan = plan_;
+  auto sample = std::make_shared<DocumentState>();
+  use_->setEnabled(false);
+  say(tr("Making the net of sample %1…").arg(index));
+  useJob_.start([plan, sample, index](const std::atomic<bool>&) { *sample = sampleDesign(*plan, index); });
+  disconnect(&useJob_, nullptr, this, nullptr);
+  connect(&useJob_, &BackgroundJob::finished, this, [this, plan, sample, index] {
+    use_->setEnabled(bestSample(samples_) >= 0);
+    if (!useJob_.error().isEmpty()) {
+      say(useJob_.error());
+      return;
+    }
+    try {
+      const int net = addSweepSample(*doc_, *plan, index, std::move(*sample));
+      say(tr("Added the curves and the net of sample %1.").arg(index));
+      emit used(net);
+    } catch (const std::exception& e) {
+      say(QString::fromStdString(e.what()));
+    }
+  });
+  return true;
 }
 
 }  // namespace wm::ui

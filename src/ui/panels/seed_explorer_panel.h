@@ -34,9 +34,12 @@ class SeedExplorerPanel : public QWidget {
   void stop();
   bool isRunning() const { return job_.isRunning(); }
   const std::vector<SweepSample>& samples() const { return samples_; }
-  // Adds the selected sample (the best when none is selected) to the design;
-  // returns its net's index, or -1 (the message says why).
-  int useSelected();
+  // Adds the selected sample (the best when none is selected) to the design:
+  // its net is made again off the UI thread (integration, and optimization
+  // when "Optimize each" is set), then pushed as one undo step and used()
+  // emitted. False when nothing was started (the message says why).
+  bool useSelected();
+  bool isUsing() const { return useJob_.isRunning(); }
   const QString& lastMessage() const { return lastMessage_; }
   void setGrid(int nx, int ny);
   void setAngles(double from, double to, int count);
@@ -47,6 +50,7 @@ class SeedExplorerPanel : public QWidget {
 
  signals:
   void message(const QString& text);
+  void used(int net);
 
  private:
   void finished();
@@ -63,6 +67,7 @@ class SeedExplorerPanel : public QWidget {
   QTableWidget* table_;
   QLabel* summary_;
   BackgroundJob job_;
+  BackgroundJob useJob_;  // "Use this seed"
   std::shared_ptr<SweepPlan> plan_, running_;
   std::shared_ptr<std::vector<SweepSample>> result_;
   std::shared_ptr<std::atomic<int>> done_;
