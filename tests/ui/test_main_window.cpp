@@ -516,7 +516,9 @@ class TestMainWindow : public QObject {
     const int index = doc->undoStack()->index();
     const size_t nets = doc->nets().size(), curves = doc->curves().size();
     QVERIFY2(p->useSelected(), qPrintable(p->lastMessage()));
-    QVERIFY(p->isUsing());  // the net is made off the UI thread
+    // The net is made off the UI thread and pushed by the job's end, which
+    // this thread handles only in its event loop: nothing has changed yet.
+    QCOMPARE(doc->nets().size(), nets);
     QTRY_VERIFY_WITH_TIMEOUT(!p->isUsing() && doc->nets().size() == nets + 1, 30000);
     QVERIFY2(p->lastMessage().startsWith("Added"), qPrintable(p->lastMessage()));
     QCOMPARE(doc->nets().size(), nets + 1);
@@ -569,7 +571,7 @@ class TestMainWindow : public QObject {
     errors_.clear();
     const int before = doc->undoStack()->index();
     w_->action("actionConvertUnits")->trigger();
-    QVERIFY(w_->isBusy());
+    QCOMPARE(doc->guide()->unit(), std::string("m"));  // pushed only when the job's end is handled
     doc->push(new AddCurveCommand(doc, {"meanwhile", GuideCurve{CurveKind::Polyline, {Vec3(0, 0, 0), Vec3(0.01, 0, 0)}, false, {}}, true}));
     QTRY_VERIFY_WITH_TIMEOUT(!w_->isBusy(), 20000);
     QTRY_COMPARE(errors_.size(), 1);
