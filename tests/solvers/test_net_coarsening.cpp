@@ -95,7 +95,7 @@ class TestNetCoarsening : public QObject {
     const Vec3 shift(0.25, -1.5, 3.0);
     std::vector<Vec3> c1 = c0;
     for (Vec3& p : c1) p += shift;
-    const std::vector<Vec3> moved = prolongPositions(fine, *coarse, x0, c1);
+    const std::vector<Vec3> moved = prolongPositions(*coarse, x0, c1);
     for (size_t v = 0; v < x0.size(); ++v) QVERIFY((moved[v] - x0[v] - shift).norm() < 1e-12);
 
     // A rigid motion of the coarse net moves the fine one rigidly, the
@@ -103,7 +103,7 @@ class TestNetCoarsening : public QObject {
     // not copy a neighbour's displacement.
     const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
     for (size_t c = 0; c < c0.size(); ++c) c1[c] = turn * c0[c] + shift;
-    const std::vector<Vec3> rigid = prolongPositions(fine, *coarse, x0, c1);
+    const std::vector<Vec3> rigid = prolongPositions(*coarse, x0, c1);
     for (size_t v = 0; v < x0.size(); ++v) QVERIFY((rigid[v] - (turn * x0[v] + shift)).norm() < 1e-12);
 
     // Displacement d(i, j) = (i, 2j, i − j)·0.01: bilinear interpolation is
@@ -113,7 +113,7 @@ class TestNetCoarsening : public QObject {
       const NetVertex& f = fine.vertex(coarse->fineOf[c]);
       c1[c] = c0[c] + field(f.i, f.j);
     }
-    const std::vector<Vec3> linear = prolongPositions(fine, *coarse, x0, c1);
+    const std::vector<Vec3> linear = prolongPositions(*coarse, x0, c1);
     int covered = 0;
     for (size_t v = 0; v < x0.size(); ++v) {
       const NetVertex& f = fine.vertex(static_cast<int>(v));
@@ -133,7 +133,7 @@ class TestNetCoarsening : public QObject {
     for (Vec3& p : c1) p.z() += 1;
     std::vector<char> keep(x0.size(), 0);
     keep[0] = keep[9] = 1;
-    const std::vector<Vec3> moved = prolongPositions(fine, *coarse, x0, c1, keep);
+    const std::vector<Vec3> moved = prolongPositions(*coarse, x0, c1, keep);
     for (size_t v = 0; v < x0.size(); ++v) QCOMPARE(moved[v].z() - x0[v].z(), keep[v] ? 0.0 : 1.0);
   }
 
@@ -156,7 +156,7 @@ class TestNetCoarsening : public QObject {
     std::vector<Vec3> c1;
     for (int c = 0; c < coarse->net.vertexCount(); ++c)
       c1.push_back(fine.position(coarse->fineOf[c]));  // the exact lattice, edge 2ℓ
-    const std::vector<Vec3> x = prolongPositions(fine, *coarse, x0, c1);
+    const std::vector<Vec3> x = prolongPositions(*coarse, x0, c1);
     for (int v = 0; v < fine.vertexCount(); ++v) fine.setPosition(v, x[v]);
     double worst = 0;
     for (const WireEdge& e : fine.wireEdges()) worst = std::max(worst, std::abs(fine.edgeLengthError(e)));

@@ -1,6 +1,8 @@
 #include "solvers/admm/coarse_to_fine.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -43,7 +45,7 @@ std::string degrees(double v) {
 std::vector<Vec3> carryUp(const WireMeshProblem& finer, const CoarseNet& coarse, const std::vector<Vec3>& finerStart,
                           const std::vector<Vec3>& coarseResult) {
   std::vector<char> keep(finer.isPinned.begin(), finer.isPinned.end()), filled;
-  std::vector<Vec3> x = prolongPositions(*finer.net, coarse, finerStart, coarseResult, keep, &filled);
+  std::vector<Vec3> x = prolongPositions(coarse, finerStart, coarseResult, keep, &filled);
   std::vector<Vec3> coarseOffset(coarseResult.size());
   for (size_t c = 0; c < coarseResult.size(); ++c)
     coarseOffset[c] = coarseResult[c] - finer.projection.project(coarseResult[c]).point;
@@ -54,12 +56,11 @@ std::vector<Vec3> carryUp(const WireMeshProblem& finer, const CoarseNet& coarse,
     for (int k = coarse.linearOffsets[f]; k < coarse.linearOffsets[f + 1]; ++k)
       offset[f] += coarse.linearTaps[k].second * coarseOffset[coarse.linearTaps[k].first];
   // Strip vertices take their interpolated neighbours' offset.
-  const auto neighbours = finer.net->vertexNeighbours();
   for (size_t f = 0; f < x.size(); ++f) {
     if (!filled[f]) continue;
     int count = 0;
-    for (int g : neighbours[f])
-      if (!filled[g]) offset[f] += offset[g], ++count;
+    for (int g : coarse.wireSteps[f])
+      if (g >= 0 && !filled[g]) offset[f] += offset[g], ++count;
     if (count > 0) offset[f] /= count;
   }
   auto backToGuide = [&](int v) { x[v] = finer.projection.project(x[v]).point + offset[v]; };
@@ -111,9 +112,13 @@ std::vector<Vec3> climb(const WireMeshProblem& p, const std::vector<Vec3>& start
   if (s.maxIterations == 0) return skip("no iterations requested");
   if (static_cast<int>(p.vertexOf.size()) < 2 * cs.minLevelVariables)
     return skip("fewer than " + std::to_string(2 * cs.minLevelVariables) + " variables");
-  const SolverMetrics m0 = measure(p, start, nullptr, s.threads);
-  if (cs.startEdgeError > 0 && m0.maxEdgeError <= cs.startEdgeError)
-    return skip("the start is a net already (edge error " + percent(m0.maxEdgeError) + ")");
+  // Whether the start is a net needs its edges only: every run of a large
+  // net asks this, and measure() would find every closest point for it.
+  double startEdgeError = 0;
+  for (const auto& e : p.edges)
+    startEdgeError = std::max(startEdgeError, std::abs((start[e[0]] - start[e[1]]).norm() / p.edgeLength - 1));
+  if (cs.startEdgeError > 0 && startEdgeError <= cs.startEdgeError)
+    return skip("the start is a net already (edge error " + percent(startEdgeError) + ")");
 
   // The levels, finest first: each the coarse level of the one before.
   std::vector<std::unique_ptr<Level>> levels;

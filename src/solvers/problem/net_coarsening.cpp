@@ -46,7 +46,15 @@ std::optional<CoarseNet> coarsenNet(const ChebyshevNet& fine, int minCells) {
     }
   if (most < minCells) return std::nullopt;
 
-  CoarseNet out{ChebyshevNet(2 * fine.edgeLength()), {}, parity, {}, {}, {}, {}};
+  CoarseNet out{ChebyshevNet(2 * fine.edgeLength()), {}, parity, {}, {}, {}, {}, {}};
+  // The wires of the live cells, as steps: v0–v1 and v3–v2 along i, v0–v3
+  // and v1–v2 along j (chebyshev_net.h's corner order).
+  out.wireSteps.assign(fine.vertices().size(), {-1, -1, -1, -1});
+  for (const auto& [key, c] : cellAt) {
+    const auto& v = fine.cell(c).v;
+    for (const auto& [a, b] : {std::pair{v[0], v[1]}, std::pair{v[3], v[2]}}) out.wireSteps[a][0] = b, out.wireSteps[b][1] = a;
+    for (const auto& [a, b] : {std::pair{v[0], v[3]}, std::pair{v[1], v[2]}}) out.wireSteps[a][2] = b, out.wireSteps[b][3] = a;
+  }
   std::vector<int> coarseOf(fine.vertices().size(), -1);
   auto coarseVertex = [&](int i, int j) {
     const int f = vertexAt.at(pairKey(i, j));
@@ -125,7 +133,7 @@ std::optional<CoarseNet> coarsenNet(const ChebyshevNet& fine, int minCells) {
   return out;
 }
 
-std::vector<Vec3> prolongPositions(const ChebyshevNet& fine, const CoarseNet& coarse, const std::vector<Vec3>& fineStart,
+std::vector<Vec3> prolongPositions(const CoarseNet& coarse, const std::vector<Vec3>& fineStart,
                                    const std::vector<Vec3>& coarseResult, const std::vector<char>& keep,
                                    std::vector<char>* filled) {
   const size_t n = fineStart.size();
@@ -154,49 +162,39 @@ std::vector<Vec3> prolongPositions(const ChebyshevNet& fine, const CoarseNet& co
   // on: x_f = 2x_g − x_h for known g, h one and two steps along a wire, so
   // the strip gets edges of the moved net's length rather than keeping the
   // start's (where the start is no net, those are far from ℓ); a vertex with
-  // no such wire moves as its known neighbours did. One ring at a time.
-  std::unordered_map<std::uint64_t, int> at;
-  at.reserve(n);
-  for (const NetCell& cell : fine.cells())
-    if (cell.live)
-      for (int v : cell.v) at.emplace(pairKey(fine.vertex(v).i, fine.vertex(v).j), v);
-  auto known1 = [&](int i, int j) {
-    const auto it = at.find(pairKey(i, j));
-    return it != at.end() && known[it->second] != 0 ? it->second : -1;
+  // no such wire moves as its known neighbours did. One ring at a time, each
+  // the unknown wire neighbours of the one before.
+  const auto& steps = coarse.wireSteps;
+  std::vector<int> ring, next;
+  std::vector<char> queued(n, 0);
+  auto enqueueNeighbours = [&](int f, std::vector<int>& into) {
+    for (int g : steps[f])
+      if (g >= 0 && !known[g] && !queued[g]) queued[g] = 1, into.push_back(g);
   };
-  const auto neighbours = fine.vertexNeighbours();
-  std::vector<int> ring;
+  for (size_t f = 0; f < n; ++f)
+    if (known[f]) enqueueNeighbours(static_cast<int>(f), ring);
   std::vector<Vec3> ringX;
-  static constexpr int kStep[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-  for (;;) {
-    ring.clear();
-    for (size_t f = 0; f < n; ++f) {
-      if (known[f]) continue;
-      for (int g : neighbours[f])
-        if (known[g] != 0) {
-          ring.push_back(static_cast<int>(f));
-          break;
-        }
-    }
-    if (ring.empty()) break;
+  while (!ring.empty()) {
     ringX.assign(ring.size(), Vec3::Zero());
     for (size_t r = 0; r < ring.size(); ++r) {
       const int f = ring[r];
-      const int i = fine.vertex(f).i, j = fine.vertex(f).j;
       Vec3 sum = Vec3::Zero();
       int count = 0;
-      for (const auto& d : kStep) {
-        const int g = known1(i + d[0], j + d[1]), h = known1(i + 2 * d[0], j + 2 * d[1]);
-        if (g < 0 || h < 0) continue;
+      for (int d = 0; d < 4; ++d) {
+        const int g = steps[f][d], h = g >= 0 ? steps[g][d] : -1;
+        if (g < 0 || h < 0 || !known[g] || !known[h]) continue;
         sum += 2 * x[g] - x[h];
         ++count;
       }
       if (count == 0)
-        for (int g : neighbours[f])
-          if (known[g] != 0) sum += fineStart[f] + (x[g] - fineStart[g]), ++count;
+        for (int g : steps[f])
+          if (g >= 0 && known[g]) sum += fineStart[f] + (x[g] - fineStart[g]), ++count;
       ringX[r] = sum / count;
     }
     for (size_t r = 0; r < ring.size(); ++r) x[ring[r]] = ringX[r], known[ring[r]] = 2;
+    next.clear();
+    for (int f : ring) enqueueNeighbours(f, next);
+    ring.swap(next);
   }
   if (filled) {
     filled->assign(n, 0);

@@ -38,6 +38,9 @@ struct CoarseNet {
   // would overshoot (prolongPositions).
   std::vector<int> linearOffsets;
   std::vector<std::pair<int, double>> linearTaps;
+  // Per fine vertex, the vertex one wire edge away along +i, −i, +j, −j
+  // (−1: none), from the live cells: the fill walks the wires on these.
+  std::vector<std::array<int, 4>> wireSteps;
 };
 
 // The coarse level of `fine`'s live cells, with the parity that keeps the
@@ -61,7 +64,7 @@ std::optional<CoarseNet> coarsenNet(const ChebyshevNet& fine, int minCells = 16)
 // carried along kept its bad edges (a warm start with 14% edge error).
 // `filled` (optional, per fine vertex) is set for the vertices placed by the
 // fill rather than interpolated.
-std::vector<Vec3> prolongPositions(const ChebyshevNet& fine, const CoarseNet& coarse, const std::vector<Vec3>& fineStart,
+std::vector<Vec3> prolongPositions(const CoarseNet& coarse, const std::vector<Vec3>& fineStart,
                                    const std::vector<Vec3>& coarseResult, const std::vector<char>& keep = {},
                                    std::vector<char>* filled = nullptr);
 
