@@ -81,7 +81,13 @@ class TestNetCoarsening : public QObject {
     for (int k = 0; k < 4; ++k) v[k] = overlap.addVertex(Vec3(ij[k][0], ij[k][1], 1.0), ij[k][0], ij[k][1]);
     overlap.addCell(v, 0, 0);
     QVERIFY(!coarsenNet(overlap, 1).has_value());
-    ChebyshevNet cylinder(1.0, NetTopology::Cylinder, {4, 0});
+    // A cylinder with the cells of an 8 × 8 lattice (16 blocks as a disk):
+    // around an odd period "every other vertex" would not close, so none.
+    const ChebyshevNet lattice = makePlanarRhombicNet(8, 8, 1.0, kPi / 2);
+    ChebyshevNet cylinder(1.0, NetTopology::Cylinder, {8, 0});
+    for (const NetVertex& v : lattice.vertices()) cylinder.addVertex(v.position, v.i, v.j);
+    for (const NetCell& c : lattice.cells()) cylinder.addCell(c.v, c.i, c.j);
+    QVERIFY(coarsenNet(lattice, 1).has_value());
     QVERIFY(!coarsenNet(cylinder, 1).has_value());
   }
 
