@@ -52,6 +52,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
   c.net = req.base.net;
   c.vertices = prepared.problem.net->vertexCount();
   c.edgeLength = prepared.problem.net->edgeLength();
+  if (state.guide) c.unit = state.guide->unit();
   c.reportEdgeTolerance = req.reportEdgeTolerance;
   c.reportShearToleranceDeg = req.reportShearToleranceDeg;
   for (const auto& backend : backends) validateBackendOptions(*backend, req.base.solver);  // before any run
@@ -107,7 +108,8 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
 
 std::string comparisonTable(const SolverComparison& c) {
   std::ostringstream o;
-  o << "net " << c.net << ": " << c.vertices << " vertices, l = " << c.edgeLength << "\n";
+  o << "net " << c.net << ": " << c.vertices << " vertices, l = " << c.edgeLength << (c.unit.empty() ? "" : " ")
+    << c.unit << (c.unit.empty() ? "" : " (deviations and distances in " + c.unit + ")") << "\n";
   o << std::left << std::setw(8) << "backend" << std::right << std::setw(12) << "fairness" << std::setw(12) << "closeness"
     << std::setw(12) << "edge err %" << std::setw(12) << "shear +deg" << std::setw(12) << "mean dev" << std::setw(12)
     << "max dev" << std::setw(10) << "time s" << std::setw(8) << "iters" << std::setw(10) << "peak MiB" << std::setw(14)
@@ -198,6 +200,7 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
                          {"net", c.net},
                          {"vertices", c.vertices},
                          {"edgeLength", c.edgeLength},
+                         {"unit", QString::fromStdString(c.unit)},
                          {"reportEdgeTolerance", c.reportEdgeTolerance},
                          {"reportShearToleranceDeg", c.reportShearToleranceDeg},
                          {"runs", runs},

@@ -37,13 +37,14 @@ struct BackendRun {
 
 struct ResultDistance {
   std::string a, b;
-  double maxDistance = 0, meanDistance = 0;  // over the net's vertices (model units)
+  double maxDistance = 0, meanDistance = 0;  // over the net's vertices (in SolverComparison::unit)
 };
 
 struct SolverComparison {
   int net = 0;
   int vertices = 0;
   double edgeLength = 0;
+  std::string unit;  // the guide's length unit ("mm", …): ℓ, deviations and distances are in it
   double reportEdgeTolerance = 0.01, reportShearToleranceDeg = 1.0;
   std::vector<BackendRun> runs;
   std::vector<ResultDistance> distances;  // every pair of runs

@@ -28,11 +28,13 @@ struct MetricInfo {
   double floor;  // the log axis' lowest value; smaller values are drawn there
 };
 
-MetricInfo infoOf(ConvergenceMetric m) {
+// `unit`: the guide's length unit, for the distance (the design's, not a
+// generic "model units": a report plot must say what its numbers are).
+MetricInfo infoOf(ConvergenceMetric m, const std::string& unit) {
   switch (m) {
     case ConvergenceMetric::EdgeError: return {"Max edge-length error", "%", 1e-6};
     case ConvergenceMetric::ShearViolation: return {"Max shear beyond γmax", "°", 1e-4};
-    case ConvergenceMetric::MeanDeviation: return {"Mean distance to the guide", "model units", 1e-6};
+    case ConvergenceMetric::MeanDeviation: return {"Mean distance to the guide", unit.empty() ? "model units" : unit.c_str(), 1e-6};
     case ConvergenceMetric::Objective: return {"Objective w_fair·F_fair + F_close", "", 1e-9};
   }
   return {"", "", 1e-9};
@@ -67,7 +69,7 @@ void paintGrid(QPainter& painter, const QRectF& area, const std::vector<QChart*>
 }  // namespace
 
 QChart* makeConvergenceChart(const SolverComparison& c, ConvergenceMetric metric, ConvergenceAxis axis) {
-  const MetricInfo info = infoOf(metric);
+  const MetricInfo info = infoOf(metric, c.unit);
   auto* chart = new QChart;
   chart->setTitle(info.title);
   chart->legend()->setAlignment(Qt::AlignTop);

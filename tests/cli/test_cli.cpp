@@ -331,6 +331,9 @@ class TestCli : public QObject {
     const Run r = cli({"compare", path("cmp.wmd"), "--solvers", "admm,ceres", "--iterations", "300", "--report", path("rep")});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.contains("admm") && r.out.contains("ceres") && r.out.contains("distance admm - ceres"));
+    // The lengths are in the guide's unit (the cap example's: mm), and the
+    // report says so: table, data and the distance plot's axis.
+    QVERIFY2(r.out.contains("l = 8 mm (deviations and distances in mm)"), qPrintable(r.out));
     const QDir rep(path("rep"));
     for (const char* f : {"summary.txt", "summary.csv", "distances.csv", "history.csv", "comparison.json"})
       QVERIFY2(rep.exists(f), f);
@@ -352,6 +355,8 @@ class TestCli : public QObject {
         if (xml.readNext() == QXmlStreamReader::StartElement) ++elements;
       QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
       QVERIFY(elements > 20);
+      svg.seek(0);
+      QVERIFY2(svg.readAll().contains("mm (log"), "the distance axis names the guide's unit");
     }
     QFile json(rep.filePath("comparison.json"));
     QVERIFY(json.open(QIODevice::ReadOnly));
@@ -366,6 +371,7 @@ class TestCli : public QObject {
       QVERIFY(o["final"].toObject()["maxEdgeError"].toDouble() < 0.01);
     }
     QCOMPARE(root["distances"].toArray().size(), 1);
+    QCOMPARE(root["unit"].toString(), QString("mm"));
   }
 
   // The solvers' threads wait passively unless the user chose otherwise
