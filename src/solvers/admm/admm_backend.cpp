@@ -85,6 +85,13 @@ class AdmmBackend final : public SolverBackend {
     out.details = {{"penalty μ", solver.penalty()},
                    {"factorization (s)", r.factorSeconds},
                    {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};
+    // Where the (fine) run's time went, for the report's details and bench_quality --details.
+    out.details.emplace_back("setup (s)", r.setupSeconds - levels.seconds);
+    out.details.emplace_back("iterations (s)", r.solveSeconds - r.refinement.seconds);
+    for (const auto& [what, t] : {std::pair<const char*, double>{"projection", r.tProject}, {"dual", r.tDual},
+                                  {"right-hand side", r.tRhs}, {"closest points", r.tTargets}, {"back-substitution", r.tBacksolve},
+                                  {"metrics", r.tMeasure}, {"Anderson", r.tAnderson}})
+      out.details.emplace_back(std::string("  of which ") + what + " (s)", t);
     if (!levels.levels.empty()) {
       out.details.emplace_back("coarse levels", static_cast<double>(levels.levels.size()));
       out.details.emplace_back("coarsest level vertices", levels.levels.front().vertices);
