@@ -138,6 +138,10 @@ Row rowOf(const OptimizeOutcome& out, const WireSeparation& start) {
 
 }  // namespace
 
+// Nets up to this size also get the long ADMM reference run (the facade
+// and the cap: seconds each).
+constexpr int kLongAdmmVertices = 2000;
+
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   QString meshes = QStringLiteral(WM_SOURCE_DIR "/data/meshes/cgal");  // the CGAL meshes of ../shared/meshes, vendored
@@ -146,6 +150,7 @@ int main(int argc, char** argv) {
   std::string only;  // run the cases whose name contains this
   int ceresVertexLimit = 100000;
   double admmTimeLimit = 0;
+  bool details = false;  // --details: the ADMM run's details (where its time went) on stderr
   std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
@@ -157,6 +162,7 @@ int main(int argc, char** argv) {
     else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = std::stoi(argv[++k]);
     else if (a == "--time-limit" && k + 1 < argc) admmTimeLimit = std::stod(argv[++k]);
     else if (a == "--admm-only") ceresVertexLimit = 0;
+    else if (a == "--details") details = true;
     else if (a == "--set" && k + 1 < argc) {
       const std::string kv = argv[++k];
       const size_t eq = kv.find('=');
@@ -216,6 +222,15 @@ int main(int argc, char** argv) {
       const OptimizeOutcome admm = optimize(state, "admm", admmOptions);
       std::fprintf(stderr, "%s: the ADMM run's own peak %.0f MiB\n", c.name.c_str(),
                    peakReset ? residentMiB("VmHWM") - residentBefore : -1.0);
+      if (details) {
+        for (const auto& [key, value] : admm.result.details) std::fprintf(stderr, "  %s: %g\n", key.c_str(), value);
+        // The run's path: every 50th iteration's objective and constraints.
+        for (size_t k = 49; k < admm.result.history.size(); k += 50) {
+          const SolverMetrics& m = admm.result.history[k];
+          std::fprintf(stderr, "  iteration %d (%.2f s): objective %.6g, edge error %.4f%%, shear %.4f° over\n", m.iteration,
+                       m.seconds, m.objective(), 100 * m.maxEdgeError, m.maxShearViolationDeg);
+        }
+      }
       DocumentState afterAdmm = state;
       afterAdmm.nets[0].net = admm.net;
       SolverOptions refOptions;
@@ -225,19 +240,30 @@ int main(int argc, char** argv) {
       const Row admmRow = rowOf(admm, startOverlaps);
       const Row ceresCold = ceres ? rowOf(optimize(state, "ceres", SolverOptions{}), startOverlaps) : Row{};
       const Row ref = ceres ? rowOf(optimize(afterAdmm, "ceres", refOptions), startOverlaps) : Row{};
+      // Ceres holds no wire contacts, and on the cap its points cross, so
+      // the best admissible point it gives is ADMM's own. On small nets a
+      // second, contact-aware candidate: ADMM from the start with the
+      // stopping rule 100× tighter and 5× the budget.
+      const bool longAdmm = ceres && start.vertexCount() <= kLongAdmmVertices;
+      SolverOptions longOptions = admmOptions;
+      longOptions.maxIterations = 5 * budget;
+      longOptions.objectiveTolerance = admmOptions.objectiveTolerance / 100;
+      longOptions.stepTolerance = admmOptions.stepTolerance / 100;
+      const Row longRow = longAdmm ? rowOf(optimize(state, "admm", longOptions), startOverlaps) : Row{};
       // The reference is the best admissible point known from this start:
       // feasible and without crossings the start did not have (Ceres has no
       // wire contacts and may fold the net through itself to get lower; that
       // net is not a result the product may return). Candidates: Ceres from
-      // ADMM's result, Ceres from the start, and ADMM's own result. When no
+      // ADMM's result, Ceres from the start, ADMM's own result and, on small
+      // nets, the long ADMM run. When no
       // Ceres point is admissible the gap is marked with the best feasible
       // one's as well.
       const auto feasibleRow = [&](const Row& r) { return isFeasible(r.m, SolverOptions{}); };
       const auto admissible = [&](const Row& r) { return feasibleRow(r) && r.newCrossings == 0; };
       double refObjective = admmRow.m.objective();
       double feasibleObjective = feasibleRow(admmRow) ? admmRow.m.objective() : 0;
-      for (const Row* r : {&ref, &ceresCold}) {
-        if (!ceres) break;
+      for (const Row* r : {&ref, &ceresCold, &longRow}) {
+        if (!ceres || (r == &longRow && !longAdmm)) break;
         if (admissible(*r) && (!admissible(admmRow) || r->m.objective() < refObjective)) refObjective = r->m.objective();
         if (feasibleRow(*r) && (feasibleObjective == 0 || r->m.objective() < feasibleObjective))
           feasibleObjective = r->m.objective();
@@ -259,6 +285,7 @@ int main(int argc, char** argv) {
         print("ceres (from the start)", ceresCold);
         print("reference (ceres from admm)", ref);
       }
+      if (longAdmm) print("reference (admm, rule 100× tighter)", longRow);
     } catch (const std::exception& e) {
       std::printf("| %s | %d | — | failed: %s |\n", c.name.c_str(), start.vertexCount(), e.what());
     }
