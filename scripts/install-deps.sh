@@ -12,6 +12,11 @@ PACKAGES=(
   libgl-dev libglx-dev libegl-dev
   # geometry and numerics
   libvtk9-dev libeigen3-dev libopenmesh-dev libceres-dev libsuitesparse-dev libtbb-dev
+  # an optimized BLAS under CHOLMOD's supernodal factorizations (the Newton stage, Ceres): libceres
+  # pulls in ATLAS's generic build, and OpenBLAS's alternative (priority 90 against 35) takes over;
+  # a 15k-vertex Newton factorization 0.68–0.81 s -> 0.46 s. The serial build: the pthread and
+  # OpenMP builds' threads compete with the solver's own (the OpenMP one took 2.3 s).
+  libopenblas0-serial
   # fabrication: DXF through dxflib; ezdxf (Debian's python3) reads it back in tests; GNU parallel runs sweep shards
   libdxflib-dev python3-ezdxf parallel
   # headless GL for GUI tests
