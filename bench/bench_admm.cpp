@@ -95,8 +95,8 @@ int main(int argc, char** argv) {
         std::printf("| %d | %d | %d | %s | %.2f | %.2f | %d | %.3f | %d | %.3f | %.0f | %.0f |\n", n, net.vertexCount(), threads,
                     anderson ? "yes" : "no", setup + r.setupSeconds, perIt, it1, s1, it01, s01, peakMiB(), own);
         const double k = 1e3 / std::max(1, r.iterations);
-        std::fprintf(stderr, "    N=%d threads=%d AA=%d per iteration (ms): project %.2f, dual %.2f, rhs %.2f, targets %.2f, back-solve %.2f, metrics %.2f, Anderson %.2f, separation %.2f (%d lists)\n",
-                     n, threads, anderson, k * r.tProject, k * r.tDual, k * r.tRhs, k * r.tTargets, k * r.tBacksolve, k * r.tMeasure, k * r.tAnderson,
+        std::fprintf(stderr, "    N=%d threads=%d AA=%d per iteration (ms): project+dual %.2f, rhs+targets %.2f, back-solve %.2f, metrics %.2f, Anderson %.2f, separation %.2f (%d lists)\n",
+                     n, threads, anderson, k * r.tProject, k * r.tTargets, k * r.tBacksolve, k * r.tMeasure, k * r.tAnderson,
                      k * r.tSeparation, r.separationRebuilds);
         std::fflush(stdout);
       }

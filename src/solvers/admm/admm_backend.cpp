@@ -88,9 +88,9 @@ class AdmmBackend final : public SolverBackend {
     // Where the (fine) run's time went, for the report's details and bench_quality --details.
     out.details.emplace_back("setup (s)", r.setupSeconds - levels.seconds);
     out.details.emplace_back("iterations (s)", r.solveSeconds - r.refinement.seconds);
-    for (const auto& [what, t] : {std::pair<const char*, double>{"projection", r.tProject}, {"dual", r.tDual},
-                                  {"right-hand side", r.tRhs}, {"closest points", r.tTargets}, {"back-substitution", r.tBacksolve},
-                                  {"metrics", r.tMeasure}, {"Anderson", r.tAnderson}})
+    for (const auto& [what, t] : {std::pair<const char*, double>{"projections and duals", r.tProject},
+                                  {"right-hand side", r.tTargets}, {"back-substitution", r.tBacksolve},
+                                  {"metrics and their closest points", r.tMeasure}, {"Anderson", r.tAnderson}})
       out.details.emplace_back(std::string("  of which ") + what + " (s)", t);
     if (!levels.levels.empty()) {
       out.details.emplace_back("coarse levels", static_cast<double>(levels.levels.size()));

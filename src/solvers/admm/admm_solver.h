@@ -77,7 +77,11 @@ struct AdmmResult : SolveResult {
   bool contactsFromWarmStart = false; // the contacts held a warm start's sides (the design's start was no net)
   RefinementReport refinement;        // the Newton stage (attempted = false when it did not run)
   // Where the time went (seconds over the whole run), for benchmarks.
-  double tProject = 0, tDual = 0, tRhs = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0, tSeparation = 0;
+  // tProject: the pass over the constraint rows (projections and the dual
+  // update, fused); tTargets: the pass over the variables (closest points
+  // where a position moved, and the whole right-hand side); tMeasure: the
+  // metrics of the state the next step starts from (its closest points).
+  double tProject = 0, tTargets = 0, tBacksolve = 0, tMeasure = 0, tAnderson = 0, tSeparation = 0;
 };
 
 class AdmmSolver {
