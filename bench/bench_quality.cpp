@@ -149,9 +149,9 @@ int main(int argc, char** argv) {
   int budget = 20000, referenceBudget = 5000;
   std::string only;  // run the cases whose name contains this
   int ceresVertexLimit = 100000;
-  double admmTimeLimit = 0;
+  double admmTimeLimit = 0;  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
   bool details = false;  // --details: the ADMM run's details (where its time went) on stderr
-  std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
+  std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
