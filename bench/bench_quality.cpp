@@ -24,6 +24,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -152,23 +153,55 @@ int main(int argc, char** argv) {
   double admmTimeLimit = 0;  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
   bool details = false;  // --details: the ADMM run's details (where its time went) on stderr
   std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
-    else if (a == "--large") large = true;
-    else if (a == "--budget" && k + 1 < argc) budget = std::stoi(argv[++k]);
-    else if (a == "--reference-budget" && k + 1 < argc) referenceBudget = std::stoi(argv[++k]);
-    else if (a == "--only" && k + 1 < argc) only = argv[++k];
-    else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = std::stoi(argv[++k]);
-    else if (a == "--time-limit" && k + 1 < argc) admmTimeLimit = std::stod(argv[++k]);
-    else if (a == "--admm-only") ceresVertexLimit = 0;
-    else if (a == "--details") details = true;
-    else if (a == "--set" && k + 1 < argc) {
-      const std::string kv = argv[++k];
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos) throw std::runtime_error("--set wants key=value, not " + kv);
-      admmSet[kv.substr(0, eq)] = std::stod(kv.substr(eq + 1));
+  const char* usage =
+      "usage: bench_quality [--meshes DIR] [--large] [--only NAME] [--budget N] [--reference-budget N]\n"
+      "                     [--ceres-up-to VERTICES] [--admm-only] [--time-limit S] [--set KEY=VALUE]... [--details]\n";
+  // An unknown argument ends the bench here, with what it takes: ignoring it
+  // (a mistyped --only, a --help) started a run of half an hour.
+  // A number for `option`, or an error naming it (std::stod alone says "stod").
+  auto number = [](const std::string& option, const std::string& text) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
     }
+    if (used == 0 || used != text.size()) throw std::runtime_error(option + " wants a number, not '" + text + "'");
+    return v;
+  };
+  auto count = [&](const std::string& option, const std::string& text) {
+    const double v = number(option, text);
+    if (v != std::floor(v) || v < 0 || v > 1e9) throw std::runtime_error(option + " wants a whole number ≥ 0, not '" + text + "'");
+    return static_cast<int>(v);
+  };
+  try {
+    for (int k = 1; k < argc; ++k) {
+      const std::string a = argv[k];
+      if (a == "--help" || a == "-h") {
+        std::fputs(usage, stdout);
+        return 0;
+      }
+      if (a == "--meshes" && k + 1 < argc) meshes = argv[++k];
+      else if (a == "--large") large = true;
+      else if (a == "--budget" && k + 1 < argc) budget = count(a, argv[++k]);
+      else if (a == "--reference-budget" && k + 1 < argc) referenceBudget = count(a, argv[++k]);
+      else if (a == "--only" && k + 1 < argc) only = argv[++k];
+      else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = count(a, argv[++k]);
+      else if (a == "--time-limit" && k + 1 < argc) admmTimeLimit = number(a, argv[++k]);
+      else if (a == "--admm-only") ceresVertexLimit = 0;
+      else if (a == "--details") details = true;
+      else if (a == "--set" && k + 1 < argc) {
+        const std::string kv = argv[++k];
+        const size_t eq = kv.find('=');
+        if (eq == std::string::npos) throw std::runtime_error("--set wants key=value, not " + kv);
+        admmSet[kv.substr(0, eq)] = number("--set " + kv.substr(0, eq), kv.substr(eq + 1));
+      }
+      else throw std::runtime_error("unknown argument '" + a + "' (or its value is missing)");
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_quality: %s\n%s", e.what(), usage);
+    return 2;
   }
   const QString data = QStringLiteral(WM_SOURCE_DIR "/data");
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
