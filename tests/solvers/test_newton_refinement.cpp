@@ -7,6 +7,9 @@
 
 #include <Eigen/Dense>
 
+#include <chrono>
+#include <thread>
+
 #include "solver_fixtures.h"
 #include "solvers/admm/admm_solver.h"
 #include "solvers/backend/newton_refinement.h"
@@ -136,6 +139,31 @@ class TestNewtonRefinement : public QObject {
     const std::vector<Vec3> admm = x;
     const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, {}, [](const std::vector<Vec3>&) { return true; });
     QVERIFY(r.stoppedAtCrossing);
+    QVERIFY(!r.accepted);
+    QVERIFY(x == admm);
+  }
+
+  // The time limit holds between the attempts of a step too, not only
+  // between steps: with a guard that takes 60 ms and refuses every step,
+  // a 0.12 s limit lets it be asked at most three times (not once per
+  // attempt of the step's twelve), and the stage says that no step was
+  // taken in time.
+  void theTimeLimitHoldsWithinAStep() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    std::vector<Vec3> x = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3)).positions;
+    const std::vector<Vec3> admm = x;
+    RefinementSettings rs;
+    rs.timeLimitSeconds = 0.12;
+    int asked = 0;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, rs, [&asked](const std::vector<Vec3>&) {
+      ++asked;
+      std::this_thread::sleep_for(std::chrono::milliseconds(60));
+      return true;
+    });
+    QCOMPARE(QString::fromStdString(r.stop), QString("time limit"));
+    QVERIFY2(asked <= 3, qPrintable(QString::number(asked)));
+    QCOMPARE(QString::fromStdString(r.rejected), QString("the time limit ran out before a step was taken"));
     QVERIFY(!r.accepted);
     QVERIFY(x == admm);
   }

@@ -196,9 +196,14 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   };
   std::vector<Row> rows;
   double kappa = 1e-6;  // the Levenberg–Marquardt damping, × H's scale
+  auto outOfTime = [&] {
+    return s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds;
+  };
+  constexpr const char* kNoTimeForAStep = "the time limit ran out before a step was taken";
   for (int it = 0; it < s.maxSteps; ++it) {
-    if (s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds) {
+    if (outOfTime()) {
       report.stop = "time limit";
+      if (report.steps == 0) report.rejected = kNoTimeForAStep;
       break;
     }
     report.stop = "step limit";
@@ -314,7 +319,15 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
       return sum;
     };
     const double startSum = constraintSum(y);
+    bool timedOut = false;
     for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
+      // Each attempt is a factorization (0.5 s at 20k vertices): the limit
+      // holds between them too, not only between steps (the bull's 200-
+      // iteration run spent 5.8 s in ten of them against a limit of 1.8 s).
+      if (attempt > 0 && outOfTime()) {
+        timedOut = true;
+        break;
+      }
       const auto tf = Clock::now();
       solver.factorize(system->assemble(kappa * hScale));
       report.factorSeconds += std::chrono::duration<double>(Clock::now() - tf).count();
@@ -361,6 +374,11 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
         solver.analyzePattern(system->pattern());
       }
       continue;
+    }
+    if (timedOut) {
+      report.stop = "time limit";
+      if (report.steps == 0) report.rejected = kNoTimeForAStep;
+      break;
     }
     if (!accepted) {
       report.stoppedAtCrossing = crossed;
