@@ -91,7 +91,7 @@ class AdmmBackend final : public SolverBackend {
     for (const auto& [what, t] : {std::pair<const char*, double>{"projections and duals", r.tProject},
                                   {"right-hand side", r.tTargets}, {"back-substitution", r.tBacksolve},
                                   {"metrics and their closest points", r.tMeasure}, {"Anderson", r.tAnderson}})
-      out.details.emplace_back(std::string("  of which ") + what + " (s)", t);
+      out.details.emplace_back(std::string("of which ") + what + " (s)", t);
     if (!levels.levels.empty()) {
       out.details.emplace_back("coarse levels", static_cast<double>(levels.levels.size()));
       out.details.emplace_back("coarsest level vertices", levels.levels.front().vertices);
