@@ -258,6 +258,51 @@ SurfacePoint GuideBvh::closestPointNear(const Vec3& q, int hintFace) const {
   return nearer.valid() && nearer.distance < hint.distance ? nearer : hint;
 }
 
+int GuideBvh::facesWithin(const Vec3& q, double radius, int* out, int capacity) const {
+  if (tris_.empty() || !(radius >= 0)) return 0;
+  const double r2 = radius * radius;
+  int found = 0;
+  int stack[128];
+  int sp = 0;
+  stack[sp++] = 0;
+  while (sp > 0) {
+    const Node& node = nodes_[stack[--sp]];
+    if (boxDistanceSquared(q, node.lo, node.hi) > r2) continue;
+    if (node.count > 0) {
+      for (int k = node.first; k < node.first + node.count; ++k) {
+        Vec3 bary;
+        const Vec3 p = closestPointOnTriangle(q, tris_[k].a, tris_[k].b, tris_[k].c, &bary);
+        if ((p - q).squaredNorm() > r2) continue;
+        if (found == capacity) return -1;
+        out[found++] = tris_[k].face;
+      }
+      continue;
+    }
+    stack[sp++] = node.first;
+    stack[sp++] = node.first + 1;
+  }
+  return found;
+}
+
+SurfacePoint GuideBvh::closestPointAmong(const Vec3& q, const int* faces, int count) const {
+  SurfacePoint best;
+  double bestSq = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < count; ++k) {
+    const Tri& t = tris_[slotOfFace_[faces[k]]];
+    Vec3 bary;
+    const Vec3 p = closestPointOnTriangle(q, t.a, t.b, t.c, &bary);
+    const double d = (p - q).squaredNorm();
+    if (d < bestSq) {
+      bestSq = d;
+      best.point = p;
+      best.face = t.face;
+      best.barycentric = bary;
+    }
+  }
+  if (best.valid()) best.distance = std::sqrt(bestSq);
+  return best;
+}
+
 SurfacePoint GuideBvh::raycast(const Vec3& o, const Vec3& dir, double tMax) const {
   SurfacePoint best;
   if (tris_.empty() || dir.squaredNorm() == 0) return best;

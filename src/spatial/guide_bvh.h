@@ -45,6 +45,16 @@ class GuideBvh {
   // (§4.2.4) runs this for every vertex every iteration.
   SurfacePoint closestPointNear(const Vec3& q, int hintFace) const;
 
+  // The guide faces whose distance from q is at most `radius`, written to
+  // `out` (at most `capacity` of them). Returns how many, or −1 when there
+  // are more than `capacity`: the caller then has no complete list. The
+  // optimizer's foot cache (GuideProjection::projectCached) is made of these.
+  int facesWithin(const Vec3& q, double radius, int* out, int capacity) const;
+
+  // The closest point to q on the given faces only (exact on them; a tie
+  // keeps the first). Invalid when `count` is 0.
+  SurfacePoint closestPointAmong(const Vec3& q, const int* faces, int count) const;
+
   // First hit of the ray origin + t·direction, t ∈ (0, tMax]; direction need not be unit
   // (distance is then in units of |direction|).
   SurfacePoint raycast(const Vec3& origin, const Vec3& direction,

@@ -40,6 +40,86 @@ class TestGuideProjection : public QObject {
     }
   }
 
+  // The optimizer's cached feet are the exact feet: vertices that wander
+  // over the guide in steps of a fraction of the reach, now and then a jump
+  // past it, on guides whose faces are larger and smaller than the reach,
+  // get brute force's distance at every step, and most steps are answered
+  // from the candidate faces without a search.
+  void theCachedFootIsTheExactFootAlongAWalk_data() {
+    QTest::addColumn<QString>("example");
+    QTest::addColumn<int>("resolution");
+    QTest::addColumn<double>("reach");
+    QTest::newRow("saddle, faces larger than the reach") << "saddle" << 8 << 0.05;
+    QTest::newRow("sphere, faces about the reach") << "sphere" << 16 << 0.1;
+    QTest::newRow("cap, faces smaller than the reach") << "cap" << 30 << 0.3;
+  }
+  void theCachedFootIsTheExactFootAlongAWalk() {
+    QFETCH(QString, example);
+    QFETCH(int, resolution);
+    QFETCH(double, reach);
+    const GuideSurface g = makeExampleGuide(example.toStdString(), resolution);
+    const GuideBvh bvh(g);
+    const GuideProjection P(&bvh, &g);
+    const double diag = g.boundingBox().diagonal();
+    QRandomGenerator rng(11);
+    int answered = 0, cached = 0;
+    for (int walker = 0; walker < 40; ++walker) {
+      Vec3 x = nearSurface(rng, g, 0.2);
+      FootCandidates cache;
+      GuideFoot foot;
+      for (int k = 0; k < 60; ++k) {
+        const double size = (k % 17 == 16 ? 2.5 : 0.2 * rng.generateDouble()) * reach;
+        // Near the guide, as a net's vertices are: from the last foot, off by a
+        // little, then the step.
+        auto direction = [&] {
+          return Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5).normalized();
+        };
+        if (foot.face >= 0) x = foot.point + 0.05 * reach * direction();
+        x += size * direction();
+        const auto anchor = cache.anchor;
+        const bool listed = cache.reach >= 0 && cache.count > 0;
+        foot = P.projectCached(x, foot, cache, reach);
+        if (listed && cache.anchor == anchor) ++cached;
+        ++answered;
+        const SurfacePoint b = test::bruteClosest(g, x);
+        QVERIFY2(std::abs(foot.distance - b.distance) <= 1e-12 * diag,
+                 qPrintable(QString("walker %1 step %2: %3 against %4").arg(walker).arg(k).arg(foot.distance).arg(b.distance)));
+        QVERIFY(std::abs((x - foot.point).norm() - foot.distance) <= 1e-12 * diag);
+        QVERIFY(foot.isFootOf(x));
+      }
+    }
+    qInfo("%d of %d feet from the cache", cached, answered);
+    QVERIFY2(cached > answered / 2, qPrintable(QString("%1 of %2 from the cache").arg(cached).arg(answered)));
+  }
+
+  // The bound's worst case: between two sheets (a thin part, a folded
+  // guide), a vertex at d from the lower one moves the full reach r towards
+  // the upper one at d + 2r − ε. Only a list gathered out to d(a) + 2r holds
+  // the upper sheet, which is then nearer (d + r − ε against d + r).
+  void theCachedFootFindsTheOtherSheetAtTheBoundsEdge() {
+    const double d = 0.01, r = 0.1, eps = 1e-4, gap = d + (d + 2 * r - eps);
+    TriangleSoup soup;
+    soup.vertices = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {-1, -1, gap}, {1, -1, gap}, {1, 1, gap}, {-1, 1, gap}};
+    soup.faces = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}};
+    const GuideSurface g = GuideSurface::fromSoup(soup, "two sheets");
+    const GuideBvh bvh(g);
+    const GuideProjection P(&bvh, &g);
+    FootCandidates cache;
+    const Vec3 a(0.3, 0.2, d);
+    GuideFoot first = P.projectCached(a, GuideFoot{}, cache, r);
+    QCOMPARE(cache.reach, -1.0f);  // no earlier query: a vertex not yet known to move slowly gets no list
+    first = P.projectCached(a, first, cache, r);
+    QVERIFY(std::abs(first.distance - d) < 1e-12);
+    QVERIFY(cache.count > 0);
+    const Vec3 x = a + Vec3(0, 0, (1 - 1e-6) * r);  // just within the reach: answered from the list
+    const auto anchor = cache.anchor;
+    const GuideFoot moved = P.projectCached(x, first, cache, r);
+    QVERIFY(cache.anchor == anchor);
+    QVERIFY2(std::abs(moved.distance - test::bruteClosest(g, x).distance) < 1e-12,
+             qPrintable(QString("%1 against %2").arg(moved.distance).arg(test::bruteClosest(g, x).distance)));
+    QVERIFY(moved.point.z() > gap / 2);  // the upper sheet's foot
+  }
+
   // ∂D/∂x, D = x − P(x), matches central differences wherever the foot stays
   // in the same face region (interior, edge or corner) over the stencil.
   void theJacobianMatchesFiniteDifferences() {

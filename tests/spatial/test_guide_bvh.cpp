@@ -91,6 +91,45 @@ class TestGuideBvh : public QObject {
     }
   }
 
+  // The faces within a radius are exactly those brute force finds there
+  // (faces on the sphere's rim, within rounding, may go either way), and a
+  // ball holding more than the capacity says so instead of a partial list.
+  void facesWithinARadiusAreExactlyTheFacesThere() {
+    const GuideSurface g = makeExampleGuide("saddle", 12);
+    const GuideBvh bvh(g);
+    QRandomGenerator rng(21);
+    const double diag = g.boundingBox().diagonal();
+    int overflowed = 0, listed = 0;
+    for (int k = 0; k < 300; ++k) {
+      const Vec3 q = randomPoint(rng, g.boundingBox(), 0.1);
+      const double radius = bruteClosest(g, q).distance + diag * 0.05 * rng.generateDouble();
+      std::set<int> inside, rim;
+      for (int f = 0; f < g.faceCount(); ++f) {
+        const auto t = g.faceVertices(f);
+        Vec3 b;
+        const double d = (closestPointOnTriangle(q, g.position(t[0]), g.position(t[1]), g.position(t[2]), &b) - q).norm();
+        if (std::abs(d - radius) <= 1e-12 * diag) rim.insert(f);
+        else if (d < radius) inside.insert(f);
+      }
+      int out[16];
+      const int n = bvh.facesWithin(q, radius, out, 16);
+      if (inside.size() + rim.size() <= 16) QVERIFY(n >= 0);
+      if (inside.size() > 16) {
+        QCOMPARE(n, -1);
+        ++overflowed;
+        continue;
+      }
+      if (n < 0) continue;  // the rim decided it
+      ++listed;
+      std::set<int> got(out, out + n);
+      QCOMPARE(got.size(), static_cast<size_t>(n));  // no face twice
+      for (int f : inside) QVERIFY2(got.count(f), qPrintable(QString("face %1 missing at sample %2").arg(f).arg(k)));
+      for (int f : got) QVERIFY2(inside.count(f) || rim.count(f), qPrintable(QString("face %1 is outside").arg(f)));
+    }
+    QVERIFY(overflowed > 10);
+    QVERIFY(listed > 100);
+  }
+
   void raysHitTheSphereWhereGeometrySays() {
     const GuideSurface g = makeExampleGuide("sphere", 24);
     const GuideBvh bvh(g);

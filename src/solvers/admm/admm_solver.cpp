@@ -281,6 +281,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // iteration measures the state the next step starts from, so each vertex
   // costs one query per iteration, not two.
   std::vector<GuideFoot> feet = startFeet_;
+  // And the faces near each vertex that can hold its foot, so that most
+  // iterations' queries test a few triangles instead of searching the BVH.
+  std::vector<FootCandidates> nearFaces;
+  std::vector<FootCandidates>* candidates = &nearFaces;
   AdmmResult result;
 
   // Wires apart (§4.2.4 Fig. 15): after each global step the contacts of
@@ -408,7 +412,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   };
   std::vector<Vec3> best = x;
   int bestIteration = 0;
-  const SolverMetrics startMetrics = measure(p_, x, &feet, threads);
+  const SolverMetrics startMetrics = measure(p_, x, &feet, threads, candidates);
   // The design's own start owns the crossings and decides the contacts: a
   // warm start made from it is an iterate like any other. Except where the
   // design's start is far from a net (the lifted grid: no contacts, above)
@@ -533,7 +537,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         throw WireMeshError(ErrorKind::Numerical, "optimize: the iteration produced NaN or infinite positions (iteration " +
                                                       std::to_string(it) + "); the net is unchanged");
     const auto tM = Clock::now();
-    SolverMetrics m = measure(p_, x, &feet, threads);
+    SolverMetrics m = measure(p_, x, &feet, threads, candidates);
     result.tMeasure += since(tM);
     m.iteration = it;
     m.seconds = since(tSolve);
@@ -692,7 +696,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // The last entry describes the kept positions, so every run ends on a
   // measurement that compares across backends. With no iteration, it is the
   // start's.
-  SolverMetrics last = measure(p_, best, &feet, threads);
+  SolverMetrics last = measure(p_, best, &feet, threads, candidates);
   if (!result.history.empty()) {
     const SolverMetrics& prev = result.history.back();
     last.iteration = prev.iteration;

@@ -1,6 +1,7 @@
 #include "solvers/problem/guide_projection.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/guide_surface.h"
@@ -32,7 +33,12 @@ GuideFoot GuideProjection::project(const Vec3& x, int hintFace) const {
     foot.point = x;
     return foot;
   }
-  const SurfacePoint sp = bvh_->closestPointNear(x, hintFace);
+  return footOf(x, bvh_->closestPointNear(x, hintFace));
+}
+
+GuideFoot GuideProjection::footOf(const Vec3& x, const SurfacePoint& sp) const {
+  GuideFoot foot;
+  foot.query = x;
   if (!sp.valid()) {
     foot.point = x;
     return foot;
@@ -42,6 +48,40 @@ GuideFoot GuideProjection::project(const Vec3& x, int hintFace) const {
   foot.barycentric = sp.barycentric;
   foot.distance = sp.distance;
   foot.weight = weightAt(sp.face, sp.barycentric);
+  return foot;
+}
+
+GuideFoot GuideProjection::projectCached(const Vec3& x, const GuideFoot& previous, FootCandidates& cache,
+                                         double reach) const {
+  const int hintFace = previous.face;
+  if (!bvh_ || !isFinite(x) || !(reach > 0)) return project(x, hintFace);
+  const Vec3 anchor = Vec3(cache.anchor[0], cache.anchor[1], cache.anchor[2]);
+  if (cache.reach >= 0 && (x - anchor).norm() <= cache.reach) {
+    if (cache.count < 0) return project(x, hintFace);
+    // The hint first: a tie keeps it, as the search does.
+    std::array<int, FootCandidates::kCapacity> order = cache.faces;
+    for (int k = 1; k < cache.count; ++k)
+      if (order[k] == hintFace) std::swap(order[0], order[k]);
+    return footOf(x, bvh_->closestPointAmong(x, order.data(), cache.count));
+  }
+  const GuideFoot foot = project(x, hintFace);
+  // A list pays for its gathering only if the vertex stays near: one that
+  // moved more than a quarter of the reach since its last query (a start
+  // far from a net, crumpling into one) goes on with searches.
+  cache.reach = -1;
+  if (foot.face < 0 || !((x - previous.query).norm() <= 0.25 * reach)) return foot;
+  // Gathered at the float anchor a, with d(a) ≤ d(x) + |a − x|; the reach
+  // stored a little short and the radius a little long, so that rounding
+  // never leaves a face out.
+  const std::array<float, 3> a = {static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2])};
+  const Vec3 at(a[0], a[1], a[2]);
+  const double radius = (foot.distance + (at - x).norm() + 2 * reach) * (1 + 1e-9) + 1e-300;
+  cache.anchor = a;
+  cache.count = bvh_->facesWithin(at, radius, cache.faces.data(), FootCandidates::kCapacity);
+  float stored = static_cast<float>(reach);
+  while (static_cast<double>(stored) > reach) stored = std::nextafter(stored, 0.0f);
+  cache.reach = stored;
+  if (cache.count == 0) cache.reach = -1;  // cannot happen with an exact foot; never trust an empty list
   return foot;
 }
 

@@ -46,6 +46,18 @@ struct GuideFoot {
   bool isFootOf(const Vec3& x) const { return face >= 0 && query == x; }
 };
 
+// The guide faces that can hold a vertex's foot while it stays near where
+// they were gathered (GuideProjection::projectCached): a vertex moves a
+// fraction of ℓ per iteration, and testing these few faces instead of
+// searching the BVH is what makes the optimizer's per-iteration P(x) cheap.
+struct FootCandidates {
+  static constexpr int kCapacity = 10;
+  std::array<float, 3> anchor{};  // where the faces were gathered (float: the list is valid around it as stored)
+  float reach = -1;               // the list holds every possible foot face within this of `anchor`; < 0: no list
+  int count = 0;                  // −1: more than kCapacity faces there (exact searches until the vertex moves on)
+  std::array<int, kCapacity> faces{};
+};
+
 class GuideProjection {
  public:
   GuideProjection() = default;
@@ -71,7 +83,19 @@ class GuideProjection {
 
   virtual double weightAt(int face, const Vec3& barycentric) const;
 
+  // The same exact foot as project(x, previous.face), through the vertex's
+  // candidate faces while x stays within `reach` of where they were
+  // gathered; otherwise a search, which gathers them anew if x is within a
+  // quarter of the reach of `previous.query` (a vertex that moves slowly). Exact: the
+  // faces gathered at a, d(a) from the guide, are all those within
+  // d(a) + 2·reach of a, and for |x − a| ≤ reach the foot face F* of x has
+  // d(a, F*) ≤ d(x, F*) + |x − a| ≤ d(a) + 2|x − a|, so F* is among them.
+  // (On a tie between faces the point and distance agree, the face may not.)
+  virtual GuideFoot projectCached(const Vec3& x, const GuideFoot& previous, FootCandidates& cache, double reach) const;
+
  private:
+  GuideFoot footOf(const Vec3& x, const SurfacePoint& sp) const;
+
   const GuideBvh* bvh_ = nullptr;
   std::vector<std::array<double, 3>> faceWeights_;  // per face, its corners' W (empty: all 1)
 };

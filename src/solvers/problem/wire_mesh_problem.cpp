@@ -76,7 +76,8 @@ void WireMeshProblem::build() {
   projection = GuideProjection(bvh, guide, weights);
 }
 
-SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<GuideFoot>* feet, int threads) {
+SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<GuideFoot>* feet, int threads,
+                      std::vector<FootCandidates>* candidates) {
   SolverMetrics m;
   const int nt = threads > 0 ? threads : omp_get_max_threads();
   const double ell = p.net->edgeLength();
@@ -114,12 +115,16 @@ SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std:
   int count = 0;
   const int nv = p.net->vertexCount();
   if (feet && static_cast<int>(feet->size()) != nv) feet->assign(nv, GuideFoot{});
+  if (!feet) candidates = nullptr;
+  if (candidates && static_cast<int>(candidates->size()) != nv) candidates->assign(nv, FootCandidates{});
+  const double reach = kFootCandidateReach * ell;
 #pragma omp parallel for schedule(dynamic, 256) num_threads(nt) reduction(+ : dsum, close, count) reduction(max : dmax)
   for (int v = 0; v < nv; ++v) {
     if (p.variableOf[v] < 0 && !p.isPinned[v]) continue;
     GuideFoot foot;
     if (!feet) foot = p.projection.project(x[v]);
     else if ((*feet)[v].isFootOf(x[v])) foot = (*feet)[v];
+    else if (candidates) foot = (*feet)[v] = p.projection.projectCached(x[v], (*feet)[v], (*candidates)[v], reach);
     else foot = (*feet)[v] = p.projection.project(x[v], (*feet)[v].face);
     const double d = foot.distance;
     close += p.settings.closenessWeight * foot.weight * d * d;

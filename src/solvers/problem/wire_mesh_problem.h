@@ -77,7 +77,12 @@ struct SolverMetrics {
 // with exact closest points. `feet` (one per net vertex) is a cache: a foot
 // of the same position is reused, another one's face warm-starts the query,
 // and the feet of x are stored; `threads` ≤ 0 means OpenMP's default.
+// `candidates` (one per net vertex, with `feet`) lets a query test only the
+// faces near where the vertex was (GuideProjection::projectCached): the same
+// exact feet, found without a search while a vertex stays within
+// kFootCandidateReach × ℓ of where they were gathered.
+inline constexpr double kFootCandidateReach = 0.25;
 SolverMetrics measure(const WireMeshProblem& p, const std::vector<Vec3>& x, std::vector<GuideFoot>* feet = nullptr,
-                      int threads = 0);
+                      int threads = 0, std::vector<FootCandidates>* candidates = nullptr);
 
 }  // namespace wm
