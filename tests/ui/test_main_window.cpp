@@ -1235,6 +1235,31 @@ class TestMainWindow : public QObject {
     doc->reset(original);
     w_->action("actionResetCamera")->trigger();
   }
+
+  // Properties shows the current net's ℓ beside the design's and says when
+  // they differ (a net laid out by the CLI at another ℓ); ℓ keeps four
+  // significant digits at any scale (a unit-size scan's 0.00046).
+  void propertiesShowTheCurrentNetsEdgeLength() {
+    Document* doc = w_->document();
+    const DocumentState original = doc->state();
+    auto* panel = w_->findChild<SettingsPanel*>();
+    DesignSettings s = doc->settings();
+    s.edgeLength = 0.00046;
+    doc->push(new SetSettingsCommand(doc, s));
+    QVERIFY(std::abs(panel->edgeLengthEditor()->value() - 0.00046) < 1e-12);
+    QVERIFY2(panel->edgeLengthEditor()->text().startsWith("0.00046"), qPrintable(panel->edgeLengthEditor()->text()));
+    emit panel->edgeLengthEditor()->editingFinished();  // no change: no command
+    QVERIFY(std::abs(doc->settings().edgeLength - 0.00046) < 1e-15);
+    doc->push(new AddNetCommand(doc, {"coarse", makePlanarRhombicNet(3, 3, 0.0025, 1.3), true}));
+    QCOMPARE(w_->currentNet()->index(), static_cast<int>(doc->nets().size()) - 1);
+    const QString text = panel->netInfo()->text();
+    QVERIFY2(text.contains("coarse") && text.contains("0.0025") && text.contains("16 vertices"), qPrintable(text));
+    QVERIFY2(text.contains("not the design"), qPrintable(text));
+    s.edgeLength = 0.0025;
+    doc->push(new SetSettingsCommand(doc, s));
+    QVERIFY2(!panel->netInfo()->text().contains("not the design"), qPrintable(panel->netInfo()->text()));
+    doc->reset(original);
+  }
 };
 
 int main(int argc, char** argv) {

@@ -919,6 +919,7 @@ void MainWindow::createDocks() {
 
   settingsPanel_ = new SettingsPanel(&doc_, this);
   settingsPanel_->setObjectName("settingsPanel");
+  settingsPanel_->bindTo(currentNet_);
   bindOperation(settingsPanel_, "settings");
   auto* propertiesDock = dock("dockProperties", tr("Properties"), settingsPanel_, Qt::RightDockWidgetArea);
 

@@ -7,16 +7,31 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 
+#include <algorithm>
 #include <cmath>
 
 #include "document/commands.h"
+#include "ui/models/current_net.h"
 
 namespace wm::ui {
 
+namespace {
+// ℓ in significant digits, whatever the unit: a unit-size scan's 0.00046 and
+// a millimetre design's 25 both show as what they are, and either can be
+// typed (a fixed count of decimals rounded the first to 0.0005).
+class LengthSpinBox : public QDoubleSpinBox {
+ public:
+  explicit LengthSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
+    setDecimals(8);
+    setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
+  }
+  QString textFromValue(double value) const override { return locale().toString(value, 'g', 7); }
+};
+}  // namespace
+
 SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   auto* form = new QFormLayout(this);
-  edgeLength_ = new QDoubleSpinBox(this);
-  edgeLength_->setDecimals(4);
+  edgeLength_ = new LengthSpinBox(this);
   edgeLength_->setRange(1e-4, 1e6);
   edgeLength_->setToolTip(tr("ℓ: the length of every wire segment (model units)"));
   shearLimit_ = new QDoubleSpinBox(this);
@@ -39,6 +54,9 @@ SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   relax_->setToolTip(tr("How far beyond γmax the relaxed reflection and translation tools may go (§4.2.1)"));
   guideInfo_ = new QLabel(this);
   guideInfo_->setWordWrap(true);
+  netInfo_ = new QLabel(this);
+  netInfo_->setObjectName("propertiesNetInfo");
+  netInfo_->setWordWrap(true);
   form->addRow(tr("Edge length ℓ"), edgeLength_);
   form->addRow(tr("Shear limit γmax"), shearLimit_);
   form->addRow(QString(), respectShear_);
@@ -46,6 +64,7 @@ SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   form->addRow(tr("Iterations"), iterations_);
   form->addRow(tr("Relaxed tools: γmax +"), relax_);
   form->addRow(tr("Guide"), guideInfo_);
+  form->addRow(tr("Current net"), netInfo_);
 
   connect(edgeLength_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
   connect(shearLimit_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
@@ -55,8 +74,19 @@ SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   connect(respectShear_, &QCheckBox::toggled, this, &SettingsPanel::commit);
   connect(doc_, &Document::settingsChanged, this, &SettingsPanel::refresh);
   connect(doc_, &Document::guideChanged, this, &SettingsPanel::refresh);
+  // The net's row alone follows the nets: an editor being typed in is not
+  // reset by a net that changes meanwhile (a background tool finishing).
+  connect(doc_, &Document::netsChanged, this, &SettingsPanel::refreshNet);
+  connect(doc_, &Document::netChanged, this, &SettingsPanel::refreshNet);
   refresh();
 }
+
+void SettingsPanel::bindTo(CurrentNet* current) {
+  current_ = current;
+  connect(current, &CurrentNet::changed, this, &SettingsPanel::refreshNet);
+  refreshNet();
+}
+
 
 void SettingsPanel::refresh() {
   const DesignSettings& s = doc_->settings();
@@ -80,13 +110,38 @@ void SettingsPanel::refresh() {
                               .arg(g->boundingBox().diagonal(), 0, 'g', 5)
                               .arg(unit)
                         : tr("none"));
+  refreshNet();
+}
+
+void SettingsPanel::refreshNet() {
+  const DesignSettings& s = doc_->settings();
+  const GuideSurface* g = doc_->guide();
+  const QString unit = g ? QString::fromStdString(g->unit()) : QStringLiteral("mm");
+  const int index = current_ ? current_->index() : (doc_->nets().empty() ? -1 : 0);
+  if (index < 0 || index >= static_cast<int>(doc_->nets().size())) {
+    netInfo_->setText(tr("none"));
+    netInfo_->setToolTip(QString());
+    return;
+  }
+  const NetLayer& layer = doc_->nets()[index];
+  const double ell = layer.net.edgeLength();
+  const std::vector<char> mask = layer.net.liveVertexMask();
+  QString text = tr("%1: ℓ = %2 %3, %4 vertices")
+                     .arg(QString::fromStdString(layer.name))
+                     .arg(ell, 0, 'g', 4)
+                     .arg(unit)
+                     .arg(static_cast<int>(std::count(mask.begin(), mask.end(), 1)));
+  const bool differs = std::abs(ell - s.edgeLength) > 1e-9 * std::max(ell, s.edgeLength);
+  if (differs) text += tr("\nnot the design's ℓ above: the optimizer holds the net's, new nets get the design's");
+  netInfo_->setText(text);
+  netInfo_->setToolTip(tr("The edge length every wire segment of this net has (it was laid out with it)"));
 }
 
 void SettingsPanel::commit() {
   DesignSettings s = doc_->settings();
   // Spin boxes round to their decimals: keep the stored value unless the user
   // really changed it, so focus changes never push a phantom command.
-  if (std::abs(edgeLength_->value() - s.edgeLength) > 0.5e-4) s.edgeLength = edgeLength_->value();
+  if (std::abs(edgeLength_->value() - s.edgeLength) > 0.5e-8) s.edgeLength = edgeLength_->value();
   if (std::abs(shearLimit_->value() - s.shearLimit * 180.0 / kPi) > 0.5e-2) s.shearLimit = shearLimit_->value() * kPi / 180.0;
   s.respectShearLimit = respectShear_->isChecked();
   if (std::abs(fairness_->value() - s.fairnessWeight) > 0.5e-4) s.fairnessWeight = fairness_->value();
