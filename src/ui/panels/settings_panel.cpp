@@ -12,22 +12,9 @@
 
 #include "document/commands.h"
 #include "ui/models/current_net.h"
+#include "ui/panels/length_spin_box.h"
 
 namespace wm::ui {
-
-namespace {
-// ℓ in significant digits, whatever the unit: a unit-size scan's 0.00046 and
-// a millimetre design's 25 both show as what they are, and either can be
-// typed (a fixed count of decimals rounded the first to 0.0005).
-class LengthSpinBox : public QDoubleSpinBox {
- public:
-  explicit LengthSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
-    setDecimals(8);
-    setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-  }
-  QString textFromValue(double value) const override { return locale().toString(value, 'g', 7); }
-};
-}  // namespace
 
 SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   auto* form = new QFormLayout(this);

@@ -18,6 +18,7 @@
 #include "design/net_selection.h"
 #include "operations/design_tools.h"
 #include "operations/paint_weights.h"
+#include "ui/panels/length_spin_box.h"
 #include "ui/views/design_scene.h"
 #include "ui/models/selection_model.h"
 #include "ui/views/vtk_view.h"
@@ -75,10 +76,9 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
   mode_->setObjectName("brushMode");
   for (BrushMode m : {BrushMode::Add, BrushMode::Subtract, BrushMode::Smooth})
     mode_->addItem(QString::fromLatin1(brushModeName(m)), static_cast<int>(m));
-  radius_ = new QDoubleSpinBox(br);
+  radius_ = new LengthSpinBox(br);
   radius_->setObjectName("brushRadius");
-  radius_->setDecimals(3);
-  radius_->setRange(1e-3, 1e7);
+  radius_->setRange(1e-4, 1e7);
   radius_->setValue(10);
   strength_ = new QDoubleSpinBox(br);
   strength_->setObjectName("brushStrength");
