@@ -110,7 +110,7 @@ std::shared_ptr<GuideSurface> readGuide(const JsonReader& r, const QJsonObject& 
     source->filePath = sourceName.startsWith("example:") ? std::string() : sourceName.toStdString();
   } else if (g.contains("path")) {
     const QString rel = r.string(g, where, "path");
-    const QString abs = QDir(projectDir).absoluteFilePath(rel);
+    const QString abs = QDir::cleanPath(QDir(projectDir).absoluteFilePath(rel));  // "/a/b/../c" would show in reports
     if (!QFileInfo::exists(abs))
       throw WireMeshError(ErrorKind::Io, (r.file() + ": the guide mesh '" + rel + "' (looked for " + abs +
                                           ") does not exist; restore it next to the project")

@@ -128,6 +128,16 @@ class TestProjectFile : public QObject {
     const DocumentState back = loadProject(path("ref.wmd"));
     QCOMPARE(back.guide->vertexCount(), doc.guide()->vertexCount());
     QVERIFY(!back.guideSource.embed);
+    // From a project in another folder the path climbs ("../meshes/…"); the
+    // guide read back is named by its clean absolute path (reports show it).
+    QDir(dir_.path()).mkpath("projects");
+    saveDocument(doc, path("projects/ref.wmd"));
+    QCOMPARE(QJsonDocument::fromJson(readAll(path("projects/ref.wmd"))).object()["guide"].toObject()["path"].toString(),
+             QString("../meshes/guide.obj"));
+    const DocumentState climbed = loadProject(path("projects/ref.wmd"));
+    const QString clean = QFileInfo(QString::fromStdString(mesh)).absoluteFilePath();
+    QCOMPARE(QString::fromStdString(climbed.guideSource.filePath), clean);
+    QCOMPARE(QString::fromStdString(climbed.guide->sourceName()), clean);
 
     // Changing the mesh file is detected by its hash…
     writeGuideFile(makeExampleGuide("cap", 7), mesh);
