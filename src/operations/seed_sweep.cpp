@@ -85,6 +85,50 @@ double cellArea(const ChebyshevNet& net, const NetCell& c) {
   return 0.5 * ((b - a).cross(d - a).norm() + (d - a).cross(e - a).norm());
 }
 
+}  // namespace
+
+std::vector<double> singleCoverShares(const ChebyshevNet& net, const std::vector<int>& cells) {
+  std::vector<double> share(cells.size(), 1.0);
+  const double ell = net.edgeLength();
+  if (cells.empty() || !(ell > 0)) return share;
+  std::vector<Vec3> centre(cells.size());
+  for (size_t k = 0; k < cells.size(); ++k) {
+    centre[k] = Vec3::Zero();
+    for (int v : net.cells()[cells[k]].v) centre[k] += net.position(v) / 4;
+  }
+  // A hash of ℓ-sized boxes: the centres within ℓ of a centre are in its box
+  // or the 26 around it.
+  auto key = [&](const Vec3& p) {
+    return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / ell)), static_cast<long long>(std::floor(p.y() / ell)),
+                                    static_cast<long long>(std::floor(p.z() / ell))};
+  };
+  std::map<std::array<long long, 3>, std::vector<int>> boxes;
+  for (size_t k = 0; k < cells.size(); ++k) boxes[key(centre[k])].push_back(static_cast<int>(k));
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const NetCell& c = net.cells()[cells[k]];
+    const auto b = key(centre[k]);
+    bool covered = false;
+    for (long long dx = -1; dx <= 1 && !covered; ++dx)
+      for (long long dy = -1; dy <= 1 && !covered; ++dy)
+        for (long long dz = -1; dz <= 1 && !covered; ++dz) {
+          const auto it = boxes.find({b[0] + dx, b[1] + dy, b[2] + dz});
+          if (it == boxes.end()) continue;
+          for (int o : it->second) {
+            const NetCell& d = net.cells()[cells[o]];
+            if (std::max(std::abs(d.i - c.i), std::abs(d.j - c.j)) <= 2) continue;
+            if ((centre[o] - centre[k]).squaredNorm() < ell * ell) {
+              covered = true;
+              break;
+            }
+          }
+        }
+    if (covered) share[k] = 0.5;
+  }
+  return share;
+}
+
+namespace {
+
 double targetArea(const GuideSurface& g, const std::optional<BoundingBox>& box) {
   double area = 0;
   for (int f = 0; f < g.faceCount(); ++f) {
@@ -293,6 +337,7 @@ std::vector<SweepSample> runSweep(const SweepPlan& plan, int shard, int shards, 
         const double limit = d.settings.shearLimit;
         double sumShear = 0;
         int corners = 0;
+        std::vector<int> within;  // the live cells within γmax
         for (const NetCell& c : net.cells()) {
           if (!c.live) continue;
           ++s.liveCells;
@@ -304,8 +349,12 @@ std::vector<SweepSample> runSweep(const SweepPlan& plan, int shard, int shards, 
             ++corners;
           }
           s.peakShearDeg = std::max(s.peakShearDeg, peak * 180 / kPi);
-          if (peak > limit * (1 + 1e-9)) continue;
-          const double a = cellArea(net, c);
+          if (peak <= limit * (1 + 1e-9)) within.push_back(index);
+        }
+        const std::vector<double> share = singleCoverShares(net, within);
+        for (size_t k = 0; k < within.size(); ++k) {
+          const NetCell& c = net.cells()[within[k]];
+          const double a = share[k] * cellArea(net, c);
           s.coveredArea += a;
           if (plan.target) {
             Vec3 mid = Vec3::Zero();

@@ -57,11 +57,20 @@ struct SweepSample {
   double angleDeg = 0;
   std::string status = "ok";     // "ok", or why the sample made no net (one line)
   int liveCells = 0;
-  double coveredArea = 0;        // area of the live cells whose corners are all within γmax
+  double coveredArea = 0;        // guide area under the live cells whose corners are all within γmax (once: singleCoverShares)
   double targetFraction = 0;     // of the target region's area (cells centred in it), ≤ 1
   double peakShearDeg = 0, meanShearDeg = 0;  // over the live cells' corners
   double sheetWidth = 0, sheetHeight = 0;     // the flattened net's sheet (design unit)
 };
+
+// Per listed cell (indices into net.cells()), the share of its area that
+// is ground it alone covers: ½ where another sheet of the same net lies over
+// it, else 1. A net that wraps round a closed part comes back over its own
+// start; counting that ground twice would rank a wrapping net above one that
+// covers more of the part. "Another sheet": a listed cell whose centre is
+// within ℓ of this one's but whose (i, j) is more than two cells away (one
+// sheet's cells that near are its neighbours).
+std::vector<double> singleCoverShares(const ChebyshevNet& net, const std::vector<int>& cells);
 
 // The samples of `shard` (1-based) of `shards`, in index order, on `threads`
 // workers (0: all cores). `progress` (samples done, of the shard's) may stop

@@ -46,6 +46,34 @@ class TestSeedSweep : public QObject {
  private slots:
   void initTestCase() { handPlaced_ = shippedRecipe(dir_, "cap.json", "cap.wmd").nets.at(0).net; }
 
+  // Ground covered twice counts once: a strip of square cells whose second
+  // half is laid back over its first (a net wrapping round a closed part)
+  // covers the first half's ground, and each of its cells counts ½; a strip
+  // that is not folded counts whole, and neither do a sheet's own
+  // neighbours halve each other.
+  void groundCoveredTwiceCountsOnce() {
+    const double ell = 2.0;
+    ChebyshevNet strip = makePlanarRhombicNet(20, 4, ell, kPi / 2);
+    std::vector<int> all;
+    for (int c = 0; c < strip.cellCount(); ++c) all.push_back(c);
+    for (double share : singleCoverShares(strip, all)) QCOMPARE(share, 1.0);
+    // Fold: vertices past the middle column go back over the first half, a
+    // hair above it.
+    ChebyshevNet folded = strip;
+    for (int v = 0; v < folded.vertexCount(); ++v) {
+      const Vec3 p = folded.position(v);
+      const double x0 = strip.position(0).x();
+      if (p.x() - x0 > 10 * ell + 1e-9) folded.setPosition(v, Vec3(x0 + 20 * ell - (p.x() - x0), p.y(), p.z() + 0.01 * ell));
+    }
+    const std::vector<double> shares = singleCoverShares(folded, all);
+    double sum = 0;
+    int halved = 0;
+    for (double share : shares) sum += share, halved += share < 1;
+    // Every cell but those at the fold has the other layer over it.
+    QVERIFY2(halved >= static_cast<int>(all.size()) - 2 * 4 * 3, qPrintable(QString("%1 of %2 halved").arg(halved).arg(all.size())));
+    QVERIFY2(sum <= 0.5 * all.size() + 4 * 3, qPrintable(QString::number(sum)));
+  }
+
   void theSampleAtTheRecipesSeedIsTheRecipesNet() {
     const SweepPlan p = readSweepPlan(QString::fromStdString(plan(dir_, "\"seeds\": {\"points\": [[0, 0, 100]]}, \"angles\": [0]")));
     QCOMPARE(p.sampleCount(), 1);
