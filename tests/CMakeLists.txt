@@ -76,6 +76,7 @@ endif()
 
 if(WM_BUILD_GUI)
   wm_add_test(test_layer_model ui/test_layer_model.cpp LIBS wm_ui LABELS unit ENV "QT_QPA_PLATFORM=offscreen")
+  wm_add_test(test_background_job ui/test_background_job.cpp LIBS wm_ui LABELS unit ENV "QT_QPA_PLATFORM=offscreen")
   wm_add_test(test_analysis_report report/test_analysis_report.cpp LIBS wm_report LABELS unit ENV "QT_QPA_PLATFORM=offscreen")
   wm_add_test(test_main_window ui/test_main_window.cpp LIBS wm_ui LABELS gui)
   target_compile_definitions(test_main_window PRIVATE WM_GUI_PATH="$<TARGET_FILE:wiremesh>")

@@ -9,6 +9,7 @@ namespace wm::ui {
 BackgroundJob::BackgroundJob(QObject* parent) : QObject(parent) {
   connect(&watcher_, &QFutureWatcher<void>::finished, this, [this] {
     error_ = thrown_ ? *thrown_ : QString();
+    busy_ = false;  // before the signal: a handler may start the next job
     emit finished();
   });
 }
@@ -20,6 +21,7 @@ BackgroundJob::~BackgroundJob() {
 
 void BackgroundJob::start(Work work) {
   if (isRunning()) return;
+  busy_ = true;
   stop_ = std::make_shared<std::atomic<bool>>(false);
   thrown_ = std::make_shared<QString>();
   error_.clear();

@@ -28,8 +28,13 @@ class BackgroundJob : public QObject {
   // Starts `work` on the thread pool; ignored while a job runs.
   void start(Work work);
   void requestStop();
+  // Blocks until the work has returned (its finished() is still to come
+  // through the event loop).
   void wait() { watcher_.waitForFinished(); }
-  bool isRunning() const { return watcher_.isRunning(); }
+  // From start() until finished() has been emitted: the work's own end comes
+  // first, on its thread, and a job started in between would replace the
+  // future whose finished() was on its way, losing that result.
+  bool isRunning() const { return busy_; }
   // After finished(): the message of what the work threw, empty if nothing.
   const QString& error() const { return error_; }
 
@@ -41,6 +46,7 @@ class BackgroundJob : public QObject {
   std::shared_ptr<std::atomic<bool>> stop_;
   std::shared_ptr<QString> thrown_;
   QString error_;
+  bool busy_ = false;
 };
 
 }  // namespace wm::ui
