@@ -131,7 +131,7 @@ class CeresBackend final : public SolverBackend {
         {"initialPenalty", "Initial penalty λ₀", 0, 0, 1e12, false,
          "weight of the constraint residuals at the first stage; 0: ℓ²·10·(closeness weight + w_fair), the ADMM scale"},
         {"penaltyGrowth", "Penalty growth per stage", 10, 1.5, 1000, false, "λ is multiplied by this between stages"},
-        {"maxStages", "Continuation stages", 8, 1, 30, false, "at most this many penalty stages"},
+        {"maxStages", "Continuation stages", 8, 1, 30, false, "at most this many penalty stages", true},
     };
     return c;
   }

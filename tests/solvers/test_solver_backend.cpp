@@ -59,6 +59,11 @@ class TestSolverBackend : public QObject {
     WM_EXPECT_ERROR(validateBackendOptions(*admm, with("clearance", 2)), ErrorKind::Usage, "0…1");
     WM_EXPECT_ERROR(validateBackendOptions(*admm, with("andersonMemory", 100)), ErrorKind::Usage, "andersonMemory");
     WM_EXPECT_ERROR(validateBackendOptions(*admm, with("anderson", 0.5)), ErrorKind::Usage, "0 or 1");
+    // Counts and choices are whole numbers: a memory of 2.5 steps or a
+    // coarse-to-fine mode of 1.5 is no setting, not one silently truncated.
+    WM_EXPECT_ERROR(validateBackendOptions(*admm, with("andersonMemory", 2.5)), ErrorKind::Usage, "andersonMemory", "whole number");
+    WM_EXPECT_ERROR(validateBackendOptions(*admm, with("coarseToFine", 1.5)), ErrorKind::Usage, "coarseToFine", "whole number");
+    validateBackendOptions(*admm, with("andersonMemory", 3));
     validateBackendOptions(*admm, with("clearance", 0));
     validateBackendOptions(*admm, with("clearance", 1));
     validateBackendOptions(*admm, with("notAnOption", 1e9));

@@ -1254,10 +1254,10 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->currentNet()->index(), static_cast<int>(doc->nets().size()) - 1);
     const QString text = panel->netInfo()->text();
     QVERIFY2(text.contains("coarse") && text.contains("0.0025") && text.contains("16 vertices"), qPrintable(text));
-    QVERIFY2(text.contains("not the design"), qPrintable(text));
+    QVERIFY2(text.contains("not the ℓ above"), qPrintable(text));
     s.edgeLength = 0.0025;
     doc->push(new SetSettingsCommand(doc, s));
-    QVERIFY2(!panel->netInfo()->text().contains("not the design"), qPrintable(panel->netInfo()->text()));
+    QVERIFY2(!panel->netInfo()->text().contains("not the ℓ above"), qPrintable(panel->netInfo()->text()));
     doc->reset(original);
   }
 };

@@ -25,7 +25,7 @@ class AdmmBackend final : public SolverBackend {
     c.timeLimit = true;
     c.options = {
         {"anderson", "Anderson acceleration", 1, 0, 1, true, "accelerate the fixed-point iteration (Zhang et al. 2019)"},
-        {"andersonMemory", "Anderson memory", 5, 1, 8, false, "how many past steps the extrapolation uses"},
+        {"andersonMemory", "Anderson memory", 5, 1, 8, false, "how many past steps the extrapolation uses", true},
         {"penalty", "Penalty μ", 0, 0, 1e6, false, "ADMM penalty; 0: 10 × (closeness weight + w_fair)"},
         {"dualTolerance", "Dual residual tolerance", 3e-3, 1e-8, 1, false,
          "converged needs the mean relative dual residual ‖z − z_prev‖/‖u‖ of the last 50 iterations below this"},
@@ -37,7 +37,8 @@ class AdmmBackend final : public SolverBackend {
          "after the iterations, SQP (Newton) steps to the stationary point, kept when feasible, lower and free of new crossings"},
         {"coarseToFine", "Coarse-to-fine start", 1, 0, 2, false,
          "solve coarse levels of the net (every other vertex, 2ℓ) first and start from their result: 0 never, "
-         "1 when the start is not a net (edge error over 1%) and has 4000 variables or more, 2 for every start of that size"},
+         "1 when the start is not a net (edge error over 1%) and has 4000 variables or more, 2 for every start of that size",
+         true},
     };
     return c;
   }

@@ -70,11 +70,11 @@ void validateBackendOptions(const SolverBackend& backend, const SolverOptions& o
     const auto it = options.backendOptions.find(b.key);
     if (it == options.backendOptions.end()) continue;
     const double v = it->second;
-    const bool ok = b.isSwitch ? (v == 0 || v == 1) : (v >= b.minimum && v <= b.maximum);
+    const bool ok = b.isSwitch ? (v == 0 || v == 1) : (v >= b.minimum && v <= b.maximum && (!b.isInteger || v == std::floor(v)));
     if (!ok) {
       std::ostringstream range;
       if (b.isSwitch) range << "0 or 1";
-      else range << b.minimum << "…" << b.maximum;
+      else range << b.minimum << "…" << b.maximum << (b.isInteger ? ", a whole number" : "");
       std::ostringstream got;
       got << v;
       throw WireMeshError(ErrorKind::Usage, "optimize: " + backend.name() + " option " + b.key + " (" + b.label + ") must be " +

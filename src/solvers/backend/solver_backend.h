@@ -26,6 +26,7 @@ struct BackendOption {
   double minimum = 0, maximum = 1;
   bool isSwitch = false;  // 0/1
   std::string help;
+  bool isInteger = false;  // a count or a choice: whole numbers only (the dock shows no decimals)
 };
 
 struct BackendCapabilities {

@@ -45,13 +45,13 @@ SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   netInfo_->setObjectName("propertiesNetInfo");
   netInfo_->setWordWrap(true);
   form->addRow(tr("Edge length ℓ"), edgeLength_);
+  form->addRow(tr("Current net"), netInfo_);  // right under ℓ: where the two can differ, they are read together
   form->addRow(tr("Shear limit γmax"), shearLimit_);
   form->addRow(QString(), respectShear_);
   form->addRow(tr("Fairness w_fair"), fairness_);
   form->addRow(tr("Iterations"), iterations_);
   form->addRow(tr("Relaxed tools: γmax +"), relax_);
   form->addRow(tr("Guide"), guideInfo_);
-  form->addRow(tr("Current net"), netInfo_);
 
   connect(edgeLength_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
   connect(shearLimit_, &QDoubleSpinBox::editingFinished, this, &SettingsPanel::commit);
@@ -119,7 +119,7 @@ void SettingsPanel::refreshNet() {
                      .arg(unit)
                      .arg(static_cast<int>(std::count(mask.begin(), mask.end(), 1)));
   const bool differs = std::abs(ell - s.edgeLength) > 1e-9 * std::max(ell, s.edgeLength);
-  if (differs) text += tr("\nnot the design's ℓ above: the optimizer holds the net's, new nets get the design's");
+  if (differs) text += tr("\n(not the ℓ above: the optimizer keeps the net's; new nets get the one above)");
   netInfo_->setText(text);
   netInfo_->setToolTip(tr("The edge length every wire segment of this net has (it was laid out with it)"));
 }

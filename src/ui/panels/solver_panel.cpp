@@ -213,7 +213,7 @@ void SolverPanel::rebuildBackendOptions() {
       auto* spin = new QDoubleSpinBox(optionsBox_);
       spin->setObjectName(QString::fromStdString("option_" + o.key));
       spin->setRange(o.minimum, o.maximum);
-      spin->setDecimals(o.maximum - o.minimum > 100 ? 2 : 3);
+      spin->setDecimals(o.isInteger ? 0 : o.maximum - o.minimum > 100 ? 2 : 3);
       spin->setValue(value);
       spin->setToolTip(QString::fromStdString(o.help));
       if (o.defaultValue == 0 && o.minimum == 0) spin->setSpecialValueText(tr("automatic"));
