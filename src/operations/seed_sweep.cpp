@@ -103,8 +103,10 @@ std::vector<double> singleCoverShares(const ChebyshevNet& net, const std::vector
                                     static_cast<long long>(std::floor(p.z() / ell))};
   };
   std::map<std::array<long long, 3>, std::vector<int>> boxes;
-  for (size_t k = 0; k < cells.size(); ++k) boxes[key(centre[k])].push_back(static_cast<int>(k));
+  for (size_t k = 0; k < cells.size(); ++k)
+    if (isFinite(centre[k])) boxes[key(centre[k])].push_back(static_cast<int>(k));
   for (size_t k = 0; k < cells.size(); ++k) {
+    if (!isFinite(centre[k])) continue;  // no box (and a NaN has no integer box index)
     const NetCell& c = net.cells()[cells[k]];
     const auto b = key(centre[k]);
     bool covered = false;

@@ -13,10 +13,12 @@ namespace wm::ui {
 class LengthSpinBox : public QDoubleSpinBox {
  public:
   explicit LengthSpinBox(QWidget* parent = nullptr) : QDoubleSpinBox(parent) {
-    setDecimals(8);  // what the value keeps; the text shows 7 significant digits of it
+    setDecimals(8);  // what the value keeps; the text shows 8 significant digits of it
     setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
   }
-  QString textFromValue(double value) const override { return locale().toString(value, 'g', 7); }
+  // 8 digits: 'g' stays out of exponents (which the spin box could not read
+  // back) for every value from 10⁻⁴ up to 10⁸.
+  QString textFromValue(double value) const override { return locale().toString(value, 'g', 8); }
 };
 
 }  // namespace wm::ui
