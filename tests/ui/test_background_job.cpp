@@ -2,6 +2,7 @@
 // finished() on the UI thread, with what it threw as error().
 
 #include <QSignalSpy>
+#include <QThread>
 #include <QTest>
 
 #include <atomic>

@@ -1237,8 +1237,8 @@ class TestMainWindow : public QObject {
   }
 
   // Properties shows the current net's ℓ beside the design's and says when
-  // they differ (a net laid out by the CLI at another ℓ); ℓ keeps four
-  // significant digits at any scale (a unit-size scan's 0.00046).
+  // they differ (a net laid out by the CLI at another ℓ); ℓ is shown and
+  // kept in significant digits at any scale (a unit-size scan's 0.00046).
   void propertiesShowTheCurrentNetsEdgeLength() {
     Document* doc = w_->document();
     const DocumentState original = doc->state();
@@ -1248,8 +1248,10 @@ class TestMainWindow : public QObject {
     doc->push(new SetSettingsCommand(doc, s));
     QVERIFY(std::abs(panel->edgeLengthEditor()->value() - 0.00046) < 1e-12);
     QVERIFY2(panel->edgeLengthEditor()->text().startsWith("0.00046"), qPrintable(panel->edgeLengthEditor()->text()));
+    const int steps = doc->undoStack()->count();
     emit panel->edgeLengthEditor()->editingFinished();  // no change: no command
     QVERIFY(std::abs(doc->settings().edgeLength - 0.00046) < 1e-15);
+    QCOMPARE(doc->undoStack()->count(), steps);
     doc->push(new AddNetCommand(doc, {"coarse", makePlanarRhombicNet(3, 3, 0.0025, 1.3), true}));
     QCOMPARE(w_->currentNet()->index(), static_cast<int>(doc->nets().size()) - 1);
     const QString text = panel->netInfo()->text();

@@ -74,6 +74,12 @@ void SettingsPanel::bindTo(CurrentNet* current) {
   refreshNet();
 }
 
+namespace {
+// The unit every length here is in: the guide's (mm before there is one).
+QString guideUnit(const Document& doc) {
+  return doc.guide() ? QString::fromStdString(doc.guide()->unit()) : QStringLiteral("mm");
+}
+}  // namespace
 
 void SettingsPanel::refresh() {
   const DesignSettings& s = doc_->settings();
@@ -85,7 +91,7 @@ void SettingsPanel::refresh() {
   iterations_->setValue(s.iterations);
   relax_->setValue(100 * s.relaxFraction);
   const GuideSurface* g = doc_->guide();
-  const QString unit = g ? QString::fromStdString(g->unit()) : QStringLiteral("mm");
+  const QString unit = guideUnit(*doc_);
   edgeLength_->setSuffix(" " + unit);
   // The suffix and the tooltip say the same unit: the guide's (from its
   // file, the user's answer on import, or Edit › Convert units).
@@ -102,8 +108,7 @@ void SettingsPanel::refresh() {
 
 void SettingsPanel::refreshNet() {
   const DesignSettings& s = doc_->settings();
-  const GuideSurface* g = doc_->guide();
-  const QString unit = g ? QString::fromStdString(g->unit()) : QStringLiteral("mm");
+  const QString unit = guideUnit(*doc_);
   const int index = current_ ? current_->index() : (doc_->nets().empty() ? -1 : 0);
   if (index < 0 || index >= static_cast<int>(doc_->nets().size())) {
     netInfo_->setText(tr("none"));
