@@ -137,10 +137,46 @@ class TestNewtonRefinement : public QObject {
     const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
     std::vector<Vec3> x = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3)).positions;
     const std::vector<Vec3> admm = x;
-    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, {}, [](const std::vector<Vec3>&) { return true; });
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, {}, [](const std::vector<Vec3>&) { return GuardVerdict{true, {}}; });
     QVERIFY(r.stoppedAtCrossing);
     QVERIFY(!r.accepted);
     QVERIFY(x == admm);
+  }
+
+  // A guard that says where a trial crosses: here any trial that moves one
+  // vertex by 10⁻⁴ ℓ, located at that vertex (the one the unguarded stage
+  // moves most). The stage holds it (and its neighbours) and steps elsewhere:
+  // it keeps most of the unguarded stage's decrease, and the vertex stays.
+  // Shortening the step everywhere instead (the stage before holds) keeps
+  // it only with steps too short to matter.
+  void aCrossingAtOnePlaceIsHeldThereAndTheStepTakenElsewhere() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    std::vector<Vec3> x = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3)).positions;
+    const std::vector<Vec3> admm = x;
+    const double ell = f.net.edgeLength();
+    std::vector<Vec3> free = x;
+    const RefinementReport unguarded = refineToStationaryPoint(p, free, SolverOptions{});
+    QVERIFY(unguarded.accepted);
+    int watched = 0;
+    for (int v = 0; v < static_cast<int>(x.size()); ++v)
+      if ((free[v] - admm[v]).norm() > (free[watched] - admm[watched]).norm()) watched = v;
+    QVERIFY((free[watched] - admm[watched]).norm() > 0.01 * ell);
+    int refusals = 0;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, {}, [&](const std::vector<Vec3>& z) {
+      GuardVerdict v;
+      if ((z[watched] - admm[watched]).norm() > 1e-4 * ell) {
+        v.refused = true;
+        v.vertices = {watched};
+        ++refusals;
+      }
+      return v;
+    });
+    QVERIFY(refusals > 0);
+    QVERIFY2(r.accepted, r.rejected.c_str());
+    QVERIFY((x[watched] - admm[watched]).norm() <= 1e-4 * ell);
+    const double freeGain = unguarded.objectiveBefore - unguarded.objectiveAfter, gain = r.objectiveBefore - r.objectiveAfter;
+    QVERIFY2(gain >= 0.5 * freeGain, qPrintable(QString("%1 against %2 unguarded").arg(gain).arg(freeGain)));
   }
 
   // The time limit holds between the attempts of a step too, not only
@@ -159,7 +195,7 @@ class TestNewtonRefinement : public QObject {
     const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, rs, [&asked](const std::vector<Vec3>&) {
       ++asked;
       std::this_thread::sleep_for(std::chrono::milliseconds(60));
-      return true;
+      return GuardVerdict{true, {}};
     });
     QCOMPARE(QString::fromStdString(r.stop), QString("time limit"));
     QVERIFY2(asked <= 3, qPrintable(QString::number(asked)));

@@ -104,6 +104,8 @@ class AdmmBackend final : public SolverBackend {
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
       out.details.emplace_back("Newton factorizations", r.refinement.factorizations);
+      if (r.refinement.heldVertices > 0)
+        out.details.emplace_back("Newton vertices held where a step crossed wires", r.refinement.heldVertices);
       out.details.emplace_back("Newton (s)", r.refinement.seconds);
       out.details.emplace_back("Newton factorizing (s)", r.refinement.factorSeconds);
       if (r.refinement.accepted)

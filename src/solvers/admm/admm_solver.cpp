@@ -664,16 +664,33 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // quadrants slide in the start's overlaps, which are not watched), the
     // crossing test alone guards: the contact test there refused nearly
     // every step.
+    // Each refusal says where (the crossing cells' vertices, or those the
+    // contacts would push), so the stage can hold them and step elsewhere.
     CrossingGuard guard;
+    auto crossingVerdict = [&](const std::vector<Vec3>& xs) {
+      GuardVerdict v;
+      for (const auto& [c1, c2] : separation->newCrossingPairs(findSelfIntersections(*p_.net, xs)))
+        for (int c : {c1, c2})
+          for (int q : p_.net->cellCorners(c)) v.vertices.push_back(q);
+      v.refused = !v.vertices.empty();
+      return v;
+    };
     if (separation && result.separationPushes == 0) {
-      guard = crossesItself;
+      guard = crossingVerdict;
     } else if (separation) {
       std::vector<Vec3> pushed = best;
       const double baseline = separation->enforce(pushed, best).maxPush;
       guard = [&, baseline](const std::vector<Vec3>& xs) {
-        if (crossesItself(xs)) return true;
+        GuardVerdict v = crossingVerdict(xs);
+        if (v.refused) return v;
         std::vector<Vec3> trialPushed = xs;
-        return separation->enforce(trialPushed, best).maxPush > baseline + 0.05 * separation->clearance();
+        const double allowed = baseline + 0.05 * separation->clearance();
+        if (separation->enforce(trialPushed, best).maxPush > allowed) {
+          v.refused = true;
+          for (int q = 0; q < static_cast<int>(xs.size()); ++q)
+            if ((trialPushed[q] - xs[q]).norm() > allowed) v.vertices.push_back(q);
+        }
+        return v;
       };
     }
     // The run's callback sees the steps too: a Stop is honoured and the

@@ -149,11 +149,16 @@ bool WireSeparation::overlappedAtStart(int netCell) const {
 }
 
 int WireSeparation::newCrossings(const std::vector<std::pair<int, int>>& pairs) const {
-  int count = 0;
+  return static_cast<int>(newCrossingPairs(pairs).size());
+}
+
+std::vector<std::pair<int, int>> WireSeparation::newCrossingPairs(const std::vector<std::pair<int, int>>& pairs) const {
+  std::vector<std::pair<int, int>> fresh;
   for (const auto& pr : pairs)
-    count += !std::binary_search(startCrossings_.begin(), startCrossings_.end(), pr) &&
-             !(overlappedAtStart(pr.first) && overlappedAtStart(pr.second));
-  return count;
+    if (!std::binary_search(startCrossings_.begin(), startCrossings_.end(), pr) &&
+        !(overlappedAtStart(pr.first) && overlappedAtStart(pr.second)))
+      fresh.push_back(pr);
+  return fresh;
 }
 
 signed char WireSeparation::updatedSide(signed char side, double signedGap, double gap) const {

@@ -67,6 +67,8 @@ class WireSeparation {
   // the start did not have: neither among its pairs nor between two cells of
   // its overlaps. The one count of "crossings the optimizer made".
   int newCrossings(const std::vector<std::pair<int, int>>& pairs) const;
+  // Those pairs themselves.
+  std::vector<std::pair<int, int>> newCrossingPairs(const std::vector<std::pair<int, int>>& pairs) const;
 
   // The start's self-intersecting cell pairs (spatial/self_intersections.h).
   const std::vector<std::pair<int, int>>& startCrossings() const { return startCrossings_; }

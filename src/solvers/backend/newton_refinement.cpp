@@ -191,8 +191,44 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   double currentViolation = violation(before);
   std::vector<std::pair<int, int>> startPairs;
   if (!crossesItself) startPairs = findSelfIntersections(*p.net, x);
-  auto crosses = [&](const std::vector<Vec3>& z) {
-    return crossesItself ? crossesItself(z) : newSelfIntersections(startPairs, findSelfIntersections(*p.net, z)) > 0;
+  auto verdictOn = [&](const std::vector<Vec3>& z) {
+    if (crossesItself) return crossesItself(z);
+    GuardVerdict v;
+    for (const auto& pr : findSelfIntersections(*p.net, z))
+      if (!std::binary_search(startPairs.begin(), startPairs.end(), pr))
+        for (int c : {pr.first, pr.second})
+          for (int q : p.net->cellCorners(c)) v.vertices.push_back(q);
+    v.refused = !v.vertices.empty();
+    return v;
+  };
+  // Where a trial would cross wires, its vertices and their neighbours are
+  // held (a penalty ρ on their move) and the step is taken again at the same
+  // κ, so one contact does not shorten the step everywhere: on the bull 20k
+  // net, from step 7 on nearly every first attempt crossed at the rim of the
+  // start's overlapping sheets, and κ climbed from 10⁻⁶ to 10⁻² while the
+  // steps gained 0.1–0.2% each.
+  std::vector<char> held(n, 0);
+  std::vector<std::vector<int>> neighbours(nv);
+  for (const auto& e : p.edges) {
+    neighbours[e[0]].push_back(e[1]);
+    neighbours[e[1]].push_back(e[0]);
+  }
+  auto holdAround = [&](const std::vector<int>& vertices) {
+    int added = 0;
+    auto hold = [&](int v) {
+      const int k = v >= 0 && v < nv ? p.variableOf[v] : -1;
+      if (k < 0 || held[k]) return;
+      held[k] = 1;
+      ++added;
+      system->diagonal(k) += rho * Eigen::Matrix3d::Identity();
+    };
+    for (int v : vertices) {
+      hold(v);
+      if (v >= 0 && v < nv)
+        for (int w : neighbours[v]) hold(w);
+    }
+    report.heldVertices += added;
+    return added;
   };
   std::vector<Row> rows;
   double kappa = 1e-6;  // the Levenberg–Marquardt damping, × H's scale
@@ -234,6 +270,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
       const GuideFoot& foot = feet[v];
       const double w = wClose * foot.weight;
       gradient.segment<3>(3 * k) += 2 * w * (y[v] - foot.point);
+      if (held[k]) system->diagonal(k) += rho * Eigen::Matrix3d::Identity();
       system->diagonal(k) += 2 * w * p.projection.displacementJacobian(foot);
     }
     rows.clear();
@@ -351,13 +388,17 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
       const bool lower = trialObjective + nu * constraintSum(trial) < objective + nu * startSum;
       bool crossesNow = false;
       if (lower && trialViolation <= std::max(currentViolation, 0.5)) {
-        // Wires must not pass through each other: a step that would make
-        // them cross is shortened like one that does not descend.
-        if (!crosses(trial)) {
+        // Wires must not pass through each other: where the guard says which
+        // vertices cross, they are held and the step taken again; else the
+        // step is shortened like one that does not descend.
+        const GuardVerdict verdict = verdictOn(trial);
+        if (!verdict.refused) {
           accepted = true;
           break;
         }
         crossed = crossesNow = true;
+        const int newlyHeld = holdAround(verdict.vertices);
+        if (newlyHeld > 0) continue;
       }
       // A step refused for crossing wires is shortened at once: taking it
       // again with more corners held (a new factorization at the same κ)

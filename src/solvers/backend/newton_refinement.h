@@ -59,14 +59,21 @@ struct RefinementReport {
   double objectiveBefore = 0, objectiveAfter = 0;
   double seconds = 0, factorSeconds = 0;
   bool stoppedAtCrossing = false;  // it ended because every step it tried would cross wires
+  int heldVertices = 0;   // held where trials crossed wires (with their neighbours)
   std::string stop;       // why the steps ended: "converged", "step limit", "time limit", …
   std::string rejected;   // why the result was not kept ("infeasible", "higher objective", …)
 };
 
-// Whether positions cross wires that must not cross (ADMM passes its
-// separation's test, which lets the start's overlapping sheets slide, and
-// also refuses wires brought closer than its clearance δ).
-using CrossingGuard = std::function<bool(const std::vector<Vec3>&)>;
+// What a guard says of a trial's positions: whether they cross wires that
+// must not cross, and where — the net vertices of the offending cells or
+// contacts (empty when it cannot say). ADMM passes its separation's test,
+// which lets the start's overlapping sheets slide, and also refuses wires
+// brought closer than its clearance δ.
+struct GuardVerdict {
+  bool refused = false;
+  std::vector<int> vertices;
+};
+using CrossingGuard = std::function<GuardVerdict(const std::vector<Vec3>&)>;
 
 // Refines x (one position per net vertex) towards the constrained optimum of
 // `problem`; x is replaced only by a feasible, better, crossing-free result.
