@@ -179,6 +179,33 @@ class TestNewtonRefinement : public QObject {
     QVERIFY2(gain >= 0.5 * freeGain, qPrintable(QString("%1 against %2 unguarded").arg(gain).arg(freeGain)));
   }
 
+  // An active corner is an inequality: one inside γmax keeps its shear
+  // instead of being pulled out onto γmax. A planar rhombic net sheared
+  // 0.3 rad, 0.01° inside γmax, lifted 0.1ℓ off its plane: every corner
+  // starts active (within 0.02°), the optimum is the net put back on the
+  // plane with its shear unchanged, and no corner's shear moves by 10⁻³°
+  // (held as equalities they went out to γmax, 0.01°).
+  void aCornerInsideTheLimitIsNotPulledOntoIt() {
+    const double shear = 0.3;
+    Fixture f = pinnedPlaneFixture(8, 5, kPi / 2 - shear);
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, shear + 0.01 * kPi / 180, {}});
+    const double ell = f.net.edgeLength();
+    std::vector<Vec3> x = positions(f.net);
+    for (Vec3& v : x) v.z() += 0.1 * ell;
+    auto shearOf = [&](const std::array<int, 3>& c, const std::vector<Vec3>& z) {
+      const Vec3 a = z[c[0]] - z[c[1]], b = z[c[2]] - z[c[1]];
+      return std::asin(std::min(1.0, std::abs(a.dot(b)) / (a.norm() * b.norm()))) * 180 / kPi;
+    };
+    const std::vector<Vec3> start = x;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{});
+    QVERIFY2(r.accepted, r.rejected.c_str());
+    double maxZ = 0, maxShearChange = 0;
+    for (const Vec3& v : x) maxZ = std::max(maxZ, std::abs(v.z()));
+    for (const auto& c : p.corners) maxShearChange = std::max(maxShearChange, std::abs(shearOf(c, x) - shearOf(c, start)));
+    QVERIFY2(maxZ <= 1e-3 * ell, qPrintable(QString::number(maxZ / ell)));
+    QVERIFY2(maxShearChange <= 1e-3, qPrintable(QString("%1°").arg(maxShearChange)));
+  }
+
   // The time limit holds between the attempts of a step too, not only
   // between steps: with a guard that takes 60 ms and refuses every step,
   // a 0.12 s limit lets it be asked at most three times (not once per

@@ -230,6 +230,17 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     report.heldVertices += added;
     return added;
   };
+  // An active corner is an inequality h ≤ 0 held by its linearization
+  // h⁺ + JΔx = 0, h⁺ = max(h, 0): one beyond γmax is brought back to it, one
+  // still inside keeps its shear (to first order) instead of being pulled
+  // out onto γmax. The fandisk's stage had grown its active set by 48 such
+  // corners after one trial, and pulling them all onto γmax made every
+  // later step fail: 17 of its 21 factorizations; now 12 steps in 13. The
+  // merit keeps |h| (counting h⁺ there left the cap's stage on steps that
+  // raised it: its result was not kept).
+  auto heldCornerValue = [&](int c, const std::vector<Vec3>& z) {
+    return std::max(cornerRow(p.corners[c], z, ell, sinLimit).value, 0.0);
+  };
   std::vector<Row> rows;
   double kappa = 1e-6;  // the Levenberg–Marquardt damping, × H's scale
   auto outOfTime = [&] {
@@ -292,6 +303,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     for (int c = 0; c < nc; ++c)
       if (active[c]) {
         Row r = cornerRow(p.corners[c], y, ell, sinLimit);
+        r.value = std::max(r.value, 0.0);  // see heldCornerValue
         rows.push_back(r);
         cornerOfRow.push_back(c);
         const auto& pr = system->cornerPairs(c);
@@ -328,7 +340,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
       for (size_t q = 0; q < rows.size(); ++q) {
         const Row& r = rows[q];
         const double c = q < static_cast<size_t>(ne) ? (z[r.vertex[0]] - z[r.vertex[1]]).norm() - ell
-                                                     : cornerRow(p.corners[cornerOfRow[q]], z, ell, sinLimit).value;
+                                                     : heldCornerValue(cornerOfRow[q], z);
         for (int a = 0; a < r.count; ++a) {
           const int ka = p.variableOf[r.vertex[a]];
           if (ka >= 0) correctionRhs.segment<3>(3 * ka) -= rho * c * r.grad[a];

@@ -18,7 +18,11 @@
 // ‖H‖/ρ. Two second-order corrections on the same factor bring a step back
 // onto the curved constraints; the exact ℓ1 merit f + ν·Σ|c| decides, with
 // a Levenberg–Marquardt κ that grows on failure. Corners pushed past γmax
-// join R, corners whose λ turns negative leave it. The 3n × 3n system is
+// join R, corners whose λ turns negative leave it; a corner in R is the
+// inequality h ≤ 0, linearized as h⁺ + JΔx = 0 (h⁺ = max(h, 0)), so one
+// still inside γmax keeps its shear rather than being pulled out onto it.
+// Where a trial crosses wires the guard says where, and those vertices are
+// held (ρ on their move) while the step is taken again. The 3n × 3n system is
 // factored by CHOLMOD's supernodal Cholesky, its pattern analysed once.
 //
 // Every step is checked for wires crossing that the start did not cross and
