@@ -41,7 +41,12 @@ struct DesignSettings {
   double shearLimit = kPi / 4;       // γmax in radians
   bool respectShearLimit = true;     // integration stops where |γ| would exceed γmax
   double fairnessWeight = 0.1;       // w_fair
-  int iterations = 200;              // optimizer iteration budget
+  // The optimizer's iteration budget. Large enough that the stopping rule
+  // (docs/solvers.md, "Stopping") ends a run, not the budget: real nets
+  // converge in 700–7,700 ADMM iterations (bench_quality), and at 200 the
+  // bull's 20k net stopped 14% above its optimum with the Newton stage left
+  // no time for a step. A run is off the UI thread and can be stopped.
+  int iterations = 10000;
   // §4.2.1: how far beyond γmax the relaxed variants of the material tools
   // may go, as a fraction of γmax ("usually ten percent").
   double relaxFraction = 0.1;
