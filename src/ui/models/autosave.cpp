@@ -51,7 +51,9 @@ Autosave::Autosave(Document* doc, QObject* parent, int intervalMs) : QObject(par
     if (clean) discard();  // saved (or undone back to the saved state): no copy needed
   });
   connect(&job_, &BackgroundJob::finished, this, [this] {
-    if (job_.error().isEmpty()) {
+    // A discard between the write's end and this delivery removed the copy:
+    // nothing to announce.
+    if (job_.error().isEmpty() && QFile::exists(path())) {
       ++writes_;
       emit written(path());
     }
