@@ -821,6 +821,20 @@ class TestMainWindow : public QObject {
     }
     auto* verdict = a->findChild<QLabel*>("hazzidakisVerdict");
     QVERIFY(verdict && !verdict->text().isEmpty());
+    // The areas read as numbers in the guide's unit squared, every
+    // placeholder filled ("%3²" had been read as a 32nd one and left as is).
+    auto* table = a->findChild<QTableWidget*>("hazzidakisTable");
+    QVERIFY(table && table->rowCount() > 0);
+    int areas = 0;
+    for (int k = 0; k < table->rowCount(); ++k) {
+      const QString value = table->item(k, 1)->text();
+      QVERIFY2(!value.contains('%'), qPrintable(value));
+      if (value.contains("area")) {
+        ++areas;
+        QVERIFY2(value.endsWith(QString::fromStdString(doc->guide()->unit()) + "²"), qPrintable(value));
+      }
+    }
+    QCOMPARE(areas, 2);
     auto* bar = a->findChild<QProgressBar*>("budgetBar");
     QVERIFY(bar && bar->value() >= 0 && bar->value() <= 100);
     // Self-intersections are an analysis result: counted in the dock, marked in 3D on request.

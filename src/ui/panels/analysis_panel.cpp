@@ -259,11 +259,13 @@ void AnalysisPanel::show(const AnalysisResult& r) {
     };
     // Both regions: the block the user selected (the verdict's) and the dual
     // rectangle between the corner cells' centres (what Eq. 2 measures).
-    const QString u = doc_->guide() ? QString::fromStdString(doc_->guide()->unit()) : QStringLiteral("mm");
-    row(tr("selected block"), tr("%1 cells, area %2 %3²").arg(h.rect.width() * h.rect.height()).arg(h.blockArea, 0, 'g', 5).arg(u));
+    // The unit squared is one argument: in "%3²" QString::arg reads the
+    // superscript as a digit (a 32nd placeholder) and drops the ².
+    const QString areaUnit = (doc_->guide() ? QString::fromStdString(doc_->guide()->unit()) : QStringLiteral("mm")) + QStringLiteral("²");
+    row(tr("selected block"), tr("%1 cells, area %2 %3").arg(h.rect.width() * h.rect.height()).arg(h.blockArea, 0, 'g', 5).arg(areaUnit));
     if (h.guideCurvatureCells) row(tr("  guide's ∫K under it"), deg(*h.guideCurvatureCells));
     row(tr("  the net covers"), deg(h.blockNetCurvature));
-    row(tr("dual rectangle (Eq. 2)"), tr("area %1 %2²").arg(h.dualArea, 0, 'g', 5).arg(u));
+    row(tr("dual rectangle (Eq. 2)"), tr("area %1 %2").arg(h.dualArea, 0, 'g', 5).arg(areaUnit));
     if (h.guideCurvatureDual) row(tr("  guide's ∫K under it"), deg(*h.guideCurvatureDual));
     row(tr("  2π − Σα"), QString("%1 (%2 rad)").arg(deg(h.hazzidakis)).arg(h.hazzidakis, 0, 'g', 5));
     row(tr("corner angles α"), QString("%1, %2, %3, %4").arg(deg(h.cornerAngles[0]), deg(h.cornerAngles[1]), deg(h.cornerAngles[2]), deg(h.cornerAngles[3])));
