@@ -42,9 +42,15 @@ std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net) 
 }
 
 int newSelfIntersections(const std::vector<std::pair<int, int>>& before, const std::vector<std::pair<int, int>>& pairs) {
-  int count = 0;
-  for (const auto& pr : pairs) count += !std::binary_search(before.begin(), before.end(), pr);
-  return count;
+  return static_cast<int>(newSelfIntersectionPairs(before, pairs).size());
+}
+
+std::vector<std::pair<int, int>> newSelfIntersectionPairs(const std::vector<std::pair<int, int>>& before,
+                                                          const std::vector<std::pair<int, int>>& pairs) {
+  std::vector<std::pair<int, int>> fresh;
+  for (const auto& pr : pairs)
+    if (!std::binary_search(before.begin(), before.end(), pr)) fresh.push_back(pr);
+  return fresh;
 }
 
 std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net, const std::vector<Vec3>& positions) {

@@ -19,6 +19,9 @@ std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net, 
 // How many of `pairs` are not among `before` (both sorted): the crossings an
 // optimization made.
 int newSelfIntersections(const std::vector<std::pair<int, int>>& before, const std::vector<std::pair<int, int>>& pairs);
+// Those of `pairs` themselves, sorted.
+std::vector<std::pair<int, int>> newSelfIntersectionPairs(const std::vector<std::pair<int, int>>& before,
+                                                          const std::vector<std::pair<int, int>>& pairs);
 
 // Where a crossing pair lies: the midpoint of the two cells' centroids.
 Vec3 crossingLocation(const ChebyshevNet& net, const std::pair<int, int>& pair);

@@ -668,12 +668,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // contacts would push), so the stage can hold them and step elsewhere.
     CrossingGuard guard;
     auto crossingVerdict = [&](const std::vector<Vec3>& xs) {
-      GuardVerdict v;
-      for (const auto& [c1, c2] : separation->newCrossingPairs(findSelfIntersections(*p_.net, xs)))
-        for (int c : {c1, c2})
-          for (int q : p_.net->cellCorners(c)) v.vertices.push_back(q);
-      v.refused = !v.vertices.empty();
-      return v;
+      return refusalAtCells(*p_.net, separation->newCrossingPairs(findSelfIntersections(*p_.net, xs)));
     };
     if (separation && result.separationPushes == 0) {
       guard = crossingVerdict;

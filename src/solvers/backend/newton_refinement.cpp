@@ -111,6 +111,15 @@ class BlockSystem {
 
 }  // namespace
 
+GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair<int, int>>& newPairs) {
+  GuardVerdict v;
+  for (const auto& [c1, c2] : newPairs)
+    for (int c : {c1, c2})
+      for (int q : net.cellCorners(c)) v.vertices.push_back(q);
+  v.refused = !newPairs.empty();
+  return v;
+}
+
 RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
                                          const RefinementSettings& s, const CrossingGuard& crossesItself) {
   RefinementReport report;
@@ -193,13 +202,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   if (!crossesItself) startPairs = findSelfIntersections(*p.net, x);
   auto verdictOn = [&](const std::vector<Vec3>& z) {
     if (crossesItself) return crossesItself(z);
-    GuardVerdict v;
-    for (const auto& pr : findSelfIntersections(*p.net, z))
-      if (!std::binary_search(startPairs.begin(), startPairs.end(), pr))
-        for (int c : {pr.first, pr.second})
-          for (int q : p.net->cellCorners(c)) v.vertices.push_back(q);
-    v.refused = !v.vertices.empty();
-    return v;
+    return refusalAtCells(*p.net, newSelfIntersectionPairs(startPairs, findSelfIntersections(*p.net, z)));
   };
   // Where a trial would cross wires, its vertices and their neighbours are
   // held (a penalty ρ on their move) and the step is taken again at the same

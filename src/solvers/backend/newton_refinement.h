@@ -79,6 +79,10 @@ struct GuardVerdict {
 };
 using CrossingGuard = std::function<GuardVerdict(const std::vector<Vec3>&)>;
 
+// The verdict on crossing cell pairs a trial made: refused if there are any,
+// at their cells' corners.
+GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair<int, int>>& newPairs);
+
 // Refines x (one position per net vertex) towards the constrained optimum of
 // `problem`; x is replaced only by a feasible, better, crossing-free result.
 // Without a guard, a result is crossing-free when it has no self-intersecting
