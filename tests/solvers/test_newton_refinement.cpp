@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "solver_fixtures.h"
@@ -93,6 +94,7 @@ class TestNewtonRefinement : public QObject {
     RefinementSettings rs;
     rs.maxSteps = 100;
     rs.objectiveTolerance = 0;
+    rs.windowTolerance = 0;  // to the stationary point, not to where the objective stops mattering
     const RefinementReport r = refineToStationaryPoint(p, x, o, rs);
     QVERIFY(r.attempted);
     QVERIFY2(r.accepted, r.rejected.c_str());
@@ -156,14 +158,22 @@ class TestNewtonRefinement : public QObject {
     const std::vector<Vec3> admm = x;
     const double ell = f.net.edgeLength();
     std::vector<Vec3> free = x;
-    const RefinementReport unguarded = refineToStationaryPoint(p, free, SolverOptions{});
+    // The stages' lengths are fixed, not left to the stopping rule: ten
+    // steps unguarded say which vertex moves most, and the guarded stage
+    // gets up to forty to go round it.
+    RefinementSettings rs;
+    rs.maxSteps = 10;
+    rs.objectiveTolerance = 0;
+    rs.windowTolerance = 0;
+    const RefinementReport unguarded = refineToStationaryPoint(p, free, SolverOptions{}, rs);
+    rs.maxSteps = 40;
     QVERIFY(unguarded.accepted);
     int watched = 0;
     for (int v = 0; v < static_cast<int>(x.size()); ++v)
       if ((free[v] - admm[v]).norm() > (free[watched] - admm[watched]).norm()) watched = v;
     QVERIFY((free[watched] - admm[watched]).norm() > 0.01 * ell);
     int refusals = 0;
-    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, {}, [&](const std::vector<Vec3>& z) {
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, rs, [&](const std::vector<Vec3>& z) {
       GuardVerdict v;
       if ((z[watched] - admm[watched]).norm() > 1e-4 * ell) {
         v.refused = true;
@@ -282,6 +292,43 @@ class TestNewtonRefinement : public QObject {
     QCOMPARE(newtonCalls, 2);
     QVERIFY(first.refinement.steps > 2);
     QVERIFY(isFeasible(stopped.history.back(), s));
+  }
+
+  // The stopping rule's window: the decrease of the last kProgressWindow
+  // steps compounded (ten steps of 0.01% are 0.09996%, not 0.1%), none
+  // before there are that many, and a step that raised the objective
+  // counts against the window.
+  void theWindowDecreaseCompoundsTheLastSteps() {
+    std::vector<double> gains(kProgressWindow - 1, 1e-4);
+    QVERIFY(std::isinf(windowDecrease(gains)));
+    gains.push_back(1e-4);
+    QVERIFY(std::abs(windowDecrease(gains) - (1 - std::pow(1 - 1e-4, kProgressWindow))) < 1e-15);
+    gains.insert(gains.begin(), 0.5);  // older than the window: not counted
+    QVERIFY(std::abs(windowDecrease(gains) - (1 - std::pow(1 - 1e-4, kProgressWindow))) < 1e-15);
+    gains.back() = -2e-4;
+    QVERIFY(windowDecrease(gains) < (kProgressWindow - 3) * 1e-4);
+  }
+
+  // The stage ends when its last window of steps gained less than the
+  // window tolerance, not before: with every window "too little" it stops
+  // after exactly one window; with none, it goes on past it.
+  void theStageEndsWhenAWindowOfStepsGainsTooLittle() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const std::vector<Vec3> start = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3)).positions;
+    RefinementSettings rs;
+    rs.maxSteps = 3 * kProgressWindow;
+    rs.objectiveTolerance = 0;
+    rs.stepTolerance = 0;
+    rs.windowTolerance = 0;
+    std::vector<Vec3> x = start;
+    const RefinementReport longer = refineToStationaryPoint(p, x, SolverOptions{}, rs);
+    QVERIFY2(longer.steps > kProgressWindow, qPrintable(QString::number(longer.steps)));
+    rs.windowTolerance = 1;
+    x = start;
+    const RefinementReport window = refineToStationaryPoint(p, x, SolverOptions{}, rs);
+    QCOMPARE(window.steps, kProgressWindow);
+    QCOMPARE(QString::fromStdString(window.stop), QString("converged"));
   }
 
   // Far outside the constraints it does not try (that is ADMM's work).

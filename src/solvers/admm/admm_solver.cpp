@@ -651,9 +651,12 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason.rfind("time limit", 0) != 0) {
     RefinementSettings rs;
     rs.threads = threads;
-    // At most half as long again as the iterations took (or what is left of
-    // the time limit): the stage must not double a run.
-    rs.timeLimitSeconds = std::max(1.0, 0.5 * since(tSolve));
+    // At most twice as long as the iterations took (or what is left of the
+    // time limit); its own stopping rule ends it sooner where its gains fade.
+    // Half as long, as until session 15, left the camel's 18k net 7% above
+    // its optimum: there ADMM stops on its slow linear descent, and the stage
+    // needs 100 steps (1.9× the iterations' time) to go the rest.
+    rs.timeLimitSeconds = std::max(1.0, 2.0 * since(tSolve));
     if (s_.timeLimitSeconds > 0) rs.timeLimitSeconds = std::min(rs.timeLimitSeconds, std::max(1e-3, s_.timeLimitSeconds - since(tSolve)));
     // The stage has no contacts of its own: a step is refused when it crosses
     // wires or brings a watched contact nearer than the clearance by more

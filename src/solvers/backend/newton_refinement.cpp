@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <unordered_map>
 
@@ -110,6 +111,14 @@ class BlockSystem {
 };
 
 }  // namespace
+
+double windowDecrease(const std::vector<double>& gains) {
+  const int k = static_cast<int>(gains.size());
+  if (k < kProgressWindow) return std::numeric_limits<double>::infinity();
+  double kept = 1;  // the objective after the window, relative to before it
+  for (int j = k - kProgressWindow; j < k; ++j) kept *= 1 - gains[j];
+  return 1 - kept;
+}
 
 GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair<int, int>>& newPairs) {
   GuardVerdict v;
@@ -245,6 +254,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     return std::max(cornerRow(p.corners[c], z, ell, sinLimit).value, 0.0);
   };
   std::vector<Row> rows;
+  std::vector<double> gains;  // each step's relative decrease of the objective
   double kappa = 1e-6;  // the Levenberg–Marquardt damping, × H's scale
   auto outOfTime = [&] {
     return s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds;
@@ -469,7 +479,18 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     }
     // Done when the steps stop mattering, with the constraints well inside
     // the tolerances (a tenth) so the result is not left on their edge.
-    if ((maxMove <= s.stepTolerance * ell || std::abs(change) <= s.objectiveTolerance) && currentViolation <= 0.1) {
+    gains.push_back(change);
+    // A step that lowered the objective by a negligible amount, twice in a
+    // row (one can be an accident: a step taken again around held vertices);
+    // a step that raised it (restoring the constraints) is no sign of the end.
+    const auto negligible = [&](double g) { return g >= 0 && g <= s.objectiveTolerance; };
+    const int k = static_cast<int>(gains.size());
+    const bool stalled = k >= 2 && negligible(gains[k - 1]) && negligible(gains[k - 2]);
+    // Neither rule ends the stage above where it started: that result would
+    // not be kept.
+    const bool below = objective < report.objectiveBefore;
+    if ((maxMove <= s.stepTolerance * ell || (below && (stalled || windowDecrease(gains) <= s.windowTolerance))) &&
+        currentViolation <= 0.1) {
       report.stop = "converged";
       break;
     }

@@ -43,11 +43,25 @@ namespace wm {
 // stage is skipped (the 230k target keeps the solver within 1 GiB).
 inline constexpr int kMaxRefinementVariables = 60000;
 
+// The steps per window of the stage's stopping rule (RefinementSettings::windowTolerance).
+inline constexpr int kProgressWindow = 10;
+
 struct RefinementSettings {
-  int maxSteps = 40;
+  int maxSteps = 200;
   double penaltyScale = 1e6;    // ρ = this × the scale of H (2W + 12 w_fair)
   double stepTolerance = 1e-6;  // stop when no vertex moves more than this × ℓ …
-  double objectiveTolerance = 1e-6;  // … or the objective changes by less than this, relative (the standard sphere gains 10⁻⁶ a step at the end)
+  // … or two steps in a row lower the objective by less than this, relative
+  // (the standard sphere's steps after the first gain 4–5·10⁻⁶: its net
+  // turns on the faceted sphere) …
+  double objectiveTolerance = 1e-5;
+  // … or the last kProgressWindow steps together lowered it by less than
+  // this, relative (neither of these two while the objective is above the
+  // stage's start, where its result would not be kept). The stage's rate
+  // on real nets is linear and uneven (0.01–0.3% a step, in bursts), so
+  // neither one step's gain nor an extrapolation of the gains tells its
+  // end: the camel's 18k net gains 0.05% a step for 110 steps, with steps
+  // of 0.02% among them.
+  double windowTolerance = 1e-3;
   double timeLimitSeconds = 0;  // 0: none
   int threads = 0;
   // Called after every step taken (its count, the positions); returning
@@ -82,6 +96,11 @@ using CrossingGuard = std::function<GuardVerdict(const std::vector<Vec3>&)>;
 // The verdict on crossing cell pairs a trial made: refused if there are any,
 // at their cells' corners.
 GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair<int, int>>& newPairs);
+
+// The relative decrease of the objective over the stage's last
+// kProgressWindow steps (infinite before there are that many), from each
+// step's relative gain.
+double windowDecrease(const std::vector<double>& gains);
 
 // Refines x (one position per net vertex) towards the constrained optimum of
 // `problem`; x is replaced only by a feasible, better, crossing-free result.
