@@ -9,7 +9,8 @@
 // (`wiremesh-cli optimize` with a large budget: the stopping rule decides).
 //
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
-// optimize), and Cauchy nets on ../shared/meshes at fine ℓ.
+// optimize), and Cauchy nets on ../shared/meshes at fine ℓ (the bull, the
+// open mushroom, the fandisk's creases, the camel's long descent).
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
@@ -72,15 +73,19 @@ Case recipeStart(const QString& dataDir, const QString& file) {
 }
 
 // A Cauchy net on a mesh: two plane sections through `near`, ℓ given.
-Case meshNet(const QString& meshes, const QString& mesh, const QJsonArray& near, double ell, const std::string& label) {
+// The Cauchy data: two plane sections through `origin` (by default the
+// planes y = 0 and x = 0), each the loop nearest `near`.
+Case meshNet(const QString& meshes, const QString& mesh, const QJsonArray& near, double ell, const std::string& label,
+             const QJsonArray& origin = QJsonArray{0, 0, 0}, const QJsonArray& normalA = QJsonArray{0, 1, 0},
+             const QJsonArray& normalB = QJsonArray{1, 0, 0}) {
   auto plane = [&](const char* name, QJsonArray normal) {
     return QJsonObject{{"op", "curve"},
                        {"name", name},
-                       {"plane", QJsonObject{{"origin", QJsonArray{0, 0, 0}}, {"normal", normal}, {"near", near}}}};
+                       {"plane", QJsonObject{{"origin", origin}, {"normal", normal}, {"near", near}}}};
   };
   QJsonArray ops{QJsonObject{{"op", "open-guide"}, {"path", meshes + "/" + mesh}},
                  QJsonObject{{"op", "settings"}, {"edgeLength", ell}, {"shearLimitDeg", 45}},
-                 plane("a", QJsonArray{0, 1, 0}), plane("b", QJsonArray{1, 0, 0}),
+                 plane("a", normalA), plane("b", normalB),
                  QJsonObject{{"op", "integrate"}, {"method", "cauchy"}, {"curves", QJsonArray{"a", "b"}}, {"name", "net"}}};
   return {label, QJsonObject{{"format", "wiremesh-recipe"}, {"version", 1}, {"operations", ops}}, meshes, {}};
 }
@@ -207,7 +212,11 @@ int main(int argc, char** argv) {
   std::vector<Case> cases = {recipeStart(data, "facade-coarse-to-fine.json"), recipeStart(data, "cap-phase-two.json"),
                              meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0046, "bull, ℓ = 0.0046"),
                              meshNet(meshes, "mushroom.off", QJsonArray{0, 0, 0.3}, 0.012, "mushroom (open), ℓ = 0.012"),
-                             meshNet(meshes, "fandisk.off", QJsonArray{0, 0, 0.6}, 0.008, "fandisk, ℓ = 0.008")};
+                             meshNet(meshes, "fandisk.off", QJsonArray{0, 0, 0.6}, 0.008, "fandisk, ℓ = 0.008"),
+                             // The camel's flank, its outermost point in x: the sections
+                             // along the body and around it cross there at a right angle.
+                             meshNet(meshes, "camel.off", QJsonArray{0.15286, 0.16321, -0.10535}, 0.005, "camel, ℓ = 0.005",
+                                     QJsonArray{0.15286, 0.16321, -0.10535}, QJsonArray{0, 1, 0}, QJsonArray{0, 0, 1})};
   cases.push_back(sphere(122));
   if (large) {
     cases.push_back(meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0025, "bull, ℓ = 0.0025"));
