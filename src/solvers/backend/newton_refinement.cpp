@@ -481,11 +481,14 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     // the tolerances (a tenth) so the result is not left on their edge.
     gains.push_back(change);
     // A step that lowered the objective by a negligible amount, twice in a
-    // row (one can be an accident: a step taken again around held vertices);
-    // a step that raised it (restoring the constraints) is no sign of the end.
+    // row (one can be an accident: a step taken again around held vertices)
+    // or once after the stage's gains fell a hundredfold (the sphere: 0.38%,
+    // then 4·10⁻⁶); a step that raised it (restoring the constraints) is no
+    // sign of the end.
     const auto negligible = [&](double g) { return g >= 0 && g <= s.objectiveTolerance; };
     const int k = static_cast<int>(gains.size());
-    const bool stalled = k >= 2 && negligible(gains[k - 1]) && negligible(gains[k - 2]);
+    const double bestGain = *std::max_element(gains.begin(), gains.end());
+    const bool stalled = negligible(gains[k - 1]) && ((k >= 2 && negligible(gains[k - 2])) || gains[k - 1] <= 1e-2 * bestGain);
     // Neither rule ends the stage above where it started: that result would
     // not be kept.
     const bool below = objective < report.objectiveBefore;

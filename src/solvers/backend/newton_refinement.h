@@ -51,8 +51,9 @@ struct RefinementSettings {
   double penaltyScale = 1e6;    // ρ = this × the scale of H (2W + 12 w_fair)
   double stepTolerance = 1e-6;  // stop when no vertex moves more than this × ℓ …
   // … or two steps in a row lower the objective by less than this, relative
-  // (the standard sphere's steps after the first gain 4–5·10⁻⁶: its net
-  // turns on the faceted sphere) …
+  // (or one, a hundredth of the stage's best step: the standard sphere's
+  // steps after the first gain 4–5·10⁻⁶, its net turning on the faceted
+  // sphere) …
   double objectiveTolerance = 1e-5;
   // … or the last kProgressWindow steps together lowered it by less than
   // this, relative (neither of these two while the objective is above the
