@@ -10,7 +10,8 @@
 //
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ (the bull, the
-// open mushroom, the fandisk's creases, the camel's long descent).
+// open mushroom, the fandisk's creases, the camel's long descent, the open
+// blade's fairness plateau).
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
@@ -216,7 +217,11 @@ int main(int argc, char** argv) {
                              // The camel's flank, its outermost point in x: the sections
                              // along the body and around it cross there at a right angle.
                              meshNet(meshes, "camel.off", QJsonArray{0.15286, 0.16321, -0.10535}, 0.005, "camel, ℓ = 0.005",
-                                     QJsonArray{0.15286, 0.16321, -0.10535}, QJsonArray{0, 1, 0}, QJsonArray{0, 0, 1})};
+                                     QJsonArray{0.15286, 0.16321, -0.10535}, QJsonArray{0, 1, 0}, QJsonArray{0, 0, 1}),
+                             // The turbine blade (open, 2 boundary loops, 129 mm): sections along
+                             // and across it at mid-span; ADMM stops on a fairness plateau there.
+                             meshNet(meshes, "blade.off", QJsonArray{-0.21073, 78.5227, 2.07468}, 0.4, "blade (open), ℓ = 0.4",
+                                     QJsonArray{-0.21073, 78.5227, 2.07468}, QJsonArray{1, 0, 0}, QJsonArray{0, 1, 0})};
   cases.push_back(sphere(122));
   if (large) {
     cases.push_back(meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0025, "bull, ℓ = 0.0025"));

@@ -651,12 +651,15 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason.rfind("time limit", 0) != 0) {
     RefinementSettings rs;
     rs.threads = threads;
-    // At most twice as long as the iterations took (or what is left of the
-    // time limit); its own stopping rule ends it sooner where its gains fade.
-    // Half as long, as until session 15, left the camel's 18k net 7% above
-    // its optimum: there ADMM stops on its slow linear descent, and the stage
-    // needs 100 steps (1.9× the iterations' time) to go the rest.
-    rs.timeLimitSeconds = std::max(1.0, 2.0 * since(tSolve));
+    // At most twice as long as the iterations took, or a minute if that is
+    // more (and never past the run's time limit); its own stopping rule ends
+    // it sooner where its gains fade. Half the iterations' time, as until
+    // session 15, left the camel's 18k net 7% above its optimum: there ADMM
+    // stops on its slow linear descent, and the stage needs 136 steps (twice
+    // the iterations' time) to go the rest. On the blade's 15k net ADMM stops
+    // after 283 iterations (3.5 s) on a fairness plateau, and the stage goes
+    // 26% lower in 35 s.
+    rs.timeLimitSeconds = std::max(kMinRefinementSeconds, 2.0 * since(tSolve));
     if (s_.timeLimitSeconds > 0) rs.timeLimitSeconds = std::min(rs.timeLimitSeconds, std::max(1e-3, s_.timeLimitSeconds - since(tSolve)));
     // The stage has no contacts of its own: a step is refused when it crosses
     // wires or brings a watched contact nearer than the clearance by more

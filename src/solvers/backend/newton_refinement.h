@@ -43,6 +43,10 @@ namespace wm {
 // stage is skipped (the 230k target keeps the solver within 1 GiB).
 inline constexpr int kMaxRefinementVariables = 60000;
 
+// The time the ADMM backend gives the stage at least (beyond twice its
+// iterations' time), unless the run's own time limit says less.
+inline constexpr double kMinRefinementSeconds = 60;
+
 // The steps per window of the stage's stopping rule (RefinementSettings::windowTolerance).
 inline constexpr int kProgressWindow = 10;
 
