@@ -45,6 +45,7 @@ QJsonObject guideInfo(const GuideSurface& g, const GuideWeights& weights = {}) {
   o["faces"] = g.faceCount();
   o["edges"] = static_cast<int>(g.mesh().n_edges());
   o["boundaryLoops"] = g.boundaryLoopCount();
+  o["components"] = g.componentCount();
   o["eulerCharacteristic"] = t.eulerCharacteristic;
   o["bboxMin"] = QJsonArray{b.min.x(), b.min.y(), b.min.z()};
   o["bboxMax"] = QJsonArray{b.max.x(), b.max.y(), b.max.z()};
@@ -71,6 +72,8 @@ void printGuideInfo(const QJsonObject& o, std::ostream& out) {
       << "faces:               " << o["faces"].toInt() << "\n"
       << "edges:               " << o["edges"].toInt() << "\n"
       << "boundary loops:      " << o["boundaryLoops"].toInt() << "\n"
+      << "pieces:              " << o["components"].toInt()
+      << (o["components"].toInt() > 1 ? " (not connected: χ and the loops add up over them)" : "") << "\n"
       << "Euler characteristic: " << o["eulerCharacteristic"].toInt() << "\n"
       << "bounding box:        " << arr(o["bboxMin"]) << " – " << arr(o["bboxMax"]) << " " << unit
       << " (diagonal " << fmt(o["bboxDiagonal"].toDouble()) << " " << unit << ")\n"

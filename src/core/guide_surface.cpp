@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <unordered_map>
 #include <utility>
 
@@ -239,6 +240,26 @@ int GuideSurface::boundaryLoopCount() const {
     } while (h != he && !visited[h.idx()]);
   }
   return loops;
+}
+
+int GuideSurface::componentCount() const {
+  // Union–find over the vertices, joined along every face.
+  std::vector<int> parent(vertexCount_);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::vector<char> used(vertexCount_, 0);
+  for (int f = 0; f < faceCount_; ++f) {
+    const auto c = faceVertices(f);
+    for (int v : c) used[v] = 1;
+    parent[root(c[1])] = root(c[0]);
+    parent[root(c[2])] = root(c[0]);
+  }
+  int count = 0;
+  for (int v = 0; v < vertexCount_; ++v) count += used[v] && root(v) == v;
+  return count;
 }
 
 }  // namespace wm

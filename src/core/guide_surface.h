@@ -53,6 +53,10 @@ class GuideSurface {
   const BoundingBox& boundingBox() const { return bbox_; }
   // Number of closed boundary loops (0 for a closed surface).
   int boundaryLoopCount() const;
+  // Number of pieces: faces joined through shared vertices. A scan in two
+  // pieces has χ and boundary loops of two surfaces (two discs: χ = 2 with
+  // two loops, which reads like no single surface), so `info` says so.
+  int componentCount() const;
 
   // Length unit of the coordinates (millimetres unless the file or the user
   // said otherwise); ℓ and every length of the design are in it.

@@ -96,6 +96,26 @@ class TestGuideSurface : public QObject {
     QCOMPARE(makeExampleGuide("cap", 8).boundaryLoopCount(), 1);
     QCOMPARE(makeExampleGuide("vase", 8).boundaryLoopCount(), 2);
   }
+
+  // Pieces are faces joined through shared vertices: one for each example
+  // surface whatever its genus or boundary, two for two squares apart
+  // (χ = 2 with two boundary loops: ../shared/meshes/horizons.off is such
+  // a pair), and two squares touching at one vertex are one piece.
+  void piecesAreCountedThroughSharedVertices() {
+    for (const char* name : {"sphere", "torus", "cap", "vase"}) QCOMPARE(makeExampleGuide(name, 8).componentCount(), 1);
+    TriangleSoup two = square();
+    for (const Vec3& v : square().vertices) two.vertices.push_back(v + Vec3(3, 0, 0));
+    two.faces.push_back({4, 5, 6});
+    two.faces.push_back({4, 6, 7});
+    const GuideSurface apart = GuideSurface::fromSoup(two, "two squares");
+    QCOMPARE(apart.componentCount(), 2);
+    QCOMPARE(apart.boundaryLoopCount(), 2);
+    TriangleSoup touching = square();
+    for (const Vec3& v : square().vertices) touching.vertices.push_back(v + Vec3(1, 1, 0));
+    touching.faces.push_back({2, 5, 6});  // the first square's corner (1, 1) is the second's (0, 0)
+    touching.faces.push_back({2, 6, 7});
+    QCOMPARE(GuideSurface::fromSoup(touching, "touching squares").componentCount(), 1);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestGuideSurface)

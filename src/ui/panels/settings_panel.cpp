@@ -96,12 +96,15 @@ void SettingsPanel::refresh() {
   // The suffix and the tooltip say the same unit: the guide's (from its
   // file, the user's answer on import, or Edit › Convert units).
   edgeLength_->setToolTip(tr("ℓ: the length of every wire segment, in the guide's unit (%1)").arg(unit));
+  // O(faces), a few ms at 160k: this runs on a settings change, not per frame.
+  const int pieces = g ? g->componentCount() : 1;
   guideInfo_->setText(g ? tr("%1\n%2 vertices, %3 faces, diagonal %4 %5")
-                              .arg(QString::fromStdString(g->sourceName()))
-                              .arg(g->vertexCount())
-                              .arg(g->faceCount())
-                              .arg(g->boundingBox().diagonal(), 0, 'g', 5)
-                              .arg(unit)
+                                  .arg(QString::fromStdString(g->sourceName()))
+                                  .arg(g->vertexCount())
+                                  .arg(g->faceCount())
+                                  .arg(g->boundingBox().diagonal(), 0, 'g', 5)
+                                  .arg(unit) +
+                              (pieces > 1 ? tr("\nin %1 pieces (not connected)").arg(pieces) : QString())
                         : tr("none"));
   refreshNet();
 }
