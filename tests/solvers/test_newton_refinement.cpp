@@ -279,18 +279,21 @@ class TestNewtonRefinement : public QObject {
     s.threads = 1;
     int newtonCalls = 0;
     // One thread: the same iterations every run, so the first run says where
-    // ADMM ends and the Newton steps begin.
+    // ADMM ends and the Newton steps begin. The Stop comes after the first
+    // step: from ADMM's converged point the steps gain about 10⁻⁵ each, and
+    // the stopping rule may end the stage after two of them (the sanitizer
+    // build's arithmetic does).
     const AdmmResult first = AdmmSolver(p, s).solve(start);
     const int admmIterations = first.iterations;
     const AdmmResult stopped = AdmmSolver(p, s).solve(start, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
       if (m.iteration <= admmIterations && newtonCalls == 0) return true;
       ++newtonCalls;
-      return m.iteration < admmIterations + 2;
+      return m.iteration < admmIterations + 1;
     });
     QCOMPARE(stopped.refinement.stop, std::string("stopped"));
-    QCOMPARE(stopped.refinement.steps, 2);
-    QCOMPARE(newtonCalls, 2);
-    QVERIFY(first.refinement.steps > 2);
+    QCOMPARE(stopped.refinement.steps, 1);
+    QCOMPARE(newtonCalls, 1);
+    QVERIFY2(first.refinement.steps > 1, qPrintable(QString("%1 steps: %2").arg(first.refinement.steps).arg(QString::fromStdString(first.refinement.stop))));
     QVERIFY(isFeasible(stopped.history.back(), s));
   }
 
