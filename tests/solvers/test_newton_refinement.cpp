@@ -13,7 +13,9 @@
 
 #include "solver_fixtures.h"
 #include "solvers/admm/admm_solver.h"
+#include "io/mesh_io.h"
 #include "solvers/backend/newton_refinement.h"
+#include "spatial/self_intersections.h"
 #include "test_support.h"
 
 using namespace wm;
@@ -297,6 +299,35 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(isFeasible(stopped.history.back(), s));
   }
 
+  // A Stop during the basin hop ends it at once and keeps what the exact
+  // steps before it reached, bit for bit (one thread: the same steps every
+  // run); the hop's steps count on from theirs, so the convergence plot
+  // goes forward.
+  void aStopDuringTheBasinHopKeepsTheExactStepsResult() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const std::vector<Vec3> admm = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3)).positions;
+    RefinementSettings rs;
+    rs.threads = 1;
+    std::vector<Vec3> exact = admm;
+    const RefinementReport plain = refineToStationaryPoint(p, exact, SolverOptions{}, rs);
+    QVERIFY2(plain.accepted, plain.rejected.c_str());
+    rs.penaltyLevels = 6;
+    std::vector<int> seen;
+    rs.proceed = [&](int step, const std::vector<Vec3>&) {
+      seen.push_back(step);
+      return step <= plain.steps;
+    };
+    std::vector<Vec3> x = admm;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, rs);
+    QCOMPARE(r.stop, std::string("stopped"));
+    QVERIFY(!r.hopAccepted);
+    QCOMPARE(r.continuationSteps, 1);
+    QVERIFY(x == exact);
+    QCOMPARE(static_cast<int>(seen.size()), plain.steps + 1);
+    for (size_t k = 0; k < seen.size(); ++k) QCOMPARE(seen[k], static_cast<int>(k) + 1);
+  }
+
   // The stopping rule's window: the decrease of the last kProgressWindow
   // steps compounded (ten steps of 0.01% are 0.09996%, not 0.1%), none
   // before there are that many, and a step that raised the objective
@@ -335,6 +366,50 @@ class TestNewtonRefinement : public QObject {
   }
 
   // Far outside the constraints it does not try (that is ADMM's work).
+  // §4.2.4's problem has more than one basin on a real guide, and the exact
+  // steps end in the one they start in. On the camel of data/meshes/cgal at
+  // ℓ = 0.02 (its flank, fairness-dominated) the exact steps from ADMM's
+  // result are run to their stationary point (until a step gains under
+  // 10⁻⁹); from there the basin hop (the constraints made soft, taken up
+  // again, then exact steps) ends 0.5% lower or more: another stationary
+  // point, feasible, kept, and crossing no wires ADMM's result did not.
+  // (Measured: 0.9% lower.)
+  void theBasinHopLeavesTheBasinTheExactStepsEndIn() {
+    Fixture f;
+    attachGuide(f, readGuideFile(WM_TEST_DATA_DIR "/meshes/cgal/camel.off"));
+    const Vec3 flank(0.15286, 0.16321, -0.10535);
+    const GuideCurve a = planeSectionNear(f.guide, flank, Vec3(0, 1, 0), flank);
+    const GuideCurve b = planeSectionNear(f.guide, flank, Vec3(0, 0, 1), flank);
+    IntegrationOptions io;
+    io.edgeLength = 0.02;
+    f.net = integrateCauchy(*f.q, a, b, io).net;
+    const WireMeshProblem p = problemFor(f);
+    AdmmSettings admm;
+    admm.maxIterations = 3000;
+    admm.newton = false;
+    admm.threads = 1;
+    const std::vector<Vec3> start = AdmmSolver(p, admm).solve(positions(f.net)).positions;
+    const SolverOptions o;
+    RefinementSettings rs;
+    rs.objectiveTolerance = 1e-9;
+    rs.windowTolerance = 0;
+    std::vector<Vec3> x = start;
+    const RefinementReport exact = refineToStationaryPoint(p, x, o, rs);
+    QVERIFY2(exact.accepted, exact.rejected.c_str());
+    QCOMPARE(exact.stop, std::string("converged"));
+    RefinementSettings hs;
+    hs.penaltyLevels = 6;
+    std::vector<Vec3> y = x;
+    const RefinementReport hop = refineToStationaryPoint(p, y, o, hs);
+    QVERIFY2(hop.hopAccepted, hop.hopStop.c_str());
+    QVERIFY(hop.continuationSteps > 0);
+    const SolverMetrics m = measure(p, y);
+    QVERIFY2(isFeasible(m, o), infeasibilityText(m, o).c_str());
+    QVERIFY2(m.objective() < 0.995 * exact.objectiveAfter,
+             qPrintable(QString("%1 after the hop, %2 at the exact steps' end").arg(m.objective()).arg(exact.objectiveAfter)));
+    QVERIFY(newSelfIntersectionPairs(findSelfIntersections(f.net, start), findSelfIntersections(f.net, y)).empty());
+  }
+
   void aFarInfeasibleStartIsNotRefined() {
     const Fixture f = capFixture();
     const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});

@@ -35,6 +35,9 @@ class AdmmBackend final : public SolverBackend {
          "wires of cells that share no vertex stay this far apart, so the run makes no self-intersection; 0: off"},
         {"newton", "Newton refinement", 1, 0, 1, true,
          "after the iterations, SQP (Newton) steps to the stationary point, kept when feasible, lower and free of new crossings"},
+        {"newtonContinuation", "Basin hop: penalty levels", 6, 0, 8, false,
+         "after the Newton steps, a basin hop: up to this many levels of penalty continuation (the constraints made soft, "
+         "then tightened ×10 a level) and Newton steps again, kept when lower; 0: no hop", true},
         {"coarseToFine", "Coarse-to-fine start", 1, 0, 2, false,
          "solve coarse levels of the net (every other vertex, 2ℓ) first and start from their result: 0 never, "
          "1 when the start is not a net (edge error over 1%) and has 4000 variables or more, 2 for every start of that size",
@@ -104,6 +107,14 @@ class AdmmBackend final : public SolverBackend {
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
       out.details.emplace_back("Newton factorizations", r.refinement.factorizations);
+      if (r.refinement.continuationSteps > 0) {
+        out.details.emplace_back("basin hop: penalty-continuation steps", r.refinement.continuationSteps);
+        if (r.refinement.continuationObjective > 0)
+          out.details.emplace_back("basin hop: objective after the continuation", r.refinement.continuationObjective);
+        out.details.emplace_back(r.refinement.hopAccepted ? "basin hop kept (" + r.refinement.hopStop + "), objective"
+                                                          : "basin hop not kept (" + r.refinement.hopStop + "), objective",
+                                 r.refinement.hopObjective);
+      }
       if (r.refinement.heldVertices > 0)
         out.details.emplace_back("Newton vertices held where a step crossed wires", r.refinement.heldVertices);
       out.details.emplace_back("Newton (s)", r.refinement.seconds);

@@ -31,6 +31,7 @@ AdmmSettings AdmmSettings::from(const SolverOptions& o) {
   s.fairnessInMatrix = o.option("fairnessInMatrix", 0) != 0;
   s.clearance = o.option("clearance", s.clearance);
   s.newton = o.option("newton", 1) != 0;
+  s.newtonContinuation = static_cast<int>(o.option("newtonContinuation", s.newtonContinuation));
   return s;
 }
 namespace {
@@ -651,6 +652,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason.rfind("time limit", 0) != 0) {
     RefinementSettings rs;
     rs.threads = threads;
+    rs.penaltyLevels = s_.newtonContinuation;
     // At most twice as long as the iterations took, or a minute if that is
     // more (and never past the run's time limit); its own stopping rule ends
     // it sooner where its gains fade. Half the iterations' time, as until
@@ -660,7 +662,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // after 283 iterations (3.5 s) on a fairness plateau, and the stage goes
     // 26% lower in 35 s.
     rs.timeLimitSeconds = std::max(kMinRefinementSeconds, 2.0 * since(tSolve));
-    if (s_.timeLimitSeconds > 0) rs.timeLimitSeconds = std::min(rs.timeLimitSeconds, std::max(1e-3, s_.timeLimitSeconds - since(tSolve)));
+    // The basin hop from the exact steps' end gets as long again
+    // (solvers/backend/newton_refinement.h).
+    rs.hopSeconds = rs.timeLimitSeconds;
+    if (s_.timeLimitSeconds > 0) rs.totalSeconds = std::max(1e-3, s_.timeLimitSeconds - since(tSolve));
     // The stage has no contacts of its own: a step is refused when it crosses
     // wires or brings a watched contact nearer than the clearance by more
     // than ADMM's result does (sides read there; tolerance 5% of δ: the kept

@@ -58,6 +58,7 @@ struct AdmmSettings : SolverOptions {
   // (solvers/backend/newton_refinement.h); its result is kept only when it is
   // feasible, lower and crosses no wires.
   bool newton = true;
+  int newtonContinuation = 6;  // the basin hop's levels (RefinementSettings::penaltyLevels)
   // The start is a coarse level's solution carried to this net (solvers/admm/
   // coarse_to_fine.h): near the optimum, so a feasible run also stops when a
   // window of iterations no longer lowers the objective.

@@ -10,6 +10,7 @@
 #include <memory>
 #include <unordered_map>
 
+#include "solvers/backend/constraint_polish.h"
 #include "solvers/problem/constraint_rows.h"
 #include "spatial/self_intersections.h"
 
@@ -20,6 +21,11 @@ using Clock = std::chrono::steady_clock;
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 using Row = ConstraintRow;
+
+// The exact steps start from a net at most this far off the constraints
+// (edge error, shear beyond γmax in degrees): farther, their linearization
+// does not hold.
+constexpr double kExactStepsEdgeError = 0.02, kExactStepsShearDeg = 2;
 
 // The block structure of H + ρJᵀJ on the variables, analysed once: a 3 × 3
 // block per pair of variables that share an edge, a fairness triple or a
@@ -129,8 +135,11 @@ GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair
   return v;
 }
 
-RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
-                                         const RefinementSettings& s, const CrossingGuard& crossesItself) {
+namespace {
+
+// The exact steps from x, after the penalty continuation when s.penaltyLevels > 0.
+RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
+                            const RefinementSettings& s, const CrossingGuard& crossesItself) {
   RefinementReport report;
   const auto t0 = Clock::now();
   const int nv = static_cast<int>(x.size());
@@ -139,7 +148,8 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   const SolverMetrics before = measure(p, x, nullptr, threads);
   report.objectiveBefore = report.objectiveAfter = before.objective();
   if (n == 0 || n > kMaxRefinementVariables) return report;
-  if (!isFeasible(before, o) && (before.maxEdgeError > 0.02 || before.maxShearViolationDeg > 2)) return report;
+  if (!isFeasible(before, o) && (before.maxEdgeError > kExactStepsEdgeError || before.maxShearViolationDeg > kExactStepsShearDeg))
+    return report;
   report.attempted = true;
 
   const double ell = p.net->edgeLength();
@@ -203,6 +213,9 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   // analysis runs once and the bull's 20k-vertex factorization drops from
   // 0.95 s (AMD alone, CHOLMOD's default here) to 0.73 s.
   solver.cholmod().nmethods = 4;
+  // An indefinite trial (small κ) is answered by raising κ; CHOLMOD's
+  // warning on stderr would only alarm the user.
+  solver.cholmod().print = 0;
   solver.analyzePattern(system->pattern());
   Eigen::VectorXd gradient(3 * n), step(3 * n);
   double objective = objectiveAt(y, feet);
@@ -212,6 +225,35 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   auto verdictOn = [&](const std::vector<Vec3>& z) {
     if (crossesItself) return crossesItself(z);
     return refusalAtCells(*p.net, newSelfIntersectionPairs(startPairs, findSelfIntersections(*p.net, z)));
+  };
+  // The objective's gradient and Hessian at y into `gradient` and `system`:
+  // fairness exactly, closeness by Gauss–Newton at the feet.
+  auto addGradient = [&](int v, const Vec3& g) {
+    const int k = p.variableOf[v];
+    if (k >= 0) gradient.segment<3>(3 * k) += g;
+  };
+  const double coef[3] = {1, -2, 1};
+  const int ends[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+  auto addObjectiveTerms = [&] {
+    for (int t = 0; t < static_cast<int>(p.triples.size()); ++t) {
+      const auto& tr = p.triples[t];
+      const Vec3 r = y[tr[0]] - 2 * y[tr[1]] + y[tr[2]];
+      for (int a = 0; a < 3; ++a) {
+        addGradient(tr[a], 2 * wFair * coef[a] * r);
+        const int ka = p.variableOf[tr[a]];
+        if (ka >= 0) system->diagonal(ka) += 2 * wFair * coef[a] * coef[a] * Eigen::Matrix3d::Identity();
+      }
+      const auto& pr = system->triplePairs(t);
+      for (int q = 0; q < 3; ++q)
+        system->add(pr[q], p.variableOf[tr[ends[q][0]]], 2 * wFair * coef[ends[q][0]] * coef[ends[q][1]] * Eigen::Matrix3d::Identity());
+    }
+    for (int k = 0; k < n; ++k) {
+      const int v = p.vertexOf[k];
+      const GuideFoot& foot = feet[v];
+      const double w = wClose * foot.weight;
+      gradient.segment<3>(3 * k) += 2 * w * (y[v] - foot.point);
+      system->diagonal(k) += 2 * w * p.projection.displacementJacobian(foot);
+    }
   };
   // Where a trial would cross wires, its vertices and their neighbours are
   // held (a penalty ρ on their move) and the step is taken again at the same
@@ -260,10 +302,157 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     return s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds;
   };
   constexpr const char* kNoTimeForAStep = "the time limit ran out before a step was taken";
+  // The basin hop's penalty continuation (RefinementSettings::penaltyLevels),
+  // before the exact steps. Those stay in the basin they start in: on the
+  // camel's 18k net it is 3% above the one the Ceres reference reaches by
+  // its own continuation, and Ceres started at its last penalty stays in
+  // ours (docs/solvers.md). Φ_μ = f + μ(Σ_E c² + Σ_A h⁺²) is minimized by
+  // Levenberg–Marquardt at μ = μ₀, gμ₀, g²μ₀, …: the soft constraints let
+  // the wires slide and stretch into a fairer basin, then tighten; the
+  // exact steps finish from there with the multipliers 2μc the last level
+  // leaves.
+  if (s.penaltyLevels > 0) {
+    auto penaltyAt = [&](const std::vector<Vec3>& z) {
+      double sum = 0;
+      for (const auto& e : p.edges) {
+        const double c = (z[e[0]] - z[e[1]]).norm() - ell;
+        sum += c * c;
+      }
+      for (const auto& c : p.corners) {
+        const double h = std::max(cornerRow(c, z, ell, sinLimit).value, 0.0);
+        sum += h * h;
+      }
+      return sum;
+    };
+    std::vector<Vec3> trial(y);
+    std::vector<GuideFoot> trialFeet(feet);
+    double mu = s.firstPenalty * hScale, lastMu = mu;
+    double lastViolation = std::numeric_limits<double>::infinity();
+    for (int level = 0; level < s.penaltyLevels && !outOfTime(); ++level, mu *= s.penaltyGrowth) {
+      lastMu = mu;
+      bool missing = false;  // corners beyond γmax need their diagonal pair in the pattern
+      for (int c = 0; c < nc; ++c)
+        if (!coupled[c] && cornerRow(p.corners[c], y, ell, coupledLimit).value > 0) coupled[c] = 1, missing = true;
+      if (missing) {
+        system = std::make_unique<BlockSystem>(p, coupled);
+        solver.analyzePattern(system->pattern());
+      }
+      double phi = objective + mu * penaltyAt(y);
+      int flat = 0;
+      for (int st = 0; st < s.levelSteps && !outOfTime(); ++st) {
+        system->clear();
+        gradient.setZero();
+        addObjectiveTerms();
+        for (int e = 0; e < ne; ++e) {
+          const Row r = edgeRow(p.edges[e], y, ell);
+          const double len = r.value + ell;
+          const int k0 = p.variableOf[p.edges[e][0]], k1 = p.variableOf[p.edges[e][1]];
+          Eigen::Matrix3d k = 2 * mu * r.grad[0] * r.grad[0].transpose();
+          if (r.value > 0 && len > 0) k += 2 * mu * r.value / len * (Eigen::Matrix3d::Identity() - r.grad[0] * r.grad[0].transpose());
+          addGradient(p.edges[e][0], 2 * mu * r.value * r.grad[0]);
+          addGradient(p.edges[e][1], 2 * mu * r.value * r.grad[1]);
+          if (k0 >= 0) system->diagonal(k0) += k;
+          if (k1 >= 0) system->diagonal(k1) += k;
+          if (k0 >= 0 && k1 >= 0) system->add(system->edgePair(e), k0, -k);
+        }
+        for (int c = 0; c < nc; ++c) {
+          const Row r = cornerRow(p.corners[c], y, ell, sinLimit);
+          if (r.value <= 0) continue;
+          for (int a = 0; a < 3; ++a) {
+            addGradient(r.vertex[a], 2 * mu * r.value * r.grad[a]);
+            const int ka = p.variableOf[r.vertex[a]];
+            if (ka >= 0) system->diagonal(ka) += 2 * mu * r.grad[a] * r.grad[a].transpose();
+          }
+          const auto& pr = system->cornerPairs(c);
+          for (int q = 0; q < 3; ++q)
+            system->add(pr[q], p.variableOf[r.vertex[ends[q][0]]], 2 * mu * r.grad[ends[q][0]] * r.grad[ends[q][1]].transpose());
+        }
+        bool accepted = false;
+        double trialObjective = 0, trialPhi = 0;
+        for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
+          const auto tf = Clock::now();
+          solver.factorize(system->assemble(kappa * hScale));
+          report.factorSeconds += std::chrono::duration<double>(Clock::now() - tf).count();
+          ++report.factorizations;
+          if (solver.info() == Eigen::Success) step = solver.solve(-gradient);
+          if (solver.info() != Eigen::Success || !step.allFinite()) {
+            kappa *= 10;
+            continue;
+          }
+          // Backtracking on the same factor before κ grows (a factorization
+          // costs more than 20 evaluations of Φ). A trial the guard refuses
+          // is shortened by κ: holding the vertices it names, as the exact
+          // steps do, froze the stretched wires there (the blade's net at
+          // ℓ = 1.2 stalled at 4% edge error).
+          int cut = 0;
+          for (double alpha = 1; cut < 3; ++cut, alpha /= 2) {
+            for (int k = 0; k < n; ++k) trial[p.vertexOf[k]] = y[p.vertexOf[k]] + alpha * step.segment<3>(3 * k);
+            trialObjective = objectiveAt(trial, trialFeet);
+            trialPhi = trialObjective + mu * penaltyAt(trial);
+            if (!(trialPhi < phi)) continue;
+            accepted = !verdictOn(trial).refused;
+            break;
+          }
+          if (!accepted) kappa *= 4;
+          else if (cut == 0) kappa = std::max(1e-6, kappa / 3);
+        }
+        if (!accepted) break;
+        ++report.continuationSteps;
+        double maxMove = 0;
+        for (int k = 0; k < n; ++k) maxMove = std::max(maxMove, (trial[p.vertexOf[k]] - y[p.vertexOf[k]]).norm());
+        const double gain = (phi - trialPhi) / std::max(phi, 1e-300);
+        y.swap(trial);
+        feet.swap(trialFeet);
+        objective = trialObjective;
+        phi = trialPhi;
+        if (s.proceed && !s.proceed(report.continuationSteps, y)) {
+          report.stop = "stopped";
+          report.rejected = "stopped during the basin hop";
+          report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+          return report;
+        }
+        flat = gain <= s.objectiveTolerance ? flat + 1 : 0;
+        if (flat >= 2 || maxMove <= s.stepTolerance * ell) break;
+      }
+      // The multipliers the penalty leaves: λ = 2μc (∇f + 2μc∇c = 0).
+      for (int e = 0; e < ne; ++e) tension[e] = 2 * mu * ((y[p.edges[e][0]] - y[p.edges[e][1]]).norm() - ell);
+      // Done once within the tolerances. A level that did not halve the
+      // violation is stuck (its steps are refused where wires would cross,
+      // and the wires there stay stretched): the exact steps take over if it
+      // is near enough for them, else the hop is given up. The facade's
+      // Phase II start stalls at 0.9% (the exact steps do not finish it
+      // either), the cap's at 4%.
+      const SolverMetrics lm = measure(p, y, nullptr, threads);
+      const double levelViolation = violation(lm);
+      if (levelViolation <= 1) break;
+      if (level > 0 && levelViolation > 0.5 * lastViolation) {
+        if (lm.maxEdgeError <= kExactStepsEdgeError && lm.maxShearViolationDeg <= kExactStepsShearDeg) break;
+        report.stop = report.rejected = "the continuation could not take the constraints up again";
+        report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        return report;
+      }
+      lastViolation = levelViolation;
+    }
+    objective = objectiveAt(y, feet);
+    currentViolation = violation(measure(p, y, &feet, threads));
+    report.continuationObjective = objective;
+    for (int c = 0; c < nc; ++c)
+      if (cornerRow(p.corners[c], y, ell, sinLimit).value > 0) {
+        active[c] = 1;
+        cornerLambda[c] = 2 * lastMu * cornerRow(p.corners[c], y, ell, sinLimit).value;
+      }
+    markViolatedCorners(y);
+    const std::vector<char> wasCoupled = coupled;
+    coupleNearCorners(y);
+    if (coupled != wasCoupled) {
+      system = std::make_unique<BlockSystem>(p, coupled);
+      solver.analyzePattern(system->pattern());
+    }
+  }
   for (int it = 0; it < s.maxSteps; ++it) {
     if (outOfTime()) {
       report.stop = "time limit";
-      if (report.steps == 0) report.rejected = kNoTimeForAStep;
+      if (report.steps == 0 && report.continuationSteps == 0) report.rejected = kNoTimeForAStep;
       break;
     }
     report.stop = "step limit";
@@ -271,32 +460,9 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     // the wires' curvature where they pull) plus ρJᵀJ.
     system->clear();
     gradient.setZero();
-    auto addGradient = [&](int v, const Vec3& g) {
-      const int k = p.variableOf[v];
-      if (k >= 0) gradient.segment<3>(3 * k) += g;
-    };
-    const double coef[3] = {1, -2, 1};
-    const int ends[3][2] = {{0, 1}, {1, 2}, {0, 2}};
-    for (int t = 0; t < static_cast<int>(p.triples.size()); ++t) {
-      const auto& tr = p.triples[t];
-      const Vec3 r = y[tr[0]] - 2 * y[tr[1]] + y[tr[2]];
-      for (int a = 0; a < 3; ++a) {
-        addGradient(tr[a], 2 * wFair * coef[a] * r);
-        const int ka = p.variableOf[tr[a]];
-        if (ka >= 0) system->diagonal(ka) += 2 * wFair * coef[a] * coef[a] * Eigen::Matrix3d::Identity();
-      }
-      const auto& pr = system->triplePairs(t);
-      for (int q = 0; q < 3; ++q)
-        system->add(pr[q], p.variableOf[tr[ends[q][0]]], 2 * wFair * coef[ends[q][0]] * coef[ends[q][1]] * Eigen::Matrix3d::Identity());
-    }
-    for (int k = 0; k < n; ++k) {
-      const int v = p.vertexOf[k];
-      const GuideFoot& foot = feet[v];
-      const double w = wClose * foot.weight;
-      gradient.segment<3>(3 * k) += 2 * w * (y[v] - foot.point);
+    addObjectiveTerms();
+    for (int k = 0; k < n; ++k)
       if (held[k]) system->diagonal(k) += rho * Eigen::Matrix3d::Identity();
-      system->diagonal(k) += 2 * w * p.projection.displacementJacobian(foot);
-    }
     rows.clear();
     std::vector<int> rowPairs;  // three per row (edges: one used)
     for (int e = 0; e < ne; ++e) {
@@ -447,13 +613,13 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     }
     if (timedOut) {
       report.stop = "time limit";
-      if (report.steps == 0) report.rejected = kNoTimeForAStep;
+      if (report.steps == 0 && report.continuationSteps == 0) report.rejected = kNoTimeForAStep;
       break;
     }
     if (!accepted) {
       report.stoppedAtCrossing = crossed;
       report.stop = crossed ? "every shorter step would cross wires too" : "no step lowers the merit";
-      if (report.steps == 0) report.rejected = crossed ? "every step crossed wires" : "no step lowers the objective";
+      if (report.steps == 0 && report.continuationSteps == 0) report.rejected = crossed ? "every step crossed wires" : "no step lowers the objective";
       break;
     }
     kappa = std::max(1e-6, kappa / 3);
@@ -473,7 +639,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     feet.swap(trialFeet);
     objective = trialObjective;
     currentViolation = trialViolation;
-    if (s.proceed && !s.proceed(report.steps, y)) {
+    if (s.proceed && !s.proceed(report.continuationSteps + report.steps, y)) {
       report.stop = "stopped";
       break;
     }
@@ -499,13 +665,24 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     }
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (report.steps == 0) return report;
+  if (report.steps == 0 && report.continuationSteps == 0) return report;
   for (const Vec3& v : y)
     if (!isFinite(v)) {
       report.rejected = "not finite";
       return report;
     }
-  const SolverMetrics after = measure(p, y, nullptr, threads);
+  SolverMetrics after = measure(p, y, nullptr, threads);
+  // The hop's exact steps may end just outside the tolerances (the blade's
+  // 15k net: out of time at 0.18% edge error, 29% below the exact steps'
+  // end); the constraint polish finishes it, and the guard checks its move.
+  if (s.penaltyLevels > 0 && !isFeasible(after, o)) {
+    std::vector<Vec3> polished = y;
+    if (polishConstraints(p, polished, o).feasible && !verdictOn(polished).refused) {
+      y.swap(polished);
+      after = measure(p, y, nullptr, threads);
+      report.polished = true;
+    }
+  }
   if (!isFeasible(after, o)) {
     report.rejected = "infeasible (" + infeasibilityText(after, o) + ")";
     return report;
@@ -517,6 +694,51 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   report.accepted = true;
   report.objectiveAfter = after.objective();
   x.swap(y);
+  report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace
+
+RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
+                                         const RefinementSettings& s, const CrossingGuard& crossesItself) {
+  const auto t0 = Clock::now();
+  RefinementSettings exact = s;
+  exact.penaltyLevels = 0;
+  if (s.totalSeconds > 0) exact.timeLimitSeconds = exact.timeLimitSeconds > 0 ? std::min(exact.timeLimitSeconds, s.totalSeconds) : s.totalSeconds;
+  RefinementReport report = refineFrom(p, x, o, exact, crossesItself);
+  // The exact steps end in the basin they start in. From their end, a
+  // penalty continuation lets the constraints go and takes them up again
+  // (a basin hop); its result is kept when it is feasible, crossing-free
+  // and lower still.
+  if (s.penaltyLevels <= 0 || !report.attempted || report.stop == "stopped") return report;
+  RefinementSettings hop = s;
+  hop.timeLimitSeconds = s.hopSeconds > 0 ? s.hopSeconds : s.timeLimitSeconds;
+  if (s.totalSeconds > 0) {
+    const double left = s.totalSeconds - std::chrono::duration<double>(Clock::now() - t0).count();
+    if (left <= 0) return report;
+    hop.timeLimitSeconds = hop.timeLimitSeconds > 0 ? std::min(hop.timeLimitSeconds, left) : left;
+  }
+  const int offset = report.steps;
+  if (s.proceed) hop.proceed = [&, offset](int step, const std::vector<Vec3>& y) { return s.proceed(offset + step, y); };
+  std::vector<Vec3> hopped = x;
+  const RefinementReport b = refineFrom(p, hopped, o, hop, crossesItself);
+  report.steps += b.steps;
+  report.factorizations += b.factorizations;
+  report.factorSeconds += b.factorSeconds;
+  report.heldVertices += b.heldVertices;
+  report.continuationSteps = b.continuationSteps;
+  report.continuationObjective = b.continuationObjective;
+  report.hopObjective = b.accepted ? b.objectiveAfter : b.objectiveBefore;
+  report.hopStop = b.accepted ? b.stop + (b.polished ? ", then polished" : "") : b.rejected;
+  report.polished = b.accepted && b.polished;
+  if (b.stop == "stopped") report.stop = "stopped";  // the exact steps' result is kept
+  if (b.accepted) {
+    x.swap(hopped);
+    report.accepted = true;
+    report.hopAccepted = true;
+    report.objectiveAfter = b.objectiveAfter;
+  }
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return report;
 }

@@ -29,6 +29,17 @@
 // shortened until it does not (the refinement ends when none is short
 // enough); the result replaces x only when it meets the tolerances and
 // lowers the objective: a refinement never makes a result worse.
+//
+// The exact steps end in the basin they start in, and ADMM's is not always
+// the best one near: on the camel's 18k net 3% above where the Ceres
+// reference goes by its penalty continuation. So a basin hop may follow
+// (RefinementSettings::penaltyLevels): from the exact steps' end the
+// constraints are made soft, f + μ(Σc² + Σh⁺²), minimized by Levenberg–
+// Marquardt with μ tightened ×10 a level until they hold, then exact steps
+// again (and the constraint polish if those end just outside the
+// tolerances); the hop's result is kept when it is feasible, crossing-free
+// and lower still (the camel: +3.0% → +0.5% above its reference; the
+// blade's 15k net 29% lower).
 
 #include <functional>
 #include <string>
@@ -67,7 +78,17 @@ struct RefinementSettings {
   // end: the camel's 18k net gains 0.05% a step for 110 steps, with steps
   // of 0.02% among them.
   double windowTolerance = 1e-3;
-  double timeLimitSeconds = 0;  // 0: none
+  // The basin hop after the exact steps: a penalty continuation from their
+  // end, f + μ(Σc² + Σh⁺²) with μ from firstPenalty × H's scale, × penaltyGrowth
+  // a level, each level at most levelSteps steps, up to penaltyLevels levels
+  // (fewer once its point is within the tolerances), then exact steps
+  // again; kept when lower. 0: no hop.
+  int penaltyLevels = 0;
+  double firstPenalty = 3, penaltyGrowth = 10;
+  int levelSteps = 40;
+  double timeLimitSeconds = 0;  // the exact steps' limit; 0: none
+  double hopSeconds = 0;        // the hop's; 0: as timeLimitSeconds
+  double totalSeconds = 0;      // both together (the run's time limit); 0: none
   int threads = 0;
   // Called after every step taken (its count, the positions); returning
   // false stops the stage there (the Optimizer dock's Stop, progress).
@@ -79,6 +100,12 @@ struct RefinementReport {
   bool accepted = false;  // x was replaced
   int steps = 0;          // steps taken
   int factorizations = 0; // of the Newton system (a rejected step costs one more)
+  int continuationSteps = 0;  // steps of the penalty continuation
+  double continuationObjective = 0;  // f where the continuation handed over
+  bool hopAccepted = false;   // the basin hop's result was kept
+  bool polished = false;      // its end was polished onto the constraints (constraint_polish.h)
+  double hopObjective = 0;    // where the hop ended (its start when not kept)
+  std::string hopStop;        // how the hop's steps ended, or why it was not kept
   double objectiveBefore = 0, objectiveAfter = 0;
   double seconds = 0, factorSeconds = 0;
   bool stoppedAtCrossing = false;  // it ended because every step it tried would cross wires
