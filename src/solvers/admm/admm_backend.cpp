@@ -107,7 +107,7 @@ class AdmmBackend final : public SolverBackend {
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
       out.details.emplace_back("Newton factorizations", r.refinement.factorizations);
-      if (r.refinement.continuationSteps > 0) {
+      if (!r.refinement.hopStop.empty()) {
         out.details.emplace_back("basin hop: penalty-continuation steps", r.refinement.continuationSteps);
         if (r.refinement.continuationObjective > 0)
           out.details.emplace_back("basin hop: objective after the continuation", r.refinement.continuationObjective);

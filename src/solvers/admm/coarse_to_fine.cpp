@@ -181,6 +181,9 @@ std::vector<Vec3> climb(const WireMeshProblem& p, const std::vector<Vec3>& start
     // lower). The coarsest level's ADMM converges on its own.
     const int levelVariables = static_cast<int>(level.problem.vertexOf.size());
     ls.newton = s.newton && ls.warmStart && levelVariables >= cs.minNewtonVariables && levelVariables <= cs.maxNewtonVariables;
+    // No basin hop on a level: it would double the stage's time for a
+    // start; the fine run's own stage and hop choose the basin.
+    ls.newtonContinuation = 0;
     ls.maxIterations = std::min(s.maxIterations, cs.maxLevelIterations);
     // Below a few thousand variables an iteration is shorter than waking a
     // second thread (solvers/admm/admm_backend.cpp).

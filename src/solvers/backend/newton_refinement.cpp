@@ -731,6 +731,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   report.continuationObjective = b.continuationObjective;
   report.hopObjective = b.accepted ? b.objectiveAfter : b.objectiveBefore;
   report.hopStop = b.accepted ? b.stop + (b.polished ? ", then polished" : "") : b.rejected;
+  if (report.hopStop.empty()) report.hopStop = "no step taken";
   report.polished = b.accepted && b.polished;
   if (b.stop == "stopped") report.stop = "stopped";  // the exact steps' result is kept
   if (b.accepted) {
