@@ -14,6 +14,19 @@
 #include "core/error.h"
 #include "core/geometry.h"
 
+// Whether this build runs under AddressSanitizer (the asan and fuzz
+// presets), where compute-heavy tests on real meshes run 15× slower.
+#if defined(__SANITIZE_ADDRESS__)
+#define WM_UNDER_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WM_UNDER_SANITIZER 1
+#endif
+#endif
+#ifndef WM_UNDER_SANITIZER
+#define WM_UNDER_SANITIZER 0
+#endif
+
 namespace wm::test {
 
 // The signed area of the spherical triangle (a, b, c) of unit vectors (Van

@@ -375,6 +375,10 @@ class TestNewtonRefinement : public QObject {
   // point, feasible, kept, and crossing no wires ADMM's result did not.
   // (Measured: 0.9% lower.)
   void theBasinHopLeavesTheBasinTheExactStepsEndIn() {
+    // 10 s here; 155 s under AddressSanitizer, against the suite's 300 s
+    // limit with another test beside it. The sanitizer build runs the hop's
+    // code in aStopDuringTheBasinHopKeepsTheExactStepsResult.
+    if (WM_UNDER_SANITIZER) QSKIP("the camel's basin hop takes minutes under the sanitizers; the release suite runs it");
     Fixture f;
     attachGuide(f, readGuideFile(WM_TEST_DATA_DIR "/meshes/cgal/camel.off"));
     const Vec3 flank(0.15286, 0.16321, -0.10535);
