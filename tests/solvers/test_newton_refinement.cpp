@@ -256,7 +256,7 @@ class TestNewtonRefinement : public QObject {
     const SolveResult with = admm->solve(p, start, o, {});
     o.backendOptions["newton"] = 0;
     const SolveResult without = admm->solve(p, start, o, {});
-    QVERIFY2(with.stopReason.find("refined (Newton)") != std::string::npos, with.stopReason.c_str());
+    QVERIFY2(with.stopReason.find("refined (Newton") != std::string::npos, with.stopReason.c_str());
     QVERIFY2(without.stopReason.find("Newton") == std::string::npos, without.stopReason.c_str());
     auto hasDetail = [](const SolveResult& r) {
       for (const auto& [label, value] : r.details)

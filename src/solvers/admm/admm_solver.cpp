@@ -713,7 +713,9 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     }
     result.refinement = refineToStationaryPoint(p_, best, s_, rs, guard);
     if (result.refinement.accepted)
-      result.stopReason += result.refinement.stop == "stopped" ? ", then refined (Newton, stopped)" : ", then refined (Newton)";
+      result.stopReason += result.refinement.stop == "stopped" ? ", then refined (Newton, stopped)"
+                           : result.refinement.hopAccepted    ? ", then refined (Newton and a basin hop)"
+                                                              : ", then refined (Newton)";
   }
   result.positions = best;
   // The last entry describes the kept positions, so every run ends on a
