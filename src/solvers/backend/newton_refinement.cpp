@@ -330,7 +330,10 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     double lastViolation = std::numeric_limits<double>::infinity();
     for (int level = 0; level < s.penaltyLevels && !outOfTime(); ++level, mu *= s.penaltyGrowth) {
       lastMu = mu;
-      bool missing = false;  // corners beyond γmax need their diagonal pair in the pattern
+      // Corners beyond γmax need their diagonal pair in the pattern; one
+      // pushed past it within a level lacks that block of its Gauss–Newton
+      // term until the next level (an approximate Hessian, still descent).
+      bool missing = false;
       for (int c = 0; c < nc; ++c)
         if (!coupled[c] && cornerRow(p.corners[c], y, ell, coupledLimit).value > 0) coupled[c] = 1, missing = true;
       if (missing) {
