@@ -11,9 +11,9 @@
 #include <cmath>
 #include <thread>
 
+#include "io/mesh_io.h"
 #include "solver_fixtures.h"
 #include "solvers/admm/admm_solver.h"
-#include "io/mesh_io.h"
 #include "solvers/backend/newton_refinement.h"
 #include "spatial/self_intersections.h"
 #include "test_support.h"
@@ -365,7 +365,6 @@ class TestNewtonRefinement : public QObject {
     QCOMPARE(QString::fromStdString(window.stop), QString("converged"));
   }
 
-  // Far outside the constraints it does not try (that is ADMM's work).
   // §4.2.4's problem has more than one basin on a real guide, and the exact
   // steps end in the one they start in. On the camel of data/meshes/cgal at
   // ℓ = 0.02 (its flank, fairness-dominated) the exact steps from ADMM's
@@ -414,6 +413,7 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(newSelfIntersectionPairs(findSelfIntersections(f.net, start), findSelfIntersections(f.net, y)).empty());
   }
 
+  // Far outside the constraints it does not try (that is ADMM's work).
   void aFarInfeasibleStartIsNotRefined() {
     const Fixture f = capFixture();
     const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});

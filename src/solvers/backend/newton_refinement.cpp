@@ -439,11 +439,13 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     objective = objectiveAt(y, feet);
     currentViolation = violation(measure(p, y, &feet, threads));
     report.continuationObjective = objective;
-    for (int c = 0; c < nc; ++c)
-      if (cornerRow(p.corners[c], y, ell, sinLimit).value > 0) {
+    for (int c = 0; c < nc; ++c) {
+      const double h = cornerRow(p.corners[c], y, ell, sinLimit).value;
+      if (h > 0) {
         active[c] = 1;
-        cornerLambda[c] = 2 * lastMu * cornerRow(p.corners[c], y, ell, sinLimit).value;
+        cornerLambda[c] = 2 * lastMu * h;  // λ = 2μh⁺, as the wires' 2μc
       }
+    }
     markViolatedCorners(y);
     const std::vector<char> wasCoupled = coupled;
     coupleNearCorners(y);
