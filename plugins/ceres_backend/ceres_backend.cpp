@@ -27,6 +27,7 @@
 
 #include "core/error.h"
 #include "solvers/problem/guide_projection.h"
+#include "solvers/backend/serial_openmp_scope.h"
 #include "solvers/backend/solver_plugin.h"
 
 namespace wm {
@@ -199,9 +200,11 @@ class CeresBackend final : public SolverBackend {
      private:
       std::function<ceres::CallbackReturnType(const ceres::IterationSummary&)> f_;
     };
+    const int ownLevels = openMpActiveLevels();  // for measure() inside Solve's serial scope
     Recorder recorder([&](const ceres::IterationSummary& s) {
       if (s.iteration == 0) return ceres::SOLVER_CONTINUE;  // the stage's initial evaluation
       ++iteration;
+      const ParallelOpenMpScope ownRegions(ownLevels);
       SolverMetrics m = measure(p, x, &feet, threads);
       m.iteration = iteration;
       m.seconds = since(tSolve);
@@ -244,7 +247,13 @@ class CeresBackend final : public SolverBackend {
       options.max_num_iterations = std::max(1, o.maxIterations - iteration);
       if (o.timeLimitSeconds > 0) options.max_solver_time_in_seconds = std::max(1e-3, o.timeLimitSeconds - since(tSolve));
       ceres::Solver::Summary summary;
-      ceres::Solve(options, &problem, &summary);
+      {
+        // CHOLMOD, inside Solve, runs its regions on this thread: its own 4
+        // OpenMP threads oversubscribe 2 cores (serial_openmp_scope.h).
+        // Ceres' evaluation threads are C++ threads, not affected.
+        const SerialOpenMpScope serialCholmod;
+        ceres::Solve(options, &problem, &summary);
+      }
       if (summary.termination_type == ceres::FAILURE)
         throw WireMeshError(ErrorKind::Numerical, "ceres: " + summary.message + "; the net is unchanged");
       for (const Vec3& v : x)

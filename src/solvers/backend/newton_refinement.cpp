@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "solvers/backend/constraint_polish.h"
+#include "solvers/backend/serial_openmp_scope.h"
 #include "solvers/problem/constraint_rows.h"
 #include "spatial/self_intersections.h"
 
@@ -18,7 +19,39 @@ namespace wm {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// CHOLMOD's supernodal Cholesky with its OpenMP regions on the calling thread
+// (serial_openmp_scope.h: its own 4 threads on 2 cores made the mushroom's
+// factorizations 2.3× slower). AMD, METIS and CHOLMOD's nested dissection,
+// the least fill kept: the analysis runs once and the bull's 20k-vertex
+// factorization drops from 0.95 s (AMD alone, CHOLMOD's default here) to
+// 0.73 s. An indefinite trial (small κ) is answered by raising κ; CHOLMOD's
+// warning on stderr would only alarm the user.
+class SupernodalCholesky {
+ public:
+  SupernodalCholesky() {
+    solver_.cholmod().nmethods = 4;
+    solver_.cholmod().print = 0;
+  }
+  void analyzePattern(const SparseMatrix& a) {
+    const SerialOpenMpScope serial;
+    solver_.analyzePattern(a);
+  }
+  void factorize(const SparseMatrix& a) {
+    const SerialOpenMpScope serial;
+    solver_.factorize(a);
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) {
+    const SerialOpenMpScope serial;
+    return solver_.solve(b);
+  }
+  Eigen::ComputationInfo info() const { return solver_.info(); }
+
+ private:
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver_;
+};
 
 using Row = ConstraintRow;
 
@@ -208,14 +241,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   };
   coupleNearCorners(y);
   auto system = std::make_unique<BlockSystem>(p, coupled);
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver;
-  // AMD, METIS and CHOLMOD's nested dissection, the least fill kept: the
-  // analysis runs once and the bull's 20k-vertex factorization drops from
-  // 0.95 s (AMD alone, CHOLMOD's default here) to 0.73 s.
-  solver.cholmod().nmethods = 4;
-  // An indefinite trial (small κ) is answered by raising κ; CHOLMOD's
-  // warning on stderr would only alarm the user.
-  solver.cholmod().print = 0;
+  SupernodalCholesky solver;
   solver.analyzePattern(system->pattern());
   Eigen::VectorXd gradient(3 * n), step(3 * n);
   double objective = objectiveAt(y, feet);
