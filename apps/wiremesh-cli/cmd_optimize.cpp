@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <climits>
 #include <filesystem>
 #include <functional>
@@ -184,11 +185,26 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
     err << "wiremesh-cli: note: the " << req.backend << " backend does not use '" << o << "'\n";
   const bool terminal = isatty(fileno(stdout));
   const int total = std::max(1, req.solver.maxIterations);
+  int lastIteration = 0;  // the iterations' last, from which the Newton steps count
   const OptimizeOutcome res = runOptimization(doc.state(), req, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
-    if (terminal && (m.iteration % 5 == 0 || m.iteration == total)) {
-      const int width = 30, filled = width * m.iteration / total;
-      out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << m.iteration << "/" << total
-          << "  edge " << fmt(100 * m.maxEdgeError, 3) << "%  shear +" << fmt(m.maxShearViolationDeg, 3) << "°" << std::flush;
+    if (!terminal) return true;
+    const auto constraints = [&] {
+      return "  edge " + fmt(100 * m.maxEdgeError, 3) + "%  shear +" + fmt(m.maxShearViolationDeg, 3) + "°";
+    };
+    if (m.stage == SolverStage::Iterations) {
+      lastIteration = m.iteration;
+      if (m.iteration % 5 == 0 || m.iteration == total) {
+        // The bar is full once the budget is (a coarse level's count may
+        // run on): never more than its width.
+        const int width = 30, filled = std::clamp(width * m.iteration / total, 0, width);
+        out << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << m.iteration << "/" << total
+            << constraints() << "    " << std::flush;
+      }
+    } else {
+      // The Newton stage comes after the budget; the hop's constraints are
+      // soft on purpose, so its edge error says why it rises.
+      out << "\r" << (m.stage == SolverStage::BasinHop ? "basin hop (constraints relaxed), step " : "Newton step ")
+          << m.iteration - lastIteration << constraints() << "        " << std::flush;
     }
     return true;
   }, &registry);

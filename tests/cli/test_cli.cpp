@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QElapsedTimer>
 #include <QProcess>
+#include <QStandardPaths>
 
 #include <cstring>
 #include <QRegularExpression>
@@ -278,6 +279,27 @@ class TestCli : public QObject {
     QVERIFY(lines[0].startsWith("iteration,seconds,max_edge_error"));
     QCOMPARE(cli({"optimize", path("cap.wmd"), "--net", "3", "-o", path("x.wmd")}).code, 2);
     QCOMPARE(cli({"optimize", path("cap.wmd"), "--shear-limit", "95", "-o", path("x.wmd")}).code, 2);
+  }
+
+  // On a terminal the progress bar goes on into the Newton steps that follow
+  // the iteration budget and says which stage it is in (the basin hop's
+  // constraints are soft on purpose). It had drawn a bar wider than itself
+  // there and ended in "unexpected error" without writing the result.
+  // `script` (util-linux) gives the command a terminal.
+  void onATerminalTheProgressGoesOnThroughTheNewtonSteps() {
+    const QString script = QStandardPaths::findExecutable("script");
+    if (script.isEmpty()) QSKIP("no script(1) to give the command a terminal");
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("capt.wmd")}).code, 0);
+    QProcess p;
+    p.start(script, {"-q", "-e", "-c",
+                     QString("'%1' optimize '%2' --iterations 20 -o '%3'").arg(WM_CLI_PATH, path("capt.wmd"), path("capto.wmd")),
+                     "/dev/null"});
+    QVERIFY(p.waitForFinished(120000));
+    const QString out = QString::fromUtf8(p.readAllStandardOutput());
+    QVERIFY2(p.exitCode() == 0, qPrintable(out.right(400)));
+    QVERIFY2(out.contains("Newton step"), qPrintable(out.right(400)));
+    QVERIFY(out.contains("optimized net 0"));
+    QVERIFY(QFileInfo::exists(path("capto.wmd")));
   }
 
   // Bad settings are answered, never a signal: --iterations 0 measures the

@@ -287,11 +287,17 @@ class TestNewtonRefinement : public QObject {
     // build's arithmetic does).
     const AdmmResult first = AdmmSolver(p, s).solve(start);
     const int admmIterations = first.iterations;
+    bool stagesNamed = true;  // the iterations' metrics say so, the steps' say Newton
     const AdmmResult stopped = AdmmSolver(p, s).solve(start, [&](const SolverMetrics& m, const std::vector<Vec3>&) {
-      if (m.iteration <= admmIterations && newtonCalls == 0) return true;
+      if (m.iteration <= admmIterations && newtonCalls == 0) {
+        stagesNamed = stagesNamed && m.stage == SolverStage::Iterations;
+        return true;
+      }
       ++newtonCalls;
+      stagesNamed = stagesNamed && m.stage == SolverStage::Newton;
       return m.iteration < admmIterations + 1;
     });
+    QVERIFY(stagesNamed);
     QCOMPARE(stopped.refinement.stop, std::string("stopped"));
     QCOMPARE(stopped.refinement.steps, 1);
     QCOMPARE(newtonCalls, 1);
@@ -314,8 +320,10 @@ class TestNewtonRefinement : public QObject {
     QVERIFY2(plain.accepted, plain.rejected.c_str());
     rs.penaltyLevels = 6;
     std::vector<int> seen;
-    rs.proceed = [&](int step, const std::vector<Vec3>&) {
+    std::vector<SolverStage> stages;
+    rs.proceed = [&](int step, SolverStage stage, const std::vector<Vec3>&) {
       seen.push_back(step);
+      stages.push_back(stage);
       return step <= plain.steps;
     };
     std::vector<Vec3> x = admm;
@@ -326,6 +334,10 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(x == exact);
     QCOMPARE(static_cast<int>(seen.size()), plain.steps + 1);
     for (size_t k = 0; k < seen.size(); ++k) QCOMPARE(seen[k], static_cast<int>(k) + 1);
+    // The exact steps are Newton's; the step the Stop came at is the hop's
+    // (its constraints soft: the plot marks it).
+    for (size_t k = 0; k + 1 < stages.size(); ++k) QVERIFY(stages[k] == SolverStage::Newton);
+    QVERIFY(stages.back() == SolverStage::BasinHop);
   }
 
   // The stopping rule's window: the decrease of the last kProgressWindow

@@ -680,6 +680,10 @@ class TestMainWindow : public QObject {
     QTRY_COMPARE(doc->undoStack()->count(), steps + 1);
     QVERIFY(doc->nets()[netIndex].net != before);
     QVERIFY(solver->plottedPoints() > 0);
+    // A hop that was kept took steps, and every one of them is marked on the
+    // plot (its constraints are soft on purpose); none of ADMM's is.
+    if (solver->lastMessage().contains("basin hop")) QVERIFY(solver->plottedHopPoints() > 0);
+    QVERIFY(solver->plottedHopPoints() < solver->plottedPoints());
     QVERIFY2(solver->lastMessage().contains("Optimized"), qPrintable(solver->lastMessage()));
     QVERIFY(solver->lastMessage().contains("self-intersection"));
     QCOMPARE(solver->lastSelfIntersections(), 0);  // a cap does not fold

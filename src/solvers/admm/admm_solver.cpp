@@ -703,8 +703,9 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // convergence plot goes on through them.
     if (callback) {
       const int lastIteration = result.history.empty() ? 0 : result.history.back().iteration;
-      rs.proceed = [&, lastIteration](int step, const std::vector<Vec3>& y) {
+      rs.proceed = [&, lastIteration](int step, SolverStage stage, const std::vector<Vec3>& y) {
         SolverMetrics m = measure(p_, y, nullptr, threads);
+        m.stage = stage;
         m.iteration = lastIteration + step;
         m.seconds = since(tSolve);
         m.penalty = mu_;

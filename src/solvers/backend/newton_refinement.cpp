@@ -434,7 +434,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
         feet.swap(trialFeet);
         objective = trialObjective;
         phi = trialPhi;
-        if (s.proceed && !s.proceed(report.continuationSteps, y)) {
+        if (s.proceed && !s.proceed(report.continuationSteps, SolverStage::BasinHop, y)) {
           report.stop = "stopped";
           report.rejected = "stopped during the basin hop";
           report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -670,7 +670,8 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     feet.swap(trialFeet);
     objective = trialObjective;
     currentViolation = trialViolation;
-    if (s.proceed && !s.proceed(report.continuationSteps + report.steps, y)) {
+    if (s.proceed && !s.proceed(report.continuationSteps + report.steps,
+                                 s.penaltyLevels > 0 ? SolverStage::BasinHop : SolverStage::Newton, y)) {
       report.stop = "stopped";
       break;
     }
@@ -751,7 +752,8 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     hop.timeLimitSeconds = hop.timeLimitSeconds > 0 ? std::min(hop.timeLimitSeconds, left) : left;
   }
   const int offset = report.steps;
-  if (s.proceed) hop.proceed = [&, offset](int step, const std::vector<Vec3>& y) { return s.proceed(offset + step, y); };
+  if (s.proceed)
+    hop.proceed = [&, offset](int step, SolverStage stage, const std::vector<Vec3>& y) { return s.proceed(offset + step, stage, y); };
   std::vector<Vec3> hopped = x;
   const RefinementReport b = refineFrom(p, hopped, o, hop, crossesItself);
   report.steps += b.steps;

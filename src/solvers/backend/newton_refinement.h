@@ -90,9 +90,10 @@ struct RefinementSettings {
   double hopSeconds = 0;        // the hop's; 0: as timeLimitSeconds
   double totalSeconds = 0;      // both together (the run's time limit); 0: none
   int threads = 0;
-  // Called after every step taken (its count, the positions); returning
-  // false stops the stage there (the Optimizer dock's Stop, progress).
-  std::function<bool(int step, const std::vector<Vec3>& y)> proceed;
+  // Called after every step taken (its count, Newton or BasinHop, the
+  // positions); returning false stops the stage there (the Optimizer dock's
+  // Stop, progress).
+  std::function<bool(int step, SolverStage stage, const std::vector<Vec3>& y)> proceed;
 };
 
 struct RefinementReport {

@@ -59,8 +59,14 @@ struct WireMeshProblem {
   void build();
 };
 
+// Which part of a run a measurement comes from. In the basin hop the
+// constraints are soft on purpose (edge errors of a few percent) and taken
+// up again before it ends; the convergence plot and the CLI say so.
+enum class SolverStage { Iterations, Newton, BasinHop };
+
 // Per-iteration (cheap) and reporting-interval (exact) measurements.
 struct SolverMetrics {
+  SolverStage stage = SolverStage::Iterations;
   int iteration = 0;
   double seconds = 0;
   double maxEdgeError = 0, meanEdgeError = 0;  // relative to ℓ

@@ -16,6 +16,7 @@
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
+#include <QtCharts/QScatterSeries>
 #include <QtCharts/QLogValueAxis>
 #include <QtCharts/QValueAxis>
 
@@ -104,9 +105,16 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   shearSeries_->setName(tr("shear violation (°)"));
   deviationSeries_ = new QLineSeries(chart);
   deviationSeries_->setName(tr("mean deviation"));
+  // The basin hop makes the constraints soft on purpose (edge errors of a
+  // few percent) and takes them up again: its points are marked, so a
+  // rising edge error there does not read as the solver failing.
+  hopSeries_ = new QScatterSeries(chart);
+  hopSeries_->setName(tr("basin hop: constraints relaxed"));
+  hopSeries_->setMarkerSize(5);
   chart->addSeries(edgeSeries_);
   chart->addSeries(shearSeries_);
   chart->addSeries(deviationSeries_);
+  chart->addSeries(hopSeries_);
   xAxis_ = new QValueAxis(chart);
   xAxis_->setTitleText(tr("iteration"));
   xAxis_->setLabelFormat("%d");
@@ -115,7 +123,7 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   yAxis_->setLabelFormat("%.0e");
   chart->addAxis(xAxis_, Qt::AlignBottom);
   chart->addAxis(yAxis_, Qt::AlignLeft);
-  for (QLineSeries* s : {edgeSeries_, shearSeries_, deviationSeries_}) {
+  for (QXYSeries* s : std::initializer_list<QXYSeries*>{edgeSeries_, shearSeries_, deviationSeries_, hopSeries_}) {
     s->attachAxis(xAxis_);
     s->attachAxis(yAxis_);
   }
@@ -242,6 +250,7 @@ void SolverPanel::rebuildBackendOptions() {
 }
 void SolverPanel::setIterations(int n) { iterations_->setValue(n); }
 int SolverPanel::plottedPoints() const { return static_cast<int>(edgeSeries_->count()); }
+int SolverPanel::plottedHopPoints() const { return static_cast<int>(hopSeries_->count()); }
 
 
 void SolverPanel::addPoint(const SolverMetrics& m) {
@@ -250,6 +259,7 @@ void SolverPanel::addPoint(const SolverMetrics& m) {
   edgeSeries_->append(m.iteration, pos(100 * m.maxEdgeError));
   shearSeries_->append(m.iteration, pos(m.maxShearViolationDeg));
   deviationSeries_->append(m.iteration, pos(m.meanDeviation));
+  if (m.stage == SolverStage::BasinHop) hopSeries_->append(m.iteration, pos(100 * m.maxEdgeError));
   xAxis_->setRange(0, std::max(10, m.iteration));
   // Running range of the plotted values: O(1) per point on the UI thread.
   for (double y : {100 * m.maxEdgeError, m.maxShearViolationDeg, m.meanDeviation})
@@ -259,8 +269,12 @@ void SolverPanel::addPoint(const SolverMetrics& m) {
     }
   if (plotHi_ > 0)
     yAxis_->setRange(std::pow(10, std::floor(std::log10(plotLo_))), std::pow(10, std::ceil(std::log10(plotHi_))));
-  status_->setText(tr("iteration %1: edge error %2%, shear +%3°, mean deviation %4 %5")
-                       .arg(m.iteration)
+  const QString where = m.stage == SolverStage::BasinHop
+                            ? tr("basin hop (constraints relaxed on purpose, taken up again before it ends), step %1")
+                        : m.stage == SolverStage::Newton ? tr("Newton step %1")
+                                                         : tr("iteration %1");
+  status_->setText(tr("%1: edge error %2%, shear +%3°, mean deviation %4 %5")
+                       .arg(where.arg(m.iteration))
                        .arg(100 * m.maxEdgeError, 0, 'g', 3)
                        .arg(m.maxShearViolationDeg, 0, 'g', 3)
                        .arg(m.meanDeviation, 0, 'g', 3)
@@ -281,7 +295,7 @@ void SolverPanel::run() {
   // Only the chosen backend's own options: the others' values stay in the panel.
   for (const BackendOption& o : SolverRegistry::global().get(req.backend)->capabilities().options)
     req.solver.backendOptions[o.key] = backendOption(o.key);
-  for (QLineSeries* s : {edgeSeries_, shearSeries_, deviationSeries_}) s->clear();
+  for (QXYSeries* s : std::initializer_list<QXYSeries*>{edgeSeries_, shearSeries_, deviationSeries_, hopSeries_}) s->clear();
   plotLo_ = 1e300;
   plotHi_ = 0;
   // The worker gets a copy of the design (the guide is shared, immutable).
@@ -299,8 +313,10 @@ void SolverPanel::run() {
       *outcome = runOptimization(*state, req, [&](const SolverMetrics& m, const std::vector<Vec3>& x) {
         // Every few iterations, hand the metrics (and now and then the
         // positions) to the UI thread; never block on it.
-        if (m.iteration % 2 == 0 || m.iteration < 10) {
-          const bool redraw = m.iteration % 10 == 0;
+        // The Newton stage's steps come a few a second: each one is shown.
+        const bool step = m.stage != SolverStage::Iterations;
+        if (step || m.iteration % 2 == 0 || m.iteration < 10) {
+          const bool redraw = step || m.iteration % 10 == 0;
           std::vector<Vec3> positions = redraw ? x : std::vector<Vec3>{};
           QMetaObject::invokeMethod(
               qApp,

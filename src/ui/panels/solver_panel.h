@@ -25,6 +25,7 @@ class QLabel;
 class QFormLayout;
 class QChart;
 class QLineSeries;
+class QScatterSeries;
 class QLogValueAxis;
 class QValueAxis;
 class QChartView;
@@ -52,6 +53,7 @@ class SolverPanel : public QWidget {
   void setBackendOption(const std::string& key, double value);
   const QString& lastMessage() const { return lastMessage_; }
   int plottedPoints() const;
+  int plottedHopPoints() const;  // of them, the basin hop's (marked)
   int lastSelfIntersections() const { return lastSelfIntersections_; }
 
  public slots:
@@ -91,6 +93,7 @@ class SolverPanel : public QWidget {
   QLineSeries* edgeSeries_;
   QLineSeries* shearSeries_;
   QLineSeries* deviationSeries_;
+  QScatterSeries* hopSeries_;
   QValueAxis* xAxis_;
   QLogValueAxis* yAxis_;
   BackgroundJob job_;
