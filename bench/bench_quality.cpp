@@ -16,6 +16,7 @@
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
 //                                   [--time-limit S]    (ADMM stops after S seconds)
+//                                   [--objective-tolerance T] (ADMM's stopping rule; default 1e-3)
 //                                   [--admm-only]       (no Ceres rows)
 //                                   [--set KEY=VALUE]   (an ADMM backend option, e.g. coarseToFine=0)
 
@@ -157,11 +158,12 @@ int main(int argc, char** argv) {
   std::string only;  // run the cases whose name contains this
   int ceresVertexLimit = 100000;
   double admmTimeLimit = 0;  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
+  double objectiveTolerance = SolverOptions{}.objectiveTolerance;  // --objective-tolerance T: ADMM's stopping rule
   bool details = false;  // --details: the ADMM run's details (where its time went) on stderr
   std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options
   const char* usage =
       "usage: bench_quality [--meshes DIR] [--large] [--only NAME] [--budget N] [--reference-budget N]\n"
-      "                     [--ceres-up-to VERTICES] [--admm-only] [--time-limit S] [--set KEY=VALUE]... [--details]\n";
+      "                     [--ceres-up-to VERTICES] [--admm-only] [--time-limit S] [--objective-tolerance T] [--set KEY=VALUE]... [--details]\n";
   // An unknown argument ends the bench here, with what it takes: ignoring it
   // (a mistyped --only, a --help) started a run of half an hour.
   // A number for `option`, or an error naming it (std::stod alone says "stod").
@@ -195,6 +197,7 @@ int main(int argc, char** argv) {
       else if (a == "--only" && k + 1 < argc) only = argv[++k];
       else if (a == "--ceres-up-to" && k + 1 < argc) ceresVertexLimit = count(a, argv[++k]);
       else if (a == "--time-limit" && k + 1 < argc) admmTimeLimit = number(a, argv[++k]);
+      else if (a == "--objective-tolerance" && k + 1 < argc) objectiveTolerance = number(a, argv[++k]);
       else if (a == "--admm-only") ceresVertexLimit = 0;
       else if (a == "--details") details = true;
       else if (a == "--set" && k + 1 < argc) {
@@ -258,6 +261,7 @@ int main(int argc, char** argv) {
     SolverOptions admmOptions;
     admmOptions.maxIterations = budget;
     admmOptions.timeLimitSeconds = admmTimeLimit;
+    admmOptions.objectiveTolerance = objectiveTolerance;
     admmOptions.backendOptions = admmSet;
     try {
       // ADMM as the user runs it; then its result handed to Ceres.
