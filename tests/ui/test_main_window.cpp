@@ -684,6 +684,7 @@ class TestMainWindow : public QObject {
     // plot (its constraints are soft on purpose); none of ADMM's is.
     if (solver->lastMessage().contains("basin hop")) QVERIFY(solver->plottedHopPoints() > 0);
     QVERIFY(solver->plottedHopPoints() < solver->plottedPoints());
+    QVERIFY(solver->plotGoesForward());  // the Newton steps count on, and the kept result comes last
     QVERIFY2(solver->lastMessage().contains("Optimized"), qPrintable(solver->lastMessage()));
     QVERIFY(solver->lastMessage().contains("self-intersection"));
     QCOMPARE(solver->lastSelfIntersections(), 0);  // a cap does not fold

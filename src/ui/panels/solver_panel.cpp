@@ -109,8 +109,8 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   // few percent) and takes them up again: its points are marked, so a
   // rising edge error there does not read as the solver failing.
   hopSeries_ = new QScatterSeries(chart);
-  hopSeries_->setName(tr("basin hop: constraints relaxed"));
-  hopSeries_->setMarkerSize(5);
+  hopSeries_->setName(tr("basin hop (soft constraints)"));
+  hopSeries_->setMarkerSize(7);
   chart->addSeries(edgeSeries_);
   chart->addSeries(shearSeries_);
   chart->addSeries(deviationSeries_);
@@ -251,6 +251,11 @@ void SolverPanel::rebuildBackendOptions() {
 void SolverPanel::setIterations(int n) { iterations_->setValue(n); }
 int SolverPanel::plottedPoints() const { return static_cast<int>(edgeSeries_->count()); }
 int SolverPanel::plottedHopPoints() const { return static_cast<int>(hopSeries_->count()); }
+bool SolverPanel::plotGoesForward() const {
+  for (int k = 1; k < edgeSeries_->count(); ++k)
+    if (edgeSeries_->at(k).x() < edgeSeries_->at(k - 1).x()) return false;
+  return true;
+}
 
 
 void SolverPanel::addPoint(const SolverMetrics& m) {
@@ -260,7 +265,8 @@ void SolverPanel::addPoint(const SolverMetrics& m) {
   shearSeries_->append(m.iteration, pos(m.maxShearViolationDeg));
   deviationSeries_->append(m.iteration, pos(m.meanDeviation));
   if (m.stage == SolverStage::BasinHop) hopSeries_->append(m.iteration, pos(100 * m.maxEdgeError));
-  xAxis_->setRange(0, std::max(10, m.iteration));
+  plotLastIteration_ = std::max(plotLastIteration_, m.iteration);
+  xAxis_->setRange(0, std::max(10, plotLastIteration_));
   // Running range of the plotted values: O(1) per point on the UI thread.
   for (double y : {100 * m.maxEdgeError, m.maxShearViolationDeg, m.meanDeviation})
     if (y > 1e-12) {
@@ -298,6 +304,7 @@ void SolverPanel::run() {
   for (QXYSeries* s : std::initializer_list<QXYSeries*>{edgeSeries_, shearSeries_, deviationSeries_, hopSeries_}) s->clear();
   plotLo_ = 1e300;
   plotHi_ = 0;
+  plotLastIteration_ = 0;
   // The worker gets a copy of the design (the guide is shared, immutable).
   auto state = std::make_shared<DocumentState>(doc_->state());
   outcome_ = std::make_shared<OptimizeOutcome>();
@@ -347,7 +354,11 @@ void SolverPanel::finished() {
   }
   const SolveResult& r = outcome_->result;
   if (r.history.empty()) return;
-  for (const SolverMetrics& m : {r.history.back()}) addPoint(m);
+  // The kept result, measured exactly, ends the plot: after the Newton
+  // steps, whose points count on from the iterations' last.
+  SolverMetrics kept = r.history.back();
+  kept.iteration = std::max(kept.iteration, plotLastIteration_);
+  addPoint(kept);
   applyOptimization(*doc_, runningNet_, *outcome_);  // redraws the net from the document
   // Fig. 15: where the optimized net passes through itself, mark the cells.
   const auto& crossings = *crossings_;

@@ -54,6 +54,7 @@ class SolverPanel : public QWidget {
   const QString& lastMessage() const { return lastMessage_; }
   int plottedPoints() const;
   int plottedHopPoints() const;  // of them, the basin hop's (marked)
+  bool plotGoesForward() const;   // no point left of the one before (the kept result ends the plot)
   int lastSelfIntersections() const { return lastSelfIntersections_; }
 
  public slots:
@@ -104,6 +105,7 @@ class SolverPanel : public QWidget {
   int runningNet_ = -1;
   int lastSelfIntersections_ = 0;
   double plotLo_ = 1e300, plotHi_ = 0;  // range of the plotted values (log axis)
+  int plotLastIteration_ = 0;           // the x axis' end: the Newton steps count on past the iterations
   QString lastMessage_;
 };
 
