@@ -144,7 +144,8 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
            "pulling the net to the guide (painted weights W) and keeping wires fair. Stops when\n"
            "the edge error is below E (default 1e-3) and the shear violation below DEG (default\n"
            "0.1 degrees; both also decide what counts as feasible and what the polish aims at),\n"
-           "after N iterations, or after S seconds. --log writes one CSV row per iteration.\n"
+           "after N iterations, or after S seconds. --log writes one CSV row per iteration\n"
+           "and per Newton step (the last column names the stage).\n"
            "--penalty sets the ADMM penalty mu (default 10 x the closeness + fairness weights;\n"
            "larger meets the constraints in fewer iterations and approaches the guide more\n"
            "slowly). --set passes backend options by key (see wiremesh-cli backends).\n"
@@ -212,12 +213,13 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
   if (args.has("--log")) {
     std::ostringstream csv;
     csv << "iteration,seconds,max_edge_error,mean_edge_error,max_shear_violation_deg,mean_deviation,max_deviation,"
-           "exact_deviation,fairness,closeness,primal_residual,dual_residual\n";
+           "exact_deviation,fairness,closeness,primal_residual,dual_residual,stage\n";
     csv.precision(10);
     for (const SolverMetrics& m : res.result.history)
       csv << m.iteration << "," << m.seconds << "," << m.maxEdgeError << "," << m.meanEdgeError << ","
           << m.maxShearViolationDeg << "," << m.meanDeviation << "," << m.maxDeviation << "," << (m.exactDeviation ? 1 : 0)
-          << "," << m.fairness << "," << m.closeness << "," << m.primalResidual << "," << m.dualResidual << "\n";
+          << "," << m.fairness << "," << m.closeness << "," << m.primalResidual << "," << m.dualResidual << ","
+          << stageName(m.stage) << "\n";
     const std::string text = csv.str();
     writeFileAtomically(args.get("--log"), text);
   }

@@ -22,6 +22,7 @@ void writeAtomically(const QString& path, const std::string& text) { writeFileAt
 
 QJsonObject metricsJson(const SolverMetrics& m) {
   return {{"iteration", m.iteration},
+          {"stage", stageName(m.stage)},
           {"seconds", m.seconds},
           {"maxEdgeError", m.maxEdgeError},
           {"meanEdgeError", m.meanEdgeError},
@@ -160,12 +161,12 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
   std::ostringstream hist;
   hist.precision(10);
   hist << "backend,iteration,seconds,max_edge_error,mean_edge_error,max_shear_violation_deg,mean_deviation,max_deviation,"
-          "exact_deviation,fairness,closeness\n";
+          "exact_deviation,fairness,closeness,stage\n";
   for (const BackendRun& r : c.runs)
     for (const SolverMetrics& m : r.result.history)
       hist << r.backend << "," << m.iteration << "," << m.seconds << "," << m.maxEdgeError << "," << m.meanEdgeError << ","
            << m.maxShearViolationDeg << "," << m.meanDeviation << "," << m.maxDeviation << "," << (m.exactDeviation ? 1 : 0)
-           << "," << m.fairness << "," << m.closeness << "\n";
+           << "," << m.fairness << "," << m.closeness << "," << stageName(m.stage) << "\n";
   writeAtomically(d.filePath("history.csv"), hist.str());
   QJsonArray runs;
   for (const BackendRun& r : c.runs) {

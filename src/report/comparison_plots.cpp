@@ -8,6 +8,7 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QPainter>
+#include <QScatterSeries>
 #include <QBuffer>
 #include <QSvgGenerator>
 #include <QValueAxis>
@@ -93,17 +94,34 @@ QChart* makeConvergenceChart(const SolverComparison& c, ConvergenceMetric metric
     QPen pen(kColours[k % 4]);
     pen.setWidthF(2);
     s->setPen(pen);
+    // The basin hop's constraints are soft on purpose (edge errors of a few
+    // percent, shear past γmax): its points are marked, so the rise there
+    // does not read as the backend failing.
+    QScatterSeries* hop = nullptr;
     for (const SolverMetrics& m : c.runs[k].result.history) {
       const double t = axis == ConvergenceAxis::Iteration ? m.iteration : m.seconds;
       const double v = std::max(valueOf(m, metric), info.floor);
       s->append(t, v);
+      if (m.stage == SolverStage::BasinHop) {
+        if (!hop) {
+          hop = new QScatterSeries;
+          hop->setName(QString::fromStdString(c.runs[k].backend) + ": basin hop (soft constraints)");
+          hop->setColor(kColours[k % 4]);
+          hop->setBorderColor(kColours[k % 4]);
+          hop->setMarkerSize(6);
+        }
+        hop->append(t, v);
+      }
       xMax = std::max(xMax, t);
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
-    chart->addSeries(s);
-    s->attachAxis(x);
-    s->attachAxis(y);
+    for (QXYSeries* series : std::initializer_list<QXYSeries*>{s, hop}) {
+      if (!series) continue;
+      chart->addSeries(series);
+      series->attachAxis(x);
+      series->attachAxis(y);
+    }
   }
   x->setRange(0, xMax > 0 ? xMax : 1);
   if (hi > 0) y->setRange(std::pow(10, std::floor(std::log10(lo))), std::pow(10, std::ceil(std::log10(hi)) + (hi == lo)));

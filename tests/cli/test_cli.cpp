@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QElapsedTimer>
 #include <QProcess>
+#include <algorithm>
 #include <QStandardPaths>
 
 #include <cstring>
@@ -277,6 +278,9 @@ class TestCli : public QObject {
     const QStringList lines = QString(log.readAll()).split('\n', Qt::SkipEmptyParts);
     QVERIFY(lines.size() >= 2);
     QVERIFY(lines[0].startsWith("iteration,seconds,max_edge_error"));
+    QVERIFY(lines[0].endsWith(",stage"));
+    QVERIFY(lines[1].endsWith(",iterations"));
+    QVERIFY2(lines.last().endsWith(",newton") || lines.last().endsWith(",basin hop"), qPrintable(lines.last()));
     QCOMPARE(cli({"optimize", path("cap.wmd"), "--net", "3", "-o", path("x.wmd")}).code, 2);
     QCOMPARE(cli({"optimize", path("cap.wmd"), "--shear-limit", "95", "-o", path("x.wmd")}).code, 2);
   }
@@ -387,11 +391,40 @@ class TestCli : public QObject {
     QCOMPARE(runs.size(), 2);
     QCOMPARE(runs[0].toObject()["backend"].toString(), QString("admm"));
     QCOMPARE(runs[1].toObject()["backend"].toString(), QString("ceres"));
+    // Every iteration is in the history, and after them ADMM's Newton steps,
+    // named by their stage and counting on (a plot against time shows the
+    // whole run).
     for (const auto& run : runs) {
       const QJsonObject o = run.toObject();
-      QCOMPARE(o["history"].toArray().size(), o["iterations"].toInt());
+      const QJsonArray history = o["history"].toArray();
+      int iterations = 0, steps = 0, previous = -1;
+      for (const auto& entry : history) {
+        const QJsonObject e = entry.toObject();
+        const QString stage = e["stage"].toString();
+        QVERIFY2(stage == "iterations" || stage == "newton" || stage == "basin hop", qPrintable(stage));
+        if (stage == "iterations") {
+          QCOMPARE(steps, 0);  // no iteration after a step
+          ++iterations;
+        } else {
+          ++steps;
+        }
+        QVERIFY(e["iteration"].toInt() > previous);
+        previous = e["iteration"].toInt();
+      }
+      QCOMPARE(iterations, o["iterations"].toInt());
+      if (o["backend"].toString() == "admm") QVERIFY2(steps > 0, "the Newton stage ends every ADMM run on a net");
+      else QCOMPARE(steps, 0);
+      // The hop's points, where the constraints are soft, are marked on the plots.
+      const bool hopped = std::any_of(history.begin(), history.end(),
+                                      [](const auto& e) { return e.toObject()["stage"].toString() == "basin hop"; });
+      QFile plot(rep.filePath("convergence_by_time.svg"));
+      QVERIFY(plot.open(QIODevice::ReadOnly));
+      QCOMPARE(plot.readAll().contains(QString(o["backend"].toString() + ": basin hop (soft constraints)").toUtf8()), hopped);
       QVERIFY(o["final"].toObject()["maxEdgeError"].toDouble() < 0.01);
     }
+    QFile historyCsv(rep.filePath("history.csv"));
+    QVERIFY(historyCsv.open(QIODevice::ReadOnly));
+    QVERIFY(historyCsv.readLine().trimmed().endsWith(",stage"));
     QCOMPARE(root["distances"].toArray().size(), 1);
     QCOMPARE(root["unit"].toString(), QString("mm"));
   }

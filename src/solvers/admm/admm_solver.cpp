@@ -699,19 +699,19 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         return v;
       };
     }
-    // The run's callback sees the steps too: a Stop is honoured and the
-    // convergence plot goes on through them.
-    if (callback) {
-      const int lastIteration = result.history.empty() ? 0 : result.history.back().iteration;
-      rs.proceed = [&, lastIteration](int step, SolverStage stage, const std::vector<Vec3>& y) {
-        SolverMetrics m = measure(p_, y, nullptr, threads);
-        m.stage = stage;
-        m.iteration = lastIteration + step;
-        m.seconds = since(tSolve);
-        m.penalty = mu_;
-        return callback(m, y);
-      };
-    }
+    // The steps are in the history, after the iterations (a report's
+    // convergence plot against time shows the whole run), and the run's
+    // callback sees them: a Stop is honoured and the live plot goes on.
+    const int lastIteration = result.history.empty() ? 0 : result.history.back().iteration;
+    rs.proceed = [&, lastIteration](int step, SolverStage stage, const std::vector<Vec3>& y) {
+      SolverMetrics m = measure(p_, y, nullptr, threads);
+      m.stage = stage;
+      m.iteration = lastIteration + step;
+      m.seconds = since(tSolve);
+      m.penalty = mu_;
+      result.history.push_back(m);
+      return !callback || callback(m, y);
+    };
     result.refinement = refineToStationaryPoint(p_, best, s_, rs, guard);
     if (result.refinement.accepted)
       result.stopReason += result.refinement.stop == "stopped" ? ", then refined (Newton, stopped)"
@@ -725,6 +725,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   SolverMetrics last = measure(p_, best, &feet, threads, candidates);
   if (!result.history.empty()) {
     const SolverMetrics& prev = result.history.back();
+    last.stage = prev.stage;
     last.iteration = prev.iteration;
     last.seconds = prev.seconds;
     last.primalResidual = prev.primalResidual;

@@ -64,6 +64,11 @@ struct WireMeshProblem {
 // up again before it ends; the convergence plot and the CLI say so.
 enum class SolverStage { Iterations, Newton, BasinHop };
 
+// "iterations", "newton", "basin hop": the stage's name in logs and reports.
+inline const char* stageName(SolverStage s) {
+  return s == SolverStage::BasinHop ? "basin hop" : s == SolverStage::Newton ? "newton" : "iterations";
+}
+
 // Per-iteration (cheap) and reporting-interval (exact) measurements.
 struct SolverMetrics {
   SolverStage stage = SolverStage::Iterations;
