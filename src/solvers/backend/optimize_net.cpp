@@ -66,6 +66,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
     if (polish.attempted) {
       SolverMetrics m = measure(prepared.problem, out.result.positions, nullptr, effectiveThreads(req.solver.threads));
       const SolverMetrics& last = out.result.history.back();
+      m.stage = last.stage;
       m.iteration = last.iteration;
       m.seconds = last.seconds;
       m.primalResidual = last.primalResidual;
