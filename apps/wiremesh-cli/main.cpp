@@ -20,6 +20,21 @@
 #include "cli_commands.h"
 #include "core/error.h"
 
+namespace {
+
+// Offscreen Qt asks for the runtime directory and, on a machine without a
+// login session (CI, a render farm, ssh), warns that XDG_RUNTIME_DIR is not
+// set before using a fallback that works. The warning says nothing about the
+// user's files or results, so the CLI drops that one message and passes
+// every other one on.
+QtMessageHandler qtDefaultHandler = nullptr;
+void dropRuntimeDirWarning(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (type == QtWarningMsg && message.startsWith("QStandardPaths: XDG_RUNTIME_DIR not set")) return;
+  if (qtDefaultHandler) qtDefaultHandler(type, context, message);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   wm::ensurePassiveOpenMpWaiting(argv);  // before any OpenMP region
   // Commands that draw plots (Qt Charts) need a QApplication; the CLI never
@@ -29,6 +44,7 @@ int main(int argc, char** argv) {
   if (argc > 1 && (std::string(argv[1]) == "compare" || std::string(argv[1]) == "report" || std::string(argv[1]) == "export" ||
                    std::string(argv[1]) == "sheets" || std::string(argv[1]) == "sweep")) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    qtDefaultHandler = qInstallMessageHandler(dropRuntimeDirWarning);
     app = std::make_unique<QApplication>(argc, argv);
   }
 #endif

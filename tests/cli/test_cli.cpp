@@ -354,8 +354,13 @@ class TestCli : public QObject {
   // and hold both backends.
   void compareWritesTheTableDataAndPlots() {
     QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("cmp.wmd")}).code, 0);
-    const Run r = cli({"compare", path("cmp.wmd"), "--solvers", "admm,ceres", "--iterations", "300", "--report", path("rep")});
+    // Headless, without a login session's runtime directory (CI, ssh): Qt's
+    // warning about it says nothing about the user's work and is not shown.
+    QProcessEnvironment headless = QProcessEnvironment::systemEnvironment();
+    headless.remove("XDG_RUNTIME_DIR");
+    const Run r = cli({"compare", path("cmp.wmd"), "--solvers", "admm,ceres", "--iterations", "300", "--report", path("rep")}, headless);
     QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(!r.err.contains("XDG_RUNTIME_DIR"), qPrintable(r.err));
     QVERIFY(r.out.contains("admm") && r.out.contains("ceres") && r.out.contains("distance admm - ceres"));
     // The lengths are in the guide's unit (the cap example's: mm), and the
     // report says so: table, data and the distance plot's axis.
