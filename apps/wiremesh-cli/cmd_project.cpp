@@ -178,7 +178,9 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
   }
   if (result.contains("nets")) {
     const std::string u = " " + result["guide"].toObject()["unit"].toString("mm").toStdString();
-    out << "settings:            ℓ = " << fmt(result["edgeLength"].toDouble()) << u << ", γmax = "
+    // The settings are what the next integration uses; each net keeps the ℓ
+    // it was made with (listed below), so the two may differ.
+    out << "settings (new nets): ℓ = " << fmt(result["edgeLength"].toDouble()) << u << ", γmax = "
         << fmt(result["shearLimitDeg"].toDouble()) << "°\n"
         << "curves:              " << result["curves"].toInt() << "\n";
     for (const QJsonValue& v : result["nets"].toArray()) {
