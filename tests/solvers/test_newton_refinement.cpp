@@ -355,6 +355,24 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(windowDecrease(gains) < (kProgressWindow - 3) * 1e-4);
   }
 
+  // A negligible step ends the stage when the one before it was negligible
+  // too, or when the stage's gains have fallen a hundredfold (the sphere:
+  // 0.38%, then 4·10⁻⁶); one negligible step alone does not, and neither
+  // does a step that raised the objective (it restores the constraints).
+  void aNegligibleStepStallsTheStageTwiceInARowOrAfterAHundredfoldFall() {
+    const double tol = 1e-5;
+    QVERIFY(!stepsStalled({}, tol));
+    QVERIFY(!stepsStalled({5e-6}, tol));                // the first step: nothing has fallen yet
+    QVERIFY(stepsStalled({8e-6, 5e-6}, tol));           // twice in a row
+    QVERIFY(!stepsStalled({3.8e-3, 5e-5}, tol));        // not negligible
+    QVERIFY(stepsStalled({3.8e-3, 4e-6}, tol));         // once, after a fall of 950×
+    QVERIFY(!stepsStalled({3e-4, 4e-6}, tol));          // once, after a fall of 75×: not yet
+    QVERIFY(stepsStalled({3e-4, 4e-6, 4e-6}, tol));     // … and again: stalled
+    QVERIFY(!stepsStalled({3.8e-3, -2e-6}, tol));       // a raise is no sign of the end
+    QVERIFY(!stepsStalled({8e-6, -1e-6, 5e-6}, tol));   // nor does it count as a negligible step
+    QVERIFY(stepsStalled({3.8e-3, -2e-6, 4e-6}, tol));  // the fall still counts
+  }
+
   // The stage ends when its last window of steps gained less than the
   // window tolerance, not before: with every window "too little" it stops
   // after exactly one window; with none, it goes on past it.

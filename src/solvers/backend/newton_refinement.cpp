@@ -159,6 +159,17 @@ double windowDecrease(const std::vector<double>& gains) {
   return 1 - kept;
 }
 
+bool stepsStalled(const std::vector<double>& gains, double tolerance) {
+  // Twice: one can be an accident (a step taken again around held
+  // vertices). Once after a hundredfold fall: the sphere's 0.38%, then
+  // 4·10⁻⁶.
+  const auto negligible = [&](double g) { return g >= 0 && g <= tolerance; };
+  const int k = static_cast<int>(gains.size());
+  if (k == 0 || !negligible(gains[k - 1])) return false;
+  const double bestGain = *std::max_element(gains.begin(), gains.end());
+  return (k >= 2 && negligible(gains[k - 2])) || gains[k - 1] <= 1e-2 * bestGain;
+}
+
 GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair<int, int>>& newPairs) {
   GuardVerdict v;
   for (const auto& [c1, c2] : newPairs)
@@ -678,15 +689,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     // Done when the steps stop mattering, with the constraints well inside
     // the tolerances (a tenth) so the result is not left on their edge.
     gains.push_back(change);
-    // A step that lowered the objective by a negligible amount, twice in a
-    // row (one can be an accident: a step taken again around held vertices)
-    // or once after the stage's gains fell a hundredfold (the sphere: 0.38%,
-    // then 4·10⁻⁶); a step that raised it (restoring the constraints) is no
-    // sign of the end.
-    const auto negligible = [&](double g) { return g >= 0 && g <= s.objectiveTolerance; };
-    const int k = static_cast<int>(gains.size());
-    const double bestGain = *std::max_element(gains.begin(), gains.end());
-    const bool stalled = negligible(gains[k - 1]) && ((k >= 2 && negligible(gains[k - 2])) || gains[k - 1] <= 1e-2 * bestGain);
+    const bool stalled = stepsStalled(gains, s.objectiveTolerance);
     // Neither rule ends the stage above where it started: that result would
     // not be kept.
     const bool below = objective < report.objectiveBefore;

@@ -135,6 +135,13 @@ GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair
 // step's relative gain.
 double windowDecrease(const std::vector<double>& gains);
 
+// Whether the stage's last step (each step's relative gain in `gains`, not
+// empty) lowered the objective by a negligible amount — at most
+// `tolerance` (RefinementSettings::objectiveTolerance) — twice in a row, or
+// once after the stage's gains fell a hundredfold. A step that raised the
+// objective (restoring the constraints) is no sign of the end.
+bool stepsStalled(const std::vector<double>& gains, double tolerance);
+
 // Refines x (one position per net vertex) towards the constrained optimum of
 // `problem`; x is replaced only by a feasible, better, crossing-free result.
 // Without a guard, a result is crossing-free when it has no self-intersecting
