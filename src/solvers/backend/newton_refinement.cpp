@@ -181,42 +181,82 @@ GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair
 
 namespace {
 
-// The exact steps from x, after the penalty continuation when s.penaltyLevels > 0.
-RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
-                            const RefinementSettings& s, const CrossingGuard& crossesItself) {
-  RefinementReport report;
-  const auto t0 = Clock::now();
-  const int nv = static_cast<int>(x.size());
-  const int n = static_cast<int>(p.vertexOf.size());
-  const int threads = effectiveThreads(s.threads);
-  const SolverMetrics before = measure(p, x, nullptr, threads);
-  report.objectiveBefore = report.objectiveAfter = before.objective();
-  if (n == 0 || n > kMaxRefinementVariables) return report;
-  if (!isFeasible(before, o) && (before.maxEdgeError > kExactStepsEdgeError || before.maxShearViolationDeg > kExactStepsShearDeg))
-    return report;
-  report.attempted = true;
-
-  const double ell = p.net->edgeLength();
-  const double wFair = p.settings.fairnessWeight, wClose = p.settings.closenessWeight;
-  const double sinLimit = std::sin(p.settings.shearLimit);
-  const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
+// The Newton stage from one start: the iterate y and its feet, the
+// multipliers, the active, coupled and held sets, the factor and its damping,
+// shared by the basin hop's penalty continuation and the exact steps.
+// refineFrom runs it: continuation (when asked), exact steps, then the
+// verdict on what they reached.
+struct NewtonStage {
+  const WireMeshProblem& p;
+  const SolverOptions& o;
+  const RefinementSettings& s;
+  const CrossingGuard& crossesItself;
+  RefinementReport& report;
+  const Clock::time_point t0;
+  const SolverMetrics before;
+  const int nv, n, threads;
+  const double ell, wFair, wClose, sinLimit;
+  const int ne, nc;
   // The multipliers: wire tensions λ_e (also for the constraints' curvature)
   // and λ_a of the corners held at γmax — those at or beyond it, dropped
   // when λ_a < 0 says the corner wants to come back inside.
-  std::vector<double> tension(ne, 0), cornerLambda(nc, 0);
-  std::vector<char> active(nc, 0);
-  const double nearLimit = std::sin(std::max(0.0, p.settings.shearLimit - 0.02 * kPi / 180));
-
+  std::vector<double> tension, cornerLambda;
+  std::vector<char> active;
+  const double nearLimit;
   // A large penalty makes (H + ρJᵀJ)Δx = −(g + ρJᵀc) the SQP step: it meets
   // the linearized constraints up to ‖H‖/ρ, and ρ(c + JΔx) are the multipliers.
-  const double hScale = std::max(1e-300, 2 * wClose + 12 * wFair);
-  const double rho = s.penaltyScale * hScale;
+  const double hScale, rho;
+  std::vector<Vec3> y;
+  std::vector<GuideFoot> feet;
+  // The pattern couples the corners within 5° of γmax; a corner beyond that
+  // which becomes active makes it anew.
+  std::vector<char> coupled;
+  const double coupledLimit;
+  std::unique_ptr<BlockSystem> system;
+  SupernodalCholesky solver;
+  Eigen::VectorXd gradient, step;
+  double objective = 0, currentViolation = 0;
+  std::vector<std::pair<int, int>> startPairs;
+  static constexpr double coef[3] = {1, -2, 1};
+  static constexpr int ends[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+  // Where a trial would cross wires, its vertices and their neighbours are
+  // held (a penalty ρ on their move) and the step is taken again at the same
+  // κ, so one contact does not shorten the step everywhere: on the bull 20k
+  // net, from step 7 on nearly every first attempt crossed at the rim of the
+  // start's overlapping sheets, and κ climbed from 10⁻⁶ to 10⁻² while the
+  // steps gained 0.1–0.2% each.
+  std::vector<char> held;
+  std::vector<std::vector<int>> neighbours;
+  std::vector<Row> rows;
+  std::vector<double> gains;  // each step's relative decrease of the objective
+  double kappa = 1e-6;        // the Levenberg–Marquardt damping, × H's scale
 
-  std::vector<Vec3> y = x;
-  std::vector<GuideFoot> feet(nv);
-  // The objective at z (its feet stored), and the violation measure the
-  // acceptance compares: max(edge error / tolerance, shear excess / tolerance).
-  auto objectiveAt = [&](const std::vector<Vec3>& z, std::vector<GuideFoot>& zFeet) {
+  NewtonStage(const WireMeshProblem& problem, const std::vector<Vec3>& x, const SolverOptions& options,
+              const RefinementSettings& settings, const CrossingGuard& guard, RefinementReport& r, Clock::time_point start,
+              const SolverMetrics& measured)
+      : p(problem), o(options), s(settings), crossesItself(guard), report(r), t0(start), before(measured),
+        nv(static_cast<int>(x.size())), n(static_cast<int>(p.vertexOf.size())), threads(effectiveThreads(s.threads)),
+        ell(p.net->edgeLength()), wFair(p.settings.fairnessWeight), wClose(p.settings.closenessWeight),
+        sinLimit(std::sin(p.settings.shearLimit)), ne(static_cast<int>(p.edges.size())),
+        nc(static_cast<int>(p.corners.size())), tension(ne, 0), cornerLambda(nc, 0), active(nc, 0),
+        nearLimit(std::sin(std::max(0.0, p.settings.shearLimit - 0.02 * kPi / 180))),
+        hScale(std::max(1e-300, 2 * wClose + 12 * wFair)), rho(s.penaltyScale * hScale), y(x), feet(nv),
+        coupled(nc, 0), coupledLimit(std::sin(std::max(0.0, p.settings.shearLimit - 5 * kPi / 180))),
+        gradient(3 * n), step(3 * n), held(n, 0), neighbours(nv) {
+    markViolatedCorners(y);
+    coupleNearCorners(y);
+    rebuildSystem();
+    objective = objectiveAt(y, feet);
+    currentViolation = violation(before);
+    if (!crossesItself) startPairs = findSelfIntersections(*p.net, x);
+    for (const auto& e : p.edges) {
+      neighbours[e[0]].push_back(e[1]);
+      neighbours[e[1]].push_back(e[0]);
+    }
+  }
+
+  // The objective at z (its feet stored).
+  double objectiveAt(const std::vector<Vec3>& z, std::vector<GuideFoot>& zFeet) const {
     double fair = 0, close = 0;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : fair)
     for (int k = 0; k < static_cast<int>(p.triples.size()); ++k) {
@@ -230,48 +270,38 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
       close += wClose * zFeet[v].weight * zFeet[v].distance * zFeet[v].distance;
     }
     return wFair * fair + close;
-  };
-  auto violation = [&](const SolverMetrics& m) {
+  }
+  // The violation measure the acceptance compares: max(edge error /
+  // tolerance, shear excess / tolerance).
+  double violation(const SolverMetrics& m) const {
     return std::max(m.maxEdgeError / o.edgeTolerance, m.maxShearViolationDeg / o.shearToleranceDeg);
-  };
-  auto markViolatedCorners = [&](const std::vector<Vec3>& z) {
+  }
+  int markViolatedCorners(const std::vector<Vec3>& z) {
     int added = 0;
     for (int c = 0; c < nc; ++c)
       if (!active[c] && cornerRow(p.corners[c], z, ell, nearLimit).value > 0) active[c] = 1, ++added;
     return added;
-  };
-  markViolatedCorners(y);
-
-  // The pattern couples the corners within 5° of γmax; a corner beyond that
-  // which becomes active makes it anew.
-  std::vector<char> coupled(nc, 0);
-  const double coupledLimit = std::sin(std::max(0.0, p.settings.shearLimit - 5 * kPi / 180));
-  auto coupleNearCorners = [&](const std::vector<Vec3>& z) {
+  }
+  void coupleNearCorners(const std::vector<Vec3>& z) {
     for (int c = 0; c < nc; ++c)
       if (active[c] || cornerRow(p.corners[c], z, ell, coupledLimit).value > 0) coupled[c] = 1;
-  };
-  coupleNearCorners(y);
-  auto system = std::make_unique<BlockSystem>(p, coupled);
-  SupernodalCholesky solver;
-  solver.analyzePattern(system->pattern());
-  Eigen::VectorXd gradient(3 * n), step(3 * n);
-  double objective = objectiveAt(y, feet);
-  double currentViolation = violation(before);
-  std::vector<std::pair<int, int>> startPairs;
-  if (!crossesItself) startPairs = findSelfIntersections(*p.net, x);
-  auto verdictOn = [&](const std::vector<Vec3>& z) {
+  }
+  // A new pattern for `coupled`, analysed once.
+  void rebuildSystem() {
+    system = std::make_unique<BlockSystem>(p, coupled);
+    solver.analyzePattern(system->pattern());
+  }
+  GuardVerdict verdictOn(const std::vector<Vec3>& z) const {
     if (crossesItself) return crossesItself(z);
     return refusalAtCells(*p.net, newSelfIntersectionPairs(startPairs, findSelfIntersections(*p.net, z)));
-  };
+  }
   // The objective's gradient and Hessian at y into `gradient` and `system`:
   // fairness exactly, closeness by Gauss–Newton at the feet.
-  auto addGradient = [&](int v, const Vec3& g) {
+  void addGradient(int v, const Vec3& g) {
     const int k = p.variableOf[v];
     if (k >= 0) gradient.segment<3>(3 * k) += g;
-  };
-  const double coef[3] = {1, -2, 1};
-  const int ends[3][2] = {{0, 1}, {1, 2}, {0, 2}};
-  auto addObjectiveTerms = [&] {
+  }
+  void addObjectiveTerms() {
     for (int t = 0; t < static_cast<int>(p.triples.size()); ++t) {
       const auto& tr = p.triples[t];
       const Vec3 r = y[tr[0]] - 2 * y[tr[1]] + y[tr[2]];
@@ -291,20 +321,8 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
       gradient.segment<3>(3 * k) += 2 * w * (y[v] - foot.point);
       system->diagonal(k) += 2 * w * p.projection.displacementJacobian(foot);
     }
-  };
-  // Where a trial would cross wires, its vertices and their neighbours are
-  // held (a penalty ρ on their move) and the step is taken again at the same
-  // κ, so one contact does not shorten the step everywhere: on the bull 20k
-  // net, from step 7 on nearly every first attempt crossed at the rim of the
-  // start's overlapping sheets, and κ climbed from 10⁻⁶ to 10⁻² while the
-  // steps gained 0.1–0.2% each.
-  std::vector<char> held(n, 0);
-  std::vector<std::vector<int>> neighbours(nv);
-  for (const auto& e : p.edges) {
-    neighbours[e[0]].push_back(e[1]);
-    neighbours[e[1]].push_back(e[0]);
   }
-  auto holdAround = [&](const std::vector<int>& vertices) {
+  int holdAround(const std::vector<int>& vertices) {
     int added = 0;
     auto hold = [&](int v) {
       const int k = v >= 0 && v < nv ? p.variableOf[v] : -1;
@@ -320,7 +338,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     }
     report.heldVertices += added;
     return added;
-  };
+  }
   // An active corner is an inequality h ≤ 0 held by its linearization
   // h⁺ + JΔx = 0, h⁺ = max(h, 0): one beyond γmax is brought back to it, one
   // still inside keeps its shear (to first order) instead of being pulled
@@ -329,16 +347,14 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   // later step fail: 17 of its 21 factorizations; now 12 steps in 13. The
   // merit keeps |h| (counting h⁺ there left the cap's stage on steps that
   // raised it: its result was not kept).
-  auto heldCornerValue = [&](int c, const std::vector<Vec3>& z) {
+  double heldCornerValue(int c, const std::vector<Vec3>& z) const {
     return std::max(cornerRow(p.corners[c], z, ell, sinLimit).value, 0.0);
-  };
-  std::vector<Row> rows;
-  std::vector<double> gains;  // each step's relative decrease of the objective
-  double kappa = 1e-6;  // the Levenberg–Marquardt damping, × H's scale
-  auto outOfTime = [&] {
+  }
+  bool outOfTime() const {
     return s.timeLimitSeconds > 0 && std::chrono::duration<double>(Clock::now() - t0).count() > s.timeLimitSeconds;
-  };
-  constexpr const char* kNoTimeForAStep = "the time limit ran out before a step was taken";
+  }
+  static constexpr const char* kNoTimeForAStep = "the time limit ran out before a step was taken";
+
   // The basin hop's penalty continuation (RefinementSettings::penaltyLevels),
   // before the exact steps. Those stay in the basin they start in: on the
   // camel's 18k net it is 3% above the one the Ceres reference reaches by
@@ -347,8 +363,9 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   // Levenberg–Marquardt at μ = μ₀, gμ₀, g²μ₀, …: the soft constraints let
   // the wires slide and stretch into a fairer basin, then tighten; the
   // exact steps finish from there with the multipliers 2μc the last level
-  // leaves.
-  if (s.penaltyLevels > 0) {
+  // leaves. False when the hop ends here (stopped, or given up): the report
+  // says why.
+  bool runContinuation() {
     auto penaltyAt = [&](const std::vector<Vec3>& z) {
       double sum = 0;
       for (const auto& e : p.edges) {
@@ -374,8 +391,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
       for (int c = 0; c < nc; ++c)
         if (!coupled[c] && cornerRow(p.corners[c], y, ell, coupledLimit).value > 0) coupled[c] = 1, missing = true;
       if (missing) {
-        system = std::make_unique<BlockSystem>(p, coupled);
-        solver.analyzePattern(system->pattern());
+        rebuildSystem();
       }
       double phi = objective + mu * penaltyAt(y);
       int flat = 0;
@@ -449,7 +465,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
           report.stop = "stopped";
           report.rejected = "stopped during the basin hop";
           report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-          return report;
+          return false;
         }
         flat = gain <= s.objectiveTolerance ? flat + 1 : 0;
         if (flat >= 2 || maxMove <= s.stepTolerance * ell) break;
@@ -469,7 +485,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
         if (lm.maxEdgeError <= kExactStepsEdgeError && lm.maxShearViolationDeg <= kExactStepsShearDeg) break;
         report.stop = report.rejected = "the continuation could not take the constraints up again";
         report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-        return report;
+        return false;
       }
       lastViolation = levelViolation;
     }
@@ -487,249 +503,277 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     const std::vector<char> wasCoupled = coupled;
     coupleNearCorners(y);
     if (coupled != wasCoupled) {
-      system = std::make_unique<BlockSystem>(p, coupled);
-      solver.analyzePattern(system->pattern());
+      rebuildSystem();
     }
+    return true;
   }
-  for (int it = 0; it < s.maxSteps; ++it) {
-    if (outOfTime()) {
-      report.stop = "time limit";
-      if (report.steps == 0 && report.continuationSteps == 0) report.rejected = kNoTimeForAStep;
-      break;
-    }
-    report.stop = "step limit";
-    // g and the Hessian of the Lagrangian (Gauss–Newton for the closeness,
-    // the wires' curvature where they pull) plus ρJᵀJ.
-    system->clear();
-    gradient.setZero();
-    addObjectiveTerms();
-    for (int k = 0; k < n; ++k)
-      if (held[k]) system->diagonal(k) += rho * Eigen::Matrix3d::Identity();
-    rows.clear();
-    std::vector<int> rowPairs;  // three per row (edges: one used)
-    for (int e = 0; e < ne; ++e) {
-      rows.push_back(edgeRow(p.edges[e], y, ell));
-      rowPairs.insert(rowPairs.end(), {system->edgePair(e), -1, -1});
-      const double len = (y[p.edges[e][0]] - y[p.edges[e][1]]).norm();
-      if (tension[e] > 0 && len > 0) {
-        const Vec3 u = rows.back().grad[0];
-        const Eigen::Matrix3d k = tension[e] / len * (Eigen::Matrix3d::Identity() - u * u.transpose());
-        const int k0 = p.variableOf[p.edges[e][0]], k1 = p.variableOf[p.edges[e][1]];
-        if (k0 >= 0) system->diagonal(k0) += k;
-        if (k1 >= 0) system->diagonal(k1) += k;
-        if (k0 >= 0 && k1 >= 0) system->add(system->edgePair(e), k0, -k);
+
+  // The exact steps: SQP with Levenberg–Marquardt damping, from y.
+  void runExactSteps() {
+    for (int it = 0; it < s.maxSteps; ++it) {
+      if (outOfTime()) {
+        report.stop = "time limit";
+        if (report.steps == 0 && report.continuationSteps == 0) report.rejected = kNoTimeForAStep;
+        break;
       }
-    }
-    std::vector<int> cornerOfRow(rows.size(), -1);
-    for (int c = 0; c < nc; ++c)
-      if (active[c]) {
-        Row r = cornerRow(p.corners[c], y, ell, sinLimit);
-        r.value = std::max(r.value, 0.0);  // see heldCornerValue
-        rows.push_back(r);
-        cornerOfRow.push_back(c);
-        const auto& pr = system->cornerPairs(c);
-        rowPairs.insert(rowPairs.end(), pr.begin(), pr.end());
+      report.stop = "step limit";
+      // g and the Hessian of the Lagrangian (Gauss–Newton for the closeness,
+      // the wires' curvature where they pull) plus ρJᵀJ.
+      system->clear();
+      gradient.setZero();
+      addObjectiveTerms();
+      for (int k = 0; k < n; ++k)
+        if (held[k]) system->diagonal(k) += rho * Eigen::Matrix3d::Identity();
+      rows.clear();
+      std::vector<int> rowPairs;  // three per row (edges: one used)
+      for (int e = 0; e < ne; ++e) {
+        rows.push_back(edgeRow(p.edges[e], y, ell));
+        rowPairs.insert(rowPairs.end(), {system->edgePair(e), -1, -1});
+        const double len = (y[p.edges[e][0]] - y[p.edges[e][1]]).norm();
+        if (tension[e] > 0 && len > 0) {
+          const Vec3 u = rows.back().grad[0];
+          const Eigen::Matrix3d k = tension[e] / len * (Eigen::Matrix3d::Identity() - u * u.transpose());
+          const int k0 = p.variableOf[p.edges[e][0]], k1 = p.variableOf[p.edges[e][1]];
+          if (k0 >= 0) system->diagonal(k0) += k;
+          if (k1 >= 0) system->diagonal(k1) += k;
+          if (k0 >= 0 && k1 >= 0) system->add(system->edgePair(e), k0, -k);
+        }
       }
-    auto lambdaOf = [&](size_t q) { return q < static_cast<size_t>(ne) ? tension[q] : cornerLambda[cornerOfRow[q]]; };
-    for (size_t q = 0; q < rows.size(); ++q) {
-      const Row& r = rows[q];
-      // ∇L_ρ = ∇f + Σ (λ + ρc)∇c: the step solves for λ's change.
-      for (int a = 0; a < r.count; ++a) {
-        addGradient(r.vertex[a], (lambdaOf(q) + rho * r.value) * r.grad[a]);
-        const int ka = p.variableOf[r.vertex[a]];
-        if (ka >= 0) system->diagonal(ka) += rho * r.grad[a] * r.grad[a].transpose();
-      }
-      for (int e = 0; e < (r.count == 2 ? 1 : 3); ++e)
-        system->add(rowPairs[3 * q + e], p.variableOf[r.vertex[ends[e][0]]], rho * r.grad[ends[e][0]] * r.grad[ends[e][1]].transpose());
-    }
-    // The multipliers after the step: λ + ρ(c + JΔx).
-    auto multiplier = [&](size_t q) {
-      const Row& r = rows[q];
-      double lin = r.value;
-      for (int a = 0; a < r.count; ++a) {
-        const int ka = p.variableOf[r.vertex[a]];
-        if (ka >= 0) lin += r.grad[a].dot(step.segment<3>(3 * ka));
-      }
-      return lambdaOf(q) + rho * lin;
-    };
-    // The second-order correction: the constraints are curved, so a step
-    // leaves them by O(‖Δx‖²/ℓ); the same factor moves the trial back onto
-    // their linearization, (H + ρJᵀJ + κI)d = −ρJᵀc(trial) with J at y.
-    Eigen::VectorXd correctionRhs(3 * n), correction(3 * n);
-    auto correct = [&](std::vector<Vec3>& z) {
-      correctionRhs.setZero();
+      std::vector<int> cornerOfRow(rows.size(), -1);
+      for (int c = 0; c < nc; ++c)
+        if (active[c]) {
+          Row r = cornerRow(p.corners[c], y, ell, sinLimit);
+          r.value = std::max(r.value, 0.0);  // see heldCornerValue
+          rows.push_back(r);
+          cornerOfRow.push_back(c);
+          const auto& pr = system->cornerPairs(c);
+          rowPairs.insert(rowPairs.end(), pr.begin(), pr.end());
+        }
+      auto lambdaOf = [&](size_t q) { return q < static_cast<size_t>(ne) ? tension[q] : cornerLambda[cornerOfRow[q]]; };
       for (size_t q = 0; q < rows.size(); ++q) {
         const Row& r = rows[q];
-        const double c = q < static_cast<size_t>(ne) ? (z[r.vertex[0]] - z[r.vertex[1]]).norm() - ell
-                                                     : heldCornerValue(cornerOfRow[q], z);
+        // ∇L_ρ = ∇f + Σ (λ + ρc)∇c: the step solves for λ's change.
+        for (int a = 0; a < r.count; ++a) {
+          addGradient(r.vertex[a], (lambdaOf(q) + rho * r.value) * r.grad[a]);
+          const int ka = p.variableOf[r.vertex[a]];
+          if (ka >= 0) system->diagonal(ka) += rho * r.grad[a] * r.grad[a].transpose();
+        }
+        for (int e = 0; e < (r.count == 2 ? 1 : 3); ++e)
+          system->add(rowPairs[3 * q + e], p.variableOf[r.vertex[ends[e][0]]], rho * r.grad[ends[e][0]] * r.grad[ends[e][1]].transpose());
+      }
+      // The multipliers after the step: λ + ρ(c + JΔx).
+      auto multiplier = [&](size_t q) {
+        const Row& r = rows[q];
+        double lin = r.value;
         for (int a = 0; a < r.count; ++a) {
           const int ka = p.variableOf[r.vertex[a]];
-          if (ka >= 0) correctionRhs.segment<3>(3 * ka) -= rho * c * r.grad[a];
+          if (ka >= 0) lin += r.grad[a].dot(step.segment<3>(3 * ka));
         }
-      }
-      correction = solver.solve(correctionRhs);
-      if (!correction.allFinite()) return;
-      for (int k = 0; k < n; ++k) z[p.vertexOf[k]] += correction.segment<3>(3 * k);
-    };
-    // Levenberg–Marquardt: κ (in units of H's scale) shortens the step until
-    // the trial lowers the exact ℓ1 merit φ = f + ν·Σ|c| (ν above the step's
-    // largest multiplier, so restoring the constraints counts as progress
-    // even where f rises) and stays as feasible as y, or within half the
-    // tolerances; a step that only fails by pushing corners past γmax
-    // makes them active and is taken again with the same κ.
-    std::vector<Vec3> trial(y);
-    std::vector<GuideFoot> trialFeet(feet);
-    double trialObjective = 0, trialViolation = 0;
-    bool accepted = false, grew = false, crossed = false;
-    auto constraintSum = [&](const std::vector<Vec3>& z) {
-      double sum = 0;
-      for (size_t q = 0; q < rows.size(); ++q)
-        sum += std::abs(q < static_cast<size_t>(ne) ? (z[rows[q].vertex[0]] - z[rows[q].vertex[1]]).norm() - ell
-                                                    : cornerRow(p.corners[cornerOfRow[q]], z, ell, sinLimit).value);
-      return sum;
-    };
-    const double startSum = constraintSum(y);
-    bool timedOut = false;
-    for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
-      // Each attempt is a factorization (0.5 s at 20k vertices): the limit
-      // holds between them too, not only between steps (the bull's 200-
-      // iteration run spent 5.8 s in ten of them against a limit of 1.8 s).
-      if (attempt > 0 && outOfTime()) {
-        timedOut = true;
-        break;
-      }
-      const auto tf = Clock::now();
-      solver.factorize(system->assemble(kappa * hScale));
-      report.factorSeconds += std::chrono::duration<double>(Clock::now() - tf).count();
-      ++report.factorizations;
-      if (solver.info() != Eigen::Success) {
-        kappa *= 10;
-        continue;
-      }
-      step = solver.solve(-gradient);
-      if (!step.allFinite()) {
-        kappa *= 10;
-        continue;
-      }
-      double nu = 0;
-      for (size_t q = 0; q < rows.size(); ++q) nu = std::max(nu, std::abs(multiplier(q)));
-      nu = 1.5 * nu + 1e-300;  // an exact penalty needs ν above every multiplier
-      for (int k = 0; k < n; ++k) trial[p.vertexOf[k]] = y[p.vertexOf[k]] + step.segment<3>(3 * k);
-      for (int pass = 0; pass < 2; ++pass) correct(trial);
-      trialObjective = objectiveAt(trial, trialFeet);
-      trialViolation = violation(measure(p, trial, &trialFeet, threads));
-      const bool lower = trialObjective + nu * constraintSum(trial) < objective + nu * startSum;
-      bool crossesNow = false;
-      if (lower && trialViolation <= std::max(currentViolation, 0.5)) {
-        // Wires must not pass through each other: where the guard says which
-        // vertices cross, they are held and the step taken again; else the
-        // step is shortened like one that does not descend.
-        const GuardVerdict verdict = verdictOn(trial);
-        if (!verdict.refused) {
-          accepted = true;
+        return lambdaOf(q) + rho * lin;
+      };
+      // The second-order correction: the constraints are curved, so a step
+      // leaves them by O(‖Δx‖²/ℓ); the same factor moves the trial back onto
+      // their linearization, (H + ρJᵀJ + κI)d = −ρJᵀc(trial) with J at y.
+      Eigen::VectorXd correctionRhs(3 * n), correction(3 * n);
+      auto correct = [&](std::vector<Vec3>& z) {
+        correctionRhs.setZero();
+        for (size_t q = 0; q < rows.size(); ++q) {
+          const Row& r = rows[q];
+          const double c = q < static_cast<size_t>(ne) ? (z[r.vertex[0]] - z[r.vertex[1]]).norm() - ell
+                                                       : heldCornerValue(cornerOfRow[q], z);
+          for (int a = 0; a < r.count; ++a) {
+            const int ka = p.variableOf[r.vertex[a]];
+            if (ka >= 0) correctionRhs.segment<3>(3 * ka) -= rho * c * r.grad[a];
+          }
+        }
+        correction = solver.solve(correctionRhs);
+        if (!correction.allFinite()) return;
+        for (int k = 0; k < n; ++k) z[p.vertexOf[k]] += correction.segment<3>(3 * k);
+      };
+      // Levenberg–Marquardt: κ (in units of H's scale) shortens the step until
+      // the trial lowers the exact ℓ1 merit φ = f + ν·Σ|c| (ν above the step's
+      // largest multiplier, so restoring the constraints counts as progress
+      // even where f rises) and stays as feasible as y, or within half the
+      // tolerances; a step that only fails by pushing corners past γmax
+      // makes them active and is taken again with the same κ.
+      std::vector<Vec3> trial(y);
+      std::vector<GuideFoot> trialFeet(feet);
+      double trialObjective = 0, trialViolation = 0;
+      bool accepted = false, grew = false, crossed = false;
+      auto constraintSum = [&](const std::vector<Vec3>& z) {
+        double sum = 0;
+        for (size_t q = 0; q < rows.size(); ++q)
+          sum += std::abs(q < static_cast<size_t>(ne) ? (z[rows[q].vertex[0]] - z[rows[q].vertex[1]]).norm() - ell
+                                                      : cornerRow(p.corners[cornerOfRow[q]], z, ell, sinLimit).value);
+        return sum;
+      };
+      const double startSum = constraintSum(y);
+      bool timedOut = false;
+      for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
+        // Each attempt is a factorization (0.5 s at 20k vertices): the limit
+        // holds between them too, not only between steps (the bull's 200-
+        // iteration run spent 5.8 s in ten of them against a limit of 1.8 s).
+        if (attempt > 0 && outOfTime()) {
+          timedOut = true;
           break;
         }
-        crossed = crossesNow = true;
-        const int newlyHeld = holdAround(verdict.vertices);
-        if (newlyHeld > 0) continue;
+        const auto tf = Clock::now();
+        solver.factorize(system->assemble(kappa * hScale));
+        report.factorSeconds += std::chrono::duration<double>(Clock::now() - tf).count();
+        ++report.factorizations;
+        if (solver.info() != Eigen::Success) {
+          kappa *= 10;
+          continue;
+        }
+        step = solver.solve(-gradient);
+        if (!step.allFinite()) {
+          kappa *= 10;
+          continue;
+        }
+        double nu = 0;
+        for (size_t q = 0; q < rows.size(); ++q) nu = std::max(nu, std::abs(multiplier(q)));
+        nu = 1.5 * nu + 1e-300;  // an exact penalty needs ν above every multiplier
+        for (int k = 0; k < n; ++k) trial[p.vertexOf[k]] = y[p.vertexOf[k]] + step.segment<3>(3 * k);
+        for (int pass = 0; pass < 2; ++pass) correct(trial);
+        trialObjective = objectiveAt(trial, trialFeet);
+        trialViolation = violation(measure(p, trial, &trialFeet, threads));
+        const bool lower = trialObjective + nu * constraintSum(trial) < objective + nu * startSum;
+        bool crossesNow = false;
+        if (lower && trialViolation <= std::max(currentViolation, 0.5)) {
+          // Wires must not pass through each other: where the guard says which
+          // vertices cross, they are held and the step taken again; else the
+          // step is shortened like one that does not descend.
+          const GuardVerdict verdict = verdictOn(trial);
+          if (!verdict.refused) {
+            accepted = true;
+            break;
+          }
+          crossed = crossesNow = true;
+          const int newlyHeld = holdAround(verdict.vertices);
+          if (newlyHeld > 0) continue;
+        }
+        // A step refused for crossing wires is shortened at once: taking it
+        // again with more corners held (a new factorization at the same κ)
+        // gave the same crossing trial: six of the bull 20k stage's 35 factorizations.
+        if (lower && !crossesNow && markViolatedCorners(trial) > 0) {
+          grew = true;
+          break;
+        }
+        kappa *= 4;
       }
-      // A step refused for crossing wires is shortened at once: taking it
-      // again with more corners held (a new factorization at the same κ)
-      // gave the same crossing trial: six of the bull 20k stage's 35 factorizations.
-      if (lower && !crossesNow && markViolatedCorners(trial) > 0) {
-        grew = true;
+      if (grew) {
+        bool missing = false;
+        for (int c = 0; c < nc; ++c) missing = missing || (active[c] && !coupled[c]);
+        if (missing) {
+          coupleNearCorners(trial);
+          for (int c = 0; c < nc; ++c) coupled[c] = coupled[c] || active[c];
+          rebuildSystem();
+        }
+        continue;
+      }
+      if (timedOut) {
+        report.stop = "time limit";
+        if (report.steps == 0 && report.continuationSteps == 0) report.rejected = kNoTimeForAStep;
         break;
       }
-      kappa *= 4;
-    }
-    if (grew) {
-      bool missing = false;
-      for (int c = 0; c < nc; ++c) missing = missing || (active[c] && !coupled[c]);
-      if (missing) {
-        coupleNearCorners(trial);
-        for (int c = 0; c < nc; ++c) coupled[c] = coupled[c] || active[c];
-        system = std::make_unique<BlockSystem>(p, coupled);
-        solver.analyzePattern(system->pattern());
+      if (!accepted) {
+        report.stoppedAtCrossing = crossed;
+        report.stop = crossed ? "every shorter step would cross wires too" : "no step lowers the merit";
+        if (report.steps == 0 && report.continuationSteps == 0) report.rejected = crossed ? "every step crossed wires" : "no step lowers the objective";
+        break;
       }
-      continue;
-    }
-    if (timedOut) {
-      report.stop = "time limit";
-      if (report.steps == 0 && report.continuationSteps == 0) report.rejected = kNoTimeForAStep;
-      break;
-    }
-    if (!accepted) {
-      report.stoppedAtCrossing = crossed;
-      report.stop = crossed ? "every shorter step would cross wires too" : "no step lowers the merit";
-      if (report.steps == 0 && report.continuationSteps == 0) report.rejected = crossed ? "every step crossed wires" : "no step lowers the objective";
-      break;
-    }
-    kappa = std::max(1e-6, kappa / 3);
-    ++report.steps;
-    double maxMove = 0;
-    for (int k = 0; k < n; ++k) maxMove = std::max(maxMove, (trial[p.vertexOf[k]] - y[p.vertexOf[k]]).norm());
-    std::vector<double> next(rows.size());
-    for (size_t q = 0; q < rows.size(); ++q) next[q] = multiplier(q);
-    for (int e = 0; e < ne; ++e) tension[e] = next[e];
-    // A corner whose multiplier is negative wants back inside γmax.
-    for (size_t q = ne; q < rows.size(); ++q) {
-      cornerLambda[cornerOfRow[q]] = std::max(0.0, next[q]);
-      if (next[q] < 0) active[cornerOfRow[q]] = 0;
-    }
-    const double change = (objective - trialObjective) / std::max(objective, 1e-300);
-    y.swap(trial);
-    feet.swap(trialFeet);
-    objective = trialObjective;
-    currentViolation = trialViolation;
-    if (s.proceed && !s.proceed(report.continuationSteps + report.steps,
-                                 s.penaltyLevels > 0 ? SolverStage::BasinHop : SolverStage::Newton, y)) {
-      report.stop = "stopped";
-      break;
-    }
-    // Done when the steps stop mattering, with the constraints well inside
-    // the tolerances (a tenth) so the result is not left on their edge.
-    gains.push_back(change);
-    const bool stalled = stepsStalled(gains, s.objectiveTolerance);
-    // Neither rule ends the stage above where it started: that result would
-    // not be kept.
-    const bool below = objective < report.objectiveBefore;
-    if ((maxMove <= s.stepTolerance * ell || (below && (stalled || windowDecrease(gains) <= s.windowTolerance))) &&
-        currentViolation <= 0.1) {
-      report.stop = "converged";
-      break;
+      kappa = std::max(1e-6, kappa / 3);
+      ++report.steps;
+      double maxMove = 0;
+      for (int k = 0; k < n; ++k) maxMove = std::max(maxMove, (trial[p.vertexOf[k]] - y[p.vertexOf[k]]).norm());
+      std::vector<double> next(rows.size());
+      for (size_t q = 0; q < rows.size(); ++q) next[q] = multiplier(q);
+      for (int e = 0; e < ne; ++e) tension[e] = next[e];
+      // A corner whose multiplier is negative wants back inside γmax.
+      for (size_t q = ne; q < rows.size(); ++q) {
+        cornerLambda[cornerOfRow[q]] = std::max(0.0, next[q]);
+        if (next[q] < 0) active[cornerOfRow[q]] = 0;
+      }
+      const double change = (objective - trialObjective) / std::max(objective, 1e-300);
+      y.swap(trial);
+      feet.swap(trialFeet);
+      objective = trialObjective;
+      currentViolation = trialViolation;
+      if (s.proceed && !s.proceed(report.continuationSteps + report.steps,
+                                   s.penaltyLevels > 0 ? SolverStage::BasinHop : SolverStage::Newton, y)) {
+        report.stop = "stopped";
+        break;
+      }
+      // Done when the steps stop mattering, with the constraints well inside
+      // the tolerances (a tenth) so the result is not left on their edge.
+      gains.push_back(change);
+      const bool stalled = stepsStalled(gains, s.objectiveTolerance);
+      // Neither rule ends the stage above where it started: that result would
+      // not be kept.
+      const bool below = objective < report.objectiveBefore;
+      if ((maxMove <= s.stepTolerance * ell || (below && (stalled || windowDecrease(gains) <= s.windowTolerance))) &&
+          currentViolation <= 0.1) {
+        report.stop = "converged";
+        break;
+      }
     }
   }
-  report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (report.steps == 0 && report.continuationSteps == 0) return report;
-  for (const Vec3& v : y)
-    if (!isFinite(v)) {
-      report.rejected = "not finite";
-      return report;
+
+  // What the steps reached, judged: kept in x only when finite, feasible,
+  // lower than the start (when it was feasible) and free of new crossings
+  // (the guard has seen every accepted trial).
+  void finish(std::vector<Vec3>& x) {
+    report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (report.steps == 0 && report.continuationSteps == 0) return;
+    for (const Vec3& v : y)
+      if (!isFinite(v)) {
+        report.rejected = "not finite";
+        return;
+      }
+    SolverMetrics after = measure(p, y, nullptr, threads);
+    // The hop's exact steps may end just outside the tolerances (the blade's
+    // 15k net: out of time at 0.18% edge error, 29% below the exact steps'
+    // end); the constraint polish finishes it, and the guard checks its move.
+    if (s.penaltyLevels > 0 && !isFeasible(after, o)) {
+      std::vector<Vec3> polished = y;
+      if (polishConstraints(p, polished, o).feasible && !verdictOn(polished).refused) {
+        y.swap(polished);
+        after = measure(p, y, nullptr, threads);
+        report.polished = true;
+      }
     }
-  SolverMetrics after = measure(p, y, nullptr, threads);
-  // The hop's exact steps may end just outside the tolerances (the blade's
-  // 15k net: out of time at 0.18% edge error, 29% below the exact steps'
-  // end); the constraint polish finishes it, and the guard checks its move.
-  if (s.penaltyLevels > 0 && !isFeasible(after, o)) {
-    std::vector<Vec3> polished = y;
-    if (polishConstraints(p, polished, o).feasible && !verdictOn(polished).refused) {
-      y.swap(polished);
-      after = measure(p, y, nullptr, threads);
-      report.polished = true;
+    if (!isFeasible(after, o)) {
+      report.rejected = "infeasible (" + infeasibilityText(after, o) + ")";
+      return;
     }
+    if (isFeasible(before, o) && !(after.objective() < before.objective())) {
+      report.rejected = "higher objective";
+      return;
+    }
+    report.accepted = true;
+    report.objectiveAfter = after.objective();
+    x.swap(y);
+    report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return;
   }
-  if (!isFeasible(after, o)) {
-    report.rejected = "infeasible (" + infeasibilityText(after, o) + ")";
+};
+
+// The exact steps from x, after the penalty continuation when s.penaltyLevels > 0.
+RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
+                            const RefinementSettings& s, const CrossingGuard& crossesItself) {
+  RefinementReport report;
+  const auto t0 = Clock::now();
+  const int n = static_cast<int>(p.vertexOf.size());
+  const SolverMetrics before = measure(p, x, nullptr, effectiveThreads(s.threads));
+  report.objectiveBefore = report.objectiveAfter = before.objective();
+  if (n == 0 || n > kMaxRefinementVariables) return report;
+  if (!isFeasible(before, o) && (before.maxEdgeError > kExactStepsEdgeError || before.maxShearViolationDeg > kExactStepsShearDeg))
     return report;
-  }
-  if (isFeasible(before, o) && !(after.objective() < before.objective())) {
-    report.rejected = "higher objective";
-    return report;
-  }
-  report.accepted = true;
-  report.objectiveAfter = after.objective();
-  x.swap(y);
-  report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  report.attempted = true;
+  NewtonStage stage(p, x, o, s, crossesItself, report, t0, before);
+  if (s.penaltyLevels > 0 && !stage.runContinuation()) return report;
+  stage.runExactSteps();
+  stage.finish(x);
   return report;
 }
 
