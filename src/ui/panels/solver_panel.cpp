@@ -258,7 +258,7 @@ bool SolverPanel::plotGoesForward() const {
 }
 
 
-void SolverPanel::addPoint(const SolverMetrics& m) {
+void SolverPanel::addPoint(const SolverMetrics& m, int stepNumber) {
   // Log axes need positive values: clamp at a floor below any meaningful level.
   auto pos = [](double v) { return std::max(v, 1e-12); };
   edgeSeries_->append(m.iteration, pos(100 * m.maxEdgeError));
@@ -280,7 +280,7 @@ void SolverPanel::addPoint(const SolverMetrics& m) {
                         : m.stage == SolverStage::Newton ? tr("Newton step %1")
                                                          : tr("iteration %1");
   status_->setText(tr("%1: edge error %2%, shear +%3°, mean deviation %4 %5")
-                       .arg(where.arg(m.iteration))
+                       .arg(where.arg(m.stage == SolverStage::Iterations ? m.iteration : stepNumber))
                        .arg(100 * m.maxEdgeError, 0, 'g', 3)
                        .arg(m.maxShearViolationDeg, 0, 'g', 3)
                        .arg(m.meanDeviation, 0, 'g', 3)
@@ -317,19 +317,22 @@ void SolverPanel::run() {
   auto outcome = outcome_;
   auto crossings = crossings_;
   job_.start([state, req, self, outcome, crossings](const std::atomic<bool>& stop) {
+      int lastIteration = 0;  // the iterations' last: the Newton steps count from it
       *outcome = runOptimization(*state, req, [&](const SolverMetrics& m, const std::vector<Vec3>& x) {
         // Every few iterations, hand the metrics (and now and then the
         // positions) to the UI thread; never block on it.
         // The Newton stage's steps come a few a second: each one is shown.
         const bool step = m.stage != SolverStage::Iterations;
+        if (!step) lastIteration = m.iteration;
+        const int stepNumber = step ? m.iteration - lastIteration : 0;
         if (step || m.iteration % 2 == 0 || m.iteration < 10) {
           const bool redraw = step || m.iteration % 10 == 0;
           std::vector<Vec3> positions = redraw ? x : std::vector<Vec3>{};
           QMetaObject::invokeMethod(
               qApp,
-              [self, m, positions, net = req.net] {
+              [self, m, stepNumber, positions, net = req.net] {
                 if (!self) return;
-                self->addPoint(m);
+                self->addPoint(m, stepNumber);
                 if (!positions.empty()) self->scene_->showNetPreview(net, positions);
               },
               Qt::QueuedConnection);

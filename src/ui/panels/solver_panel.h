@@ -68,7 +68,8 @@ class SolverPanel : public QWidget {
  private:
   QString lengthUnit() const;  // the guide's unit symbol, for lengths in messages
   void rebuildBackendOptions();
-  void addPoint(const SolverMetrics& m);
+  // `stepNumber`: a Newton or hop step's count from the iterations' end.
+  void addPoint(const SolverMetrics& m, int stepNumber = 0);
   void finished();
 
   Document* doc_;
