@@ -398,17 +398,18 @@ class TestCli : public QObject {
     QCOMPARE(runs[1].toObject()["backend"].toString(), QString("ceres"));
     // Every iteration is in the history, and after them ADMM's Newton steps,
     // named by their stage and counting on (a plot against time shows the
-    // whole run).
+    // whole run); a run of two paths has two such sequences.
     for (const auto& run : runs) {
       const QJsonObject o = run.toObject();
       const QJsonArray history = o["history"].toArray();
-      int iterations = 0, steps = 0, previous = -1;
+      int iterations = 0, steps = 0, previous = -1, paths = 1;
       for (const auto& entry : history) {
         const QJsonObject e = entry.toObject();
         const QString stage = e["stage"].toString();
         QVERIFY2(stage == "iterations" || stage == "newton" || stage == "basin hop", qPrintable(stage));
         if (stage == "iterations") {
-          QCOMPARE(steps, 0);  // no iteration after a step
+          if (steps > 0 && paths == 1 && o["stopReason"].toString().contains("two paths")) paths = 2, steps = 0;
+          QCOMPARE(steps, 0);  // no iteration after a step, but on a second path
           ++iterations;
         } else {
           ++steps;

@@ -31,6 +31,9 @@ struct Pair {
 Pair solveBoth(const WireMeshProblem& p, const std::vector<Vec3>& start, double edgeTolerance) {
   const SolverRegistry r = registryWithPlugins();
   SolverOptions o;
+  // One ADMM path: the backends are compared in the basin both start
+  // towards (the two-path rule may end ADMM in another, as low).
+  o.backendOptions["twoPaths"] = 0;
   // ADMM's closeness converges slowly (docs/solvers.md): a generous budget
   // and a step tolerance that only a settled net meets.
   o.maxIterations = 6000;

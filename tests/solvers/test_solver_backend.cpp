@@ -118,6 +118,42 @@ class TestSolverBackend : public QObject {
     QCOMPARE(QString::fromStdString(missing[0]), QString("initialPenalty"));
   }
 
+  // §4.2.4's problem is not convex, and which basin ADMM ends in depends on
+  // its path. On a small net started as a net, a converged accelerated run
+  // is followed by a plain one, and the lower admissible end is kept: the
+  // result is the lower of the two paths' ends, never above the accelerated
+  // path alone, and the iterations are both paths'.
+  void onASmallNetTheLowerOfTwoPathsIsKept() {
+    const Fixture f = saddleFixture(12);
+    const WireMeshProblem p = problemFor(f, {1.0, 1.0, kPi / 4, {}});
+    SolverOptions o;
+    o.maxIterations = 6000;
+    o.edgeTolerance = 1e-4;
+    o.shearToleranceDeg = 0.01;
+    o.stepTolerance = 1e-9;
+    o.threads = 1;
+    const auto admm = SolverRegistry().get("admm");
+    const SolveResult both = admm->solve(p, positions(f.net), o, {});
+    o.backendOptions["twoPaths"] = 0;
+    const SolveResult one = admm->solve(p, positions(f.net), o, {});
+    auto detail = [&](const char* key) {
+      for (const auto& [k, v] : both.details)
+        if (k == key) return v;
+      return -1.0;
+    };
+    QVERIFY2(both.stopReason.find("the lower of two paths") != std::string::npos, both.stopReason.c_str());
+    QVERIFY(one.stopReason.find("two paths") == std::string::npos);
+    const double accelerated = detail("two paths: accelerated objective"), plain = detail("two paths: plain objective");
+    QCOMPARE(accelerated, one.history.back().objective());  // the first path is the one-path run
+    const double kept = both.history.back().objective();
+    QVERIFY(isFeasible(both.history.back(), o));
+    QCOMPARE(kept, std::min(accelerated, plain));
+    QVERIFY(kept <= one.history.back().objective());
+    QVERIFY(both.iterations > one.iterations);
+    for (size_t k = 1; k < both.history.size(); ++k) QVERIFY(both.history[k].iteration > both.history[k - 1].iteration);
+    qInfo("accelerated %.6g, plain %.6g: %s", accelerated, plain, both.stopReason.c_str());
+  }
+
   void aTimeLimitStopsTheRun() {
     const Fixture f = capFixture(5);
     const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});

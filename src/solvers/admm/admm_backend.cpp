@@ -11,6 +11,85 @@ constexpr size_t kSmallProblemVariables = 2000;
 // twice as many has at least one (the 15k sphere: 3721 and 961 vertices).
 constexpr int kCoarseLevelVariables = 2000;
 
+// §4.2.4's problem is not convex, and which basin ADMM ends in depends on its
+// path: on the cap's 679-vertex Phase II start the plain iteration ends 5.9%
+// below the accelerated one (1396.54 against 1484.59, both feasible and free
+// of crossings), on the facade's 0.04% above it (docs/solvers.md, Anderson).
+// Where a run costs seconds — a small net started as a net, whose first,
+// accelerated run converged — the plain path runs too, within what is left of
+// the iteration budget and the time limit, and the lower admissible end is
+// kept (a two-start). A Stop during it keeps the first path's result.
+constexpr size_t kTwoPathVertices = kSmallProblemVariables;
+
+struct TwoPaths {
+  bool ran = false, keptPlain = false;
+  double accelerated = 0, plain = 0;  // the two ends' objectives
+};
+
+TwoPaths lowerOfTwoPaths(const WireMeshProblem& problem, const std::vector<Vec3>& start, const SolverOptions& o,
+                         const AdmmSettings& s, bool warmStarted, const IterationCallback& callback, AdmmResult& r) {
+  TwoPaths t;
+  const bool converged = r.stopReason.rfind("converged", 0) == 0 && r.refinement.stop != "stopped";
+  const int budgetLeft = s.maxIterations - r.iterations;
+  const double timeLeft = s.timeLimitSeconds > 0 ? s.timeLimitSeconds - r.solveSeconds : 1;
+  if (o.option("twoPaths", 1) == 0 || !s.anderson || warmStarted || problem.vertexOf.size() >= kTwoPathVertices || !converged || budgetLeft <= 0 ||
+      timeLeft <= 0 || r.history.empty())
+    return t;
+  AdmmSettings plain = s;
+  plain.anderson = false;
+  plain.maxIterations = budgetLeft;
+  if (s.timeLimitSeconds > 0) plain.timeLimitSeconds = timeLeft;
+  // The plot goes on from the first path's iterations and time.
+  const int offset = r.history.back().iteration;
+  const double tOffset = r.solveSeconds;
+  bool stopped = false;
+  const IterationCallback shifted = [&](const SolverMetrics& m, const std::vector<Vec3>& x) {
+    if (!callback) return true;
+    SolverMetrics shown = m;
+    shown.iteration += offset;
+    shown.seconds += tOffset;
+    stopped = stopped || !callback(shown, x);
+    return !stopped;
+  };
+  AdmmResult q = AdmmSolver(problem, plain).solve(start, shifted);
+  t.ran = true;
+  t.accelerated = r.history.back().objective();
+  t.plain = q.history.empty() ? 0 : q.history.back().objective();
+  const auto admissible = [&](const AdmmResult& a) {
+    return !a.history.empty() && isFeasible(a.history.back(), o) && a.newCrossings == 0;
+  };
+  t.keptPlain = !stopped && admissible(q) && (!admissible(r) || t.plain < t.accelerated);
+  // The history holds both paths; its last entry measures the kept result
+  // (the plain path's last already does).
+  const SolverMetrics firstEnd = r.history.back();
+  std::vector<SolverMetrics> history = std::move(r.history);
+  for (SolverMetrics m : q.history) {
+    m.iteration += offset;
+    m.seconds += tOffset;
+    history.push_back(m);
+  }
+  if (!t.keptPlain) {
+    SolverMetrics end = firstEnd;
+    end.stage = history.back().stage;
+    end.iteration = history.back().iteration;
+    end.seconds = history.back().seconds;
+    history.back() = end;
+  }
+  const int iterations = r.iterations + q.iterations;
+  const double seconds = tOffset + q.solveSeconds;
+  if (t.keptPlain) {
+    q.stopReason += ", the lower of two paths (plain ADMM)";
+    r = std::move(q);
+  } else {
+    r.stopReason += stopped ? ", then stopped during a second, plain path (the first path's result kept)"
+                            : ", the lower of two paths (accelerated)";
+  }
+  r.history = std::move(history);
+  r.iterations = iterations;
+  r.solveSeconds = seconds;
+  return t;
+}
+
 class AdmmBackend final : public SolverBackend {
  public:
   std::string name() const override { return "admm"; }
@@ -38,6 +117,9 @@ class AdmmBackend final : public SolverBackend {
         {"newtonContinuation", "Basin hop: penalty levels", 6, 0, 8, false,
          "after the Newton steps, a basin hop: up to this many levels of penalty continuation (the constraints made soft, "
          "then tightened ×10 a level) and Newton steps again, kept when lower; 0: no hop", true},
+        {"twoPaths", "Two paths on small nets", 1, 0, 1, true,
+         "on nets under 2000 vertices started as nets, also run plain ADMM after a converged accelerated run and keep "
+         "the lower admissible end (the path decides the basin)"},
         {"coarseToFine", "Coarse-to-fine start", 1, 0, 2, false,
          "solve coarse levels of the net (every other vertex, 2ℓ) first and start from their result: 0 never, "
          "1 when the start is not a net (edge error over 1%) and has 4000 variables or more, 2 for every start of that size",
@@ -81,6 +163,7 @@ class AdmmBackend final : public SolverBackend {
       };
     AdmmSolver solver(problem, s);
     AdmmResult r = levels.used ? solver.solve(warm, fineCallback, &start) : solver.solve(start, fineCallback);
+    const TwoPaths paths = lowerOfTwoPaths(problem, start, o, s, levels.used, callback, r);
     r.setupSeconds += levels.seconds;
     if (levels.cancelled) r.stopReason = "cancelled (in the coarse levels)";
     else if (levels.used) r.stopReason += " (from the coarse levels)";
@@ -123,6 +206,11 @@ class AdmmBackend final : public SolverBackend {
         out.details.emplace_back("Newton objective change %", 100 * (r.refinement.objectiveAfter / r.refinement.objectiveBefore - 1));
       else
         out.details.emplace_back("Newton result not kept: " + r.refinement.rejected, 1);
+    }
+    if (paths.ran) {
+      out.details.emplace_back("two paths: accelerated objective", paths.accelerated);
+      out.details.emplace_back("two paths: plain objective", paths.plain);
+      out.details.emplace_back(paths.keptPlain ? "two paths: kept the plain one" : "two paths: kept the accelerated one", 1);
     }
     if (s.clearance > 0) {
       out.details.emplace_back("wire contacts pushed apart", r.separationPushes);
