@@ -402,17 +402,18 @@ class TestCli : public QObject {
     for (const auto& run : runs) {
       const QJsonObject o = run.toObject();
       const QJsonArray history = o["history"].toArray();
-      int iterations = 0, steps = 0, previous = -1, paths = 1;
+      int iterations = 0, steps = 0, pathSteps = 0, previous = -1, paths = 1;  // steps: of every path
       for (const auto& entry : history) {
         const QJsonObject e = entry.toObject();
         const QString stage = e["stage"].toString();
         QVERIFY2(stage == "iterations" || stage == "newton" || stage == "basin hop", qPrintable(stage));
         if (stage == "iterations") {
-          if (steps > 0 && paths == 1 && o["stopReason"].toString().contains("two paths")) paths = 2, steps = 0;
-          QCOMPARE(steps, 0);  // no iteration after a step, but on a second path
+          if (pathSteps > 0 && paths == 1 && o["stopReason"].toString().contains("two paths")) paths = 2, pathSteps = 0;
+          QCOMPARE(pathSteps, 0);  // no iteration after a step, but on a second path
           ++iterations;
         } else {
           ++steps;
+          ++pathSteps;
         }
         QVERIFY(e["iteration"].toInt() > previous);
         previous = e["iteration"].toInt();

@@ -32,8 +32,9 @@ TwoPaths lowerOfTwoPaths(const WireMeshProblem& problem, const std::vector<Vec3>
   const bool converged = r.stopReason.rfind("converged", 0) == 0 && r.refinement.stop != "stopped";
   const int budgetLeft = s.maxIterations - r.iterations;
   const double timeLeft = s.timeLimitSeconds > 0 ? s.timeLimitSeconds - r.solveSeconds : 1;
-  if (o.option("twoPaths", 1) == 0 || !s.anderson || warmStarted || problem.vertexOf.size() >= kTwoPathVertices || !converged || budgetLeft <= 0 ||
-      timeLeft <= 0 || r.history.empty())
+  const bool small = problem.vertexOf.size() < kTwoPathVertices;
+  if (o.option("twoPaths", 1) == 0 || !s.anderson || warmStarted || !small || !converged || budgetLeft <= 0 || timeLeft <= 0 ||
+      r.history.empty())
     return t;
   AdmmSettings plain = s;
   plain.anderson = false;
@@ -163,7 +164,7 @@ class AdmmBackend final : public SolverBackend {
       };
     AdmmSolver solver(problem, s);
     AdmmResult r = levels.used ? solver.solve(warm, fineCallback, &start) : solver.solve(start, fineCallback);
-    const TwoPaths paths = lowerOfTwoPaths(problem, start, o, s, levels.used, callback, r);
+    const TwoPaths paths = lowerOfTwoPaths(problem, start, o, s, levels.used, fineCallback, r);
     r.setupSeconds += levels.seconds;
     if (levels.cancelled) r.stopReason = "cancelled (in the coarse levels)";
     else if (levels.used) r.stopReason += " (from the coarse levels)";

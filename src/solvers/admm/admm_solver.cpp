@@ -703,8 +703,11 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // convergence plot against time shows the whole run), and the run's
     // callback sees them: a Stop is honoured and the live plot goes on.
     const int lastIteration = result.history.empty() ? 0 : result.history.back().iteration;
+    // Each step moves the net a little: its feet warm-start the next step's
+    // closest-point queries (the same exact feet, found sooner).
+    std::vector<GuideFoot> stepFeet = feet;
     rs.proceed = [&, lastIteration](int step, SolverStage stage, const std::vector<Vec3>& y) {
-      SolverMetrics m = measure(p_, y, nullptr, threads);
+      SolverMetrics m = measure(p_, y, &stepFeet, threads);
       m.stage = stage;
       m.iteration = lastIteration + step;
       m.seconds = since(tSolve);
