@@ -428,10 +428,16 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // Up to 100k variables: at 230k the contact lists take 215 MB (peak 1441
   // MB against 1226), which the solver's 1 GiB budget there has no room for.
   constexpr size_t kMaxWarmContactVariables = 100000;
+  // The warm start's own crossings, found once: asked again below.
+  std::optional<std::vector<std::pair<int, int>>> warmCrossings;
   if (s_.clearance > 0 && original && !separationActive && startMetrics.maxEdgeError <= kSeparationEdgeError &&
       p_.vertexOf.size() <= kMaxWarmContactVariables) {
-    const WireSeparation design(*p_.net, movable, s_.clearance * ell, *original, threads);
-    if (design.newCrossings(findSelfIntersections(*p_.net, x)) == 0) {
+    warmCrossings = findSelfIntersections(*p_.net, x);
+    // The design's crossings and overlaps are needed only to tell whether
+    // the warm start's crossings are new; a warm start with none (the 15k
+    // sphere's) skips making them (66 ms there).
+    if (warmCrossings->empty() ||
+        WireSeparation(*p_.net, movable, s_.clearance * ell, *original, threads).newCrossings(*warmCrossings) == 0) {
       separationActive = true;
       sides = &x;
       result.contactsFromWarmStart = true;
@@ -466,7 +472,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     return separation->newCrossings(findSelfIntersections(*p_.net, xs));
   };
   auto crossesItself = [&](const std::vector<Vec3>& xs) { return newCrossings(xs) > 0; };
-  if (separation && original && crossesItself(x)) {
+  if (separation && original && (warmCrossings ? separation->newCrossings(*warmCrossings) > 0 : crossesItself(x))) {
     // A warm start through itself is no fallback; the design's start is.
     safe = *original;
     safeIteration = -1;
