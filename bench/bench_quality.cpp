@@ -19,6 +19,8 @@
 //                                   [--objective-tolerance T] (ADMM's stopping rule; default 1e-3)
 //                                   [--admm-only]       (no Ceres rows)
 //                                   [--set KEY=VALUE]   (an ADMM backend option, e.g. coarseToFine=0)
+//                                   [--to-target]       (then a table of when the default run first met the
+//                                                        targets: the run made again, stopped there)
 
 #include <QCoreApplication>
 #include <QDir>
@@ -27,6 +29,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -120,14 +123,57 @@ struct Row {
   int newCrossings = 0;  // neither the start's pairs nor inside its overlaps
 };
 
-OptimizeOutcome optimize(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
+OptimizeRequest requestFor(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
   OptimizeRequest req;
   req.net = 0;
   req.problem.fairnessWeight = state.settings.fairnessWeight;
   req.problem.shearLimit = state.settings.shearLimit;
   req.backend = backend;
   req.solver = o;
-  return runOptimization(state, req);
+  return req;
+}
+
+OptimizeOutcome optimize(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
+  return runOptimization(state, requestFor(state, backend, o));
+}
+
+// When the default run first holds a result that meets issue 12's targets:
+// feasible, within 1% of the reference objective, max deviation within the
+// reference's + 0.05ℓ, no new crossings. The run is made again with a
+// callback that stops it there (a Stop keeps the best admissible iterate, so
+// that is what the user would have had at that moment). Every reported
+// iterate is measured again on the fine net, exactly: the coarse levels
+// report their own nets' metrics.
+struct TargetTime {
+  double seconds = -1;  // wall time from the request, setup included; −1: never reached
+  int iteration = 0;
+  SolverStage stage = SolverStage::Iterations;
+};
+
+TargetTime timeToTarget(const DocumentState& state, const SolverOptions& o, double refObjective, double refMaxDeviation,
+                        const WireSeparation& startOverlaps) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const OptimizeRequest req = requestFor(state, "admm", o);
+  const PreparedProblem prepared = prepareProblem(state, req);
+  const ChebyshevNet& net = *prepared.problem.net;
+  const double ell = net.edgeLength();
+  TargetTime t;
+  auto meets = [&](const SolverMetrics& m) {
+    return isFeasible(m, o) && m.objective() <= 1.01 * refObjective && m.maxDeviation <= refMaxDeviation + 0.05 * ell;
+  };
+  const IterationCallback stopAtTarget = [&](const SolverMetrics& shown, const std::vector<Vec3>& x) {
+    // The coarse levels report their own metrics with the design's start.
+    if (!meets(shown) || x == prepared.start) return true;
+    const SolverMetrics m = measure(prepared.problem, x, nullptr, effectiveThreads(o.threads));
+    if (!meets(m) || startOverlaps.newCrossings(findSelfIntersections(net, x)) > 0) return true;
+    t.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    t.iteration = shown.iteration;
+    t.stage = shown.stage;
+    return false;
+  };
+  runOptimization(state, req, stopAtTarget);
+  return t;
 }
 
 // `start` knows the start's crossings and overlaps (sheets closer than the
@@ -160,10 +206,12 @@ int main(int argc, char** argv) {
   double admmTimeLimit = 0;  // --time-limit S: ADMM stops after S seconds (0: the stopping rule alone)
   double objectiveTolerance = SolverOptions{}.objectiveTolerance;  // --objective-tolerance T: ADMM's stopping rule
   bool details = false;  // --details: the ADMM run's details (where its time went) on stderr
+  bool toTarget = false;  // --to-target: also the time ADMM's default run takes to meet the targets
   std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options
   const char* usage =
       "usage: bench_quality [--meshes DIR] [--large] [--only NAME] [--budget N] [--reference-budget N]\n"
-      "                     [--ceres-up-to VERTICES] [--admm-only] [--time-limit S] [--objective-tolerance T] [--set KEY=VALUE]... [--details]\n";
+      "                     [--ceres-up-to VERTICES] [--admm-only] [--time-limit S] [--objective-tolerance T] [--set KEY=VALUE]... [--details]\n"
+      "                     [--to-target]\n";
   // An unknown argument ends the bench here, with what it takes: ignoring it
   // (a mistyped --only, a --help) started a run of half an hour.
   // A number for `option`, or an error naming it (std::stod alone says "stod").
@@ -200,6 +248,7 @@ int main(int argc, char** argv) {
       else if (a == "--objective-tolerance" && k + 1 < argc) objectiveTolerance = number(a, argv[++k]);
       else if (a == "--admm-only") ceresVertexLimit = 0;
       else if (a == "--details") details = true;
+      else if (a == "--to-target") toTarget = true;
       else if (a == "--set" && k + 1 < argc) {
         const std::string kv = argv[++k];
         const size_t eq = kv.find('=');
@@ -231,6 +280,7 @@ int main(int argc, char** argv) {
     cases.push_back(sphere(480));
   }
 
+  std::vector<std::string> targetLines;  // --to-target: one per case
   std::printf("| case | vertices | backend | s | iterations | stop | edge err %% | shear +° | mean dev / ℓ | max dev / ℓ | objective | crossings (start) | new | gap to ref |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
@@ -312,10 +362,14 @@ int main(int argc, char** argv) {
       const auto feasibleRow = [&](const Row& r) { return isFeasible(r.m, SolverOptions{}); };
       const auto admissible = [&](const Row& r) { return feasibleRow(r) && r.newCrossings == 0; };
       double refObjective = admmRow.m.objective();
+      double refMaxDeviation = admmRow.m.maxDeviation;
       double feasibleObjective = feasibleRow(admmRow) ? admmRow.m.objective() : 0;
       for (const Row* r : {&ref, &ceresCold, &longRow}) {
         if (!ceres || (r == &longRow && !longAdmm)) break;
-        if (admissible(*r) && (!admissible(admmRow) || r->m.objective() < refObjective)) refObjective = r->m.objective();
+        if (admissible(*r) && (!admissible(admmRow) || r->m.objective() < refObjective)) {
+          refObjective = r->m.objective();
+          refMaxDeviation = r->m.maxDeviation;
+        }
         if (feasibleRow(*r) && (feasibleObjective == 0 || r->m.objective() < feasibleObjective))
           feasibleObjective = r->m.objective();
       }
@@ -337,9 +391,32 @@ int main(int argc, char** argv) {
         print("reference (ceres from admm)", ref);
       }
       if (longAdmm) print("reference (admm, rule 100× tighter)", longRow);
+      if (toTarget) {
+        const TargetTime t = timeToTarget(state, admmOptions, refObjective, refMaxDeviation, startOverlaps);
+        char ceresText[96] = "—", line[512];
+        if (ceres && t.seconds > 0)
+          std::snprintf(ceresText, sizeof ceresText, "%.2f (%.1f×)", ceresCold.seconds, ceresCold.seconds / t.seconds);
+        if (t.seconds < 0)
+          std::snprintf(line, sizeof line, "| %s | %d | not reached | — | %.2f | %s |", c.name.c_str(), start.vertexCount(),
+                        admmRow.seconds, ceresText);
+        else
+          std::snprintf(line, sizeof line, "| %s | %d | %.2f | %d (%s) | %.2f | %s |", c.name.c_str(), start.vertexCount(),
+                        t.seconds, t.iteration, stageName(t.stage), admmRow.seconds, ceresText);
+        targetLines.push_back(line);
+      }
     } catch (const std::exception& e) {
       std::printf("| %s | %d | — | failed: %s |\n", c.name.c_str(), start.vertexCount(), e.what());
     }
+  }
+  if (toTarget) {
+    // The run goes on after it meets the targets (the Newton stage and the
+    // hop look for lower points); this is when a Stop would have kept a
+    // result that meets them.
+    std::printf("\nTime to the targets (feasible, within 1%% of the reference, max deviation within its + 0.05ℓ, no new "
+                "crossings), wall clock from the request:\n\n");
+    std::printf("| case | vertices | admm s to target | at iteration (stage) | admm s, whole run | ceres from the start s (÷ admm to target) |\n");
+    std::printf("|---|---|---|---|---|---|\n");
+    for (const std::string& l : targetLines) std::printf("%s\n", l.c_str());
   }
   return 0;
 }
