@@ -373,6 +373,29 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(stepsStalled({3.8e-3, -2e-6, 4e-6}, tol));  // the fall still counts
   }
 
+  // The violation has stopped falling when a window of steps lowered it by
+  // less than a tenth: not before there is a window, not while it falls,
+  // and a violation that grows is stalled too (the steps do not tighten).
+  void theViolationStallsWhenAWindowOfStepsLowersItByLessThanATenth() {
+    QVERIFY(!violationStalled({}));
+    QVERIFY(!violationStalled(std::vector<double>(kProgressWindow, 0.5)));  // no window before the last yet
+    std::vector<double> flat(kProgressWindow + 1, 0.498);
+    QVERIFY(violationStalled(flat));  // the femur's corner: 0.05° of 0.1° for 140 steps
+    std::vector<double> falling(kProgressWindow + 1);
+    for (size_t k = 0; k < falling.size(); ++k) falling[k] = 0.8 * std::pow(0.95, static_cast<double>(k));
+    QVERIFY(!violationStalled(falling));  // 0.95¹⁰ = 0.6: still tightening
+    std::vector<double> slow(kProgressWindow + 1, 0.5);
+    slow.back() = 0.46;  // 8% lower over the window: stalled
+    QVERIFY(violationStalled(slow));
+    slow.back() = 0.44;  // 12% lower: not
+    QVERIFY(!violationStalled(slow));
+    slow.insert(slow.begin(), 5.0);  // older than the window: not counted
+    QVERIFY(!violationStalled(slow));
+    std::vector<double> rising(kProgressWindow + 1, 0.3);
+    rising.back() = 0.6;
+    QVERIFY(violationStalled(rising));
+  }
+
   // The stage ends when its last window of steps gained less than the
   // window tolerance, not before: with every window "too little" it stops
   // after exactly one window; with none, it goes on past it.

@@ -170,6 +170,12 @@ bool stepsStalled(const std::vector<double>& gains, double tolerance) {
   return (k >= 2 && negligible(gains[k - 2])) || gains[k - 1] <= 1e-2 * bestGain;
 }
 
+bool violationStalled(const std::vector<double>& violations) {
+  const int k = static_cast<int>(violations.size());
+  if (k <= kProgressWindow) return false;
+  return violations[k - 1] > 0.9 * violations[k - 1 - kProgressWindow];
+}
+
 GuardVerdict refusalAtCells(const ChebyshevNet& net, const std::vector<std::pair<int, int>>& newPairs) {
   GuardVerdict v;
   for (const auto& [c1, c2] : newPairs)
@@ -229,6 +235,7 @@ struct NewtonStage {
   std::vector<std::vector<int>> neighbours;
   std::vector<Row> rows;
   std::vector<double> gains;  // each step's relative decrease of the objective
+  std::vector<double> violations;  // and the constraint violation it leaves (violation() of its measure)
   double kappa = 1e-6;        // the Levenberg–Marquardt damping, × H's scale
 
   NewtonStage(const WireMeshProblem& problem, const std::vector<Vec3>& x, const SolverOptions& options,
@@ -707,13 +714,22 @@ struct NewtonStage {
       // Done when the steps stop mattering, with the constraints well inside
       // the tolerances (a tenth) so the result is not left on their edge.
       gains.push_back(change);
+      violations.push_back(currentViolation);
       const bool stalled = stepsStalled(gains, s.objectiveTolerance);
       // Neither rule ends the stage above where it started: that result would
       // not be kept.
       const bool below = objective < report.objectiveBefore;
-      if ((maxMove <= s.stepTolerance * ell || (below && (stalled || windowDecrease(gains) <= s.windowTolerance))) &&
-          currentViolation <= 0.1) {
+      const bool objectiveDone = below && (stalled || windowDecrease(gains) <= s.windowTolerance);
+      if ((maxMove <= s.stepTolerance * ell || objectiveDone) && currentViolation <= 0.1) {
         report.stop = "converged";
+        break;
+      }
+      // Only where the objective is flat, not merely slow: the camel's
+      // stage has windows under windowTolerance between bursts, and ended
+      // 0.9% higher when this rule took the first of them.
+      const bool objectiveFlat = below && windowDecrease(gains) <= s.objectiveTolerance;
+      if (objectiveFlat && currentViolation <= 1 && violationStalled(violations)) {
+        report.stop = "converged (within the tolerances; the constraints no longer tighten)";
         break;
       }
     }

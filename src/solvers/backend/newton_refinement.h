@@ -142,6 +142,17 @@ double windowDecrease(const std::vector<double>& gains);
 // objective (restoring the constraints) is no sign of the end.
 bool stepsStalled(const std::vector<double>& gains, double tolerance);
 
+// Whether the constraint violation the steps leave (violation / tolerance,
+// one per step) has stopped falling: the last kProgressWindow steps lowered
+// it by less than a tenth. The stage's rule asks for a tenth of the
+// tolerances so its result is not left on their edge; where a corner stays
+// beyond γmax by half the tolerance (the femur's 34k net: 0.05°, held by the
+// vertices around a refused crossing), the steps go on moving the net to no
+// gain until their limit (140 steps, 185 s there). With the objective flat
+// too (a window of steps gaining under objectiveTolerance together), the
+// stage ends there, within the tolerances.
+bool violationStalled(const std::vector<double>& violations);
+
 // Refines x (one position per net vertex) towards the constrained optimum of
 // `problem`; x is replaced only by a feasible, better, crossing-free result.
 // Without a guard, a result is crossing-free when it has no self-intersecting
