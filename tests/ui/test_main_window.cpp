@@ -1010,7 +1010,8 @@ class TestMainWindow : public QObject {
     // The selection is seen over the guide it lies on (the net is on a
     // convex cap here: its cells are chords, inside the surface): the
     // selection's pale yellow is in the frame, and goes with it (the shear
-    // bar's yellow stays).
+    // bar's yellow stays); and the guide hides none of it (without the
+    // selection's depth lift it hid half: 733 pixels against 1505).
     auto yellow = [](const QImage& f) {
       int count = 0;
       for (int y = 0; y < f.height(); y += 2)
@@ -1022,6 +1023,12 @@ class TestMainWindow : public QObject {
     };
     QTest::qWait(100);
     const int withSelection = yellow(v->snapshot());
+    doc->setLayerVisible(LayerKind::Guide, 0, false);
+    QTest::qWait(100);
+    const int withoutGuide = yellow(v->snapshot());
+    doc->setLayerVisible(LayerKind::Guide, 0, true);
+    QVERIFY2(withSelection >= 0.9 * withoutGuide,
+             qPrintable(QString("%1 yellow pixels over the guide, %2 with the guide hidden").arg(withSelection).arg(withoutGuide)));
     QVERIFY(sel->selection() == (NetSelection{{}, thatCell, {}}).grown(n));
     sel->clear();
     QTest::qWait(100);
