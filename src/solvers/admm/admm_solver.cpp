@@ -139,7 +139,7 @@ struct ConstraintLayout {
   std::vector<std::array<int, 2>> rows;  // (plus, minus) net vertices
   std::vector<int> atOuter, atRow;       // Aᵀ by variable (CSR: the rows each variable is in …
   std::vector<double> atSign;            // … with its sign)
-  Rows3 pinnedRow;                       // Σ_pinned c_k x_k per row
+  Rows3 pinnedAt;                        // per variable: Σ over its rows of sign · (the row's pinned part)
   Rows3 fairPinned;                      // the pinned vertices' part of w_fair·FᵀF (fairness in the matrix)
   std::vector<int> fairOuter, fairTriple;  // per variable, the triples it is in …
   std::vector<double> fairCoef;            // … and its coefficient there (linearized fairness)
@@ -179,12 +179,20 @@ ConstraintLayout layOutConstraints(const WireMeshProblem& p, bool fairnessInMatr
           atSign[fill[a]++] = k == 0 ? 1.0 : -1.0;
         }
   }
-  Rows3& pinnedRow = L.pinnedRow;
-  pinnedRow = Rows3::Zero(R, 3);
-  for (int r = 0; r < R; ++r) {
-    if (p.variableOf[rows[r][0]] < 0) pinnedRow.row(r) += x[rows[r][0]].transpose();
-    if (p.variableOf[rows[r][1]] < 0) pinnedRow.row(r) -= x[rows[r][1]].transpose();
-  }
+  // The pinned vertices' part of A x is a constant of each row; in the
+  // right-hand side μ·Aᵀ(z − u − pinned) it is a constant per variable, so
+  // no array over the rows holds it (at 230k vertices one is 55 MB, and the
+  // solver's peak must stay within 1 GiB there).
+  Rows3& pinnedAt = L.pinnedAt;
+  pinnedAt = Rows3::Zero(variables, 3);
+  for (int a = 0; a < variables; ++a)
+    for (int k = atOuter[a]; k < atOuter[a + 1]; ++k) {
+      const auto& row = rows[atRow[k]];
+      Vec3 pinned = Vec3::Zero();
+      if (p.variableOf[row[0]] < 0) pinned += x[row[0]];
+      if (p.variableOf[row[1]] < 0) pinned -= x[row[1]];
+      pinnedAt.row(a) += atSign[k] * pinned.transpose();
+    }
   Rows3& fairPinned = L.fairPinned;
   fairPinned = Rows3::Zero(variables, 3);
   for (const auto& f : fairnessInMatrix ? p.triples : std::vector<std::array<int, 3>>{}) {
@@ -246,8 +254,9 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   const auto& atOuter = layout.atOuter;
   const auto& atRow = layout.atRow;
   const auto& atSign = layout.atSign;
-  const Rows3& pinnedRow = layout.pinnedRow;
-  const Rows3& fairPinned = layout.fairPinned;
+  // The right-hand side's constant part per variable: fairness through the
+  // pinned vertices, and −μ × their part of the constraint rows.
+  const Rows3 fixedRhs = layout.fairPinned - mu_ * layout.pinnedAt;
   const auto& fairOuter = layout.fairOuter;
   const auto& fairTriple = layout.fairTriple;
   const auto& fairCoef = layout.fairCoef;
@@ -262,7 +271,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   Eigen::Map<Rows3> u(state.data() + nx, R, 3);
   auto storeX = [&] { std::copy(x.front().data(), x.front().data() + nx, state.data()); };
   auto loadX = [&] { std::copy(state.data(), state.data() + nx, x.front().data()); };
-  Rows3 z(R, 3), T(R, 3);
+  Rows3 z(R, 3);
   auto rowValue = [&](const std::vector<Vec3>& xs, int r) -> Vec3 { return xs[rows[r][0]] - xs[rows[r][1]]; };
   // The first z: the projection of A x with u = 0, so that the first dual
   // residual compares like with like.
@@ -313,9 +322,9 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   };
 
   // One ADMM step from (x, u). Pass 1 over the constraint rows: z ← Proj(Ax +
-  // u), u ← u + Ax − z, and T = z − u − (pinned part) for the right-hand side,
-  // with the residuals' sums. Pass 2 over the variables: P(x), W(P(x)) and the
-  // whole right-hand side. Then the solve.
+  // u), u ← u + Ax − z, with the residuals' sums. Pass 2 over the variables:
+  // P(x), W(P(x)) and the whole right-hand side, gathering z − u through Aᵀ
+  // (no array of z − u: 55 MB at 230k vertices). Then the solve.
   struct Residuals {
     double primal = 0, dual = 0;  // relative: ‖Ax − z‖ / max(‖Ax‖, ‖z‖), ‖z − z_prev‖ / ‖u‖
     double combined = 0;          // ‖Ax − z‖² + ‖z − z_prev‖² (absolute)
@@ -336,7 +345,6 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       sums.z += zr.squaredNorm();
       sums.u += us.row(r).squaredNorm();
       z.row(r) = zr;
-      T.row(r) = zr - us.row(r) - pinnedRow.row(r);
     };
 #pragma omp parallel num_threads(threads)
     {
@@ -365,8 +373,8 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     for (int a = 0; a < n_; ++a) {
       const int v = p_.vertexOf[a];
       const Vec3& xv = xs[v];
-      Eigen::RowVector3d g = fairPinned.row(a);
-      for (int k = atOuter[a]; k < atOuter[a + 1]; ++k) g += (mu_ * atSign[k]) * T.row(atRow[k]);
+      Eigen::RowVector3d g = fixedRhs.row(a);
+      for (int k = atOuter[a]; k < atOuter[a + 1]; ++k) g += (mu_ * atSign[k]) * (z.row(atRow[k]) - us.row(atRow[k]));
       if (closeness > 0) {
         if (!feet[v].isFootOf(xv)) feet[v] = p_.projection.project(xv, feet[v].face);
         const GuideFoot& foot = feet[v];
