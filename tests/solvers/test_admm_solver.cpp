@@ -96,22 +96,47 @@ class TestAdmmSolver : public QObject {
   // §3.3's exact net lies on its guide with every edge ℓ and every corner
   // within γmax; with w_fair = 0 nothing pulls it anywhere: P(x) = x is exact
   // (the closest points are exact, not a grid's), so one iteration moves no
-  // vertex by more than 10⁻⁶ ℓ.
+  // vertex by more than 10⁻⁶ ℓ. With pins too: their part of the edge and
+  // corner rows is a constant of the right-hand side, and the vertices
+  // next to them stay where they are.
   void exactNetOnItsGuideIsAFixedPoint() {
     const Fixture f = capFixture();
-    const WireMeshProblem p = problemFor(f, {0.0, 1.0, kPi / 4, {}});
+    for (const std::vector<int>& pins : {std::vector<int>{}, std::vector<int>{0, 5, 17, 40, 41}}) {
+      const WireMeshProblem p = problemFor(f, {0.0, 1.0, kPi / 4, pins});
+      AdmmSettings s;
+      s.maxIterations = 1;
+      AdmmSolver solver(p, s);
+      const std::vector<Vec3> start = positions(f.net);
+      std::vector<Vec3> first;
+      solver.solve(start, [&](const SolverMetrics&, const std::vector<Vec3>& x) {
+        first = x;
+        return true;
+      });
+      QCOMPARE(first.size(), start.size());
+      const double moved = maxDistance(first, start) / f.net.edgeLength();
+      QVERIFY2(moved < 1e-6, qPrintable(QString("%1 pins: moved %2 ℓ").arg(pins.size()).arg(moved)));
+    }
+  }
+
+  // A solver built before its run's settings were known (the fine level's,
+  // factored while the coarse levels run) runs with the settings it is
+  // given; changing what its matrix was made of is refused.
+  void theRunSettingsAreTheOnesGivenLast() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
     AdmmSettings s;
-    s.maxIterations = 1;
+    s.maxIterations = 40;
+    s.newton = false;
     AdmmSolver solver(p, s);
-    const std::vector<Vec3> start = positions(f.net);
-    std::vector<Vec3> first;
-    solver.solve(start, [&](const SolverMetrics&, const std::vector<Vec3>& x) {
-      first = x;
-      return true;
-    });
-    QCOMPARE(first.size(), start.size());
-    const double moved = maxDistance(first, start) / f.net.edgeLength();
-    QVERIFY2(moved < 1e-6, qPrintable(QString("moved %1 ℓ").arg(moved)));
+    AdmmSettings run = s;
+    run.maxIterations = 7;
+    solver.setRunSettings(run);
+    QCOMPARE(solver.solve(perturbed(f.net, 1.0, 3)).iterations, 7);
+    run.penalty = 3 * solver.penalty();
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, solver.setRunSettings(run));
+    run = s;
+    run.fairnessInMatrix = !s.fairnessInMatrix;
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, solver.setRunSettings(run));
   }
 
   // "--iterations 0" measures the start: one history entry, the start kept.

@@ -3,6 +3,10 @@
 #include "solvers/admm/admm_solver.h"
 #include "solvers/admm/coarse_to_fine.h"
 
+#include <chrono>
+#include <future>
+#include <memory>
+
 namespace wm {
 namespace {
 
@@ -130,6 +134,7 @@ class AdmmBackend final : public SolverBackend {
   }
   SolveResult solve(const WireMeshProblem& problem, const std::vector<Vec3>& start, const SolverOptions& o,
                     const IterationCallback& callback) const override {
+    const auto tCall = std::chrono::steady_clock::now();
     AdmmSettings s = AdmmSettings::from(o);
     // "Every core" means one for a small net: below a few thousand variables
     // an iteration is shorter than waking the other threads (passive
@@ -137,15 +142,30 @@ class AdmmBackend final : public SolverBackend {
     // start took 3.69 s on 2 threads and 1.67 s on 1.
     s.threads = o.threads > 0 || problem.vertexOf.size() >= kSmallProblemVariables ? effectiveThreads(o.threads) : 1;
     // Coarse levels first where the start is far from a net
-    // (solvers/admm/coarse_to_fine.h).
+    // (solvers/admm/coarse_to_fine.h). The fine level's matrix does not
+    // depend on them: it is assembled and factored on another thread while
+    // they run, on the core the coarsest level leaves idle (it runs on one:
+    // 0.33 s on the 15k sphere, whose fine factorization takes 0.1 s; at
+    // 230k the factorization takes 3 s of the levels' 9).
     const int coarseMode = static_cast<int>(o.option("coarseToFine", 1));
     CoarseToFineReport levels;
     std::vector<Vec3> warm;
-    if (coarseMode > 0) {
+    std::unique_ptr<AdmmSolver> fine;
+    if (coarseMode > 0 && problem.vertexOf.size() >= 2 * static_cast<size_t>(kCoarseLevelVariables)) {
+      std::future<std::unique_ptr<AdmmSolver>> building =
+          std::async(std::launch::async, [&problem, s] { return std::make_unique<AdmmSolver>(problem, s); });
       CoarseToFineSettings cs;
       cs.minLevelVariables = kCoarseLevelVariables;
       if (coarseMode == 2) cs.startEdgeError = 0;
-      warm = coarseToFineStart(problem, start, s, cs, callback, &levels);
+      try {
+        warm = coarseToFineStart(problem, start, s, cs, callback, &levels);
+      } catch (...) {
+        if (building.valid()) building.wait();
+        throw;
+      }
+      fine = building.get();
+    } else {
+      fine = std::make_unique<AdmmSolver>(problem, s);
     }
     int levelIterations = 0;
     for (const CoarseLevelReport& l : levels.levels) levelIterations += l.iterations;
@@ -162,10 +182,14 @@ class AdmmBackend final : public SolverBackend {
         shown.seconds += levels.seconds;
         return callback(shown, x);
       };
-    AdmmSolver solver(problem, s);
+    AdmmSolver& solver = *fine;
+    solver.setRunSettings(s);
     AdmmResult r = levels.used ? solver.solve(warm, fineCallback, &start) : solver.solve(start, fineCallback);
     const TwoPaths paths = lowerOfTwoPaths(problem, start, o, s, levels.used, fineCallback, r);
-    r.setupSeconds += levels.seconds;
+    // Set-up is the rest of the call: the levels, the fine matrix's assembly
+    // and factorization where the levels did not hide it, and the solve's
+    // own preparation.
+    r.setupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tCall).count() - r.solveSeconds;
     if (levels.cancelled) r.stopReason = "cancelled (in the coarse levels)";
     else if (levels.used) r.stopReason += " (from the coarse levels)";
     SolveResult out = std::move(r);  // ADMM's statistics go in as details

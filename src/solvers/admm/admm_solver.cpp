@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -53,6 +54,13 @@ AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& setti
   if (!(mu_ > 0)) mu_ = 1;  // both weights 0: only the constraints remain
   n_ = static_cast<int>(p_.vertexOf.size());
   assemble();
+}
+
+void AdmmSolver::setRunSettings(const AdmmSettings& settings) {
+  if (settings.penalty != s_.penalty || settings.fairnessInMatrix != s_.fairnessInMatrix)
+    throw std::logic_error("AdmmSolver::setRunSettings: the settings change the matrix the solver was built with");
+  if (settings.maxIterations < 0) throw WireMeshError(ErrorKind::Usage, "optimize: the iteration count must be ≥ 0");
+  s_ = settings;
 }
 
 void AdmmSolver::assemble() {

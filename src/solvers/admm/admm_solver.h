@@ -102,6 +102,13 @@ class AdmmSolver {
 
   double penalty() const { return mu_; }
 
+  // The settings the next solve runs with (budget, time limit, tolerances,
+  // warm start, threads …), for a solver built before they were known (the
+  // fine level's matrix is factored while the coarse levels run,
+  // solvers/admm/admm_backend.cpp). What the matrix was made of — the
+  // penalty and fairnessInMatrix — must not change (std::logic_error).
+  void setRunSettings(const AdmmSettings& settings);
+
   // Solves the global system for an n × 3 right-hand side (row-major), in place.
   void solveInPlace(double* rhs) const;
   const Eigen::SparseMatrix<double>& systemMatrix() const { return system_; }

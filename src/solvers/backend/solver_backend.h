@@ -65,6 +65,8 @@ struct SolveResult {
   int iterations = 0;
   bool converged = false;
   std::string stopReason;              // "tolerances met", "iteration budget spent", "cancelled", …
+  // Wall time: setting up (building and factoring matrices, ADMM's coarse
+  // levels) and solving; together, the backend's whole call.
   double setupSeconds = 0, solveSeconds = 0;
   // Backend-specific facts worth a line in a report ("Anderson steps
   // rejected", "penalty stages"), in order.
