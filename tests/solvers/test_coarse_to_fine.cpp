@@ -164,6 +164,28 @@ class TestCoarseToFine : public QObject {
     QVERIFY2(rep.skipped.find("infeasible") != std::string::npos, rep.skipped.c_str());
     QCOMPARE(failed, start);
   }
+
+  // A start carried up that is no net ends the climb at once, before the
+  // finer levels spend their budgets mending it (the femur's subdivided
+  // net: 25% off after the coarsest level, 32.7 s in four levels). Here
+  // the lifted grid's healthy carry (0.07%) is judged against a tolerance
+  // below it: the climb stops after the coarsest of its two levels.
+  void aCarriedStartThatIsNoNetEndsTheClimbAtOnce() {
+    const Fixture f = liftedGrid(41);
+    const WireMeshProblem p = problemFor(f);
+    const std::vector<Vec3> start = positions(f.net);
+    CoarseToFineReport rep;
+    coarseToFineStart(p, start, settings(), small(), {}, &rep);
+    QVERIFY2(rep.used, rep.skipped.c_str());
+    QCOMPARE(static_cast<int>(rep.levels.size()), 2);
+    CoarseToFineSettings cs = small();
+    cs.maxWarmEdgeError = 1e-9;
+    const std::vector<Vec3> warm = coarseToFineStart(p, start, settings(), cs, {}, &rep);
+    QVERIFY(!rep.used);
+    QCOMPARE(static_cast<int>(rep.levels.size()), 1);
+    QVERIFY2(rep.skipped.find("carried from the level of 121 vertices is off") != std::string::npos, rep.skipped.c_str());
+    QCOMPARE(warm, start);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestCoarseToFine)

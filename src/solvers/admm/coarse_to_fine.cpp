@@ -215,6 +215,19 @@ std::vector<Vec3> climb(const WireMeshProblem& p, const std::vector<Vec3>& start
     const WireMeshProblem& up = k > 0 ? levels[k - 1]->problem : p;
     const std::vector<Vec3>& upStart = k > 0 ? levels[k - 1]->start : start;
     x = carryUp(up, level.coarse, upStart, r.positions);
+    // A carried start that is no net ends the climb at once, not after the
+    // finer levels have spent their budgets mending it: on the femur's
+    // subdivided 130k net every carry was 23–27% off (along the side of its
+    // ten-cell arm), the four levels took 32.7 s, and the fine run then
+    // started from the design's start anyway. Healthy climbs carry within
+    // 0.2% (the 15k and 230k spheres). The edges alone say it (cheap); the
+    // final check below also reads the shear.
+    double carriedEdgeError = 0;
+    for (const auto& e : up.edges)
+      carriedEdgeError = std::max(carriedEdgeError, std::abs((x[e[0]] - x[e[1]]).norm() / up.edgeLength - 1));
+    if (carriedEdgeError > cs.maxWarmEdgeError)
+      return skip("the start carried from the level of " + std::to_string(level.coarse.net.vertexCount()) +
+                  " vertices is off (edge error " + percent(carriedEdgeError) + ")");
   }
   const SolverMetrics mw = measure(p, x, nullptr, s.threads);
   if (mw.maxEdgeError > cs.maxWarmEdgeError || mw.maxShearViolationDeg > cs.maxWarmShearDeg)

@@ -54,7 +54,8 @@ struct CoarseToFineSettings {
   // the run has it).
   int minNewtonVariables = 8000;
   int maxNewtonVariables = 30000;
-  // The start carried to the finest net is used only within these.
+  // The start carried to the finest net is used only within these; a start
+  // carried to any level more than maxWarmEdgeError off ends the climb there.
   double maxWarmEdgeError = 0.02, maxWarmShearDeg = 2.0;
 };
 
