@@ -9,6 +9,7 @@
 #include "solver_fixtures.h"
 #include "standard_problem.h"
 #include "solvers/admm/coarse_to_fine.h"
+#include "solvers/backend/solver_backend.h"
 #include "test_support.h"
 
 using namespace wm;
@@ -163,6 +164,38 @@ class TestCoarseToFine : public QObject {
     QVERIFY(!rep.used);
     QVERIFY2(rep.skipped.find("infeasible") != std::string::npos, rep.skipped.c_str());
     QCOMPARE(failed, start);
+  }
+
+  // Through the ADMM backend, as every run goes: a start of 4000 variables
+  // or more that is no net climbs the coarse levels first while the fine
+  // matrix is factored on another thread, and the run from their result is
+  // feasible; a Stop during the levels ends the run there with the
+  // design's start.
+  void theBackendClimbsWhileTheFineMatrixIsFactored() {
+    const Fixture f = liftedGrid(65);
+    const WireMeshProblem p = problemFor(f);
+    QVERIFY(p.vertexOf.size() >= 4000);
+    const std::vector<Vec3> start = positions(f.net);
+    SolverOptions o;
+    o.maxIterations = 20000;
+    o.backendOptions["newton"] = 0;
+    const auto admm = SolverRegistry().get("admm");
+    const SolveResult r = admm->solve(p, start, o, {});
+    auto detail = [&](const std::string& key) {
+      for (const auto& [k, v] : r.details)
+        if (k == key) return v;
+      return -1.0;
+    };
+    QVERIFY2(r.stopReason.find("(from the coarse levels)") != std::string::npos, r.stopReason.c_str());
+    QCOMPARE(detail("coarse levels"), 1.0);
+    QVERIFY(detail("factorization (s)") > 0);
+    QVERIFY(isFeasible(r.history.back(), o));
+    QVERIFY(r.setupSeconds >= detail("coarse levels (s)"));  // the call's wall time less the solve's
+
+    int calls = 0;
+    const SolveResult stopped = admm->solve(p, start, o, [&](const SolverMetrics&, const std::vector<Vec3>&) { return ++calls < 3; });
+    QCOMPARE(QString::fromStdString(stopped.stopReason), QString("cancelled (in the coarse levels)"));
+    QCOMPARE(stopped.positions, start);
   }
 
   // A start carried up that is no net ends the climb at once, before the
