@@ -44,9 +44,15 @@ using Rows3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 }  // namespace
 
+namespace {
+void checkIterationCount(const AdmmSettings& s) {
+  if (s.maxIterations < 0) throw WireMeshError(ErrorKind::Usage, "optimize: the iteration count must be ≥ 0");
+}
+}  // namespace
+
 AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& settings) : p_(problem), s_(settings) {
   if (p_.vertexOf.empty() && p_.edges.empty()) throw WireMeshError(ErrorKind::Usage, "optimize: the problem is not built");
-  if (s_.maxIterations < 0) throw WireMeshError(ErrorKind::Usage, "optimize: the iteration count must be ≥ 0");
+  checkIterationCount(s_);
   // γmax and the weights were checked by WireMeshProblem::build().
   if (!(std::isfinite(s_.penalty) && s_.penalty >= 0) || s_.penalty > 1e12)
     throw WireMeshError(ErrorKind::Usage, "optimize: the penalty μ must lie in [0, 1e12] (0: automatic)");
@@ -59,7 +65,7 @@ AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& setti
 void AdmmSolver::setRunSettings(const AdmmSettings& settings) {
   if (settings.penalty != s_.penalty || settings.fairnessInMatrix != s_.fairnessInMatrix)
     throw std::logic_error("AdmmSolver::setRunSettings: the settings change the matrix the solver was built with");
-  if (settings.maxIterations < 0) throw WireMeshError(ErrorKind::Usage, "optimize: the iteration count must be ≥ 0");
+  checkIterationCount(settings);
   s_ = settings;
 }
 

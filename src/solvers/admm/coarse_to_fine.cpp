@@ -30,6 +30,14 @@ std::string percent(double v) {
   return buf;
 }
 
+// The largest relative edge error of x on p's net: its edges only, without
+// the closest points measure() finds (every run of a large net asks this).
+double maxEdgeError(const WireMeshProblem& p, const std::vector<Vec3>& x) {
+  double worst = 0;
+  for (const auto& e : p.edges) worst = std::max(worst, std::abs((x[e[0]] - x[e[1]]).norm() / p.edgeLength - 1));
+  return worst;
+}
+
 std::string degrees(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g°", v);
@@ -112,11 +120,8 @@ std::vector<Vec3> climb(const WireMeshProblem& p, const std::vector<Vec3>& start
   if (s.maxIterations == 0) return skip("no iterations requested");
   if (static_cast<int>(p.vertexOf.size()) < 2 * cs.minLevelVariables)
     return skip("fewer than " + std::to_string(2 * cs.minLevelVariables) + " variables");
-  // Whether the start is a net needs its edges only: every run of a large
-  // net asks this, and measure() would find every closest point for it.
-  double startEdgeError = 0;
-  for (const auto& e : p.edges)
-    startEdgeError = std::max(startEdgeError, std::abs((start[e[0]] - start[e[1]]).norm() / p.edgeLength - 1));
+  // Whether the start is a net needs its edges only.
+  const double startEdgeError = maxEdgeError(p, start);
   if (cs.startEdgeError > 0 && startEdgeError <= cs.startEdgeError)
     return skip("the start is a net already (edge error " + percent(startEdgeError) + ")");
 
@@ -222,9 +227,7 @@ std::vector<Vec3> climb(const WireMeshProblem& p, const std::vector<Vec3>& start
     // started from the design's start anyway. Healthy climbs carry within
     // 0.2% (the 15k and 230k spheres). The edges alone say it (cheap); the
     // final check below also reads the shear.
-    double carriedEdgeError = 0;
-    for (const auto& e : up.edges)
-      carriedEdgeError = std::max(carriedEdgeError, std::abs((x[e[0]] - x[e[1]]).norm() / up.edgeLength - 1));
+    const double carriedEdgeError = maxEdgeError(up, x);
     if (carriedEdgeError > cs.maxWarmEdgeError)
       return skip("the start carried from the level of " + std::to_string(level.coarse.net.vertexCount()) +
                   " vertices is off (edge error " + percent(carriedEdgeError) + ")");
