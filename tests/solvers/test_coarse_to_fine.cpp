@@ -187,6 +187,8 @@ class TestCoarseToFine : public QObject {
       return -1.0;
     };
     QVERIFY2(r.stopReason.find("(from the coarse levels)") != std::string::npos, r.stopReason.c_str());
+    // The solver built beforehand runs with the run's settings: a warm start.
+    QVERIFY2(r.stopReason.find("of a warm start") != std::string::npos, r.stopReason.c_str());
     QCOMPARE(detail("coarse levels"), 1.0);
     QVERIFY(detail("factorization (s)") > 0);
     QVERIFY(isFeasible(r.history.back(), o));
