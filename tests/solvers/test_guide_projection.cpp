@@ -44,19 +44,25 @@ class TestGuideProjection : public QObject {
   // over the guide in steps of a fraction of the reach, now and then a jump
   // past it, on guides whose faces are larger and smaller than the reach,
   // get brute force's distance at every step, and most steps are answered
-  // from the candidate faces without a search.
+  // from the candidate faces without a search. Where more faces than a list
+  // holds lie within the reach (faces far smaller than ℓ, a sphere's pole),
+  // a list for a shorter move is gathered, so slow vertices are still
+  // answered from it.
   void theCachedFootIsTheExactFootAlongAWalk_data() {
     QTest::addColumn<QString>("example");
     QTest::addColumn<int>("resolution");
     QTest::addColumn<double>("reach");
-    QTest::newRow("saddle, faces larger than the reach") << "saddle" << 8 << 0.05;
-    QTest::newRow("sphere, faces about the reach") << "sphere" << 16 << 0.1;
-    QTest::newRow("cap, faces smaller than the reach") << "cap" << 30 << 0.3;
+    QTest::addColumn<double>("step");  // × the reach
+    QTest::newRow("saddle, faces larger than the reach") << "saddle" << 8 << 0.05 << 0.2;
+    QTest::newRow("sphere, faces about the reach") << "sphere" << 16 << 0.1 << 0.2;
+    QTest::newRow("cap, faces smaller than the reach") << "cap" << 30 << 0.3 << 0.2;
+    QTest::newRow("cap, more faces within the reach than a list holds, slow vertices") << "cap" << 30 << 10.0 << 0.005;
   }
   void theCachedFootIsTheExactFootAlongAWalk() {
     QFETCH(QString, example);
     QFETCH(int, resolution);
     QFETCH(double, reach);
+    QFETCH(double, step);
     const GuideSurface g = makeExampleGuide(example.toStdString(), resolution);
     const GuideBvh bvh(g);
     const GuideProjection P(&bvh, &g);
@@ -68,13 +74,13 @@ class TestGuideProjection : public QObject {
       FootCandidates cache;
       GuideFoot foot;
       for (int k = 0; k < 60; ++k) {
-        const double size = (k % 17 == 16 ? 2.5 : 0.2 * rng.generateDouble()) * reach;
+        const double size = (k % 17 == 16 ? 2.5 : step * rng.generateDouble()) * reach;
         // Near the guide, as a net's vertices are: from the last foot, off by a
         // little, then the step.
         auto direction = [&] {
           return Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5).normalized();
         };
-        if (foot.face >= 0) x = foot.point + 0.05 * reach * direction();
+        if (foot.face >= 0) x = foot.point + 0.25 * step * reach * direction();
         x += size * direction();
         const auto anchor = cache.anchor;
         const bool listed = cache.reach >= 0 && cache.count > 0;

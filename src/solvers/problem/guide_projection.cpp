@@ -75,11 +75,23 @@ GuideFoot GuideProjection::projectCached(const Vec3& x, const GuideFoot& previou
   // never leaves a face out.
   const std::array<float, 3> a = {static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2])};
   const Vec3 at(a[0], a[1], a[2]);
-  const double radius = (foot.distance + (at - x).norm() + 2 * reach) * (1 + 1e-9) + 1e-300;
   cache.anchor = a;
-  cache.count = bvh_->facesWithin(at, radius, cache.faces.data(), FootCandidates::kCapacity);
-  float stored = static_cast<float>(reach);
-  while (static_cast<double>(stored) > reach) stored = std::nextafter(stored, 0.0f);
+  // Where the guide's faces are small beside ℓ (a latitude-longitude
+  // sphere's pole, under the standard problem's grid) more than kCapacity
+  // of them lie within the reach, and every query there was a search: 94%
+  // of the coarsest level's on the 15k sphere. A list valid for a shorter
+  // move is gathered instead (a quarter of the reach, then a sixteenth):
+  // the vertex then gathers again sooner, still far less often than it
+  // would search.
+  double listReach = reach;
+  for (int attempt = 0; attempt < 3; ++attempt, listReach *= 0.25) {
+    const double radius = (foot.distance + (at - x).norm() + 2 * listReach) * (1 + 1e-9) + 1e-300;
+    cache.count = bvh_->facesWithin(at, radius, cache.faces.data(), FootCandidates::kCapacity);
+    if (cache.count >= 0) break;
+  }
+  if (cache.count < 0) listReach = reach;  // searches until the vertex moves on
+  float stored = static_cast<float>(listReach);
+  while (static_cast<double>(stored) > listReach) stored = std::nextafter(stored, 0.0f);
   cache.reach = stored;
   if (cache.count == 0) cache.reach = -1;  // cannot happen with an exact foot; never trust an empty list
   return foot;
