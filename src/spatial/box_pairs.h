@@ -4,8 +4,8 @@
 // optimizer's wire contacts (solvers/admm/wire_separation.h) share.
 //
 // A uniform grid: each box is entered in every grid cell it touches, the
-// entries are sorted by cell (at 230k net cells several times faster than a
-// hash map of vectors), and a pair is reported only from the grid cell that
+// entries are radix-sorted by cell (at 230k net cells several times faster
+// than a hash map of vectors), and a pair is reported only from the grid cell that
 // holds the low corner of the two boxes' overlap. A box that would cover
 // more than kMaxSpan cells on an axis, or lies beyond the grid's reach (a
 // diverging iterate, a vertex far off in a damaged file), is compared with
@@ -56,27 +56,64 @@ void forEachOverlappingBoxPair(const std::vector<BoundingBox>& boxes, double cel
     markLarge();
   }
 
+  // Grid coordinates relative to the low corner of the boxes entered, packed
+  // into a key with as many bits per axis as the scene needs (at most 21:
+  // beyond that the coordinate wraps, and cells 2²¹ apart share a key).
+  auto coord = [h](double value) { return static_cast<long long>(std::floor(value / h)); };
+  long long lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  bool anyEntered = false;
+  size_t entryCount = 0;
+  for (int b = 0; b < n; ++b) {
+    if (!usable(b) || large[b]) continue;
+    size_t cells = 1;
+    for (int a = 0; a < 3; ++a) {
+      const long long c0 = coord(boxes[b].min[a]), c1 = coord(boxes[b].max[a]);
+      lo[a] = anyEntered ? std::min(lo[a], c0) : c0;
+      hi[a] = anyEntered ? std::max(hi[a], c1) : c1;
+      cells *= static_cast<size_t>(c1 - c0 + 1);
+    }
+    anyEntered = true;
+    entryCount += cells;
+  }
+  int bits[3];
+  for (int a = 0; a < 3; ++a) {
+    bits[a] = 1;
+    while (bits[a] < 21 && (hi[a] - lo[a]) >> bits[a]) ++bits[a];
+  }
+  const std::uint64_t mask[3] = {(std::uint64_t(1) << bits[0]) - 1, (std::uint64_t(1) << bits[1]) - 1,
+                                 (std::uint64_t(1) << bits[2]) - 1};
+  auto keyOf = [&](long long i, long long j, long long k) {
+    return ((static_cast<std::uint64_t>(i - lo[0]) & mask[0]) << (bits[1] + bits[2])) |
+           ((static_cast<std::uint64_t>(j - lo[1]) & mask[1]) << bits[2]) | (static_cast<std::uint64_t>(k - lo[2]) & mask[2]);
+  };
+  // Entries in box order, then a stable radix sort by key: each run of one
+  // key lists its boxes in increasing order. (A comparison sort of 40-byte
+  // entries, grown as they came, was most of a 15k net's self-intersection
+  // test: 50 ms, a third of it page faults.)
   struct Entry {
     std::uint64_t key;
     int box;
-    long long i, j, k;
   };
-  auto coord = [h](double value) { return static_cast<long long>(std::floor(value / h)); };
-  auto keyOf = [](long long i, long long j, long long k) {
-    return (static_cast<std::uint64_t>(i & 0x1fffff) << 42) | (static_cast<std::uint64_t>(j & 0x1fffff) << 21) |
-           static_cast<std::uint64_t>(k & 0x1fffff);
-  };
-  std::vector<Entry> entries;
-  entries.reserve(static_cast<size_t>(n) * 4);
-  for (int b = 0; b < n; ++b) {
-    if (!usable(b) || large[b]) continue;
-    const BoundingBox& box = boxes[b];
-    for (long long i = coord(box.min.x()); i <= coord(box.max.x()); ++i)
-      for (long long j = coord(box.min.y()); j <= coord(box.max.y()); ++j)
-        for (long long k = coord(box.min.z()); k <= coord(box.max.z()); ++k) entries.push_back({keyOf(i, j, k), b, i, j, k});
+  std::vector<Entry> entries(entryCount), scratch(entryCount);
+  {
+    size_t e = 0;
+    for (int b = 0; b < n; ++b) {
+      if (!usable(b) || large[b]) continue;
+      const BoundingBox& box = boxes[b];
+      for (long long i = coord(box.min.x()); i <= coord(box.max.x()); ++i)
+        for (long long j = coord(box.min.y()); j <= coord(box.max.y()); ++j)
+          for (long long k = coord(box.min.z()); k <= coord(box.max.z()); ++k) entries[e++] = {keyOf(i, j, k), b};
+    }
   }
-  std::sort(entries.begin(), entries.end(),
-            [](const Entry& p, const Entry& q) { return p.key < q.key || (p.key == q.key && p.box < q.box); });
+  const int keyBits = bits[0] + bits[1] + bits[2];
+  for (int shift = 0; shift < keyBits; shift += 8) {
+    size_t count[257] = {};
+    for (const Entry& en : entries) ++count[((en.key >> shift) & 0xff) + 1];
+    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
+    for (const Entry& en : entries) scratch[count[(en.key >> shift) & 0xff]++] = en;
+    entries.swap(scratch);
+  }
+  scratch = {};
   for (size_t begin = 0; begin < entries.size();) {
     size_t end = begin + 1;
     while (end < entries.size() && entries[end].key == entries[begin].key) ++end;
@@ -84,10 +121,11 @@ void forEachOverlappingBoxPair(const std::vector<BoundingBox>& boxes, double cel
       for (size_t q = p + 1; q < end; ++q) {
         const int a = entries[p].box, b = entries[q].box;
         if (!boxesOverlap(boxes[a], boxes[b])) continue;
-        // Once: in the grid cell of the overlap's low corner (cells that a
-        // 21-bit wrap gives the same key share a run, not a corner).
+        // Once: in the run of the grid cell that holds the overlap's low
+        // corner. A box spans at most kMaxSpan + 1 cells an axis, so it has
+        // one entry per key even where keys wrap, and only that run passes.
         const Vec3 low = boxes[a].min.cwiseMax(boxes[b].min);
-        if (coord(low.x()) != entries[p].i || coord(low.y()) != entries[p].j || coord(low.z()) != entries[p].k) continue;
+        if (keyOf(coord(low.x()), coord(low.y()), coord(low.z())) != entries[p].key) continue;
         visit(a, b);
       }
     begin = end;

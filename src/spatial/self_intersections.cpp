@@ -1,6 +1,7 @@
 #include "spatial/self_intersections.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -54,27 +55,32 @@ std::vector<std::pair<int, int>> newSelfIntersectionPairs(const std::vector<std:
 }
 
 std::vector<std::pair<int, int>> findSelfIntersections(const ChebyshevNet& net, const std::vector<Vec3>& positions) {
-  std::vector<Tri> tris;
-  for (int c = 0; c < net.cellCount(); ++c) {
-    const NetCell& cell = net.cell(c);
-    if (!cell.live) continue;
+  // Each live cell as its two triangles (p0 p1 p2, p0 p2 p3) and one box.
+  std::vector<int> cells;
+  cells.reserve(static_cast<size_t>(net.cellCount()));
+  for (int c = 0; c < net.cellCount(); ++c)
+    if (net.cell(c).live) cells.push_back(c);
+  if (cells.empty()) return {};
+  std::vector<std::array<Tri, 2>> tris(cells.size());
+  std::vector<BoundingBox> boxes(cells.size());
+  for (size_t k = 0; k < cells.size(); ++k) {
+    const NetCell& cell = net.cell(cells[k]);
     const Vec3 &p0 = positions[cell.v[0]], &p1 = positions[cell.v[1]], &p2 = positions[cell.v[2]], &p3 = positions[cell.v[3]];
-    tris.push_back({p0, p1, p2, c});
-    tris.push_back({p0, p2, p3, c});
+    tris[k] = {Tri{p0, p1, p2, cells[k]}, Tri{p0, p2, p3, cells[k]}};
+    for (const Vec3* p : {&p0, &p1, &p2, &p3}) boxes[k].extend(*p);
   }
-  if (tris.empty()) return {};
-  // The broad phase (spatial/box_pairs.h) with grid cells of about one edge length.
-  std::vector<BoundingBox> boxes(tris.size());
-  for (size_t t = 0; t < tris.size(); ++t) {
-    boxes[t].extend(tris[t].a);
-    boxes[t].extend(tris[t].b);
-    boxes[t].extend(tris[t].c);
-  }
+  // The broad phase (spatial/box_pairs.h) with grid cells of about one edge
+  // length, over cells (one box each, half the entries of one per triangle).
   std::vector<std::pair<int, int>> found;
-  forEachOverlappingBoxPair(boxes, net.edgeLength(), [&](int i1, int i2) {
-    const Tri &t1 = tris[i1], &t2 = tris[i2];
-    if (t1.cell == t2.cell || cellsShareCorner(net.cell(t1.cell).v, net.cell(t2.cell).v)) return;
-    if (trianglesCross(t1, t2)) found.push_back(std::minmax(t1.cell, t2.cell));
+  forEachOverlappingBoxPair(boxes, net.edgeLength(), [&](int k1, int k2) {
+    const int c1 = cells[k1], c2 = cells[k2];
+    if (cellsShareCorner(net.cell(c1).v, net.cell(c2).v)) return;
+    for (const Tri& t1 : tris[k1])
+      for (const Tri& t2 : tris[k2])
+        if (trianglesCross(t1, t2)) {
+          found.push_back(std::minmax(c1, c2));
+          return;
+        }
   });
   std::sort(found.begin(), found.end());
   found.erase(std::unique(found.begin(), found.end()), found.end());

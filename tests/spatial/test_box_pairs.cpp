@@ -82,6 +82,23 @@ class TestBoxPairs : public QObject {
     }
     QCOMPARE(gridPairs(big, 0.01), brutePairs(big));
   }
+
+  // A scene wider than 2²¹ grid cells: the keys wrap, so boxes 2²¹ cells
+  // apart share a run of entries. Each overlapping pair is still reported
+  // once, and no pair of far-apart boxes is.
+  void keysThatWrapStillGiveEachPairOnce() {
+    QRandomGenerator rng(5);
+    std::vector<BoundingBox> boxes;
+    const double period = double(1 << 21);  // grid cells of 1
+    for (int k = 0; k < 300; ++k) {
+      const double shift = period * rng.bounded(3);
+      const Vec3 lo(shift + rng.bounded(6.0), rng.bounded(6.0), rng.bounded(6.0));
+      boxes.push_back(box(lo, lo + Vec3(rng.bounded(2.0), rng.bounded(2.0), rng.bounded(2.0))));
+    }
+    const auto grid = gridPairs(boxes, 1.0);
+    QVERIFY(grid.size() > 50);
+    QCOMPARE(grid, brutePairs(boxes));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestBoxPairs)
