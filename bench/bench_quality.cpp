@@ -156,6 +156,7 @@ TargetTime timeToTarget(const DocumentState& state, const SolverOptions& o, doub
   const auto t0 = Clock::now();
   const OptimizeRequest req = requestFor(state, "admm", o);
   const PreparedProblem prepared = prepareProblem(state, req);
+  double checking = 0;  // in the checks that failed
   const ChebyshevNet& net = *prepared.problem.net;
   const double ell = net.edgeLength();
   TargetTime t;
@@ -165,9 +166,16 @@ TargetTime timeToTarget(const DocumentState& state, const SolverOptions& o, doub
   const IterationCallback stopAtTarget = [&](const SolverMetrics& shown, const std::vector<Vec3>& x) {
     // The coarse levels report their own metrics with the design's start.
     if (!meets(shown) || x == prepared.start) return true;
+    // The check is the bench's, not the run's: its time (an exact measure
+    // and a self-intersection test, 18 ms at 15k) is not counted.
+    const auto tCheck = Clock::now();
     const SolverMetrics m = measure(prepared.problem, x, nullptr, effectiveThreads(o.threads));
-    if (!meets(m) || startOverlaps.newCrossings(findSelfIntersections(net, x)) > 0) return true;
-    t.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    const bool met = meets(m) && startOverlaps.newCrossings(findSelfIntersections(net, x)) == 0;
+    if (!met) {
+      checking += std::chrono::duration<double>(Clock::now() - tCheck).count();
+      return true;
+    }
+    t.seconds = std::chrono::duration<double>(tCheck - t0).count() - checking;
     t.iteration = shown.iteration;
     t.stage = shown.stage;
     return false;
