@@ -250,9 +250,12 @@ std::vector<Vec3> coarseToFineStart(const WireMeshProblem& p, const std::vector<
 #ifdef __GLIBC__
   // The levels' solvers are gone, but glibc keeps what they freed (their
   // megabyte blocks raise its mmap threshold, so later ones come from the
-  // heap): at 230k the fine run then peaked 42 MiB higher. Give it back
-  // before the fine solver is built.
-  malloc_trim(0);
+  // heap): at 230k the fine run then peaked 42 MiB higher. Give it back on
+  // large nets. On small ones keep it: the fine run reuses it, where fresh
+  // pages cost ~8 µs each to fault in on a virtual machine (the 15k sphere's
+  // fine set-up faulted 14.4k pages with the trim, 8.3k without: 160 → 113 ms).
+  constexpr size_t kTrimVariables = 50000;
+  if (p.vertexOf.size() >= kTrimVariables) malloc_trim(0);
 #endif
   return x;
 }
