@@ -127,6 +127,28 @@ class TestWireSeparation : public QObject {
     }
   }
 
+  // Contacts switched on after some iterations without them: a crossing the
+  // iterate made meanwhile is no side to keep, so a sheet that went through
+  // may come back out. (The solver's usual first call, at the very start,
+  // has no such crossing and skips looking for one.)
+  void aCrossingMadeBeforeTheContactsStartedMayComeApart() {
+    ChebyshevNet net = makePlanarRhombicNet(6, 6, 1.0, kPi / 2);
+    const std::vector<int> top = addSquareSheet(net, 2, 1.0, 2.3, 2.4, 0.5);
+    const std::vector<Vec3> start = positionsOf(net);
+    WireSeparation separation(net, std::vector<char>(net.vertexCount(), 1), 0.1, start);
+    std::vector<Vec3> previous = start;  // half the sheet through the lower one
+    for (int v : top)
+      if (previous[v].x() < 3) previous[v].z() = -0.2;
+    QVERIFY(!findSelfIntersections(net, previous).empty());
+    std::vector<Vec3> x = start;
+    for (int v : top) x[v].z() = 0.3;  // all of it back above
+    const std::vector<Vec3> given = x;
+    const SeparationReport r = separation.enforce(x, previous);
+    QCOMPARE(r.pushed, 0);
+    QVERIFY(x == given);
+    QVERIFY(findSelfIntersections(net, x).empty());
+  }
+
   void aClearanceThatIsNotALengthIsRefused() {
     const ChebyshevNet net = makePlanarRhombicNet(2, 2, 1.0, kPi / 2);
     const std::vector<Vec3> x = positionsOf(net);

@@ -465,7 +465,9 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.contactsFromWarmStart = true;
     }
   }
-  if (separationActive) separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, *sides, threads);
+  if (separationActive)
+    separation.emplace(*p_.net, std::move(movable), s_.clearance * ell, *sides, threads,
+                       sides == &x && warmCrossings ? &*warmCrossings : nullptr);
   bool bestFeasible = feasible(startMetrics);
   double bestMerit = merit(startMetrics), bestObjective = startMetrics.objective();
   auto consider = [&](const SolverMetrics& m) {

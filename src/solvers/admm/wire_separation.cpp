@@ -107,7 +107,7 @@ constexpr double kMaxPush = 3;
 }  // namespace
 
 WireSeparation::WireSeparation(const ChebyshevNet& net, std::vector<char> movable, double clearance, const std::vector<Vec3>& start,
-                               int threads)
+                               int threads, const std::vector<std::pair<int, int>>* startCrossings)
     : net_(net), movable_(std::move(movable)), delta_(clearance), radius_(3 * clearance), threads_(std::max(1, threads)) {
   if (!(clearance > 0) || !std::isfinite(clearance))
     throw WireMeshError(ErrorKind::Usage, "optimize: the wire clearance must be a positive length");
@@ -130,7 +130,7 @@ WireSeparation::WireSeparation(const ChebyshevNet& net, std::vector<char> movabl
   overlapped_.assign(net.vertexCount(), 0);
   // The start's crossings have no side either: a vertex forced through a
   // sheet must be free to come back out.
-  startCrossings_ = findSelfIntersections(net, start);
+  startCrossings_ = startCrossings ? *startCrossings : findSelfIntersections(net, start);
   for (const auto& [c1, c2] : startCrossings_)
     for (int c : {c1, c2})
       for (int v : net.cell(c).v) overlapped_[v] = 1;
@@ -314,7 +314,11 @@ SeparationReport WireSeparation::enforce(std::vector<Vec3>& x, const std::vector
     // sides from. Crossings `previous` has that the start did not (made
     // before the caller switched the contacts on) are free to come apart.
     active_ = true;
-    for (const auto& [c1, c2] : findSelfIntersections(net_, previous))
+    // The list's start is where the constructor read the crossings (the
+    // solver's first call, with contacts on from the first iteration): none
+    // of them is new.
+    const bool atStart = previous == reference_;
+    for (const auto& [c1, c2] : atStart ? std::vector<std::pair<int, int>>{} : findSelfIntersections(net_, previous))
       if (!std::binary_search(startCrossings_.begin(), startCrossings_.end(), std::make_pair(c1, c2)))
         for (int c : {c1, c2})
           for (int v : net_.cell(c).v) exempt_[v] = 1;

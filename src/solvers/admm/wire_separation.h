@@ -46,9 +46,10 @@ class WireSeparation {
  public:
   // `movable` per net vertex (pinned and non-variable vertices: 0);
   // `clearance` δ > 0 in model units; `start` one position per net vertex;
-  // `threads` for the contact tests (the pushes are sequential).
+  // `threads` for the contact tests (the pushes are sequential);
+  // `startCrossings`, when the caller has them, findSelfIntersections(net, start).
   WireSeparation(const ChebyshevNet& net, std::vector<char> movable, double clearance, const std::vector<Vec3>& start,
-                 int threads = 1);
+                 int threads = 1, const std::vector<std::pair<int, int>>* startCrossings = nullptr);
 
   // Moves the movable vertices of `x` so every watched contact is at least δ
   // apart on its side. `previous` is the iterate x was computed from: the
