@@ -86,6 +86,26 @@ class TestCoarseToFine : public QObject {
     QVERIFY(!fromStart.contactsFromWarmStart);
   }
 
+  // The coarsest level gives a start, not a result: it stops on a looser
+  // dual rule than the run's, sooner, and the start it gives is still a net.
+  void theCoarsestLevelStopsOnALooserRule() {
+    const Fixture f = liftedGrid(45);
+    WireMeshProblemSettings ps;
+    ps.fairnessWeight = 0.1;
+    const WireMeshProblem p = problemFor(f, ps);
+    const std::vector<Vec3> start = positions(f.net);
+    const AdmmSettings s = settings();
+    CoarseToFineSettings strict = small(), loose = small();
+    strict.coarsestDualTolerance = s.dualTolerance;
+    CoarseToFineReport a, b;
+    coarseToFineStart(p, start, s, strict, {}, &a);
+    const std::vector<Vec3> warm = coarseToFineStart(p, start, s, loose, {}, &b);
+    QVERIFY(a.used && b.used);
+    QVERIFY2(b.levels[0].iterations < a.levels[0].iterations,
+             qPrintable(QString("%1 against %2 iterations").arg(b.levels[0].iterations).arg(a.levels[0].iterations)));
+    QVERIFY(measure(p, warm).maxEdgeError < 0.01);
+  }
+
   void anExactNetOnItsPlaneComesBackAsItWas() {
     // w_fair = 0 and a planar rhombic net on its plane: every level is an
     // exact net at the optimum (objective 0), so the climb returns the start.

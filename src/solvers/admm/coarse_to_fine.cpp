@@ -190,6 +190,7 @@ std::vector<Vec3> climb(const WireMeshProblem& p, const std::vector<Vec3>& start
     // start; the fine run's own stage and hop choose the basin.
     ls.newtonContinuation = 0;
     ls.maxIterations = std::min(s.maxIterations, cs.maxLevelIterations);
+    if (!ls.warmStart) ls.dualTolerance = std::max(s.dualTolerance, cs.coarsestDualTolerance);
     // Below a few thousand variables an iteration is shorter than waking a
     // second thread (solvers/admm/admm_backend.cpp).
     if (level.problem.vertexOf.size() < 2000) ls.threads = 1;

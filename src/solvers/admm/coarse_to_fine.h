@@ -47,6 +47,13 @@ struct CoarseToFineSettings {
   // Used for starts whose max edge error is above this (not a net); 0:
   // every start.
   double startEdgeError = 0.01;
+  // The coarsest level's stopping rule asks the mean relative dual residual
+  // to fall below this (or the run's own tolerance, if looser): its result
+  // is only the next level's start, which that level's run settles. On the
+  // 15k sphere the run's 0.003 held the 961-vertex level for 362 iterations
+  // where 0.03 ends it at 218, 0.7% higher; the next level ends 0.14% higher
+  // and the fine run meets the targets at the same iteration (0.46 → 0.34 s).
+  double coarsestDualTolerance = 0.03;
   // A level may take at most this many iterations; one that ends infeasible
   // ends the climb (the design's start is used).
   int maxLevelIterations = 3000;
