@@ -27,6 +27,13 @@ Fixture liftedGrid(int n) {
   return f;
 }
 
+// The standard problem's objective: closeness 1, w_fair = 0.1.
+WireMeshProblem fairProblem(const Fixture& f) {
+  WireMeshProblemSettings ps;
+  ps.fairnessWeight = 0.1;
+  return problemFor(f, ps);
+}
+
 AdmmSettings settings() {
   AdmmSettings s;
   s.maxIterations = 20000;
@@ -49,9 +56,7 @@ class TestCoarseToFine : public QObject {
   void aLiftedGridReachesItsOwnOptimumInFarFewerFineIterations() {
     // 45 × 45 = 2025 vertices, levels of 529 and 144.
     const Fixture f = liftedGrid(45);
-    WireMeshProblemSettings ps;
-    ps.fairnessWeight = 0.1;
-    const WireMeshProblem p = problemFor(f, ps);
+    const WireMeshProblem p = fairProblem(f);
     const std::vector<Vec3> start = positions(f.net);
     AdmmSettings s = settings();
     AdmmSolver cold(p, s);
@@ -90,9 +95,7 @@ class TestCoarseToFine : public QObject {
   // dual rule than the run's, sooner, and the start it gives is still a net.
   void theCoarsestLevelStopsOnALooserRule() {
     const Fixture f = liftedGrid(45);
-    WireMeshProblemSettings ps;
-    ps.fairnessWeight = 0.1;
-    const WireMeshProblem p = problemFor(f, ps);
+    const WireMeshProblem p = fairProblem(f);
     const std::vector<Vec3> start = positions(f.net);
     const AdmmSettings s = settings();
     CoarseToFineSettings strict = small(), loose = small();
