@@ -20,7 +20,9 @@
 //                                   [--admm-only]       (no Ceres rows)
 //                                   [--set KEY=VALUE]   (an ADMM backend option, e.g. coarseToFine=0)
 //                                   [--to-target]       (then a table of when the default run first met the
-//                                                        targets: the run made again, stopped there)
+//                                                        targets: the run made again, stopped there; with
+//                                                        Ceres rows also Ceres to the same targets, with no
+//                                                        iteration budget, for up to 10× ADMM's time)
 
 #include <QCoreApplication>
 #include <QDir>
@@ -150,11 +152,11 @@ struct TargetTime {
   SolverStage stage = SolverStage::Iterations;
 };
 
-TargetTime timeToTarget(const DocumentState& state, const SolverOptions& o, double refObjective, double refMaxDeviation,
-                        const WireSeparation& startOverlaps) {
+TargetTime timeToTarget(const DocumentState& state, const std::string& backend, const SolverOptions& o, double refObjective,
+                        double refMaxDeviation, const WireSeparation& startOverlaps) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const OptimizeRequest req = requestFor(state, "admm", o);
+  const OptimizeRequest req = requestFor(state, backend, o);
   const PreparedProblem prepared = prepareProblem(state, req);
   double checking = 0;  // in the checks that failed
   const ChebyshevNet& net = *prepared.problem.net;
@@ -400,16 +402,29 @@ int main(int argc, char** argv) {
       }
       if (longAdmm) print("reference (admm, rule 100× tighter)", longRow);
       if (toTarget) {
-        const TargetTime t = timeToTarget(state, admmOptions, refObjective, refMaxDeviation, startOverlaps);
-        char ceresText[96] = "—", line[512];
-        if (ceres && t.seconds > 0)
+        const TargetTime t = timeToTarget(state, "admm", admmOptions, refObjective, refMaxDeviation, startOverlaps);
+        char ceresText[96] = "—", ceresTargetText[160] = "—", line[640];
+        if (ceres && t.seconds > 0) {
           std::snprintf(ceresText, sizeof ceresText, "%.2f (%.1f×)", ceresCold.seconds, ceresCold.seconds / t.seconds);
+          // Ceres to the same targets, from the start, with no iteration
+          // budget and ten times ADMM's time: if it is not there by then,
+          // ADMM is at least 10× faster to them.
+          SolverOptions co;
+          co.maxIterations = 1000000;
+          co.timeLimitSeconds = 10 * t.seconds;
+          const TargetTime tc = timeToTarget(state, "ceres", co, refObjective, refMaxDeviation, startOverlaps);
+          if (tc.seconds > 0)
+            std::snprintf(ceresTargetText, sizeof ceresTargetText, "%.2f at iteration %d (%.1f×)", tc.seconds, tc.iteration,
+                          tc.seconds / t.seconds);
+          else
+            std::snprintf(ceresTargetText, sizeof ceresTargetText, "not within %.1f s (≥ 10×)", co.timeLimitSeconds);
+        }
         if (t.seconds < 0)
-          std::snprintf(line, sizeof line, "| %s | %d | not reached | — | %.2f | %s |", c.name.c_str(), start.vertexCount(),
-                        admmRow.seconds, ceresText);
+          std::snprintf(line, sizeof line, "| %s | %d | not reached | — | %.2f | %s | %s |", c.name.c_str(), start.vertexCount(),
+                        admmRow.seconds, ceresText, ceresTargetText);
         else
-          std::snprintf(line, sizeof line, "| %s | %d | %.2f | %d (%s) | %.2f | %s |", c.name.c_str(), start.vertexCount(),
-                        t.seconds, t.iteration, stageName(t.stage), admmRow.seconds, ceresText);
+          std::snprintf(line, sizeof line, "| %s | %d | %.2f | %d (%s) | %.2f | %s | %s |", c.name.c_str(), start.vertexCount(),
+                        t.seconds, t.iteration, stageName(t.stage), admmRow.seconds, ceresText, ceresTargetText);
         targetLines.push_back(line);
       }
     } catch (const std::exception& e) {
@@ -422,8 +437,9 @@ int main(int argc, char** argv) {
     // result that meets them.
     std::printf("\nTime to the targets (feasible, within 1%% of the reference, max deviation within its + 0.05ℓ, no new "
                 "crossings), wall clock from the request:\n\n");
-    std::printf("| case | vertices | admm s to target | at iteration (stage) | admm s, whole run | ceres from the start s (÷ admm to target) |\n");
-    std::printf("|---|---|---|---|---|---|\n");
+    std::printf("| case | vertices | admm s to target | at iteration (stage) | admm s, whole run | ceres from the start s (÷ admm to "
+                "target) | ceres to the targets s, no budget (÷ admm) |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
     for (const std::string& l : targetLines) std::printf("%s\n", l.c_str());
   }
   return 0;
