@@ -50,6 +50,114 @@ void checkIterationCount(const AdmmSettings& s) {
 }
 }  // namespace
 
+// The constraint rows of A (r < |E| edges, then two rows per corner) and the
+// tables the iteration gathers through: Aᵀ by variable and the fairness
+// triples by variable. They depend on the net only, so the constructor builds
+// them (on the backend's other thread while coarse levels run: 16 ms of the
+// 15k sphere's fine set-up); the iteration only reads them.
+struct ConstraintLayout {
+  std::vector<std::array<int, 2>> rows;  // (plus, minus) net vertices
+  std::vector<int> atOuter, atRow;       // Aᵀ by variable (CSR: the rows each variable is in …
+  std::vector<double> atSign;            // … with its sign)
+  std::vector<int> fairOuter, fairTriple;  // per variable, the triples it is in …
+  std::vector<double> fairCoef;            // … and its coefficient there (linearized fairness)
+};
+
+namespace {
+
+ConstraintLayout layOutConstraints(const WireMeshProblem& p, bool fairnessInMatrix, int variables) {
+  ConstraintLayout L;
+  // Constraint rows: r < |E| edges; then two rows per corner.
+  const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
+  const int R = ne + 2 * nc;
+  auto& rows = L.rows;
+  rows.resize(R);
+  for (int k = 0; k < ne; ++k) rows[k] = p.edges[k];
+  for (int k = 0; k < nc; ++k) {
+    rows[ne + 2 * k] = {p.corners[k][0], p.corners[k][1]};
+    rows[ne + 2 * k + 1] = {p.corners[k][2], p.corners[k][1]};
+  }
+  // Aᵀ by variable (CSR: the rows each variable is in, with its sign), so the
+  // right-hand side μ·Aᵀ(z − u) is a gather fused with the closeness and
+  // fairness terms in one parallel pass over the variables.
+  auto& atOuter = L.atOuter;
+  auto& atRow = L.atRow;
+  auto& atSign = L.atSign;
+  atOuter.assign(variables + 1, 0);
+  for (int r = 0; r < R; ++r)
+    for (int k = 0; k < 2; ++k)
+      if (const int a = p.variableOf[rows[r][k]]; a >= 0) ++atOuter[a + 1];
+  for (int a = 0; a < variables; ++a) atOuter[a + 1] += atOuter[a];
+  atRow.resize(atOuter[variables]);
+  atSign.resize(atOuter[variables]);
+  {
+    std::vector<int> fill(atOuter.begin(), atOuter.end() - 1);
+    for (int r = 0; r < R; ++r)
+      for (int k = 0; k < 2; ++k)
+        if (const int a = p.variableOf[rows[r][k]]; a >= 0) {
+          atRow[fill[a]] = r;
+          atSign[fill[a]++] = k == 0 ? 1.0 : -1.0;
+        }
+  }
+  // For the linearized fairness term: per variable, the triples it is in and
+  // its coefficient there, so the gradient 2w·F_Vᵀ(F x) is a parallel gather.
+  const int nt = static_cast<int>(p.triples.size());
+  auto& fairOuter = L.fairOuter;
+  auto& fairTriple = L.fairTriple;
+  auto& fairCoef = L.fairCoef;
+  fairOuter.assign(variables + 1, 0);
+  if (!fairnessInMatrix && p.settings.fairnessWeight > 0) {
+    for (const auto& f : p.triples)
+      for (int k = 0; k < 3; ++k)
+        if (const int a = p.variableOf[f[k]]; a >= 0) ++fairOuter[a + 1];
+    for (int a = 0; a < variables; ++a) fairOuter[a + 1] += fairOuter[a];
+    fairTriple.resize(fairOuter[variables]);
+    fairCoef.resize(fairOuter[variables]);
+    std::vector<int> fill(fairOuter.begin(), fairOuter.end() - 1);
+    for (int t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        if (const int a = p.variableOf[p.triples[t][k]]; a >= 0) {
+          fairTriple[fill[a]] = t;
+          fairCoef[fill[a]++] = k == 1 ? -2.0 : 1.0;
+        }
+  }
+  return L;
+}
+
+// The right-hand side's constant part per variable for start positions x:
+// fairness through the pinned vertices (fairness in the matrix), and −μ ×
+// their part of the constraint rows. The pinned vertices' part of A x is a
+// constant of each row; in μ·Aᵀ(z − u − pinned) it is a constant per
+// variable, so no array over the rows holds it (at 230k vertices one is
+// 55 MB, and the solver's peak must stay within 1 GiB there).
+Rows3 fixedRightHandSide(const WireMeshProblem& p, const ConstraintLayout& L, bool fairnessInMatrix, int variables, double mu,
+                         const std::vector<Vec3>& x) {
+  Rows3 pinnedAt = Rows3::Zero(variables, 3);
+  for (int a = 0; a < variables; ++a)
+    for (int k = L.atOuter[a]; k < L.atOuter[a + 1]; ++k) {
+      const auto& row = L.rows[L.atRow[k]];
+      Vec3 pinned = Vec3::Zero();
+      if (p.variableOf[row[0]] < 0) pinned += x[row[0]];
+      if (p.variableOf[row[1]] < 0) pinned -= x[row[1]];
+      pinnedAt.row(a) += L.atSign[k] * pinned.transpose();
+    }
+  Rows3 fairPinned = Rows3::Zero(variables, 3);
+  if (fairnessInMatrix)
+    for (const auto& f : p.triples) {
+      const int v[3] = {f[0], f[1], f[2]};
+      const double c[3] = {1, -2, 1};
+      Vec3 q = Vec3::Zero();
+      for (int k = 0; k < 3; ++k)
+        if (p.variableOf[v[k]] < 0) q += c[k] * x[v[k]];
+      if (q.isZero()) continue;
+      for (int k = 0; k < 3; ++k)
+        if (p.variableOf[v[k]] >= 0) fairPinned.row(p.variableOf[v[k]]) -= 2 * p.settings.fairnessWeight * c[k] * q.transpose();
+    }
+  return fairPinned - mu * pinnedAt;
+}
+
+}  // namespace
+
 AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& settings) : p_(problem), s_(settings) {
   if (p_.vertexOf.empty() && p_.edges.empty()) throw WireMeshError(ErrorKind::Usage, "optimize: the problem is not built");
   checkIterationCount(s_);
@@ -60,6 +168,7 @@ AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& setti
   if (!(mu_ > 0)) mu_ = 1;  // both weights 0: only the constraints remain
   n_ = static_cast<int>(p_.vertexOf.size());
   assemble();
+  layout_ = std::make_shared<const ConstraintLayout>(layOutConstraints(p_, s_.fairnessInMatrix, n_));
 }
 
 void AdmmSolver::setRunSettings(const AdmmSettings& settings) {
@@ -143,110 +252,6 @@ void AdmmSolver::solveInPlace(double* rhs) const {
   factor_->solveInPlace(rhs, std::min(2, s_.threads > 0 ? s_.threads : omp_get_max_threads()));
 }
 
-namespace {
-
-// The constraint rows of A (r < |E| edges, then two rows per corner) and the
-// tables the iteration gathers through: Aᵀ by variable, the pinned vertices'
-// share of each row, and the fairness triples by variable. Built once per
-// solve; the iteration itself only reads them.
-struct ConstraintLayout {
-  std::vector<std::array<int, 2>> rows;  // (plus, minus) net vertices
-  std::vector<int> atOuter, atRow;       // Aᵀ by variable (CSR: the rows each variable is in …
-  std::vector<double> atSign;            // … with its sign)
-  Rows3 pinnedAt;                        // per variable: Σ over its rows of sign · (the row's pinned part)
-  Rows3 fairPinned;                      // the pinned vertices' part of w_fair·FᵀF (fairness in the matrix)
-  std::vector<int> fairOuter, fairTriple;  // per variable, the triples it is in …
-  std::vector<double> fairCoef;            // … and its coefficient there (linearized fairness)
-};
-
-ConstraintLayout layOutConstraints(const WireMeshProblem& p, bool fairnessInMatrix, int variables, const std::vector<Vec3>& x) {
-  ConstraintLayout L;
-  // Constraint rows: r < |E| edges; then two rows per corner.
-  const int ne = static_cast<int>(p.edges.size()), nc = static_cast<int>(p.corners.size());
-  const int R = ne + 2 * nc;
-  auto& rows = L.rows;
-  rows.resize(R);
-  for (int k = 0; k < ne; ++k) rows[k] = p.edges[k];
-  for (int k = 0; k < nc; ++k) {
-    rows[ne + 2 * k] = {p.corners[k][0], p.corners[k][1]};
-    rows[ne + 2 * k + 1] = {p.corners[k][2], p.corners[k][1]};
-  }
-  // Aᵀ by variable (CSR: the rows each variable is in, with its sign), so the
-  // right-hand side μ·Aᵀ(z − u) is a gather fused with the closeness and
-  // fairness terms in one parallel pass over the variables.
-  auto& atOuter = L.atOuter;
-  auto& atRow = L.atRow;
-  auto& atSign = L.atSign;
-  atOuter.assign(variables + 1, 0);
-  for (int r = 0; r < R; ++r)
-    for (int k = 0; k < 2; ++k)
-      if (const int a = p.variableOf[rows[r][k]]; a >= 0) ++atOuter[a + 1];
-  for (int a = 0; a < variables; ++a) atOuter[a + 1] += atOuter[a];
-  atRow.resize(atOuter[variables]);
-  atSign.resize(atOuter[variables]);
-  {
-    std::vector<int> fill(atOuter.begin(), atOuter.end() - 1);
-    for (int r = 0; r < R; ++r)
-      for (int k = 0; k < 2; ++k)
-        if (const int a = p.variableOf[rows[r][k]]; a >= 0) {
-          atRow[fill[a]] = r;
-          atSign[fill[a]++] = k == 0 ? 1.0 : -1.0;
-        }
-  }
-  // The pinned vertices' part of A x is a constant of each row; in the
-  // right-hand side μ·Aᵀ(z − u − pinned) it is a constant per variable, so
-  // no array over the rows holds it (at 230k vertices one is 55 MB, and the
-  // solver's peak must stay within 1 GiB there).
-  Rows3& pinnedAt = L.pinnedAt;
-  pinnedAt = Rows3::Zero(variables, 3);
-  for (int a = 0; a < variables; ++a)
-    for (int k = atOuter[a]; k < atOuter[a + 1]; ++k) {
-      const auto& row = rows[atRow[k]];
-      Vec3 pinned = Vec3::Zero();
-      if (p.variableOf[row[0]] < 0) pinned += x[row[0]];
-      if (p.variableOf[row[1]] < 0) pinned -= x[row[1]];
-      pinnedAt.row(a) += atSign[k] * pinned.transpose();
-    }
-  Rows3& fairPinned = L.fairPinned;
-  fairPinned = Rows3::Zero(variables, 3);
-  for (const auto& f : fairnessInMatrix ? p.triples : std::vector<std::array<int, 3>>{}) {
-    const int v[3] = {f[0], f[1], f[2]};
-    const double c[3] = {1, -2, 1};
-    Vec3 q = Vec3::Zero();
-    for (int k = 0; k < 3; ++k)
-      if (p.variableOf[v[k]] < 0) q += c[k] * x[v[k]];
-    if (q.isZero()) continue;
-    for (int k = 0; k < 3; ++k)
-      if (p.variableOf[v[k]] >= 0) fairPinned.row(p.variableOf[v[k]]) -= 2 * p.settings.fairnessWeight * c[k] * q.transpose();
-  }
-
-  // For the linearized fairness term: per variable, the triples it is in and
-  // its coefficient there, so the gradient 2w·F_Vᵀ(F x) is a parallel gather.
-  const int nt = static_cast<int>(p.triples.size());
-  auto& fairOuter = L.fairOuter;
-  auto& fairTriple = L.fairTriple;
-  auto& fairCoef = L.fairCoef;
-  fairOuter.assign(variables + 1, 0);
-  if (!fairnessInMatrix && p.settings.fairnessWeight > 0) {
-    for (const auto& f : p.triples)
-      for (int k = 0; k < 3; ++k)
-        if (const int a = p.variableOf[f[k]]; a >= 0) ++fairOuter[a + 1];
-    for (int a = 0; a < variables; ++a) fairOuter[a + 1] += fairOuter[a];
-    fairTriple.resize(fairOuter[variables]);
-    fairCoef.resize(fairOuter[variables]);
-    std::vector<int> fill(fairOuter.begin(), fairOuter.end() - 1);
-    for (int t = 0; t < nt; ++t)
-      for (int k = 0; k < 3; ++k)
-        if (const int a = p.variableOf[p.triples[t][k]]; a >= 0) {
-          fairTriple[fill[a]] = t;
-          fairCoef[fill[a]++] = k == 1 ? -2.0 : 1.0;
-        }
-  }
-  return L;
-}
-
-}  // namespace
-
 AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCallback& callback,
                              const std::vector<Vec3>* original) {
   const auto tStart = Clock::now();
@@ -263,14 +268,12 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   const int ne = static_cast<int>(p_.edges.size()), nc = static_cast<int>(p_.corners.size());
   const int R = ne + 2 * nc;
   std::vector<Vec3> x = start;
-  const ConstraintLayout layout = layOutConstraints(p_, s_.fairnessInMatrix, n_, x);
+  const ConstraintLayout& layout = *layout_;
   const auto& rows = layout.rows;
   const auto& atOuter = layout.atOuter;
   const auto& atRow = layout.atRow;
   const auto& atSign = layout.atSign;
-  // The right-hand side's constant part per variable: fairness through the
-  // pinned vertices, and −μ × their part of the constraint rows.
-  const Rows3 fixedRhs = layout.fairPinned - mu_ * layout.pinnedAt;
+  const Rows3 fixedRhs = fixedRightHandSide(p_, layout, s_.fairnessInMatrix, n_, mu_, x);
   const auto& fairOuter = layout.fairOuter;
   const auto& fairTriple = layout.fairTriple;
   const auto& fairCoef = layout.fairCoef;

@@ -37,6 +37,8 @@
 
 namespace wm {
 
+struct ConstraintLayout;  // admm_solver.cpp: A's rows and the gathers through them
+
 // The backend interface's options (budget, tolerances, threads, time limit,
 // SolverOptions) and ADMM's own, read from its backend options by key in
 // `from` (the keys and ranges AdmmBackend declares and validates).
@@ -125,6 +127,7 @@ class AdmmSolver {
   std::vector<GuideFoot> startFeet_;           // per net vertex: the start position's foot
   Eigen::SparseMatrix<double, Eigen::RowMajor> fairMajorizer_;  // 2w·L (linearized fairness)
   std::unique_ptr<DissectedCholesky> factor_;  // of system_ (solvers/linear/dissected_cholesky.h)
+  std::shared_ptr<const ConstraintLayout> layout_;
   double factorSeconds_ = 0;
 };
 
