@@ -65,6 +65,28 @@ struct ConstraintLayout {
 
 namespace {
 
+// For items (constraint rows, fairness triples) of K net vertices each: per
+// variable, in CSR form, the items it is in and its coefficient there (the
+// coefficient of the item's k-th vertex is coef(k)).
+template <int K, class VertexOf, class Coef>
+void byVariable(const WireMeshProblem& p, int variables, int items, VertexOf vertexOf, Coef coef, std::vector<int>& outer,
+                std::vector<int>& item, std::vector<double>& coefs) {
+  outer.assign(variables + 1, 0);
+  for (int t = 0; t < items; ++t)
+    for (int k = 0; k < K; ++k)
+      if (const int a = p.variableOf[vertexOf(t, k)]; a >= 0) ++outer[a + 1];
+  for (int a = 0; a < variables; ++a) outer[a + 1] += outer[a];
+  item.resize(outer[variables]);
+  coefs.resize(outer[variables]);
+  std::vector<int> fill(outer.begin(), outer.end() - 1);
+  for (int t = 0; t < items; ++t)
+    for (int k = 0; k < K; ++k)
+      if (const int a = p.variableOf[vertexOf(t, k)]; a >= 0) {
+        item[fill[a]] = t;
+        coefs[fill[a]++] = coef(k);
+      }
+}
+
 ConstraintLayout layOutConstraints(const WireMeshProblem& p, bool fairnessInMatrix, int variables) {
   ConstraintLayout L;
   // Constraint rows: r < |E| edges; then two rows per corner.
@@ -80,47 +102,15 @@ ConstraintLayout layOutConstraints(const WireMeshProblem& p, bool fairnessInMatr
   // Aᵀ by variable (CSR: the rows each variable is in, with its sign), so the
   // right-hand side μ·Aᵀ(z − u) is a gather fused with the closeness and
   // fairness terms in one parallel pass over the variables.
-  auto& atOuter = L.atOuter;
-  auto& atRow = L.atRow;
-  auto& atSign = L.atSign;
-  atOuter.assign(variables + 1, 0);
-  for (int r = 0; r < R; ++r)
-    for (int k = 0; k < 2; ++k)
-      if (const int a = p.variableOf[rows[r][k]]; a >= 0) ++atOuter[a + 1];
-  for (int a = 0; a < variables; ++a) atOuter[a + 1] += atOuter[a];
-  atRow.resize(atOuter[variables]);
-  atSign.resize(atOuter[variables]);
-  {
-    std::vector<int> fill(atOuter.begin(), atOuter.end() - 1);
-    for (int r = 0; r < R; ++r)
-      for (int k = 0; k < 2; ++k)
-        if (const int a = p.variableOf[rows[r][k]]; a >= 0) {
-          atRow[fill[a]] = r;
-          atSign[fill[a]++] = k == 0 ? 1.0 : -1.0;
-        }
-  }
+  byVariable<2>(p, variables, R, [&](int r, int k) { return rows[r][k]; }, [](int k) { return k == 0 ? 1.0 : -1.0; },
+                L.atOuter, L.atRow, L.atSign);
   // For the linearized fairness term: per variable, the triples it is in and
   // its coefficient there, so the gradient 2w·F_Vᵀ(F x) is a parallel gather.
-  const int nt = static_cast<int>(p.triples.size());
-  auto& fairOuter = L.fairOuter;
-  auto& fairTriple = L.fairTriple;
-  auto& fairCoef = L.fairCoef;
-  fairOuter.assign(variables + 1, 0);
-  if (!fairnessInMatrix && p.settings.fairnessWeight > 0) {
-    for (const auto& f : p.triples)
-      for (int k = 0; k < 3; ++k)
-        if (const int a = p.variableOf[f[k]]; a >= 0) ++fairOuter[a + 1];
-    for (int a = 0; a < variables; ++a) fairOuter[a + 1] += fairOuter[a];
-    fairTriple.resize(fairOuter[variables]);
-    fairCoef.resize(fairOuter[variables]);
-    std::vector<int> fill(fairOuter.begin(), fairOuter.end() - 1);
-    for (int t = 0; t < nt; ++t)
-      for (int k = 0; k < 3; ++k)
-        if (const int a = p.variableOf[p.triples[t][k]]; a >= 0) {
-          fairTriple[fill[a]] = t;
-          fairCoef[fill[a]++] = k == 1 ? -2.0 : 1.0;
-        }
-  }
+  if (!fairnessInMatrix && p.settings.fairnessWeight > 0)
+    byVariable<3>(p, variables, static_cast<int>(p.triples.size()), [&](int t, int k) { return p.triples[t][k]; },
+                  [](int k) { return k == 1 ? -2.0 : 1.0; }, L.fairOuter, L.fairTriple, L.fairCoef);
+  else
+    L.fairOuter.assign(variables + 1, 0);
   return L;
 }
 
