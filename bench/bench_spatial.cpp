@@ -45,9 +45,17 @@ int main(int argc, char** argv) {
 
   const GuideSurface sphere = makeExampleGuide("sphere", quick ? 64 : 158);  // 4n² ≈ 100k triangles
   const std::string sphereSize = std::to_string(sphere.faceCount()) + " triangles";
+  // The guide's structures, apart and together (the optimizer needs only the
+  // BVH; the triangle hash is built when a Phase I tool first asks).
   auto t = std::chrono::steady_clock::now();
+  { const GuideBvh bvh(sphere); }
+  row("build BVH", sphereSize, seconds(t), "");
+  t = std::chrono::steady_clock::now();
+  { const TriangleHash hash(sphere); }
+  row("build triangle hash", sphereSize, seconds(t), "");
+  t = std::chrono::steady_clock::now();
   const GuideQueries q(sphere);
-  row("build BVH + triangle hash", sphereSize, seconds(t), "");
+  row("build GuideQueries", sphereSize, seconds(t), "");
 
   // 1M closest-point queries near the surface (the closeness term's case) and in the box.
   const int nq = quick ? 100000 : 1000000;

@@ -30,7 +30,7 @@ wm_add_test(test_length_unit core/test_length_unit.cpp LIBS wm_document LABELS u
 wm_add_test(test_chebyshev_net core/test_chebyshev_net.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_document document/test_document.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_project_file document/test_project_file.cpp LIBS wm_operations LABELS unit)
-wm_add_test(test_guide_bvh spatial/test_guide_bvh.cpp LIBS wm_design LABELS unit)
+wm_add_test(test_guide_bvh spatial/test_guide_bvh.cpp LIBS wm_design wm_io LABELS unit)
 wm_add_test(test_curve_tools design/test_curve_tools.cpp LIBS wm_design LABELS unit)
 wm_add_test(test_integration design/test_integration.cpp LIBS wm_analysis LABELS unit)
 wm_add_test(test_net_edits design/test_net_edits.cpp LIBS wm_operations LABELS unit)

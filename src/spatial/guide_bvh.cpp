@@ -1,6 +1,7 @@
 #include "spatial/guide_bvh.h"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 
 #include "core/guide_surface.h"
@@ -75,29 +76,43 @@ Vec3 closestPointOnTriangle(const Vec3& q, const Vec3& a, const Vec3& b, const V
   return a + v * ab + w * ac;
 }
 
+// The build reorders the triangles in place: each node takes one pass for
+// its box, one for the bins of all three axes and one for a stable partition
+// (the right side through a scratch buffer), with no allocation per node.
+// A triangle's box and centroid are made from its corners when needed:
+// stored, they were 16 MB of fresh memory at 100k faces, and on the virtual
+// machines of docs/performance.md a fresh page costs ~8 µs. The splits and
+// the leaf order are those of the earlier build, which copied each node's
+// triangles and centroids (the same tree, checked on every shipped guide):
+// 48 ms instead of 64 for a 99k-face sphere (bench_spatial).
+namespace {
+inline Vec3 centroidOf(const Vec3& a, const Vec3& b, const Vec3& c) { return (a + b + c) / 3.0; }
+}  // namespace
+
 GuideBvh::GuideBvh(const GuideSurface& guide) {
   const int n = guide.faceCount();
   tris_.resize(n);
-  std::vector<Vec3> centroids(n);
   for (int f = 0; f < n; ++f) {
     const auto t = guide.faceVertices(f);
     tris_[f] = Tri{guide.position(t[0]), guide.position(t[1]), guide.position(t[2]), f};
-    centroids[f] = (tris_[f].a + tris_[f].b + tris_[f].c) / 3.0;
   }
   nodes_.reserve(std::max(1, 2 * n / kLeafSize + 1));
   nodes_.push_back({});
-  if (n > 0) build(0, 0, n, centroids, 0);
+  // Default-initialized, so that only the pages a partition writes are
+  // touched (std::vector would zero all of them).
+  const std::unique_ptr<Tri[]> scratch(new Tri[std::max(1, n)]);
+  if (n > 0) build(0, 0, n, scratch.get(), 0);
   slotOfFace_.assign(n, -1);
   for (int k = 0; k < n; ++k) slotOfFace_[tris_[k].face] = k;
 }
 
-void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids, int depth) {
+void GuideBvh::build(int self, int begin, int end, Tri* scratch, int depth) {
   BoundingBox box, cbox;
   for (int k = begin; k < end; ++k) {
-    box.extend(tris_[k].a);
-    box.extend(tris_[k].b);
-    box.extend(tris_[k].c);
-    cbox.extend(centroids[k]);
+    const Tri& t = tris_[k];
+    box.min = box.min.cwiseMin(t.a).cwiseMin(t.b).cwiseMin(t.c);
+    box.max = box.max.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
+    cbox.extend(centroidOf(t.a, t.b, t.c));
   }
   nodes_[self].lo = box.min;
   nodes_[self].hi = box.max;
@@ -116,41 +131,45 @@ void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids,
     const Vec3 e = bb.size();
     return e.x() * e.y() + e.y() * e.z() + e.z() * e.x();
   };
+  const Vec3 ext = cbox.size();
+  BoundingBox binBox[3][kBins];
+  int binCount[3][kBins] = {};
+  for (int k = begin; k < end; ++k) {
+    const Tri& t = tris_[k];
+    const Vec3 lo = t.a.cwiseMin(t.b).cwiseMin(t.c), hi = t.a.cwiseMax(t.b).cwiseMax(t.c), c = centroidOf(t.a, t.b, t.c);
+    for (int axis = 0; axis < 3; ++axis) {
+      if (!(ext[axis] > 0)) continue;
+      const int bi = std::min(kBins - 1, static_cast<int>(kBins * (c[axis] - cbox.min[axis]) / ext[axis]));
+      ++binCount[axis][bi];
+      binBox[axis][bi].min = binBox[axis][bi].min.cwiseMin(lo);
+      binBox[axis][bi].max = binBox[axis][bi].max.cwiseMax(hi);
+    }
+  }
   int bestAxis = -1, bestBin = -1;
   double bestCost = std::numeric_limits<double>::infinity();
-  const Vec3 ext = cbox.size();
   for (int axis = 0; axis < 3; ++axis) {
     if (!(ext[axis] > 0)) continue;
-    BoundingBox binBox[kBins];
-    int binCount[kBins] = {0};
-    for (int k = begin; k < end; ++k) {
-      const int bi = std::min(kBins - 1, static_cast<int>(kBins * (centroids[k][axis] - cbox.min[axis]) / ext[axis]));
-      ++binCount[bi];
-      binBox[bi].extend(tris_[k].a);
-      binBox[bi].extend(tris_[k].b);
-      binBox[bi].extend(tris_[k].c);
-    }
     double rightArea[kBins];
     int rightCount[kBins];
     BoundingBox acc;
     int cnt = 0;
     for (int bi = kBins - 1; bi > 0; --bi) {
-      if (!binBox[bi].empty()) {
-        acc.extend(binBox[bi].min);
-        acc.extend(binBox[bi].max);
+      if (!binBox[axis][bi].empty()) {
+        acc.extend(binBox[axis][bi].min);
+        acc.extend(binBox[axis][bi].max);
       }
-      cnt += binCount[bi];
+      cnt += binCount[axis][bi];
       rightArea[bi] = area(acc);
       rightCount[bi] = cnt;
     }
     acc = BoundingBox();
     cnt = 0;
     for (int bi = 0; bi < kBins - 1; ++bi) {
-      if (!binBox[bi].empty()) {
-        acc.extend(binBox[bi].min);
-        acc.extend(binBox[bi].max);
+      if (!binBox[axis][bi].empty()) {
+        acc.extend(binBox[axis][bi].min);
+        acc.extend(binBox[axis][bi].max);
       }
-      cnt += binCount[bi];
+      cnt += binCount[axis][bi];
       if (cnt == 0 || rightCount[bi + 1] == 0) continue;
       const double cost = area(acc) * cnt + rightArea[bi + 1] * rightCount[bi + 1];
       if (cost < bestCost) {
@@ -162,18 +181,17 @@ void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids,
   }
   int mid;
   if (bestAxis >= 0) {
+    // Stable partition into [begin, mid) left of the plane and [mid, end):
+    // the left ones move down in place, the right ones wait in `scratch`.
     const double split = cbox.min[bestAxis] + ext[bestAxis] * (bestBin + 1) / kBins;
-    std::vector<Tri> t(tris_.begin() + begin, tris_.begin() + end);
-    std::vector<Vec3> c(centroids.begin() + begin, centroids.begin() + end);
-    // Stable partition into [begin, mid) left of the plane and [mid, end).
-    std::vector<int> order(end - begin);
-    std::iota(order.begin(), order.end(), 0);
-    auto it = std::stable_partition(order.begin(), order.end(), [&](int x) { return c[x][bestAxis] < split; });
-    mid = begin + static_cast<int>(it - order.begin());
-    for (int k = 0; k < end - begin; ++k) {
-      tris_[begin + k] = t[order[k]];
-      centroids[begin + k] = c[order[k]];
+    int l = begin, r = 0;
+    for (int k = begin; k < end; ++k) {
+      const Tri& t = tris_[k];
+      if (centroidOf(t.a, t.b, t.c)[bestAxis] < split) tris_[l++] = t;
+      else scratch[r++] = t;
     }
+    std::copy(scratch, scratch + r, tris_.begin() + l);
+    mid = l;
   } else {
     mid = begin;
   }
@@ -184,16 +202,12 @@ void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids,
     mid = (begin + end) / 2;
     std::vector<int> idx(end - begin);
     std::iota(idx.begin(), idx.end(), begin);
+    std::vector<double> key(end - begin);
+    for (int k = begin; k < end; ++k) key[k - begin] = centroidOf(tris_[k].a, tris_[k].b, tris_[k].c)[axis];
     std::nth_element(idx.begin(), idx.begin() + (mid - begin), idx.end(),
-                     [&](int x, int y) { return centroids[x][axis] < centroids[y][axis]; });
-    std::vector<Tri> t(end - begin);
-    std::vector<Vec3> c(end - begin);
-    for (int k = 0; k < end - begin; ++k) {
-      t[k] = tris_[idx[k]];
-      c[k] = centroids[idx[k]];
-    }
-    std::copy(t.begin(), t.end(), tris_.begin() + begin);
-    std::copy(c.begin(), c.end(), centroids.begin() + begin);
+                     [&](int x, int y) { return key[x - begin] < key[y - begin]; });
+    for (int k = 0; k < end - begin; ++k) scratch[k] = tris_[idx[k]];
+    std::copy(scratch, scratch + (end - begin), tris_.begin() + begin);
   }
 
   const int left = static_cast<int>(nodes_.size());
@@ -201,8 +215,8 @@ void GuideBvh::build(int self, int begin, int end, std::vector<Vec3>& centroids,
   nodes_.push_back({});
   nodes_[self].first = left;
   nodes_[self].count = 0;
-  build(left, begin, mid, centroids, depth + 1);
-  build(left + 1, mid, end, centroids, depth + 1);
+  build(left, begin, mid, scratch, depth + 1);
+  build(left + 1, mid, end, scratch, depth + 1);
 }
 
 SurfacePoint GuideBvh::closestPoint(const Vec3& q, double maxDistance) const {

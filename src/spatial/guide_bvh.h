@@ -77,7 +77,7 @@ class GuideBvh {
     Vec3 a, b, c;
     int face;
   };
-  void build(int node, int begin, int end, std::vector<Vec3>& centroids, int depth);
+  void build(int node, int begin, int end, Tri* scratch, int depth);
 
   std::vector<Node> nodes_;
   std::vector<Tri> tris_;  // reordered so each leaf's triangles are contiguous

@@ -6,7 +6,7 @@
 namespace wm {
 
 GuideQueries::GuideQueries(const GuideSurface& guide, double hashCellSize)
-    : guide_(guide), bvh_(guide), hash_(guide, hashCellSize) {
+    : guide_(guide), bvh_(guide), hashCellSize_(hashCellSize) {
   const GuideMesh& m = guide.mesh();
   boundaryVertex_.assign(m.n_vertices(), 0);
   for (auto v : m.vertices()) boundaryVertex_[v.idx()] = m.is_boundary(v) ? 1 : 0;
@@ -20,6 +20,11 @@ GuideQueries::GuideQueries(const GuideSurface& guide, double hashCellSize)
         if (t[c] != a && t[c] != b) boundaryEdgeOpposite_[f.idx()][c] = 1;
     }
   }
+}
+
+const TriangleHash& GuideQueries::hash() const {
+  std::call_once(hashBuilt_, [this] { hash_ = std::make_unique<TriangleHash>(guide_, hashCellSize_); });
+  return *hash_;
 }
 
 bool GuideQueries::isBoundaryEdge(int face, int corner) const { return boundaryEdgeOpposite_[face][corner] != 0; }

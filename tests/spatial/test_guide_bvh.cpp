@@ -10,6 +10,7 @@
 
 #include "core/guide_surface.h"
 #include "design/example_guides.h"
+#include "io/mesh_io.h"
 #include "spatial/distance_field.h"
 #include "spatial/guide_bvh.h"
 #include "spatial/guide_queries.h"
@@ -64,6 +65,53 @@ class TestGuideBvh : public QObject {
       const Vec3 rebuilt = a.barycentric[0] * g.position(t[0]) + a.barycentric[1] * g.position(t[1]) + a.barycentric[2] * g.position(t[2]);
       QVERIFY((rebuilt - a.point).norm() < 1e-9);
     }
+  }
+
+  // A real scan's guide (CGAL's fandisk: 13k faces, creases, slivers), deep
+  // enough that every level of the binned build is exercised.
+  void bvhClosestPointEqualsBruteForceOnARealMesh() {
+    const GuideSurface g = readGuideFile(WM_TEST_DATA_DIR "/meshes/cgal/fandisk.off");
+    const GuideBvh bvh(g);
+    QCOMPARE(bvh.faceCount(), g.faceCount());
+    QRandomGenerator rng(12);
+    for (int k = 0; k < 200; ++k) {
+      const Vec3 q = randomPoint(rng, g.boundingBox(), 0.1);
+      const SurfacePoint a = bvh.closestPoint(q), b = bruteClosest(g, q);
+      QVERIFY(a.valid());
+      QVERIFY(std::abs(a.distance - b.distance) < 1e-12 * g.boundingBox().diagonal());
+    }
+    // Every face is in the tree once: each face's own centroid finds a face
+    // at distance 0, and the BVH hands back that face's corners.
+    for (int f = 0; f < g.faceCount(); f += 7) {
+      const auto t = g.faceVertices(f);
+      const std::array<Vec3, 3> held = bvh.triangle(f);
+      for (int c = 0; c < 3; ++c) QCOMPARE(held[c], g.position(t[c]));
+      QVERIFY(bvh.closestPoint((held[0] + held[1] + held[2]) / 3).distance < 1e-12);
+    }
+  }
+
+  // Triangles whose centroids coincide give the surface-area heuristic no
+  // plane to split at: the build falls back to the median and still holds
+  // every triangle (here 200 turned copies of one triangle, apart in
+  // topology).
+  void bvhHoldsTrianglesWhoseCentroidsCoincide() {
+    TriangleSoup soup;
+    for (int k = 0; k < 200; ++k) {
+      const double a = 0.0314 * k;
+      const Eigen::Matrix3d turn = Eigen::AngleAxisd(a, Vec3(0.3, 1, 0.2).normalized()).toRotationMatrix();
+      const int base = static_cast<int>(soup.vertices.size());
+      for (const Vec3& p : {Vec3(1, 0, 0), Vec3(-0.5, 0.8, 0), Vec3(-0.5, -0.8, 0)}) soup.vertices.push_back(turn * p);
+      soup.faces.push_back({base, base + 1, base + 2});
+    }
+    const GuideSurface g = GuideSurface::fromSoup(soup, "turned copies");
+    QCOMPARE(g.faceCount(), 200);
+    const GuideBvh bvh(g);
+    QRandomGenerator rng(13);
+    for (int k = 0; k < 200; ++k) {
+      const Vec3 q = randomPoint(rng, g.boundingBox(), 0.5);
+      QVERIFY(std::abs(bvh.closestPoint(q).distance - bruteClosest(g, q).distance) < 1e-12);
+    }
+    for (int f = 0; f < g.faceCount(); ++f) QCOMPARE(bvh.triangle(f)[0], g.position(g.faceVertices(f)[0]));
   }
 
   // The warm-started query (the optimizer's P(x), §4.2.4) answers exactly
@@ -199,6 +247,31 @@ class TestGuideBvh : public QObject {
       });
     for (auto& th : threads) th.join();
     QCOMPARE(wrong.load(), 0);
+  }
+
+  // The queries' hash is built when first asked for: threads that ask at
+  // once get the one hash, complete.
+  void queriesBuildTheirHashOnceWhenThreadsAskAtOnce() {
+    const GuideSurface g = makeExampleGuide("facade", 12);
+    const GuideQueries q(g);
+    const TriangleHash reference(g);
+    std::vector<const TriangleHash*> seen(6, nullptr);
+    std::vector<int> counts(6, 0);
+    std::vector<std::thread> threads;
+    const Vec3 lo = g.boundingBox().min, hi = g.boundingBox().max;
+    for (int t = 0; t < 6; ++t)
+      threads.emplace_back([&, t] {
+        seen[t] = &q.hash();
+        seen[t]->forEachTriangleIn(lo, hi, [&](int) { ++counts[t]; });
+      });
+    for (auto& th : threads) th.join();
+    int all = 0;
+    reference.forEachTriangleIn(lo, hi, [&](int) { ++all; });
+    QCOMPARE(all, g.faceCount());
+    for (int t = 0; t < 6; ++t) {
+      QCOMPARE(seen[t], seen[0]);
+      QCOMPARE(counts[t], all);
+    }
   }
 
   void boundaryIsDetectedFromBarycentrics() {
