@@ -23,6 +23,9 @@
 //                                                        targets: the run made again, stopped there; with
 //                                                        Ceres rows also Ceres to the same targets, with no
 //                                                        iteration budget, for up to 10× ADMM's time)
+//                                   [--fresh]           (with --to-target: ADMM's time to the targets also in a
+//                                                        fresh process, as a one-shot `wiremesh-cli optimize`
+//                                                        pays it: this program run again on the case alone)
 
 #include <QCoreApplication>
 #include <QDir>
@@ -30,6 +33,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QProcess>
 
 #include <chrono>
 #include <cmath>
@@ -39,6 +43,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 #include "core/resident_memory.h"
 #include "document/document.h"
@@ -217,11 +223,18 @@ int main(int argc, char** argv) {
   double objectiveTolerance = SolverOptions{}.objectiveTolerance;  // --objective-tolerance T: ADMM's stopping rule
   bool details = false;  // --details: the ADMM run's details (where its time went) on stderr
   bool toTarget = false;  // --to-target: also the time ADMM's default run takes to meet the targets
+  bool fresh = false;     // --fresh: and that time in a fresh process
+  // --target OBJECTIVE MAX_DEVIATION (what --fresh runs): only ADMM's time
+  // to these targets, on the cases --only names, printed as "target S
+  // ITERATION STAGE, page faults N" lines. The child builds the case first
+  // (a Cauchy net's integration frees memory the run may reuse), so its time
+  // is a one-shot's at best.
+  double targetObjective = 0, targetMaxDeviation = 0;
   std::map<std::string, double> admmSet;  // --set key=value: ADMM backend options
   const char* usage =
       "usage: bench_quality [--meshes DIR] [--large] [--only NAME] [--budget N] [--reference-budget N]\n"
       "                     [--ceres-up-to VERTICES] [--admm-only] [--time-limit S] [--objective-tolerance T] [--set KEY=VALUE]... [--details]\n"
-      "                     [--to-target]\n";
+      "                     [--to-target] [--fresh]\n";
   // An unknown argument ends the bench here, with what it takes: ignoring it
   // (a mistyped --only, a --help) started a run of half an hour.
   // A number for `option`, or an error naming it (std::stod alone says "stod").
@@ -259,6 +272,12 @@ int main(int argc, char** argv) {
       else if (a == "--admm-only") ceresVertexLimit = 0;
       else if (a == "--details") details = true;
       else if (a == "--to-target") toTarget = true;
+      else if (a == "--fresh") fresh = true;
+      else if (a == "--target" && k + 2 < argc) {
+        targetObjective = number(a, argv[++k]);
+        targetMaxDeviation = number(a, argv[++k]);
+        if (!(targetObjective > 0) || !(targetMaxDeviation >= 0)) throw std::runtime_error("--target wants an objective > 0 and a deviation ≥ 0");
+      }
       else if (a == "--set" && k + 1 < argc) {
         const std::string kv = argv[++k];
         const size_t eq = kv.find('=');
@@ -323,6 +342,15 @@ int main(int argc, char** argv) {
     admmOptions.timeLimitSeconds = admmTimeLimit;
     admmOptions.objectiveTolerance = objectiveTolerance;
     admmOptions.backendOptions = admmSet;
+    if (targetObjective > 0) {  // the child of --fresh: this case's time to the given targets, nothing else
+      // Its page faults too: on these virtual machines each costs ~8 µs.
+      rusage before{}, after{};
+      getrusage(RUSAGE_SELF, &before);
+      const TargetTime t = timeToTarget(state, "admm", admmOptions, targetObjective, targetMaxDeviation, startOverlaps);
+      getrusage(RUSAGE_SELF, &after);
+      std::printf("target %.4f %d %s, page faults %ld\n", t.seconds, t.iteration, stageName(t.stage), after.ru_minflt - before.ru_minflt);
+      continue;
+    }
     try {
       // ADMM as the user runs it; then its result handed to Ceres.
       // The run's own memory (docs/performance.md): the high-water mark
@@ -403,7 +431,26 @@ int main(int argc, char** argv) {
       if (longAdmm) print("reference (admm, rule 100× tighter)", longRow);
       if (toTarget) {
         const TargetTime t = timeToTarget(state, "admm", admmOptions, refObjective, refMaxDeviation, startOverlaps);
-        char ceresText[96] = "—", ceresTargetText[160] = "—", line[640];
+        char ceresText[96] = "—", ceresTargetText[160] = "—", freshText[96] = "", line[640];
+        if (fresh) {
+          // The same request in a new process: this program again, on this
+          // case alone, with the targets just found. Its memory is fresh, as
+          // a one-shot `wiremesh-cli optimize`'s is (a page costs ~8 µs to
+          // fault in on the machines of docs/performance.md).
+          QStringList args = {"--meshes", meshes, "--only", QString::fromStdString(c.name), "--budget", QString::number(budget),
+                              "--objective-tolerance", QString::number(objectiveTolerance, 'g', 17), "--target",
+                              QString::number(refObjective, 'g', 17), QString::number(refMaxDeviation, 'g', 17)};
+          if (large) args << "--large";
+          if (admmTimeLimit > 0) args << "--time-limit" << QString::number(admmTimeLimit, 'g', 17);
+          for (const auto& [key, value] : admmSet) args << "--set" << QString::fromStdString(key) + "=" + QString::number(value, 'g', 17);
+          QProcess child;
+          child.start(QCoreApplication::applicationFilePath(), args);
+          const bool ran = child.waitForFinished(-1) && child.exitStatus() == QProcess::NormalExit && child.exitCode() == 0;
+          const QStringList words = QString::fromUtf8(child.readAllStandardOutput()).split('\n').filter("target ").value(0).split(' ');
+          const double s = words.size() >= 2 ? words[1].toDouble() : -1;
+          std::snprintf(freshText, sizeof freshText,
+                        !ran ? " (fresh process failed)" : s > 0 ? " (fresh process %.2f)" : " (fresh process: not reached)", s);
+        }
         if (ceres && t.seconds > 0) {
           std::snprintf(ceresText, sizeof ceresText, "%.2f (%.1f×)", ceresCold.seconds, ceresCold.seconds / t.seconds);
           // Ceres to the same targets, from the start, with no iteration
@@ -423,8 +470,8 @@ int main(int argc, char** argv) {
           std::snprintf(line, sizeof line, "| %s | %d | not reached | — | %.2f | %s | %s |", c.name.c_str(), start.vertexCount(),
                         admmRow.seconds, ceresText, ceresTargetText);
         else
-          std::snprintf(line, sizeof line, "| %s | %d | %.2f | %d (%s) | %.2f | %s | %s |", c.name.c_str(), start.vertexCount(),
-                        t.seconds, t.iteration, stageName(t.stage), admmRow.seconds, ceresText, ceresTargetText);
+          std::snprintf(line, sizeof line, "| %s | %d | %.2f%s | %d (%s) | %.2f | %s | %s |", c.name.c_str(), start.vertexCount(),
+                        t.seconds, freshText, t.iteration, stageName(t.stage), admmRow.seconds, ceresText, ceresTargetText);
         targetLines.push_back(line);
       }
     } catch (const std::exception& e) {
