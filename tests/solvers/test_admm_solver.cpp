@@ -139,6 +139,33 @@ class TestAdmmSolver : public QObject {
     QVERIFY_THROWS_EXCEPTION(std::logic_error, solver.setRunSettings(run));
   }
 
+  // A history prepared before the run (the fine level's, while the coarse
+  // levels run) changes nothing about the run: the same iterates, bit for
+  // bit, as a history made by the run itself; one that no longer fits the
+  // run's settings is not used, and a second solve makes its own.
+  void aPreparedHistoryRunsLikeAFreshOne() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+    AdmmSettings s;
+    s.maxIterations = 60;
+    s.newton = false;
+    const std::vector<Vec3> start = perturbed(f.net, 1.0, 3);
+    const AdmmResult plain = AdmmSolver(p, s).solve(start);
+    AdmmSolver prepared(p, s);
+    prepared.prepareIterationMemory();
+    const AdmmResult first = prepared.solve(start), second = prepared.solve(start);
+    QVERIFY(first.positions == plain.positions);
+    QVERIFY(second.positions == plain.positions);
+    QCOMPARE(first.iterations, plain.iterations);
+    QCOMPARE(first.andersonRejected, plain.andersonRejected);
+    AdmmSolver changed(p, s);
+    changed.prepareIterationMemory();
+    AdmmSettings run = s;
+    run.andersonMemory = 3;
+    changed.setRunSettings(run);
+    QVERIFY(changed.solve(start).positions == AdmmSolver(p, run).solve(start).positions);
+  }
+
   // "--iterations 0" measures the start: one history entry, the start kept.
   void zeroIterationsMeasureTheStart() {
     const Fixture f = capFixture();

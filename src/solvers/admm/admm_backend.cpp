@@ -153,7 +153,11 @@ class AdmmBackend final : public SolverBackend {
     std::unique_ptr<AdmmSolver> fine;
     if (coarseMode > 0 && problem.vertexOf.size() >= 2 * static_cast<size_t>(kCoarseLevelVariables)) {
       std::future<std::unique_ptr<AdmmSolver>> building =
-          std::async(std::launch::async, [&problem, s] { return std::make_unique<AdmmSolver>(problem, s); });
+          std::async(std::launch::async, [&problem, s] {
+            auto solver = std::make_unique<AdmmSolver>(problem, s);
+            solver->prepareIterationMemory();
+            return solver;
+          });
       CoarseToFineSettings cs;
       cs.minLevelVariables = kCoarseLevelVariables;
       if (coarseMode == 2) cs.startEdgeError = 0;

@@ -161,6 +161,14 @@ AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& setti
   layout_ = std::make_shared<const ConstraintLayout>(layOutConstraints(p_, s_.fairnessInMatrix, n_));
 }
 
+void AdmmSolver::prepareIterationMemory() {
+  if (!s_.anderson || n_ >= kPreparedHistoryVariables) return;
+  const Eigen::Index dim = 3 * static_cast<Eigen::Index>(p_.net->vertexCount()) +
+                           3 * static_cast<Eigen::Index>(p_.edges.size() + 2 * p_.corners.size());
+  preparedHistory_.emplace(dim, std::clamp(s_.andersonMemory, 1, AndersonAcceleration::kMaxMemory),
+                           s_.threads > 0 ? s_.threads : omp_get_max_threads());
+}
+
 void AdmmSolver::setRunSettings(const AdmmSettings& settings) {
   if (settings.penalty != s_.penalty || settings.fairnessInMatrix != s_.fairnessInMatrix)
     throw std::logic_error("AdmmSolver::setRunSettings: the settings change the matrix the solver was built with");
@@ -499,7 +507,13 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // Anderson acceleration on the state (x, u) (Zhang et al. 2019, safeguarded).
   std::optional<AndersonAcceleration> aa;
   if (s_.anderson) {
-    aa.emplace(nx + nu, std::clamp(s_.andersonMemory, 1, AndersonAcceleration::kMaxMemory), threads);
+    const int memory = std::clamp(s_.andersonMemory, 1, AndersonAcceleration::kMaxMemory);
+    if (preparedHistory_ && preparedHistory_->dimension() == nx + nu && preparedHistory_->memory() == memory &&
+        preparedHistory_->threads() == threads)
+      aa.emplace(std::move(*preparedHistory_));
+    else
+      aa.emplace(nx + nu, memory, threads);
+    preparedHistory_.reset();
     storeX();
     aa->restart(state);
   }

@@ -27,10 +27,12 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/progress.h"
+#include "solvers/admm/anderson.h"
 #include "solvers/linear/dissected_cholesky.h"
 #include "solvers/backend/newton_refinement.h"
 #include "solvers/backend/solver_backend.h"
@@ -111,6 +113,16 @@ class AdmmSolver {
   // penalty and fairnessInMatrix — must not change (std::logic_error).
   void setRunSettings(const AdmmSettings& settings);
 
+  // Allocates the first solve's Anderson history now, its pages faulted in
+  // here rather than in that solve's first iterations. For the fine solver
+  // built on another thread while the coarse levels run (admm_backend.cpp),
+  // on the core the coarsest level leaves idle: a one-shot run of the 15k
+  // sphere otherwise faults its 2.8k pages in on the critical path. Only
+  // below kPreparedHistoryVariables variables: beside the levels, the 230k
+  // history would raise the run's peak.
+  static constexpr int kPreparedHistoryVariables = 50000;
+  void prepareIterationMemory();
+
   // Solves the global system for an n × 3 right-hand side (row-major), in place.
   void solveInPlace(double* rhs) const;
   const Eigen::SparseMatrix<double>& systemMatrix() const { return system_; }
@@ -129,6 +141,7 @@ class AdmmSolver {
   std::unique_ptr<DissectedCholesky> factor_;  // of system_ (solvers/linear/dissected_cholesky.h)
   std::shared_ptr<const ConstraintLayout> layout_;
   double factorSeconds_ = 0;
+  std::optional<AndersonAcceleration> preparedHistory_;  // prepareIterationMemory(), for the next solve
 };
 
 }  // namespace wm

@@ -15,10 +15,15 @@ AndersonAcceleration::AndersonAcceleration(Eigen::Index dim, int memory, int thr
     : dim_(dim), memory_(memory), threads_(threads > 0 ? threads : omp_get_max_threads()) {
   if (memory < 1 || memory > kMaxMemory)
     throw WireMeshError(ErrorKind::Usage, "optimize: the Anderson memory must lie in [1, " + std::to_string(kMaxMemory) + "]");
-  dG_.assign(memory_, Eigen::VectorXf(dim_));
-  dF_.assign(memory_, Eigen::VectorXf(dim_));
-  prevG_.resize(dim_);
-  prevF_.resize(dim_);
+  // Written now, not at the first steps that fill them: where the solver is
+  // built on another thread while the coarse levels run (admm_backend.cpp),
+  // its pages are faulted in there (about 8 µs a page on the machines of
+  // docs/performance.md: 2.8k pages, 22 ms, for the 15k sphere's history).
+  dG_.assign(memory_, Eigen::VectorXf::Zero(dim_));
+  dF_.assign(memory_, Eigen::VectorXf::Zero(dim_));
+  prevG_.setZero(dim_);
+  prevF_.setZero(dim_);
+  current_.setZero(dim_);
   gram_ = Eigen::MatrixXd::Zero(memory_, memory_);
 }
 

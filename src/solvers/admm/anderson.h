@@ -47,6 +47,9 @@ class AndersonAcceleration {
 
   // G(s) of the last step: the plain step the safeguard returns to.
   const Eigen::VectorXd& lastPlainStep() const { return prevG_; }
+  Eigen::Index dimension() const { return dim_; }
+  int memory() const { return memory_; }
+  int threads() const { return threads_; }
   bool hasLastPlainStep() const { return havePrev_; }
   int stored() const { return stored_; }
 
