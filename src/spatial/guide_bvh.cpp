@@ -84,7 +84,8 @@ Vec3 closestPointOnTriangle(const Vec3& q, const Vec3& a, const Vec3& b, const V
 // machines of docs/performance.md a fresh page costs ~8 µs. The splits and
 // the leaf order are those of the earlier build, which copied each node's
 // triangles and centroids (the same tree, checked on every shipped guide):
-// 48 ms instead of 64 for a 99k-face sphere (bench_spatial).
+// 48 ms instead of 64 for a 99k-face sphere (bench_spatial), most of it
+// fresh pages.
 namespace {
 inline Vec3 centroidOf(const Vec3& a, const Vec3& b, const Vec3& c) { return (a + b + c) / 3.0; }
 }  // namespace
@@ -99,14 +100,52 @@ GuideBvh::GuideBvh(const GuideSurface& guide) {
   nodes_.reserve(std::max(1, 2 * n / kLeafSize + 1));
   nodes_.push_back({});
   // Default-initialized, so that only the pages a partition writes are
-  // touched (std::vector would zero all of them).
+  // touched (std::vector would zero all of them). Indexed like tris_, so
+  // that subtrees over disjoint ranges may use it at once.
   const std::unique_ptr<Tri[]> scratch(new Tri[std::max(1, n)]);
-  if (n > 0) build(0, 0, n, scratch.get(), 0);
+  const int mid = n > 0 ? splitNode(0, 0, n, scratch.get(), 0, nodes_) : -1;
+  if (mid >= 0) {
+    // The root's two subtrees on two threads from kParallelBuildFaces on:
+    // the right one into its own nodes, appended afterwards in the order the
+    // serial build gives them (the same tree, the same layout).
+    const int left = appendChildren(0, nodes_);
+    std::vector<Node> right(1);
+    const bool parallel = n >= kParallelBuildFaces;
+#pragma omp parallel sections num_threads(2) if (parallel)
+    {
+#pragma omp section
+      build(left, 0, mid, scratch.get(), 1, nodes_);
+#pragma omp section
+      build(0, mid, n, scratch.get(), 1, right);
+    }
+    const int offset = static_cast<int>(nodes_.size()) - 1;  // right[i], i ≥ 1, goes to offset + i
+    for (Node& node : right)
+      if (node.count == 0) node.first += offset;
+    nodes_[left + 1] = right[0];
+    nodes_.insert(nodes_.end(), right.begin() + 1, right.end());
+  }
   slotOfFace_.assign(n, -1);
   for (int k = 0; k < n; ++k) slotOfFace_[tris_[k].face] = k;
 }
 
-void GuideBvh::build(int self, int begin, int end, Tri* scratch, int depth) {
+int GuideBvh::appendChildren(int self, std::vector<Node>& nodes) {
+  const int left = static_cast<int>(nodes.size());
+  nodes.push_back({});
+  nodes.push_back({});
+  nodes[self].first = left;
+  nodes[self].count = 0;
+  return left;
+}
+
+void GuideBvh::build(int self, int begin, int end, Tri* scratch, int depth, std::vector<Node>& nodes) {
+  const int mid = splitNode(self, begin, end, scratch, depth, nodes);
+  if (mid < 0) return;
+  const int left = appendChildren(self, nodes);
+  build(left, begin, mid, scratch, depth + 1, nodes);
+  build(left + 1, mid, end, scratch, depth + 1, nodes);
+}
+
+int GuideBvh::splitNode(int self, int begin, int end, Tri* scratch, int depth, std::vector<Node>& nodes) {
   BoundingBox box, cbox;
   for (int k = begin; k < end; ++k) {
     const Tri& t = tris_[k];
@@ -114,12 +153,12 @@ void GuideBvh::build(int self, int begin, int end, Tri* scratch, int depth) {
     box.max = box.max.cwiseMax(t.a).cwiseMax(t.b).cwiseMax(t.c);
     cbox.extend(centroidOf(t.a, t.b, t.c));
   }
-  nodes_[self].lo = box.min;
-  nodes_[self].hi = box.max;
+  nodes[self].lo = box.min;
+  nodes[self].hi = box.max;
   if (end - begin <= kLeafSize || depth > 60) {
-    nodes_[self].first = begin;
-    nodes_[self].count = end - begin;
-    return;
+    nodes[self].first = begin;
+    nodes[self].count = end - begin;
+    return -1;
   }
   // Binned surface-area heuristic: of 16 candidate planes per axis, split
   // where (area × count) summed over both sides is least. It keeps boxes
@@ -184,13 +223,13 @@ void GuideBvh::build(int self, int begin, int end, Tri* scratch, int depth) {
     // Stable partition into [begin, mid) left of the plane and [mid, end):
     // the left ones move down in place, the right ones wait in `scratch`.
     const double split = cbox.min[bestAxis] + ext[bestAxis] * (bestBin + 1) / kBins;
-    int l = begin, r = 0;
+    int l = begin, r = begin;
     for (int k = begin; k < end; ++k) {
       const Tri& t = tris_[k];
       if (centroidOf(t.a, t.b, t.c)[bestAxis] < split) tris_[l++] = t;
       else scratch[r++] = t;
     }
-    std::copy(scratch, scratch + r, tris_.begin() + l);
+    std::copy(scratch + begin, scratch + r, tris_.begin() + l);
     mid = l;
   } else {
     mid = begin;
@@ -206,17 +245,10 @@ void GuideBvh::build(int self, int begin, int end, Tri* scratch, int depth) {
     for (int k = begin; k < end; ++k) key[k - begin] = centroidOf(tris_[k].a, tris_[k].b, tris_[k].c)[axis];
     std::nth_element(idx.begin(), idx.begin() + (mid - begin), idx.end(),
                      [&](int x, int y) { return key[x - begin] < key[y - begin]; });
-    for (int k = 0; k < end - begin; ++k) scratch[k] = tris_[idx[k]];
-    std::copy(scratch, scratch + (end - begin), tris_.begin() + begin);
+    for (int k = 0; k < end - begin; ++k) scratch[begin + k] = tris_[idx[k]];
+    std::copy(scratch + begin, scratch + end, tris_.begin() + begin);
   }
-
-  const int left = static_cast<int>(nodes_.size());
-  nodes_.push_back({});
-  nodes_.push_back({});
-  nodes_[self].first = left;
-  nodes_[self].count = 0;
-  build(left, begin, mid, scratch, depth + 1);
-  build(left + 1, mid, end, scratch, depth + 1);
+  return mid;
 }
 
 SurfacePoint GuideBvh::closestPoint(const Vec3& q, double maxDistance) const {

@@ -34,6 +34,10 @@ class GuideBvh {
  public:
   explicit GuideBvh(const GuideSurface& guide);
 
+  // From this many faces the root's two subtrees are built on two threads
+  // (the same tree as one thread builds).
+  static constexpr int kParallelBuildFaces = 20000;
+
   // The exact closest point on the guide. `maxDistance` bounds the search
   // (returns an invalid SurfacePoint when nothing is that close).
   SurfacePoint closestPoint(const Vec3& q, double maxDistance = std::numeric_limits<double>::infinity()) const;
@@ -77,7 +81,11 @@ class GuideBvh {
     Vec3 a, b, c;
     int face;
   };
-  void build(int node, int begin, int end, Tri* scratch, int depth);
+  // The build (guide_bvh.cpp): splitNode sets a node's box and partitions
+  // its triangles, returning where (−1: it is a leaf); build recurses.
+  int splitNode(int node, int begin, int end, Tri* scratch, int depth, std::vector<Node>& nodes);
+  static int appendChildren(int node, std::vector<Node>& nodes);
+  void build(int node, int begin, int end, Tri* scratch, int depth, std::vector<Node>& nodes);
 
   std::vector<Node> nodes_;
   std::vector<Tri> tris_;  // reordered so each leaf's triangles are contiguous

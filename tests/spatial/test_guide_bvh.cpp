@@ -67,10 +67,18 @@ class TestGuideBvh : public QObject {
     }
   }
 
-  // A real scan's guide (CGAL's fandisk: 13k faces, creases, slivers), deep
-  // enough that every level of the binned build is exercised.
-  void bvhClosestPointEqualsBruteForceOnARealMesh() {
-    const GuideSurface g = readGuideFile(WM_TEST_DATA_DIR "/meshes/cgal/fandisk.off");
+  // Guides deep enough that every level of the binned build is exercised:
+  // CGAL's fandisk (13k faces, creases, slivers), and a sphere and a torus
+  // large enough that the root's two subtrees are built on two threads.
+  void bvhClosestPointEqualsBruteForceOnALargeGuide_data() {
+    QTest::addColumn<QString>("guide");
+    for (const char* m : {"fandisk", "sphere", "torus"}) QTest::newRow(m) << m;
+  }
+  void bvhClosestPointEqualsBruteForceOnALargeGuide() {
+    QFETCH(QString, guide);
+    const GuideSurface g = guide == "fandisk" ? readGuideFile(WM_TEST_DATA_DIR "/meshes/cgal/fandisk.off")
+                                              : makeExampleGuide(guide.toStdString(), 80);
+    if (guide != "fandisk") QVERIFY(g.faceCount() >= GuideBvh::kParallelBuildFaces);
     const GuideBvh bvh(g);
     QCOMPARE(bvh.faceCount(), g.faceCount());
     QRandomGenerator rng(12);
