@@ -63,13 +63,50 @@ class TestAnderson : public QObject {
     QVERIFY((p - star).norm() > 1e-3 * star.norm());
   }
 
+  // Each step measures ‖G(s_k) − s_k‖² of the state it was handed, the
+  // first after a restart and the extrapolating ones alike.
   void residualIsTheFixedPointResidualOfTheLastState() {
     const LinearMap G = randomContraction(5, 0.5, 3);
     AndersonAcceleration aa(5, 3, 1);
-    const Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(5, -1, 1);
+    Eigen::VectorXd s = Eigen::VectorXd::LinSpaced(5, -1, 1);
     aa.restart(s);
-    const Eigen::VectorXd g = G(s);
-    QVERIFY(std::abs(aa.residualSquared(g) - (g - s).squaredNorm()) < 1e-15);
+    for (int k = 0; k < 4; ++k) {
+      Eigen::VectorXd g = G(s);
+      const double expected = (g - s).squaredNorm();
+      const AndersonAcceleration::Step r = aa.step(g);
+      QVERIFY(std::abs(r.residual - expected) <= 1e-15 * std::max(1.0, expected));
+      QCOMPARE(r.extrapolated, k > 0);
+      s = g;
+    }
+  }
+
+  // The safeguard: a state whose residual is above the bound is refused,
+  // and the caller is handed the plain step taken before it, from which the
+  // history starts again.
+  void aRefusedStateGoesBackToThePlainStepBeforeIt() {
+    const LinearMap G = randomContraction(6, 0.9, 5);
+    AndersonAcceleration aa(6, 4, 1);
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(6);
+    aa.restart(s);
+    Eigen::VectorXd g = G(s);
+    aa.step(g);
+    s = g;
+    g = G(s);
+    const Eigen::VectorXd plainBefore = g;  // G(s_1): the plain step the second step records
+    QVERIFY(aa.step(g).extrapolated);
+    s = g;
+    g = G(s);
+    const AndersonAcceleration::Step refused = aa.step(g, 0.0);
+    QVERIFY(refused.refused && !refused.extrapolated);
+    QCOMPARE(g, plainBefore);
+    QCOMPARE(aa.stored(), 0);
+    // The run goes on from there: the next step is the first of a new history.
+    Eigen::VectorXd again = G(g);
+    const Eigen::VectorXd plain = again;
+    const AndersonAcceleration::Step next = aa.step(again);
+    QVERIFY(!next.refused && !next.extrapolated);
+    QCOMPARE(again, plain);
+    QVERIFY(std::abs(next.residual - (plain - plainBefore).squaredNorm()) < 1e-14);
   }
 
   void firstStepAfterRestartIsThePlainStep() {
@@ -78,7 +115,7 @@ class TestAnderson : public QObject {
     aa.restart(Eigen::VectorXd::Zero(4));
     Eigen::VectorXd g = G(Eigen::VectorXd::Zero(4));
     const Eigen::VectorXd plain = g;
-    QVERIFY(!aa.step(g));
+    QVERIFY(!aa.step(g).extrapolated);
     QCOMPARE(g, plain);
     QVERIFY(aa.hasLastPlainStep());
     QCOMPARE(aa.lastPlainStep(), plain);

@@ -533,34 +533,29 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
 
   for (int it = 1; it <= s_.maxIterations; ++it) {
     Residuals res = step(x, u);
-    auto tAA = Clock::now();
     double residual = res.combined;
-    if (aa) {
-      storeX();
-      residual = aa->residualSquared(state);  // ‖G(s) − s‖²
-      if (extrapolated && residual > lastResidual) {
-        // The extrapolated state is worse than the last accepted one: discard
-        // the acceleration and continue from the plain step (the safeguard).
-        ++rejected;
-        state = aa->lastPlainStep();
-        loadX();
-        aa->restart(state);
-        result.tAnderson += since(tAA);
-        res = step(x, u);
-        tAA = Clock::now();
-        storeX();
-        residual = aa->residualSquared(state);
-      }
-    }
-    lastResidual = residual;
-    result.tAnderson += since(tAA);
     // Extrapolate before measuring: the measured state is the one the next
     // step starts from, so its feet are that step's closeness targets. (A
     // rejected extrapolation was still a real state; its metrics are exact.)
     if (aa) {
-      tAA = Clock::now();
+      auto tAA = Clock::now();
+      storeX();
+      // The safeguard: an extrapolated state whose residual ‖G(s) − s‖² is
+      // above the last accepted one's is refused, and the run continues from
+      // the plain step before it (state holds it then).
+      AndersonAcceleration::Step a = aa->step(state, extrapolated ? lastResidual : std::numeric_limits<double>::infinity());
+      if (a.refused) {
+        ++rejected;
+        loadX();
+        result.tAnderson += since(tAA);
+        res = step(x, u);
+        tAA = Clock::now();
+        storeX();
+        a = aa->step(state);
+      }
+      residual = a.residual;
+      extrapolated = a.extrapolated;
       if (separationActive) separationFrom = x;  // the plain step G(s): the sides' iterate
-      extrapolated = aa->step(state);
       loadX();
       result.tAnderson += since(tAA);
       // The extrapolated state is corrected too: it is the one measured and
@@ -570,6 +565,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
         aa->overwriteCurrent(0, state.data(), nx);
       }
     }
+    lastResidual = residual;
     for (const Vec3& v : x)
       if (!isFinite(v))
         throw WireMeshError(ErrorKind::Numerical, "optimize: the iteration produced NaN or infinite positions (iteration " +

@@ -13,11 +13,13 @@
 // iteration (positions and duals, ~0.5M doubles at 15k vertices) the vector
 // kernels, not the m × m solve, are the cost, and they run in parallel.
 //
-// The safeguard (fall back to the plain step when the residual grows) is the
-// caller's: it needs to rerun G.
+// The safeguard (fall back to the plain step when the residual grows) is
+// decided in step(), whose one pass also measures the residual; the caller
+// reruns G.
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace wm {
@@ -32,13 +34,20 @@ class AndersonAcceleration {
   // Forgets the history and takes s as the current state s_k.
   void restart(const Eigen::VectorXd& s);
 
-  // ‖G(s_k) − s_k‖² for g = G(s_k).
-  double residualSquared(const Eigen::VectorXd& g) const;
+  struct Step {
+    double residual = 0;        // ‖G(s_k) − s_k‖²
+    bool extrapolated = false;  // s_{k+1} is not the plain step G(s_k)
+    bool refused = false;       // the safeguard refused s_k (below)
+  };
 
   // Records g = G(s_k) and overwrites it with s_{k+1} (accelerated when there
   // is history and the least-squares problem is well posed; else g itself,
-  // the plain step). Returns whether it extrapolated.
-  bool step(Eigen::VectorXd& g);
+  // the plain step). The residual ‖G(s_k) − s_k‖² is measured in the same
+  // pass over the state. The safeguard: when it exceeds `refuseAbove` (the
+  // caller's residual of the last state it accepted, after an extrapolated
+  // s_k), s_k is refused: g becomes G(s_{k−1}), the plain step taken
+  // before, and the history starts again from it; the caller runs G on it.
+  Step step(Eigen::VectorXd& g, double refuseAbove = std::numeric_limits<double>::infinity());
 
   // Replaces entries [offset, offset + count) of the state last handed out,
   // for a caller that corrects the extrapolated state (e.g. a collision
