@@ -1,6 +1,7 @@
 #include "spatial/guide_bvh.h"
 
 #include <algorithm>
+#include <exception>
 #include <memory>
 #include <numeric>
 
@@ -111,13 +112,26 @@ GuideBvh::GuideBvh(const GuideSurface& guide) {
     const int left = appendChildren(0, nodes_);
     std::vector<Node> right(1);
     const bool parallel = n >= kParallelBuildFaces;
+    // An exception may not leave an OpenMP region (std::terminate): a guide
+    // too large for memory must end in bad_alloc for the caller, not a crash.
+    std::exception_ptr failed[2];
 #pragma omp parallel sections num_threads(2) if (parallel)
     {
 #pragma omp section
-      build(left, 0, mid, scratch.get(), 1, nodes_);
+      try {
+        build(left, 0, mid, scratch.get(), 1, nodes_);
+      } catch (...) {
+        failed[0] = std::current_exception();
+      }
 #pragma omp section
-      build(0, mid, n, scratch.get(), 1, right);
+      try {
+        build(0, mid, n, scratch.get(), 1, right);
+      } catch (...) {
+        failed[1] = std::current_exception();
+      }
     }
+    for (const std::exception_ptr& e : failed)
+      if (e) std::rethrow_exception(e);
     const int offset = static_cast<int>(nodes_.size()) - 1;  // right[i], i ≥ 1, goes to offset + i
     for (Node& node : right)
       if (node.count == 0) node.first += offset;
