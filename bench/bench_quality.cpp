@@ -11,7 +11,10 @@
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ (the bull, the
 // open mushroom, the fandisk's creases, the camel's long descent, the open
-// blade's fairness plateau).
+// blade's fairness plateau), and zig-zag cylinder nets (the vase example,
+// sheared to 82° at the start, where ADMM's rule holds at twice the
+// objective the Newton stage reaches; with --large the camel's at 88k
+// vertices, beside the bull's 55k net and the 230k sphere).
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
@@ -101,6 +104,19 @@ Case meshNet(const QString& meshes, const QString& mesh, const QJsonArray& near,
                  plane("a", normalA), plane("b", normalB),
                  QJsonObject{{"op", "integrate"}, {"method", "cauchy"}, {"curves", QJsonArray{"a", "b"}}, {"name", "net"}}};
   return {label, QJsonObject{{"format", "wiremesh-recipe"}, {"version", 1}, {"operations", ops}}, meshes, {}};
+}
+
+// A zig-zag net (§3.3, one plane section with a constant diagonal angle)
+// on the guide `guideOp` opens: a cylindrical net around it, closed by the tool.
+Case zigZagNet(const QJsonObject& guideOp, const QJsonArray& origin, const QJsonArray& normal, const QJsonArray& near,
+               double angleDeg, double ell, const std::string& label) {
+  QJsonArray ops{guideOp,
+                 QJsonObject{{"op", "settings"}, {"edgeLength", ell}, {"shearLimitDeg", 45}},
+                 QJsonObject{{"op", "curve"},
+                             {"name", "a"},
+                             {"plane", QJsonObject{{"origin", origin}, {"normal", normal}, {"near", near}}}},
+                 QJsonObject{{"op", "integrate"}, {"method", "zigzag"}, {"curve", "a"}, {"angleDeg", angleDeg}, {"name", "net"}}};
+  return {label, QJsonObject{{"format", "wiremesh-recipe"}, {"version", 1}, {"operations", ops}}, QString(), {}};
 }
 
 // The standard problem (bench/standard_problem.h): an n × n grid lifted onto
@@ -303,9 +319,17 @@ int main(int argc, char** argv) {
                              // and across it at mid-span; ADMM stops on a fairness plateau there.
                              meshNet(meshes, "blade.off", QJsonArray{-0.21073, 78.5227, 2.07468}, 0.4, "blade (open), ℓ = 0.4",
                                      QJsonArray{-0.21073, 78.5227, 2.07468}, QJsonArray{1, 0, 0}, QJsonArray{0, 1, 0})};
+  // The vase's zig-zag net: sheared up to 82° at the start; ADMM's stopping
+  // rule holds near a saddle at twice the objective the Newton stage finds.
+  cases.push_back(zigZagNet(QJsonObject{{"op", "example"}, {"name", "vase"}}, QJsonArray{0, 0, 60}, QJsonArray{0, 0, 1},
+                            QJsonArray{100, 0, 60}, 80, 2, "vase zig-zag (cylinder), ℓ = 2"));
   cases.push_back(sphere(122));
   if (large) {
     cases.push_back(meshNet(meshes, "bull.off", QJsonArray{0, 0, 0.4}, 0.0025, "bull, ℓ = 0.0025"));
+    // 88k vertices, over the 60,000 the Newton stage stopped at until
+    // session 21: ADMM's rule alone ends 12% above where the stage goes.
+    cases.push_back(zigZagNet(QJsonObject{{"op", "open-guide"}, {"path", meshes + "/camel.off"}}, QJsonArray{0, 0, 0},
+                              QJsonArray{0, 0, 1}, QJsonArray{0, 0.4, 0}, 80, 0.002, "camel zig-zag (cylinder), ℓ = 0.002"));
     cases.push_back(sphere(480));
   }
 

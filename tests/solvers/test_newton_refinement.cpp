@@ -269,6 +269,45 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(isFeasible(with.history.back(), o));
   }
 
+  // Whether a net is refined is decided by the size of its factor, which
+  // CHOLMOD's analysis predicts before any factorization: over the limit the
+  // stage does not run, the net is left as it is and the report says why;
+  // the ADMM backend's stop reason tells the user (ADMM's own rule can stop
+  // far above the optimum: 12% on an 88k cylinder net on the camel).
+  void aNetWhoseFactorWouldBeTooLargeIsNotRefinedAndSaysWhy() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const std::vector<Vec3> start = perturbed(f.net, 0.05 * f.net.edgeLength(), 3);
+    const std::vector<Vec3> admm = admmToConvergence(p, start).positions;
+    SolverOptions o;
+    RefinementSettings rs;
+    std::vector<Vec3> x = admm;
+    const RefinementReport within = refineToStationaryPoint(p, x, o, rs);
+    QVERIFY(within.attempted);
+    QVERIFY(within.skipped.empty());
+    x = admm;
+    rs.maxFactorEntries = 100;  // the cap net's factor holds thousands
+    const RefinementReport over = refineToStationaryPoint(p, x, o, rs);
+    QVERIFY(!over.attempted);
+    QVERIFY(!over.accepted);
+    QVERIFY(x == admm);
+    QVERIFY2(over.skipped.find("its factor would hold") != std::string::npos, over.skipped.c_str());
+
+    const auto backend = SolverRegistry::global().get("admm");
+    o.maxIterations = 20000;
+    o.threads = 1;
+    o.backendOptions["newtonMaxFactor"] = 1e-4;  // × 10⁶ entries
+    const SolveResult r = backend->solve(p, start, o, {});
+    QVERIFY2(r.stopReason.rfind("converged", 0) == 0, r.stopReason.c_str());
+    QVERIFY2(r.stopReason.find("not refined by Newton steps: its factor would hold") != std::string::npos, r.stopReason.c_str());
+    bool said = false;
+    for (const auto& [label, value] : r.details) {
+      QVERIFY2(label.rfind("Newton steps", 0) != 0, label.c_str());
+      said = said || label.rfind("Newton stage skipped: its factor would hold", 0) == 0;
+    }
+    QVERIFY(said);
+  }
+
   // The run's callback is asked after every Newton step: returning false
   // (the Optimizer dock's Stop) ends the stage at once, and what it has is
   // kept only if it is feasible and lower, as ever.

@@ -122,6 +122,9 @@ class AdmmBackend final : public SolverBackend {
         {"newtonContinuation", "Basin hop: penalty levels", 6, 0, 8, false,
          "after the Newton steps, a basin hop: up to this many levels of penalty continuation (the constraints made soft, "
          "then tightened ×10 a level) and Newton steps again, kept when lower; 0: no hop", true},
+        {"newtonMaxFactor", "Newton: largest factor (10⁶ entries)", RefinementSettings{}.maxFactorEntries / 1e6, 0, 1e4, false,
+         "the Newton steps and the basin hop are skipped (and the stop reason says so) where CHOLMOD's analysis predicts "
+         "a larger factor: 8 bytes an entry, about 56 for an 88k-vertex net; nets over 150,000 vertices are never refined"},
         {"twoPaths", "Two paths on small nets", 1, 0, 1, true,
          "on nets under 2000 vertices started as nets, also run plain ADMM after a converged accelerated run and keep "
          "the lower admissible end (the path decides the basin)"},
@@ -216,6 +219,7 @@ class AdmmBackend final : public SolverBackend {
       if (!levels.used && !levels.cancelled) out.details.emplace_back("coarse levels not used: " + levels.skipped, 1);
       if (r.contactsFromWarmStart) out.details.emplace_back("wire contacts from the coarse levels' net", 1);
     }
+    if (!r.refinement.skipped.empty()) out.details.emplace_back("Newton stage skipped: " + r.refinement.skipped, 1);
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
       out.details.emplace_back("Newton factorizations", r.refinement.factorizations);

@@ -33,6 +33,7 @@ AdmmSettings AdmmSettings::from(const SolverOptions& o) {
   s.clearance = o.option("clearance", s.clearance);
   s.newton = o.option("newton", 1) != 0;
   s.newtonContinuation = static_cast<int>(o.option("newtonContinuation", s.newtonContinuation));
+  s.newtonMaxFactorEntries = 1e6 * o.option("newtonMaxFactor", s.newtonMaxFactorEntries / 1e6);
   return s;
 }
 namespace {
@@ -686,6 +687,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     RefinementSettings rs;
     rs.threads = threads;
     rs.penaltyLevels = s_.newtonContinuation;
+    rs.maxFactorEntries = s_.newtonMaxFactorEntries;
     // At most twice as long as the iterations took, or a minute if that is
     // more (and never past the run's time limit); its own stopping rule ends
     // it sooner where its gains fade. Half the iterations' time, as until
@@ -753,6 +755,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason += result.refinement.stop == "stopped" ? ", then refined (Newton, stopped)"
                            : result.refinement.hopAccepted    ? ", then refined (Newton and a basin hop)"
                                                               : ", then refined (Newton)";
+    // ADMM's stopping rule alone can hold far above the optimum (a 88k
+    // cylinder net on the camel: 12% above where the stage goes), so a run
+    // the stage did not refine says so.
+    if (!result.refinement.skipped.empty()) result.stopReason += "; not refined by Newton steps: " + result.refinement.skipped;
   }
   result.positions = best;
   // The last entry describes the kept positions, so every run ends on a

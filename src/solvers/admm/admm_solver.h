@@ -63,6 +63,7 @@ struct AdmmSettings : SolverOptions {
   // feasible, lower and crosses no wires.
   bool newton = true;
   int newtonContinuation = 6;  // the basin hop's levels (RefinementSettings::penaltyLevels)
+  double newtonMaxFactorEntries = RefinementSettings{}.maxFactorEntries;  // larger factors are not made
   // The start is a coarse level's solution carried to this net (solvers/admm/
   // coarse_to_fine.h): near the optimum, so a feasible run also stops when a
   // window of iterations no longer lowers the objective.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <unordered_map>
@@ -48,6 +49,8 @@ class SupernodalCholesky {
     return solver_.solve(b);
   }
   Eigen::ComputationInfo info() const { return solver_.info(); }
+  // The factor's nonzeros as the last analysis predicts them.
+  double predictedEntries() { return solver_.cholmod().lnz; }
 
  private:
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver_;
@@ -782,11 +785,25 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   const int n = static_cast<int>(p.vertexOf.size());
   const SolverMetrics before = measure(p, x, nullptr, effectiveThreads(s.threads));
   report.objectiveBefore = report.objectiveAfter = before.objective();
-  if (n == 0 || n > kMaxRefinementVariables) return report;
+  if (n == 0) return report;
   if (!isFeasible(before, o) && (before.maxEdgeError > kExactStepsEdgeError || before.maxShearViolationDeg > kExactStepsShearDeg))
     return report;
-  report.attempted = true;
+  if (n > kMaxRefinementVariables) {
+    report.skipped = std::to_string(n) + " vertices, over the " + std::to_string(kMaxRefinementVariables) + " it refines";
+    return report;
+  }
   NewtonStage stage(p, x, o, s, crossesItself, report, t0, before);
+  // The analysis (in the stage's constructor) knows the factor's size before
+  // it is made.
+  const double entries = stage.solver.predictedEntries();
+  if (entries > s.maxFactorEntries) {
+    char text[160];
+    std::snprintf(text, sizeof text, "its factor would hold %.3g entries (%.0f MiB), over the %.3g allowed", entries,
+                  entries * 8 / (1 << 20), s.maxFactorEntries);
+    report.skipped = text;
+    return report;
+  }
+  report.attempted = true;
   if (s.penaltyLevels > 0 && !stage.runContinuation()) return report;
   stage.runExactSteps();
   stage.finish(x);

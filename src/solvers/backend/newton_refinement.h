@@ -49,10 +49,13 @@
 
 namespace wm {
 
-// The factor of a 20k-vertex net holds about 10⁷ entries and takes 0.73 s
-// (2 cores); its fill grows like n log n, so beyond this many variables the
-// stage is skipped (the 230k target keeps the solver within 1 GiB).
-inline constexpr int kMaxRefinementVariables = 60000;
+// What decides whether a net is refined is the size of its factor
+// (RefinementSettings::maxFactorEntries), which CHOLMOD's analysis predicts
+// before any factorization. Beyond this many variable vertices the stage is
+// skipped without building its system at all: the 230k sphere's factor would
+// hold 1.95·10⁸ entries (1.5 GB, 15 s a factorization), and its analysis
+// alone would lift the run over the 1 GiB the 230k target allows.
+inline constexpr int kMaxRefinementVariables = 150000;
 
 // The time the ADMM backend gives the stage at least (beyond twice its
 // iterations' time), unless the run's own time limit says less.
@@ -90,6 +93,12 @@ struct RefinementSettings {
   double hopSeconds = 0;        // the hop's; 0: as timeLimitSeconds
   double totalSeconds = 0;      // both together (the run's time limit); 0: none
   int threads = 0;
+  // The largest factor the stage makes, in entries (8 bytes each) as
+  // CHOLMOD's analysis predicts them: measured on 2 cores, a 22k-vertex
+  // cylinder net on the camel holds 1.1·10⁷ (0.26 s a factorization), the
+  // 88k one 5.6·10⁷ (1.6 s; the process then peaks at 1.5 GB). A larger one
+  // is not made: the stage is skipped and the report says why.
+  double maxFactorEntries = 1e8;
   // Called after every step taken (its count, Newton or BasinHop, the
   // positions); returning false stops the stage there (the Optimizer dock's
   // Stop, progress).
@@ -113,6 +122,9 @@ struct RefinementReport {
   int heldVertices = 0;   // held where trials crossed wires (with their neighbours)
   std::string stop;       // why the steps ended: "converged", "step limit", "time limit", …
   std::string rejected;   // why the result was not kept ("infeasible", "higher objective", …)
+  // Why a net near enough to its constraints was not refined at all (its
+  // size); empty when the stage ran or the start was too far off for it.
+  std::string skipped;
 };
 
 // What a guard says of a trial's positions: whether they cross wires that
