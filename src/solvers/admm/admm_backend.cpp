@@ -199,6 +199,10 @@ class AdmmBackend final : public SolverBackend {
     r.setupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tCall).count() - r.solveSeconds;
     if (levels.cancelled) r.stopReason = "cancelled (in the coarse levels)";
     else if (levels.used) r.stopReason += " (from the coarse levels)";
+    // ADMM's stopping rule alone can hold far above the optimum (an 88k
+    // cylinder net on the camel: 12% above where the Newton stage goes), so
+    // a run the stage skipped for its size says so, last.
+    if (!r.refinement.skipped.empty()) r.stopReason += "; not refined by Newton steps: " + r.refinement.skipped;
     SolveResult out = std::move(r);  // ADMM's statistics go in as details
     out.backend = name();
     out.details = {{"penalty μ", solver.penalty()},

@@ -755,10 +755,6 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
       result.stopReason += result.refinement.stop == "stopped" ? ", then refined (Newton, stopped)"
                            : result.refinement.hopAccepted    ? ", then refined (Newton and a basin hop)"
                                                               : ", then refined (Newton)";
-    // ADMM's stopping rule alone can hold far above the optimum (a 88k
-    // cylinder net on the camel: 12% above where the stage goes), so a run
-    // the stage did not refine says so.
-    if (!result.refinement.skipped.empty()) result.stopReason += "; not refined by Newton steps: " + result.refinement.skipped;
   }
   result.positions = best;
   // The last entry describes the kept positions, so every run ends on a
