@@ -53,8 +53,9 @@ namespace wm {
 // (RefinementSettings::maxFactorEntries), which CHOLMOD's analysis predicts
 // before any factorization. Beyond this many variable vertices the stage is
 // skipped without building its system at all: the 230k sphere's factor would
-// hold 1.95·10⁸ entries (1.5 GB, 15 s a factorization), and its analysis
-// alone would lift the run over the 1 GiB the 230k target allows.
+// hold 1.95·10⁸ entries (1.5 GB, 15 s a factorization), and building its
+// system and analysis (some 200 MB, estimated from the pattern's blocks) on
+// top of ADMM's 961 MiB would lift the run over the 1 GiB the 230k target allows.
 inline constexpr int kMaxRefinementVariables = 150000;
 
 // The time the ADMM backend gives the stage at least (beyond twice its
