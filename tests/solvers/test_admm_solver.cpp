@@ -158,12 +158,16 @@ class TestAdmmSolver : public QObject {
     QVERIFY(second.positions == plain.positions);
     QCOMPARE(first.iterations, plain.iterations);
     QCOMPARE(first.andersonRejected, plain.andersonRejected);
+    QVERIFY(first.preparedHistoryUsed);  // it was the run's, not one made beside it
+    QVERIFY(!second.preparedHistoryUsed && !plain.preparedHistoryUsed);
     AdmmSolver changed(p, s);
     changed.prepareIterationMemory();
     AdmmSettings run = s;
     run.andersonMemory = 3;
     changed.setRunSettings(run);
-    QVERIFY(changed.solve(start).positions == AdmmSolver(p, run).solve(start).positions);
+    const AdmmResult refitted = changed.solve(start);
+    QVERIFY(!refitted.preparedHistoryUsed);
+    QVERIFY(refitted.positions == AdmmSolver(p, run).solve(start).positions);
   }
 
   // "--iterations 0" measures the start: one history entry, the start kept.

@@ -164,8 +164,8 @@ AdmmSolver::AdmmSolver(const WireMeshProblem& problem, const AdmmSettings& setti
 
 void AdmmSolver::prepareIterationMemory() {
   if (!s_.anderson || n_ >= kPreparedHistoryVariables) return;
-  const Eigen::Index dim = 3 * static_cast<Eigen::Index>(p_.net->vertexCount()) +
-                           3 * static_cast<Eigen::Index>(p_.edges.size() + 2 * p_.corners.size());
+  // The state solve() accelerates: [x (every net vertex), u (every constraint row)].
+  const Eigen::Index dim = 3 * static_cast<Eigen::Index>(p_.net->vertexCount()) + 3 * static_cast<Eigen::Index>(layout_->rows.size());
   preparedHistory_.emplace(dim, std::clamp(s_.andersonMemory, 1, AndersonAcceleration::kMaxMemory),
                            s_.threads > 0 ? s_.threads : omp_get_max_threads());
 }
@@ -510,9 +510,10 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   if (s_.anderson) {
     const int memory = std::clamp(s_.andersonMemory, 1, AndersonAcceleration::kMaxMemory);
     if (preparedHistory_ && preparedHistory_->dimension() == nx + nu && preparedHistory_->memory() == memory &&
-        preparedHistory_->threads() == threads)
+        preparedHistory_->threads() == threads) {
       aa.emplace(std::move(*preparedHistory_));
-    else
+      result.preparedHistoryUsed = true;
+    } else
       aa.emplace(nx + nu, memory, threads);
     preparedHistory_.reset();
     storeX();

@@ -76,6 +76,7 @@ struct AdmmSettings : SolverOptions {
 struct AdmmResult : SolveResult {
   double factorSeconds = 0;
   int andersonRejected = 0;           // accelerated steps the safeguard discarded
+  bool preparedHistoryUsed = false;   // the history prepareIterationMemory() made was the run's
   int separationPushes = 0;           // contacts pushed back to δ, summed over iterations
   int separationRebuilds = 0;         // times the contact list was made anew
   int crossingsRejected = 0;          // kept iterates replaced because they crossed the net through itself
