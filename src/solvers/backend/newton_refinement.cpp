@@ -256,9 +256,15 @@ struct NewtonStage {
     markViolatedCorners(y);
     coupleNearCorners(y);
     rebuildSystem();
+  }
+
+  // The start's objective, crossings and wire neighbours: measured only once
+  // the analysis has said the stage's factor fits (on a net it skips they
+  // would be seconds spent for nothing).
+  void measureStart() {
     objective = objectiveAt(y, feet);
     currentViolation = violation(before);
-    if (!crossesItself) startPairs = findSelfIntersections(*p.net, x);
+    if (!crossesItself) startPairs = findSelfIntersections(*p.net, y);
     for (const auto& e : p.edges) {
       neighbours[e[0]].push_back(e[1]);
       neighbours[e[1]].push_back(e[0]);
@@ -803,6 +809,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     report.skipped = text;
     return report;
   }
+  stage.measureStart();
   report.attempted = true;
   if (s.penaltyLevels > 0 && !stage.runContinuation()) return report;
   stage.runExactSteps();
