@@ -30,11 +30,21 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 // factorization drops from 0.95 s (AMD alone, CHOLMOD's default here) to
 // 0.73 s. An indefinite trial (small κ) is answered by raising κ; CHOLMOD's
 // warning on stderr would only alarm the user.
+//
+// Every variable is a vertex's 3 columns, so CHOLMOD's relaxed amalgamation,
+// whose thresholds count columns (supernodes of up to 4, 16, 48 columns
+// merged while they add few zeros), is set to count vertices instead: 3×.
+// Fewer, larger supernodes mean fewer small BLAS calls, whose overhead and
+// not the flops is much of a factorization at these sizes. The factor is
+// the same (a few stored zeros more): the bull 20k net's stage ends on the
+// same objective with 0.149 s a factorization instead of 0.177, the vase's
+// 0.116 s instead of 0.136 (docs/solvers.md).
 class SupernodalCholesky {
  public:
   SupernodalCholesky() {
     solver_.cholmod().nmethods = 4;
     solver_.cholmod().print = 0;
+    for (size_t& n : solver_.cholmod().nrelax) n *= 3;
   }
   void analyzePattern(const SparseMatrix& a) {
     const SerialOpenMpScope serial;
