@@ -11,7 +11,7 @@
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ (the bull, the
 // open mushroom, the fandisk's creases, the camel's long descent, the open
-// blade's fairness plateau), and zig-zag cylinder nets (the vase example,
+// blade's fairness plateau, the horizons relief's two sheets), and zig-zag cylinder nets (the vase example,
 // sheared to 82° at the start, where ADMM's rule holds at twice the
 // objective the Newton stage reaches; with --large the camel's at 88k
 // vertices, beside the bull's 55k net and the 230k sphere).
@@ -318,7 +318,12 @@ int main(int argc, char** argv) {
                              // The turbine blade (open, 2 boundary loops, 129 mm): sections along
                              // and across it at mid-span; ADMM stops on a fairness plateau there.
                              meshNet(meshes, "blade.off", QJsonArray{-0.21073, 78.5227, 2.07468}, 0.4, "blade (open), ℓ = 0.4",
-                                     QJsonArray{-0.21073, 78.5227, 2.07468}, QJsonArray{1, 0, 0}, QJsonArray{0, 1, 0})};
+                                     QJsonArray{-0.21073, 78.5227, 2.07468}, QJsonArray{1, 0, 0}, QJsonArray{0, 1, 0}),
+                             // The horizons relief (open, two separate sheets, a saddle-like
+                             // face): the sections z = 0 and x = −0.2 on the front sheet.
+                             meshNet(meshes, "horizons.off", QJsonArray{-0.2, 0.05, 0}, 0.008,
+                                     "horizons (open, two sheets), ℓ = 0.008", QJsonArray{-0.2, 0, 0}, QJsonArray{0, 0, 1},
+                                     QJsonArray{1, 0, 0})};
   // The vase's zig-zag net: sheared up to 82° at the start; ADMM's stopping
   // rule holds near a saddle at twice the objective the Newton stage finds.
   cases.push_back(zigZagNet(QJsonObject{{"op", "example"}, {"name", "vase"}}, QJsonArray{0, 0, 60}, QJsonArray{0, 0, 1},
