@@ -11,10 +11,11 @@
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ (the bull, the
 // open mushroom, the fandisk's creases, the camel's long descent, the open
-// blade's fairness plateau, the horizons relief's two sheets), and zig-zag cylinder nets (the vase example,
-// sheared to 82° at the start, where ADMM's rule holds at twice the
-// objective the Newton stage reaches; with --large the camel's at 88k
-// vertices, beside the bull's 55k net and the 230k sphere).
+// blade's fairness plateau, the horizons relief's two sheets), and zig-zag
+// cylinder nets (the vase example, sheared to 82° at the start, where
+// ADMM's rule holds at twice the objective the Newton stage reaches; with
+// --large the camel's at 88k vertices, beside the bull's 55k net and the
+// 230k sphere).
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
