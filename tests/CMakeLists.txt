@@ -53,6 +53,7 @@ wm_add_test(test_dissected_cholesky solvers/test_dissected_cholesky.cpp LIBS wm_
 wm_add_test(test_guide_projection solvers/test_guide_projection.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_constraint_polish solvers/test_constraint_polish.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_newton_refinement solvers/test_newton_refinement.cpp LIBS wm_solvers wm_io LABELS unit)
+wm_add_test(test_stationarity solvers/test_stationarity.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_serial_openmp_scope solvers/test_serial_openmp_scope.cpp LIBS wm_solvers LABELS unit)
 wm_add_test(test_net_coarsening solvers/test_net_coarsening.cpp LIBS wm_operations LABELS unit)
 wm_add_test(test_coarse_to_fine solvers/test_coarse_to_fine.cpp LIBS wm_operations LABELS unit)

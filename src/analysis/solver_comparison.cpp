@@ -82,6 +82,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
         run.toleranceSeconds = m.seconds;
         break;
       }
+    run.stationarity = measureStationarity(prepared.problem, run.result.positions, req.base.solver.shearToleranceDeg);
     run.net = *prepared.problem.net;
     for (int v = 0; v < run.net.vertexCount(); ++v) run.net.setPosition(v, run.result.positions[v]);
     c.runs.push_back(std::move(run));
@@ -114,7 +115,7 @@ std::string comparisonTable(const SolverComparison& c) {
   o << std::left << std::setw(8) << "backend" << std::right << std::setw(12) << "fairness" << std::setw(12) << "closeness"
     << std::setw(12) << "edge err %" << std::setw(12) << "shear +deg" << std::setw(12) << "mean dev" << std::setw(12)
     << "max dev" << std::setw(10) << "time s" << std::setw(8) << "iters" << std::setw(10) << "peak MiB" << std::setw(14)
-    << "to tol (s)" << "  stop\n";
+    << "to tol (s)" << std::setw(14) << "unbalanced %" << "  stop\n";
   for (const BackendRun& r : c.runs) {
     const SolverMetrics& m = r.result.history.empty() ? SolverMetrics{} : r.result.history.back();
     o << std::left << std::setw(8) << r.backend << std::right << std::setprecision(5) << std::setw(12) << m.fairness
@@ -122,8 +123,8 @@ std::string comparisonTable(const SolverComparison& c) {
       << std::setw(12) << m.meanDeviation << std::setw(12) << m.maxDeviation << std::setw(10) << std::setprecision(3)
       << r.result.solveSeconds << std::setw(8) << r.result.iterations << std::setw(10) << std::setprecision(4)
       << r.peakMemoryMiB << std::setw(14)
-      << (r.toleranceIteration < 0 ? std::string("never") : shortNumber(r.toleranceSeconds))
-      << "  " << r.result.stopReason << "\n";
+      << (r.toleranceIteration < 0 ? std::string("never") : shortNumber(r.toleranceSeconds)) << std::setw(14)
+      << std::setprecision(3) << 100 * r.stationarity.relative() << "  " << r.result.stopReason << "\n";
   }
   o << "tolerances for 'to tol': edge error < " << 100 * c.reportEdgeTolerance << "%, shear violation < "
     << c.reportShearToleranceDeg << " deg\n";
@@ -142,14 +143,15 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
   std::ostringstream csv;
   csv.precision(10);
   csv << "backend,version,fairness,closeness,max_edge_error,mean_edge_error,max_shear_violation_deg,mean_deviation,"
-         "max_deviation,seconds,setup_seconds,iterations,peak_mib,tolerance_iteration,tolerance_seconds,converged,stop_reason\n";
+         "max_deviation,seconds,setup_seconds,iterations,peak_mib,tolerance_iteration,tolerance_seconds,converged,stop_reason,"
+         "unbalanced_force_relative,held_corners\n";
   for (const BackendRun& r : c.runs) {
     const SolverMetrics& m = r.result.history.empty() ? SolverMetrics{} : r.result.history.back();
     csv << r.backend << ",\"" << r.version << "\"," << m.fairness << "," << m.closeness << "," << m.maxEdgeError << ","
         << m.meanEdgeError << "," << m.maxShearViolationDeg << "," << m.meanDeviation << "," << m.maxDeviation << ","
         << r.result.solveSeconds << "," << r.result.setupSeconds << "," << r.result.iterations << "," << r.peakMemoryMiB
         << "," << r.toleranceIteration << "," << r.toleranceSeconds << "," << (r.result.converged ? 1 : 0) << ",\""
-        << r.result.stopReason << "\"\n";
+        << r.result.stopReason << "\"," << r.stationarity.relative() << "," << r.stationarity.heldCorners << "\n";
   }
   writeAtomically(d.filePath("summary.csv"), csv.str());
   std::ostringstream dist;
@@ -186,6 +188,8 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
                             {"peakMemoryMiB", r.peakMemoryMiB},
                             {"toleranceIteration", r.toleranceIteration},
                             {"toleranceSeconds", r.toleranceSeconds},
+                            {"unbalancedForceRelative", r.stationarity.relative()},
+                            {"heldCorners", r.stationarity.heldCorners},
                             {"notHonoured", notes},
                             {"details", details},
                             {"history", history}});

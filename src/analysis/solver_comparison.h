@@ -33,6 +33,7 @@ struct BackendRun {
   double toleranceSeconds = -1;
   std::vector<std::string> notHonoured;  // options this backend ignored
   bool stopped = false;                  // cancelled part way: the result is where it got
+  Stationarity stationarity;             // of the result, corners within the options' shear tolerance held
 };
 
 struct ResultDistance {

@@ -8,7 +8,7 @@ wm_add_library(wm_solvers
     problem/guide_projection.cpp problem/net_coarsening.cpp problem/net_metrics.cpp problem/projections.cpp problem/wire_mesh_problem.cpp
     linear/dissected_cholesky.cpp linear/ordering.cpp
     admm/admm_backend.cpp admm/admm_solver.cpp admm/coarse_to_fine.cpp admm/anderson.cpp admm/wire_separation.cpp
-    backend/constraint_polish.cpp backend/newton_refinement.cpp backend/optimize_net.cpp backend/serial_openmp_scope.cpp backend/solver_backend.cpp backend/solver_plugins.cpp
+    backend/constraint_polish.cpp backend/newton_refinement.cpp backend/optimize_net.cpp backend/serial_openmp_scope.cpp backend/solver_backend.cpp backend/solver_plugins.cpp backend/stationarity.cpp
   PUBLIC_DEPS wm_document wm_spatial)
 # The Newton refinement's factor: CHOLMOD's supernodal Cholesky (Debian's libsuitesparse-dev).
 find_path(WM_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)

@@ -5,11 +5,14 @@
 
 #include <QRandomGenerator>
 
+#include <Eigen/Dense>
+
 #include <memory>
 
 #include "design/curve_tools.h"
 #include "design/example_guides.h"
 #include "design/integration.h"
+#include "solvers/admm/admm_solver.h"
 #include "solvers/problem/wire_mesh_problem.h"
 #include "spatial/guide_queries.h"
 
@@ -138,10 +141,70 @@ inline GuideSurface planeGuide(double z, double size) {
   return GuideSurface::fromSoup(s, "plane");
 }
 
+// ADMM alone (no Newton stage), one thread, until its own stopping rule.
+inline AdmmResult admmToConvergence(const WireMeshProblem& p, const std::vector<Vec3>& start) {
+  AdmmSettings s;
+  s.maxIterations = 20000;
+  s.newton = false;
+  s.threads = 1;
+  return AdmmSolver(p, s).solve(start);
+}
+
 inline double maxDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   double d = 0;
   for (size_t v = 0; v < a.size(); ++v) d = std::max(d, (a[v] - b[v]).norm());
   return d;
+}
+
+// The brute-force KKT residual: ‖∇f + Jᵀλ‖ / ‖∇f‖ over the variables, λ by
+// dense least squares (column-pivoted QR, no sign on the corners' λ), the
+// rows every edge and every corner within `bandDeg` of γmax (10⁻³°: the
+// active inequalities of a net the Newton stage converged).
+inline double denseKktResidual(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg = 1e-3) {
+  const int n = static_cast<int>(p.vertexOf.size());
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * n);
+  auto add = [&](int v, const Vec3& d) {
+    if (p.variableOf[v] >= 0) g.segment<3>(3 * p.variableOf[v]) += d;
+  };
+  const double w = p.settings.fairnessWeight;
+  for (const auto& t : p.triples) {
+    const Vec3 r = x[t[0]] - 2 * x[t[1]] + x[t[2]];
+    add(t[0], 2 * w * r);
+    add(t[1], -4 * w * r);
+    add(t[2], 2 * w * r);
+  }
+  for (int k = 0; k < n; ++k) {
+    const int v = p.vertexOf[k];
+    const GuideFoot foot = p.projection.project(x[v]);
+    add(v, 2 * p.settings.closenessWeight * foot.weight * (x[v] - foot.point));
+  }
+  std::vector<Eigen::VectorXd> rows;
+  for (const auto& e : p.edges) {
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(3 * n);
+    const Vec3 u = (x[e[0]] - x[e[1]]).normalized();
+    if (p.variableOf[e[0]] >= 0) r.segment<3>(3 * p.variableOf[e[0]]) = u;
+    if (p.variableOf[e[1]] >= 0) r.segment<3>(3 * p.variableOf[e[1]]) = -u;
+    rows.push_back(r);
+  }
+  for (const auto& c : p.corners) {
+    const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
+    const double f = a.dot(b) / (a.norm() * b.norm());
+    if (std::asin(std::min(1.0, std::abs(f))) < p.settings.shearLimit - bandDeg * kPi / 180) continue;
+    const Vec3 fa = b / (a.norm() * b.norm()) - f * a / a.squaredNorm(), fb = a / (a.norm() * b.norm()) - f * b / b.squaredNorm();
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(3 * n);
+    const int idx[3] = {c[0], c[1], c[2]};
+    const Vec3 grads[3] = {fa, -(fa + fb), fb};
+    for (int q = 0; q < 3; ++q)
+      if (p.variableOf[idx[q]] >= 0) r.segment<3>(3 * p.variableOf[idx[q]]) += grads[q];
+    rows.push_back(r);
+  }
+  Eigen::MatrixXd jt(3 * n, static_cast<int>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k) jt.col(static_cast<int>(k)) = rows[k];
+  // An SVD, not a pivoted QR: the corner rows are nearly dependent on the
+  // edges' where a quad is almost a rhombus at γmax, and QR's rank guess
+  // left a residual 28% above the least-squares one there.
+  const Eigen::VectorXd lambda = jt.bdcSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(-g);
+  return (g + jt * lambda).norm() / g.norm();
 }
 
 }  // namespace wm::test

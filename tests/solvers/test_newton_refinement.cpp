@@ -5,8 +5,6 @@
 // stop; it keeps the constraints, leaves pins alone, never returns a worse
 // net, and stops before a step its crossing guard refuses.
 
-#include <Eigen/Dense>
-
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -20,64 +18,6 @@
 
 using namespace wm;
 using namespace wm::test;
-
-namespace {
-
-// ‖∇f + Jᵀλ‖ / ‖∇f‖ over the variables, λ by least squares, the rows every
-// edge and every corner within 10⁻³° of γmax (the active inequalities).
-double kktResidual(const WireMeshProblem& p, const std::vector<Vec3>& x) {
-  const int n = static_cast<int>(p.vertexOf.size());
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(3 * n);
-  auto add = [&](int v, const Vec3& d) {
-    if (p.variableOf[v] >= 0) g.segment<3>(3 * p.variableOf[v]) += d;
-  };
-  const double w = p.settings.fairnessWeight;
-  for (const auto& t : p.triples) {
-    const Vec3 r = x[t[0]] - 2 * x[t[1]] + x[t[2]];
-    add(t[0], 2 * w * r);
-    add(t[1], -4 * w * r);
-    add(t[2], 2 * w * r);
-  }
-  for (int k = 0; k < n; ++k) {
-    const int v = p.vertexOf[k];
-    const GuideFoot foot = p.projection.project(x[v]);
-    add(v, 2 * p.settings.closenessWeight * foot.weight * (x[v] - foot.point));
-  }
-  std::vector<Eigen::VectorXd> rows;
-  for (const auto& e : p.edges) {
-    Eigen::VectorXd r = Eigen::VectorXd::Zero(3 * n);
-    const Vec3 u = (x[e[0]] - x[e[1]]).normalized();
-    if (p.variableOf[e[0]] >= 0) r.segment<3>(3 * p.variableOf[e[0]]) = u;
-    if (p.variableOf[e[1]] >= 0) r.segment<3>(3 * p.variableOf[e[1]]) = -u;
-    rows.push_back(r);
-  }
-  for (const auto& c : p.corners) {
-    const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
-    const double f = a.dot(b) / (a.norm() * b.norm());
-    if (std::asin(std::min(1.0, std::abs(f))) < p.settings.shearLimit - 1e-3 * kPi / 180) continue;
-    const Vec3 fa = b / (a.norm() * b.norm()) - f * a / a.squaredNorm(), fb = a / (a.norm() * b.norm()) - f * b / b.squaredNorm();
-    Eigen::VectorXd r = Eigen::VectorXd::Zero(3 * n);
-    const int idx[3] = {c[0], c[1], c[2]};
-    const Vec3 grads[3] = {fa, -(fa + fb), fb};
-    for (int q = 0; q < 3; ++q)
-      if (p.variableOf[idx[q]] >= 0) r.segment<3>(3 * p.variableOf[idx[q]]) += grads[q];
-    rows.push_back(r);
-  }
-  Eigen::MatrixXd jt(3 * n, static_cast<int>(rows.size()));
-  for (size_t k = 0; k < rows.size(); ++k) jt.col(static_cast<int>(k)) = rows[k];
-  const Eigen::VectorXd lambda = jt.colPivHouseholderQr().solve(-g);
-  return (g + jt * lambda).norm() / g.norm();
-}
-
-AdmmResult admmToConvergence(const WireMeshProblem& p, const std::vector<Vec3>& start) {
-  AdmmSettings s;
-  s.maxIterations = 20000;
-  s.newton = false;
-  s.threads = 1;
-  return AdmmSolver(p, s).solve(start);
-}
-
-}  // namespace
 
 class TestNewtonRefinement : public QObject {
   Q_OBJECT
@@ -104,7 +44,7 @@ class TestNewtonRefinement : public QObject {
     QVERIFY2(isFeasible(after, o), infeasibilityText(after, o).c_str());
     QVERIFY(after.objective() < before.objective());
     QCOMPARE(r.objectiveAfter, after.objective());
-    const double kktBefore = kktResidual(p, admm.positions), kktAfter = kktResidual(p, x);
+    const double kktBefore = denseKktResidual(p, admm.positions), kktAfter = denseKktResidual(p, x);
     QVERIFY2(kktAfter < 0.2 * kktBefore, qPrintable(QString("KKT residual %1 → %2").arg(kktBefore).arg(kktAfter)));
   }
 

@@ -687,6 +687,7 @@ class TestMainWindow : public QObject {
     QVERIFY(solver->plotGoesForward());  // the Newton steps count on, and the kept result comes last
     QVERIFY2(solver->lastMessage().contains("Optimized"), qPrintable(solver->lastMessage()));
     QVERIFY(solver->lastMessage().contains("self-intersection"));
+    QVERIFY2(solver->lastMessage().contains("unbalanced force"), qPrintable(solver->lastMessage()));  // how stationary
     QCOMPARE(solver->lastSelfIntersections(), 0);  // a cap does not fold
     QVERIFY(computeNetMetrics(doc->nets()[netIndex].net, kPi / 4).maxEdgeError < 0.01);
     doc->undoStack()->undo();
@@ -763,6 +764,11 @@ class TestMainWindow : public QObject {
     QTRY_VERIFY2_WITH_TIMEOUT(cmp->comparison(), qPrintable(cmp->lastMessage()), 10000);
     QCOMPARE(cmp->table()->rowCount(), 2);
     QCOMPARE(cmp->table()->item(1, 0)->text(), QString("ceres"));
+    // The last column: each result's KKT residual, the same measure for both.
+    const int last = cmp->table()->columnCount() - 1;
+    QCOMPARE(cmp->table()->horizontalHeaderItem(last)->text(), QString("unbalanced %"));
+    QCOMPARE(cmp->table()->item(0, last)->text(),
+             QString::number(100 * cmp->comparison()->runs[0].stationarity.relative(), 'g', 3));
     const int steps = doc->undoStack()->index();
     const int net = cmp->comparison()->net;
     QVERIFY(cmp->keep("ceres"));

@@ -1,5 +1,6 @@
 #include "solvers/backend/optimize_net.h"
 
+#include <chrono>
 #include <ostream>
 
 #include "core/error.h"
@@ -46,7 +47,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   validateBackendOptions(*backend, req.solver);
   const PreparedProblem prepared = prepareProblem(state, req);
   OptimizeOutcome out{state.nets[req.net].net, backend->solve(prepared.problem, prepared.start, req.solver, callback),
-                      req.solver};
+                      req.solver, Stationarity{}, false};
   // Feasible where a small step makes it so (§4.2.4's constraints are what is
   // fabricated): the polish moves a slightly infeasible result by the least
   // displacement that meets them, for every backend alike.
@@ -77,6 +78,15 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
       out.result.details.emplace_back("constraint polish max move / ℓ", polish.maxMove / prepared.problem.net->edgeLength());
       if (polish.feasible) out.result.stopReason += ", then polished";
     }
+  }
+  // Whether the result is a stationary point, not only where the steps
+  // stopped mattering (issue 12's "real convergence"): the same measure for
+  // every backend, corners within the shear tolerance counting as at γmax.
+  if (out.result.stopReason != "cancelled" && !out.result.history.empty()) {
+    const auto t = std::chrono::steady_clock::now();
+    out.stationarity = measureStationarity(prepared.problem, out.result.positions, req.solver.shearToleranceDeg);
+    out.stationarityMeasured = true;
+    out.result.details.emplace_back("stationarity (s)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
   for (int v = 0; v < out.net.vertexCount(); ++v) out.net.setPosition(v, out.result.positions[v]);
   return out;

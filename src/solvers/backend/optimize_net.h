@@ -9,6 +9,7 @@
 
 #include "document/document.h"
 #include "solvers/backend/solver_backend.h"
+#include "solvers/backend/stationarity.h"
 
 namespace wm {
 
@@ -26,6 +27,10 @@ struct OptimizeOutcome {
   ChebyshevNet net;        // the optimized net (same topology)
   SolveResult result;
   SolverOptions options;   // what it ran with (its tolerances judge feasibility)
+  // How near the kept result is to a KKT point (stationarity.h), measured
+  // for every backend alike once it has run; not for a cancelled run.
+  Stationarity stationarity;
+  bool stationarityMeasured = false;
   // Whether the kept result meets the constraint tolerances, and if not what
   // failed by how much (for the CLI's exit code 10, recipes and History).
   bool feasible() const;

@@ -68,11 +68,11 @@ ComparePanel::ComparePanel(Document* doc, QWidget* parent) : QWidget(parent), do
   status_->setWordWrap(true);
   status_->setObjectName("compareStatus");
   layout->addWidget(status_);
-  table_ = new QTableWidget(0, 11, this);
+  table_ = new QTableWidget(0, 12, this);
   table_->setObjectName("compareTable");
   table_->setHorizontalHeaderLabels({tr("backend"), tr("fairness"), tr("closeness"), tr("edge err %"), tr("shear +°"),
                                      tr("mean dev"), tr("max dev"), tr("time s"), tr("iterations"), tr("peak MiB"),
-                                     tr("to 1%/1° (s)")});
+                                     tr("to 1%/1° (s)"), tr("unbalanced %")});
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setMinimumHeight(90);
@@ -188,7 +188,8 @@ void ComparePanel::finished() {
                                QString::number(m.maxShearViolationDeg, 'g', 3), QString::number(m.meanDeviation, 'g', 4),
                                QString::number(m.maxDeviation, 'g', 4), QString::number(r.result.solveSeconds, 'g', 3),
                                QString::number(r.result.iterations), QString::number(r.peakMemoryMiB, 'g', 4),
-                               r.toleranceIteration < 0 ? tr("never") : QString::number(r.toleranceSeconds, 'g', 3)};
+                               r.toleranceIteration < 0 ? tr("never") : QString::number(r.toleranceSeconds, 'g', 3),
+                               QString::number(100 * r.stationarity.relative(), 'g', 3)};
     for (int col = 0; col < cells.size(); ++col) table_->setItem(row, col, new QTableWidgetItem(cells[col]));
     if (r.stopped) table_->item(row, 0)->setText(QString::fromStdString(r.backend) + tr(" (stopped)"));
     table_->item(row, 0)->setToolTip(QString::fromStdString(r.title + ", " + r.version + "; " + r.result.stopReason));

@@ -1,0 +1,64 @@
+#pragma once
+// First-order optimality of a result (§4.2.4's problem): how far positions x
+// are from a stationary point of the constrained problem, whatever backend
+// made them. At a KKT point the objective's force −∇f(x) on the free
+// vertices is balanced by the wires' tensions and the reactions of the
+// corners held at γmax:
+//
+//   ∇f(x) + Jᵀλ = 0,   λ_e of any sign (edges), λ_a ≥ 0 (corners at γmax)
+//
+// The multipliers that balance it best are the least-squares ones,
+// min_λ ‖∇f + Jᵀλ‖ (JJᵀλ = −J∇f, with the corners whose λ_a comes out
+// negative released and the rest solved again). What is left, the
+// unbalanced force, relative to ‖∇f‖ is the residual: 0 at a stationary
+// point, 1 where no constraint force helps (a vertex free to move
+// downhill). A "converged" stop says the steps no longer matter; this says
+// whether the point is one the theory calls an optimum's candidate.
+//
+// ∇f is the objective's gradient as every backend models it: fairness
+// exactly, closeness 2W(x − P(x)) with W read at the foot (the painted
+// weight's own variation along the guide is not differentiated, as in the
+// solvers). Pinned vertices are not variables: forces on them are
+// reactions, not residual.
+
+#include <string>
+#include <vector>
+
+#include "solvers/problem/wire_mesh_problem.h"
+
+namespace wm {
+
+struct Stationarity {
+  double objectiveForce = 0;   // ‖∇f‖ over the free vertices' coordinates
+  double unbalancedForce = 0;  // ‖∇f + Jᵀλ‖ with the least-squares multipliers
+  int heldCorners = 0;         // corners at γmax (within the band) whose reaction is ≥ 0
+  int releasedCorners = 0;     // corners at γmax whose least-squares reaction was < 0 (they pull outward: not held)
+  double maxTension = 0;       // max |λ_e|, for scale
+  // Forces at rounding level: 10⁻¹² of what moving every vertex by ℓ would
+  // cost, (2W + 12w_fair)·ℓ·√(3n). An exact optimum's ∇f is noise of that
+  // size, and noise over noise would read as any percentage.
+  double negligibleForce = 0;
+  // unbalancedForce / objectiveForce; 0 when there is no force to balance.
+  double relative() const { return objectiveForce > negligibleForce ? unbalancedForce / objectiveForce : 0; }
+};
+
+// Corners whose shear is within `bandDeg` of γmax, or beyond it, count as
+// held at the limit: runOptimization passes the shear tolerance (0.1° by
+// default), the margin within which a result counts as at γmax anyway. The
+// Newton stage holds a corner that came within 0.02° of γmax at the shear it
+// has (docs/solvers.md), so a band narrower than the tolerance would call
+// its reaction unbalanced: on the vase's 16k net 0.75% at 0.02°, 1.4·10⁻⁹
+// at 0.1°.
+//
+// The multipliers' system JJᵀ (one row per edge and held corner) is factored
+// by CHOLMOD: 0.14 s at 18k vertices, 2.1 s at 230k (the sphere; the
+// solver's memory is freed by then, the run's peak does not rise).
+// Throws WireMeshError(Usage) when x does not hold one position per net
+// vertex, (Numerical) when the system cannot be solved.
+Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg = 0.1);
+
+// For the CLI, the Optimizer dock and comparisons: "unbalanced force 0.58%
+// of the objective's (KKT residual; 99 corners held at γmax)".
+std::string stationarityText(const Stationarity& s);
+
+}  // namespace wm

@@ -1,0 +1,130 @@
+// First-order optimality of a result (§4.2.4's KKT conditions): the force
+// −∇f on the free vertices that the wires' tensions and the corners held at
+// γmax cannot balance. It agrees with a dense least-squares solve; a force no
+// wire can take is all unbalanced; pinned vertices carry reactions, not
+// residual; a corner's reaction only pushes inward; and the Newton stage's
+// converged net is a KKT point where ADMM's first-order stop is not.
+
+#include <cmath>
+
+#include "solver_fixtures.h"
+#include "solvers/backend/newton_refinement.h"
+#include "solvers/backend/stationarity.h"
+#include "test_support.h"
+
+using namespace wm;
+using namespace wm::test;
+
+class TestStationarity : public QObject {
+  Q_OBJECT
+ private slots:
+  // The cap net shaken: every edge is a row, no corner is near γmax = 80°,
+  // and the least-squares multipliers leave the same residual as dense QR.
+  void itIsTheLeastSquaresResidualOfTheWireForces() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, 80 * kPi / 180, {}});
+    const std::vector<Vec3> x = perturbed(f.net, 0.05 * f.net.edgeLength(), 7);
+    const Stationarity s = measureStationarity(p, x, 0.1);
+    QCOMPARE(s.heldCorners + s.releasedCorners, 0);
+    const double dense = denseKktResidual(p, x, 0.1);
+    QVERIFY2(dense > 1e-3, qPrintable(QString::number(dense)));  // a shaken net is not stationary
+    QVERIFY2(std::abs(s.relative() - dense) < 1e-8 * dense, qPrintable(QString("%1 against %2").arg(s.relative()).arg(dense)));
+    QVERIFY(s.objectiveForce > 0 && s.maxTension > 0);
+  }
+
+  // A planar net lifted off its plane guide: closeness pulls every vertex
+  // straight down, every wire lies in a horizontal plane, so no tension has
+  // a vertical component — all of the force is unbalanced.
+  void aForceNoWireCanTakeIsAllUnbalanced() {
+    Fixture f = pinnedPlaneFixture(6, 5, kPi / 2 - 0.3);
+    std::vector<Vec3> x = positions(f.net);
+    for (Vec3& v : x) v.z() += 0.7;
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const Stationarity s = measureStationarity(p, x);
+    QVERIFY(s.objectiveForce > 0);
+    QVERIFY2(std::abs(s.relative() - 1) < 1e-10, qPrintable(QString::number(s.relative(), 'g', 15)));
+    // On the plane the straight planar net is optimal: no force at all.
+    const Stationarity onPlane = measureStationarity(p, positions(f.net));
+    QVERIFY(onPlane.objectiveForce < 1e-12);
+    QCOMPARE(onPlane.relative(), 0.0);
+  }
+
+  // Forces on pinned vertices are the pins' reactions: a net pinned all
+  // round has no variable and nothing to balance; pinning the shaken cap's
+  // Cauchy wires changes which forces count, and the result still agrees
+  // with the dense solve over the free vertices.
+  void pinnedVerticesCarryReactionsNotResidual() {
+    const Fixture f = capFixture();
+    std::vector<int> all(f.net.vertexCount());
+    for (int v = 0; v < f.net.vertexCount(); ++v) all[v] = v;
+    const std::vector<Vec3> x = perturbed(f.net, 0.05 * f.net.edgeLength(), 8);
+    const Stationarity none = measureStationarity(problemFor(f, {0.5, 1.0, 80 * kPi / 180, all}), x);
+    QCOMPARE(none.objectiveForce, 0.0);
+    QCOMPARE(none.relative(), 0.0);
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, 80 * kPi / 180, cauchyPins(f.net)});
+    const double dense = denseKktResidual(p, x, 0.1);
+    QVERIFY(std::abs(measureStationarity(p, x, 0.1).relative() - dense) < 1e-8 * dense);
+  }
+
+  // A corner held at γmax pushes the net back inside only. Where the
+  // least-squares reaction comes out negative (it would pull the corner
+  // outward) the corner is released, so the residual is never below the
+  // unsigned dense solve's and equals it when nothing is released.
+  void aCornerReactionOnlyPushesInward() {
+    const Fixture f = capFixture();
+    bool sawHeld = false, sawReleased = false;
+    for (int seed = 1; seed <= 6; ++seed) {
+      // γmax just inside the shaken net's largest shears, so a band of 2°
+      // holds a few corners.
+      const std::vector<Vec3> x = perturbed(f.net, 0.1 * f.net.edgeLength(), seed);
+      const WireMeshProblem p = problemFor(f, {0.5, 1.0, 0.2, {}});
+      const Stationarity s = measureStationarity(p, x, 2.0);
+      const double dense = denseKktResidual(p, x, 2.0);
+      QVERIFY2(s.relative() >= dense * (1 - 1e-4), qPrintable(QString("%1 below %2").arg(s.relative()).arg(dense)));
+      if (s.releasedCorners == 0)
+        QVERIFY2(std::abs(s.relative() - dense) < 1e-4 * dense, qPrintable(QString("%1 against %2").arg(s.relative()).arg(dense)));
+      sawHeld = sawHeld || s.heldCorners > 0;
+      sawReleased = sawReleased || s.releasedCorners > 0;
+    }
+    QVERIFY(sawHeld);
+    QVERIFY(sawReleased);
+  }
+
+  // ADMM stops where its steps stop mattering, the Newton stage where the
+  // KKT conditions hold: the refined net's unbalanced force is a small
+  // fraction of ADMM's.
+  void theNewtonStagesNetIsStationaryAndAdmmsIsNot() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const AdmmResult admm = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3));
+    std::vector<Vec3> x = admm.positions;
+    RefinementSettings rs;
+    rs.maxSteps = 100;
+    rs.objectiveTolerance = 0;
+    rs.windowTolerance = 0;
+    const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, rs);
+    QVERIFY2(r.accepted, r.rejected.c_str());
+    const double before = measureStationarity(p, admm.positions).relative(), after = measureStationarity(p, x).relative();
+    QVERIFY2(after < 1e-4 && after < 0.01 * before, qPrintable(QString("%1 → %2").arg(before).arg(after)));
+  }
+
+  void positionsOfAnotherNetAreRefused() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f);
+    std::vector<Vec3> x = positions(f.net);
+    x.pop_back();
+    WM_EXPECT_ERROR(measureStationarity(p, x), ErrorKind::Usage, "positions for a net of");
+  }
+
+  void theTextSaysWhatIsLeft() {
+    Stationarity s;
+    s.objectiveForce = 2;
+    s.unbalancedForce = 0.01;
+    s.heldCorners = 1;
+    QCOMPARE(QString::fromStdString(stationarityText(s)),
+             QString("unbalanced force 0.5% of the objective's (KKT residual; 1 corner held at γmax)"));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestStationarity)
+#include "test_stationarity.moc"
