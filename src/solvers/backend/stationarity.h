@@ -47,7 +47,7 @@ struct Stationarity {
 // default), the margin within which a result counts as at γmax anyway. The
 // Newton stage holds a corner that came within 0.02° of γmax at the shear it
 // has (docs/solvers.md), so a band narrower than the tolerance would call
-// its reaction unbalanced: on the vase's 16k net 0.75% at 0.02°, 1.4·10⁻⁹
+// its reaction unbalanced: on the vase's 16k net 0.75% at 0.02°, 2.6·10⁻¹¹
 // at 0.1°.
 //
 // The multipliers' system JJᵀ (one row per edge and held corner) is factored
