@@ -13,6 +13,7 @@
 #include "solver_fixtures.h"
 #include "solvers/admm/admm_solver.h"
 #include "solvers/backend/newton_refinement.h"
+#include "solvers/backend/stationarity.h"
 #include "spatial/self_intersections.h"
 #include "test_support.h"
 
@@ -46,6 +47,43 @@ class TestNewtonRefinement : public QObject {
     QCOMPARE(r.objectiveAfter, after.objective());
     const double kktBefore = denseKktResidual(p, admm.positions), kktAfter = denseKktResidual(p, x);
     QVERIFY2(kktAfter < 0.2 * kktBefore, qPrintable(QString("KKT residual %1 → %2").arg(kktBefore).arg(kktAfter)));
+  }
+
+  // The window rule (the last steps together gained little) ends the stage
+  // only where the KKT residual calls the point stationary or has stopped
+  // falling. On a window that lets every full window stop: without the
+  // residual the stage ends after its first window; with a tolerance above
+  // that point's residual it ends there too, after one check; with one far
+  // below it goes on, checking again at each later window.
+  void theWindowRuleWaitsForTheKktConditions() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const AdmmResult admm = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3));
+    RefinementSettings rs;
+    rs.maxSteps = 100;
+    rs.objectiveTolerance = 0;  // the stall rule off: the window decides
+    rs.windowTolerance = 1;     // every full window would end the stage
+    auto run = [&](double tolerance, std::vector<Vec3>& x) {
+      rs.stationarityTolerance = tolerance;
+      x = admm.positions;
+      const RefinementReport r = refineToStationaryPoint(p, x, SolverOptions{}, rs);
+      if (!r.accepted) qWarning("%s", r.rejected.c_str());
+      return r;
+    };
+    std::vector<Vec3> x;
+    const RefinementReport windowAlone = run(0, x);
+    QVERIFY(windowAlone.accepted);
+    QCOMPARE(windowAlone.steps, kProgressWindow);
+    QCOMPARE(windowAlone.stationarityChecks, 0);
+    const double kkt = measureStationarity(p, x).relative();
+    QVERIFY2(kkt > 1e-5, qPrintable(QString::number(kkt)));  // not yet stationary there
+    const RefinementReport within = run(10 * kkt, x);
+    QCOMPARE(within.steps, kProgressWindow);
+    QCOMPARE(within.stationarityChecks, 1);
+    const RefinementReport below = run(1e-3 * kkt, x);
+    QVERIFY(below.accepted);
+    QVERIFY2(below.steps >= 2 * kProgressWindow, qPrintable(QString::number(below.steps)));
+    QVERIFY(below.stationarityChecks >= 2);
   }
 
   // Pinned vertices are not variables: they stay bit for bit.

@@ -227,6 +227,8 @@ class AdmmBackend final : public SolverBackend {
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);
       out.details.emplace_back("Newton factorizations", r.refinement.factorizations);
+      if (r.refinement.stationarityChecks > 0)
+        out.details.emplace_back("Newton KKT checks of the window rule", r.refinement.stationarityChecks);
       if (!r.refinement.hopStop.empty()) {
         out.details.emplace_back("basin hop: penalty-continuation steps", r.refinement.continuationSteps);
         if (r.refinement.continuationObjective > 0)

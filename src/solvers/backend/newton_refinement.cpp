@@ -13,6 +13,7 @@
 
 #include "solvers/backend/constraint_polish.h"
 #include "solvers/backend/serial_openmp_scope.h"
+#include "solvers/backend/stationarity.h"
 #include "solvers/problem/constraint_rows.h"
 #include "spatial/self_intersections.h"
 
@@ -250,6 +251,7 @@ struct NewtonStage {
   std::vector<double> gains;  // each step's relative decrease of the objective
   std::vector<double> violations;  // and the constraint violation it leaves (violation() of its measure)
   double kappa = 1e-6;        // the Levenberg–Marquardt damping, × H's scale
+  double lastKkt = std::numeric_limits<double>::infinity();  // the KKT residual at the window rule's last check
 
   NewtonStage(const WireMeshProblem& problem, const std::vector<Vec3>& x, const SolverOptions& options,
               const RefinementSettings& settings, const CrossingGuard& guard, RefinementReport& r, Clock::time_point start,
@@ -738,7 +740,24 @@ struct NewtonStage {
       // Neither rule ends the stage above where it started: that result would
       // not be kept.
       const bool below = objective < report.objectiveBefore;
-      const bool objectiveDone = below && (stalled || windowDecrease(gains) <= s.windowTolerance);
+      // The window rule ends the stage only at a point the KKT residual calls
+      // stationary (s.stationarityTolerance), or where a further window no
+      // longer brings it down by a tenth: the camel's 18k net gains 0.01% a
+      // step at step 136 with 1.8% of its force unbalanced, and its hop then
+      // goes 0.56% lower. Checked only when the window would end the stage
+      // (one JJᵀ factorization, like a step's); the stall rule is not gated
+      // (a stage whose steps gain nothing is not helped by more of them).
+      bool windowDone = below && windowDecrease(gains) <= s.windowTolerance;
+      if (windowDone && !stalled && s.stationarityTolerance > 0 && currentViolation <= 0.1) {
+        const double kkt = measureStationarity(p, y, o.shearToleranceDeg, &held).relative();
+        ++report.stationarityChecks;
+        if (kkt > s.stationarityTolerance && kkt < 0.9 * lastKkt) {
+          windowDone = false;
+          gains.clear();  // the next full window decides again
+        }
+        lastKkt = kkt;
+      }
+      const bool objectiveDone = below && (stalled || windowDone);
       if ((maxMove <= s.stepTolerance * ell || objectiveDone) && currentViolation <= 0.1) {
         report.stop = "converged";
         break;
@@ -855,6 +874,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
   const RefinementReport b = refineFrom(p, hopped, o, hop, crossesItself);
   report.steps += b.steps;
   report.factorizations += b.factorizations;
+  report.stationarityChecks += b.stationarityChecks;
   report.factorSeconds += b.factorSeconds;
   report.heldVertices += b.heldVertices;
   report.continuationSteps = b.continuationSteps;

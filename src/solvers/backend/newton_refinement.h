@@ -82,6 +82,11 @@ struct RefinementSettings {
   // end: the camel's 18k net gains 0.05% a step for 110 steps, with steps
   // of 0.02% among them.
   double windowTolerance = 1e-3;
+  // The window rule ends the stage only where the KKT residual
+  // (stationarity.h; the vertices held for a refused crossing counted as
+  // pinned) is at most this, or stopped falling by a tenth between two of
+  // its checks; 0: the window alone (session 22's rule).
+  double stationarityTolerance = 0.01;
   // The basin hop after the exact steps: a penalty continuation from their
   // end, f + μ(Σc² + Σh⁺²) with μ from firstPenalty × H's scale, × penaltyGrowth
   // a level, each level at most levelSteps steps, up to penaltyLevels levels
@@ -110,6 +115,7 @@ struct RefinementReport {
   bool attempted = false;
   bool accepted = false;  // x was replaced
   int steps = 0;          // steps taken
+  int stationarityChecks = 0;  // KKT residuals measured for the window rule
   int factorizations = 0; // of the Newton system (a rejected step costs one more)
   int continuationSteps = 0;  // steps of the penalty continuation
   double continuationObjective = 0;  // f where the continuation handed over

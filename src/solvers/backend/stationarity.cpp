@@ -40,7 +40,8 @@ Eigen::VectorXd objectiveGradient(const WireMeshProblem& p, const std::vector<Ve
 
 }  // namespace
 
-Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg) {
+Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg,
+                                 const std::vector<char>* fixed) {
   if (static_cast<int>(x.size()) != p.vertexCount)
     throw WireMeshError(ErrorKind::Usage, "stationarity: " + std::to_string(x.size()) + " positions for a net of " +
                                               std::to_string(p.vertexCount) + " vertices");
@@ -48,7 +49,10 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
   const int n = static_cast<int>(p.vertexOf.size());
   if (n == 0) return out;
   const double ell = p.edgeLength;
-  const Eigen::VectorXd g = objectiveGradient(p, x);
+  Eigen::VectorXd g = objectiveGradient(p, x);
+  if (fixed)
+    for (int k = 0; k < n && k < static_cast<int>(fixed->size()); ++k)
+      if ((*fixed)[k]) g.segment<3>(3 * k).setZero();
   out.objectiveForce = g.norm();
   out.negligibleForce = 1e-12 * (2 * p.settings.closenessWeight + 12 * p.settings.fairnessWeight) * ell * std::sqrt(3.0 * n);
 
@@ -87,7 +91,7 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
       const ConstraintRow& r = rows[rowIndex[i]];
       for (int a = 0; a < r.count; ++a) {
         const int k = p.variableOf[r.vertex[a]];
-        if (k < 0) continue;
+        if (k < 0 || (fixed && k < static_cast<int>(fixed->size()) && (*fixed)[k])) continue;
         for (int d = 0; d < 3; ++d)
           if (r.grad[a][d] != 0) entries.emplace_back(i, 3 * k + d, r.grad[a][d]);
       }

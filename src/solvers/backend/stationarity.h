@@ -55,7 +55,10 @@ struct Stationarity {
 // solver's memory is freed by then, the run's peak does not rise).
 // Throws WireMeshError(Usage) when x does not hold one position per net
 // vertex, (Numerical) when the system cannot be solved.
-Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg = 0.1);
+// `fixed` (one flag per variable, optional) counts more variables as pinned:
+// the Newton stage's vertices held where a step would cross wires.
+Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg = 0.1,
+                                 const std::vector<char>* fixed = nullptr);
 
 // For the CLI, the Optimizer dock and comparisons: "unbalanced force 0.58%
 // of the objective's (KKT residual; 99 corners held at γmax)".
