@@ -74,7 +74,7 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
 
   Eigen::VectorXd force = g;  // ∇f + Jᵀλ for the rows held
   // Releasing only (never taking a corner back) ends within as many rounds
-  // as there are corners; ten is plenty in practice (the vase's 16k net: 2),
+  // as there are corners; ten rounds bound the cost,
   // and a corner still negative after them is counted as held.
   for (int round = 0; round < 10; ++round) {
     std::vector<int> rowIndex;  // solved row → rows[]
