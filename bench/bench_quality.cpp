@@ -146,7 +146,7 @@ struct Row {
   SolverMetrics m;
   size_t crossings = 0;
   int newCrossings = 0;  // neither the start's pairs nor inside its overlaps
-  double unbalanced = -1;  // the KKT residual (stationarity.h), relative; −1: not measured
+  Stationarity stationarity;  // the KKT residual (stationarity.h)
 };
 
 OptimizeRequest requestFor(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
@@ -221,7 +221,7 @@ Row rowOf(const OptimizeOutcome& out, const WireSeparation& start) {
   const auto pairs = findSelfIntersections(out.net);
   r.crossings = pairs.size();
   r.newCrossings = start.newCrossings(pairs);
-  if (out.stationarityMeasured) r.unbalanced = out.stationarity.relative();
+  r.stationarity = out.stationarity;
   return r;
 }
 
@@ -448,10 +448,10 @@ int main(int argc, char** argv) {
         if (feasibleObjective > 0 && feasibleObjective < refObjective)
           std::snprintf(feasibleGap, sizeof feasibleGap, " (%+.2f%% to a feasible net that crosses itself)",
                         100 * (r.m.objective() - feasibleObjective) / feasibleObjective);
-        std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %.3g | %zu (%zu) | %d | %+.2f%%%s |\n",
+        std::printf("| %s | %d | %s | %.2f | %d | %s | %.4f | %.4f | %.4f | %.3f | %.6g | %s | %zu (%zu) | %d | %+.2f%%%s |\n",
                     c.name.c_str(), start.vertexCount(), backend, r.seconds, r.iterations, r.stop.c_str(),
                     100 * r.m.maxEdgeError, r.m.maxShearViolationDeg, r.m.meanDeviation / ell, r.m.maxDeviation / ell,
-                    r.m.objective(), 100 * r.unbalanced, r.crossings, startCrossings, r.newCrossings,
+                    r.m.objective(), stationarityPercent(r.stationarity).c_str(), r.crossings, startCrossings, r.newCrossings,
                     100 * (r.m.objective() - refObjective) / refObjective, feasibleGap);
         std::fflush(stdout);
       };

@@ -239,7 +239,7 @@ int cmdOptimize(const std::vector<std::string>& a, std::ostream& out, std::ostre
       << fmt(m.maxShearViolationDeg, 3) << "°, deviation mean " << fmt(m.meanDeviation, 4) << " max "
       << fmt(m.maxDeviation, 4) << " " << (doc.guide() ? doc.guide()->unit() : std::string("mm")) << ", objective " << fmt(m.objective(), 6) << "; " << crossingsAfter << " self-intersections (" << crossingsBefore << " at the start); wrote "
       << outPath << "\n";
-  if (res.stationarityMeasured) out << "  stationarity: " << stationarityText(res.stationarity) << "\n";
+  if (res.stationarity.measured) out << "  stationarity: " << stationarityText(res.stationarity) << "\n";
   if (!res.result.details.empty()) {
     out << "  " << req.backend << ":";
     for (size_t k = 0; k < res.result.details.size(); ++k)

@@ -82,7 +82,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
         run.toleranceSeconds = m.seconds;
         break;
       }
-    run.stationarity = measureStationarity(prepared.problem, run.result.positions, req.base.solver.shearToleranceDeg);
+    run.stationarity = stationarityOrNot(prepared.problem, run.result.positions, req.base.solver.shearToleranceDeg);
     run.net = *prepared.problem.net;
     for (int v = 0; v < run.net.vertexCount(); ++v) run.net.setPosition(v, run.result.positions[v]);
     c.runs.push_back(std::move(run));
@@ -124,7 +124,7 @@ std::string comparisonTable(const SolverComparison& c) {
       << r.result.solveSeconds << std::setw(8) << r.result.iterations << std::setw(10) << std::setprecision(4)
       << r.peakMemoryMiB << std::setw(14)
       << (r.toleranceIteration < 0 ? std::string("never") : shortNumber(r.toleranceSeconds)) << std::setw(14)
-      << std::setprecision(3) << 100 * r.stationarity.relative() << "  " << r.result.stopReason << "\n";
+      << stationarityPercent(r.stationarity) << "  " << r.result.stopReason << "\n";
   }
   o << "tolerances for 'to tol': edge error < " << 100 * c.reportEdgeTolerance << "%, shear violation < "
     << c.reportShearToleranceDeg << " deg\n";
@@ -151,7 +151,10 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
         << m.meanEdgeError << "," << m.maxShearViolationDeg << "," << m.meanDeviation << "," << m.maxDeviation << ","
         << r.result.solveSeconds << "," << r.result.setupSeconds << "," << r.result.iterations << "," << r.peakMemoryMiB
         << "," << r.toleranceIteration << "," << r.toleranceSeconds << "," << (r.result.converged ? 1 : 0) << ",\""
-        << r.result.stopReason << "\"," << r.stationarity.relative() << "," << r.stationarity.heldCorners << "\n";
+        << r.result.stopReason << "\",";
+    if (r.stationarity.measured) csv << r.stationarity.relative() << "," << r.stationarity.heldCorners;
+    else csv << ",";  // not measured: empty
+    csv << "\n";
   }
   writeAtomically(d.filePath("summary.csv"), csv.str());
   std::ostringstream dist;
@@ -188,7 +191,7 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
                             {"peakMemoryMiB", r.peakMemoryMiB},
                             {"toleranceIteration", r.toleranceIteration},
                             {"toleranceSeconds", r.toleranceSeconds},
-                            {"unbalancedForceRelative", r.stationarity.relative()},
+                            {"unbalancedForceRelative", r.stationarity.measured ? QJsonValue(r.stationarity.relative()) : QJsonValue()},
                             {"heldCorners", r.stationarity.heldCorners},
                             {"notHonoured", notes},
                             {"details", details},

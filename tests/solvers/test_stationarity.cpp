@@ -116,11 +116,31 @@ class TestStationarity : public QObject {
     WM_EXPECT_ERROR(measureStationarity(p, x), ErrorKind::Usage, "positions for a net of");
   }
 
+  // A position that is not finite is a Numerical error, not a number; the
+  // callers that only report the residual get an unmeasured one instead and
+  // their run goes on (runOptimization, compare, the Newton stage's window).
+  void aPositionThatIsNotFiniteIsNotMeasured() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f);
+    std::vector<Vec3> x = positions(f.net);
+    QVERIFY(measureStationarity(p, x).measured);
+    x[3].y() = std::nan("");
+    WM_EXPECT_ERROR(measureStationarity(p, x), ErrorKind::Numerical, "vertex 3 is not finite");
+    const Stationarity s = stationarityOrNot(p, x, 0.1);
+    QVERIFY(!s.measured);
+    QCOMPARE(QString::fromStdString(stationarityText(s)), QString("not measured"));
+    QCOMPARE(QString::fromStdString(stationarityPercent(s)), QString("n/a"));
+    x.pop_back();  // a usage error is not swallowed
+    WM_EXPECT_ERROR(stationarityOrNot(p, x, 0.1), ErrorKind::Usage, "positions for a net of");
+  }
+
   void theTextSaysWhatIsLeft() {
     Stationarity s;
     s.objectiveForce = 2;
     s.unbalancedForce = 0.01;
     s.heldCorners = 1;
+    s.measured = true;
+    QCOMPARE(QString::fromStdString(stationarityPercent(s)), QString("0.5"));
     QCOMPARE(QString::fromStdString(stationarityText(s)),
              QString("unbalanced force 0.5% of the objective's (KKT residual; 1 corner held at γmax)"));
   }

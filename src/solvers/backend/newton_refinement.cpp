@@ -749,7 +749,9 @@ struct NewtonStage {
       // (a stage whose steps gain nothing is not helped by more of them).
       bool windowDone = below && windowDecrease(gains) <= s.windowTolerance;
       if (windowDone && !stalled && s.stationarityTolerance > 0 && currentViolation <= 0.1) {
-        const double kkt = measureStationarity(p, y, o.shearToleranceDeg, &held).relative();
+        // Not measurable (a Numerical error): the window alone decides.
+        const Stationarity st = stationarityOrNot(p, y, o.shearToleranceDeg, &held);
+        const double kkt = st.measured ? st.relative() : 0;
         ++report.stationarityChecks;
         if (kkt > s.stationarityTolerance && kkt < 0.9 * lastKkt) {
           windowDone = false;

@@ -47,7 +47,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   validateBackendOptions(*backend, req.solver);
   const PreparedProblem prepared = prepareProblem(state, req);
   OptimizeOutcome out{state.nets[req.net].net, backend->solve(prepared.problem, prepared.start, req.solver, callback),
-                      req.solver, Stationarity{}, false};
+                      req.solver, Stationarity{}};
   // Feasible where a small step makes it so (§4.2.4's constraints are what is
   // fabricated): the polish moves a slightly infeasible result by the least
   // displacement that meets them, for every backend alike.
@@ -84,8 +84,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   // every backend, corners within the shear tolerance counting as at γmax.
   if (out.result.stopReason != "cancelled" && !out.result.history.empty()) {
     const auto t = std::chrono::steady_clock::now();
-    out.stationarity = measureStationarity(prepared.problem, out.result.positions, req.solver.shearToleranceDeg);
-    out.stationarityMeasured = true;
+    out.stationarity = stationarityOrNot(prepared.problem, out.result.positions, req.solver.shearToleranceDeg);
     out.result.details.emplace_back("stationarity (s)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
   for (int v = 0; v < out.net.vertexCount(); ++v) out.net.setPosition(v, out.result.positions[v]);

@@ -28,9 +28,9 @@ struct OptimizeOutcome {
   SolveResult result;
   SolverOptions options;   // what it ran with (its tolerances judge feasibility)
   // How near the kept result is to a KKT point (stationarity.h), measured
-  // for every backend alike once it has run; not for a cancelled run.
+  // for every backend alike once it has run; not for a cancelled run
+  // (`stationarity.measured` says).
   Stationarity stationarity;
-  bool stationarityMeasured = false;
   // Whether the kept result meets the constraint tolerances, and if not what
   // failed by how much (for the CLI's exit code 10, recipes and History).
   bool feasible() const;

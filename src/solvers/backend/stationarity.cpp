@@ -45,7 +45,11 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
   if (static_cast<int>(x.size()) != p.vertexCount)
     throw WireMeshError(ErrorKind::Usage, "stationarity: " + std::to_string(x.size()) + " positions for a net of " +
                                               std::to_string(p.vertexCount) + " vertices");
+  for (int v = 0; v < p.vertexCount; ++v)
+    if (!x[v].allFinite())
+      throw WireMeshError(ErrorKind::Numerical, "stationarity: the position of vertex " + std::to_string(v) + " is not finite");
   Stationarity out;
+  out.measured = true;
   const int n = static_cast<int>(p.vertexOf.size());
   if (n == 0) return out;
   const double ell = p.edgeLength;
@@ -138,10 +142,28 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
   return out;
 }
 
+Stationarity stationarityOrNot(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg,
+                               const std::vector<char>* fixed) {
+  try {
+    return measureStationarity(p, x, bandDeg, fixed);
+  } catch (const WireMeshError& e) {
+    if (e.kind() != ErrorKind::Numerical) throw;
+    return Stationarity{};
+  }
+}
+
 std::string stationarityText(const Stationarity& s) {
+  if (!s.measured) return "not measured";
   char text[160];
   std::snprintf(text, sizeof text, "unbalanced force %.3g%% of the objective's (KKT residual; %d corner%s held at γmax)",
                 100 * s.relative(), s.heldCorners, s.heldCorners == 1 ? "" : "s");
+  return text;
+}
+
+std::string stationarityPercent(const Stationarity& s) {
+  if (!s.measured) return "n/a";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", 100 * s.relative());
   return text;
 }
 

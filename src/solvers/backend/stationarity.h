@@ -38,6 +38,7 @@ struct Stationarity {
   // cost, (2W + 12w_fair)·ℓ·√(3n). An exact optimum's ∇f is noise of that
   // size, and noise over noise would read as any percentage.
   double negligibleForce = 0;
+  bool measured = false;       // set by measureStationarity (a run may not have been measured)
   // unbalancedForce / objectiveForce; 0 when there is no force to balance.
   double relative() const { return objectiveForce > negligibleForce ? unbalancedForce / objectiveForce : 0; }
 };
@@ -54,14 +55,25 @@ struct Stationarity {
 // by CHOLMOD: 0.14 s at 18k vertices, 2.1 s at 230k (the sphere; the
 // solver's memory is freed by then, the run's peak does not rise).
 // Throws WireMeshError(Usage) when x does not hold one position per net
-// vertex, (Numerical) when the system cannot be solved.
+// vertex, (Numerical) when a position is not finite or the system cannot be
+// solved. Callers that only report it (runOptimization, compareBackends, the
+// Newton stage's window rule) catch that: a diagnostic never fails a run.
 // `fixed` (one flag per variable, optional) counts more variables as pinned:
 // the Newton stage's vertices held where a step would cross wires.
 Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg = 0.1,
                                  const std::vector<char>* fixed = nullptr);
 
+// measureStationarity, or an unmeasured Stationarity where it throws
+// Numerical: for callers that only report it.
+Stationarity stationarityOrNot(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg,
+                               const std::vector<char>* fixed = nullptr);
+
 // For the CLI, the Optimizer dock and comparisons: "unbalanced force 0.58%
-// of the objective's (KKT residual; 99 corners held at γmax)".
+// of the objective's (KKT residual; 99 corners held at γmax)", or "not
+// measured".
 std::string stationarityText(const Stationarity& s);
+
+// The percentage alone, for tables: "0.58", or "n/a" when not measured.
+std::string stationarityPercent(const Stationarity& s);
 
 }  // namespace wm

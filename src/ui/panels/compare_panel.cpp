@@ -189,7 +189,7 @@ void ComparePanel::finished() {
                                QString::number(m.maxDeviation, 'g', 4), QString::number(r.result.solveSeconds, 'g', 3),
                                QString::number(r.result.iterations), QString::number(r.peakMemoryMiB, 'g', 4),
                                r.toleranceIteration < 0 ? tr("never") : QString::number(r.toleranceSeconds, 'g', 3),
-                               QString::number(100 * r.stationarity.relative(), 'g', 3)};
+                               QString::fromStdString(stationarityPercent(r.stationarity))};
     for (int col = 0; col < cells.size(); ++col) table_->setItem(row, col, new QTableWidgetItem(cells[col]));
     if (r.stopped) table_->item(row, 0)->setText(QString::fromStdString(r.backend) + tr(" (stopped)"));
     table_->item(row, 0)->setToolTip(QString::fromStdString(r.title + ", " + r.version + "; " + r.result.stopReason));

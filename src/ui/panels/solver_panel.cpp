@@ -384,7 +384,7 @@ void SolverPanel::finished() {
                      .arg(m.meanDeviation, 0, 'g', 3)
                      .arg(lengthUnit());
   lastMessage_ += tr("; %n self-intersection(s)", nullptr, lastSelfIntersections_);
-  if (outcome_->stationarityMeasured)
+  if (outcome_->stationarity.measured)
     lastMessage_ += QStringLiteral("; ") + QString::fromStdString(stationarityText(outcome_->stationarity));
   // Feasible or told: a result outside the constraint tolerances is kept (it
   // is undoable) but marked, here in red and in History's entry.
