@@ -82,7 +82,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
         run.toleranceSeconds = m.seconds;
         break;
       }
-    run.stationarity = stationarityOrNot(prepared.problem, run.result.positions, req.base.solver.shearToleranceDeg);
+    run.stationarity = resultStationarity(*backend, prepared, run.result.positions, req.base.solver);
     run.net = *prepared.problem.net;
     for (int v = 0; v < run.net.vertexCount(); ++v) run.net.setPosition(v, run.result.positions[v]);
     c.runs.push_back(std::move(run));
@@ -144,7 +144,7 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
   csv.precision(10);
   csv << "backend,version,fairness,closeness,max_edge_error,mean_edge_error,max_shear_violation_deg,mean_deviation,"
          "max_deviation,seconds,setup_seconds,iterations,peak_mib,tolerance_iteration,tolerance_seconds,converged,stop_reason,"
-         "unbalanced_force_relative,held_corners\n";
+         "unbalanced_force_relative,held_corners,held_contacts,worst_i,worst_j\n";
   for (const BackendRun& r : c.runs) {
     const SolverMetrics& m = r.result.history.empty() ? SolverMetrics{} : r.result.history.back();
     csv << r.backend << ",\"" << r.version << "\"," << m.fairness << "," << m.closeness << "," << m.maxEdgeError << ","
@@ -152,8 +152,10 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
         << r.result.solveSeconds << "," << r.result.setupSeconds << "," << r.result.iterations << "," << r.peakMemoryMiB
         << "," << r.toleranceIteration << "," << r.toleranceSeconds << "," << (r.result.converged ? 1 : 0) << ",\""
         << r.result.stopReason << "\",";
-    if (r.stationarity.measured) csv << r.stationarity.relative() << "," << r.stationarity.heldCorners;
-    else csv << ",";  // not measured: empty
+    if (r.stationarity.measured)
+      csv << r.stationarity.relative() << "," << r.stationarity.heldCorners << "," << r.stationarity.heldContacts << ","
+          << r.stationarity.worstI << "," << r.stationarity.worstJ;
+    else csv << ",,,,";  // not measured: empty
     csv << "\n";
   }
   writeAtomically(d.filePath("summary.csv"), csv.str());
@@ -193,6 +195,11 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
                             {"toleranceSeconds", r.toleranceSeconds},
                             {"unbalancedForceRelative", r.stationarity.measured ? QJsonValue(r.stationarity.relative()) : QJsonValue()},
                             {"heldCorners", r.stationarity.heldCorners},
+                            {"heldContacts", r.stationarity.heldContacts},
+                            // where the unbalanced force is largest: the net vertex (i, j)
+                            {"worstVertex", r.stationarity.measured && r.stationarity.worstVertex >= 0
+                                                ? QJsonValue(QJsonArray{r.stationarity.worstI, r.stationarity.worstJ})
+                                                : QJsonValue()},
                             {"notHonoured", notes},
                             {"details", details},
                             {"history", history}});

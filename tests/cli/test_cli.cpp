@@ -396,6 +396,14 @@ class TestCli : public QObject {
     QCOMPARE(runs.size(), 2);
     QCOMPARE(runs[0].toObject()["backend"].toString(), QString("admm"));
     QCOMPARE(runs[1].toObject()["backend"].toString(), QString("ceres"));
+    // The KKT residual of each run says what held it (corners, wire
+    // contacts) and where it is largest: a net vertex (i, j).
+    for (const auto& run : runs) {
+      const QJsonObject o = run.toObject();
+      QVERIFY(o["unbalancedForceRelative"].isDouble() && o["heldContacts"].isDouble());
+      const QJsonArray worst = o["worstVertex"].toArray();
+      QCOMPARE(worst.size(), 2);
+    }
     // Every iteration is in the history, and after them ADMM's Newton steps,
     // named by their stage and counting on (a plot against time shows the
     // whole run); a run of two paths has two such sequences.

@@ -2,18 +2,51 @@
 // −∇f on the free vertices that the wires' tensions and the corners held at
 // γmax cannot balance. It agrees with a dense least-squares solve; a force no
 // wire can take is all unbalanced; pinned vertices carry reactions, not
-// residual; a corner's reaction only pushes inward; and the Newton stage's
-// converged net is a KKT point where ADMM's first-order stop is not.
+// residual; a corner's reaction only pushes inward, a wire contact's only
+// apart; and the Newton stage's converged net is a KKT point where ADMM's
+// first-order stop is not.
 
 #include <cmath>
 
 #include "solver_fixtures.h"
+#include "solvers/admm/wire_separation.h"
 #include "solvers/backend/newton_refinement.h"
+#include "solvers/backend/optimize_net.h"
 #include "solvers/backend/stationarity.h"
 #include "test_support.h"
 
 using namespace wm;
 using namespace wm::test;
+
+namespace {
+
+// A pinned 6 × 6 sheet on z = 0 and a free 2 × 2 sheet over it at height
+// `over`, on a plane guide at z = `guideZ`; the contacts the clearance δ =
+// 0.1 makes between them (the sheets 0.5 apart at the start), within 1.05δ.
+struct TwoSheets {
+  Fixture f;
+  std::vector<int> lower, upper;
+  std::vector<Vec3> x;
+  std::vector<ConstraintRow> contacts;
+};
+TwoSheets twoSheets(double over, double guideZ) {
+  TwoSheets t;
+  TriangleSoup plane;
+  plane.vertices = {Vec3(-20, -20, guideZ), Vec3(20, -20, guideZ), Vec3(20, 20, guideZ), Vec3(-20, 20, guideZ)};
+  plane.faces = {{0, 1, 2}, {0, 2, 3}};
+  attachGuide(t.f, GuideSurface::fromSoup(plane, "plane"));
+  t.f.net = makePlanarRhombicNet(6, 6, 1.0, kPi / 2);
+  for (int v = 0; v < t.f.net.vertexCount(); ++v) t.lower.push_back(v);
+  t.upper = addSquareSheet(t.f.net, 2, 1.0, 2.3, 2.4, 0.5);
+  const std::vector<Vec3> start = positions(t.f.net);
+  t.x = start;
+  for (int v : t.upper) t.x[v].z() = over;
+  const WireSeparation separation(t.f.net, std::vector<char>(t.f.net.vertexCount(), 1), 0.1, start);
+  t.contacts = separation.contactRows(t.x, 0.105);
+  return t;
+}
+
+}  // namespace
 
 class TestStationarity : public QObject {
   Q_OBJECT
@@ -93,6 +126,74 @@ class TestStationarity : public QObject {
   // ADMM stops where its steps stop mattering, the Newton stage where the
   // KKT conditions hold: the refined net's unbalanced force is a small
   // fraction of ADMM's.
+  // Closeness pulls a free sheet down onto a pinned one held 1.01δ above
+  // it: its flat wires take no vertical force, so without the clearance all
+  // of the force is unbalanced; the contacts' reactions push the sheets
+  // apart and balance all of it. Pulled upward instead (the guide above),
+  // a contact would have to hold the sheets together: every one is
+  // released and the force stays unbalanced.
+  void aWireContactsReactionOnlyPushesApart() {
+    const TwoSheets down = twoSheets(0.101, 0);
+    QVERIFY(!down.contacts.empty());
+    const WireMeshProblem p = problemFor(down.f, {0, 1.0, kPi / 4, down.lower});
+    const Stationarity without = measureStationarity(p, down.x, 0.1);
+    QVERIFY2(std::abs(without.relative() - 1) < 1e-10, qPrintable(QString::number(without.relative(), 'g', 15)));
+    const Stationarity with = measureStationarity(p, down.x, 0.1, nullptr, &down.contacts);
+    QVERIFY2(with.relative() < 1e-8, qPrintable(QString::number(with.relative(), 'g', 15)));
+    QVERIFY(with.heldContacts > 0);
+    QCOMPARE(with.releasedContacts, 0);
+    QVERIFY(QString::fromStdString(stationarityText(with)).contains("wire contacts at the clearance"));
+
+    const TwoSheets up = twoSheets(0.101, 3);
+    const WireMeshProblem q = problemFor(up.f, {0, 1.0, kPi / 4, up.lower});
+    const Stationarity pulled = measureStationarity(q, up.x, 0.1, nullptr, &up.contacts);
+    QCOMPARE(pulled.heldContacts, 0);
+    QCOMPARE(pulled.releasedContacts, static_cast<int>(up.contacts.size()));
+    QVERIFY2(std::abs(pulled.relative() - 1) < 1e-10, qPrintable(QString::number(pulled.relative(), 'g', 15)));
+  }
+
+  // A result is measured against the problem its backend solved: ADMM holds
+  // wires δ apart (its "clearance"), so its contacts are rows; with the
+  // clearance off they are not, and the same positions read unbalanced.
+  void aResultIsMeasuredWithTheClearanceItsBackendHolds() {
+    const TwoSheets t = twoSheets(0.101, 0);
+    PreparedProblem prepared;
+    prepared.problem = problemFor(t.f, {0, 1.0, kPi / 4, t.lower});
+    prepared.start = positions(t.f.net);
+    const auto admm = SolverRegistry::global().get("admm");
+    SolverOptions o;
+    const Stationarity held = resultStationarity(*admm, prepared, t.x, o);
+    QVERIFY2(held.measured && held.relative() < 1e-8, qPrintable(QString::number(held.relative())));
+    QVERIFY(held.heldContacts > 0);
+    o.backendOptions["clearance"] = 0;
+    const Stationarity off = resultStationarity(*admm, prepared, t.x, o);
+    QCOMPARE(off.heldContacts, 0);
+    QVERIFY(std::abs(off.relative() - 1) < 1e-10);
+  }
+
+  // Where the force is left says where to look: a shaken cap leaves it all
+  // over the net, one vertex moved off a stationary planar net leaves it
+  // there (and the text says so).
+  void itSaysWhereTheForceIsLeft() {
+    Fixture f = pinnedPlaneFixture(10, 5, kPi / 2 - 0.3);
+    std::vector<Vec3> x = positions(f.net);
+    const int moved = 5 * 11 + 5;  // (5, 5), inside
+    x[moved].z() += 0.2;
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const Stationarity s = measureStationarity(p, x, 0.1);
+    QVERIFY(s.relative() > 1e-3);
+    QCOMPARE(s.worstVertex, moved);
+    QCOMPARE(s.worstI, f.net.vertices()[moved].i);
+    QCOMPARE(s.worstJ, f.net.vertices()[moved].j);
+    QVERIFY2(s.topPercentShare > 0.5, qPrintable(QString::number(s.topPercentShare)));
+    QVERIFY(QString::fromStdString(stationarityText(s))
+                .contains(QString("largest at net vertex (%1, %2)").arg(s.worstI).arg(s.worstJ)));
+    const Fixture cap = capFixture();
+    const Stationarity spread = measureStationarity(problemFor(cap, {0.5, 1.0, 80 * kPi / 180, {}}),
+                                                    perturbed(cap.net, 0.05 * cap.net.edgeLength(), 7), 0.1);
+    QVERIFY2(spread.topPercentShare < 0.2, qPrintable(QString::number(spread.topPercentShare)));
+  }
+
   void theNewtonStagesNetIsStationaryAndAdmmsIsNot() {
     const Fixture f = capFixture();
     const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});

@@ -19,6 +19,20 @@ std::vector<Vec3> positionsOf(const ChebyshevNet& net) {
   return x;
 }
 
+// A 2 × 2 sheet at height z over a 6 × 6 one on z = 0 (the lower sheet's
+// 49 vertices first), and its positions.
+struct SheetOverSheet {
+  ChebyshevNet net;
+  std::vector<int> top;
+  std::vector<Vec3> start;
+};
+SheetOverSheet sheetOverSheet(double z) {
+  SheetOverSheet s{makePlanarRhombicNet(6, 6, 1.0, kPi / 2), {}, {}};
+  s.top = addSquareSheet(s.net, 2, 1.0, 2.3, 2.4, z);
+  s.start = positionsOf(s.net);
+  return s;
+}
+
 }  // namespace
 
 class TestWireSeparation : public QObject {
@@ -147,6 +161,70 @@ class TestWireSeparation : public QObject {
     QCOMPARE(r.pushed, 0);
     QVERIFY(x == given);
     QVERIFY(findSelfIntersections(net, x).empty());
+  }
+
+  // The clearance as constraint rows, for the KKT residual of a result: a
+  // sheet brought down to 1.02δ over another gives rows h = δ − d whose
+  // values are the gaps and whose gradients are those of the distance
+  // (central differences of the rows made again at moved positions), for
+  // vertex–triangle and edge–edge contacts alike. Farther than the reach,
+  // none.
+  void theClearanceRowsAreTheGapsAndTheirGradients() {
+    const SheetOverSheet s = sheetOverSheet(0.5);
+    const std::vector<int>& top = s.top;
+    const std::vector<Vec3>& start = s.start;
+    const WireSeparation separation(s.net, std::vector<char>(s.net.vertexCount(), 1), 0.1, start);
+    std::vector<Vec3> x = start;
+    // Tilted and turned a little, so wires cross over wires (edge–edge) and
+    // vertices over faces; its lowest point 0.102 above the lower sheet.
+    const double turn = 0.35;
+    for (int v : top) {
+      const Vec3 rel = start[v] - Vec3(3.3, 3.4, 0.5);
+      x[v] = Vec3(3.3 + std::cos(turn) * rel.x() - std::sin(turn) * rel.y(), 3.4 + std::sin(turn) * rel.x() + std::cos(turn) * rel.y(),
+                  0.102 + 0.004 * (start[v].x() - 2.3));
+    }
+    const std::vector<ConstraintRow> rows = separation.contactRows(x, 0.12);
+    QVERIFY(!rows.empty());
+    bool sawEdgeEdge = false;
+    const double h = 1e-6;
+    for (const ConstraintRow& r : rows) {
+      QCOMPARE(r.count, 4);
+      QVERIFY2(r.value <= 0.1 - 0.102 + 1e-12 && r.value >= 0.1 - 0.12, qPrintable(QString::number(r.value)));
+      const bool bothSheets = (r.vertex[0] >= 49) != (r.vertex[3] >= 49);
+      QVERIFY(bothSheets);
+      sawEdgeEdge = sawEdgeEdge || (r.vertex[0] >= 49) == (r.vertex[1] >= 49);
+      for (int a = 0; a < 4; ++a)
+        for (int d = 0; d < 3; ++d) {
+          double value[2] = {0, 0};
+          for (int side = 0; side < 2; ++side) {
+            std::vector<Vec3> moved = x;
+            moved[r.vertex[a]][d] += side == 0 ? h : -h;
+            for (const ConstraintRow& m : separation.contactRows(moved, 0.12))
+              if (m.vertex == r.vertex) value[side] = m.value;
+          }
+          const double numeric = (value[0] - value[1]) / (2 * h);
+          QVERIFY2(std::abs(numeric - r.grad[a][d]) < 1e-6,
+                   qPrintable(QString("row (%1 %2 %3 %4), vertex %5, axis %6: %7 against %8")
+                                  .arg(r.vertex[0]).arg(r.vertex[1]).arg(r.vertex[2]).arg(r.vertex[3]).arg(a).arg(d)
+                                  .arg(r.grad[a][d]).arg(numeric)));
+        }
+    }
+    QVERIFY(sawEdgeEdge);
+    for (int v : top) x[v].z() += 0.1;
+    QVERIFY(separation.contactRows(x, 0.12).empty());
+  }
+
+  // Sheets that overlapped at the start slide over each other: their
+  // contacts are no constraints, so they give no rows.
+  void theStartsOverlapsGiveNoClearanceRows() {
+    const SheetOverSheet s = sheetOverSheet(0.05);
+    const std::vector<char> movable(s.net.vertexCount(), 1);
+    std::vector<Vec3> x = s.start;
+    for (int v : s.top) x[v].z() = 0.101;
+    QVERIFY(WireSeparation(s.net, movable, 0.1, s.start).contactRows(x, 0.105).empty());
+    std::vector<Vec3> apartAtStart = s.start;
+    for (int v : s.top) apartAtStart[v].z() = 0.5;
+    QVERIFY(!WireSeparation(s.net, movable, 0.1, apartAtStart).contactRows(x, 0.105).empty());
   }
 
   void aClearanceThatIsNotALengthIsRefused() {

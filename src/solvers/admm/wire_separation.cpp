@@ -304,6 +304,81 @@ void WireSeparation::rebuild(const std::vector<Vec3>& x, const std::vector<Vec3>
   ee_.resize(kept);
 }
 
+std::vector<ConstraintRow> WireSeparation::contactRows(const std::vector<Vec3>& x, double reach) const {
+  if (static_cast<int>(x.size()) != net_.vertexCount())
+    throw WireMeshError(ErrorKind::Usage, "wire contacts: one position per net vertex is needed");
+  std::vector<ConstraintRow> rows;
+  const int nc = static_cast<int>(cells_.size());
+  if (nc < 2 || !(reach > 0)) return rows;
+  std::vector<BoundingBox> boxes(nc);
+  std::vector<double> extents(nc);
+  for (int k = 0; k < nc; ++k) {
+    for (int v : cells_[k]) boxes[k].extend(x[v]);
+    boxes[k].min.array() -= 0.5 * reach;
+    boxes[k].max.array() += 0.5 * reach;
+    extents[k] = (boxes[k].max - boxes[k].min).maxCoeff();
+  }
+  std::nth_element(extents.begin(), extents.begin() + nc / 2, extents.end());
+  const double tiny = 1e-12 * delta_;
+  // A vertex lies in up to four cells and an edge in two: each contact once.
+  std::vector<std::uint64_t> seen;
+  auto addRow = [&](std::uint64_t key, int count, const int* v, const double* coef, const Vec3& u, double d) {
+    seen.push_back(key);
+    ConstraintRow r;
+    r.count = count;
+    r.value = delta_ - d;
+    for (int i = 0; i < count; ++i) {
+      r.vertex[i] = v[i];
+      r.grad[i] = -coef[i] * u;  // h = δ − d
+    }
+    rows.push_back(r);
+  };
+  forEachOverlappingBoxPair(boxes, extents[nc / 2], [&](int c1, int c2) {
+    if (cellsShareCorner(cells_[c1], cells_[c2])) return;
+    for (int pass = 0; pass < 2; ++pass) {
+      const int from = pass == 0 ? c1 : c2, to = pass == 0 ? c2 : c1;
+      const auto& t = cells_[to];
+      for (int v : cells_[from])
+        for (int half = 0; half < 2; ++half) {
+          const int tri[3] = {t[0], t[1 + half], t[2 + half]};
+          if (withinStartOverlap(v, v, -1, tri[0], tri[1], tri[2], -1)) continue;
+          Vec3 bary;
+          const Vec3 foot = closestPointOnTriangle(x[v], x[tri[0]], x[tri[1]], x[tri[2]], &bary);
+          const double d = (x[v] - foot).norm();
+          if (d > reach || d <= tiny) continue;
+          const int vs[4] = {v, tri[0], tri[1], tri[2]};
+          const double coef[4] = {1, -bary[0], -bary[1], -bary[2]};
+          addRow((static_cast<std::uint64_t>(v) << 32) | static_cast<std::uint64_t>(2 * to + half), 4, vs, coef,
+                 (x[v] - foot) / d, d);
+        }
+    }
+    for (int e : cellEdges_[c1])
+      for (int f : cellEdges_[c2]) {
+        const auto [lo, hi] = std::minmax(e, f);
+        const int vs[4] = {edges_[lo][0], edges_[lo][1], edges_[hi][0], edges_[hi][1]};
+        if (withinStartOverlap(vs[0], vs[1], -1, vs[2], vs[3], -1, -1)) continue;
+        double s = 0, t = 0;
+        closestOnSegments(x[vs[0]], x[vs[1]], x[vs[2]], x[vs[3]], &s, &t);
+        if (!(s > 0 && s < 1 && t > 0 && t < 1)) continue;  // an end: a vertex–triangle contact
+        const Vec3 p = x[vs[0]] + s * (x[vs[1]] - x[vs[0]]), q = x[vs[2]] + t * (x[vs[3]] - x[vs[2]]);
+        const double d = (p - q).norm();
+        if (d > reach || d <= tiny) continue;
+        const double coef[4] = {1 - s, s, -(1 - t), -t};
+        addRow(kEdgeEdgeBit | (static_cast<std::uint64_t>(lo) << 31) | static_cast<std::uint64_t>(hi), 4, vs, coef,
+               (p - q) / d, d);
+      }
+  });
+  // Keep the first row of each key.
+  std::vector<int> order(rows.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return seen[a] < seen[b]; });
+  std::vector<ConstraintRow> unique;
+  unique.reserve(rows.size());
+  for (size_t k = 0; k < order.size(); ++k)
+    if (k == 0 || seen[order[k]] != seen[order[k - 1]]) unique.push_back(rows[order[k]]);
+  return unique;
+}
+
 SeparationReport WireSeparation::enforce(std::vector<Vec3>& x, const std::vector<Vec3>& previous) {
   SeparationReport report;
   double moved = 0;

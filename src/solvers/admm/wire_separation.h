@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "core/chebyshev_net.h"
+#include "solvers/problem/constraint_rows.h"
 
 namespace wm {
 
@@ -70,6 +71,19 @@ class WireSeparation {
   int newCrossings(const std::vector<std::pair<int, int>>& pairs) const;
   // Those pairs themselves.
   std::vector<std::pair<int, int>> newCrossingPairs(const std::vector<std::pair<int, int>>& pairs) const;
+
+  // The clearance constraints of positions x that are within `reach` of
+  // binding, as rows h = δ − d ≤ 0 with their gradients (d ≤ reach): a
+  // vertex q and a triangle of a cell sharing no vertex with q's
+  // (∂d/∂q = u, ∂d/∂t_i = −β_i u, u the unit direction from the closest
+  // point, β its barycentrics: the envelope of the distance), and two wires
+  // whose closest points are interior to both (∂d/∂ends = ±(1 − s) u, ±s u).
+  // Contacts between two parts of the start's overlaps are no constraints
+  // (the sheets slide there, above) and are left out, as are points closer
+  // than 10⁻¹² of δ (no direction). For the KKT residual of a result
+  // (solvers/backend/stationarity.h): the push that holds wires δ apart is
+  // a reaction, and without its row it reads as unbalanced force.
+  std::vector<ConstraintRow> contactRows(const std::vector<Vec3>& x, double reach) const;
 
   // The start's self-intersecting cell pairs (spatial/self_intersections.h).
   const std::vector<std::pair<int, int>>& startCrossings() const { return startCrossings_; }

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "document/commands.h"
+#include "solvers/admm/wire_separation.h"
 #include "solvers/backend/constraint_polish.h"
 #include "spatial/guide_cache.h"
 #include "spatial/self_intersections.h"
@@ -39,6 +40,25 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
   out.start.reserve(net.vertexCount());
   for (const NetVertex& v : net.vertices()) out.start.push_back(v.position);
   return out;
+}
+
+Stationarity resultStationarity(const SolverBackend& backend, const PreparedProblem& prepared,
+                                const std::vector<Vec3>& positions, const SolverOptions& options) {
+  const WireMeshProblem& p = prepared.problem;
+  double clearance = 0;  // × ℓ
+  for (const BackendOption& b : backend.capabilities().options)
+    if (b.key == "clearance") clearance = options.option(b.key, b.defaultValue);
+  std::vector<ConstraintRow> contacts;
+  if (clearance > 0 && static_cast<int>(positions.size()) == p.vertexCount && static_cast<int>(prepared.start.size()) == p.vertexCount) {
+    std::vector<char> movable(p.vertexCount, 0);
+    for (int v : p.vertexOf) movable[v] = 1;
+    const double delta = clearance * p.edgeLength;
+    // The start decides which contacts are constraints: those inside its
+    // overlaps slide (wire_separation.h).
+    const WireSeparation separation(*p.net, std::move(movable), delta, prepared.start, effectiveThreads(options.threads));
+    contacts = separation.contactRows(positions, 1.05 * delta);
+  }
+  return stationarityOrNot(p, positions, options.shearToleranceDeg, nullptr, contacts.empty() ? nullptr : &contacts);
 }
 
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& req, const IterationCallback& callback,
@@ -84,7 +104,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   // every backend, corners within the shear tolerance counting as at γmax.
   if (out.result.stopReason != "cancelled" && !out.result.history.empty()) {
     const auto t = std::chrono::steady_clock::now();
-    out.stationarity = stationarityOrNot(prepared.problem, out.result.positions, req.solver.shearToleranceDeg);
+    out.stationarity = resultStationarity(*backend, prepared, out.result.positions, req.solver);
     out.result.details.emplace_back("stationarity (s)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
   for (int v = 0; v < out.net.vertexCount(); ++v) out.net.setPosition(v, out.result.positions[v]);
@@ -105,6 +125,10 @@ void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome) {
                      .arg(outcome.result.iterations)
                      .arg(QString::fromStdString(outcome.result.stopReason))
                      .arg(100 * m.maxEdgeError, 0, 'g', 3);
+  // The History says how stationary the kept result is, as the dock and the
+  // CLI do: an entry read later should not claim more than they did.
+  if (outcome.stationarity.measured)
+    text += QStringLiteral(", KKT residual %1%").arg(QString::fromStdString(stationarityPercent(outcome.stationarity)));
   if (!outcome.feasible()) text += QStringLiteral(" — INFEASIBLE (%1)").arg(QString::fromStdString(outcome.infeasibility()));
   doc.push(new ReplaceNetCommand(&doc, net, outcome.net, text));
 }

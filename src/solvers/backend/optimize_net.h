@@ -47,6 +47,15 @@ struct PreparedProblem {
 // Throws WireMeshError(Usage): no guide, no such net.
 PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest& request);
 
+// The KKT residual of a backend's result on the problem (stationarity.h),
+// corners within the shear tolerance counting as at γmax. Where the backend
+// holds wires apart (its "clearance" option, × ℓ, above 0: ADMM's 0.1 by
+// default) its contacts within 5% of δ are inequality rows too: the
+// Newton stage refuses a step that brings one nearer than that, and ADMM
+// pushes them to δ. An unmeasurable result (Numerical) is returned unmeasured.
+Stationarity resultStationarity(const SolverBackend& backend, const PreparedProblem& prepared,
+                                const std::vector<Vec3>& positions, const SolverOptions& options);
+
 // Throws WireMeshError: Usage (no guide, no such net, bad settings), Numerical (diverged).
 // The backend is looked up in `registry` (the global one when null).
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& request,

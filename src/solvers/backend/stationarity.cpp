@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include "core/error.h"
@@ -41,7 +42,7 @@ Eigen::VectorXd objectiveGradient(const WireMeshProblem& p, const std::vector<Ve
 }  // namespace
 
 Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg,
-                                 const std::vector<char>* fixed) {
+                                 const std::vector<char>* fixed, const std::vector<ConstraintRow>* contacts) {
   if (static_cast<int>(x.size()) != p.vertexCount)
     throw WireMeshError(ErrorKind::Usage, "stationarity: " + std::to_string(x.size()) + " positions for a net of " +
                                               std::to_string(p.vertexCount) + " vertices");
@@ -60,8 +61,9 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
   out.objectiveForce = g.norm();
   out.negligibleForce = 1e-12 * (2 * p.settings.closenessWeight + 12 * p.settings.fairnessWeight) * ell * std::sqrt(3.0 * n);
 
-  // The rows: every edge with a free end, and the corners at γmax (h > 0 at
-  // γmax − band). Rows without a free vertex have no say and are left out.
+  // The rows: every edge with a free end, the corners at γmax (h > 0 at
+  // γmax − band), then the contacts given. Rows without a free vertex have
+  // no say and are left out.
   std::vector<ConstraintRow> rows;
   const int edgeRows = [&] {
     for (const auto& e : p.edges)
@@ -74,6 +76,24 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
     ConstraintRow r = cornerRow(c, x, ell, bandSin);
     if (r.value > 0) rows.push_back(r);
   }
+  const int cornerEnd = static_cast<int>(rows.size());
+  const auto isFree = [&](int v) {
+    const int k = v >= 0 && v < p.vertexCount ? p.variableOf[v] : -1;
+    return k >= 0 && !(fixed && k < static_cast<int>(fixed->size()) && (*fixed)[k]);
+  };
+  if (contacts)
+    for (const ConstraintRow& r : *contacts) {
+      if (r.count < 1 || r.count > 4)
+        throw WireMeshError(ErrorKind::Usage, "stationarity: a contact row of " + std::to_string(r.count) + " vertices");
+      bool any = false;
+      for (int a = 0; a < r.count; ++a) {
+        if (r.vertex[a] < 0 || r.vertex[a] >= p.vertexCount)
+          throw WireMeshError(ErrorKind::Usage, "stationarity: a contact row names vertex " + std::to_string(r.vertex[a]) +
+                                                    " of a net of " + std::to_string(p.vertexCount));
+        any = any || isFree(r.vertex[a]);
+      }
+      if (any) rows.push_back(r);
+    }
   std::vector<char> held(rows.size(), 1);
 
   Eigen::VectorXd force = g;  // ∇f + Jᵀλ for the rows held
@@ -94,8 +114,8 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
     for (int i = 0; i < m; ++i) {
       const ConstraintRow& r = rows[rowIndex[i]];
       for (int a = 0; a < r.count; ++a) {
+        if (!isFree(r.vertex[a])) continue;
         const int k = p.variableOf[r.vertex[a]];
-        if (k < 0 || (fixed && k < static_cast<int>(fixed->size()) && (*fixed)[k])) continue;
         for (int d = 0; d < 3; ++d)
           if (r.grad[a][d] != 0) entries.emplace_back(i, 3 * k + d, r.grad[a][d]);
       }
@@ -127,7 +147,8 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
     if (!lambda.allFinite()) throw WireMeshError(ErrorKind::Numerical, "stationarity: the multipliers are not finite");
     force = g + jac.transpose() * lambda;
     // A held corner's reaction pushes inward only: one whose least-squares
-    // λ_a is negative pulls the corner outward, which γmax does not do.
+    // λ_a is negative pulls the corner outward, which γmax does not do. So
+    // for a contact: its reaction pushes the wires apart, never together.
     bool released = false;
     out.maxTension = 0;
     for (int i = 0; i < m; ++i) {
@@ -138,14 +159,33 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
     if (!released) break;
   }
   out.unbalancedForce = force.norm();
-  for (int q = edgeRows; q < static_cast<int>(rows.size()); ++q) (held[q] ? out.heldCorners : out.releasedCorners) += 1;
+  for (int k = 0; k < n; ++k)
+    if (const double f = force.segment<3>(3 * k).norm(); f > out.worstForce) out.worstForce = f, out.worstVertex = p.vertexOf[k];
+  if (out.worstVertex >= 0) {
+    out.worstI = p.net->vertices()[out.worstVertex].i;
+    out.worstJ = p.net->vertices()[out.worstVertex].j;
+  }
+  // Where it is: a point short of its optimum everywhere leaves it spread
+  // over the net, one held back somewhere leaves it there (the fandisk's
+  // 16k net: 99% of it on 1% of the vertices, at corners held at γmax on
+  // the boundary).
+  std::vector<double> perVertex(n);
+  double total = 0;
+  for (int k = 0; k < n; ++k) total += perVertex[k] = force.segment<3>(3 * k).squaredNorm();
+  const int topCount = std::max(1, n / 100);
+  std::nth_element(perVertex.begin(), perVertex.begin() + (topCount - 1), perVertex.end(), std::greater<double>());
+  double top = 0;
+  for (int k = 0; k < topCount; ++k) top += perVertex[k];
+  out.topPercentShare = total > 0 ? top / total : 0;
+  for (int q = edgeRows; q < cornerEnd; ++q) (held[q] ? out.heldCorners : out.releasedCorners) += 1;
+  for (int q = cornerEnd; q < static_cast<int>(rows.size()); ++q) (held[q] ? out.heldContacts : out.releasedContacts) += 1;
   return out;
 }
 
 Stationarity stationarityOrNot(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg,
-                               const std::vector<char>* fixed) {
+                               const std::vector<char>* fixed, const std::vector<ConstraintRow>* contacts) {
   try {
-    return measureStationarity(p, x, bandDeg, fixed);
+    return measureStationarity(p, x, bandDeg, fixed, contacts);
   } catch (const WireMeshError& e) {
     if (e.kind() != ErrorKind::Numerical) throw;
     return Stationarity{};
@@ -154,10 +194,20 @@ Stationarity stationarityOrNot(const WireMeshProblem& p, const std::vector<Vec3>
 
 std::string stationarityText(const Stationarity& s) {
   if (!s.measured) return "not measured";
-  char text[160];
-  std::snprintf(text, sizeof text, "unbalanced force %.3g%% of the objective's (KKT residual; %d corner%s held at γmax)",
+  char text[200];
+  std::snprintf(text, sizeof text, "unbalanced force %.3g%% of the objective's (KKT residual; %d corner%s held at γmax",
                 100 * s.relative(), s.heldCorners, s.heldCorners == 1 ? "" : "s");
-  return text;
+  std::string out = text;
+  if (s.heldContacts > 0)
+    out += ", " + std::to_string(s.heldContacts) + (s.heldContacts == 1 ? " wire contact" : " wire contacts") + " at the clearance";
+  out += ")";
+  // Where, once it is more than rounding: a user looks there first.
+  if (s.relative() > 1e-3 && s.worstVertex >= 0) {
+    std::snprintf(text, sizeof text, "; largest at net vertex (%d, %d), %.0f%% of it on the 1%% most unbalanced vertices",
+                  s.worstI, s.worstJ, 100 * s.topPercentShare);
+    out += text;
+  }
+  return out;
 }
 
 std::string stationarityPercent(const Stationarity& s) {

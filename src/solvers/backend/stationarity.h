@@ -5,7 +5,8 @@
 // vertices is balanced by the wires' tensions and the reactions of the
 // corners held at γmax:
 //
-//   ∇f(x) + Jᵀλ = 0,   λ_e of any sign (edges), λ_a ≥ 0 (corners at γmax)
+//   ∇f(x) + Jᵀλ = 0,   λ_e of any sign (edges), λ_a ≥ 0 (corners at γmax),
+//                      λ_k ≥ 0 (wire contacts held at the clearance δ)
 //
 // The multipliers that balance it best are the least-squares ones,
 // min_λ ‖∇f + Jᵀλ‖ (JJᵀλ = −J∇f, with the corners whose λ_a comes out
@@ -24,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/problem/constraint_rows.h"
 #include "solvers/problem/wire_mesh_problem.h"
 
 namespace wm {
@@ -33,7 +35,17 @@ struct Stationarity {
   double unbalancedForce = 0;  // ‖∇f + Jᵀλ‖ with the least-squares multipliers
   int heldCorners = 0;         // corners at γmax (within the band) whose reaction is ≥ 0
   int releasedCorners = 0;     // corners at γmax whose least-squares reaction was < 0 (they pull outward: not held)
+  int heldContacts = 0;        // wire contacts at the clearance whose reaction pushes the wires apart
+  int releasedContacts = 0;    // contacts near it whose least-squares reaction would pull them together
   double maxTension = 0;       // max |λ_e|, for scale
+  // Where the result is least balanced: the net vertex with the largest
+  // unbalanced force (−1 when none), and that force's norm.
+  int worstVertex = -1;
+  int worstI = 0, worstJ = 0;  // its net parameters (i, j)
+  double worstForce = 0;
+  // The share of the squared unbalanced force on the 1% most unbalanced
+  // vertices (at least one): near 1 when it is local, near 0.01 when spread.
+  double topPercentShare = 0;
   // Forces at rounding level: 10⁻¹² of what moving every vertex by ℓ would
   // cost, (2W + 12w_fair)·ℓ·√(3n). An exact optimum's ∇f is noise of that
   // size, and noise over noise would read as any percentage.
@@ -60,17 +72,25 @@ struct Stationarity {
 // Newton stage's window rule) catch that: a diagnostic never fails a run.
 // `fixed` (one flag per variable, optional) counts more variables as pinned:
 // the Newton stage's vertices held where a step would cross wires.
+// `contacts` (optional): the clearance constraints h = δ − d ≤ 0 near
+// binding (WireSeparation::contactRows), for a backend that holds wires
+// apart: inequality rows like the corners, released where their reaction
+// would pull. Without them the cap's Phase II result read 17.8%
+// unbalanced: the contacts' push, not a point short of its optimum.
 Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg = 0.1,
-                                 const std::vector<char>* fixed = nullptr);
+                                 const std::vector<char>* fixed = nullptr,
+                                 const std::vector<ConstraintRow>* contacts = nullptr);
 
 // measureStationarity, or an unmeasured Stationarity where it throws
 // Numerical: for callers that only report it.
 Stationarity stationarityOrNot(const WireMeshProblem& p, const std::vector<Vec3>& x, double bandDeg,
-                               const std::vector<char>* fixed = nullptr);
+                               const std::vector<char>* fixed = nullptr,
+                               const std::vector<ConstraintRow>* contacts = nullptr);
 
 // For the CLI, the Optimizer dock and comparisons: "unbalanced force 0.58%
-// of the objective's (KKT residual; 99 corners held at γmax)", or "not
-// measured".
+// of the objective's (KKT residual; 99 corners held at γmax, 12 wire
+// contacts at the clearance); largest at net vertex (12, 40), 97% of it on
+// the 1% most unbalanced vertices" (where, once over 0.1%), or "not measured".
 std::string stationarityText(const Stationarity& s);
 
 // The percentage alone, for tables: "0.58", or "n/a" when not measured.

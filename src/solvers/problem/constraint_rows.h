@@ -5,6 +5,8 @@
 //
 //   edge (i, j):       c = ‖xi − xj‖ − ℓ
 //   corner (i, j, k):  h = ℓ(|cos θ| − sin γ*),  θ = ∠(xi − xj, xk − xj)
+//   contact (up to 4): h = δ − d, d the distance of a vertex to a triangle
+//                      or of two wire segments (WireSeparation::contactRows)
 //
 // |π/2 − θ| ≤ γ* ⟺ |cos θ| ≤ sin γ*, so h ≤ 0 is the shear limit at γ*;
 // the ℓ makes both rows lengths, so one tolerance and one penalty fit both.
@@ -18,8 +20,8 @@
 namespace wm {
 
 struct ConstraintRow {
-  std::array<int, 3> vertex{};  // net vertices (the first `count`)
-  std::array<Vec3, 3> grad{};   // ∂row/∂x_vertex
+  std::array<int, 4> vertex{};  // net vertices (the first `count`: 2 an edge, 3 a corner, 4 a contact)
+  std::array<Vec3, 4> grad{};   // ∂row/∂x_vertex
   int count = 0;
   double value = 0;             // c or h
 };
@@ -30,7 +32,7 @@ inline ConstraintRow edgeRow(const std::array<int, 2>& e, const std::vector<Vec3
   const Vec3 d = x[e[0]] - x[e[1]];
   const double len = d.norm();
   r.count = 2;
-  r.vertex = {e[0], e[1], 0};
+  r.vertex = {e[0], e[1], 0, 0};
   r.value = len - ell;
   if (len > 0) r.grad = {d / len, -d / len, Vec3::Zero()};
   return r;
@@ -40,7 +42,7 @@ inline ConstraintRow edgeRow(const std::array<int, 2>& e, const std::vector<Vec3
 inline ConstraintRow cornerRow(const std::array<int, 3>& c, const std::vector<Vec3>& x, double ell, double sinLimit) {
   ConstraintRow r;
   r.count = 3;
-  r.vertex = c;
+  r.vertex = {c[0], c[1], c[2], 0};
   const Vec3 a = x[c[0]] - x[c[1]], b = x[c[2]] - x[c[1]];
   const double la = a.norm(), lb = b.norm();
   if (!(la > 0 && lb > 0)) {
