@@ -689,6 +689,9 @@ class TestMainWindow : public QObject {
     QVERIFY(solver->lastMessage().contains("self-intersection"));
     QVERIFY2(solver->lastMessage().contains("unbalanced force"), qPrintable(solver->lastMessage()));  // how stationary
     QCOMPARE(solver->lastSelfIntersections(), 0);  // a cap does not fold
+    // Where the residual is largest is marked in 3D when the text names it.
+    QCOMPARE(solver->lastUnbalancedMarks() > 0, solver->lastMessage().contains("largest at net vertex"));
+    QCOMPARE(w_->scene()->stopMarkerCount(), solver->lastUnbalancedMarks());
     QVERIFY(computeNetMetrics(doc->nets()[netIndex].net, kPi / 4).maxEdgeError < 0.01);
     doc->undoStack()->undo();
     QVERIFY(doc->nets()[netIndex].net == before);

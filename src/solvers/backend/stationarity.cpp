@@ -169,6 +169,14 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
   // over the net, one held back somewhere leaves it there (the fandisk's
   // 16k net: 99% of it on 1% of the vertices, at corners held at γmax on
   // the boundary).
+  {
+    std::vector<std::pair<double, int>> largest;
+    for (int k = 0; k < n; ++k)
+      if (const double f = force.segment<3>(3 * k).norm(); f >= 0.1 * out.worstForce && f > 0) largest.push_back({f, p.vertexOf[k]});
+    const size_t kept = std::min<size_t>(20, largest.size());
+    std::partial_sort(largest.begin(), largest.begin() + kept, largest.end(), std::greater<>());
+    for (size_t q = 0; q < kept; ++q) out.mostUnbalanced.push_back(largest[q].second);
+  }
   std::vector<double> perVertex(n);
   double total = 0;
   for (int k = 0; k < n; ++k) total += perVertex[k] = force.segment<3>(3 * k).squaredNorm();

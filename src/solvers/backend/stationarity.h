@@ -46,6 +46,9 @@ struct Stationarity {
   // The share of the squared unbalanced force on the 1% most unbalanced
   // vertices (at least one): near 1 when it is local, near 0.01 when spread.
   double topPercentShare = 0;
+  // The most unbalanced net vertices, the largest first: up to 20, those
+  // with at least a tenth of the largest force (what the 3D view marks).
+  std::vector<int> mostUnbalanced;
   // Forces at rounding level: 10⁻¹² of what moving every vertex by ℓ would
   // cost, (2W + 12w_fair)·ℓ·√(3n). An exact optimum's ∇f is noise of that
   // size, and noise over noise would read as any percentage.

@@ -371,8 +371,17 @@ void SolverPanel::finished() {
     for (int v : outcome_->net.cell(c).v) centre += 0.25 * outcome_->net.position(v);
     marks.push_back({centre, 1});
   }
-  scene_->setStopMarkers(marks);
   lastSelfIntersections_ = static_cast<int>(crossings.size());
+  // And where the result is least stationary (its KKT residual's largest
+  // unbalanced forces), once that is more than rounding: where an engineer
+  // looks first for what holds the optimum back (a pin, a cut, a contact).
+  lastUnbalancedMarks_ = 0;
+  if (outcome_->stationarity.measured && outcome_->stationarity.relative() > 1e-3)
+    for (int v : outcome_->stationarity.mostUnbalanced) {
+      marks.push_back({outcome_->net.position(v), DesignScene::kUnbalancedMarker});
+      ++lastUnbalancedMarks_;
+    }
+  scene_->setStopMarkers(marks);
   const SolverMetrics& m = r.history.back();
   lastMessage_ = tr("Optimized with %1 in %2 iterations (%3, %4 s): edge error %5%, shear +%6°, mean deviation %7 %8")
                      .arg(QString::fromStdString(r.backend))

@@ -56,6 +56,8 @@ class SolverPanel : public QWidget {
   int plottedHopPoints() const;  // of them, the basin hop's (marked)
   bool plotGoesForward() const;   // no point left of the one before (the kept result ends the plot)
   int lastSelfIntersections() const { return lastSelfIntersections_; }
+  // The last result's most unbalanced vertices marked in 3D (stationarity.h).
+  int lastUnbalancedMarks() const { return lastUnbalancedMarks_; }
 
  public slots:
   void run();
@@ -105,6 +107,7 @@ class SolverPanel : public QWidget {
   std::shared_ptr<std::vector<std::pair<int, int>>> crossings_;
   int runningNet_ = -1;
   int lastSelfIntersections_ = 0;
+  int lastUnbalancedMarks_ = 0;
   double plotLo_ = 1e300, plotHi_ = 0;  // range of the plotted values (log axis)
   int plotLastIteration_ = 0;           // the x axis' end: the Newton steps count on past the iterations
   QString lastMessage_;

@@ -547,12 +547,12 @@ vtkSmartPointer<vtkActor> pointsActor(const std::vector<Vec3>& at, const std::ve
 void DesignScene::setStopMarkers(const std::vector<std::pair<Vec3, int>>& markers) {
   clearStopMarkers();
   if (markers.empty()) return;
-  const std::array<unsigned char, 3> palette[5] = {{200, 0, 200}, {230, 20, 20}, {255, 140, 0}, {120, 120, 120}, {90, 90, 90}};
+  const std::array<unsigned char, 3> palette[6] = {{200, 0, 200}, {230, 20, 20}, {255, 140, 0}, {120, 120, 120}, {90, 90, 90}, {0, 120, 255}};
   std::vector<Vec3> at;
   std::vector<std::array<unsigned char, 3>> rgb;
   for (const auto& [p, reason] : markers) {
     at.push_back(p);
-    rgb.push_back(palette[std::clamp(reason, 0, 4)]);
+    rgb.push_back(palette[std::clamp(reason, 0, kUnbalancedMarker)]);
   }
   markerActor_ = pointsActor(at, rgb, 7);
   view_->renderer()->AddActor(markerActor_);

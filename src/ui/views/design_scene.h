@@ -68,7 +68,10 @@ class DesignScene : public QObject {
 
   // Where integration fronts stopped (§3.3 failure modes), drawn as points
   // coloured by reason: red shear limit, orange guide boundary, magenta no
-  // second intersection, grey extent or seam. Cleared by clearStopMarkers().
+  // second intersection, grey extent or seam. The optimizer's results use
+  // the same points: red a self-intersecting cell, blue (kUnbalancedMarker)
+  // a vertex where the KKT residual is largest. Cleared by clearStopMarkers().
+  static constexpr int kUnbalancedMarker = 5;
   void setStopMarkers(const std::vector<std::pair<Vec3, int>>& positionsAndReasons);
   void clearStopMarkers();
   // The seed explorer's map: each seed as a large point coloured by the
