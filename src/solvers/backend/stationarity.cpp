@@ -167,7 +167,7 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
   }
   // Where it is: a point short of its optimum everywhere leaves it spread
   // over the net, one held back somewhere leaves it there (the fandisk's
-  // 16k net: 99% of it on 1% of the vertices, at corners held at γmax on
+  // 13k net: 99% of it on 1% of the vertices, at corners held at γmax on
   // the boundary).
   {
     std::vector<std::pair<double, int>> largest;
