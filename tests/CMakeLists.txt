@@ -65,6 +65,7 @@ wm_add_test(test_curvature analysis/test_curvature.cpp LIBS wm_analysis LABELS u
 wm_add_test(test_hazzidakis analysis/test_hazzidakis.cpp LIBS wm_analysis LABELS unit)
 wm_add_test(test_curvature_budget analysis/test_curvature_budget.cpp LIBS wm_analysis LABELS unit)
 wm_add_test(test_distributions analysis/test_distributions.cpp LIBS wm_analysis LABELS unit)
+wm_add_test(test_design_analysis analysis/test_design_analysis.cpp LIBS wm_analysis LABELS unit)
 wm_add_test(test_cli cli/test_cli.cpp LIBS wm_document LABELS cli)
 add_dependencies(test_cli wiremesh-cli)
 if(WM_BUILD_CERES_BACKEND AND WM_BUILD_GUI)

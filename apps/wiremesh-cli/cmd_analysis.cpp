@@ -63,7 +63,10 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
            "--scan finds the largest rectangle around cell (I, J) within the shear budget;\n"
            "--box adds the guide's totals over the vertices inside a box.\n"
            "Also: the distributions, self-intersections (cell pairs and places), parametric\n"
-           "overlaps and the Table 1 row. --json writes the analysis schema (docs/analysis.md),\n"
+           "overlaps, the Table 1 row, and the net's optimality: the KKT residual of the problem\n"
+           "optimize would solve with the design's settings (the force no wire tension, corner at\n"
+           "gamma_max or wire contact balances; near 0 at an optimum, high for a Phase I net) and\n"
+           "where it is largest. --json writes the analysis schema (docs/analysis.md),\n"
            "the same as the report's analysis.json.\n";
     return 0;
   }
@@ -177,6 +180,9 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
     }
     if (si.pairs.size() > kListed) out << ", … (--json lists all)";
     out << "\n";
+    out << "optimality:         "
+        << (r.stationarity ? stationarityText(*r.stationarity) + " (as optimize would pose the problem)" : "not measured: " + r.stationarityError)
+        << "\n";
     const Table1Row& row = *r.table1;
     out << "Table 1:            N = " << row.vertices << ", K = " << fmt(row.curvature, 4) << ", γmax = " << fmt(row.shearLimitDeg, 3)
         << "°, ℓ = " << fmt(row.edgeLength, 4) << " " << unit << ", " << row.cells << " cells, sheet " << fmt(row.sheetWidth, 5)

@@ -125,6 +125,19 @@ QJsonObject analysisJson(const AnalysisResult& r, const AnalysisMeta& meta) {
     root["selfIntersections"] = QJsonObject{{"pairs", static_cast<int>(si.pairs.size())}, {"cells", si.cells}, {"list", list}};
     root["parametricOverlapCells"] = r.parametricOverlapCells;
   }
+  if (r.stationarity) {
+    const Stationarity& st = *r.stationarity;
+    QJsonArray unbalanced;
+    for (int v : st.mostUnbalanced) unbalanced.append(v);
+    root["stationarity"] = QJsonObject{{"unbalancedForceRelative", st.relative()},
+                                       {"heldCorners", st.heldCorners},
+                                       {"heldContacts", st.heldContacts},
+                                       {"worstVertexIJ", st.worstVertex >= 0 ? QJsonValue(QJsonArray{st.worstI, st.worstJ}) : QJsonValue()},
+                                       {"shareOnTheMostUnbalancedOnePercent", st.topPercentShare},
+                                       {"mostUnbalancedVertices", unbalanced}};
+  } else if (!r.stationarityError.empty()) {
+    root["stationarityNote"] = q(r.stationarityError);
+  }
   if (r.table1) {
     const Table1Row& t = *r.table1;
     root["table1"] = QJsonObject{{"vertices", t.vertices},   {"K", t.curvature},   {"shearLimitDeg", t.shearLimitDeg},

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "design/net_edits.h"
+#include "solvers/backend/optimize_net.h"
 #include "spatial/self_intersections.h"
 #include "spatial/guide_bvh.h"
 #include "spatial/guide_cache.h"
@@ -50,6 +51,16 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   si.cells = static_cast<int>(selfIntersectingCells(si.pairs).size());
   r.selfIntersections = std::move(si);
   r.parametricOverlapCells = static_cast<int>(overlappingCells(*net).size());
+  try {
+    const Stationarity st = savedNetStationarity(state, netIndex);
+    if (st.measured) {
+      r.stationarity = st;
+      for (int v : st.mostUnbalanced) r.unbalancedLocations.push_back(net->position(v));
+    }
+    else r.stationarityError = "the multipliers could not be found (a degenerate net)";
+  } catch (const WireMeshError& e) {
+    r.stationarityError = e.what();
+  }
   if (extras.scanFrom) {
     r.scanAsked = true;
     r.scanned = largestRealizableRectangle(*net, extras.scanFrom->first, extras.scanFrom->second, gammaMax);

@@ -14,6 +14,7 @@
 #include "analysis/distributions.h"
 #include "analysis/hazzidakis.h"
 #include "document/document.h"
+#include "solvers/backend/stationarity.h"
 
 namespace wm {
 
@@ -39,6 +40,13 @@ struct AnalysisResult {
   std::optional<Table1Row> table1;
   std::optional<SelfIntersectionReport> selfIntersections;  // with a net
   int parametricOverlapCells = 0;       // live cells sharing their (i, j) with another (§4.2.3)
+  // How near the net is to an optimum of the problem "optimize" would solve
+  // with the design's settings (solvers/backend/stationarity.h): a Phase I
+  // net or an edited one reads high, a converged one low. With a net; empty
+  // with the reason in stationarityError when it cannot be measured.
+  std::optional<Stationarity> stationarity;
+  std::string stationarityError;
+  std::vector<Vec3> unbalancedLocations;  // where stationarity->mostUnbalanced are, the largest first
   std::optional<ParamRect> scanned;     // the scan's answer, when asked and found
   bool scanAsked = false;
   std::vector<double> curvatureDensity;  // per guide vertex: K_v / (its third of the incident area)

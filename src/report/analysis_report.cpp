@@ -338,6 +338,12 @@ QString designHtml(const AnalysisResult& r, const AnalysisMeta& m) {
       h += row("self-intersections", QString("%1 crossing cell pairs (%2 cells)").arg(si.pairs.size()).arg(si.cells) + esc(where));
     }
     h += row("parametric overlaps", QString("%1 live cells share their (i, j) with another").arg(r.parametricOverlapCells));
+    // Whether the net is an optimum's candidate of the problem "optimize"
+    // poses (a report read later should say whether it was optimized).
+    if (r.stationarity)
+      h += row("optimality (KKT residual)", esc(QString::fromStdString(stationarityText(*r.stationarity))));
+    else if (!r.stationarityError.empty())
+      h += row("optimality (KKT residual)", "not measured: " + esc(QString::fromStdString(r.stationarityError)));
     h += "</table>";
   }
   return h;

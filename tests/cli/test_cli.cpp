@@ -481,9 +481,14 @@ class TestCli : public QObject {
     Run r = cli({"analyze", path("an.wmd"), "--rect", "0 0 5 5", "--scan", "0 0"});
     QVERIFY2(r.code == 0, qPrintable(r.err));
     QVERIFY(r.out.contains("curvature budget") && r.out.contains("Hazzidakis check") && r.out.contains("verdict:"));
+    // How near an optimum the recipe's (unoptimized) net is, and where not.
+    QVERIFY2(r.out.contains("optimality:         unbalanced force") && r.out.contains("largest at net vertex"), qPrintable(r.out));
     r = cli({"analyze", path("an.wmd"), "--rect", "0 0 5 5", "--json"});
     QCOMPARE(r.code, 0);
     const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const QJsonObject st = o["stationarity"].toObject();
+    QVERIFY(st["unbalancedForceRelative"].toDouble() > 1e-3 && st["worstVertexIJ"].toArray().size() == 2);
+    QVERIFY(!st["mostUnbalancedVertices"].toArray().isEmpty());
     const QJsonObject h = o["hazzidakis"].toObject();
     // The exact discrete identity, and the budget's 4γmax for γmax = 45°.
     QVERIFY(std::abs(h["identityResidual"].toDouble()) < 1e-9);

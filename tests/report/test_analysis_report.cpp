@@ -24,6 +24,7 @@
 #include "design/integration.h"
 #include "report/flattened_net.h"
 #include "report/net_picture.h"
+#include "design_fixtures.h"
 #include "spatial/guide_queries.h"
 #include "test_support.h"
 
@@ -32,22 +33,8 @@ using namespace wm::ui;
 
 namespace {
 
-// A design on the example cap with one Cauchy net (what the user builds
-// first), analysed as the report does.
-DocumentState capDesign() {
-  DocumentState s;
-  s.guide = std::make_shared<GuideSurface>(makeExampleGuide("cap"));
-  const GuideQueries q(*s.guide);
-  IntegrationOptions o;
-  o.edgeLength = 8;
-  const double R = kExampleSphereRadius;
-  const Vec3 top(0, 0, R);
-  ChebyshevNet net = integrateCauchy(q, planeSectionNear(*s.guide, Vec3::Zero(), Vec3(0, 1, 0), top),
-                                     planeSectionNear(*s.guide, Vec3::Zero(), Vec3(1, 0, 0), top), o)
-                         .net;
-  s.nets.push_back(NetLayer{"net 1", net, true});
-  return s;
-}
+// A design on the example cap with one Cauchy net, analysed as the report does.
+DocumentState capDesign() { return test::capCauchyDesign(8); }
 
 bool isNiceStep(double step) {
   const double f = step / std::pow(10.0, std::floor(std::log10(step) + 1e-12));
@@ -181,7 +168,8 @@ class TestAnalysisReport : public QObject {
     QVERIFY(html.open(QIODevice::ReadOnly));
     const QString page = QString::fromUtf8(html.readAll());
     QVERIFY(!page.contains("%%"));  // "95%", not "95%%"
-    for (const char* what : {"selected block", "dual rectangle", "self-intersections", "the net covers", "generated", "net.png", "pattern.png"})
+    for (const char* what : {"selected block", "dual rectangle", "self-intersections", "the net covers", "generated", "net.png", "pattern.png",
+                             "optimality (KKT residual)", "unbalanced force"})
       QVERIFY2(page.contains(what), what);
   }
 };

@@ -862,6 +862,18 @@ class TestMainWindow : public QObject {
       mark->click();
       QCOMPARE(w_->scene()->stopMarkerCount(), static_cast<int>(r->selfIntersections->pairs.size()));
     }
+    // And how near an optimum the net is, with its least balanced vertices
+    // marked in blue on request.
+    auto* optimality = a->findChild<QLabel*>("optimality");
+    QVERIFY(optimality && r->stationarity);
+    QVERIFY2(optimality->text().startsWith("Optimality: unbalanced force"), qPrintable(optimality->text()));
+    auto* markUnbalanced = a->findChild<QPushButton*>("markUnbalanced");
+    QVERIFY(markUnbalanced);
+    QCOMPARE(markUnbalanced->isEnabled(), r->stationarity->relative() > 1e-3);
+    if (markUnbalanced->isEnabled()) {
+      markUnbalanced->click();
+      QCOMPARE(w_->scene()->stopMarkerCount(), static_cast<int>(r->stationarity->mostUnbalanced.size()));
+    }
     // A rubber band in the parameter-domain view selects whole cells.
     ParamDomainView* domain = w_->findChild<ParamDomainView*>("paramDomainView");
     QVERIFY(domain);

@@ -42,23 +42,46 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
   return out;
 }
 
-Stationarity resultStationarity(const SolverBackend& backend, const PreparedProblem& prepared,
-                                const std::vector<Vec3>& positions, const SolverOptions& options) {
-  const WireMeshProblem& p = prepared.problem;
-  double clearance = 0;  // × ℓ
-  for (const BackendOption& b : backend.capabilities().options)
-    if (b.key == "clearance") clearance = options.option(b.key, b.defaultValue);
+namespace {
+
+// The KKT residual of `positions`, with the contacts within 1.05δ as rows
+// where `clearance` (× ℓ) is above 0; contacts closer than `exemptBelow` × δ
+// at `start` are the design's overlaps (no rows).
+Stationarity stationarityWithContacts(const WireMeshProblem& p, const std::vector<Vec3>& positions, const std::vector<Vec3>& start,
+                                      double clearance, double exemptBelow, const SolverOptions& options) {
   std::vector<ConstraintRow> contacts;
-  if (clearance > 0 && static_cast<int>(positions.size()) == p.vertexCount && static_cast<int>(prepared.start.size()) == p.vertexCount) {
+  if (clearance > 0 && static_cast<int>(positions.size()) == p.vertexCount && static_cast<int>(start.size()) == p.vertexCount) {
     std::vector<char> movable(p.vertexCount, 0);
     for (int v : p.vertexOf) movable[v] = 1;
     const double delta = clearance * p.edgeLength;
-    // The start decides which contacts are constraints: those inside its
-    // overlaps slide (wire_separation.h).
-    const WireSeparation separation(*p.net, std::move(movable), delta, prepared.start, effectiveThreads(options.threads));
+    const WireSeparation separation(*p.net, std::move(movable), exemptBelow * delta, start, effectiveThreads(options.threads));
     contacts = separation.contactRows(positions, 1.05 * delta);
   }
   return stationarityOrNot(p, positions, options.shearToleranceDeg, nullptr, contacts.empty() ? nullptr : &contacts);
+}
+
+double clearanceOf(const SolverBackend& backend, const SolverOptions& options) {
+  for (const BackendOption& b : backend.capabilities().options)
+    if (b.key == "clearance") return options.option(b.key, b.defaultValue);
+  return 0;
+}
+
+}  // namespace
+
+Stationarity resultStationarity(const SolverBackend& backend, const PreparedProblem& prepared,
+                                const std::vector<Vec3>& positions, const SolverOptions& options) {
+  // The start decides which contacts are constraints: those inside its
+  // overlaps slide (wire_separation.h).
+  return stationarityWithContacts(prepared.problem, positions, prepared.start, clearanceOf(backend, options), 1, options);
+}
+
+Stationarity savedNetStationarity(const DocumentState& state, int net) {
+  const OptimizeRequest req = optimizeRequestFrom(state.settings, net);
+  const PreparedProblem prepared = prepareProblem(state, req);
+  const auto admm = SolverRegistry::global().get(req.backend);
+  // A result's contacts may sit a little inside δ (the Newton stage allows
+  // 5%): only those closer than 0.9δ are taken for the design's overlaps.
+  return stationarityWithContacts(prepared.problem, prepared.start, prepared.start, clearanceOf(*admm, req.solver), 0.9, req.solver);
 }
 
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& req, const IterationCallback& callback,

@@ -56,6 +56,13 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
 Stationarity resultStationarity(const SolverBackend& backend, const PreparedProblem& prepared,
                                 const std::vector<Vec3>& positions, const SolverOptions& options);
 
+// The KKT residual of a design's net as it is, against the problem
+// "optimize" with the design's settings would solve (the default backend's
+// clearance included): whether a saved net is an optimum's candidate, for
+// the analysis. Contacts closer than 0.9δ count as the design's overlaps.
+// Throws WireMeshError(Usage): no guide, no such net.
+Stationarity savedNetStationarity(const DocumentState& state, int net);
+
 // Throws WireMeshError: Usage (no guide, no such net, bad settings), Numerical (diverged).
 // The backend is looked up in `registry` (the global one when null).
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& request,

@@ -20,6 +20,8 @@
 #include <QtCharts/QValueAxis>
 
 #include <climits>
+#include <functional>
+#include <tuple>
 #include <cmath>
 
 #include "core/error.h"
@@ -90,26 +92,43 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   table1_ = new QLabel(this);
   table1_->setWordWrap(true);
   layout->addWidget(table1_);
+  // A finding and a button that marks where it is in the 3D view: `marks`
+  // gives the points (in `colour`, a DesignScene marker) of the last result.
+  auto markedRow = [&](const char* labelName, const char* buttonName, const QString& buttonText, const QString& tip,
+                       std::function<std::vector<Vec3>(const AnalysisResult&)> marks, int colour, const QString& said) {
+    auto* row = new QHBoxLayout();
+    auto* label = new QLabel(this);
+    label->setObjectName(labelName);
+    label->setWordWrap(true);
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* button = new QPushButton(buttonText, this);
+    button->setObjectName(buttonName);
+    button->setToolTip(tip);
+    button->setEnabled(false);
+    row->addWidget(label, 1);
+    row->addWidget(button);
+    layout->addLayout(row);
+    connect(button, &QPushButton::clicked, this, [this, marks, colour, said] {
+      if (!result_) return;
+      std::vector<std::pair<Vec3, int>> points;
+      for (const Vec3& p : marks(*result_)) points.emplace_back(p, colour);
+      scene_->setStopMarkers(points);
+      emit message(said.arg(points.size()));
+    });
+    return std::make_pair(label, button);
+  };
   // §4.2.4 Fig. 15: where the net passes through itself, as an analysis result.
-  auto* crossingRow = new QHBoxLayout();
-  crossings_ = new QLabel(this);
-  crossings_->setObjectName("selfIntersections");
-  crossings_->setWordWrap(true);
-  crossings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  markCrossings_ = new QPushButton(tr("&Mark in 3D"), this);
-  markCrossings_->setObjectName("markSelfIntersections");
-  markCrossings_->setToolTip(tr("Mark the self-intersecting cells in the 3D view (red points)"));
-  markCrossings_->setEnabled(false);
-  crossingRow->addWidget(crossings_, 1);
-  crossingRow->addWidget(markCrossings_);
-  layout->addLayout(crossingRow);
-  connect(markCrossings_, &QPushButton::clicked, this, [this] {
-    if (!result_ || !result_->selfIntersections) return;
-    std::vector<std::pair<Vec3, int>> marks;
-    for (const Vec3& p : result_->selfIntersections->locations) marks.emplace_back(p, 1);
-    scene_->setStopMarkers(marks);
-    emit message(tr("Marked %1 self-intersections in red").arg(marks.size()));
-  });
+  std::tie(crossings_, markCrossings_) = markedRow(
+      "selfIntersections", "markSelfIntersections", tr("&Mark in 3D"), tr("Mark the self-intersecting cells in the 3D view (red points)"),
+      [](const AnalysisResult& r) { return r.selfIntersections ? r.selfIntersections->locations : std::vector<Vec3>{}; }, 1,
+      tr("Marked %1 self-intersections in red"));
+  // How near an optimum the net is (the KKT residual of the problem
+  // "optimize" would solve), and where it is least balanced.
+  std::tie(optimality_, markUnbalanced_) = markedRow(
+      "optimality", "markUnbalanced", tr("Mar&k in 3D"),
+      tr("Mark the vertices where the net is least balanced in the 3D view (blue points)"),
+      [](const AnalysisResult& r) { return r.unbalancedLocations; }, DesignScene::kUnbalancedMarker,
+      tr("Marked the %1 least balanced vertices in blue"));
   auto* charts = new QHBoxLayout();
   shearChart_ = new QChartView(this);
   deviationChart_ = new QChartView(this);
@@ -303,6 +322,13 @@ void AnalysisPanel::show(const AnalysisResult& r) {
   } else {
     crossings_->clear();
     markCrossings_->setEnabled(false);
+  }
+  if (r.stationarity) {
+    optimality_->setText(tr("Optimality: %1").arg(QString::fromStdString(stationarityText(*r.stationarity))));
+    markUnbalanced_->setEnabled(!r.stationarity->mostUnbalanced.empty() && r.stationarity->relative() > 1e-3);
+  } else {
+    optimality_->setText(r.stationarityError.empty() ? QString() : tr("Optimality: not measured (%1)").arg(QString::fromStdString(r.stationarityError)));
+    markUnbalanced_->setEnabled(false);
   }
   for (QChartView* v : {shearChart_, deviationChart_}) {
     QChart* old = v->chart();

@@ -73,6 +73,8 @@ class AnalysisPanel : public QWidget {
   QLabel* table1_;
   QLabel* crossings_;             // self-intersections: count and first place
   QPushButton* markCrossings_;    // marks them in 3D
+  QLabel* optimality_;            // the net's KKT residual (stationarity.h) and where it is largest
+  QPushButton* markUnbalanced_;   // marks those vertices in 3D
   QChartView* shearChart_;
   QChartView* deviationChart_;
   QTimer* debounce_;
