@@ -154,7 +154,7 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
         << r.result.stopReason << "\",";
     if (r.stationarity.measured)
       csv << r.stationarity.relative() << "," << r.stationarity.heldCorners << "," << r.stationarity.heldContacts << ","
-          << r.stationarity.worstI << "," << r.stationarity.worstJ;
+          << (r.stationarity.worstVertex >= 0 ? std::to_string(r.stationarity.worstI) + "," + std::to_string(r.stationarity.worstJ) : ",");
     else csv << ",,,,";  // not measured: empty
     csv << "\n";
   }
@@ -197,7 +197,7 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
                             {"heldCorners", r.stationarity.heldCorners},
                             {"heldContacts", r.stationarity.heldContacts},
                             // where the unbalanced force is largest: the net vertex (i, j)
-                            {"worstVertex", r.stationarity.measured && r.stationarity.worstVertex >= 0
+                            {"worstVertexIJ", r.stationarity.measured && r.stationarity.worstVertex >= 0
                                                 ? QJsonValue(QJsonArray{r.stationarity.worstI, r.stationarity.worstJ})
                                                 : QJsonValue()},
                             {"notHonoured", notes},

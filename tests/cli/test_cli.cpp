@@ -401,7 +401,7 @@ class TestCli : public QObject {
     for (const auto& run : runs) {
       const QJsonObject o = run.toObject();
       QVERIFY(o["unbalancedForceRelative"].isDouble() && o["heldContacts"].isDouble());
-      const QJsonArray worst = o["worstVertex"].toArray();
+      const QJsonArray worst = o["worstVertexIJ"].toArray();
       QCOMPARE(worst.size(), 2);
     }
     // Every iteration is in the history, and after them ADMM's Newton steps,
