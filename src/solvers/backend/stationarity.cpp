@@ -159,32 +159,26 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
     if (!released) break;
   }
   out.unbalancedForce = force.norm();
-  for (int k = 0; k < n; ++k)
-    if (const double f = force.segment<3>(3 * k).norm(); f > out.worstForce) out.worstForce = f, out.worstVertex = p.vertexOf[k];
-  if (out.worstVertex >= 0) {
-    out.worstI = p.net->vertices()[out.worstVertex].i;
-    out.worstJ = p.net->vertices()[out.worstVertex].j;
-  }
   // Where it is: a point short of its optimum everywhere leaves it spread
   // over the net, one held back somewhere leaves it there (the fandisk's
   // 13k net: 99% of it on 1% of the vertices, at corners held at γmax on
-  // the boundary).
-  {
-    std::vector<std::pair<double, int>> largest;
-    for (int k = 0; k < n; ++k)
-      if (const double f = force.segment<3>(3 * k).norm(); f >= 0.1 * out.worstForce && f > 0) largest.push_back({f, p.vertexOf[k]});
-    const size_t kept = std::min<size_t>(20, largest.size());
-    std::partial_sort(largest.begin(), largest.begin() + kept, largest.end(), std::greater<>());
-    for (size_t q = 0; q < kept; ++q) out.mostUnbalanced.push_back(largest[q].second);
-  }
-  std::vector<double> perVertex(n);
+  // the boundary). One pass over the vertices' forces (squared), largest first.
+  std::vector<std::pair<double, int>> perVertex(n);
   double total = 0;
-  for (int k = 0; k < n; ++k) total += perVertex[k] = force.segment<3>(3 * k).squaredNorm();
-  const int topCount = std::max(1, n / 100);
-  std::nth_element(perVertex.begin(), perVertex.begin() + (topCount - 1), perVertex.end(), std::greater<double>());
+  for (int k = 0; k < n; ++k) total += (perVertex[k] = {force.segment<3>(3 * k).squaredNorm(), p.vertexOf[k]}).first;
+  const int topCount = std::min(n, std::max({1, n / 100, 20}));
+  std::partial_sort(perVertex.begin(), perVertex.begin() + topCount, perVertex.end(), std::greater<>());
+  if (perVertex[0].first > 0) {
+    out.worstForce = std::sqrt(perVertex[0].first);
+    out.worstVertex = perVertex[0].second;
+    out.worstI = p.net->vertices()[out.worstVertex].i;
+    out.worstJ = p.net->vertices()[out.worstVertex].j;
+  }
   double top = 0;
-  for (int k = 0; k < topCount; ++k) top += perVertex[k];
+  for (int k = 0; k < std::max(1, n / 100); ++k) top += perVertex[k].first;
   out.topPercentShare = total > 0 ? top / total : 0;
+  for (int k = 0; k < std::min(n, 20); ++k)
+    if (perVertex[k].first > 0 && perVertex[k].first >= 0.01 * perVertex[0].first) out.mostUnbalanced.push_back(perVertex[k].second);
   for (int q = edgeRows; q < cornerEnd; ++q) (held[q] ? out.heldCorners : out.releasedCorners) += 1;
   for (int q = cornerEnd; q < static_cast<int>(rows.size()); ++q) (held[q] ? out.heldContacts : out.releasedContacts) += 1;
   return out;
@@ -210,7 +204,7 @@ std::string stationarityText(const Stationarity& s) {
     out += ", " + std::to_string(s.heldContacts) + (s.heldContacts == 1 ? " wire contact" : " wire contacts") + " at the clearance";
   out += ")";
   // Where, once it is more than rounding: a user looks there first.
-  if (s.relative() > 1e-3 && s.worstVertex >= 0) {
+  if (s.located()) {
     std::snprintf(text, sizeof text, "; largest at net vertex (%d, %d), %.0f%% of it on the 1%% most unbalanced vertices",
                   s.worstI, s.worstJ, 100 * s.topPercentShare);
     out += text;

@@ -56,6 +56,9 @@ struct Stationarity {
   bool measured = false;       // set by measureStationarity (a run may not have been measured)
   // unbalancedForce / objectiveForce; 0 when there is no force to balance.
   double relative() const { return objectiveForce > negligibleForce ? unbalancedForce / objectiveForce : 0; }
+  // Whether the residual is more than rounding (over 0.1%) and has a place:
+  // then the text names it and the views mark mostUnbalanced.
+  bool located() const { return measured && relative() > 1e-3 && worstVertex >= 0; }
 };
 
 // Corners whose shear is within `bandDeg` of γmax, or beyond it, count as

@@ -325,7 +325,7 @@ void AnalysisPanel::show(const AnalysisResult& r) {
   }
   if (r.stationarity) {
     optimality_->setText(tr("Optimality: %1").arg(QString::fromStdString(stationarityText(*r.stationarity))));
-    markUnbalanced_->setEnabled(!r.stationarity->mostUnbalanced.empty() && r.stationarity->relative() > 1e-3);
+    markUnbalanced_->setEnabled(r.stationarity->located());
   } else {
     optimality_->setText(r.stationarityError.empty() ? QString() : tr("Optimality: not measured (%1)").arg(QString::fromStdString(r.stationarityError)));
     markUnbalanced_->setEnabled(false);

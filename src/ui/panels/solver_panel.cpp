@@ -376,7 +376,7 @@ void SolverPanel::finished() {
   // unbalanced forces), once that is more than rounding: where an engineer
   // looks first for what holds the optimum back (a pin, a cut, a contact).
   lastUnbalancedMarks_ = 0;
-  if (outcome_->stationarity.measured && outcome_->stationarity.relative() > 1e-3)
+  if (outcome_->stationarity.located())
     for (int v : outcome_->stationarity.mostUnbalanced) {
       marks.push_back({outcome_->net.position(v), DesignScene::kUnbalancedMarker});
       ++lastUnbalancedMarks_;
