@@ -52,7 +52,7 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   r.selfIntersections = std::move(si);
   r.parametricOverlapCells = static_cast<int>(overlappingCells(*net).size());
   try {
-    const Stationarity st = savedNetStationarity(state, netIndex);
+    const Stationarity st = savedNetStationarity(state, netIndex, &r.selfIntersections->pairs);
     if (st.measured) {
       r.stationarity = st;
       for (int v : st.mostUnbalanced) r.unbalancedLocations.push_back(net->position(v));

@@ -48,13 +48,15 @@ namespace {
 // where `clearance` (× ℓ) is above 0; contacts closer than `exemptBelow` × δ
 // at `start` are the design's overlaps (no rows).
 Stationarity stationarityWithContacts(const WireMeshProblem& p, const std::vector<Vec3>& positions, const std::vector<Vec3>& start,
-                                      double clearance, double exemptBelow, const SolverOptions& options) {
+                                      double clearance, double exemptBelow, const SolverOptions& options,
+                                      const std::vector<std::pair<int, int>>* startCrossings = nullptr) {
   std::vector<ConstraintRow> contacts;
   if (clearance > 0 && static_cast<int>(positions.size()) == p.vertexCount && static_cast<int>(start.size()) == p.vertexCount) {
     std::vector<char> movable(p.vertexCount, 0);
     for (int v : p.vertexOf) movable[v] = 1;
     const double delta = clearance * p.edgeLength;
-    const WireSeparation separation(*p.net, std::move(movable), exemptBelow * delta, start, effectiveThreads(options.threads));
+    const WireSeparation separation(*p.net, std::move(movable), exemptBelow * delta, start, effectiveThreads(options.threads),
+                                    startCrossings);
     contacts = separation.contactRows(positions, 1.05 * delta);
   }
   return stationarityOrNot(p, positions, options.shearToleranceDeg, nullptr, contacts.empty() ? nullptr : &contacts);
@@ -75,13 +77,14 @@ Stationarity resultStationarity(const SolverBackend& backend, const PreparedProb
   return stationarityWithContacts(prepared.problem, positions, prepared.start, clearanceOf(backend, options), 1, options);
 }
 
-Stationarity savedNetStationarity(const DocumentState& state, int net) {
+Stationarity savedNetStationarity(const DocumentState& state, int net, const std::vector<std::pair<int, int>>* crossings) {
   const OptimizeRequest req = optimizeRequestFrom(state.settings, net);
   const PreparedProblem prepared = prepareProblem(state, req);
   const auto admm = SolverRegistry::global().get(req.backend);
   // A result's contacts may sit a little inside δ (the Newton stage allows
   // 5%): only those closer than 0.9δ are taken for the design's overlaps.
-  return stationarityWithContacts(prepared.problem, prepared.start, prepared.start, clearanceOf(*admm, req.solver), 0.9, req.solver);
+  return stationarityWithContacts(prepared.problem, prepared.start, prepared.start, clearanceOf(*admm, req.solver), 0.9, req.solver,
+                                  crossings);
 }
 
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& req, const IterationCallback& callback,

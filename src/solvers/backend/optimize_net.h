@@ -60,8 +60,11 @@ Stationarity resultStationarity(const SolverBackend& backend, const PreparedProb
 // "optimize" with the design's settings would solve (the default backend's
 // clearance included): whether a saved net is an optimum's candidate, for
 // the analysis. Contacts closer than 0.9δ count as the design's overlaps.
+// `crossings` (optional): the net's self-intersecting cell pairs, when the
+// caller has found them already (the analysis has).
 // Throws WireMeshError(Usage): no guide, no such net.
-Stationarity savedNetStationarity(const DocumentState& state, int net);
+Stationarity savedNetStationarity(const DocumentState& state, int net,
+                                  const std::vector<std::pair<int, int>>* crossings = nullptr);
 
 // Throws WireMeshError: Usage (no guide, no such net, bad settings), Numerical (diverged).
 // The backend is looked up in `registry` (the global one when null).
