@@ -13,6 +13,7 @@
 #include "solvers/backend/openmp_wait_policy.h"
 
 #include "ui/app/main_window.h"
+#include "ui/panels/analysis_panel.h"
 #include "ui/views/vtk_view.h"
 
 int main(int argc, char** argv) {
@@ -61,10 +62,12 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(screenshot)) {
     const QString out = parser.value(screenshot);
-    // Wait until a file given on the command line has loaded and a frame was drawn.
+    // Wait until a file given on the command line has loaded and a frame was
+    // drawn, and the analysis (which runs off the UI thread) has shown its
+    // result: a picture of the Realizability dock on a 55k net showed "no net".
     auto* timer = new QTimer(&window);
     QObject::connect(timer, &QTimer::timeout, &window, [&window, out, timer] {
-      if (window.isBusy()) return;
+      if (window.isBusy() || window.analysisPanel()->isBusy()) return;
       timer->stop();
       const bool ok = window.grab().save(out);
       std::fprintf(ok ? stdout : stderr, ok ? "wrote %s\n" : "could not write %s\n", qPrintable(out));
