@@ -395,6 +395,7 @@ int main(int argc, char** argv) {
                    peakReset ? residentMiB("VmHWM") - residentBefore : -1.0);
       if (details) {
         for (const auto& [key, value] : admm.result.details) std::fprintf(stderr, "  %s: %g\n", key.c_str(), value);
+        std::fprintf(stderr, "  optimality: %s\n", stationarityText(admm.stationarity).c_str());
         // The run's path: every 50th iteration's objective and constraints.
         for (size_t k = 49; k < admm.result.history.size(); k += 50) {
           const SolverMetrics& m = admm.result.history[k];

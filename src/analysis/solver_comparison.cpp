@@ -82,7 +82,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
         run.toleranceSeconds = m.seconds;
         break;
       }
-    run.stationarity = resultStationarity(*backend, prepared, run.result.positions, req.base.solver);
+    run.stationarity = resultStationarity(*backend, prepared, run.result.positions, req.base.solver, run.result.guardHeldVertices);
     run.net = *prepared.problem.net;
     for (int v = 0; v < run.net.vertexCount(); ++v) run.net.setPosition(v, run.result.positions[v]);
     c.runs.push_back(std::move(run));
@@ -144,7 +144,7 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
   csv.precision(10);
   csv << "backend,version,fairness,closeness,max_edge_error,mean_edge_error,max_shear_violation_deg,mean_deviation,"
          "max_deviation,seconds,setup_seconds,iterations,peak_mib,tolerance_iteration,tolerance_seconds,converged,stop_reason,"
-         "unbalanced_force_relative,held_corners,held_contacts,worst_i,worst_j\n";
+         "unbalanced_force_relative,held_corners,held_contacts,worst_i,worst_j,guard_held,unbalanced_with_guard_held_pinned\n";
   for (const BackendRun& r : c.runs) {
     const SolverMetrics& m = r.result.history.empty() ? SolverMetrics{} : r.result.history.back();
     csv << r.backend << ",\"" << r.version << "\"," << m.fairness << "," << m.closeness << "," << m.maxEdgeError << ","
@@ -154,8 +154,10 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
         << r.result.stopReason << "\",";
     if (r.stationarity.measured)
       csv << r.stationarity.relative() << "," << r.stationarity.heldCorners << "," << r.stationarity.heldContacts << ","
-          << (r.stationarity.worstVertex >= 0 ? std::to_string(r.stationarity.worstI) + "," + std::to_string(r.stationarity.worstJ) : ",");
-    else csv << ",,,,";  // not measured: empty
+          << (r.stationarity.worstVertex >= 0 ? std::to_string(r.stationarity.worstI) + "," + std::to_string(r.stationarity.worstJ) : ",")
+          << "," << r.stationarity.guardHeld << ",";
+    else csv << ",,,,,,";  // not measured: empty
+    if (r.stationarity.measured && r.stationarity.guardHeld > 0) csv << r.stationarity.guardPinnedRelative;
     csv << "\n";
   }
   writeAtomically(d.filePath("summary.csv"), csv.str());
@@ -200,6 +202,11 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
                             {"worstVertexIJ", r.stationarity.measured && r.stationarity.worstVertex >= 0
                                                 ? QJsonValue(QJsonArray{r.stationarity.worstI, r.stationarity.worstJ})
                                                 : QJsonValue()},
+                            // the vertices the crossing guard held, and the residual with them pinned
+                            {"guardHeldVertices", r.stationarity.guardHeld},
+                            {"unbalancedWithGuardHeldPinned", r.stationarity.measured && r.stationarity.guardHeld > 0
+                                                                  ? QJsonValue(r.stationarity.guardPinnedRelative)
+                                                                  : QJsonValue()},
                             {"notHonoured", notes},
                             {"details", details},
                             {"history", history}});

@@ -401,6 +401,10 @@ class TestCli : public QObject {
     for (const auto& run : runs) {
       const QJsonObject o = run.toObject();
       QVERIFY(o["unbalancedForceRelative"].isDouble() && o["heldContacts"].isDouble());
+      // … and how many vertices the crossing guard held, with the residual
+      // measured again with them pinned only where there are any.
+      QVERIFY(o["guardHeldVertices"].isDouble());
+      QCOMPARE(o["unbalancedWithGuardHeldPinned"].isDouble(), o["guardHeldVertices"].toInt() > 0);
       const QJsonArray worst = o["worstVertexIJ"].toArray();
       QCOMPARE(worst.size(), 2);
     }

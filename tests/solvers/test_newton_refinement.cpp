@@ -5,8 +5,10 @@
 // stop; it keeps the constraints, leaves pins alone, never returns a worse
 // net, and stops before a step its crossing guard refuses.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <set>
 #include <thread>
 
 #include "io/mesh_io.h"
@@ -165,6 +167,13 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(refusals > 0);
     QVERIFY2(r.accepted, r.rejected.c_str());
     QVERIFY((x[watched] - admm[watched]).norm() <= 1e-4 * ell);
+    // The kept result says which vertices the guard held (for the KKT
+    // residual, which takes them as pinned): the watched one and its
+    // neighbours, each once.
+    const std::vector<int>& held = r.heldNetVertices;
+    QVERIFY(std::find(held.begin(), held.end(), watched) != held.end());
+    QCOMPARE(static_cast<int>(held.size()), r.heldVertices);
+    QCOMPARE(static_cast<int>(std::set<int>(held.begin(), held.end()).size()), r.heldVertices);
     const double freeGain = unguarded.objectiveBefore - unguarded.objectiveAfter, gain = r.objectiveBefore - r.objectiveAfter;
     QVERIFY2(gain >= 0.5 * freeGain, qPrintable(QString("%1 against %2 unguarded").arg(gain).arg(freeGain)));
   }

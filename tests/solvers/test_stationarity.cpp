@@ -171,6 +171,35 @@ class TestStationarity : public QObject {
     QVERIFY(std::abs(off.relative() - 1) < 1e-10);
   }
 
+  // Where the Newton stage held vertices against a crossing, the guard is a
+  // constraint with no row: the residual is measured again with them
+  // pinned. Closeness alone (w_fair = 0) pulls one lifted vertex of a planar
+  // net back: its force is the only one, so with it held nothing is left.
+  void theCrossingGuardsHeldVerticesAreMeasuredAsPinned() {
+    Fixture f = pinnedPlaneFixture(10, 5, kPi / 2 - 0.3);
+    PreparedProblem prepared;
+    prepared.problem = problemFor(f, {0, 1.0, kPi / 4, {}});
+    prepared.start = positions(f.net);
+    std::vector<Vec3> x = prepared.start;
+    const int lifted = 5 * 11 + 5;
+    x[lifted].z() += 0.2;
+    const auto admm = SolverRegistry::global().get("admm");
+    const SolverOptions o;
+    const Stationarity plain = resultStationarity(*admm, prepared, x, o);
+    QVERIFY2(plain.relative() > 0.1, qPrintable(QString::number(plain.relative())));
+    QCOMPARE(plain.guardHeld, 0);
+    QVERIFY(!QString::fromStdString(stationarityText(plain)).contains("crossing guard"));
+    const Stationarity guarded = resultStationarity(*admm, prepared, x, o, {lifted, lifted, -3});
+    QCOMPARE(guarded.relative(), plain.relative());  // the run's own residual is unchanged
+    QCOMPARE(guarded.guardHeld, 1);                  // counted once; no such vertex is ignored
+    QVERIFY2(guarded.guardPinnedRelative < 1e-12, qPrintable(QString::number(guarded.guardPinnedRelative)));
+    QVERIFY(QString::fromStdString(stationarityText(guarded))
+                .contains("with the 1 vertex the crossing guard held taken as pinned"));
+    // Held elsewhere, the force is still there.
+    const Stationarity elsewhere = resultStationarity(*admm, prepared, x, o, {2 * 11 + 2});
+    QVERIFY2(elsewhere.guardPinnedRelative > 0.1, qPrintable(QString::number(elsewhere.guardPinnedRelative)));
+  }
+
   // Where the force is left says where to look: a shaken cap leaves it all
   // over the net, one vertex moved off a stationary planar net leaves it
   // there (and the text says so).

@@ -205,6 +205,7 @@ class AdmmBackend final : public SolverBackend {
     if (!r.refinement.skipped.empty()) r.stopReason += "; not refined by Newton steps: " + r.refinement.skipped;
     SolveResult out = std::move(r);  // ADMM's statistics go in as details
     out.backend = name();
+    if (r.refinement.accepted) out.guardHeldVertices = r.refinement.heldNetVertices;
     out.details = {{"penalty μ", solver.penalty()},
                    {"factorization (s)", r.factorSeconds},
                    {"Anderson steps rejected", static_cast<double>(r.andersonRejected)}};

@@ -808,6 +808,9 @@ struct NewtonStage {
     }
     report.accepted = true;
     report.objectiveAfter = after.objective();
+    report.heldNetVertices.clear();
+    for (int k = 0; k < n; ++k)
+      if (held[k]) report.heldNetVertices.push_back(p.vertexOf[k]);
     x.swap(y);
     report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return;
@@ -890,6 +893,7 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     x.swap(hopped);
     report.accepted = true;
     report.hopAccepted = true;
+    report.heldNetVertices = b.heldNetVertices;
     report.objectiveAfter = b.objectiveAfter;
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

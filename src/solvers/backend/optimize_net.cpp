@@ -49,7 +49,8 @@ namespace {
 // at `start` are the design's overlaps (no rows).
 Stationarity stationarityWithContacts(const WireMeshProblem& p, const std::vector<Vec3>& positions, const std::vector<Vec3>& start,
                                       double clearance, double exemptBelow, const SolverOptions& options,
-                                      const std::vector<std::pair<int, int>>* startCrossings = nullptr) {
+                                      const std::vector<std::pair<int, int>>* startCrossings = nullptr,
+                                      const std::vector<int>& guardHeld = {}) {
   std::vector<ConstraintRow> contacts;
   if (clearance > 0 && static_cast<int>(positions.size()) == p.vertexCount && static_cast<int>(start.size()) == p.vertexCount) {
     std::vector<char> movable(p.vertexCount, 0);
@@ -59,7 +60,23 @@ Stationarity stationarityWithContacts(const WireMeshProblem& p, const std::vecto
                                     startCrossings);
     contacts = separation.contactRows(positions, 1.05 * delta);
   }
-  return stationarityOrNot(p, positions, options.shearToleranceDeg, nullptr, contacts.empty() ? nullptr : &contacts);
+  const std::vector<ConstraintRow>* rows = contacts.empty() ? nullptr : &contacts;
+  Stationarity out = stationarityOrNot(p, positions, options.shearToleranceDeg, nullptr, rows);
+  // The guard's held vertices as pinned: the residual that is not its reaction.
+  std::vector<char> fixed(p.vertexOf.size(), 0);
+  int held = 0;
+  for (int v : guardHeld) {
+    const int k = v >= 0 && v < static_cast<int>(p.variableOf.size()) ? p.variableOf[v] : -1;
+    if (k >= 0 && !fixed[k]) fixed[k] = 1, ++held;
+  }
+  if (out.measured && held > 0) {
+    const Stationarity pinned = stationarityOrNot(p, positions, options.shearToleranceDeg, &fixed, rows);
+    if (pinned.measured) {
+      out.guardHeld = held;
+      out.guardPinnedRelative = pinned.relative();
+    }
+  }
+  return out;
 }
 
 double clearanceOf(const SolverBackend& backend, const SolverOptions& options) {
@@ -71,10 +88,12 @@ double clearanceOf(const SolverBackend& backend, const SolverOptions& options) {
 }  // namespace
 
 Stationarity resultStationarity(const SolverBackend& backend, const PreparedProblem& prepared,
-                                const std::vector<Vec3>& positions, const SolverOptions& options) {
+                                const std::vector<Vec3>& positions, const SolverOptions& options,
+                                const std::vector<int>& guardHeld) {
   // The start decides which contacts are constraints: those inside its
   // overlaps slide (wire_separation.h).
-  return stationarityWithContacts(prepared.problem, positions, prepared.start, clearanceOf(backend, options), 1, options);
+  return stationarityWithContacts(prepared.problem, positions, prepared.start, clearanceOf(backend, options), 1, options, nullptr,
+                                  guardHeld);
 }
 
 Stationarity savedNetStationarity(const DocumentState& state, int net, const std::vector<std::pair<int, int>>* crossings) {
@@ -130,7 +149,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   // every backend, corners within the shear tolerance counting as at γmax.
   if (out.result.stopReason != "cancelled" && !out.result.history.empty()) {
     const auto t = std::chrono::steady_clock::now();
-    out.stationarity = resultStationarity(*backend, prepared, out.result.positions, req.solver);
+    out.stationarity = resultStationarity(*backend, prepared, out.result.positions, req.solver, out.result.guardHeldVertices);
     out.result.details.emplace_back("stationarity (s)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
   }
   for (int v = 0; v < out.net.vertexCount(); ++v) out.net.setPosition(v, out.result.positions[v]);

@@ -52,9 +52,13 @@ PreparedProblem prepareProblem(const DocumentState& state, const OptimizeRequest
 // holds wires apart (its "clearance" option, × ℓ, above 0: ADMM's 0.1 by
 // default) its contacts within 5% of δ are inequality rows too: the
 // Newton stage refuses a step that brings one nearer than that, and ADMM
-// pushes them to δ. An unmeasurable result (Numerical) is returned unmeasured.
+// pushes them to δ. Where the backend held vertices against crossings
+// (`guardHeld`, SolveResult::guardHeldVertices) it is measured again with
+// them pinned (Stationarity::guardPinnedRelative). An unmeasurable result
+// (Numerical) is returned unmeasured.
 Stationarity resultStationarity(const SolverBackend& backend, const PreparedProblem& prepared,
-                                const std::vector<Vec3>& positions, const SolverOptions& options);
+                                const std::vector<Vec3>& positions, const SolverOptions& options,
+                                const std::vector<int>& guardHeld = {});
 
 // The KKT residual of a design's net as it is, against the problem
 // "optimize" with the design's settings would solve (the default backend's

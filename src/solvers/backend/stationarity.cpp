@@ -209,6 +209,11 @@ std::string stationarityText(const Stationarity& s) {
                   s.worstI, s.worstJ, 100 * s.topPercentShare);
     out += text;
   }
+  if (s.guardHeld > 0) {
+    std::snprintf(text, sizeof text, "; %.3g%% with the %d %s the crossing guard held taken as pinned", 100 * s.guardPinnedRelative,
+                  s.guardHeld, s.guardHeld == 1 ? "vertex" : "vertices");
+    out += text;
+  }
   return out;
 }
 
