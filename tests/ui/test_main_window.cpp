@@ -827,6 +827,25 @@ class TestMainWindow : public QObject {
     const int live = r->table1->vertices;
     QCOMPARE(a->histogramCount(0), live);
     QCOMPARE(a->histogramCount(1), live);
+    // A narrow dock stacks the histograms, each the dock's width; a wide one
+    // puts them side by side. Neither is narrower than kChartWidth then.
+    auto* shear = a->findChild<QWidget*>("shearChart");
+    auto* deviation = a->findChild<QWidget*>("deviationChart");
+    QVERIFY(shear && deviation);
+    // Floated, so its size is the test's to set.
+    auto* dock = w_->findChild<QDockWidget*>("dockAnalysis");
+    dock->show();
+    dock->setFloating(true);
+    for (const int width : {2 * AnalysisPanel::kChartWidth - 100, 3 * AnalysisPanel::kChartWidth}) {
+      dock->resize(width, 1200);
+      QTRY_COMPARE(a->chartsStacked(), a->width() < 2 * AnalysisPanel::kChartWidth + 40);
+      QTRY_VERIFY2(a->chartsStacked() ? deviation->geometry().top() >= shear->geometry().bottom()
+                                      : deviation->geometry().left() >= shear->geometry().right(),
+                   qPrintable(QString("panel %1 px wide").arg(a->width())));
+      QVERIFY2(shear->width() >= std::min(AnalysisPanel::kChartWidth, a->width() - 40), qPrintable(QString::number(shear->width())));
+    }
+    QVERIFY2(!a->chartsStacked(), qPrintable(QString("panel %1 px in a dock of %2").arg(a->width()).arg(dock->width())));  // the wide dock
+    dock->setFloating(false);
     // The optimized net is Chebyshev to the tolerance only: the identity holds
     // up to its cells' opposite-angle gaps.
     if (r->hazzidakis) {

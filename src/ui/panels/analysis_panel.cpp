@@ -1,5 +1,6 @@
 #include "ui/panels/analysis_panel.h"
 
+#include <QBoxLayout>
 #include <QCheckBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -7,6 +8,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QProgressBar>
+#include <QResizeEvent>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTableWidget>
@@ -129,15 +131,18 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
       tr("Mark the vertices where the net is least balanced in the 3D view (blue points)"),
       [](const AnalysisResult& r) { return r.unbalancedLocations; }, DesignScene::kUnbalancedMarker,
       tr("Marked the %1 least balanced vertices in blue"));
-  auto* charts = new QHBoxLayout();
+  charts_ = new QBoxLayout(QBoxLayout::LeftToRight);
   shearChart_ = new QChartView(this);
   deviationChart_ = new QChartView(this);
+  shearChart_->setObjectName("shearChart");
+  deviationChart_->setObjectName("deviationChart");
   for (QChartView* v : {shearChart_, deviationChart_}) {
     v->setMinimumHeight(180);
     v->setRenderHint(QPainter::Antialiasing);
-    charts->addWidget(v);
+    charts_->addWidget(v);
   }
-  layout->addLayout(charts, 1);
+  layout->addLayout(charts_, 1);
+  arrangeCharts();
 
   debounce_ = new QTimer(this);
   debounce_->setSingleShot(true);
@@ -352,6 +357,21 @@ void AnalysisPanel::show(const AnalysisResult& r) {
     deviationChart_->setChart(deviation);
     delete old;
   }
+}
+
+// The dock is often a third of the window or less: side by side, each
+// histogram got under 150 pixels at 1500 × 1700 and its title and axes were
+// elided to "…". Stacked, each takes the dock's width.
+void AnalysisPanel::arrangeCharts() {
+  const QBoxLayout::Direction d = width() < 2 * kChartWidth + 40 ? QBoxLayout::TopToBottom : QBoxLayout::LeftToRight;
+  if (charts_->direction() != d) charts_->setDirection(d);
+}
+
+bool AnalysisPanel::chartsStacked() const { return charts_->direction() == QBoxLayout::TopToBottom; }
+
+void AnalysisPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  arrangeCharts();
 }
 
 }  // namespace wm::ui

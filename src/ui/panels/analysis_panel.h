@@ -15,10 +15,12 @@
 #include "analysis/design_analysis.h"
 #include "ui/models/background_job.h"
 
+class QBoxLayout;
 class QCheckBox;
 class QChartView;
 class QLabel;
 class QProgressBar;
+class QResizeEvent;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
@@ -43,6 +45,11 @@ class AnalysisPanel : public QWidget {
   int netIndex() const;  // the net the dock shows (−1: none)
   void setCurvatureColouring(bool on);
   int histogramCount(int which) const;  // 0 shear, 1 deviation: the vertices plotted
+  // Whether the two histograms are stacked (a narrow dock) rather than side
+  // by side: each keeps at least kChartWidth pixels, or its title and axis
+  // labels would be elided.
+  bool chartsStacked() const;
+  static constexpr int kChartWidth = 320;
 
  public slots:
   void refresh();       // recompute now (or as soon as the running one ends)
@@ -60,6 +67,12 @@ class AnalysisPanel : public QWidget {
   void schedule();
   void finished();
   void show(const AnalysisResult& r);
+  void arrangeCharts();
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
 
   Document* doc_;
   DesignScene* scene_;
@@ -75,6 +88,7 @@ class AnalysisPanel : public QWidget {
   QPushButton* markCrossings_;    // marks them in 3D
   QLabel* optimality_;            // the net's KKT residual (stationarity.h) and where it is largest
   QPushButton* markUnbalanced_;   // marks those vertices in 3D
+  QBoxLayout* charts_;
   QChartView* shearChart_;
   QChartView* deviationChart_;
   QTimer* debounce_;
