@@ -202,7 +202,7 @@ void writeComparisonData(const SolverComparison& c, const QString& dir) {
                             {"worstVertexIJ", r.stationarity.measured && r.stationarity.worstVertex >= 0
                                                 ? QJsonValue(QJsonArray{r.stationarity.worstI, r.stationarity.worstJ})
                                                 : QJsonValue()},
-                            // the vertices the crossing guard held, and the residual with them pinned
+                            // the vertices where the crossing guard refused steps, and the residual with them pinned
                             {"guardHeldVertices", r.stationarity.guardHeld},
                             {"unbalancedWithGuardHeldPinned", r.stationarity.measured && r.stationarity.guardHeld > 0
                                                                   ? QJsonValue(r.stationarity.guardPinnedRelative)

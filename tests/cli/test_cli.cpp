@@ -401,7 +401,7 @@ class TestCli : public QObject {
     for (const auto& run : runs) {
       const QJsonObject o = run.toObject();
       QVERIFY(o["unbalancedForceRelative"].isDouble() && o["heldContacts"].isDouble());
-      // … and how many vertices the crossing guard held, with the residual
+      // … and at how many vertices the crossing guard refused steps, with the residual
       // measured again with them pinned only where there are any.
       QVERIFY(o["guardHeldVertices"].isDouble());
       QCOMPARE(o["unbalancedWithGuardHeldPinned"].isDouble(), o["guardHeldVertices"].toInt() > 0);

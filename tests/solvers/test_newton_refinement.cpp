@@ -490,6 +490,30 @@ class TestNewtonRefinement : public QObject {
     QVERIFY2(m.objective() < 0.995 * exact.objectiveAfter,
              qPrintable(QString("%1 after the hop, %2 at the exact steps' end").arg(m.objective()).arg(exact.objectiveAfter)));
     QVERIFY(newSelfIntersectionPairs(findSelfIntersections(f.net, start), findSelfIntersections(f.net, y)).empty());
+    QVERIFY(hop.heldNetVertices.empty());  // no guard refused anything
+    // A trial of the continuation the guard refuses is shortened, not held,
+    // but the kept result still names where it was refused (the KKT
+    // residual takes those vertices as the guard's).
+    // The guard refuses once, the first time it is asked after the
+    // continuation's first step (the exact steps before the hop would hold).
+    const int watched = p.vertexOf[p.vertexOf.size() / 2];
+    bool inHop = false, refused = false;
+    RefinementSettings gs = hs;
+    gs.proceed = [&](int, SolverStage stage, const std::vector<Vec3>&) {
+      inHop = inHop || stage == SolverStage::BasinHop;
+      return true;
+    };
+    std::vector<Vec3> z = x;
+    const RefinementReport guarded = refineToStationaryPoint(p, z, o, gs, [&](const std::vector<Vec3>&) {
+      GuardVerdict v;
+      if (inHop && !refused) v = {true, {watched}}, refused = true;
+      return v;
+    });
+    QVERIFY(refused);
+    QVERIFY2(guarded.hopAccepted, guarded.hopStop.c_str());
+    QCOMPARE(guarded.heldVertices, 0);
+    const std::vector<int>& named = guarded.heldNetVertices;
+    QVERIFY(std::find(named.begin(), named.end(), watched) != named.end());
   }
 
   // Far outside the constraints it does not try (that is ADMM's work).

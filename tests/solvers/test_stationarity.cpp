@@ -194,7 +194,7 @@ class TestStationarity : public QObject {
     QCOMPARE(guarded.guardHeld, 1);                  // counted once; no such vertex is ignored
     QVERIFY2(guarded.guardPinnedRelative < 1e-12, qPrintable(QString::number(guarded.guardPinnedRelative)));
     QVERIFY(QString::fromStdString(stationarityText(guarded))
-                .contains("with the 1 vertex the crossing guard held taken as pinned"));
+                .contains("with the 1 vertex where the crossing guard refused a step taken as pinned"));
     // Held elsewhere, the force is still there.
     const Stationarity elsewhere = resultStationarity(*admm, prepared, x, o, {2 * 11 + 2});
     QVERIFY2(elsewhere.guardPinnedRelative > 0.1, qPrintable(QString::number(elsewhere.guardPinnedRelative)));

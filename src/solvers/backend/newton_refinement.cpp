@@ -350,6 +350,22 @@ struct NewtonStage {
       system->diagonal(k) += 2 * w * p.projection.displacementJacobian(foot);
     }
   }
+  // Where the continuation's guard refused a trial: not held (that froze
+  // stretched wires), but the result's KKT residual takes them as the
+  // guard's, like the held ones.
+  std::vector<char> guarded;
+  void markGuarded(const std::vector<int>& vertices) {
+    if (guarded.empty()) guarded.assign(n, 0);
+    auto mark = [&](int v) {
+      const int k = v >= 0 && v < nv ? p.variableOf[v] : -1;
+      if (k >= 0) guarded[k] = 1;
+    };
+    for (int v : vertices) {
+      mark(v);
+      if (v >= 0 && v < nv)
+        for (int w : neighbours[v]) mark(w);
+    }
+  }
   int holdAround(const std::vector<int>& vertices) {
     int added = 0;
     auto hold = [&](int v) {
@@ -474,7 +490,9 @@ struct NewtonStage {
             trialObjective = objectiveAt(trial, trialFeet);
             trialPhi = trialObjective + mu * penaltyAt(trial);
             if (!(trialPhi < phi)) continue;
-            accepted = !verdictOn(trial).refused;
+            const GuardVerdict verdict = verdictOn(trial);
+            accepted = !verdict.refused;
+            if (verdict.refused) markGuarded(verdict.vertices);
             break;
           }
           if (!accepted) kappa *= 4;
@@ -810,7 +828,7 @@ struct NewtonStage {
     report.objectiveAfter = after.objective();
     report.heldNetVertices.clear();
     for (int k = 0; k < n; ++k)
-      if (held[k]) report.heldNetVertices.push_back(p.vertexOf[k]);
+      if (held[k] || (!guarded.empty() && guarded[k])) report.heldNetVertices.push_back(p.vertexOf[k]);
     x.swap(y);
     report.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return;

@@ -127,10 +127,12 @@ struct RefinementReport {
   double seconds = 0, factorSeconds = 0;
   bool stoppedAtCrossing = false;  // it ended because every step it tried would cross wires
   int heldVertices = 0;   // held where trials crossed wires (with their neighbours)
-  // The net vertices held so in the steps that made the kept result (the
-  // hop's exact steps when its result is kept): a constraint with no row,
-  // the guard's "no new crossings", so the KKT residual takes them as pinned
-  // too (optimize_net.h).
+  // The net vertices where the guard refused a trial in the steps that made
+  // the kept result (the hop's when its result is kept), with their
+  // neighbours: those the exact steps held, and those where the
+  // continuation's trials were shortened. The guard's "no new crossings" is
+  // a constraint with no row, so the KKT residual takes them as pinned too
+  // (optimize_net.h).
   std::vector<int> heldNetVertices;
   std::string stop;       // why the steps ended: "converged", "step limit", "time limit", …
   std::string rejected;   // why the result was not kept ("infeasible", "higher objective", …)

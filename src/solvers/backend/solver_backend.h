@@ -68,8 +68,8 @@ struct SolveResult {
   // Wall time: setting up (building and factoring matrices, ADMM's coarse
   // levels) and solving; together, the backend's whole call.
   double setupSeconds = 0, solveSeconds = 0;
-  // Net vertices the backend held in place where a step would have crossed
-  // wires (ADMM's Newton stage): there the result is balanced by that guard,
+  // Net vertices where a step would have crossed wires and was refused
+  // (ADMM's Newton stage): there the result is balanced by that guard,
   // a constraint of the problem it solved that has no row (optimize_net.h).
   std::vector<int> guardHeldVertices;
   // Backend-specific facts worth a line in a report ("Anderson steps

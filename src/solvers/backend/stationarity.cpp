@@ -210,7 +210,7 @@ std::string stationarityText(const Stationarity& s) {
     out += text;
   }
   if (s.guardHeld > 0) {
-    std::snprintf(text, sizeof text, "; %.3g%% with the %d %s the crossing guard held taken as pinned", 100 * s.guardPinnedRelative,
+    std::snprintf(text, sizeof text, "; %.3g%% with the %d %s where the crossing guard refused a step taken as pinned", 100 * s.guardPinnedRelative,
                   s.guardHeld, s.guardHeld == 1 ? "vertex" : "vertices");
     out += text;
   }

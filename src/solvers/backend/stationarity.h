@@ -54,12 +54,12 @@ struct Stationarity {
   // size, and noise over noise would read as any percentage.
   double negligibleForce = 0;
   bool measured = false;       // set by measureStationarity (a run may not have been measured)
-  // The same residual with the vertices the backend's crossing guard held
-  // (SolveResult::guardHeldVertices) taken as pinned, measured where there
-  // are any (guardHeld > 0): what is left once that guard's reaction, a
-  // constraint with no row, is counted. On the bench it explains little
-  // (the facade 0.89% → 0.82%, the cap 9.5% → 8.8%, the mushroom's 1.56%
-  // unchanged; the bull's kept hop held none): it rules the guard out.
+  // The same residual with the vertices where the backend's crossing guard
+  // refused a step (SolveResult::guardHeldVertices) taken as pinned,
+  // measured where there are any (guardHeld > 0): what is left once that
+  // guard's reaction, a constraint with no row, is counted. The bull's 20k
+  // net: 2.86% → 1.9% (its wire i = 1 is held off crossing the net's far
+  // end, docs/solvers.md); the facade 0.89% → 0.82%, the cap 9.5% → 8.8%.
   int guardHeld = 0;
   double guardPinnedRelative = 0;
   // unbalancedForce / objectiveForce; 0 when there is no force to balance.
@@ -105,8 +105,8 @@ Stationarity stationarityOrNot(const WireMeshProblem& p, const std::vector<Vec3>
 // of the objective's (KKT residual; 99 corners held at γmax, 12 wire
 // contacts at the clearance); largest at net vertex (12, 40), 97% of it on
 // the 1% most unbalanced vertices" (where, once over 0.1%), then "; 0.04%
-// with the 22 vertices the crossing guard held taken as pinned" where it
-// held some, or "not measured".
+// with the 22 vertices where the crossing guard refused a step taken as
+// pinned" where it refused some, or "not measured".
 std::string stationarityText(const Stationarity& s);
 
 // The percentage alone, for tables: "0.58", or "n/a" when not measured.
