@@ -9,6 +9,8 @@
 #include "solver_fixtures.h"
 #include "standard_problem.h"
 #include "solvers/admm/coarse_to_fine.h"
+#include "document/document.h"
+#include "solvers/backend/optimize_net.h"
 #include "solvers/backend/solver_backend.h"
 #include "test_support.h"
 
@@ -221,6 +223,24 @@ class TestCoarseToFine : public QObject {
     const SolveResult stopped = admm->solve(p, start, o, [&](const SolverMetrics&, const std::vector<Vec3>&) { return ++calls < 3; });
     QCOMPARE(QString::fromStdString(stopped.stopReason), QString("cancelled (in the coarse levels)"));
     QCOMPARE(stopped.positions, start);
+
+    // Through the document's optimize: a Stop in the levels is a Stop, so
+    // nothing is polished or measured after it (the user waits for neither).
+    DocumentState state;
+    state.guide = std::make_shared<GuideSurface>(f.guide);
+    NetLayer layer;
+    layer.net = f.net;
+    state.nets.push_back(layer);
+    state.settings.edgeLength = f.net.edgeLength();
+    OptimizeRequest req = optimizeRequestFrom(state.settings, 0);
+    req.solver = o;
+    calls = 0;
+    const OptimizeOutcome outcome =
+        runOptimization(state, req, [&](const SolverMetrics&, const std::vector<Vec3>&) { return ++calls < 3; });
+    QVERIFY2(outcome.result.stopReason.rfind("cancelled", 0) == 0, outcome.result.stopReason.c_str());
+    QVERIFY(!outcome.stationarity.measured);
+    for (const auto& [k, v] : outcome.result.details) QVERIFY2(k.rfind("constraint polish", 0) != 0, k.c_str());
+    for (int v = 0; v < outcome.net.vertexCount(); ++v) QCOMPARE(outcome.net.vertices()[v].position, start[v]);
   }
 
   // A start carried up that is no net ends the climb at once, before the

@@ -116,7 +116,11 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   // Feasible where a small step makes it so (§4.2.4's constraints are what is
   // fabricated): the polish moves a slightly infeasible result by the least
   // displacement that meets them, for every backend alike.
-  if (req.solver.polish && out.result.stopReason != "cancelled" && !out.result.history.empty()) {
+  // A Stop anywhere in the run (ADMM's iterations, "cancelled"; its coarse
+  // levels, "cancelled (in the coarse levels)") keeps the result as it was:
+  // no polish, and no residual to wait for (2.7 s at 230k) after a Stop.
+  const bool cancelled = out.result.stopReason.rfind("cancelled", 0) == 0;
+  if (req.solver.polish && !cancelled && !out.result.history.empty()) {
     const std::vector<Vec3> unpolished = out.result.positions;
     PolishReport polish = polishConstraints(prepared.problem, out.result.positions, req.solver);
     // The polish moves by less than a few percent of ℓ, but where wires are
@@ -147,7 +151,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   // Whether the result is a stationary point, not only where the steps
   // stopped mattering (issue 12's "real convergence"): the same measure for
   // every backend, corners within the shear tolerance counting as at γmax.
-  if (out.result.stopReason != "cancelled" && !out.result.history.empty()) {
+  if (!cancelled && !out.result.history.empty()) {
     const auto t = std::chrono::steady_clock::now();
     out.stationarity = resultStationarity(*backend, prepared, out.result.positions, req.solver, out.result.guardHeldVertices);
     out.result.details.emplace_back("stationarity (s)", std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count());
