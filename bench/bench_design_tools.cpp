@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/design_analysis.h"
 #include "design/example_guides.h"
 #include "design/net_edits.h"
 #include "design/net_selection.h"
@@ -23,6 +24,7 @@
 #include "operations/paint_weights.h"
 
 #include "bench_timing.h"
+#include "standard_problem.h"
 
 using namespace wm;
 
@@ -93,6 +95,25 @@ int main(int argc, char** argv) {
           subdivideInDocument(doc, 0);
           doc.undoStack()->undo();
         }, [&] { return std::string(""); });
+  }
+  // The Analysis dock after an edit (the whole analysis) and after a new
+  // Hazzidakis rectangle alone (the net-wide parts reused: design_analysis.h),
+  // on the standard problem's lifted grids.
+  for (int n : {122, 244, 480}) {
+    DocumentState s;
+    s.guide = std::make_shared<GuideSurface>(bench::unitSphereGuide());
+    s.nets.push_back(NetLayer{"grid", bench::sphereGridNet(n), true});
+    s.settings.edgeLength = s.nets[0].net.edgeLength();
+    const ParamRect whole = *defaultCheckRectangle(s.nets[0].net);
+    const ParamRect part{whole.i0, whole.j0, whole.i0 + whole.width() / 2, whole.j1};
+    const int nv = s.nets[0].net.vertexCount();
+    row("analyzeDesign (after an edit: everything)", nv, std::max(1, repeats / 2), [&] { analyzeDesign(s, 0, whole); });
+    NetAnalysisCache cache;
+    analyzeDesign(s, 0, whole, {}, &cache);
+    bool flip = false;
+    row("analyzeDesign, a new rectangle (net-wide parts reused)", nv, repeats, [&] {
+      analyzeDesign(s, 0, (flip = !flip) ? part : whole, {}, &cache);
+    }, [&] { return std::to_string(cache.reused) + " reused"; });
   }
   for (int res : {100, 200}) {
     Document doc;

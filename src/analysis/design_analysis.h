@@ -6,10 +6,12 @@
 // workbench runs it off the UI thread and the CLI and reports call it as is.
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/curvature.h"
 #include "analysis/curvature_budget.h"
 #include "analysis/distributions.h"
 #include "analysis/hazzidakis.h"
@@ -52,9 +54,36 @@ struct AnalysisResult {
   std::vector<double> curvatureDensity;  // per guide vertex: K_v / (its third of the incident area)
 };
 
+// What the analysis computes from the guide, one net, the settings, the
+// weights and the region alone, whatever rectangle or scan is asked: the
+// budget, the distributions, Table 1, the self-intersections, the overlaps,
+// the KKT residual, and the guide's curvature and vertex → cell assignment
+// the Hazzidakis check reads. Kept between calls (the Analysis dock keeps
+// one), so moving the check's rectangle does not measure the whole net
+// again: 5.5 s for `analyze` of a 126k-vertex net, most of it these parts.
+// One analysis at a time may use a cache.
+struct NetAnalysisCache {
+  bool valid = false;
+  // The inputs it was made from (the net by value: a copy of what was
+  // measured, so any edit to it, even one that keeps its size, misses).
+  std::shared_ptr<const GuideSurface> guide;
+  bool hasNet = false;
+  ChebyshevNet net;
+  DesignSettings settings;
+  GuideWeights weights;
+  std::vector<char> region;
+  // What they gave.
+  AnalysisResult netParts;
+  VertexCurvature curvature;
+  std::vector<int> nearest;
+  int reused = 0;  // analyses that took these parts from here (for tests and benches)
+};
+
 // `net` < 0 or no nets: the guide's budget only; no `rect`: no Hazzidakis check.
+// With `cache`, the net-wide parts come from it when its inputs are this
+// call's, and are stored in it otherwise.
 AnalysisResult analyzeDesign(const DocumentState& state, int net, const std::optional<ParamRect>& rect,
-                             const AnalysisExtras& extras = {});
+                             const AnalysisExtras& extras = {}, NetAnalysisCache* cache = nullptr);
 
 
 }  // namespace wm

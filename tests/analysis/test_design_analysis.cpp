@@ -66,6 +66,45 @@ class TestDesignAnalysis : public QObject {
              qPrintable(QString("%1 after, %2 before").arg(after.stationarity->relative()).arg(before.stationarity->relative())));
   }
 
+  // The Analysis dock keeps the net-wide parts: a new rectangle alone
+  // reuses them and its check is the one a fresh analysis makes; any edit
+  // of the net (one vertex moved), of the settings or of the weights
+  // measures again.
+  void aNewRectangleReusesTheNetsPartsAndAnEditDoesNot() {
+    DocumentState s = test::capCauchyDesign();
+    NetAnalysisCache cache;
+    const ParamRect whole = *defaultCheckRectangle(s.nets[0].net);
+    const ParamRect part{whole.i0, whole.j0, whole.i0 + whole.width() / 2, whole.j0 + whole.height() / 2};
+    const AnalysisResult first = analyzeDesign(s, 0, whole, {}, &cache);
+    QCOMPARE(cache.reused, 0);
+    const AnalysisResult moved = analyzeDesign(s, 0, part, {}, &cache);
+    QCOMPARE(cache.reused, 1);
+    const AnalysisResult fresh = analyzeDesign(s, 0, part);
+    QVERIFY(moved.hazzidakis && fresh.hazzidakis);
+    QCOMPARE(moved.hazzidakis->rect.i1, part.i1);
+    QCOMPARE(moved.hazzidakis->identityResidual, fresh.hazzidakis->identityResidual);
+    QCOMPARE(moved.hazzidakis->guideCurvatureCells, fresh.hazzidakis->guideCurvatureCells);
+    QCOMPARE(moved.stationarity->relative(), fresh.stationarity->relative());
+    QCOMPARE(moved.selfIntersections->pairs, fresh.selfIntersections->pairs);
+    QCOMPARE(moved.budget.covered->total, fresh.budget.covered->total);
+    QCOMPARE(moved.distributions->shear.total, fresh.distributions->shear.total);
+
+    // One vertex moved by a thousandth of ℓ: measured again.
+    const int v = s.nets[0].net.vertexCount() / 2;
+    s.nets[0].net.setPosition(v, s.nets[0].net.position(v) + Vec3(0, 0, 1e-3 * s.nets[0].net.edgeLength()));
+    const AnalysisResult edited = analyzeDesign(s, 0, part, {}, &cache);
+    QCOMPARE(cache.reused, 1);
+    QVERIFY(edited.stationarity->relative() != moved.stationarity->relative());
+    QCOMPARE(analyzeDesign(s, 0, whole, {}, &cache).stationarity->relative(), edited.stationarity->relative());
+    QCOMPARE(cache.reused, 2);
+    s.settings.shearLimit *= 0.9;
+    analyzeDesign(s, 0, whole, {}, &cache);
+    QCOMPARE(cache.reused, 2);
+    s.weights = GuideWeights(std::vector<double>(s.guide->vertexCount(), 2.0), s.guide->vertexCount());
+    analyzeDesign(s, 0, whole, {}, &cache);
+    QCOMPARE(cache.reused, 2);
+  }
+
   // Without a net there is nothing to measure, and no error either.
   void withoutANetThereIsNoOptimalityLine() {
     DocumentState s = planarDesign(0);

@@ -827,6 +827,16 @@ class TestMainWindow : public QObject {
     const int live = r->table1->vertices;
     QCOMPARE(a->histogramCount(0), live);
     QCOMPARE(a->histogramCount(1), live);
+    // A new rectangle alone does not measure the full net again.
+    const int reused = a->reusedNetAnalyses();
+    const ParamRect full = a->rectangle();
+    a->setRectangle({full.i0, full.j0, full.i0 + std::max(1, full.width() / 2), full.j1});
+    QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy() && a->result() && a->result()->hazzidakis &&
+                                 a->result()->hazzidakis->rect.i1 == full.i0 + std::max(1, full.width() / 2),
+                             20000);
+    QCOMPARE(a->reusedNetAnalyses(), reused + 1);
+    a->setRectangle(full);
+    QTRY_VERIFY_WITH_TIMEOUT(!a->isBusy() && a->result()->hazzidakis && a->result()->hazzidakis->rect.i1 == full.i1, 20000);
     // A narrow dock stacks the histograms, each the dock's width; a wide one
     // puts them side by side. Neither is narrower than kChartWidth then.
     auto* shear = a->findChild<QWidget*>("shearChart");

@@ -217,7 +217,9 @@ void AnalysisPanel::refresh() {
   const int net = net_->currentIndex();
   runningNet_ = net;
   pending_ = std::make_shared<AnalysisResult>();
-  job_.start([state, net, rect, out = pending_](const std::atomic<bool>&) { *out = analyzeDesign(*state, net, rect); });
+  job_.start([state, net, rect, out = pending_, cache = netCache_](const std::atomic<bool>&) {
+    *out = analyzeDesign(*state, net, rect, {}, cache.get());
+  });
 }
 
 void AnalysisPanel::wholeNet() {

@@ -49,6 +49,9 @@ class AnalysisPanel : public QWidget {
   // by side: each keeps at least kChartWidth pixels, or its title and axis
   // labels would be elided.
   bool chartsStacked() const;
+  // Analyses that took the net-wide parts from the last one (a rectangle
+  // changed, nothing else); read it while no analysis runs.
+  int reusedNetAnalyses() const { return netCache_->reused; }
   static constexpr int kChartWidth = 320;
 
  public slots:
@@ -92,6 +95,9 @@ class AnalysisPanel : public QWidget {
   QChartView* shearChart_;
   QChartView* deviationChart_;
   QTimer* debounce_;
+  // The net-wide parts of the last analysis (design_analysis.h): a change of
+  // the rectangle alone reuses them. Used by one job at a time.
+  std::shared_ptr<NetAnalysisCache> netCache_ = std::make_shared<NetAnalysisCache>();
   BackgroundJob job_;
   std::shared_ptr<AnalysisResult> pending_;  // what the running job writes
   bool again_ = false;
