@@ -97,66 +97,82 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
   std::vector<char> held(rows.size(), 1);
 
   Eigen::VectorXd force = g;  // ∇f + Jᵀλ for the rows held
-  // Releasing only (never taking a corner back) ends within as many rounds
-  // as there are corners; ten rounds bound the cost,
-  // and a corner still negative after them is counted as held.
-  for (int round = 0; round < 10; ++round) {
-    std::vector<int> rowIndex;  // solved row → rows[]
-    for (int q = 0; q < static_cast<int>(rows.size()); ++q)
-      if (held[q]) rowIndex.push_back(q);
-    const int m = static_cast<int>(rowIndex.size());
-    if (m == 0) {
-      force = g;
-      break;
-    }
+  const int m = static_cast<int>(rows.size());
+  if (m > 0) {
+    // J over every row, once; a released row's entries are kept as zeros,
+    // so JJᵀ has one pattern in every round and CHOLMOD analyses it once
+    // (the 230k lifted grid: six rounds of 2.1 s each, the analysis a third
+    // of it, when every round was factored anew). A released row is then
+    // decoupled, with only the ε below on its diagonal and no right-hand
+    // side: its λ is 0.
     std::vector<Eigen::Triplet<double, int>> entries;
     entries.reserve(9 * static_cast<size_t>(m));
-    for (int i = 0; i < m; ++i) {
-      const ConstraintRow& r = rows[rowIndex[i]];
+    for (int q = 0; q < m; ++q) {
+      const ConstraintRow& r = rows[q];
       for (int a = 0; a < r.count; ++a) {
         if (!isFree(r.vertex[a])) continue;
         const int k = p.variableOf[r.vertex[a]];
         for (int d = 0; d < 3; ++d)
-          if (r.grad[a][d] != 0) entries.emplace_back(i, 3 * k + d, r.grad[a][d]);
+          if (r.grad[a][d] != 0) entries.emplace_back(q, 3 * k + d, r.grad[a][d]);
       }
     }
-    SparseMatrix jac(m, 3 * n);
+    // Row-major, so a row's entries are contiguous to zero.
+    Eigen::SparseMatrix<double, Eigen::RowMajor, int> jac(m, 3 * n);
     jac.setFromTriplets(entries.begin(), entries.end());
-    SparseMatrix normal = jac * jac.transpose();
-    // Dependent rows (a quad's four wires where its corners are pinned, a
-    // row whose gradient vanishes) make JJᵀ singular; a relative ε keeps the
-    // minimum-norm-like answer without changing the residual measurably.
+    const SerialOpenMpScope serial;  // CHOLMOD's own 4 threads on 2 cores (newton_refinement.cpp)
+    Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver;
+    solver.cholmod().print = 0;
+    // Releasing only (never taking a corner back) ends within as many rounds
+    // as there are corners; ten rounds bound the cost,
+    // and a corner still negative after them is counted as held.
+    // JJᵀ once. Dependent rows (a quad's four wires where its corners are
+    // pinned, a row whose gradient vanishes) make it singular; a relative ε
+    // keeps the minimum-norm-like answer without changing the residual
+    // measurably.
+    SparseMatrix normal = SparseMatrix(jac * jac.transpose());
     double scale = 0;
     for (int i = 0; i < m; ++i) scale = std::max(scale, normal.coeff(i, i));
-    for (int i = 0; i < m; ++i) normal.coeffRef(i, i) += 1e-12 * std::max(scale, 1e-300);
-    Eigen::VectorXd lambda;
-    {
-      const SerialOpenMpScope serial;  // CHOLMOD's own 4 threads on 2 cores (newton_refinement.cpp)
-      Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver;
-      solver.cholmod().print = 0;
-      solver.compute(normal);
+    const double eps = 1e-12 * std::max(scale, 1e-300);
+    for (int i = 0; i < m; ++i) normal.coeffRef(i, i) += eps;
+    solver.analyzePattern(normal);
+    std::vector<int> releasedNow;  // in the last round
+    for (int round = 0; round < 10; ++round) {
+      // The rows released last round, zeroed in place (J's row; JJᵀ's row
+      // and column but the diagonal's ε): the pattern stays.
+      for (int q : releasedNow) {
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator it(jac, q); it; ++it) it.valueRef() = 0;
+        for (SparseMatrix::InnerIterator it(normal, q); it; ++it) {
+          if (it.row() == q) {
+            it.valueRef() = eps;
+          } else {
+            normal.coeffRef(q, it.row()) = 0;  // its mirror, present in the symmetric pattern
+            it.valueRef() = 0;
+          }
+        }
+      }
+      releasedNow.clear();
+      solver.factorize(normal);
       if (solver.info() != Eigen::Success)
         throw WireMeshError(ErrorKind::Numerical, "stationarity: the multipliers' system could not be factored");
-      lambda = solver.solve(-(jac * g));
+      Eigen::VectorXd lambda = solver.solve(-(jac * g));
       // The ε biases λ where rows are nearly dependent (a quad almost a
       // rhombus at γmax: 3·10⁻⁴ of the residual on the shaken cap); a few
       // steps of iterative refinement on the exact normal equations remove it.
       for (int refine = 0; refine < 3 && lambda.allFinite(); ++refine)
         lambda += solver.solve(-(jac * (g + jac.transpose() * lambda)));
+      if (!lambda.allFinite()) throw WireMeshError(ErrorKind::Numerical, "stationarity: the multipliers are not finite");
+      force = g + jac.transpose() * lambda;
+      // A held corner's reaction pushes inward only: one whose least-squares
+      // λ_a is negative pulls the corner outward, which γmax does not do. So
+      // for a contact: its reaction pushes the wires apart, never together.
+      out.maxTension = 0;
+      for (int q = 0; q < m; ++q) {
+        if (!held[q]) continue;
+        if (q < edgeRows) out.maxTension = std::max(out.maxTension, std::abs(lambda[q]));
+        else if (lambda[q] < 0) held[q] = 0, releasedNow.push_back(q);
+      }
+      if (releasedNow.empty()) break;
     }
-    if (!lambda.allFinite()) throw WireMeshError(ErrorKind::Numerical, "stationarity: the multipliers are not finite");
-    force = g + jac.transpose() * lambda;
-    // A held corner's reaction pushes inward only: one whose least-squares
-    // λ_a is negative pulls the corner outward, which γmax does not do. So
-    // for a contact: its reaction pushes the wires apart, never together.
-    bool released = false;
-    out.maxTension = 0;
-    for (int i = 0; i < m; ++i) {
-      const int q = rowIndex[i];
-      if (q < edgeRows) out.maxTension = std::max(out.maxTension, std::abs(lambda[i]));
-      else if (lambda[i] < 0) held[q] = 0, released = true;
-    }
-    if (!released) break;
   }
   out.unbalancedForce = force.norm();
   // Where it is: a point short of its optimum everywhere leaves it spread
