@@ -240,6 +240,11 @@ class AdmmBackend final : public SolverBackend {
       }
       if (r.refinement.heldVertices > 0)
         out.details.emplace_back("Newton vertices held where a step crossed wires", r.refinement.heldVertices);
+      // Of the steps that made the kept result only (the KKT residual takes
+      // these as the guard's): the count above is every attempt's.
+      if (!out.guardHeldVertices.empty())
+        out.details.emplace_back("vertices where the crossing guard refused the kept result's steps",
+                                 static_cast<double>(out.guardHeldVertices.size()));
       out.details.emplace_back("Newton (s)", r.refinement.seconds);
       out.details.emplace_back("Newton factorizing (s)", r.refinement.factorSeconds);
       if (r.refinement.accepted)
