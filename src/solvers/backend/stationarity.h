@@ -59,7 +59,7 @@ struct Stationarity {
   // measured where there are any (guardHeld > 0): what is left once that
   // guard's reaction, a constraint with no row, is counted. The bull's 20k
   // net: 2.86% → 1.9% (its wire i = 1 is held off crossing the net's far
-  // end, docs/solvers.md); the facade 0.89% → 0.82%, the cap 9.5% → 8.8%.
+  // end, docs/solvers.md); the cap 9.5% → 3.5%, the facade 0.89% → 0.82%.
   int guardHeld = 0;
   double guardPinnedRelative = 0;
   // unbalancedForce / objectiveForce; 0 when there is no force to balance.
