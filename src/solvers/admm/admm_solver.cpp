@@ -683,7 +683,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // The first-order iteration's tail is slow (its objective falls linearly);
   // from its feasible point Newton's method reaches the stationary point in
   // a few steps, and is kept only when it is better and admissible.
-  if (s_.newton && s_.maxIterations > 0 && result.stopReason.rfind("cancelled", 0) != 0 &&
+  if (s_.newton && s_.maxIterations > 0 && !wasCancelled(result) &&
       result.stopReason.rfind("time limit", 0) != 0) {
     RefinementSettings rs;
     rs.threads = threads;

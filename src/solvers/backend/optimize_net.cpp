@@ -63,13 +63,14 @@ Stationarity stationarityWithContacts(const WireMeshProblem& p, const std::vecto
   const std::vector<ConstraintRow>* rows = contacts.empty() ? nullptr : &contacts;
   Stationarity out = stationarityOrNot(p, positions, options.shearToleranceDeg, nullptr, rows);
   // The guard's held vertices as pinned: the residual that is not its reaction.
+  if (!out.measured || guardHeld.empty()) return out;
   std::vector<char> fixed(p.vertexOf.size(), 0);
   int held = 0;
   for (int v : guardHeld) {
     const int k = v >= 0 && v < static_cast<int>(p.variableOf.size()) ? p.variableOf[v] : -1;
     if (k >= 0 && !fixed[k]) fixed[k] = 1, ++held;
   }
-  if (out.measured && held > 0) {
+  if (held > 0) {
     const Stationarity pinned = stationarityOrNot(p, positions, options.shearToleranceDeg, &fixed, rows);
     if (pinned.measured) {
       out.guardHeld = held;
@@ -99,10 +100,10 @@ Stationarity resultStationarity(const SolverBackend& backend, const PreparedProb
 Stationarity savedNetStationarity(const DocumentState& state, int net, const std::vector<std::pair<int, int>>* crossings) {
   const OptimizeRequest req = optimizeRequestFrom(state.settings, net);
   const PreparedProblem prepared = prepareProblem(state, req);
-  const auto admm = SolverRegistry::global().get(req.backend);
+  const auto backend = SolverRegistry::global().get(req.backend);
   // A result's contacts may sit a little inside δ (the Newton stage allows
   // 5%): only those closer than 0.9δ are taken for the design's overlaps.
-  return stationarityWithContacts(prepared.problem, prepared.start, prepared.start, clearanceOf(*admm, req.solver), 0.9, req.solver,
+  return stationarityWithContacts(prepared.problem, prepared.start, prepared.start, clearanceOf(*backend, req.solver), 0.9, req.solver,
                                   crossings);
 }
 
@@ -119,7 +120,7 @@ OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeReques
   // A Stop anywhere in the run (ADMM's iterations, "cancelled"; its coarse
   // levels, "cancelled (in the coarse levels)") keeps the result as it was:
   // no polish, and no residual to wait for (2.7 s at 230k) after a Stop.
-  const bool cancelled = out.result.stopReason.rfind("cancelled", 0) == 0;
+  const bool cancelled = wasCancelled(out.result);
   if (req.solver.polish && !cancelled && !out.result.history.empty()) {
     const std::vector<Vec3> unpolished = out.result.positions;
     PolishReport polish = polishConstraints(prepared.problem, out.result.positions, req.solver);

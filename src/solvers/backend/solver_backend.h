@@ -64,7 +64,10 @@ struct SolveResult {
   std::vector<SolverMetrics> history;  // one entry per iteration, seconds since the solve began
   int iterations = 0;
   bool converged = false;
-  std::string stopReason;              // "tolerances met", "iteration budget spent", "cancelled", …
+  // "tolerances met", "iteration budget spent", "cancelled", … A run the
+  // callback stopped says so first: "cancelled", "cancelled (in the coarse
+  // levels)" (wasCancelled below).
+  std::string stopReason;
   // Wall time: setting up (building and factoring matrices, ADMM's coarse
   // levels) and solving; together, the backend's whole call.
   double setupSeconds = 0, solveSeconds = 0;
@@ -76,6 +79,11 @@ struct SolveResult {
   // rejected", "penalty stages"), in order.
   std::vector<std::pair<std::string, double>> details;
 };
+
+// Whether the run was stopped by its callback (the user's Stop), wherever it
+// was: its stop reason begins with "cancelled". Such a result is kept as it
+// was, neither polished nor measured (optimize_net.h).
+inline bool wasCancelled(const SolveResult& r) { return r.stopReason.rfind("cancelled", 0) == 0; }
 
 // The detail a backend that keeps wires apart reports: crossing cell pairs of
 // its result that are neither the start's nor between sheets that overlapped
