@@ -122,9 +122,6 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
     const SerialOpenMpScope serial;  // CHOLMOD's own 4 threads on 2 cores (newton_refinement.cpp)
     Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> solver;
     solver.cholmod().print = 0;
-    // Releasing only (never taking a corner back) ends within as many rounds
-    // as there are corners; ten rounds bound the cost,
-    // and a corner still negative after them is counted as held.
     // JJᵀ once. Dependent rows (a quad's four wires where its corners are
     // pinned, a row whose gradient vanishes) make it singular; a relative ε
     // keeps the minimum-norm-like answer without changing the residual
@@ -135,6 +132,9 @@ Stationarity measureStationarity(const WireMeshProblem& p, const std::vector<Vec
     const double eps = 1e-12 * std::max(scale, 1e-300);
     for (int i = 0; i < m; ++i) normal.coeffRef(i, i) += eps;
     solver.analyzePattern(normal);
+    // Releasing only (never taking a corner back) ends within as many rounds
+    // as there are corners; ten rounds bound the cost, and a corner still
+    // negative after them is counted as held.
     std::vector<int> releasedNow;  // in the last round
     for (int round = 0; round < 10; ++round) {
       // The rows released last round, zeroed in place (J's row; JJᵀ's row

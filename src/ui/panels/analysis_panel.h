@@ -59,6 +59,9 @@ class AnalysisPanel : public QWidget {
   void wholeNet();      // the rectangle: the net's parameter bounding box
   void scanAroundCorner();  // the largest realizable rectangle around (i0, j0)
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;  // stacks the histograms in a narrow dock
+
  signals:
   void message(const QString& text);
   void netIndexChanged(int net);
@@ -71,11 +74,6 @@ class AnalysisPanel : public QWidget {
   void finished();
   void show(const AnalysisResult& r);
   void arrangeCharts();
-
- protected:
-  void resizeEvent(QResizeEvent* event) override;
-
- private:
 
   Document* doc_;
   DesignScene* scene_;
