@@ -16,6 +16,7 @@ wm_add_library(wm_ui
     models/selection_model.cpp
     panels/analysis_panel.cpp
     panels/compare_panel.cpp
+    panels/form_grid.cpp
     panels/seed_explorer_panel.cpp
     panels/net_choice.cpp
     panels/phase_one_panel.cpp

@@ -176,6 +176,55 @@ class TestMainWindow : public QObject {
     QVERIFY(!w.findChild<QDockWidget*>("dockProperties")->isFloating());
   }
 
+  // Every wrapped label in the docks shows all its lines, at laptop and
+  // desktop sizes, once a project has opened into the laid-out window and a
+  // net of its own ℓ was added (the Properties dock's "not the ℓ above"
+  // line). The panels' forms are FormGrids where such labels change their
+  // text (test_form_grid: QFormLayout cut them).
+  void noWrappedLabelInADockIsCut() {
+    MainWindow w;
+    w.setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
+    w.setRestoreQuestion(nullptr);
+    w.resize(1366, 740);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTemporaryDir dir;
+    const QString mesh = dir.filePath("a_guide_whose_file_name_is_one_long_word.off");
+    writeGuideFile(makeExampleGuide("torus", 10), mesh.toStdString());
+    w.openFile(mesh);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.isBusy() && w.document()->guide(), 20000);
+    Document* doc = w.document();
+    doc->push(new AddNetCommand(doc, {"a net of its own ℓ", makePlanarRhombicNet(3, 3, 5.0, 1.3), true}));
+    const QString project = dir.filePath("design.wmd");
+    saveDocument(*doc, project);
+    w.action("actionNewExample_saddle")->trigger();
+    w.openFile(project);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.isBusy() && doc->nets().size() == 1, 20000);
+    auto* info = w.findChild<QLabel*>("propertiesNetInfo");
+    QVERIFY(info && info->text().contains("not the ℓ above"));
+    QStringList cut;
+    for (const QSize size : {QSize(1366, 740), QSize(1440, 900), QSize(1900, 1000)}) {
+      w.resize(size);
+      for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
+        d->raise();
+        QTest::qWait(50);
+        for (QLabel* label : d->findChildren<QLabel*>()) {
+          if (!label->wordWrap() || !label->isVisible() || label->text().isEmpty()) continue;
+          const int needed = label->heightForWidth(label->width());
+          if (label->height() < needed - 1)
+            cut << QString("%1 × %2, %3: %4 px high where its text needs %5 (\"%6…\")")
+                       .arg(size.width())
+                       .arg(size.height())
+                       .arg(d->objectName())
+                       .arg(label->height())
+                       .arg(needed)
+                       .arg(label->text().left(40));
+        }
+      }
+    }
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join("\n")));
+  }
+
   // Crash recovery: a workbench that ran a recipe on a project and was
   // killed (SIGKILL, no chance to save) left an autosave; restoring it gives
   // the design the same recipe makes from the command line, unsaved, named

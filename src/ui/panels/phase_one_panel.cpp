@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "ui/panels/form_grid.h"
 #include "ui/views/design_scene.h"
 #include "ui/views/vtk_view.h"
 #include "ui/app/operation_control.h"
@@ -96,7 +97,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   layout->addWidget(curveBox);
 
   auto* intBox = new QGroupBox(tr("Integrate a net (§3.3)"), this);
-  auto* inf = new QFormLayout(intBox);
+  auto* inf = new FormGrid(intBox);  // not QFormLayout: the result line wraps and changes (form_grid.h)
   method_ = new QComboBox(intBox);
   method_->addItems({tr("Cauchy (two crossing curves)"), tr("Zig-zag (diagonal curve)"), tr("Translation surface")});
   curveA_ = new QComboBox(intBox);
@@ -121,7 +122,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   inf->addRow(tr("Zig-zag angle"), angle_);
   inf->addRow(tr("Max. extent"), extent_);
   inf->addRow(QString(), integrateButton_);
-  inf->addRow(result_);
+  inf->addRow(QString(), result_);
   layout->addWidget(intBox);
   layout->addStretch(1);
 

@@ -2,7 +2,6 @@
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QSpinBox>
@@ -12,12 +11,13 @@
 
 #include "document/commands.h"
 #include "ui/models/current_net.h"
+#include "ui/panels/form_grid.h"
 #include "ui/panels/length_spin_box.h"
 
 namespace wm::ui {
 
 SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
-  auto* form = new QFormLayout(this);
+  auto* form = new FormGrid(this);  // not QFormLayout: the net and guide rows wrap (form_grid.h)
   edgeLength_ = new LengthSpinBox(this);
   edgeLength_->setRange(1e-4, 1e6);
   edgeLength_->setToolTip(tr("ℓ: the length of every wire segment (model units)"));

@@ -1,6 +1,7 @@
 #include "ui/panels/solver_panel.h"
 
 #include "document/commands.h"
+#include "ui/panels/form_grid.h"
 #include "ui/panels/net_choice.h"
 
 #include <QApplication>
@@ -31,7 +32,7 @@ namespace wm::ui {
 SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
     : QWidget(parent), doc_(doc), scene_(scene) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout();
+  auto* form = new FormGrid();  // not QFormLayout: the backend's description wraps and changes (form_grid.h)
   net_ = new NetChoice(doc_, this);
   backend_ = new QComboBox(this);
   backend_->setObjectName("solverBackend");
