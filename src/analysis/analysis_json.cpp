@@ -134,7 +134,11 @@ QJsonObject analysisJson(const AnalysisResult& r, const AnalysisMeta& meta) {
                                        {"heldContacts", st.heldContacts},
                                        {"worstVertexIJ", st.worstVertex >= 0 ? QJsonValue(QJsonArray{st.worstI, st.worstJ}) : QJsonValue()},
                                        {"shareOnTheMostUnbalancedOnePercent", st.topPercentShare},
-                                       {"mostUnbalancedVertices", unbalanced}};
+                                       {"mostUnbalancedVertices", unbalanced},
+                                       // as compare's: the run's crossing guard, where the net is its result
+                                       {"guardHeldVertices", st.guardHeld},
+                                       {"unbalancedWithGuardHeldPinned",
+                                        st.guardHeld > 0 ? QJsonValue(st.guardPinnedRelative) : QJsonValue()}};
   } else if (!r.stationarityError.empty()) {
     root["stationarityNote"] = q(r.stationarityError);
   }

@@ -12,9 +12,10 @@ namespace wm {
 
 namespace {
 
-bool cacheHolds(const NetAnalysisCache& c, const DocumentState& state, const ChebyshevNet* net, const AnalysisExtras& extras) {
-  return c.valid && c.guide == state.guide && c.hasNet == (net != nullptr) && (!net || c.net == *net) &&
-         c.settings == state.settings && c.weights == state.weights && c.region == extras.region;
+bool cacheHolds(const NetAnalysisCache& c, const DocumentState& state, const NetLayer* layer, const AnalysisExtras& extras) {
+  return c.valid && c.guide == state.guide && c.hasNet == (layer != nullptr) &&
+         (!layer || (c.net == layer->net && c.guardHeld == layer->guardHeld)) && c.settings == state.settings &&
+         c.weights == state.weights && c.region == extras.region;
 }
 
 }  // namespace
@@ -33,7 +34,8 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   const auto ctx = guideContext(state.guide);
   NetAnalysisCache local;
   NetAnalysisCache& c = cache ? *cache : local;
-  if (cacheHolds(c, state, net, extras)) {
+  const NetLayer* layer = net ? &state.nets[netIndex] : nullptr;
+  if (cacheHolds(c, state, layer, extras)) {
     r = c.netParts;
     ++c.reused;
   } else {
@@ -80,6 +82,7 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
       c.guide = state.guide;
       c.hasNet = net != nullptr;
       c.net = net ? *net : ChebyshevNet{};
+      c.guardHeld = layer ? layer->guardHeld : std::vector<int>{};
       c.settings = state.settings;
       c.weights = state.weights;
       c.region = extras.region;

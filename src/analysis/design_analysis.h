@@ -69,6 +69,7 @@ struct NetAnalysisCache {
   std::shared_ptr<const GuideSurface> guide;
   bool hasNet = false;
   ChebyshevNet net;
+  std::vector<int> guardHeld;  // the net's optimizer record (NetLayer::guardHeld): the residual reads it
   DesignSettings settings;
   GuideWeights weights;
   std::vector<char> region;

@@ -35,8 +35,9 @@ ReplaceStateCommand::ReplaceStateCommand(Document* doc, DocumentState state, con
     throw WireMeshError(ErrorKind::Usage, "the painted weights do not belong to this guide (a different vertex count)");
 }
 
-ReplaceNetCommand::ReplaceNetCommand(Document* doc, int index, ChebyshevNet net, const QString& text)
-    : doc_(doc), index_(index), net_(std::move(net)) {
+ReplaceNetCommand::ReplaceNetCommand(Document* doc, int index, ChebyshevNet net, const QString& text,
+                                     std::vector<int> guardHeld)
+    : doc_(doc), index_(index), net_(std::move(net)), guardHeld_(std::move(guardHeld)) {
   if (index < 0 || index >= static_cast<int>(doc->nets().size()))
     throw WireMeshError(ErrorKind::Usage, "edit net: there is no net " + std::to_string(index));
   setText(text);

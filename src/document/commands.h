@@ -60,17 +60,20 @@ class RemoveNetCommand : public QUndoCommand {
   NetLayer layer_;
 };
 
-// Replaces the geometry/topology of one net (the result of any net tool).
+// Replaces the geometry/topology of one net (the result of any net tool),
+// and its optimizer record: an optimization's result brings the vertices its
+// crossing guard held (NetLayer::guardHeld), any other tool none.
 class ReplaceNetCommand : public QUndoCommand {
  public:
-  ReplaceNetCommand(Document* doc, int index, ChebyshevNet net, const QString& text);
-  void redo() override { doc_->swapNet(index_, net_); }
-  void undo() override { doc_->swapNet(index_, net_); }
+  ReplaceNetCommand(Document* doc, int index, ChebyshevNet net, const QString& text, std::vector<int> guardHeld = {});
+  void redo() override { doc_->swapNet(index_, net_, guardHeld_); }
+  void undo() override { doc_->swapNet(index_, net_, guardHeld_); }
 
  private:
   Document* doc_;
   int index_;
   ChebyshevNet net_;
+  std::vector<int> guardHeld_;
 };
 
 // Replaces the whole design by another (a recipe run in the workbench, §4's

@@ -106,8 +106,10 @@ NetLayer Document::takeNet(int index) {
   return layer;
 }
 
-void Document::swapNet(int index, ChebyshevNet& net) {
-  std::swap(state_.nets.at(index).net, net);
+void Document::swapNet(int index, ChebyshevNet& net, std::vector<int>& guardHeld) {
+  NetLayer& layer = state_.nets.at(index);
+  std::swap(layer.net, net);
+  std::swap(layer.guardHeld, guardHeld);
   emit netChanged(index);
 }
 

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/chebyshev_net.h"
@@ -59,10 +60,22 @@ struct DesignSettings {
 };
 
 struct NetLayer {
+  NetLayer() = default;
+  NetLayer(std::string name_, ChebyshevNet net_, bool visible_ = true, std::vector<int> guardHeld_ = {})
+      : name(std::move(name_)), net(std::move(net_)), visible(visible_), guardHeld(std::move(guardHeld_)) {}
   std::string name;
   ChebyshevNet net;
   bool visible = true;
-  bool operator==(const NetLayer& o) const { return name == o.name && net == o.net && visible == o.visible; }
+  // The net vertices where the optimizer's crossing guard refused a step in
+  // the run that made these positions (SolveResult::guardHeldVertices),
+  // kept so that the KKT residual of the saved net reads as the run's did:
+  // the guard's "no new crossings" has no row, and its reaction would read
+  // as unbalanced force (the 58k mushroom net: 30%, 0.35% with them pinned).
+  // Empty once any other edit replaced the net.
+  std::vector<int> guardHeld;
+  bool operator==(const NetLayer& o) const {
+    return name == o.name && net == o.net && visible == o.visible && guardHeld == o.guardHeld;
+  }
 };
 
 struct CurveLayer {
@@ -128,7 +141,9 @@ class Document : public QObject {
   void setGuideWeights(const std::vector<int>& vertices, const std::vector<double>& values);
   void insertNet(int index, NetLayer layer);
   NetLayer takeNet(int index);
-  void swapNet(int index, ChebyshevNet& net);
+  // The net's geometry and topology, and with them its optimizer record
+  // (NetLayer::guardHeld): an edit without one clears it, its undo restores it.
+  void swapNet(int index, ChebyshevNet& net, std::vector<int>& guardHeld);
   void insertCurve(int index, CurveLayer layer);
   CurveLayer takeCurve(int index);
   void swapSettings(DesignSettings& settings);

@@ -64,6 +64,12 @@ QJsonObject netToJson(const NetLayer& layer) {
   o["positions"] = pos;
   o["params"] = params;
   o["cells"] = cells;
+  // The optimizer's record, only where there is one (older readers ignore it).
+  if (!layer.guardHeld.empty()) {
+    QJsonArray held;
+    for (int v : layer.guardHeld) held.append(v);
+    o["guardHeld"] = held;
+  }
   return o;
 }
 
@@ -198,6 +204,12 @@ NetLayer readNet(const JsonReader& r, const QJsonObject& o, const QString& where
     } catch (const WireMeshError& e) {
       r.fail(QStringLiteral("%1.cells[%2]").arg(where).arg(k / 7), QString::fromStdString(e.what()));
     }
+  }
+  if (o.contains("guardHeld")) {
+    layer.guardHeld = r.ints(r.array(o, where, "guardHeld"), where + ".guardHeld");
+    for (int v : layer.guardHeld)
+      if (v < 0 || v >= layer.net.vertexCount())
+        r.fail(where + ".guardHeld", QStringLiteral("vertex %1 is not one of the net's %2").arg(v).arg(layer.net.vertexCount()));
   }
   return layer;
 }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "analysis/analysis_json.h"
 #include "analysis/design_analysis.h"
 #include "design_fixtures.h"
 #include "solvers/backend/optimize_net.h"
@@ -103,6 +104,18 @@ class TestDesignAnalysis : public QObject {
     s.weights = GuideWeights(std::vector<double>(s.guide->vertexCount(), 2.0), s.guide->vertexCount());
     analyzeDesign(s, 0, whole, {}, &cache);
     QCOMPARE(cache.reused, 2);
+    // The same net with an optimizer's record (the vertices its crossing
+    // guard held): its residual reads them, so it is measured again.
+    analyzeDesign(s, 0, whole, {}, &cache);
+    QCOMPARE(cache.reused, 3);
+    s.nets[0].guardHeld = {v};
+    const AnalysisResult recorded = analyzeDesign(s, 0, whole, {}, &cache);
+    QCOMPARE(cache.reused, 3);
+    QCOMPARE(recorded.stationarity->guardHeld, 1);
+    const QJsonObject st = analysisJson(recorded, {})["stationarity"].toObject();
+    QCOMPARE(st["guardHeldVertices"].toInt(), 1);
+    QCOMPARE(st["unbalancedWithGuardHeldPinned"].toDouble(), recorded.stationarity->guardPinnedRelative);
+    QVERIFY(analysisJson(edited, {})["stationarity"].toObject()["unbalancedWithGuardHeldPinned"].isNull());
   }
 
   // Without a net there is nothing to measure, and no error either.

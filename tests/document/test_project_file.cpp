@@ -36,6 +36,7 @@ DocumentState sampleState() {
     net.net.setPosition(v, net.net.position(v) + Vec3(rng.generateDouble(), rng.generateDouble() * 1e-9, 1e5 * rng.generateDouble()));
   net.net.setCellLive(5, false);
   net.net.addCell(net.net.cellCorners(0), 0, 0);
+  net.guardHeld = {0, 7, 11};  // an optimizer's record: where its crossing guard held the net
   s.nets.push_back(net);
   s.nets.push_back({"cyl", ChebyshevNet(2.0, NetTopology::Cylinder, {12, 12}), true});
   CurveLayer c;
@@ -232,6 +233,15 @@ class TestProjectFile : public QObject {
                       o["nets"] = nets;
                     }),
                     ErrorKind::Parse, "nets[0].cells[0]");
+    for (const QJsonValue& held : {QJsonValue(QJsonArray{0, 100000}), QJsonValue(QJsonArray{-1}), QJsonValue("all")})
+      expectLoadError(edited([&](QJsonObject& o) {
+                        QJsonArray nets = o["nets"].toArray();
+                        QJsonObject n = nets[0].toObject();
+                        n["guardHeld"] = held;
+                        nets[0] = n;
+                        o["nets"] = nets;
+                      }),
+                      ErrorKind::Parse, "nets[0].guardHeld");
     expectLoadError(edited([](QJsonObject& o) {
                       QJsonObject g = o["guide"].toObject();
                       g["weights"] = QJsonArray{1, 2};

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "document/commands.h"
+#include "document/project_file.h"
 #include "operations/design_tools.h"
 #include "operations/document_actions.h"
 #include "operations/recipe.h"
@@ -83,6 +84,47 @@ class TestOptimizeNet : public QObject {
     QVERIFY(computeNetMetrics(doc.nets()[0].net, kPi / 4).maxEdgeError <= 1e-3 + 1e-12);
     doc.undoStack()->undo();
     QVERIFY(doc.nets()[0].net == noisy);
+  }
+
+  // A saved result is measured as its run measured it: the vertices the
+  // run's crossing guard held go with the net (NetLayer::guardHeld), into
+  // the project and back, and any other edit drops them, its undo restores
+  // them. The oracle: closeness alone pulls one lifted vertex of a planar
+  // net off its plane, so with that vertex pinned no force is left.
+  void aSavedResultKeepsTheVerticesItsCrossingGuardHeld() {
+    TriangleSoup plane;
+    plane.vertices = {Vec3(-200, -200, 0), Vec3(200, -200, 0), Vec3(200, 200, 0), Vec3(-200, 200, 0)};
+    plane.faces = {{0, 1, 2}, {0, 2, 3}};
+    DocumentState s;
+    s.guide = std::make_shared<GuideSurface>(GuideSurface::fromSoup(plane, "plane"));
+    s.settings.fairnessWeight = 0;
+    ChebyshevNet net = makePlanarRhombicNet(10, 10, 5, kPi / 2 - 0.3);
+    const int lifted = 5 * 11 + 5;
+    net.setPosition(lifted, net.position(lifted) + Vec3(0, 0, 0.2));
+    s.nets.push_back(NetLayer{"net 1", net, true});
+    Document doc;
+    doc.push(new ReplaceStateCommand(&doc, s, "a lifted vertex"));
+    const Stationarity bare = savedNetStationarity(doc.state(), 0);
+    QVERIFY2(bare.relative() > 0.1, qPrintable(QString::number(bare.relative())));
+    QCOMPARE(bare.guardHeld, 0);
+    // As applyOptimization pushes a result whose guard held that vertex.
+    doc.push(new ReplaceNetCommand(&doc, 0, net, "optimize", {lifted}));
+    const Stationarity held = savedNetStationarity(doc.state(), 0);
+    QCOMPARE(held.relative(), bare.relative());
+    QCOMPARE(held.guardHeld, 1);
+    QVERIFY2(held.guardPinnedRelative < 1e-12, qPrintable(QString::number(held.guardPinnedRelative)));
+    // Saved and opened again.
+    QTemporaryDir dir;
+    saveDocument(doc, dir.filePath("held.wmd"));
+    const DocumentState opened = loadProject(dir.filePath("held.wmd"));
+    QCOMPARE(opened.nets[0].guardHeld, std::vector<int>{lifted});
+    QCOMPARE(savedNetStationarity(opened, 0).guardHeld, 1);
+    // Another tool's edit (even one that leaves the positions) has no record.
+    doc.push(new ReplaceNetCommand(&doc, 0, net, "another tool"));
+    QVERIFY(doc.nets()[0].guardHeld.empty());
+    QCOMPARE(savedNetStationarity(doc.state(), 0).guardHeld, 0);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.nets()[0].guardHeld, std::vector<int>{lifted});
   }
 
   void paintedWeightsPullTheNetTowardThePaintedRegion() {

@@ -103,8 +103,10 @@ Stationarity savedNetStationarity(const DocumentState& state, int net, const std
   const auto backend = SolverRegistry::global().get(req.backend);
   // A result's contacts may sit a little inside δ (the Newton stage allows
   // 5%): only those closer than 0.9δ are taken for the design's overlaps.
+  // The vertices the run's crossing guard held, where the net is still the
+  // run's result (NetLayer::guardHeld): its residual reads as the run's.
   return stationarityWithContacts(prepared.problem, prepared.start, prepared.start, clearanceOf(*backend, req.solver), 0.9, req.solver,
-                                  crossings);
+                                  crossings, state.nets[net].guardHeld);
 }
 
 OptimizeOutcome runOptimization(const DocumentState& state, const OptimizeRequest& req, const IterationCallback& callback,
@@ -180,7 +182,7 @@ void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome) {
   if (outcome.stationarity.measured)
     text += QStringLiteral(", KKT residual %1%").arg(QString::fromStdString(stationarityPercent(outcome.stationarity)));
   if (!outcome.feasible()) text += QStringLiteral(" — INFEASIBLE (%1)").arg(QString::fromStdString(outcome.infeasibility()));
-  doc.push(new ReplaceNetCommand(&doc, net, outcome.net, text));
+  doc.push(new ReplaceNetCommand(&doc, net, outcome.net, text, outcome.result.guardHeldVertices));
 }
 
 }  // namespace wm

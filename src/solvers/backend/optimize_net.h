@@ -64,6 +64,8 @@ Stationarity resultStationarity(const SolverBackend& backend, const PreparedProb
 // "optimize" with the design's settings would solve (the default backend's
 // clearance included): whether a saved net is an optimum's candidate, for
 // the analysis. Contacts closer than 0.9δ count as the design's overlaps.
+// Where the net is still an optimization's result (its layer's guardHeld),
+// the residual with those vertices pinned is measured too, as the run's.
 // `crossings` (optional): the net's self-intersecting cell pairs, when the
 // caller has found them already (the analysis has).
 // Throws WireMeshError(Usage): no guide, no such net.

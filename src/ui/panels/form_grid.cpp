@@ -39,7 +39,8 @@ QLabel* FormGrid::addRow(const QString& label, QWidget* field) {
 
 QLabel* FormGrid::addRow(const QString& label, QLayout* field) {
   QLabel* l = addLabel(label, Qt::AlignVCenter);
-  addLayout(field, rows_++, 1);
+  if (l) addLayout(field, rows_++, 1);
+  else addLayout(field, rows_++, 0, 1, 2);
   keepRowsAtTheTop();
   return l;
 }
