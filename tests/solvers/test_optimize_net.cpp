@@ -30,6 +30,13 @@ void capDesign(Document& doc) {
   static QTemporaryDir out;
   runRecipeFile(doc, QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", log, {out.filePath("cap.wmd")});
 }
+
+// A measured residual whose run's guard held one vertex, `pinned` left with it pinned.
+Stationarity withOneGuardHeld(Stationarity s, double pinned) {
+  s.guardHeld = 1;
+  s.guardPinnedRelative = pinned;
+  return s;
+}
 }  // namespace
 
 class TestOptimizeNet : public QObject {
@@ -107,8 +114,15 @@ class TestOptimizeNet : public QObject {
     const Stationarity bare = savedNetStationarity(doc.state(), 0);
     QVERIFY2(bare.relative() > 0.1, qPrintable(QString::number(bare.relative())));
     QCOMPARE(bare.guardHeld, 0);
-    // As applyOptimization pushes a result whose guard held that vertex.
-    doc.push(new ReplaceNetCommand(&doc, 0, net, "optimize", {lifted}));
+    // A result whose guard held that vertex, as applyOptimization pushes it:
+    // the History says what the run said.
+    OptimizeOutcome run{net, {}, {}, withOneGuardHeld(bare, 0.001)};
+    run.result.backend = "admm";
+    run.result.guardHeldVertices = {lifted};
+    applyOptimization(doc, 0, run);
+    QCOMPARE(doc.nets()[0].guardHeld, std::vector<int>{lifted});
+    const QString entry = doc.undoStack()->text(doc.undoStack()->count() - 1);
+    QVERIFY2(entry.contains("(0.1% with the crossing guard's 1 vertex pinned)"), qPrintable(entry));
     const Stationarity held = savedNetStationarity(doc.state(), 0);
     QCOMPARE(held.relative(), bare.relative());
     QCOMPARE(held.guardHeld, 1);

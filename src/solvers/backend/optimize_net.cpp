@@ -179,8 +179,16 @@ void applyOptimization(Document& doc, int net, const OptimizeOutcome& outcome) {
                      .arg(100 * m.maxEdgeError, 0, 'g', 3);
   // The History says how stationary the kept result is, as the dock and the
   // CLI do: an entry read later should not claim more than they did.
-  if (outcome.stationarity.measured)
+  if (outcome.stationarity.measured) {
     text += QStringLiteral(", KKT residual %1%").arg(QString::fromStdString(stationarityPercent(outcome.stationarity)));
+    // Where the crossing guard held the net, the part that is not its
+    // reaction, as the dock and the CLI say (a 58k mushroom net: 30%, 0.347%).
+    if (outcome.stationarity.guardHeld > 0)
+      text += QStringLiteral(" (%1% with the crossing guard's %2 %3 pinned)")
+                  .arg(100 * outcome.stationarity.guardPinnedRelative, 0, 'g', 3)
+                  .arg(outcome.stationarity.guardHeld)
+                  .arg(outcome.stationarity.guardHeld == 1 ? QStringLiteral("vertex") : QStringLiteral("vertices"));
+  }
   if (!outcome.feasible()) text += QStringLiteral(" — INFEASIBLE (%1)").arg(QString::fromStdString(outcome.infeasibility()));
   doc.push(new ReplaceNetCommand(&doc, net, outcome.net, text, outcome.result.guardHeldVertices));
 }
