@@ -6,6 +6,8 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QLabel>
+#include <QPointer>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QtTest>
@@ -93,6 +95,28 @@ class TestFormGrid : public QObject {
     QCOMPARE(p.flag->geometry().left(), p.firstLabel->geometry().left());
     QVERIFY(p.lastLabel->geometry().top() <= p.guide->geometry().top() + 1);  // at its field's first line
     QCOMPARE(p.form->rowCount(), 6);  // five rows and the stretch below them
+  }
+
+  // The Optimizer dock rebuilds its backend's options: clear() deletes the
+  // rows' widgets (as QFormLayout::removeRow did) and the next rows start
+  // at the top again. A long label wraps instead of widening the dock.
+  void clearedRowsAreGoneAndNewOnesStartAtTheTop() {
+    Panel p(300, 400);
+    QVERIFY(QTest::qWaitForWindowExposed(&p.scroll));
+    QPointer<QLabel> net = p.net;
+    QPointer<QCheckBox> flag = p.flag;
+    p.form->clear();
+    QVERIFY(net.isNull() && flag.isNull());
+    QCOMPARE(p.form->count(), 0);
+    auto* button = new QPushButton(QStringLiteral("Pick"));
+    auto* spin = new QSpinBox;
+    p.form->addRow(button, new QPushButton(QStringLiteral("Add")));
+    QLabel* longLabel = p.form->addRow(QStringLiteral("Newton: largest factor (10⁶ entries), a label longer than the dock"), spin);
+    settle();
+    QVERIFY2(button->geometry().top() < 30, qPrintable(QString::number(button->geometry().top())));
+    QVERIFY(spin->geometry().top() > button->geometry().bottom());
+    QVERIFY(longLabel->wordWrap());
+    QVERIFY2(p.panel->width() <= p.scroll.viewport()->width(), qPrintable(QString("%1 > %2").arg(p.panel->width()).arg(p.scroll.viewport()->width())));
   }
 };
 

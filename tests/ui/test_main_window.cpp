@@ -188,18 +188,26 @@ class TestMainWindow : public QObject {
     w.resize(1366, 740);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // The design as a user makes it: the femur (a long path for the Guide
+    // row), two plane sections and a Cauchy net of 38k vertices at an ℓ of
+    // its own; the net's size is what made the cut rows show.
     QTemporaryDir dir;
-    const QString mesh = dir.filePath("a_guide_whose_file_name_is_one_long_word.off");
-    writeGuideFile(makeExampleGuide("torus", 10), mesh.toStdString());
-    w.openFile(mesh);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.isBusy() && w.document()->guide(), 20000);
-    Document* doc = w.document();
-    doc->push(new AddNetCommand(doc, {"a net of its own ℓ", makePlanarRhombicNet(3, 3, 5.0, 1.3), true}));
-    const QString project = dir.filePath("design.wmd");
-    saveDocument(*doc, project);
-    w.action("actionNewExample_saddle")->trigger();
+    const QString project = dir.filePath("femur.wmd");
+    const QStringList steps[] = {
+        {"new", "--guide", QString(WM_TEST_DATA_DIR) + "/meshes/cgal/femur.off", "-o", project},
+        {"curve", project, "-o", project, "--plane", "0 0 0.3 0 0 1", "--near", "0 0 0.3"},
+        {"curve", project, "-o", project, "--plane", "0 0 0 1 0 0", "--near", "0.2 0.2 0.3"},
+        {"integrate", project, "--cauchy", "0", "1", "--edge-length", "0.002", "-o", project}};
+    for (const QStringList& args : steps) {
+      QProcess cli;
+      cli.start(WM_CLI_PATH, args);
+      QVERIFY(cli.waitForFinished(60000));
+      QVERIFY2(cli.exitCode() == 0, qPrintable(args.first() + ": " + QString::fromUtf8(cli.readAllStandardError())));
+    }
     w.openFile(project);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.isBusy() && doc->nets().size() == 1, 20000);
+    Document* doc = w.document();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.isBusy() && doc->nets().size() == 1, 30000);
+    QVERIFY(doc->nets()[0].net.vertexCount() > 30000);
     auto* info = w.findChild<QLabel*>("propertiesNetInfo");
     QVERIFY(info && info->text().contains("not the ℓ above"));
     QStringList cut;

@@ -21,7 +21,6 @@
 #include <QPushButton>
 #include <QDesktopServices>
 #include <QUrl>
-#include <QFormLayout>
 #include <QInputDialog>
 #include <QScreen>
 #include <QScrollArea>
@@ -942,10 +941,9 @@ void MainWindow::createDocks() {
   phaseDock->raise();
   domainDock->raise();
   layoutDocks_ = {phaseDock, solverDock};
-  // Compact forms: in a narrow dock a long label puts its field on the next
-  // line instead of pushing the dock wider.
+  // Compact forms: the panels' FormGrids wrap a long label (form_grid.h)
+  // instead of pushing the dock wider.
   for (QDockWidget* d : findChildren<QDockWidget*>()) {
-    for (QFormLayout* f : d->findChildren<QFormLayout*>()) f->setRowWrapPolicy(QFormLayout::WrapLongRows);
     // A combo as wide as its longest entry ("Cauchy (two crossing curves)")
     // set the docks' minimum width; it shows the entry elided instead.
     for (QComboBox* c : d->findChildren<QComboBox*>()) {

@@ -2,7 +2,6 @@
 
 #include <QBoxLayout>
 #include <QCheckBox>
-#include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -32,13 +31,14 @@
 #include "spatial/guide_bvh.h"
 #include "spatial/guide_queries.h"
 #include "ui/views/design_scene.h"
+#include "ui/panels/form_grid.h"
 #include "ui/panels/net_choice.h"
 
 namespace wm::ui {
 
 AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent) : QWidget(parent), doc_(doc), scene_(scene) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout();
+  auto* form = new FormGrid();
   net_ = new NetChoice(doc_, this);
   form->addRow(tr("Net"), net_);
   // Two rows (i0 j0 / i1 j1), so the dock stays narrow.

@@ -1,4 +1,5 @@
 #include "ui/panels/compare_panel.h"
+#include "ui/panels/form_grid.h"
 #include "ui/panels/net_choice.h"
 
 #include <QApplication>
@@ -7,7 +8,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
-#include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
@@ -27,7 +27,7 @@ namespace wm::ui {
 
 ComparePanel::ComparePanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new QFormLayout();
+  auto* form = new FormGrid();
   net_ = new NetChoice(doc_, this);
   backends_ = new QListWidget(this);
   backends_->setObjectName("compareBackends");

@@ -17,6 +17,7 @@ QLabel* FormGrid::addLabel(const QString& label, Qt::Alignment vertical) {
   if (label.isEmpty()) return nullptr;
   auto* l = new QLabel(label);
   l->setAlignment(Qt::AlignLeft | vertical);
+  l->setWordWrap(true);
   addWidget(l, rows_, 0);
   return l;
 }
@@ -43,6 +44,26 @@ QLabel* FormGrid::addRow(const QString& label, QLayout* field) {
   else addLayout(field, rows_++, 0, 1, 2);
   keepRowsAtTheTop();
   return l;
+}
+
+void FormGrid::addRow(QWidget* label, QWidget* field) {
+  addWidget(label, rows_, 0);
+  addWidget(field, rows_++, 1);
+  keepRowsAtTheTop();
+}
+
+void FormGrid::clear() {
+  while (QLayoutItem* item = takeAt(0)) {
+    if (QWidget* w = item->widget()) delete w;
+    if (QLayout* l = item->layout())
+      while (QLayoutItem* inner = l->takeAt(0)) {
+        delete inner->widget();
+        delete inner;
+      }
+    delete item;
+  }
+  for (int r = 0; r <= rows_; ++r) setRowStretch(r, 0);
+  rows_ = 0;
 }
 
 }  // namespace wm::ui

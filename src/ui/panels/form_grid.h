@@ -8,6 +8,10 @@
 // label is then cut to the lines it had (the Properties dock showed two of
 // the Guide row's five lines once a 38k-vertex femur project had opened).
 // QGridLayout asks the label's height for its width again on every layout.
+// A QFormLayout anywhere in a panel spoils its wrapped labels outside the
+// form too (the Realizability dock's budget text, beside its form), so the
+// docks' panels use this instead. Its labels wrap, so a long one takes
+// another line rather than widening the dock (QFormLayout's WrapLongRows).
 
 #include <QGridLayout>
 
@@ -25,6 +29,10 @@ class FormGrid : public QGridLayout {
   // Returns the row's label widget (nullptr when there is none).
   QLabel* addRow(const QString& label, QWidget* field);
   QLabel* addRow(const QString& label, QLayout* field);
+  // A row whose label is a widget of its own (a button beside a button).
+  void addRow(QWidget* label, QWidget* field);
+  // Removes every row, deleting its widgets (as QFormLayout::removeRow).
+  void clear();
 
  private:
   QLabel* addLabel(const QString& label, Qt::Alignment vertical);

@@ -3,7 +3,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -59,7 +58,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   auto* layout = new QVBoxLayout(this);
 
   auto* curveBox = new QGroupBox(tr("Curve on the guide"), this);
-  auto* cf = new QFormLayout(curveBox);
+  auto* cf = new FormGrid(curveBox);
   curveKind_ = new QComboBox(curveBox);
   curveKind_->addItems({tr("Plane section"), tr("Geodesic"), tr("Polyline (picked points)")});
   point_ = new QLineEdit(curveBox);
@@ -97,7 +96,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   layout->addWidget(curveBox);
 
   auto* intBox = new QGroupBox(tr("Integrate a net (§3.3)"), this);
-  auto* inf = new FormGrid(intBox);  // not QFormLayout: the result line wraps and changes (form_grid.h)
+  auto* inf = new FormGrid(intBox);
   method_ = new QComboBox(intBox);
   method_->addItems({tr("Cauchy (two crossing curves)"), tr("Zig-zag (diagonal curve)"), tr("Translation surface")});
   curveA_ = new QComboBox(intBox);

@@ -2,7 +2,6 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -19,12 +18,13 @@
 #include <thread>
 
 #include "core/format.h"
+#include "ui/panels/form_grid.h"
 #include "ui/app/operation_control.h"
 
 namespace wm::ui {
 
 SeedExplorerPanel::SeedExplorerPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
-  auto* form = new QFormLayout;
+  auto* form = new FormGrid;
   tool_ = new QComboBox(this);
   tool_->setObjectName("sweepTool");
   tool_->addItem(tr("Cauchy"), "cauchy");

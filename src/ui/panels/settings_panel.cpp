@@ -17,7 +17,7 @@
 namespace wm::ui {
 
 SettingsPanel::SettingsPanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
-  auto* form = new FormGrid(this);  // not QFormLayout: the net and guide rows wrap (form_grid.h)
+  auto* form = new FormGrid(this);
   edgeLength_ = new LengthSpinBox(this);
   edgeLength_->setRange(1e-4, 1e6);
   edgeLength_->setToolTip(tr("ℓ: the length of every wire segment (model units)"));

@@ -8,7 +8,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QLabel>
 #include <QPointer>
 #include <QPushButton>
@@ -32,7 +31,7 @@ namespace wm::ui {
 SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
     : QWidget(parent), doc_(doc), scene_(scene) {
   auto* layout = new QVBoxLayout(this);
-  auto* form = new FormGrid();  // not QFormLayout: the backend's description wraps and changes (form_grid.h)
+  auto* form = new FormGrid();
   net_ = new NetChoice(doc_, this);
   backend_ = new QComboBox(this);
   backend_->setObjectName("solverBackend");
@@ -45,7 +44,7 @@ SolverPanel::SolverPanel(Document* doc, DesignScene* scene, QWidget* parent)
   backendInfo_ = new QLabel(this);
   backendInfo_->setWordWrap(true);
   optionsBox_ = new QWidget(this);
-  optionsForm_ = new QFormLayout(optionsBox_);
+  optionsForm_ = new FormGrid(optionsBox_);
   optionsForm_->setContentsMargins(0, 0, 0, 0);
   timeLimit_ = new QDoubleSpinBox(this);
   timeLimit_->setRange(0, 1e6);
@@ -207,7 +206,7 @@ void SolverPanel::rebuildBackendOptions() {
   const SolverRegistry& registry = SolverRegistry::global();
   const auto chosen = registry.find(backend().toStdString());
   if (!chosen) return;
-  while (optionsForm_->rowCount() > 0) optionsForm_->removeRow(0);
+  optionsForm_->clear();
   const BackendCapabilities caps = chosen->capabilities();
   for (const BackendOption& o : caps.options) {
     const double value = backendOption(o.key);

@@ -22,7 +22,6 @@ class QSpinBox;
 class QCheckBox;
 class QPushButton;
 class QLabel;
-class QFormLayout;
 class QChart;
 class QLineSeries;
 class QScatterSeries;
@@ -32,6 +31,7 @@ class QChartView;
 
 namespace wm::ui {
 
+class FormGrid;
 class NetChoice;
 
 class DesignScene;
@@ -80,7 +80,7 @@ class SolverPanel : public QWidget {
   QComboBox* backend_;
   QLabel* backendInfo_;
   QWidget* optionsBox_;
-  QFormLayout* optionsForm_;
+  FormGrid* optionsForm_;
   QDoubleSpinBox* timeLimit_;
   std::map<std::string, double> optionValues_;  // by key, kept across switches
   QString previousBackend_, backendNote_;

@@ -3,7 +3,6 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -18,6 +17,7 @@
 #include "design/net_selection.h"
 #include "operations/design_tools.h"
 #include "operations/paint_weights.h"
+#include "ui/panels/form_grid.h"
 #include "ui/panels/length_spin_box.h"
 #include "ui/views/design_scene.h"
 #include "ui/models/selection_model.h"
@@ -52,7 +52,7 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
 
   // §4.2.1 translational surface tool: a boundary run and a profile curve.
   auto* tr_ = new QGroupBox(tr("Translational surface (§4.2.1)"), this);
-  auto* tf = new QFormLayout(tr_);
+  auto* tf = new FormGrid(tr_);
   runs_ = new QComboBox(tr_);
   runs_->setObjectName("translationRun");
   runs_->setToolTip(tr("The straight stretch of boundary to extend (Shift+click a boundary wire to choose it)"));
@@ -66,12 +66,12 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
   tf->addRow(tr("Profile curve"), profiles_);
   tf->addRow(tr("Rows"), rows_);
   translateButtons_ = new QHBoxLayout;
-  tf->addRow(translateButtons_);
+  tf->addRow(QString(), translateButtons_);
   layout->addWidget(tr_);
 
   // §4.2.4 the weight brush.
   auto* br = new QGroupBox(tr("Painted weights W (§4.2.4)"), this);
-  auto* bf = new QFormLayout(br);
+  auto* bf = new FormGrid(br);
   mode_ = new QComboBox(br);
   mode_->setObjectName("brushMode");
   for (BrushMode m : {BrushMode::Add, BrushMode::Subtract, BrushMode::Smooth})
@@ -96,7 +96,7 @@ ToolsPanel::ToolsPanel(Document* doc, NetSelectionModel* selection, VtkView* vie
   bf->addRow(tr("Strength"), strength_);
   bf->addRow(tr("Largest W"), maxWeight_);
   brushButtons_ = new QHBoxLayout;
-  bf->addRow(brushButtons_);
+  bf->addRow(QString(), brushButtons_);
   layout->addWidget(br);
   layout->addStretch(1);
 
