@@ -29,12 +29,11 @@ AnalysisResult analyzeDesign(const DocumentState& state, int netIndex, const std
   }
   const GuideSurface& g = *state.guide;
   const double gammaMax = state.settings.shearLimit;
-  const ChebyshevNet* net =
-      netIndex >= 0 && netIndex < static_cast<int>(state.nets.size()) ? &state.nets[netIndex].net : nullptr;
+  const NetLayer* layer = netIndex >= 0 && netIndex < static_cast<int>(state.nets.size()) ? &state.nets[netIndex] : nullptr;
+  const ChebyshevNet* net = layer ? &layer->net : nullptr;
   const auto ctx = guideContext(state.guide);
   NetAnalysisCache local;
   NetAnalysisCache& c = cache ? *cache : local;
-  const NetLayer* layer = net ? &state.nets[netIndex] : nullptr;
   if (cacheHolds(c, state, layer, extras)) {
     r = c.netParts;
     ++c.reused;
