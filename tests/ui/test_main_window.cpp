@@ -177,10 +177,13 @@ class TestMainWindow : public QObject {
   }
 
   // Every wrapped label in the docks shows all its lines, at laptop and
-  // desktop sizes, once a project has opened into the laid-out window and a
-  // net of its own ℓ was added (the Properties dock's "not the ℓ above"
-  // line). The panels' forms are FormGrids where such labels change their
-  // text (test_form_grid: QFormLayout cut them).
+  // desktop sizes, once a real project (a 38k-vertex net at an ℓ of its own:
+  // the Properties dock's "not the ℓ above" line) has opened into the
+  // laid-out window and the Realizability dock has its result, as a user
+  // sees them. Whether QFormLayout's stale rows show here depends on timing
+  // (they did in the workbench's screenshots, and in this test now and then
+  // without the wait), so the mechanism's own test is test_form_grid, which
+  // fails with QFormLayout; this one guards every dock.
   void noWrappedLabelInADockIsCut() {
     MainWindow w;
     w.setDiscardQuestion([] { return MainWindow::UnsavedChanges::Discard; });
@@ -215,6 +218,8 @@ class TestMainWindow : public QObject {
       w.resize(size);
       for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
         d->raise();
+        // The Realizability dock's text comes from its background job.
+        QTRY_VERIFY_WITH_TIMEOUT(!w.analysisPanel()->isBusy(), 30000);
         QTest::qWait(50);
         for (QLabel* label : d->findChildren<QLabel*>()) {
           if (!label->wordWrap() || !label->isVisible() || label->text().isEmpty()) continue;
