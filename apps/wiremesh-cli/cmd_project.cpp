@@ -91,6 +91,13 @@ QJsonObject netInfo(const NetLayer& layer, double shearLimit) {
   QJsonObject o;
   o["name"] = QString::fromStdString(layer.name);
   o["topology"] = layer.net.topology() == NetTopology::Cylinder ? "cylinder" : "disk";
+  // What cuts made of it: the parameter domain's kind alone calls a net
+  // with a hole cut in it a disk.
+  const NetShape shape = netShape(layer.net);
+  o["shape"] = QString::fromStdString(netShapeText(layer.net));
+  o["pieces"] = shape.pieces;
+  o["boundaryLoops"] = shape.boundaryLoops;
+  o["eulerCharacteristic"] = shape.eulerCharacteristic;
   o["edgeLength"] = layer.net.edgeLength();
   o["vertices"] = layer.net.vertexCount();
   o["cells"] = layer.net.cellCount();
@@ -185,7 +192,7 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
         << "curves:              " << result["curves"].toInt() << "\n";
     for (const QJsonValue& v : result["nets"].toArray()) {
       const QJsonObject n = v.toObject();
-      out << "net '" << n["name"].toString().toStdString() << "' (" << n["topology"].toString().toStdString()
+      out << "net '" << n["name"].toString().toStdString() << "' (" << n["shape"].toString().toStdString()
           << "): " << n["vertices"].toInt() << " vertices, " << n["liveCells"].toInt() << "/" << n["cells"].toInt()
           << " live cells, ℓ = " << fmt(n["edgeLength"].toDouble()) << u << ", max edge error "
           << fmt(100 * n["maxEdgeError"].toDouble(), 3) << "%, max |γ| " << fmt(n["maxAbsShearDeg"].toDouble(), 4)

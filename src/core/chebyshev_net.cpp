@@ -184,4 +184,62 @@ std::vector<double> meanAbsShearPerVertex(const ChebyshevNet& net) {
   return sum;
 }
 
+namespace {
+
+// Union–find over net vertices, for the pieces and the boundary loops.
+struct VertexSets {
+  std::vector<int> parent;
+  explicit VertexSets(int n) : parent(n) {
+    for (int v = 0; v < n; ++v) parent[v] = v;
+  }
+  int find(int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  }
+  void join(int a, int b) { parent[find(a)] = find(b); }
+};
+
+int setsAmong(VertexSets& sets, const std::vector<char>& member) {
+  int count = 0;
+  for (int v = 0; v < static_cast<int>(member.size()); ++v) count += member[v] && sets.find(v) == v;
+  return count;
+}
+
+}  // namespace
+
+NetShape netShape(const ChebyshevNet& net) {
+  NetShape shape;
+  const int nv = net.vertexCount();
+  const std::vector<char> live = net.liveVertexMask();
+  const std::vector<WireEdge> wires = net.wireEdges();
+  VertexSets pieces(nv);
+  for (const WireEdge& e : wires) pieces.join(e.a, e.b);
+  shape.pieces = setsAmong(pieces, live);
+  VertexSets loops(nv);
+  std::vector<char> onRim(nv, 0);
+  for (const WireEdge& e : net.boundaryEdges()) {
+    loops.join(e.a, e.b);
+    onRim[e.a] = onRim[e.b] = 1;
+  }
+  shape.boundaryLoops = setsAmong(loops, onRim);
+  int liveVertices = 0;
+  for (char c : live) liveVertices += c;
+  shape.eulerCharacteristic = liveVertices - static_cast<int>(wires.size()) + net.liveCellCount();
+  return shape;
+}
+
+std::string netShapeText(const ChebyshevNet& net) {
+  const NetShape s = netShape(net);
+  const bool disk = net.topology() == NetTopology::Disk;
+  std::string text = disk ? "disk" : "cylinder";
+  if (s.pieces > 1) text += " in " + std::to_string(s.pieces) + " pieces";
+  if (disk) {
+    const int holes = s.holes(NetTopology::Disk);
+    if (holes > 0) text += (s.pieces > 1 ? ", " : " with ") + std::to_string(holes) + (holes == 1 ? " hole" : " holes");
+  } else if (s.boundaryLoops != 2 * s.pieces || s.pieces > 1) {
+    text += ", " + std::to_string(s.boundaryLoops) + (s.boundaryLoops == 1 ? " boundary loop" : " boundary loops");
+  }
+  return text;
+}
+
 }  // namespace wm

@@ -18,8 +18,10 @@
 // in any direction during design without the half-edge structure refusing a
 // configuration; solvers read the flat arrays directly (docs/architecture.md).
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/geometry.h"
@@ -134,6 +136,21 @@ inline bool cellsShareCorner(const std::array<int, 4>& a, const std::array<int, 
       if (u == v) return true;
   return false;
 }
+
+// The live cells as a surface: what a cut made of the net. A disk net is a
+// part of the plane, so each piece is a disk with holes: holes = pieces − χ.
+// A cylinder net's piece that wraps around has χ = 0 and two rims.
+struct NetShape {
+  int pieces = 0;               // connected by wires (cells meeting at a vertex count as one)
+  int boundaryLoops = 0;        // connected runs of boundary edges
+  int eulerCharacteristic = 0;  // χ = V − E + F over live vertices, wire edges, live cells
+  int holes(NetTopology t) const { return t == NetTopology::Disk ? std::max(0, pieces - eulerCharacteristic) : -1; }
+};
+NetShape netShape(const ChebyshevNet& net);
+
+// "disk", "disk with 1 hole", "cylinder, 3 boundary loops", "disk in 2 pieces …":
+// the net's kind as a user reads it (info, the layer list).
+std::string netShapeText(const ChebyshevNet& net);
 
 // An exact planar rhombic lattice with ni × nj cells, edge ℓ and corner angle
 // α between the i and j wires (so every cell has shear π/2 − α), in the plane

@@ -236,6 +236,8 @@ class TestCli : public QObject {
     r = cli({"apply", "cut", "--on", path("a4.wmd"), "--rect", "[0, 0, 2, 2]", "-o", path("a5.wmd")});
     QCOMPARE(r.code, 0);
     QVERIFY2(r.out.contains("cut 4 of 4 cells"), qPrintable(r.out));
+    r = cli({"info", path("a5.wmd")});  // a hole, not just "disk"
+    QVERIFY2(r.out.contains("' (disk with 1 hole): "), qPrintable(r.out));
     r = cli({"apply", "subdivide", "--on", path("a5.wmd"), "--net", "0", "-o", path("a6.wmd")});
     QCOMPARE(r.code, 0);
     const DocumentState s = loadProject(path("a6.wmd"));

@@ -67,6 +67,29 @@ class TestChebyshevNet : public QObject {
     QCOMPARE(net.liveCellCount(), 8);
   }
 
+  // What cuts make of a net, counted as a surface: χ = V − E + F, and for
+  // a disk net holes = pieces − χ (every piece is planar).
+  void theShapeCountsPiecesLoopsAndHoles() {
+    ChebyshevNet net = makePlanarRhombicNet(5, 5, 1, kPi / 2);
+    NetShape s = netShape(net);
+    QCOMPARE(s.pieces, 1);
+    QCOMPARE(s.boundaryLoops, 1);
+    QCOMPARE(s.eulerCharacteristic, 1);
+    QCOMPARE(netShapeText(net), std::string("disk"));
+    net.setCellLive(6, false);  // (1, 1) and (1, 3): two holes
+    net.setCellLive(16, false);
+    s = netShape(net);
+    QCOMPARE(s.boundaryLoops, 3);
+    QCOMPARE(s.eulerCharacteristic, -1);
+    QCOMPARE(s.holes(NetTopology::Disk), 2);
+    QCOMPARE(netShapeText(net), std::string("disk with 2 holes"));
+    for (int j = 0; j < 5; ++j) net.setCellLive(5 * j + 3, false);  // column 3: two pieces, the holes in one
+    s = netShape(net);
+    QCOMPARE(s.pieces, 2);
+    QCOMPARE(s.boundaryLoops, 4);
+    QCOMPARE(netShapeText(net), std::string("disk in 2 pieces, 2 holes"));
+  }
+
   // Fig. 8 (1): cutting a corner cell removes two wires, an edge cell one.
   void cuttingBoundaryCellsRemovesTheirOuterWires() {
     ChebyshevNet net = makePlanarRhombicNet(3, 3, 1, kPi / 2);
@@ -123,6 +146,13 @@ class TestChebyshevNet : public QObject {
     for (const WireEdge& e : net.wireEdges()) QVERIFY(std::abs(net.edgeLengthError(e)) < 1e-12);
     for (int c = 0; c < P; ++c)
       for (double g : net.cornerShear(c)) QVERIFY(std::abs(g) < 1e-12);
+    // A band around: χ = 0, two rims. Cut once, it is a strip with one.
+    QCOMPARE(netShape(net).eulerCharacteristic, 0);
+    QCOMPARE(netShape(net).boundaryLoops, 2);
+    QCOMPARE(netShapeText(net), std::string("cylinder"));
+    net.setCellLive(0, false);
+    QCOMPARE(netShape(net).eulerCharacteristic, 1);
+    QCOMPARE(netShapeText(net), std::string("cylinder, 1 boundary loop"));
   }
 
   void canonicalParamsReduceModuloThePeriod() {
