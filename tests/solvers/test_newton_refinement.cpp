@@ -280,9 +280,26 @@ class TestNewtonRefinement : public QObject {
     QVERIFY(x == admm);
     QVERIFY2(over.skipped.find("its factor would hold") != std::string::npos, over.skipped.c_str());
 
+    // A net with more variables than the stage takes is skipped before its
+    // system is built; the limit is the user's to raise.
+    x = admm;
+    rs.maxFactorEntries = RefinementSettings{}.maxFactorEntries;
+    const int n = static_cast<int>(p.vertexOf.size());
+    rs.maxVariables = n - 1;
+    const RefinementReport tooMany = refineToStationaryPoint(p, x, o, rs);
+    QVERIFY(!tooMany.attempted && x == admm);
+    QCOMPARE(QString::fromStdString(tooMany.skipped), QString("%1 vertices, over the %2 it refines").arg(n).arg(n - 1));
+    rs.maxVariables = n;
+    QVERIFY(refineToStationaryPoint(p, x, o, rs).attempted);
+
     const auto backend = SolverRegistry::global().get("admm");
     o.maxIterations = 20000;
     o.threads = 1;
+    o.backendOptions["newtonMaxVertices"] = n - 1;
+    const SolveResult few = backend->solve(p, start, o, {});
+    QVERIFY2(few.stopReason.find("not refined by Newton steps: " + std::to_string(n) + " vertices") != std::string::npos,
+             few.stopReason.c_str());
+    o.backendOptions.erase("newtonMaxVertices");
     o.backendOptions["newtonMaxFactor"] = 1e-4;  // × 10⁶ entries
     const SolveResult r = backend->solve(p, start, o, {});
     QVERIFY2(r.stopReason.rfind("converged", 0) == 0, r.stopReason.c_str());

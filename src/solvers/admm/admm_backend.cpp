@@ -124,7 +124,10 @@ class AdmmBackend final : public SolverBackend {
          "then tightened ×10 a level) and Newton steps again, kept when lower; 0: no hop", true},
         {"newtonMaxFactor", "Newton: largest factor (10⁶ entries)", RefinementSettings{}.maxFactorEntries / 1e6, 0, 1e4, false,
          "the Newton steps and the basin hop are skipped (and the stop reason says so) where CHOLMOD's analysis predicts "
-         "a larger factor: 8 bytes an entry, about 56 for an 88k-vertex net; nets over 150,000 vertices are never refined"},
+         "a larger factor: 8 bytes an entry, about 56 for an 88k-vertex net"},
+        {"newtonMaxVertices", "Newton: most vertices", static_cast<double>(kMaxRefinementVariables), 0, 1e7, false,
+         "the Newton steps and the basin hop are skipped (and the stop reason says so) on nets with more variable "
+         "vertices, before their system is built; raise it with newtonMaxFactor where memory and time allow", true},
         {"twoPaths", "Two paths on small nets", 1, 0, 1, true,
          "on nets under 2000 vertices started as nets, also run plain ADMM after a converged accelerated run and keep "
          "the lower admissible end (the path decides the basin)"},

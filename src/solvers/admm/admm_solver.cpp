@@ -34,6 +34,7 @@ AdmmSettings AdmmSettings::from(const SolverOptions& o) {
   s.newton = o.option("newton", 1) != 0;
   s.newtonContinuation = static_cast<int>(o.option("newtonContinuation", s.newtonContinuation));
   s.newtonMaxFactorEntries = 1e6 * o.option("newtonMaxFactor", s.newtonMaxFactorEntries / 1e6);
+  s.newtonMaxVertices = static_cast<int>(o.option("newtonMaxVertices", s.newtonMaxVertices));
   return s;
 }
 namespace {
@@ -689,6 +690,7 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     rs.threads = threads;
     rs.penaltyLevels = s_.newtonContinuation;
     rs.maxFactorEntries = s_.newtonMaxFactorEntries;
+    rs.maxVariables = s_.newtonMaxVertices;
     // At most twice as long as the iterations took, or a minute if that is
     // more (and never past the run's time limit); its own stopping rule ends
     // it sooner where its gains fade. Half the iterations' time, as until

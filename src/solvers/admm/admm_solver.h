@@ -64,6 +64,7 @@ struct AdmmSettings : SolverOptions {
   bool newton = true;
   int newtonContinuation = 6;  // the basin hop's levels (RefinementSettings::penaltyLevels)
   double newtonMaxFactorEntries = RefinementSettings{}.maxFactorEntries;  // larger factors are not made
+  int newtonMaxVertices = RefinementSettings{}.maxVariables;              // larger nets are not refined
   // The start is a coarse level's solution carried to this net (solvers/admm/
   // coarse_to_fine.h): near the optimum, so a feasible run also stops when a
   // window of iterations no longer lowers the objective.

@@ -846,8 +846,8 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   if (n == 0) return report;
   if (!isFeasible(before, o) && (before.maxEdgeError > kExactStepsEdgeError || before.maxShearViolationDeg > kExactStepsShearDeg))
     return report;
-  if (n > kMaxRefinementVariables) {
-    report.skipped = std::to_string(n) + " vertices, over the " + std::to_string(kMaxRefinementVariables) + " it refines";
+  if (n > s.maxVariables) {
+    report.skipped = std::to_string(n) + " vertices, over the " + std::to_string(s.maxVariables) + " it refines";
     return report;
   }
   NewtonStage stage(p, x, o, s, crossesItself, report, t0, before);

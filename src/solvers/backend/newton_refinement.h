@@ -51,11 +51,12 @@ namespace wm {
 
 // What decides whether a net is refined is the size of its factor
 // (RefinementSettings::maxFactorEntries), which CHOLMOD's analysis predicts
-// before any factorization. Beyond this many variable vertices the stage is
-// skipped without building its system at all: the 230k sphere's factor would
-// hold 1.95·10⁸ entries (1.5 GB, 15 s a factorization), and building its
-// system and analysis (some 200 MB, estimated from the pattern's blocks) on
-// top of ADMM's 961 MiB would lift the run over the 1 GiB the 230k target allows.
+// before any factorization. Beyond this many variable vertices (by default;
+// RefinementSettings::maxVariables) the stage is skipped without building
+// its system at all: the 230k sphere's factor would hold 1.95·10⁸ entries
+// (1.5 GB, 15 s a factorization), and building its system and analysis
+// (some 200 MB, estimated from the pattern's blocks) on top of ADMM's 961 MiB
+// would lift the run over the 1 GiB the 230k target allows.
 inline constexpr int kMaxRefinementVariables = 150000;
 
 // The time the ADMM backend gives the stage at least (beyond twice its
@@ -105,6 +106,11 @@ struct RefinementSettings {
   // 88k one 5.6·10⁷ (1.6 s; the process then peaks at 1.5 GB). A larger one
   // is not made: the stage is skipped and the report says why.
   double maxFactorEntries = 1e8;
+  // More variable vertices than this and the stage is skipped before its
+  // system is built (kMaxRefinementVariables). A user who has the memory and
+  // the time raises both limits: a real net's stage can be worth it where
+  // ADMM's rule holds near a saddle (docs/solvers.md, "Newton refinement").
+  int maxVariables = kMaxRefinementVariables;
   // Called after every step taken (its count, Newton or BasinHop, the
   // positions); returning false stops the stage there (the Optimizer dock's
   // Stop, progress).
