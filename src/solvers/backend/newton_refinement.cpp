@@ -847,7 +847,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   if (!isFeasible(before, o) && (before.maxEdgeError > kExactStepsEdgeError || before.maxShearViolationDeg > kExactStepsShearDeg))
     return report;
   if (n > s.maxVariables) {
-    report.skipped = std::to_string(n) + " vertices, over the " + std::to_string(s.maxVariables) + " it refines";
+    report.skipped = std::to_string(n) + " vertices, over the " + std::to_string(s.maxVariables) + " it refines (option newtonMaxVertices)";
     return report;
   }
   NewtonStage stage(p, x, o, s, crossesItself, report, t0, before);
@@ -855,8 +855,8 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   // it is made.
   const double entries = stage.solver.predictedEntries();
   if (entries > s.maxFactorEntries) {
-    char text[160];
-    std::snprintf(text, sizeof text, "its factor would hold %.3g entries (%.0f MiB), over the %.3g allowed", entries,
+    char text[220];
+    std::snprintf(text, sizeof text, "its factor would hold %.3g entries (%.0f MiB), over the %.3g allowed (option newtonMaxFactor, in millions)", entries,
                   entries * 8 / (1 << 20), s.maxFactorEntries);
     report.skipped = text;
     return report;
