@@ -288,8 +288,8 @@ class TestNewtonRefinement : public QObject {
     rs.maxVariables = n - 1;
     const RefinementReport tooMany = refineToStationaryPoint(p, x, o, rs);
     QVERIFY(!tooMany.attempted && x == admm);
-    QCOMPARE(QString::fromStdString(tooMany.skipped), QString("%1 vertices, over the %2 it refines (option newtonMaxVertices; a net optimized at 2ℓ and "
-                                                                        "subdivided starts nearer its optimum)").arg(n).arg(n - 1));
+    QCOMPARE(QString::fromStdString(tooMany.skipped), QString("%1 vertices, over the %2 it refines (option newtonMaxVertices; or the net optimized at 2ℓ, "
+                                                                        "then subdivided)").arg(n).arg(n - 1));
     rs.maxVariables = n;
     QVERIFY(refineToStationaryPoint(p, x, o, rs).attempted);
 

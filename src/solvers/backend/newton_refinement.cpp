@@ -848,7 +848,7 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
     return report;
   if (n > s.maxVariables) {
     report.skipped = std::to_string(n) + " vertices, over the " + std::to_string(s.maxVariables) + " it refines (option newtonMaxVertices; "
-                     "a net optimized at 2ℓ and subdivided starts nearer its optimum)";
+                     "or the net optimized at 2ℓ, then subdivided)";
     return report;
   }
   NewtonStage stage(p, x, o, s, crossesItself, report, t0, before);
