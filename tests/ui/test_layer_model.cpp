@@ -29,6 +29,13 @@ class TestLayerModel : public QObject {
     QCOMPARE(model.data(second).toString(), QString("second"));
     QVERIFY(model.data(model.index(1, 1, model.groupIndex(LayerModel::NetsGroup))).toString().contains("8 vertices"));
     QCOMPARE(model.parent(second), model.groupIndex(LayerModel::NetsGroup));
+    // The tooltip says what a cut made of the net, not only its domain's kind.
+    QCOMPARE(model.data(second, Qt::ToolTipRole).toString(), QString("disk, 10 wire edges"));
+    ChebyshevNet holed = makePlanarRhombicNet(3, 3, 1, 1.2);
+    holed.setCellLive(4, false);
+    doc.push(new AddNetCommand(&doc, {"holed", holed, true}));
+    QCOMPARE(model.data(model.layerIndex(LayerKind::Net, 2), Qt::ToolTipRole).toString(), QString("disk with 1 hole, 24 wire edges"));
+    doc.undoStack()->undo();
     doc.undoStack()->undo();
     QCOMPARE(model.rowCount(model.groupIndex(LayerModel::NetsGroup)), 1);
   }

@@ -124,7 +124,7 @@ QVariant LayerModel::data(const QModelIndex& idx, int role) const {
   }
   if (role == Qt::ToolTipRole && idx.column() == 0 && child && g == NetsGroup) {
     const ChebyshevNet& n = doc_->nets()[row].net;
-    return tr("%1 net, %2 wire edges").arg(QString::fromStdString(netShapeText(n))).arg(n.wireEdges().size());
+    return tr("%1, %2 wire edges").arg(QString::fromStdString(netShapeText(n))).arg(n.wireEdges().size());
   }
   return {};
 }
