@@ -338,6 +338,19 @@ int main(int argc, char** argv) {
     // session 21: ADMM's rule alone ends 12% above where the stage goes.
     cases.push_back(zigZagNet(QJsonObject{{"op", "open-guide"}, {"path", meshes + "/camel.off"}}, QJsonArray{0, 0, 0},
                               QJsonArray{0, 0, 1}, QJsonArray{0, 0.4, 0}, 80, 0.002, "camel zig-zag (cylinder), ℓ = 0.002"));
+    // The same kind of net at 22k, and the §4.2.5 loop to it: integrated at
+    // 2ℓ, optimized, subdivided (docs/performance.md, session 27: the loop
+    // ended 12% lower per vertex than the direct net's refined result).
+    const QJsonObject camel{{"op", "open-guide"}, {"path", meshes + "/camel.off"}};
+    cases.push_back(zigZagNet(camel, QJsonArray{0, 0, 0}, QJsonArray{0, 0, 1}, QJsonArray{0, 0.4, 0}, 80, 0.004,
+                              "camel zig-zag 22k (cylinder), ℓ = 0.004"));
+    Case loop = zigZagNet(camel, QJsonArray{0, 0, 0}, QJsonArray{0, 0, 1}, QJsonArray{0, 0.4, 0}, 80, 0.008,
+                          "camel zig-zag 22k via 2ℓ and subdivision, ℓ = 0.004");
+    QJsonArray ops = loop.recipe["operations"].toArray();
+    ops.append(QJsonObject{{"op", "optimize"}});
+    ops.append(QJsonObject{{"op", "subdivide"}});
+    loop.recipe["operations"] = ops;
+    cases.push_back(loop);
     cases.push_back(sphere(480));
   }
 
