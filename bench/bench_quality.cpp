@@ -14,8 +14,9 @@
 // blade's fairness plateau, the horizons relief's two sheets), and zig-zag
 // cylinder nets (the vase example, sheared to 82° at the start, where
 // ADMM's rule holds at twice the objective the Newton stage reaches; with
-// --large the camel's at 88k vertices, beside the bull's 55k net and the
-// 230k sphere).
+// --large the camel's at 88k vertices, and at 22k both directly and by
+// §4.2.5's loop — integrated at 2ℓ, optimized, subdivided — beside the
+// bull's 55k net and the 230k sphere).
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
