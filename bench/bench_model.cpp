@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
     const std::string size = std::to_string(net.vertexCount()) + " net vertices";
     row("build NxN sphere net", size, medianSeconds(runs, [&] { sphereGridNet(n); }));
     row("wire edges (dedup over live cells)", size, medianSeconds(runs, [&] { net.wireEdges(); }));
+    row("net shape (pieces, boundary loops, χ)", size, medianSeconds(runs, [&] { netShape(net); }));
     row("constraint metrics (edge error, shear)", size,
         medianSeconds(runs, [&] { computeNetMetrics(net, kPi / 4); }));
     DocumentState s;
