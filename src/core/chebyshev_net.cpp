@@ -211,20 +211,26 @@ NetShape netShape(const ChebyshevNet& net) {
   NetShape shape;
   const int nv = net.vertexCount();
   const std::vector<char> live = net.liveVertexMask();
-  const std::vector<WireEdge> wires = net.wireEdges();
-  VertexSets pieces(nv);
-  for (const WireEdge& e : wires) pieces.join(e.a, e.b);
-  shape.pieces = setsAmong(pieces, live);
-  VertexSets loops(nv);
+  // One pass over the cells' edges: a wire bounds a live cell, a boundary
+  // edge exactly one (wireEdges and boundaryEdges would hash them twice).
+  VertexSets pieces(nv), loops(nv);
   std::vector<char> onRim(nv, 0);
-  for (const WireEdge& e : net.boundaryEdges()) {
-    loops.join(e.a, e.b);
-    onRim[e.a] = onRim[e.b] = 1;
+  int wires = 0;
+  for (const auto& [k, use] : collectEdges(net.cells())) {
+    if (use.liveCells < 1) continue;
+    const WireEdge e = toWire(k, use.direction);
+    ++wires;
+    pieces.join(e.a, e.b);
+    if (use.liveCells == 1) {
+      loops.join(e.a, e.b);
+      onRim[e.a] = onRim[e.b] = 1;
+    }
   }
+  shape.pieces = setsAmong(pieces, live);
   shape.boundaryLoops = setsAmong(loops, onRim);
   int liveVertices = 0;
   for (char c : live) liveVertices += c;
-  shape.eulerCharacteristic = liveVertices - static_cast<int>(wires.size()) + net.liveCellCount();
+  shape.eulerCharacteristic = liveVertices - wires + net.liveCellCount();
   return shape;
 }
 
