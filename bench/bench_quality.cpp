@@ -12,9 +12,8 @@
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ (the bull, the
 // open mushroom, the fandisk's creases, the camel's long descent, the open
 // blade's fairness plateau, the horizons relief's two sheets), and zig-zag
-// cylinder nets (the vase example, sheared to 82° at the start, where
-// ADMM's rule holds at twice the objective the Newton stage reaches; with
-// --large the camel's at 88k vertices, and at 22k both directly and by
+// cylinder nets (the vase example, whose start until session 28 had a seam
+// no rhombus closed, sheared to 82° there; with --large the camel's at 88k vertices, and at 22k both directly and by
 // §4.2.5's loop — integrated at 2ℓ, optimized, subdivided — beside the
 // bull's 55k net and the 230k sphere).
 //
@@ -328,8 +327,7 @@ int main(int argc, char** argv) {
                              meshNet(meshes, "horizons.off", QJsonArray{-0.2, 0.05, 0}, 0.008,
                                      "horizons (open, two sheets), ℓ = 0.008", QJsonArray{-0.2, 0, 0}, QJsonArray{0, 0, 1},
                                      QJsonArray{1, 0, 0})};
-  // The vase's zig-zag net: sheared up to 82° at the start; ADMM's stopping
-  // rule holds near a saddle at twice the objective the Newton stage finds.
+  // The vase's zig-zag net (a cylinder from a closed diagonal loop).
   cases.push_back(zigZagNet(QJsonObject{{"op", "example"}, {"name", "vase"}}, QJsonArray{0, 0, 60}, QJsonArray{0, 0, 1},
                             QJsonArray{100, 0, 60}, 80, 2, "vase zig-zag (cylinder), ℓ = 2"));
   cases.push_back(sphere(122));

@@ -304,6 +304,13 @@ Vec3 pointAt(const GuideCurve& c, const PolylinePosition& p) {
   return segA(c, p.segment) + p.t * (segB(c, p.segment) - segA(c, p.segment));
 }
 
+double arcLengthAt(const GuideCurve& c, const PolylinePosition& p) {
+  double arc = 0;
+  for (int s = 0; s < std::min(p.segment, segmentCount(c)); ++s) arc += (segB(c, s) - segA(c, s)).norm();
+  if (p.segment < segmentCount(c)) arc += p.t * (segB(c, p.segment) - segA(c, p.segment)).norm();
+  return arc;
+}
+
 Vec3 onGuideAtDistance(const GuideQueries& q, const Vec3& from, const Vec3& guess, double d) {
   Vec3 x = guess;
   for (int k = 0; k < 8; ++k) {

@@ -44,13 +44,16 @@ struct PolylinePosition {
 // The point on `curve` closest to x.
 PolylinePosition closestPosition(const GuideCurve& curve, const Vec3& x);
 Vec3 pointAt(const GuideCurve& curve, const PolylinePosition& p);
+// The length along `curve` from its first point to p.
+double arcLengthAt(const GuideCurve& curve, const PolylinePosition& p);
 
 // Walks along the curve from `start` (forward when `forward`, else backward)
 // and returns samples whose consecutive chords have exactly the lengths
 // `chords[0], chords[1], …` (the last length repeats) in 3-space: Cauchy data
 // use one length ℓ; diagonal data use d_k = 2ℓ·sin(θ_k/2). The first sample is
 // the start point. Stops at an open curve's end, after `maxSamples`, or — on a
-// closed curve — before passing the start again.
+// closed curve — once it has walked every segment and one more: the last
+// samples can lie up to a segment past the start.
 //
 // With `guide`: every sample is moved onto the guide at the same chord from
 // the previous one (a polyline's samples otherwise lie on its chords, inside

@@ -419,10 +419,17 @@ IntegrationResult integrateZigZag(const GuideQueries& q, const GuideCurve& diago
     const double loop = diagonal.length();
     const double mean = chordsFor(1.0).front();
     const int n = std::max(3, static_cast<int>(std::lround(loop / mean)));
-    auto overshoot = [&](double s) {  // > 0: n chords of scale s pass the start
+    // How far past the start, along the loop, n chords of scale s end (< 0:
+    // short of it). The chord walk goes on past the start for up to a
+    // segment, so the sign must come from where the n-th sample lies, not
+    // from whether the walk ran out: a section whose segments are longer
+    // than a chord (the femur's at ℓ = 0.004) otherwise "closed" up to a
+    // segment away, and the last rhombus could not be made.
+    auto overshoot = [&](double s) {
       const auto pts = sampleByChords(diagonal, start, true, chordsFor(s), n + 1);
-      if (static_cast<int>(pts.size()) < n + 1) return 1.0;  // walked past the start before n chords
-      return -(pts[n] - pts[0]).norm();
+      if (static_cast<int>(pts.size()) < n + 1) return loop;  // the walk ran out, a segment past the start
+      const double arc = arcLengthAt(diagonal, closestPosition(diagonal, pts[n]));
+      return arc < 0.5 * loop ? arc : arc - loop;
     };
     double lo = 0.5, hi = 1.5;
     for (int it = 0; it < 200; ++it) {
@@ -435,6 +442,12 @@ IntegrationResult integrateZigZag(const GuideQueries& q, const GuideCurve& diago
     if (static_cast<int>(qk.size()) < n + 1)
       throw WireMeshError(ErrorKind::Numerical, "zig-zag: could not close the diagonal loop");
     const double closeErr = (qk[n] - qk[0]).norm();
+    // Closed to rounding, or the last rhombus would join diagonals of other
+    // lengths (or none at all): a cylinder with a seam no rhombus spans.
+    if (!(closeErr <= 1e-6 * ell))
+      throw WireMeshError(ErrorKind::Numerical, "zig-zag: " + std::to_string(n) + " rhombi do not close the diagonal loop (gap " +
+                                                    std::to_string(closeErr) + " after the chords were scaled by " +
+                                                    std::to_string(s) + "); try another edge length or angle");
     qk.resize(n);
     period = n;
     // Keep ℓ and change the angles when the shear limit allows it; else keep the angles and change ℓ.

@@ -33,6 +33,25 @@ GuideSurface patch(const std::function<Vec3(double, double)>& f, double u0, doub
   return GuideSurface::fromSoup(s, name);
 }
 
+// The open side of a regular prism about the z axis (radius R, height H,
+// `sides` faces around, 40 rows up): a cylinder when `sides` is large.
+GuideSurface prism(double R, double H, int sides, const std::string& name) {
+  TriangleSoup s;
+  const int nv = 40;
+  for (int j = 0; j <= nv; ++j)
+    for (int i = 0; i < sides; ++i) {
+      const double t = 2 * kPi * i / sides;
+      s.vertices.push_back(Vec3(R * std::cos(t), R * std::sin(t), H * j / nv));
+    }
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < sides; ++i) {
+      const int a = j * sides + i, b = j * sides + (i + 1) % sides, c = a + sides, d = b + sides;
+      s.faces.push_back({a, b, d});
+      s.faces.push_back({a, d, c});
+    }
+  return GuideSurface::fromSoup(s, name);
+}
+
 void checkOnGuideWithExactEdges(const GuideQueries& q, const ChebyshevNet& net) {
   const double diag = q.guide().boundingBox().diagonal();
   for (int v = 0; v < net.vertexCount(); ++v) QVERIFY(q.closestPoint(net.position(v)).distance <= 1e-9 * diag);
@@ -258,20 +277,7 @@ class TestIntegration : public QObject {
 
   void closedDiagonalLoopOnACylinderGivesConstantShear() {
     const double R = 40, H = 120;
-    TriangleSoup s;
-    const int nu = 96, nv = 40;
-    for (int j = 0; j <= nv; ++j)
-      for (int i = 0; i < nu; ++i) {
-        const double t = 2 * kPi * i / nu;
-        s.vertices.push_back(Vec3(R * std::cos(t), R * std::sin(t), H * j / nv));
-      }
-    for (int j = 0; j < nv; ++j)
-      for (int i = 0; i < nu; ++i) {
-        const int a = j * nu + i, b = j * nu + (i + 1) % nu, c = a + nu, d = b + nu;
-        s.faces.push_back({a, b, d});
-        s.faces.push_back({a, d, c});
-      }
-    const GuideSurface g = GuideSurface::fromSoup(s, "cylinder");
+    const GuideSurface g = prism(R, H, 96, "cylinder");
     const GuideQueries q(g);
     const GuideCurve loop = planeSectionNear(g, Vec3(0, 0, H / 2), Vec3(0, 0, 1), Vec3(R, 0, H / 2));
     QVERIFY(loop.closed);
@@ -298,6 +304,56 @@ class TestIntegration : public QObject {
       const double z = 0.5 * (r.net.position(e.a).z() + r.net.position(e.b).z());
       QVERIFY(z < 0.25 * H || z > 0.75 * H);
     }
+  }
+
+  // A plane section of a coarsely faceted guide has segments longer than a
+  // diagonal chord d = 2ℓ·sin(θ/2). The n chords must still close the loop
+  // exactly (the chord walk passes the start within a segment, and the
+  // scale that closes it is where it passes the start, not where the walk
+  // runs out), or the last rhombus cannot be made and the cylindrical net
+  // is a strip with a gap: χ = 1 and one boundary loop instead of two rims.
+  void closedDiagonalLoopClosesWhereTheSectionsSegmentsAreLongerThanAChord() {
+    const double R = 40, H = 120;
+    const GuideSurface g = prism(R, H, 12, "prism");  // sides 20.7 long
+    const GuideQueries q(g);
+    const double z = H / 2 + 1;  // between two rows of the prism's vertices
+    const GuideCurve loop = planeSectionNear(g, Vec3(0, 0, z), Vec3(0, 0, 1), Vec3(R, 0, z));
+    QVERIFY(loop.closed);
+    IntegrationOptions o;
+    o.edgeLength = 6;
+    o.angle = 1.3;
+    // The section's segments (the sides, split where they cross a triangle's
+    // diagonal) are longer than a chord (7.26) on average.
+    const double chord = 2 * o.edgeLength * std::sin(o.angle / 2);
+    QVERIFY(loop.length() / static_cast<double>(loop.points.size()) > 1.3 * chord);
+    const IntegrationResult r = integrateZigZag(q, loop, o);
+    QCOMPARE(r.net.topology(), NetTopology::Cylinder);
+    checkOnGuideWithExactEdges(q, r.net);
+    // The diagonal's n vertices close: every one of them is in four cells.
+    const int n = r.net.period()[0];
+    QVERIFY(n > 20);
+    std::vector<int> cellsAt(r.net.vertexCount(), 0);
+    for (const NetCell& c : r.net.cells())
+      for (int corner : c.v) ++cellsAt[corner];
+    int diagonal = 0;
+    for (int v = 0; v < r.net.vertexCount(); ++v) {
+      if (r.net.vertex(v).i != r.net.vertex(v).j) continue;
+      ++diagonal;
+      QVERIFY2(cellsAt[v] == 4, qPrintable(QString("diagonal vertex %1 is in %2 cells").arg(r.net.vertex(v).i).arg(cellsAt[v])));
+    }
+    QCOMPARE(diagonal, n);
+    // The n diagonals of the rhombi around the loop have one length: the
+    // chords closed the loop exactly.
+    std::vector<Vec3> q0(n);
+    for (const NetVertex& v : r.net.vertices())
+      if (v.i == v.j && v.i >= 0 && v.i < n) q0[v.i] = v.position;
+    const double d0 = (q0[1] - q0[0]).norm();
+    for (int k = 0; k < n; ++k)
+      QVERIFY2(std::abs((q0[(k + 1) % n] - q0[k]).norm() - d0) < 1e-9 * o.edgeLength,
+               qPrintable(QString("diagonal %1: %2 against %3").arg(k).arg((q0[(k + 1) % n] - q0[k]).norm()).arg(d0)));
+    const NetShape shape = netShape(r.net);
+    QCOMPARE(shape.eulerCharacteristic, 0);
+    QCOMPARE(shape.boundaryLoops, 2);
   }
 
   void extentLimitStopsTheFronts() {
