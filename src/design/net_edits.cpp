@@ -1,6 +1,7 @@
 #include "design/net_edits.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -395,8 +396,28 @@ TranslationResult extendByTranslation(ChebyshevNet& net, const BoundaryRun& run,
   }
   const double ell = net.edgeLength();
   const int maxSamples = o.maxRows > 0 ? o.maxRows + 1 : 100000;
-  const auto fwd = sampleByChords(profile, start, true, {ell}, maxSamples);
-  const auto bwd = sampleByChords(profile, start, false, {ell}, maxSamples);
+  // A closed profile (every plane section of a closed guide) would lead the
+  // rows round the loop and back onto the net's own boundary: the samples
+  // end where less than ℓ of the loop is left to the start.
+  auto withinALap = [&](std::vector<Vec3> samples, bool forward) {
+    if (!profile.closed) return samples;
+    const double loop = profile.length(), from = arcLengthAt(profile, start);
+    double walked = 0, previous = 0;
+    for (size_t k = 1; k < samples.size(); ++k) {
+      double a = arcLengthAt(profile, closestPosition(profile, samples[k])) - from;
+      a = std::fmod(forward ? a : -a, loop);
+      if (a < 0) a += loop;  // [0, loop) past the start
+      walked += a >= previous ? a - previous : a + loop - previous;
+      previous = a;
+      if (walked > loop - ell) {
+        samples.resize(k);
+        break;
+      }
+    }
+    return samples;
+  };
+  const auto fwd = withinALap(sampleByChords(profile, start, true, {ell}, maxSamples), true);
+  const auto bwd = withinALap(sampleByChords(profile, start, false, {ell}, maxSamples), false);
   auto outwardness = [&](const std::vector<Vec3>& p) {
     return p.size() < 2 ? -std::numeric_limits<double>::infinity() : (p[1] - p[0]).dot(away);
   };

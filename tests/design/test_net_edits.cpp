@@ -356,6 +356,40 @@ class TestNetEdits : public QObject {
     QCOMPARE(extendByTranslation(capped, *run, profile, o).made, 8);
   }
 
+  // Every plane section of a closed guide is a closed curve. Swept along
+  // one, the rows would go round the loop and back onto the net's own
+  // boundary: they stop a chord before the profile returns to its start.
+  // Here a circle rising out of the net's plane at its +j side (square
+  // cells all the way round, so no shear limit stops a column).
+  void translationAlongAClosedProfileStopsBeforeComingBackToTheNet() {
+    ChebyshevNet net = makePlanarRhombicNet(4, 3, 1.0, kPi / 2);
+    const ChebyshevNet before = net;
+    const auto run = boundaryRunAt(net, WireDirection::AlongI, 0, 3);
+    QVERIFY(run);
+    GuideCurve circle;
+    circle.closed = true;
+    const double R = 2;
+    const int points = 48;
+    for (int k = 0; k < points; ++k) {
+      const double t = 2 * kPi * k / points;
+      circle.points.push_back(Vec3(0, 3 + R * std::sin(t), R - R * std::cos(t)));
+    }
+    const TranslationResult r = extendByTranslation(net, *run, circle, TranslationOptions{});
+    // 12.6 around: 11 chords of ℓ leave more than one ℓ to the start.
+    QCOMPARE(r.profileSamples, 11);
+    QCOMPARE(r.rows, 11);
+    checkExactRhombi(net);
+    for (int v = before.vertexCount(); v < net.vertexCount(); ++v)
+      for (int w = 0; w < before.vertexCount(); ++w)
+        QVERIFY2((net.position(v) - net.position(w)).norm() > 0.5,
+                 qPrintable(QString("new vertex (%1, %2) on the net").arg(net.vertex(v).i).arg(net.vertex(v).j)));
+    // An open profile along the same points goes on to its end.
+    ChebyshevNet open = before;
+    GuideCurve arc = circle;
+    arc.closed = false;
+    QCOMPARE(extendByTranslation(open, *run, arc, TranslationOptions{}).profileSamples, 12);
+  }
+
   // The strict variant never makes a cell beyond γmax, the relaxed one never
   // beyond (1 + fraction)·γmax; a column stops at its first refused cell.
   void translationRespectsTheShearLimitOfItsVariant() {
