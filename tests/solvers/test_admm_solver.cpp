@@ -208,6 +208,67 @@ class TestAdmmSolver : public QObject {
     QVERIFY2(f1 > 0.99 * f0, qPrintable(QString("%1 → %2").arg(f0).arg(f1)));
   }
 
+  // A crawl is a linear tail: three windows running, each lowering the
+  // objective by less than the rate (of the last objective). A geometric
+  // tail that is still falling fast, a window that rose, or too short a
+  // history is not one.
+  void aCrawlIsThreeSlowWindowsRunning() {
+    auto linear = [](double perWindow, int n) {
+      std::vector<double> f;
+      for (int k = 0; k < n; ++k) f.push_back(1.0 - perWindow * k / 50.0);
+      return f;
+    };
+    QVERIFY(objectiveCrawls(linear(5e-4, 151), 50, 1e-3, 0));
+    QVERIFY(!objectiveCrawls(linear(5e-4, 150), 50, 1e-3, 0));  // 149 iterations: under three windows
+    QVERIFY(!objectiveCrawls(linear(2e-3, 400), 50, 1e-3, 0));
+    std::vector<double> rose = linear(5e-4, 400);
+    for (size_t k = 300; k < rose.size(); ++k) rose[k] += 1e-3;  // the last window but one went up
+    QVERIFY(!objectiveCrawls(rose, 50, 1e-3, 0));
+    std::vector<double> fastThenSlow;
+    for (int k = 0; k < 800; ++k) fastThenSlow.push_back(1.0 + std::exp(-k / 60.0));
+    QVERIFY(!objectiveCrawls(std::vector<double>(fastThenSlow.begin(), fastThenSlow.begin() + 200), 50, 1e-3, 0));
+    QVERIFY(objectiveCrawls(fastThenSlow, 50, 1e-3, 0));
+    // The floor: an objective near 0 is compared with it, not with itself
+    // (10% a window of 10⁻¹² is no descent to wait for).
+    std::vector<double> tiny = linear(0.1, 151);
+    for (double& x : tiny) x *= 1e-12;
+    QVERIFY(!objectiveCrawls(tiny, 50, 1e-3, 0));
+    QVERIFY(objectiveCrawls(tiny, 50, 1e-3, 1e-9));
+    // The backend option is in percent; by default 0.1% a window.
+    SolverOptions o;
+    QCOMPARE(AdmmSettings::from(o).newtonHandOver, 1e-3);
+    o.backendOptions["newtonHandOver"] = 0.05;
+    QCOMPARE(AdmmSettings::from(o).newtonHandOver, 5e-4);
+  }
+
+  // On a net of kHandOverVertices or more, a feasible run that crawls
+  // (here: any rate counts, and the stopping rule is off) stops after
+  // kHandOverIterations and hands over to the Newton stage; on a smaller net
+  // it runs its budget.
+  void aCrawlingRunHandsOverToNewtonOnlyOnLargeNets() {
+    for (double ell : {10.0, 3.0}) {
+      const Fixture f = capFixture(ell);
+      const WireMeshProblem p = problemFor(f, {0.1, 1.0, kPi / 4, {}});
+      const bool large = static_cast<int>(p.vertexOf.size()) >= kHandOverVertices;
+      AdmmSettings s;
+      s.maxIterations = kHandOverIterations + 200;
+      s.dualTolerance = 1e-12;  // never "converged" by the stopping rule
+      s.newtonHandOver = 0.1;
+      s.newtonContinuation = 0;
+      const AdmmResult r = AdmmSolver(p, s).solve(positions(f.net));
+      qInfo("ℓ = %g, %zu variables: %d iterations, %s", ell, p.vertexOf.size(), r.iterations, r.stopReason.c_str());
+      QVERIFY(r.refinement.attempted);
+      if (large) {
+        QCOMPARE(r.iterations, kHandOverIterations);
+        QVERIFY2(r.stopReason.rfind("crawling (the objective fell by less than 10% in each", 0) == 0, r.stopReason.c_str());
+      } else {
+        QCOMPARE(r.iterations, s.maxIterations);
+        QVERIFY2(r.stopReason.rfind("iteration budget spent", 0) == 0, r.stopReason.c_str());
+      }
+      QVERIFY(isFeasible(r.history.back(), s));
+    }
+  }
+
   // An exact net perturbed by noise returns to a Chebyshev net: edge error
   // < 0.1% and shear violation < 0.1° (and the iterates settle), and Anderson
   // acceleration reaches the same solution in fewer iterations.

@@ -128,6 +128,11 @@ class AdmmBackend final : public SolverBackend {
         {"newtonMaxVertices", "Newton: most vertices", static_cast<double>(kMaxRefinementVariables), 0, 1e7, false,
          "the Newton steps and the basin hop are skipped (and the stop reason says so) on nets with more variable "
          "vertices, before their system is built; raise it with newtonMaxFactor where memory and time allow", true},
+        {"newtonHandOver", "Newton: hand over a crawl (% per 50 iterations)", 100 * AdmmSettings{}.newtonHandOver, 0, 10,
+         false,
+         "after 1000 iterations, a feasible run whose objective falls by less than this percentage of itself in each "
+         "of three 50-iteration windows running stops and hands over to the Newton steps (nets of 2000 vertices or "
+         "more that they refine); 0: never"},
         {"twoPaths", "Two paths on small nets", 1, 0, 1, true,
          "on nets under 2000 vertices started as nets, also run plain ADMM after a converged accelerated run and keep "
          "the lower admissible end (the path decides the basin)"},

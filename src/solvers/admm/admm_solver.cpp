@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include <omp.h>
@@ -22,6 +23,17 @@
 
 namespace wm {
 
+bool objectiveCrawls(const std::vector<double>& objectives, int window, double rate, double floor) {
+  const int k = static_cast<int>(objectives.size()) - 1;
+  if (window <= 0 || k < 3 * window) return false;
+  const double f = std::max(std::abs(objectives[k]), floor);
+  for (int w = 0; w < 3; ++w) {
+    const double fell = objectives[k - (w + 1) * window] - objectives[k - w * window];
+    if (!(fell >= 0 && fell < rate * f)) return false;
+  }
+  return true;
+}
+
 AdmmSettings AdmmSettings::from(const SolverOptions& o) {
   AdmmSettings s;
   static_cast<SolverOptions&>(s) = o;
@@ -35,6 +47,7 @@ AdmmSettings AdmmSettings::from(const SolverOptions& o) {
   s.newtonContinuation = static_cast<int>(o.option("newtonContinuation", s.newtonContinuation));
   s.newtonMaxFactorEntries = 1e6 * o.option("newtonMaxFactor", s.newtonMaxFactorEntries / 1e6);
   s.newtonMaxVertices = static_cast<int>(o.option("newtonMaxVertices", s.newtonMaxVertices));
+  s.newtonHandOver = o.option("newtonHandOver", 100 * s.newtonHandOver) / 100;  // the option is in percent
   return s;
 }
 namespace {
@@ -531,6 +544,11 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // stopping at 2.6× the optimum.
   constexpr int kWindow = 50;
   std::vector<double> objectives, duals;
+  // Where the Newton stage will take over: it is on and refines nets of
+  // this size, and an iteration costs enough to matter.
+  const int variables = static_cast<int>(p_.vertexOf.size());
+  const bool handOver = s_.newtonHandOver > 0 && s_.newton && !s_.warmStart && variables >= kHandOverVertices &&
+                        variables <= s_.newtonMaxVertices;
   const double objectiveFloor = std::max({closeness, p_.settings.fairnessWeight, 1e-300}) * p_.net->vertexCount() *
                                 (1e-6 * ell) * (1e-6 * ell);
 
@@ -643,6 +661,25 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     if (feasible(m) && stationary && moved <= s_.stepTolerance * ell) {
       result.converged = true;
       result.stopReason = "converged";
+      break;
+    }
+    // A crawl: feasible, and three windows running each lowered the
+    // objective by less than newtonHandOver of it. ADMM's tail falls
+    // linearly there (ρ ≈ 1: the rule above never extrapolates an end), and
+    // the Newton stage goes further from here in a fraction of the time:
+    // the camel's 5.7k zig-zag net crawled 0.03–0.1% a window for 9,000
+    // iterations (30 s), and the stage from iteration 300, 2,000 or 10,000
+    // ends within 3.6% of each other. Not in the first kHandOverIterations:
+    // there the iterates still find their basin, and a run that ends by the
+    // rule above in that time is short anyway (a hand-over after 151
+    // iterations instead of the blade's 283 ended 22% higher, after 320
+    // instead of the mushroom's 708 1.2% higher).
+    if (handOver && it >= kHandOverIterations && feasible(m) &&
+        objectiveCrawls(objectives, kWindow, s_.newtonHandOver, objectiveFloor)) {
+      std::ostringstream why;
+      why << "crawling (the objective fell by less than " << 100 * s_.newtonHandOver << "% in each of the last three "
+          << kWindow << "-iteration windows), handed to the Newton steps";
+      result.stopReason = why.str();
       break;
     }
     if (callback && !callback(m, x)) {

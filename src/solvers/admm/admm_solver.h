@@ -41,6 +41,20 @@ namespace wm {
 
 struct ConstraintLayout;  // admm_solver.cpp: A's rows and the gathers through them
 
+// Nets with fewer variable vertices never hand a crawl over to the Newton
+// stage (AdmmSettings::newtonHandOver): their iterations cost little, and
+// their path decides the basin (the facade's 204 vertices crawl for
+// thousands of iterations on the way to its best point).
+inline constexpr int kHandOverVertices = 2000;
+// … and no run hands over before this many iterations.
+inline constexpr int kHandOverIterations = 1000;
+
+// Whether a run crawls (AdmmSettings::newtonHandOver): the objective per
+// iteration, `objectives`, fell by at least 0 and less than rate × f (f the
+// last objective, at least `floor`) over each of the last three windows of
+// `window` iterations.
+bool objectiveCrawls(const std::vector<double>& objectives, int window, double rate, double floor);
+
 // The backend interface's options (budget, tolerances, threads, time limit,
 // SolverOptions) and ADMM's own, read from its backend options by key in
 // `from` (the keys and ranges AdmmBackend declares and validates).
@@ -65,6 +79,10 @@ struct AdmmSettings : SolverOptions {
   int newtonContinuation = 6;  // the basin hop's levels (RefinementSettings::penaltyLevels)
   double newtonMaxFactorEntries = RefinementSettings{}.maxFactorEntries;  // larger factors are not made
   int newtonMaxVertices = RefinementSettings{}.maxVariables;              // larger nets are not refined
+  // A feasible run whose objective falls by less than this fraction of
+  // itself in each of three windows of 50 iterations running hands over to
+  // the Newton stage (on nets it refines, of kHandOverVertices or more); 0: never.
+  double newtonHandOver = 1e-3;
   // The start is a coarse level's solution carried to this net (solvers/admm/
   // coarse_to_fine.h): near the optimum, so a feasible run also stops when a
   // window of iterations no longer lowers the objective.
