@@ -11,6 +11,7 @@
 #include <limits>
 #include <string>
 
+#include "core/chebyshev_net.h"
 #include "core/error.h"
 #include "core/geometry.h"
 
@@ -31,6 +32,20 @@ namespace wm::test {
 
 // The signed area of the spherical triangle (a, b, c) of unit vectors (Van
 // Oosterom–Strackee): an exact oracle for curvature on spheres.
+// n square cells of side ℓ round a circle, `rows` high: an exact cylinder
+// with period (n, 0), its cells at i = 0 … n − 1 (cell n − 1's +i neighbour
+// is cell 0, which the flattened net holds a period away).
+inline ChebyshevNet squareCylinder(int n, int rows, double ell = 1.0) {
+  const double R = ell / (2 * std::sin(kPi / n));
+  ChebyshevNet net(ell, NetTopology::Cylinder, {n, 0});
+  for (int j = 0; j <= rows; ++j)
+    for (int i = 0; i < n; ++i) net.addVertex(Vec3(R * std::cos(2 * kPi * i / n), R * std::sin(2 * kPi * i / n), j * ell), i, j);
+  auto v = [&](int i, int j) { return j * n + (i % n); };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < n; ++i) net.addCell({v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)}, i, j);
+  return net;
+}
+
 inline double sphericalTriangleArea(const Vec3& a, const Vec3& b, const Vec3& c) {
   return 2 * std::atan2(a.dot(b.cross(c)), 1 + a.dot(b) + b.dot(c) + c.dot(a));
 }

@@ -36,13 +36,16 @@ QJsonObject layoutJson(const RollLayout& l, LengthUnit unit) {
                               {"x", s.x},
                               {"y", s.y},
                               {"turned", s.turned}});
-  for (const RollSeam& m : l.seams)
-    seams.append(QJsonObject{{"sheets", QJsonArray{m.sheetA + 1, m.sheetB + 1}},
-                             {"along", m.direction == 0 ? "i" : "j"},
-                             {"line", m.line},
-                             {"from", m.from},
-                             {"to", m.to},
-                             {"length", m.length}});
+  for (const RollSeam& m : l.seams) {
+    QJsonObject seam{{"sheets", QJsonArray{m.sheetA + 1, m.sheetB + 1}},
+                     {"along", m.direction == 0 ? "i" : "j"},
+                     {"line", m.line},
+                     {"from", m.from},
+                     {"to", m.to},
+                     {"length", m.length}};
+    if (m.closing()) seam["closesTo"] = QJsonArray{m.closesTo[0], m.closesTo[1]};
+    seams.append(seam);
+  }
   return QJsonObject{{"unit", unitSymbol(unit)},
                      {"rollWidth", l.roll.width},
                      {"wires", wireOrientationName(l.roll.wires)},
@@ -67,7 +70,8 @@ int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
            "Wire mesh comes on rolls of a fixed width. Says whether the flattened net fits\n"
            "across the roll (the wires straight along its edges, or --bias at 45 degrees);\n"
            "if not, cuts it along wires into sheets that do (never through a cell), lists\n"
-           "each sheet and each seam between two sheets (the wire line and its run), lays\n"
+           "each sheet and each seam between two sheets (the wire line and its run; for a\n"
+           "cylinder also where the flattened net closes on itself), lays\n"
            "the sheets on the roll for the shortest length and reports the roll used, the\n"
            "material and the waste. W and G are lengths in the guide's unit, or with their\n"
            "own (\"1.2m\", \"48in\"). -o draws the sheets on the net and on the roll.\n"
@@ -118,10 +122,21 @@ int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
   }
   if (!l.seams.empty()) {
     out << "\nseams (join the sheets along these wire runs):\n";
-    for (const RollSeam& m : l.seams)
-      out << "  sheets " << m.sheetA + 1 << "–" << m.sheetB + 1 << ": along " << (m.direction == 0 ? "i" : "j") << " on the line "
-          << (m.direction == 0 ? "j = " : "i = ") << m.line << ", cells " << m.from << "…" << m.to << ", " << fmt(m.length, 6) << " " << u
-          << "\n";
+    for (const RollSeam& m : l.seams) {
+      out << "  " << (m.sheetA == m.sheetB ? "sheet " + std::to_string(m.sheetA + 1)
+                                           : "sheets " + std::to_string(m.sheetA + 1) + "–" + std::to_string(m.sheetB + 1))
+          << ": along " << (m.direction == 0 ? "i" : "j") << " on the line " << (m.direction == 0 ? "j = " : "i = ") << m.line
+          << ", cells " << m.from << "…" << m.to << ", " << fmt(m.length, 6) << " " << u;
+      // The cylinder cut open (§3.3, Fig. 7): this run is the same wire as
+      // the one a period on, where the pattern's other edge lies.
+      if (m.closing())
+        out << ", closing the cylinder: joins the run (" << m.closesTo[0] << ", " << m.closesTo[1] << ") on, "
+            << (m.direction == 0 ? "j = " + std::to_string(m.line + m.closesTo[1]) + ", cells " + std::to_string(m.from + m.closesTo[0]) +
+                                       "…" + std::to_string(m.to + m.closesTo[0])
+                                 : "i = " + std::to_string(m.line + m.closesTo[0]) + ", cells " + std::to_string(m.from + m.closesTo[1]) +
+                                       "…" + std::to_string(m.to + m.closesTo[1]));
+      out << "\n";
+    }
     out << "  total seam length " << fmt(l.seamLength(), 6) << " " << u << "\n";
   }
   out << "\nroll used: " << fmt(l.lengthUsed, 6) << " " << u << " (at least " << fmt(l.netArea / roll.width, 6) << " for the net's area)\n"

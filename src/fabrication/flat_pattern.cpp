@@ -67,6 +67,28 @@ std::vector<WireRun> wireRuns(const ChebyshevNet& net) {
   return runs;
 }
 
+std::vector<ClosingSide> closingSides(const ChebyshevNet& net) {
+  std::vector<ClosingSide> out;
+  if (net.topology() != NetTopology::Cylinder) return out;
+  std::set<std::array<int, 2>> live;
+  for (const NetCell& c : net.cells())
+    if (c.live) live.insert({c.i, c.j});
+  const auto P = net.period();
+  for (const auto& c : live)
+    for (int d = 0; d < 2; ++d) {
+      const std::array<int, 2> n = d == 0 ? std::array<int, 2>{c[0] + 1, c[1]} : std::array<int, 2>{c[0], c[1] + 1};
+      if (live.count(n)) continue;
+      for (int m : {1, -1})
+        if (live.count({n[0] + m * P[0], n[1] + m * P[1]})) {
+          // The side between c and n: on the line i = c_i + 1 along j, or j = c_j + 1 along i.
+          out.push_back({d == 0 ? std::array<int, 2>{c[0] + 1, c[1]} : std::array<int, 2>{c[0], c[1] + 1}, 1 - d,
+                         {m * P[0], m * P[1]}});
+          break;
+        }
+    }
+  return out;
+}
+
 long long twiceSignedArea(const std::vector<std::array<int, 2>>& loop) {
   long long a = 0;
   for (size_t k = 0; k < loop.size(); ++k) {

@@ -46,6 +46,18 @@ std::vector<WireRun> wireRuns(const ChebyshevNet& net);
 // a parametric overlap count once). Collinear points are dropped.
 std::vector<std::vector<std::array<int, 2>>> liveOutline(const ChebyshevNet& net);
 
+// A cylinder's flattened net is the cylinder cut open (§3.3, Fig. 7): each
+// cell lies at its own (i, j), so where a live cell's +i or +j neighbour is
+// stored a period away, the pattern closes on itself. One entry per such
+// side, on the cell's side (from `from`, one ℓ along `direction`); the same
+// wire lies `partner` away, on the neighbour's side. Empty for a disk.
+struct ClosingSide {
+  std::array<int, 2> from{};
+  int direction = 0;  // 0: along i, 1: along j
+  std::array<int, 2> partner{};
+};
+std::vector<ClosingSide> closingSides(const ChebyshevNet& net);
+
 // Twice the signed area of a grid loop, in ℓ² (shoelace).
 long long twiceSignedArea(const std::vector<std::array<int, 2>>& loop);
 

@@ -34,7 +34,8 @@ struct Layer {
   const char* name;
   int colour;  // AutoCAD colour index
 };
-constexpr Layer kLayers[] = {{"SHEET", 7}, {"LIVE_CELLS", 3}, {"WIRES", 5}, {"CUT_CELLS", 8}, {"OVERLAPS", 1}, {"LABELS", 7}};
+constexpr Layer kLayers[] = {{"SHEET", 7},    {"LIVE_CELLS", 3}, {"WIRES", 5},         {"CUT_CELLS", 8},
+                              {"OVERLAPS", 1}, {"LABELS", 7},     {"CLOSING_SEAM", 30}};
 
 DL_Attributes on(const char* layer) { return DL_Attributes(layer, 256, 0, "BYLAYER", 1.0); }  // colour and line type by layer
 
@@ -144,6 +145,15 @@ PatternDxfInfo writePatternDxf(const ChebyshevNet& net, LengthUnit unit, const s
       dxf.writeLine(*dw, DL_LineData(a[0], a[1], 0.0, b[0], b[1], 0.0), on("OVERLAPS"));
       dxf.writeLine(*dw, DL_LineData(d[0], d[1], 0.0, f[0], f[1], 0.0), on("OVERLAPS"));
     }
+    // A cylinder cut open (flat_pattern.h): both edges of each side where the
+    // pattern closes on itself, to be joined wire to wire when it is wrapped.
+    const auto closing = closingSides(net);
+    info.closingSides = static_cast<int>(closing.size());
+    for (const ClosingSide& c : closing)
+      for (const std::array<int, 2>& at : {c.from, std::array<int, 2>{c.from[0] + c.partner[0], c.from[1] + c.partner[1]}}) {
+        const auto a = xy(at[0], at[1]), b = c.direction == 0 ? xy(at[0] + 1, at[1]) : xy(at[0], at[1] + 1);
+        dxf.writeLine(*dw, DL_LineData(a[0], a[1], 0.0, b[0], b[1], 0.0), on("CLOSING_SEAM"));
+      }
     // The caption above the sheet, a text height of 2% of the sheet.
     std::ostringstream text;
     const char* u = unitSymbol(unit);

@@ -24,6 +24,7 @@ struct PatternDxfInfo {
   double sheetWidth = 0, sheetHeight = 0;  // in the unit
   int liveCells = 0, cutCells = 0, overlappingCells = 0;
   int wireRuns = 0, outlineLoops = 0;
+  int closingSides = 0;  // a cylinder's, on layer CLOSING_SEAM (both edges of each)
 };
 
 // The DXF $INSUNITS code of a unit (mm 4, cm 5, m 6, in 1).

@@ -110,22 +110,34 @@ double pack(std::vector<RollSheet>& sheets, const RollSpec& roll, double ell) {
   return top;
 }
 
-std::vector<RollSeam> seamsOf(const std::vector<RollSheet>& sheets, double ell) {
+// `period`: a cylinder's (the cells (i, j) and (i, j) + period are one), or
+// {0, 0}.
+std::vector<RollSeam> seamsOf(const std::vector<RollSheet>& sheets, double ell, const std::array<int, 2>& period) {
   std::map<Cell, int> sheetOf;
   for (size_t k = 0; k < sheets.size(); ++k)
     for (const Cell& c : sheets[k].cells) sheetOf[c] = static_cast<int>(k);
+  const bool cylinder = period[0] != 0 || period[1] != 0;
   // Unit sides between cells of different sheets, keyed to merge into runs:
-  // (a, b, direction, line) → positions along the line.
-  std::map<std::array<int, 4>, std::vector<int>> sides;
+  // (a, b, direction, line, the partner's offset i, j) → positions along the line.
+  std::map<std::array<int, 6>, std::vector<int>> sides;
   for (const auto& [c, s] : sheetOf) {
     for (int d = 0; d < 2; ++d) {
       const Cell n = d == 0 ? Cell{c[0] + 1, c[1]} : Cell{c[0], c[1] + 1};
+      std::array<int, 2> offset{0, 0};
       auto it = sheetOf.find(n);
-      if (it == sheetOf.end() || it->second == s) continue;
-      const int a = std::min(s, it->second), b = std::max(s, it->second);
+      // A cylinder cut open: the neighbour across the seam is stored a
+      // period away (the pattern draws each cell at its own (i, j)).
+      for (int m : {1, -1}) {
+        if (it != sheetOf.end() || !cylinder) break;
+        it = sheetOf.find({n[0] + m * period[0], n[1] + m * period[1]});
+        offset = {m * period[0], m * period[1]};
+      }
+      if (it == sheetOf.end() || (it->second == s && offset == std::array<int, 2>{0, 0})) continue;
+      const bool closing = offset != std::array<int, 2>{0, 0};
+      const int a = closing ? s : std::min(s, it->second), b = closing ? it->second : std::max(s, it->second);
       // The side between (i, j) and (i + 1, j) lies on the line i + 1 along j.
-      if (d == 0) sides[{a, b, 1, c[0] + 1}].push_back(c[1]);
-      else sides[{a, b, 0, c[1] + 1}].push_back(c[0]);
+      if (d == 0) sides[{a, b, 1, c[0] + 1, offset[0], offset[1]}].push_back(c[1]);
+      else sides[{a, b, 0, c[1] + 1, offset[0], offset[1]}].push_back(c[0]);
     }
   }
   std::vector<RollSeam> out;
@@ -136,6 +148,7 @@ std::vector<RollSeam> seamsOf(const std::vector<RollSheet>& sheets, double ell) 
       while (e < at.size() && at[e] == at[e - 1] + 1) ++e;
       RollSeam m;
       m.sheetA = key[0], m.sheetB = key[1], m.direction = key[2], m.line = key[3];
+      m.closesTo = {key[4], key[5]};
       m.from = at[k], m.to = at[e - 1] + 1;
       m.length = (m.to - m.from) * ell;
       out.push_back(m);
@@ -191,7 +204,7 @@ RollLayout planRollLayout(const ChebyshevNet& net, const RollSpec& roll) {
   };
   if (fits) consider({cells});
   if (fits && !roll.splitToSave) {
-    // one sheet, no seams
+    // one sheet: no seams but a cylinder's closing one
   } else if (roll.wires == WireOrientation::Straight) {
     // Strips of k cells cut along i-lines (or j-lines), offsets tried.
     const int k = static_cast<int>(std::floor(roll.width / ell * (1 + 1e-12)));
@@ -208,7 +221,7 @@ RollLayout planRollLayout(const ChebyshevNet& net, const RollSpec& roll) {
       consider(pieces(cells, [&](const Cell& c) { return std::array<int, 2>{floorDiv(c[0] - offset, s), floorDiv(c[1] - offset, s)}; }));
     }
   }
-  best.seams = seamsOf(best.sheets, ell);
+  best.seams = seamsOf(best.sheets, ell, net.topology() == NetTopology::Cylinder ? net.period() : ChebyshevNet::Period{0, 0});
   return best;
 }
 

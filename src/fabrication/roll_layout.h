@@ -43,10 +43,15 @@ struct RollSheet {
 
 // Where two sheets meet: the shared run of a wire line, to be joined.
 struct RollSeam {
-  int sheetA = 0, sheetB = 0;  // sheetA < sheetB
+  int sheetA = 0, sheetB = 0;  // sheetA < sheetB (a closing seam: sheetA's side, sheetB's one `closesTo` on; either order, or one sheet)
   int direction = 0;           // 0: along i (the line j = `line`), 1: along j (the line i = `line`)
   int line = 0, from = 0, to = 0;  // the run [from, to) along the line, in cells
   double length = 0;           // (to − from)·ℓ
+  // A cylinder's closing seam (§3.3, Fig. 7): the flattened net is the
+  // cylinder cut open, and this run of sheetA's side is the same wire as the
+  // run of sheetB's side one period (i, j) on; {0, 0}: an ordinary seam.
+  std::array<int, 2> closesTo{0, 0};
+  bool closing() const { return closesTo[0] != 0 || closesTo[1] != 0; }
 };
 
 struct RollLayout {
@@ -62,6 +67,9 @@ struct RollLayout {
   double seamLength() const;
 };
 
+// The seams list every run where sheets meet, and for a cylinder every run
+// where the flattened net closes on itself (sheet to sheet, or a sheet to
+// itself when the net fits whole).
 // Throws WireMeshError(Usage) for a net without live cells, a width that is
 // not a positive number or narrower than one cell (ℓ straight, √2·ℓ on the
 // bias), or a negative gap.

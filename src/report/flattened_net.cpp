@@ -81,6 +81,13 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
   p.setPen(QPen(Qt::black, 0.03 * m * unit));
   p.setBrush(Qt::NoBrush);
   p.drawRect(QRectF(m * unit, m * unit, info.sheetWidth * unit, info.sheetHeight * unit));
+  // A cylinder cut open: the edges where the pattern closes on itself, in
+  // orange on both sides (the same wire), to be joined when it is wrapped;
+  // over the outline, where they often lie.
+  p.setPen(QPen(QColor(230, 120, 0), std::min(0.08 * m, ell) * unit, Qt::SolidLine, Qt::FlatCap));
+  for (const ClosingSide& c : closingSides(net))
+    for (const std::array<int, 2>& at : {c.from, std::array<int, 2>{c.from[0] + c.partner[0], c.from[1] + c.partner[1]}})
+      p.drawLine(pt(at[0], at[1]), c.direction == 0 ? pt(at[0] + 1, at[1]) : pt(at[0], at[1] + 1));
   p.setPen(Qt::black);
   const QString u = QString::fromLatin1(unitSymbol(info.unit));
   const QString text = QObject::tr("sheet %1 × %2 %8, ℓ = %3 %8, %4 live cells, %5 wires%6%7")
@@ -119,6 +126,16 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
     p.drawText(QPointF(x0 + w - fm.horizontalAdvance(labels[1]), baseline), labels[1]);
     p.drawText(QPointF(x0 + w + beyond / 2, baseline), labels[2]);
   }
+  if (info.closingSides > 0) {
+    p.setPen(QColor(180, 90, 0));
+    const QString wrap = QObject::tr("a cylinder cut open: wrap it and join the orange edges, wire to wire (%1 wires, period (%2, %3))")
+                             .arg(info.closingSides)
+                             .arg(net.period()[0])
+                             .arg(net.period()[1]);
+    p.setFont(fittedFont(wrap, 0.3 * m * unit, width, p.device()));
+    p.drawText(QPointF(m * unit, (info.sheetHeight + (o.shadeShear > 0 ? 1.9 : 1.6) * m + (info.overlappingCells > 0 ? 0.45 * m : 0)) * unit),
+               wrap);
+  }
   if (info.overlappingCells > 0) {
     p.setPen(QColor(200, 0, 0));
     const QString warning =
@@ -148,6 +165,7 @@ Extent measure(const ChebyshevNet& net, FlattenedNetInfo& info, LengthUnit unit)
   info.sheetHeight = e.height() * net.edgeLength();
   info.wires = static_cast<int>(net.wireEdges().size());
   info.overlappingCells = static_cast<int>(overlappingCells(net).size());
+  info.closingSides = static_cast<int>(closingSides(net).size());
   return e;
 }
 
@@ -252,8 +270,12 @@ void writeRollLayout(const ChebyshevNet& net, const RollLayout& layout, LengthUn
     }
     p.setPen(QPen(QColor(200, 0, 0), std::max(3 * pen, 0.003 * std::max(W, H) * s), Qt::SolidLine, Qt::RoundCap));
     for (const RollSeam& seam : layout.seams) {
-      if (seam.direction == 0) p.drawLine(net2page(seam.from, seam.line), net2page(seam.to, seam.line));
-      else p.drawLine(net2page(seam.line, seam.from), net2page(seam.line, seam.to));
+      // A cylinder's closing seam is drawn on both of the pattern's edges it joins.
+      for (int copy = 0; copy < (seam.closing() ? 2 : 1); ++copy) {
+        const int di = copy * seam.closesTo[0], dj = copy * seam.closesTo[1];
+        if (seam.direction == 0) p.drawLine(net2page(seam.from + di, seam.line + dj), net2page(seam.to + di, seam.line + dj));
+        else p.drawLine(net2page(seam.line + di, seam.from + dj), net2page(seam.line + di, seam.to + dj));
+      }
     }
     // Each sheet's number at its middle cell, as on the roll.
     const double labelSize = std::max(0.5 * m, 0.015 * std::max(W, H));

@@ -30,6 +30,7 @@ struct FlattenedNetInfo {
   LengthUnit unit = LengthUnit::Millimetre;
   int wires = 0, liveCells = 0, cutCells = 0;
   int overlappingCells = 0;  // live cells sharing their (i, j) with another
+  int closingSides = 0;      // a cylinder's: the sides where the pattern closes on itself (fabrication/flat_pattern.h)
 };
 
 struct FlattenedNetOptions {

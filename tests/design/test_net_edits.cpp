@@ -57,18 +57,6 @@ GuideCurve bendingProfile(double y0, int chords, double ell, double turn, double
   return c;
 }
 
-// n square cells around a circle, `rows` high: an exact cylindrical net with period (n, 0).
-ChebyshevNet squareCylinder(int n, int rows) {
-  const double R = 1.0, ell = 2 * R * std::sin(kPi / n);
-  ChebyshevNet net(ell, NetTopology::Cylinder, {n, 0});
-  for (int j = 0; j <= rows; ++j)
-    for (int i = 0; i < n; ++i) net.addVertex(Vec3(R * std::cos(2 * kPi * i / n), R * std::sin(2 * kPi * i / n), j * ell), i, j);
-  auto v = [&](int i, int j) { return j * n + (i % n); };
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < n; ++i) net.addCell({v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)}, i, j);
-  return net;
-}
-
 int vertexAtParams(const ChebyshevNet& net, int i, int j) {
   for (int v = 0; v < net.vertexCount(); ++v)
     if (net.vertex(v).i == i && net.vertex(v).j == j) return v;
@@ -427,7 +415,7 @@ class TestNetEdits : public QObject {
   // themselves (n new vertices a row, not n + 1).
   void translationAroundACylinderClosesEveryRow() {
     const int n = 12;
-    ChebyshevNet net = squareCylinder(n, 2);
+    ChebyshevNet net = test::squareCylinder(n, 2, 2 * std::sin(kPi / n));  // round a circle of radius 1
     const auto run = boundaryRunAt(net, WireDirection::AlongI, 3, 2);
     QVERIFY(run);
     QCOMPARE(run->edgeCount(), n);

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "fabrication/flat_pattern.h"
+#include "test_support.h"
 
 using namespace wm;
 
@@ -74,6 +75,26 @@ class TestFlatPattern : public QObject {
       for (const WireRun& b : runs) QVERIFY(!(a.direction == b.direction && a.to == b.from));
     // A full rectangle has one run per grid line: (6 + 1) + (5 + 1).
     QCOMPARE(static_cast<int>(wireRuns(makePlanarRhombicNet(6, 5, 1.0, kPi / 2)).size()), 13);
+  }
+
+  // A cylinder cut open closes on itself where a cell's neighbour is
+  // stored a period away: n square cells round, `rows` high, close along the
+  // line i = n, each side's partner on the line i = 0 (the same wire). A
+  // disk has no such side; nor has a cylinder cut through.
+  void aCylinderClosesOnItselfAlongOneWireLine() {
+    const int n = 12, rows = 5;
+    ChebyshevNet tube = test::squareCylinder(n, rows);
+    const std::vector<ClosingSide> sides = closingSides(tube);
+    QCOMPARE(static_cast<int>(sides.size()), rows);
+    for (const ClosingSide& c : sides) {
+      QCOMPARE(c.from[0], n);
+      QCOMPARE(c.direction, 1);
+      QCOMPARE(c.partner, (std::array<int, 2>{-n, 0}));
+    }
+    QVERIFY(closingSides(makePlanarRhombicNet(4, 4, 1.0, kPi / 2)).empty());
+    for (int c = 0; c < tube.cellCount(); ++c)
+      if (tube.cell(c).i == n - 1) tube.setCellLive(c, false);  // the column beside the seam cut away
+    QVERIFY(closingSides(tube).empty());
   }
 
   void theSheetSpansEveryCell() {

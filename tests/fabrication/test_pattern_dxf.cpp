@@ -57,6 +57,19 @@ class TestPatternDxf : public QObject {
   QTemporaryDir dir_;
 
  private slots:
+  // A cylinder of 8 square cells round and 3 high, flattened cut open: its
+  // closing seam is 3 wires, drawn on both edges of the pattern that meet.
+  void aCylindersClosingSeamHasItsOwnLayer() {
+    const int n = 8, rows = 3;
+    const ChebyshevNet tube = test::squareCylinder(n, rows, 0.05);
+    const std::string path = dir_.filePath("tube.dxf").toStdString();
+    QCOMPARE(writePatternDxf(tube, LengthUnit::Metre, path).closingSides, rows);
+    Reader r;
+    DL_Dxf dxf;
+    QVERIFY(dxf.in(path, &r));
+    QVERIFY(std::abs(r.lineLength["CLOSING_SEAM"] - 2 * rows * 0.05) < 1e-12);
+  }
+
   void dxflibReadsBackTheSizesInTheUnit() {
     const ChebyshevNet net = partInMetres();
     const std::string path = dir_.filePath("part.dxf").toStdString();
@@ -66,8 +79,10 @@ class TestPatternDxf : public QObject {
     DL_Dxf dxf;
     QVERIFY(dxf.in(path, &r));
     QCOMPARE(r.ints["$INSUNITS"], 6);  // metres
-    for (const char* l : {"SHEET", "LIVE_CELLS", "WIRES", "CUT_CELLS", "OVERLAPS", "LABELS"})
+    for (const char* l : {"SHEET", "LIVE_CELLS", "WIRES", "CUT_CELLS", "OVERLAPS", "LABELS", "CLOSING_SEAM"})
       QVERIFY2(std::find(r.layers.begin(), r.layers.end(), l) != r.layers.end(), l);
+    QCOMPARE(info.closingSides, 0);  // a disk
+    QCOMPARE(r.lineLength["CLOSING_SEAM"], 0.0);
     // The sheet: 0.35 × 0.2 m at the origin.
     QCOMPARE(r.polylines["SHEET"].size(), size_t(1));
     double xmax = 0, ymax = 0;

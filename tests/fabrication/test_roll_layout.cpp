@@ -65,12 +65,17 @@ void checkLayout(const ChebyshevNet& net, const RollLayout& l) {
                          a.y + a.along + l.roll.gap <= b.y + 1e-9 || b.y + b.along + l.roll.gap <= a.y + 1e-9;
       QVERIFY2(apart, "two sheets overlap on the roll");
     }
-  // The seams are exactly the sides shared by cells of different sheets.
+  // The seams are exactly the sides shared by cells of different sheets,
+  // and on a cylinder the sides where the flattened net closes on itself
+  // (the neighbour stored a period away), whichever sheets hold them.
   int shared = 0;
+  const auto P = net.period();
   for (const auto& [c, s] : owner)
     for (const auto& n : {std::array<int, 2>{c[0] + 1, c[1]}, std::array<int, 2>{c[0], c[1] + 1}}) {
       auto it = owner.find(n);
       if (it != owner.end() && it->second != s) ++shared;
+      if (it == owner.end() && net.topology() == NetTopology::Cylinder)
+        shared += owner.count({n[0] + P[0], n[1] + P[1]}) + owner.count({n[0] - P[0], n[1] - P[1]});
     }
   QVERIFY(std::abs(l.seamLength() - shared * ell) < 1e-9);
   // Material: the roll used, the net, the rest is waste; no layout beats area / width.
@@ -97,6 +102,39 @@ class TestRollLayout : public QObject {
     l = planRollLayout(net, {35.0});  // wide enough to turn it: 10 along, not 30
     QCOMPARE(l.lengthUsed, 10.0);
     QVERIFY(l.sheets[0].turned);
+  }
+
+  // A cylinder's flattened net is the cylinder cut open (§3.3, Fig. 7): the
+  // run where it closes on itself is a seam too, from a sheet to itself
+  // when the net fits whole, and between the end sheets when it is cut.
+  void aCylindersClosingSeamIsListed() {
+    const ChebyshevNet tube = test::squareCylinder(12, 5);
+    RollLayout l = planRollLayout(tube, {20.0});
+    checkLayout(tube, l);
+    QCOMPARE(l.sheets.size(), size_t(1));
+    QCOMPARE(l.seams.size(), size_t(1));
+    const RollSeam& m = l.seams[0];
+    QVERIFY(m.closing());
+    QCOMPARE(m.sheetA, 0);
+    QCOMPARE(m.sheetB, 0);
+    // Cell 11's +i side, the line i = 12, is cell 0's −i side, the line i = 0.
+    QCOMPARE(m.direction, 1);
+    QCOMPARE(m.line, 12);
+    QCOMPARE(m.from, 0);
+    QCOMPARE(m.to, 5);
+    QCOMPARE(m.closesTo, (std::array<int, 2>{-12, 0}));
+    QCOMPARE(l.seamLength(), 5.0);
+    // Cut into strips (a roll 4 wide: the net is 12 × 5), the closing runs
+    // go on beside the ordinary seams: still 5 wires in all, whichever
+    // sheets they join.
+    l = planRollLayout(tube, {4.0});
+    checkLayout(tube, l);
+    QVERIFY(l.sheets.size() >= 2);
+    double closing = 0;
+    for (const RollSeam& s : l.seams) closing += s.closing() ? s.length : 0;
+    QCOMPARE(closing, 5.0);
+    // A disk has none.
+    for (const RollSeam& s : planRollLayout(roundPart(10), {9.0}).seams) QVERIFY(!s.closing());
   }
 
   void aWideNetIsCutAlongWiresIntoSheetsThatFit() {
