@@ -304,13 +304,6 @@ Vec3 pointAt(const GuideCurve& c, const PolylinePosition& p) {
   return segA(c, p.segment) + p.t * (segB(c, p.segment) - segA(c, p.segment));
 }
 
-double arcLengthAt(const GuideCurve& c, const PolylinePosition& p) {
-  double arc = 0;
-  for (int s = 0; s < std::min(p.segment, segmentCount(c)); ++s) arc += (segB(c, s) - segA(c, s)).norm();
-  if (p.segment < segmentCount(c)) arc += p.t * (segB(c, p.segment) - segA(c, p.segment)).norm();
-  return arc;
-}
-
 Vec3 onGuideAtDistance(const GuideQueries& q, const Vec3& from, const Vec3& guess, double d) {
   Vec3 x = guess;
   for (int k = 0; k < 8; ++k) {
@@ -328,7 +321,8 @@ Vec3 onGuideAtDistance(const GuideQueries& q, const Vec3& from, const Vec3& gues
 }
 
 std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePosition& startIn, bool forward,
-                                 const std::vector<double>& chords, int maxSamples, const GuideQueries* guide) {
+                                 const std::vector<double>& chords, int maxSamples, const GuideQueries* guide,
+                                 std::vector<double>* along) {
   if (chords.empty()) throw WireMeshError(ErrorKind::Usage, "resampling: no chord length given");
   for (double d : chords)
     if (!(d > 0)) throw WireMeshError(ErrorKind::Usage, "resampling: chord lengths must be positive");
@@ -339,6 +333,8 @@ std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePositi
   if (nseg == 0) return out;
   Vec3 cur = pointAt(curve, pos);
   out.push_back(cur);
+  double walked = 0;  // along the curve, from the start to pos
+  if (along) along->assign(1, 0.0);
   int segmentsWalked = 0;  // closed curves: stop before going around twice
   for (int k = 0; static_cast<int>(out.size()) < maxSamples; ++k) {
     const double d = chords[std::min<size_t>(k, chords.size() - 1)];
@@ -355,6 +351,7 @@ std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePositi
           // A root a rounding error past either end still belongs to this segment.
           if (tau >= t0 - 1e-9 && tau <= 1 + 1e-9) {
             tau = std::clamp(tau, t0, 1.0);
+            walked += (tau - t0) * std::sqrt(qa);
             pos = {s, tau};
             // Land exactly on the sphere: correct the rounding of the root.
             const Vec3 p = a + tau * u;
@@ -365,6 +362,7 @@ std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePositi
         }
       }
       // Next segment.
+      walked += (1 - t0) * std::sqrt(qa);
       ++s;
       ++segmentsWalked;
       t0 = 0;
@@ -385,11 +383,15 @@ std::vector<Vec3> sampleByChords(const GuideCurve& curveIn, const PolylinePositi
         const Vec3 x = onGuideAtDistance(*guide, cur, straight, d);
         // The chord exact, and the sample where the curve would go on (not
         // slid sideways along a boundary to find a point at distance d).
-        if (std::abs((x - cur).norm() - d) <= 1e-9 * d && (x - straight).norm() <= 0.05 * d) out.push_back(x);
+        if (std::abs((x - cur).norm() - d) <= 1e-9 * d && (x - straight).norm() <= 0.05 * d) {
+          out.push_back(x);
+          if (along) along->push_back(walked + (x - end).norm());
+        }
       }
       break;
     }
     out.push_back(cur);
+    if (along) along->push_back(walked);
   }
   return out;
 }

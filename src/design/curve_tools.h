@@ -44,8 +44,6 @@ struct PolylinePosition {
 // The point on `curve` closest to x.
 PolylinePosition closestPosition(const GuideCurve& curve, const Vec3& x);
 Vec3 pointAt(const GuideCurve& curve, const PolylinePosition& p);
-// The length along `curve` from its first point to p.
-double arcLengthAt(const GuideCurve& curve, const PolylinePosition& p);
 
 // Walks along the curve from `start` (forward when `forward`, else backward)
 // and returns samples whose consecutive chords have exactly the lengths
@@ -62,9 +60,14 @@ double arcLengthAt(const GuideCurve& curve, const PolylinePosition& p);
 // chords' drift over a curve n·ℓ long (each chord spans a little more than ℓ
 // of the curve) would otherwise drop the last of its n + 1 samples (§3.3:
 // Cauchy data whose ends are the drape's corners).
+//
+// `along`, when given, receives for each sample the length walked along the
+// curve from the start to it (0 for the first; past a closed curve's start
+// it goes on beyond the loop's length), which is what a caller needs to
+// know where on a loop the samples end.
 std::vector<Vec3> sampleByChords(const GuideCurve& curve, const PolylinePosition& start, bool forward,
                                  const std::vector<double>& chords, int maxSamples = 100000,
-                                 const GuideQueries* guide = nullptr);
+                                 const GuideQueries* guide = nullptr, std::vector<double>* along = nullptr);
 
 // The point on the guide at distance `d` from `from`, nearest `guess` (a few
 // fixed-point steps x ← P(from + d·(x − from)/|x − from|); they converge

@@ -426,10 +426,10 @@ IntegrationResult integrateZigZag(const GuideQueries& q, const GuideCurve& diago
     // than a chord (the femur's at ℓ = 0.004) otherwise "closed" up to a
     // segment away, and the last rhombus could not be made.
     auto overshoot = [&](double s) {
-      const auto pts = sampleByChords(diagonal, start, true, chordsFor(s), n + 1);
+      std::vector<double> along;
+      const auto pts = sampleByChords(diagonal, start, true, chordsFor(s), n + 1, nullptr, &along);
       if (static_cast<int>(pts.size()) < n + 1) return loop;  // the walk ran out, a segment past the start
-      const double arc = arcLengthAt(diagonal, closestPosition(diagonal, pts[n]));
-      return arc < 0.5 * loop ? arc : arc - loop;
+      return along[n] - loop;
     };
     double lo = 0.5, hi = 1.5;
     for (int it = 0; it < 200; ++it) {

@@ -1,7 +1,6 @@
 #include "design/net_edits.h"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -399,25 +398,17 @@ TranslationResult extendByTranslation(ChebyshevNet& net, const BoundaryRun& run,
   // A closed profile (every plane section of a closed guide) would lead the
   // rows round the loop and back onto the net's own boundary: the samples
   // end where less than ℓ of the loop is left to the start.
-  auto withinALap = [&](std::vector<Vec3> samples, bool forward) {
-    if (!profile.closed) return samples;
-    const double loop = profile.length(), from = arcLengthAt(profile, start);
-    double walked = 0, previous = 0;
-    for (size_t k = 1; k < samples.size(); ++k) {
-      double a = arcLengthAt(profile, closestPosition(profile, samples[k])) - from;
-      a = std::fmod(forward ? a : -a, loop);
-      if (a < 0) a += loop;  // [0, loop) past the start
-      walked += a >= previous ? a - previous : a + loop - previous;
-      previous = a;
-      if (walked > loop - ell) {
-        samples.resize(k);
-        break;
-      }
+  auto withinALap = [&](bool forward) {
+    std::vector<double> along;
+    std::vector<Vec3> samples = sampleByChords(profile, start, forward, {ell}, maxSamples, nullptr, &along);
+    if (profile.closed) {
+      const auto past = std::find_if(along.begin(), along.end(), [&](double a) { return a > profile.length() - ell; });
+      samples.resize(static_cast<size_t>(past - along.begin()));
     }
     return samples;
   };
-  const auto fwd = withinALap(sampleByChords(profile, start, true, {ell}, maxSamples), true);
-  const auto bwd = withinALap(sampleByChords(profile, start, false, {ell}, maxSamples), false);
+  const auto fwd = withinALap(true);
+  const auto bwd = withinALap(false);
   auto outwardness = [&](const std::vector<Vec3>& p) {
     return p.size() < 2 ? -std::numeric_limits<double>::infinity() : (p[1] - p[0]).dot(away);
   };

@@ -187,6 +187,23 @@ class TestCurveTools : public QObject {
     QVERIFY(std::abs(s[3].x() - 6) < 1e-12);
     QVERIFY(std::abs(s[4].x() - 9) < 1e-12);  // the last length repeats
     QCOMPARE(int(s.size()), 1 + 2 + 32);       // 1, 2, then 3s up to 99
+    // How far along the line each sample lies: here its x.
+    std::vector<double> along;
+    QCOMPARE(sampleByChords(line, {0, 0.0}, true, {1.0, 2.0, 3.0}, 100000, nullptr, &along).size(), s.size());
+    QCOMPARE(along.size(), s.size());
+    for (size_t k = 0; k < s.size(); ++k) QVERIFY(std::abs(along[k] - s[k].x()) < 1e-12);
+    // On a closed polygon the walk goes on past the start: a square of side
+    // 4 from a corner, chords of 3 (along the sides: 3, then 4 + √(9 − 1)…),
+    // ends beyond its length 16, and `along` keeps counting.
+    GuideCurve square;
+    square.closed = true;
+    square.points = {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(4, 4, 0), Vec3(0, 4, 0)};
+    const auto round = sampleByChords(square, {0, 0.0}, true, {3.0}, 100000, nullptr, &along);
+    QCOMPARE(along.size(), round.size());
+    QVERIFY(std::abs(along[1] - 3) < 1e-12);
+    QVERIFY(std::abs(along[2] - (4 + std::sqrt(8.0))) < 1e-12);
+    for (size_t k = 1; k < along.size(); ++k) QVERIFY(along[k] > along[k - 1]);
+    QVERIFY(along.back() > 16);
   }
 };
 
