@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/format.h"
+#include "fabrication/flat_pattern.h"
 
 namespace wm {
 
@@ -110,35 +111,38 @@ double pack(std::vector<RollSheet>& sheets, const RollSpec& roll, double ell) {
   return top;
 }
 
-// `period`: a cylinder's (the cells (i, j) and (i, j) + period are one), or
-// {0, 0}.
-std::vector<RollSeam> seamsOf(const std::vector<RollSheet>& sheets, double ell, const std::array<int, 2>& period) {
+// The runs where two sheets meet and, on a cylinder, where the flattened
+// net closes on itself (fabrication/flat_pattern.h: closingSides).
+std::vector<RollSeam> seamsOf(const std::vector<RollSheet>& sheets, const ChebyshevNet& net) {
+  const double ell = net.edgeLength();
   std::map<Cell, int> sheetOf;
   for (size_t k = 0; k < sheets.size(); ++k)
     for (const Cell& c : sheets[k].cells) sheetOf[c] = static_cast<int>(k);
-  const bool cylinder = period[0] != 0 || period[1] != 0;
   // Unit sides between cells of different sheets, keyed to merge into runs:
-  // (a, b, direction, line, the partner's offset i, j) → positions along the line.
+  // (a, b, direction, line, the closing partner's offset i, j) → positions
+  // along the line.
   std::map<std::array<int, 6>, std::vector<int>> sides;
   for (const auto& [c, s] : sheetOf) {
     for (int d = 0; d < 2; ++d) {
       const Cell n = d == 0 ? Cell{c[0] + 1, c[1]} : Cell{c[0], c[1] + 1};
-      std::array<int, 2> offset{0, 0};
       auto it = sheetOf.find(n);
-      // A cylinder cut open: the neighbour across the seam is stored a
-      // period away (the pattern draws each cell at its own (i, j)).
-      for (int m : {1, -1}) {
-        if (it != sheetOf.end() || !cylinder) break;
-        it = sheetOf.find({n[0] + m * period[0], n[1] + m * period[1]});
-        offset = {m * period[0], m * period[1]};
-      }
-      if (it == sheetOf.end() || (it->second == s && offset == std::array<int, 2>{0, 0})) continue;
-      const bool closing = offset != std::array<int, 2>{0, 0};
-      const int a = closing ? s : std::min(s, it->second), b = closing ? it->second : std::max(s, it->second);
+      if (it == sheetOf.end() || it->second == s) continue;
+      const int a = std::min(s, it->second), b = std::max(s, it->second);
       // The side between (i, j) and (i + 1, j) lies on the line i + 1 along j.
-      if (d == 0) sides[{a, b, 1, c[0] + 1, offset[0], offset[1]}].push_back(c[1]);
-      else sides[{a, b, 0, c[1] + 1, offset[0], offset[1]}].push_back(c[0]);
+      if (d == 0) sides[{a, b, 1, c[0] + 1, 0, 0}].push_back(c[1]);
+      else sides[{a, b, 0, c[1] + 1, 0, 0}].push_back(c[0]);
     }
+  }
+  // A closing side starts at the grid point where the cell's missing
+  // neighbour would be: the cell lies just before it, the neighbour's copy
+  // a period on. Sheet A holds the side itself (the same sheet, when the net
+  // is one).
+  for (const ClosingSide& k : closingSides(net)) {
+    const Cell cell = k.direction == 1 ? Cell{k.from[0] - 1, k.from[1]} : Cell{k.from[0], k.from[1] - 1};
+    const Cell partner{k.from[0] + k.partner[0], k.from[1] + k.partner[1]};
+    const int a = sheetOf.at(cell), b = sheetOf.at(partner);
+    const int line = k.direction == 1 ? k.from[0] : k.from[1], at = k.direction == 1 ? k.from[1] : k.from[0];
+    sides[{a, b, k.direction, line, k.partner[0], k.partner[1]}].push_back(at);
   }
   std::vector<RollSeam> out;
   for (auto& [key, at] : sides) {
@@ -221,7 +225,7 @@ RollLayout planRollLayout(const ChebyshevNet& net, const RollSpec& roll) {
       consider(pieces(cells, [&](const Cell& c) { return std::array<int, 2>{floorDiv(c[0] - offset, s), floorDiv(c[1] - offset, s)}; }));
     }
   }
-  best.seams = seamsOf(best.sheets, ell, net.topology() == NetTopology::Cylinder ? net.period() : ChebyshevNet::Period{0, 0});
+  best.seams = seamsOf(best.sheets, net);
   return best;
 }
 
