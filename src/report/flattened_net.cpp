@@ -5,6 +5,7 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QBuffer>
+#include <QStringList>
 #include <QSvgGenerator>
 
 #include <algorithm>
@@ -126,23 +127,22 @@ void paintPattern(QPainter& p, const ChebyshevNet& net, const Extent& e, const F
     p.drawText(QPointF(x0 + w - fm.horizontalAdvance(labels[1]), baseline), labels[1]);
     p.drawText(QPointF(x0 + w + beyond / 2, baseline), labels[2]);
   }
-  if (info.closingSides > 0) {
-    p.setPen(QColor(180, 90, 0));
-    const QString wrap = QObject::tr("a cylinder cut open: wrap it and join the orange edges, wire to wire (%1 wires, period (%2, %3))")
-                             .arg(info.closingSides)
-                             .arg(net.period()[0])
-                             .arg(net.period()[1]);
-    p.setFont(fittedFont(wrap, 0.3 * m * unit, width, p.device()));
-    p.drawText(QPointF(m * unit, (info.sheetHeight + (o.shadeShear > 0 ? 1.9 : 1.6) * m + (info.overlappingCells > 0 ? 0.45 * m : 0)) * unit),
-               wrap);
-  }
-  if (info.overlappingCells > 0) {
-    p.setPen(QColor(200, 0, 0));
-    const QString warning =
-        QObject::tr("%1 cells overlap in the parameter domain (crossed): cut one side away before cutting the sheet")
-            .arg(info.overlappingCells);
-    p.setFont(fittedFont(warning, 0.3 * m * unit, width, p.device()));
-    p.drawText(QPointF(m * unit, (info.sheetHeight + (o.shadeShear > 0 ? 1.9 : 1.6) * m) * unit), warning);
+  // The notes below the sheet, on its one line of the margin (the page
+  // ends a margin below the sheet): the overlaps' warning first, in red.
+  QStringList notes;
+  if (info.overlappingCells > 0)
+    notes << QObject::tr("%1 cells overlap in the parameter domain (crossed): cut one side away before cutting the sheet")
+                 .arg(info.overlappingCells);
+  if (info.closingSides > 0)
+    notes << QObject::tr("a cylinder cut open: wrap it and join the orange edges, wire to wire (%1 wires, period (%2, %3))")
+                 .arg(info.closingSides)
+                 .arg(net.period()[0])
+                 .arg(net.period()[1]);
+  if (!notes.isEmpty()) {
+    p.setPen(info.overlappingCells > 0 ? QColor(200, 0, 0) : QColor(180, 90, 0));
+    const QString line = notes.join(QStringLiteral("; "));
+    p.setFont(fittedFont(line, 0.3 * m * unit, width, p.device()));
+    p.drawText(QPointF(m * unit, (info.sheetHeight + (o.shadeShear > 0 ? 1.9 : 1.6) * m) * unit), line);
   }
 }
 
