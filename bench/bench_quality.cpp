@@ -12,10 +12,11 @@
 // optimize), and Cauchy nets on ../shared/meshes at fine ℓ (the bull, the
 // open mushroom, the fandisk's creases, the camel's long descent, the open
 // blade's fairness plateau, the horizons relief's two sheets), and zig-zag
-// cylinder nets (the vase example, whose start until session 28 had a seam
-// no rhombus closed, sheared to 82° there; with --large the camel's at 88k vertices, and at 22k both directly and by
-// §4.2.5's loop — integrated at 2ℓ, optimized, subdivided — beside the
-// bull's 55k net and the 230k sphere).
+// cylinder nets (the vase example, whose start until session 28 had a
+// seam no rhombus closed, sheared to 82° there; with --large the camel's at
+// 88k vertices, and at 22k both directly and by §4.2.5's loop — integrated
+// at 2ℓ, optimized, subdivided — beside the bull's 55k net and the 230k
+// sphere).
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)

@@ -129,12 +129,12 @@ int cmdSheets(const std::vector<std::string>& a, std::ostream& out) {
           << ", cells " << m.from << "…" << m.to << ", " << fmt(m.length, 6) << " " << u;
       // The cylinder cut open (§3.3, Fig. 7): this run is the same wire as
       // the one a period on, where the pattern's other edge lies.
-      if (m.closing())
+      if (m.closing()) {
+        const int acrossShift = m.closesTo[m.direction == 0 ? 1 : 0], alongShift = m.closesTo[m.direction];
         out << ", closing the cylinder: joins the run (" << m.closesTo[0] << ", " << m.closesTo[1] << ") on, "
-            << (m.direction == 0 ? "j = " + std::to_string(m.line + m.closesTo[1]) + ", cells " + std::to_string(m.from + m.closesTo[0]) +
-                                       "…" + std::to_string(m.to + m.closesTo[0])
-                                 : "i = " + std::to_string(m.line + m.closesTo[0]) + ", cells " + std::to_string(m.from + m.closesTo[1]) +
-                                       "…" + std::to_string(m.to + m.closesTo[1]));
+            << (m.direction == 0 ? "j = " : "i = ") << m.line + acrossShift << ", cells " << m.from + alongShift << "…"
+            << m.to + alongShift;
+      }
       out << "\n";
     }
     out << "  total seam length " << fmt(l.seamLength(), 6) << " " << u << "\n";

@@ -108,8 +108,9 @@ struct RefinementSettings {
   double maxFactorEntries = 1e8;
   // More variable vertices than this and the stage is skipped before its
   // system is built (kMaxRefinementVariables). A user who has the memory and
-  // the time raises both limits: a real net's stage can be worth it where
-  // ADMM's rule holds near a saddle (docs/solvers.md, "Newton refinement").
+  // the time raises both limits: on the camel's 176,740-vertex zig-zag net
+  // the stage went 4.7% below ADMM's rule in 26 minutes at 3.1 GB
+  // (docs/performance.md, session 27).
   int maxVariables = kMaxRefinementVariables;
   // Called after every step taken (its count, Newton or BasinHop, the
   // positions); returning false stops the stage there (the Optimizer dock's
