@@ -275,7 +275,10 @@ int cmdExport(const std::vector<std::string>& a, std::ostream& out) {
     const PatternDxfInfo info = writePatternDxf(s.nets[net].net, unit, outPath, s.nets[net].name);
     out << "wrote " << outPath << ": sheet " << fmt(info.sheetWidth, 6) << " × " << fmt(info.sheetHeight, 6) << " "
         << unitSymbol(unit) << " ($INSUNITS " << dxfInsUnits(unit) << "), " << info.liveCells << " live cells, "
-        << info.outlineLoops << " cut loop(s), " << info.wireRuns << " wire runs\n";
+        << info.outlineLoops << " cut loop(s), " << info.wireRuns << " wire runs";
+    if (info.closingSides > 0)
+      out << "; a cylinder cut open: " << info.closingSides << " wires to join where it closes (layer CLOSING_SEAM)";
+    out << "\n";
     if (info.overlappingCells > 0)
       out << "warning: " << info.overlappingCells
           << " cells overlap in the parameter domain (layer OVERLAPS); cut one side away before cutting the sheet\n";

@@ -420,13 +420,16 @@ void MainWindow::createFileMenu() {
                 *info = writePatternDxf(net, unit, path.toStdString(), name);
               },
               [this, path, info, unit] {
-                statusBar()->showMessage(tr("Wrote %1: sheet %2 × %3 %4, %5 cut loop(s), %6 wire runs")
+                statusBar()->showMessage(tr("Wrote %1: sheet %2 × %3 %4, %5 cut loop(s), %6 wire runs%7")
                                              .arg(path)
                                              .arg(info->sheetWidth)
                                              .arg(info->sheetHeight)
                                              .arg(unitSymbol(unit))
                                              .arg(info->outlineLoops)
-                                             .arg(info->wireRuns),
+                                             .arg(info->wireRuns)
+                                             .arg(info->closingSides > 0
+                                                      ? tr("; a cylinder: %1 wires to join where it closes").arg(info->closingSides)
+                                                      : QString()),
                                          10000);
               });
   });
