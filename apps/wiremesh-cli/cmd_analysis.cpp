@@ -53,7 +53,10 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
            "Gaussian curvature (sum of angle defects; positive, negative, absolute) over the whole\n"
            "guide and under the net; the curvature the net covers (Gauss-Bonnet of its boundary\n"
            "wires) beside the paper's vertex-defect K of Table 1; against 2*pi (Hazzidakis) and\n"
-           "4*gamma_max (within the shear limit).\n"
+           "4*gamma_max (within the shear limit), the bounds of one axis-aligned rectangle, and\n"
+           "against the bound of the net's own parameter domain: C*gamma_max for a domain with C\n"
+           "corners (4 for a rectangle; a staircase or zig-zag rim has more, a whole band round\n"
+           "an (n, 0) cylinder none).\n"
            "--rect checks Hazzidakis' formula on the cells I0 <= i < I1, J0 <= j < J1: the corner\n"
            "angles and 2*pi - sum(alpha) of the dual rectangle Eq. 2 measures, the block's own\n"
            "curvature and area, the guide's curvature under each, the exact discrete identity's\n"
@@ -135,8 +138,24 @@ int cmdAnalyze(const std::vector<std::string>& a, std::ostream& out) {
         << b.net->boundaryVertices << " boundary vertices)\n"
         << "  vertex defects:   K = " << radDeg(b.net->total) << " (Table 1's K, " << b.net->interiorVertices
         << " interior vertices; not a curvature estimate: the skew cells' deficit " << fmt(b.net->cellDeficit, 5) << " is outside it)\n";
-  out << "  budgets:          2π (Hazzidakis) " << fmt(100 * b.fractionOfHazzidakis, 3) << "% used; 4γmax = "
-      << radDeg(b.shearBudget) << ", " << fmt(100 * b.fractionOfShearBudget, 3) << "% used (by the guide under the net)\n";
+  out << "  budgets:          of one axis-aligned rectangle: 2π (Hazzidakis) " << fmt(100 * b.fractionOfHazzidakis, 3)
+      << "% used; 4γmax = " << radDeg(b.shearBudget) << ", " << fmt(100 * b.fractionOfShearBudget, 3)
+      << (b.covered ? "% used (by the guide under the net)\n" : "% used (by the whole guide)\n");
+  // §3.1: those bind a rectangle; the net's own domain is bound by its corners.
+  if (b.domainCorners) {
+    out << "  the net's domain: ";
+    if (b.domainIsRectangle)
+      out << "one axis-aligned rectangle, so 4γmax is its bound";
+    else if (*b.domainCorners == 0)
+      out << "a whole band round an axis-periodic cylinder (no corners): Hazzidakis leaves it ∫K = 0";
+    else
+      out << *b.domainCorners << " corners, not one axis-aligned rectangle: it can cover |∫K| ≤ " << *b.domainCorners
+          << "·γmax = " << radDeg(b.domainShearBound) << " within the shear limit, < " << *b.domainCorners
+          << "·π/2 at all";
+    if (b.fractionOfDomainBound)
+      out << "; " << fmt(100 * *b.fractionOfDomainBound, 3) << "% used" << (b.overDomainBound() ? " (over)" : "");
+    out << "\n";
+  }
   if (r.hazzidakis) {
     const HazzidakisCheck& h = *r.hazzidakis;
     out << "Hazzidakis check, cells [" << h.rect.i0 << ", " << h.rect.i1 << ") × [" << h.rect.j0 << ", " << h.rect.j1

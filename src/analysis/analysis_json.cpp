@@ -62,6 +62,15 @@ QJsonObject analysisJson(const AnalysisResult& r, const AnalysisMeta& meta) {
                      {"shearBudget", b.shearBudget},
                      {"fractionOfHazzidakis", b.fractionOfHazzidakis},
                      {"fractionOfShearBudget", b.fractionOfShearBudget}};
+  if (b.domainCorners) {
+    QJsonObject domain{{"corners", static_cast<qint64>(*b.domainCorners)},
+                       {"axisAlignedRectangle", b.domainIsRectangle},
+                       {"shearBound", b.domainShearBound},
+                       {"hazzidakisBound", b.domainHazzidakisBound}};
+    // null for a domain without corners: its bound is ∫K = 0 itself.
+    domain["fractionUsed"] = b.fractionOfDomainBound ? QJsonValue(*b.fractionOfDomainBound) : QJsonValue();
+    budget["netDomain"] = domain;
+  }
   if (b.covered) budget["underTheNet"] = totalsJson(*b.covered);
   if (b.region) budget["region"] = totalsJson(*b.region);
   if (b.net)

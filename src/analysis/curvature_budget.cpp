@@ -93,11 +93,17 @@ CurvatureBudget curvatureBudget(const GuideSurface& guide, const ChebyshevNet* n
     std::optional<GuideBvh> ownBvh;
     if (!bvhGiven) ownBvh.emplace(guide);
     b.net = netCurvature(*net, guideNormalField(guide, bvhGiven ? *bvhGiven : *ownBvh));
+    const ParameterDomainCorners d = parameterDomainCorners(*net);
+    b.domainCorners = d.corners;
+    b.domainIsRectangle = d.rectangle;
+    b.domainShearBound = static_cast<double>(d.corners) * shearLimit;
+    b.domainHazzidakisBound = static_cast<double>(d.corners) * kPi / 2;
   }
   if (!region.empty()) b.region = curvatureTotals(guide, k, region);
   const double K = std::abs(b.covered ? b.covered->total : b.guide.total);
   b.fractionOfHazzidakis = K / b.hazzidakisBudget;
   b.fractionOfShearBudget = b.shearBudget > 0 ? K / b.shearBudget : 0;
+  if (b.domainShearBound > 0) b.fractionOfDomainBound = K / b.domainShearBound;
   return b;
 }
 

@@ -57,8 +57,21 @@ struct CurvatureBudget {
   double shearLimit = 0;
   double hazzidakisBudget = 0;          // 2π
   double shearBudget = 0;               // 4 γmax
-  // |∫K| of the guide under the net (else the whole guide) over each budget.
+  // |∫K| of the guide under the net (else the whole guide) over each budget:
+  // what one axis-aligned rectangle chart of it would use.
   double fractionOfHazzidakis = 0, fractionOfShearBudget = 0;
+  // The bound on the net's own parameter domain (parameterDomainCorners):
+  // C·γmax and C·π/2. It is the budget that binds this net; 4γmax and 2π
+  // bind it only when its domain is one axis-aligned rectangle (C = 4). Set
+  // with a net; `fractionOfDomainBound` is empty when C = 0 (a band round an
+  // (n, 0) cylinder, whose bound is ∫K = 0 itself).
+  std::optional<long long> domainCorners;
+  bool domainIsRectangle = false;
+  double domainShearBound = 0, domainHazzidakisBound = 0;
+  std::optional<double> fractionOfDomainBound;
+  // Whether |∫K| under the net exceeds the bound that binds it (C·γmax):
+  // no net on this domain can cover it within the shear limit.
+  bool overDomainBound() const { return fractionOfDomainBound && *fractionOfDomainBound > 1; }
 };
 
 // `net` may be null; `region` is a per-guide-vertex mask (empty: none).

@@ -230,6 +230,37 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
   return h;
 }
 
+ParameterDomainCorners parameterDomainCorners(const ChebyshevNet& net) {
+  struct PairHash {
+    size_t operator()(const std::array<int, 2>& k) const {
+      return static_cast<size_t>(static_cast<unsigned long long>(static_cast<unsigned>(k[0])) * 73856093ULL ^
+                                 static_cast<unsigned long long>(static_cast<unsigned>(k[1])) * 19349663ULL);
+    }
+  };
+  std::unordered_map<std::array<int, 2>, int, PairHash> c;
+  long long live = 0;
+  // Corner k of a cell at (i, j): its offset and its sign in ω_uv's telescoping sum.
+  static const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1}, sign[4] = {+1, -1, +1, -1};
+  for (const NetCell& cell : net.cells()) {
+    if (!cell.live) continue;
+    ++live;
+    for (int k = 0; k < 4; ++k) c[net.canonicalParams(cell.i + di[k], cell.j + dj[k])] += sign[k];
+  }
+  ParameterDomainCorners out;
+  for (const auto& [v, n] : c) out.corners += std::abs(n);
+  if (net.topology() == NetTopology::Disk && live > 0) {
+    const ParamRect b = *liveCellBounds(net);
+    if (live == static_cast<long long>(b.width()) * b.height()) {
+      try {
+        rectangleCells(net, b);  // every slot live: with the count, each exactly once
+        out.rectangle = true;
+      } catch (const WireMeshError&) {
+      }
+    }
+  }
+  return out;
+}
+
 std::optional<ParamRect> defaultCheckRectangle(const ChebyshevNet& net) {
   const auto bounds = liveCellBounds(net);
   if (!bounds) return std::nullopt;

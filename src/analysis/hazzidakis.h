@@ -88,6 +88,24 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
 // cell's two triangles, within ℓ), or −1.
 std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide);
 
+// The corners of the net's parameter domain, counted as Hazzidakis' formula
+// sees them (§3.1). Summed over the live cells, ∫∫ ω_uv du dv telescopes to
+// the lattice vertices: ∫K dA = Σ_v c(v) γ(v), where c(v) is the sum over
+// the live cells at v of +1 (v is the cell's corner 0 or 2) or −1 (corner 1
+// or 3), and γ = π/2 − ω the shear there (Σ c(v) = 0). c(v) = 0 inside and
+// along straight sides, ±1 at a convex or reflex corner, ±2 where two cells
+// touch at a point. So |∫K| ≤ C·γmax within the shear limit and < C·π/2 at
+// all, with C = Σ |c(v)|: an axis-aligned rectangle has C = 4 — the paper's
+// 4γmax and 2π — a staircase or a diagonal (zig-zag) rim many more, which is
+// how the paper's nets exceed 2π (§5), and a whole band round an (n, 0)
+// cylinder none (it covers ∫K = 0). A cylinder's vertices are compared
+// modulo its period; overlapping cells count with their multiplicity.
+struct ParameterDomainCorners {
+  long long corners = 0;   // C = Σ |c(v)|
+  bool rectangle = false;  // one piece, every cell of its bounds live once, no period: C = 4
+};
+ParameterDomainCorners parameterDomainCorners(const ChebyshevNet& net);
+
 // The rectangle a check starts from when the user has chosen none: the
 // net's whole parameter rectangle when every cell of it is live, else the
 // largest all-live rectangle grown around the live cell nearest (0, 0) (the

@@ -208,7 +208,9 @@ QChart* makeBudgetChart(const AnalysisResult& r) {
     bars.push_back({QObject::tr("selected block"), std::abs(h.curvatureUsed) * kDeg, false});
     bars.push_back({QObject::tr("dual rectangle 2π − Σα"), std::abs(h.hazzidakis) * kDeg, false});
   }
-  bars.push_back({QObject::tr("budget 4γmax"), b.shearBudget * kDeg, true});
+  bars.push_back({QObject::tr("budget 4γmax (one rectangle)"), b.shearBudget * kDeg, true});
+  if (b.domainCorners && !b.domainIsRectangle)
+    bars.push_back({QObject::tr("the net's domain: %1·γmax").arg(*b.domainCorners), b.domainShearBound * kDeg, true});
   bars.push_back({QObject::tr("budget 2π"), 360, true});
   // The scale: 2π and the budgets always readable; values beyond twice 2π
   // are cut at the axis and their value goes in the label.
@@ -218,7 +220,9 @@ QChart* makeBudgetChart(const AnalysisResult& r) {
   const double step = niceTickStep(1.1 * largest, 8);
   const double axisTop = std::ceil(1.1 * largest / step) * step;
   auto* chart = new QChart;
-  chart->setTitle(QObject::tr("Curvature budget: |∫K| against 4γmax and 2π"));
+  chart->setTitle(b.domainCorners && !b.domainIsRectangle
+                      ? QObject::tr("Curvature budget: |∫K| against 4γmax and 2π (one rectangle) and the net's own bound")
+                      : QObject::tr("Curvature budget: |∫K| against 4γmax and 2π"));
   auto* measured = new QBarSet(QObject::tr("measured |∫K|"));
   measured->setColor(QColor(214, 39, 40));
   auto* budget = new QBarSet(QObject::tr("budget"));
@@ -361,7 +365,19 @@ QString analysisHtml(const AnalysisResult& r, const AnalysisMeta& m) {
     h += row("net vertex defects Σ K_v (Table 1's K); its skew cells' deficit", deg(b.net->total) + "; " + deg(b.net->cellDeficit));
   }
   h += row("budgets 4γmax / 2π", deg(b.shearBudget) + " / 360°");
-  h += row("share of 4γmax used by the guide under the net", QString::number(100 * b.fractionOfShearBudget, 'f', 1) + "%");
+  h += row(b.covered ? "share of 4γmax used by the guide under the net (one axis-aligned rectangle's bound)"
+                     : "share of 4γmax used by the whole guide (one axis-aligned rectangle's bound)",
+           QString::number(100 * b.fractionOfShearBudget, 'f', 1) + "%");
+  if (b.domainCorners) {
+    // §3.1: the bound that binds this net is its own domain's (parameterDomainCorners).
+    const QString used = b.fractionOfDomainBound
+                             ? QString::number(100 * *b.fractionOfDomainBound, 'f', 1) + "% used" +
+                                   (b.overDomainBound() ? " (over)" : "")
+                             : QString("a band round an axis-periodic cylinder: ∫K = 0");
+    h += row(b.domainIsRectangle ? QString("the net's domain: one axis-aligned rectangle, bound 4γmax")
+                                 : QString("the net's domain: %1 corners, bound %1·γmax = %2").arg(*b.domainCorners).arg(deg(b.domainShearBound)),
+             used);
+  }
   h += "</table>";
   if (r.hazzidakis) {
     const HazzidakisCheck& z = *r.hazzidakis;
@@ -541,6 +557,7 @@ QStringList writeAnalysisReport(const AnalysisResult& r, const AnalysisMeta& met
     budgetRow("dual_rectangle_2pi_minus_sum_alpha", r.hazzidakis->hazzidakis);
   }
   budgetRow("shear_budget_4_gamma_max", b.shearBudget);
+  if (b.domainCorners) budgetRow("net_domain_bound_C_gamma_max", b.domainShearBound);
   budgetRow("hazzidakis_budget_2pi", b.hazzidakisBudget);
   saveText(d.filePath("curvature_budget.csv"), budgetCsv);
   written << d.filePath("curvature_budget.csv");

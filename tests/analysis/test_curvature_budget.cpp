@@ -128,6 +128,47 @@ class TestCurvatureBudget : public QObject {
     QVERIFY(std::abs(b.fractionOfShearBudget - b.covered->total / kPi) < 1e-12);
   }
 
+  // 4γmax binds one axis-aligned rectangle (§3.1), not every net: a zig-zag
+  // sleeve round the sphere's equator exists within γmax and covers far
+  // more than π, which its domain's corners allow. The budget must not call
+  // that net "over"; a Cauchy net that is one whole rectangle keeps 4γmax.
+  void aNetIsJudgedAgainstItsOwnDomainsBound() {
+    const GuideSurface g = makeExampleGuide("sphere", 96);
+    const GuideQueries q(g);
+    const double R = kExampleSphereRadius;
+    IntegrationOptions o;
+    o.edgeLength = R / 8;
+    const GuideCurve equator = planeSectionNear(g, Vec3::Zero(), Vec3(0, 0, 1), Vec3(R, 0, 0));
+    const ChebyshevNet sleeve = integrateZigZag(q, equator, o).net;
+    QCOMPARE(sleeve.topology(), NetTopology::Cylinder);
+    for (int c = 0; c < sleeve.cellCount(); ++c)
+      for (double gamma : sleeve.cornerShear(c)) QVERIFY(std::abs(gamma) <= kPi / 4 + 1e-9);
+    const CurvatureBudget b = curvatureBudget(g, &sleeve, kPi / 4);
+    QVERIFY2(b.fractionOfShearBudget > 1.5, qPrintable(QString::number(b.fractionOfShearBudget)));  // one rectangle could not
+    QVERIFY(b.domainCorners && !b.domainIsRectangle);
+    QCOMPARE(b.domainShearBound, static_cast<double>(*b.domainCorners) * kPi / 4);
+    QCOMPARE(b.domainHazzidakisBound, static_cast<double>(*b.domainCorners) * kPi / 2);
+    QVERIFY(b.fractionOfDomainBound && !b.overDomainBound());
+    QVERIFY(std::abs(*b.fractionOfDomainBound - b.fractionOfShearBudget * 4 / static_cast<double>(*b.domainCorners)) < 1e-12);
+
+    // A Cauchy net grown 4 cells each way is a staircase diamond (28 corners);
+    // cut to its cells with |i|, |j| < 2 it is one rectangle.
+    ChebyshevNet patch = crossNet(g, Vec3(0, 0, R), Vec3(0, 1, 0), Vec3(1, 0, 0), R / 8, R / 2);
+    QCOMPARE(*curvatureBudget(g, &patch, kPi / 4).domainCorners, 28LL);
+    for (int c = 0; c < patch.cellCount(); ++c)
+      if (std::abs(patch.cell(c).i + 0.5) > 2 || std::abs(patch.cell(c).j + 0.5) > 2) patch.setCellLive(c, false);
+    QCOMPARE(patch.liveCellCount(), 16);
+    const CurvatureBudget p = curvatureBudget(g, &patch, kPi / 4);
+    QVERIFY2(p.domainIsRectangle, qPrintable(QString("%1 corners, %2 cells live of %3").arg(*p.domainCorners).arg(patch.liveCellCount()).arg(patch.cellCount())));
+    QCOMPARE(*p.domainCorners, 4LL);
+    QCOMPARE(*p.fractionOfDomainBound, p.fractionOfShearBudget);
+    // A small γmax puts the same rectangle over its bound.
+    const CurvatureBudget tight = curvatureBudget(g, &patch, 0.05);
+    QVERIFY(tight.overDomainBound());
+    // Without a net there is no domain: the rectangle's fraction is all.
+    QVERIFY(!curvatureBudget(g, nullptr, kPi / 4).domainCorners);
+  }
+
   // The curvature the net covers (Σ K_v − Σ D_c with the boundary angles in
   // the tangent plane) converges to the guide's ∫K dA over the net's cells as
   // ℓ halves three times, at first order at least, to within 10⁻³; the

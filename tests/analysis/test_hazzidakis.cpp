@@ -301,6 +301,55 @@ class TestHazzidakis : public QObject {
     }
   }
 
+  // Summed over a domain's cells, Eq. 2 telescopes to the domain's corners
+  // (∫K = Σ c(v) γ(v)): 4 for a rectangle, 6 for an L, 8 round a hole, 2 at
+  // a vertex where two cells touch diagonally, none along a straight rim —
+  // so a whole band round an (n, 0) cylinder has no corners at all, and a
+  // notch in its rim gives it four.
+  void theDomainsCornersAreWhereHazzidakisTelescopes() {
+    auto corners = [](const ChebyshevNet& net) { return parameterDomainCorners(net); };
+    auto without = [](int ni, int nj, std::initializer_list<std::pair<int, int>> cut) {
+      ChebyshevNet net = makePlanarRhombicNet(ni, nj, 1.0, 1.2);
+      for (int c = 0; c < net.cellCount(); ++c)
+        for (const auto& [i, j] : cut)
+          if (net.cell(c).i == i && net.cell(c).j == j) net.setCellLive(c, false);
+      return net;
+    };
+    const ParameterDomainCorners rect = corners(makePlanarRhombicNet(7, 4, 1.0, 1.2));
+    QCOMPARE(rect.corners, 4LL);
+    QVERIFY(rect.rectangle);
+    QCOMPARE(corners(without(2, 2, {{1, 1}})).corners, 6LL);          // an L
+    QCOMPARE(corners(without(3, 3, {{1, 1}})).corners, 8LL);          // a hole
+    const ParameterDomainCorners touching = corners(without(2, 2, {{1, 0}, {0, 1}}));
+    QCOMPARE(touching.corners, 8LL);  // 6 convex corners and the shared vertex twice
+    QVERIFY(!touching.rectangle);
+    QVERIFY(!corners(without(3, 3, {{1, 1}})).rectangle);
+    QVERIFY(!corners(without(3, 3, {{2, 2}})).rectangle);
+    // A cell laid twice over the same coordinates (a parametric overlap) counts twice.
+    ChebyshevNet twice = makePlanarRhombicNet(1, 1, 1.0, 1.2);
+    twice.addCell(twice.cell(0).v, 0, 0);
+    QCOMPARE(corners(twice).corners, 8LL);
+    QVERIFY(!corners(twice).rectangle);
+    // The cylinder's rims are straight lines of the lattice once (n, j) is (0, j).
+    ChebyshevNet tube = test::squareCylinder(12, 5);
+    const ParameterDomainCorners band = corners(tube);
+    QCOMPARE(band.corners, 0LL);
+    QVERIFY(!band.rectangle);
+    for (int c = 0; c < tube.cellCount(); ++c)
+      if (tube.cell(c).i == 11 && tube.cell(c).j == 0) tube.setCellLive(c, false);
+    QCOMPARE(corners(tube).corners, 4LL);
+    // A zig-zag net from a closed loop (period (n, n)): its rims are staircases.
+    const GuideSurface cyl = makeExampleGuide("sphere", 48);
+    const GuideQueries q(cyl);
+    IntegrationOptions o;
+    o.edgeLength = 10;
+    const double R = kExampleSphereRadius;
+    const GuideCurve loop = planeSectionNear(cyl, Vec3::Zero(), Vec3(0, 0, 1), Vec3(R, 0, 0));
+    const ChebyshevNet zigzag = integrateZigZag(q, loop, o).net;
+    QCOMPARE(zigzag.topology(), NetTopology::Cylinder);
+    QVERIFY(corners(zigzag).corners > 2 * zigzag.period()[0]);
+  }
+
   // On the saddle the skew cells hold the curvature and Σ K_v reads ≈ 0 over
   // any rectangle; the scan judges Eq. 2's corner angles, so a small γmax
   // stops it well inside the net.

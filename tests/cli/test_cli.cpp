@@ -510,6 +510,14 @@ class TestCli : public QObject {
     QVERIFY(h["block"].toObject()["area"].toDouble() > h["dualRectangle"].toObject()["area"].toDouble());
     QVERIFY(std::abs(o["curvatureBudget"].toObject()["shearBudget"].toDouble() - kPi) < 1e-12);
     QVERIFY(h["realizableWithinShearLimit"].toBool());
+    // And the bound of the net's own domain: C·γmax for its C corners (§3.1).
+    const QJsonObject domain = o["curvatureBudget"].toObject()["netDomain"].toObject();
+    const double corners = domain["corners"].toDouble();
+    QVERIFY(corners >= 4 && std::fmod(corners, 2) == 0);
+    QVERIFY(std::abs(domain["shearBound"].toDouble() - corners * kPi / 4) < 1e-12);
+    QVERIFY(std::abs(domain["fractionUsed"].toDouble() * domain["shearBound"].toDouble() -
+                     o["curvatureBudget"].toObject()["fractionOfShearBudget"].toDouble() * kPi) < 1e-9);
+    QVERIFY(cli({"analyze", path("an.wmd")}).out.contains("the net's domain: "));
     // A box around everything holds the whole guide's curvature.
     const QJsonObject boxed = QJsonDocument::fromJson(
         cli({"analyze", path("an.wmd"), "--box", "-1e4 -1e4 -1e4 1e4 1e4 1e4", "--json"}).out.toUtf8()).object()["curvatureBudget"].toObject();

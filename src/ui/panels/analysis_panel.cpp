@@ -77,7 +77,7 @@ AnalysisPanel::AnalysisPanel(Document* doc, DesignScene* scene, QWidget* parent)
   budgetBar_ = new QProgressBar(this);
   budgetBar_->setObjectName("budgetBar");
   budgetBar_->setRange(0, 100);
-  budgetBar_->setFormat(tr("%p% of the shear budget 4γmax"));
+  budgetBar_->setFormat(tr("%p% of 4γmax"));
   layout->addWidget(budgetBar_);
   hazzidakis_ = new QTableWidget(0, 2, this);
   hazzidakis_->setObjectName("hazzidakisTable");
@@ -265,14 +265,37 @@ void AnalysisPanel::show(const AnalysisResult& r) {
   if (b.net)
     text += tr(" The net covers %1 (Gauss–Bonnet of its boundary wires); its vertex defects, Table 1's K, sum to %2.")
                 .arg(deg(b.net->covered), deg(b.net->total));
-  text += tr(" Budgets: 2π = 360°, 4γmax = %1.").arg(deg(b.shearBudget));
+  text += tr(" Budgets: 2π = 360°, 4γmax = %1 for one axis-aligned rectangle (%2% used).")
+              .arg(deg(b.shearBudget))
+              .arg(std::round(100 * b.fractionOfShearBudget));
+  // §3.1: 4γmax binds an axis-aligned rectangle only; the net's own domain
+  // is bound by its corners (parameterDomainCorners).
+  if (b.domainCorners) {
+    if (b.domainIsRectangle)
+      text += tr(" The net's domain is one axis-aligned rectangle, so 4γmax is its bound.");
+    else if (*b.domainCorners > 0)
+      text += tr(" The net's parameter domain is not one axis-aligned rectangle: its %1 corners bound what it can cover "
+                 "by %1·γmax = %2 (4γmax binds each rectangle inside it: the check below).")
+                  .arg(*b.domainCorners)
+                  .arg(deg(b.domainShearBound));
+    else
+      text += tr(" The net is a whole band round an axis-periodic cylinder: Hazzidakis leaves it ∫K = 0 to cover.");
+  }
   budgetText_->setText(text);
-  budgetBar_->setValue(static_cast<int>(std::min(100.0, std::round(100 * b.fractionOfShearBudget))));
-  budgetBar_->setStyleSheet(b.fractionOfShearBudget > 1 ? "QProgressBar::chunk { background: #d62728; }" : QString());
-  if (b.fractionOfShearBudget > 1)
-    budgetBar_->setFormat(tr("%1% of the shear budget 4γmax (over)").arg(std::round(100 * b.fractionOfShearBudget)));
+  const bool net = b.domainCorners.has_value();
+  const double used = net ? b.fractionOfDomainBound.value_or(0) : b.fractionOfShearBudget;
+  const bool over = net ? b.overDomainBound() : used > 1;
+  const QString what = !net ? tr("4γmax (one rectangle chart)")
+                       : b.domainIsRectangle ? tr("4γmax, the bound of the net's rectangle")
+                                             : tr("the net's bound %1·γmax").arg(*b.domainCorners);
+  budgetBar_->setValue(static_cast<int>(std::min(100.0, std::round(100 * used))));
+  budgetBar_->setStyleSheet(over ? "QProgressBar::chunk { background: #d62728; }" : QString());
+  if (net && !b.fractionOfDomainBound)
+    budgetBar_->setFormat(tr("bound: ∫K = 0 (an axis-periodic band)"));
+  else if (over)
+    budgetBar_->setFormat(tr("%1% of %2 (over)").arg(std::round(100 * used)).arg(what));
   else
-    budgetBar_->setFormat(tr("%p% of the shear budget 4γmax"));
+    budgetBar_->setFormat(tr("%p% of %1").arg(what));
 
   hazzidakis_->setRowCount(0);
   if (r.hazzidakis) {
