@@ -266,6 +266,17 @@ class TestAdmmSolver : public QObject {
         QVERIFY2(r.stopReason.rfind("iteration budget spent", 0) == 0, r.stopReason.c_str());
       }
       QVERIFY(isFeasible(r.history.back(), s));
+      QVERIFY(r.handOverRefused.empty());
+      if (!large) continue;
+      // A stage whose factor would be over its limit is not handed the
+      // crawl: it would be skipped, and the run would end on the crawl.
+      s.newtonMaxFactorEntries = 1e3;
+      const AdmmResult refused = AdmmSolver(p, s).solve(positions(f.net));
+      QCOMPARE(refused.iterations, s.maxIterations);
+      QVERIFY2(refused.stopReason.rfind("iteration budget spent", 0) == 0, refused.stopReason.c_str());
+      QVERIFY2(refused.handOverRefused.rfind("its factor would hold", 0) == 0, refused.handOverRefused.c_str());
+      QVERIFY(!refused.refinement.attempted && !refused.refinement.skipped.empty());
+      QVERIFY(refused.history.back().objective() <= r.history[kHandOverIterations - 1].objective());
     }
   }
 

@@ -232,6 +232,7 @@ class AdmmBackend final : public SolverBackend {
       if (!levels.used && !levels.cancelled) out.details.emplace_back("coarse levels not used: " + levels.skipped, 1);
       if (r.contactsFromWarmStart) out.details.emplace_back("wire contacts from the coarse levels' net", 1);
     }
+    if (!r.handOverRefused.empty()) out.details.emplace_back("crawl not handed to Newton (the iterations went on): " + r.handOverRefused, 1);
     if (!r.refinement.skipped.empty()) out.details.emplace_back("Newton stage skipped: " + r.refinement.skipped, 1);
     if (r.refinement.attempted) {
       out.details.emplace_back("Newton steps (" + r.refinement.stop + ")", r.refinement.steps);

@@ -547,8 +547,8 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
   // Where the Newton stage will take over: it is on and refines nets of
   // this size, and an iteration costs enough to matter.
   const int variables = static_cast<int>(p_.vertexOf.size());
-  const bool handOver = s_.newtonHandOver > 0 && s_.newton && !s_.warmStart && variables >= kHandOverVertices &&
-                        variables <= s_.newtonMaxVertices;
+  bool handOver = s_.newtonHandOver > 0 && s_.newton && !s_.warmStart && variables >= kHandOverVertices &&
+                  variables <= s_.newtonMaxVertices;
   const double objectiveFloor = std::max({closeness, p_.settings.fairnessWeight, 1e-300}) * p_.net->vertexCount() *
                                 (1e-6 * ell) * (1e-6 * ell);
 
@@ -676,11 +676,21 @@ AdmmResult AdmmSolver::solve(const std::vector<Vec3>& start, const IterationCall
     // instead of the mushroom's 708 1.2% higher).
     if (handOver && it >= kHandOverIterations && feasible(m) &&
         objectiveCrawls(objectives, kWindow, s_.newtonHandOver, objectiveFloor)) {
-      std::ostringstream why;
-      why << "crawling (the objective fell by less than " << 100 * s_.newtonHandOver << "% in each of the last three "
-          << kWindow << "-iteration windows), handed to the Newton steps";
-      result.stopReason = why.str();
-      break;
+      // Only to a stage that will run: one its factor's size skips would
+      // leave the run on its crawl, short of where the iterations go on to.
+      RefinementSettings fits;
+      fits.threads = threads;
+      fits.maxVariables = s_.newtonMaxVertices;
+      fits.maxFactorEntries = s_.newtonMaxFactorEntries;
+      result.handOverRefused = refinementSkipReason(p_, best, s_, fits);
+      if (result.handOverRefused.empty()) {
+        std::ostringstream why;
+        why << "crawling (the objective fell by less than " << 100 * s_.newtonHandOver << "% in each of the last three "
+            << kWindow << "-iteration windows), handed to the Newton steps";
+        result.stopReason = why.str();
+        break;
+      }
+      handOver = false;
     }
     if (callback && !callback(m, x)) {
       result.stopReason = "cancelled";

@@ -102,6 +102,9 @@ struct AdmmResult : SolveResult {
   int newCrossings = 0;               // of the result: crossing pairs neither the start's nor inside its overlaps
   bool contactsFromWarmStart = false; // the contacts held a warm start's sides (the design's start was no net)
   RefinementReport refinement;        // the Newton stage (attempted = false when it did not run)
+  // Why a crawl was not handed to the Newton stage (the stage would skip
+  // the net: refinementSkipReason), or empty; the iterations went on then.
+  std::string handOverRefused;
   // Where the time went (seconds over the whole run), for benchmarks.
   // tProject: the pass over the constraint rows (projections and the dual
   // update, fused); tTargets: the pass over the variables (closest points

@@ -835,6 +835,20 @@ struct NewtonStage {
   }
 };
 
+// Why the stage is skipped for its size, or empty.
+std::string tooManyVariables(int n, const RefinementSettings& s) {
+  if (n <= s.maxVariables) return {};
+  return std::to_string(n) + " vertices, over the " + std::to_string(s.maxVariables) +
+         " it refines (option newtonMaxVertices; or the net optimized at 2ℓ, then subdivided)";
+}
+std::string factorTooLarge(double entries, const RefinementSettings& s) {
+  if (entries <= s.maxFactorEntries) return {};
+  char text[220];
+  std::snprintf(text, sizeof text, "its factor would hold %.3g entries (%.0f MiB), over the %.3g allowed (option newtonMaxFactor, in millions)",
+                entries, entries * 8 / (1 << 20), s.maxFactorEntries);
+  return text;
+}
+
 // The exact steps from x, after the penalty continuation when s.penaltyLevels > 0.
 RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
                             const RefinementSettings& s, const CrossingGuard& crossesItself) {
@@ -846,22 +860,13 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
   if (n == 0) return report;
   if (!isFeasible(before, o) && (before.maxEdgeError > kExactStepsEdgeError || before.maxShearViolationDeg > kExactStepsShearDeg))
     return report;
-  if (n > s.maxVariables) {
-    report.skipped = std::to_string(n) + " vertices, over the " + std::to_string(s.maxVariables) + " it refines (option newtonMaxVertices; "
-                     "or the net optimized at 2ℓ, then subdivided)";
-    return report;
-  }
+  report.skipped = tooManyVariables(n, s);
+  if (!report.skipped.empty()) return report;
   NewtonStage stage(p, x, o, s, crossesItself, report, t0, before);
   // The analysis (in the stage's constructor) knows the factor's size before
   // it is made.
-  const double entries = stage.solver.predictedEntries();
-  if (entries > s.maxFactorEntries) {
-    char text[220];
-    std::snprintf(text, sizeof text, "its factor would hold %.3g entries (%.0f MiB), over the %.3g allowed (option newtonMaxFactor, in millions)", entries,
-                  entries * 8 / (1 << 20), s.maxFactorEntries);
-    report.skipped = text;
-    return report;
-  }
+  report.skipped = factorTooLarge(stage.solver.predictedEntries(), s);
+  if (!report.skipped.empty()) return report;
   stage.measureStart();
   report.attempted = true;
   if (s.penaltyLevels > 0 && !stage.runContinuation()) return report;
@@ -871,6 +876,16 @@ RefinementReport refineFrom(const WireMeshProblem& p, std::vector<Vec3>& x, cons
 }
 
 }  // namespace
+
+std::string refinementSkipReason(const WireMeshProblem& p, const std::vector<Vec3>& x, const SolverOptions& o,
+                                 const RefinementSettings& s) {
+  const int n = static_cast<int>(p.vertexOf.size());
+  std::string why = tooManyVariables(n, s);
+  if (!why.empty() || n == 0) return why;
+  RefinementReport unused;
+  NewtonStage stage(p, x, o, s, {}, unused, Clock::now(), SolverMetrics{});
+  return factorTooLarge(stage.solver.predictedEntries(), s);
+}
 
 RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<Vec3>& x, const SolverOptions& o,
                                          const RefinementSettings& s, const CrossingGuard& crossesItself) {

@@ -194,4 +194,13 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& problem, std::ve
                                          const SolverOptions& options, const RefinementSettings& settings = {},
                                          const CrossingGuard& crossesItself = {});
 
+// Why the stage would be skipped on x for its size (settings.maxVariables,
+// or the factor CHOLMOD's analysis predicts over settings.maxFactorEntries),
+// or empty when it would run. It builds the stage's system pattern and
+// analyses it, so it costs what the stage's setup does (0.1 s at 20k
+// vertices). ADMM asks it before handing a crawl over: a hand-over to a
+// stage that is then skipped would end the run on its crawl.
+std::string refinementSkipReason(const WireMeshProblem& problem, const std::vector<Vec3>& x,
+                                 const SolverOptions& options, const RefinementSettings& settings = {});
+
 }  // namespace wm
