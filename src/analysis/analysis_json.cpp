@@ -106,6 +106,8 @@ QJsonObject analysisJson(const AnalysisResult& r, const AnalysisMeta& meta) {
                                      {"curvatureUsed", h.curvatureUsed},
                                      {"realizable", h.realizable},
                                      {"realizableWithinShearLimit", h.realizableWithinShearLimit},
+                                     {"blockMaxShearDeg", h.blockMaxShear * kDeg},
+                                     {"contradictedByTheNet", h.contradictedByTheNet},
                                      {"verdict", q(h.verdict)}};
   } else if (!r.hazzidakisError.empty()) {
     root["hazzidakisNote"] = q(r.hazzidakisError);

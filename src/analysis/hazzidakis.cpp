@@ -162,6 +162,8 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
   h.identityResidual = parts.netCurvature - (parts.hazzidakis + parts.skew);
   h.maxOppositeAngleGap = parts.maxGap;
   h.shearLimit = shearLimit;
+  for (const auto& [ij, c] : cells)
+    for (double gamma : net.cornerShear(c)) h.blockMaxShear = std::max(h.blockMaxShear, std::abs(gamma));
   {
     auto weight = [](int k, int k0, int k1) { return k1 - k0 == 1 ? 0.0 : (k == k0 || k == k1 - 1 ? 0.5 : 1.0); };
     ChebyshevNet block = net;  // the selected block alone, for its covered ∫K
@@ -226,6 +228,18 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
   else
     v << "a net with these parameter-line boundaries can exist within the shear limit (|∫K| ≤ 4γmax = " << degrees(4 * shearLimit)
       << ", " << static_cast<int>(std::round(100 * K / (4 * shearLimit))) << "% of that budget)";
+  // The net itself may meet γmax over a block the verdict calls over it:
+  // the corner angles bound only the dual rectangle (the discrete identity),
+  // and the half-cell strip between it and the block holds the difference.
+  constexpr double kShearToleranceDeg = 0.1;  // the optimizer's default shear tolerance
+  h.contradictedByTheNet = !h.realizableWithinShearLimit && h.guideCurvatureCells &&
+                           h.blockMaxShear <= shearLimit + kShearToleranceDeg * kPi / 180;
+  if (h.contradictedByTheNet) {
+    v << "; yet this net covers the block with every corner within γmax (max |γ| " << degrees(h.blockMaxShear)
+      << "), and over the dual rectangle its corner angles measure, 2π − Σα = " << degrees(std::abs(h.hazzidakis));
+    if (h.guideCurvatureDual) v << " (the guide's " << degrees(std::abs(*h.guideCurvatureDual)) << ")";
+    v << ": the block is at the budget to within the half-cell strip between the two regions, which shrinks with ℓ";
+  }
   h.verdict = v.str();
   return h;
 }

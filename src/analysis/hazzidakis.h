@@ -65,6 +65,7 @@ struct HazzidakisCheck {
   double blockArea = 0, dualArea = 0;
   double blockNetCurvature = 0;
   double shearLimit = 0;        // γmax
+  double blockMaxShear = 0;     // max |γ| over the block's cell corners: how the net itself meets γmax there
   // The ∫K the verdict judges: over the block the user selected, the
   // guide's under its cells; without a guide, Eq. 2's 2π − Σα (the dual
   // rectangle: the block's own value is then only first order in ℓ).
@@ -72,6 +73,13 @@ struct HazzidakisCheck {
   bool realizable = false;      // |∫K| < 2π
   bool realizableWithinShearLimit = false;  // |∫K| ≤ 4 γmax
   std::string verdict;          // the two answers in words
+  // Whether the verdict says "not within the shear limit" of a block that
+  // this net covers with every corner within γmax (+ the optimizer's 0.1°
+  // tolerance). The net is then a construction that contradicts the
+  // verdict up to discretization: the guide's ∫K under the block counts
+  // the half-cell strip outside the dual rectangle Eq. 2's corner angles
+  // measure, and the verdict says so.
+  bool contradictedByTheNet = false;
 };
 
 // Throws WireMeshError(Usage) when the rectangle is empty or not every cell

@@ -253,6 +253,30 @@ class TestHazzidakis : public QObject {
     h = checkHazzidakis(n.net, {0, 0, 5, 5}, 0.01);
     QVERIFY2(h.realizable && !h.realizableWithinShearLimit, h.verdict.c_str());
     QVERIFY(QString::fromStdString(h.verdict).contains("not within the shear limit"));
+    QVERIFY(!h.contradictedByTheNet);  // the net's corners are far beyond 0.01
+  }
+
+  // A net whose every corner over a block is within γmax is a construction:
+  // its corner angles keep Eq. 2's dual rectangle within 4γmax (the
+  // discrete identity), but the guide under the whole block holds the
+  // half-cell strip more. Where that tips the block over 4γmax, the verdict
+  // must not stand alone against the net in front of the user.
+  void aVerdictTheNetContradictsSaysSo() {
+    const IntegratedNet n = sphereNet(8);
+    const ParamRect r{-4, -4, 4, 4};  // 8 × 8 cells round the seed, shear up to 4.5° at the corners
+    const double g = checkHazzidakis(n.net, r, kPi / 4, &n.guide).blockMaxShear;
+    QVERIFY(g > 0.05);
+    // γmax = the net's own largest shear over the block: it meets γmax there.
+    const HazzidakisCheck met = checkHazzidakis(n.net, r, g, &n.guide);
+    QVERIFY2(std::abs(met.hazzidakis) <= 4 * g + 1e-12, met.verdict.c_str());
+    QVERIFY2(*met.guideCurvatureCells > 4 * g, met.verdict.c_str());  // the block's strip tips it over
+    QVERIFY(!met.realizableWithinShearLimit && met.contradictedByTheNet);
+    QVERIFY2(QString::fromStdString(met.verdict).contains("yet this net covers the block with every corner within γmax"),
+             met.verdict.c_str());
+    // A γmax the net breaks by more than the tolerance: no contradiction, the verdict stands.
+    const HazzidakisCheck broken = checkHazzidakis(n.net, r, g - 0.01, &n.guide);
+    QVERIFY(!broken.realizableWithinShearLimit && !broken.contradictedByTheNet);
+    QVERIFY(!QString::fromStdString(broken.verdict).contains("yet this net"));
   }
 
   void aRectangleWithMissingOrCutCellsIsRefusedByName() {
