@@ -1177,6 +1177,41 @@ class TestMainWindow : public QObject {
     QVERIFY(sel->selection().empty());
   }
 
+  // A cylinder's parameter domain is drawn cut open; the edges on either
+  // side of the cut are the same wires, and the view marks both (the
+  // pattern and the DXF do too), and nothing of the kind on a disk.
+  void theParameterDomainMarksWhereACylinderClosesOnItself() {
+    Document* doc = w_->document();
+    doc->push(new AddNetCommand(doc, NetLayer{"tube", test::squareCylinder(12, 5, 10.0), true}));
+    const int net = static_cast<int>(doc->nets().size()) - 1;
+    auto* choice = w_->analysisPanel()->findChild<QComboBox*>();
+    QVERIFY(choice);
+    choice->setCurrentIndex(net);
+    ParamDomainView* domain = w_->findChild<ParamDomainView*>("paramDomainView");
+    QVERIFY(domain);
+    w_->findChild<QDockWidget*>("dockAnalysis")->raise();
+    QTRY_VERIFY(domain->isVisible());
+    QCOMPARE(domain->net(), net);
+    auto magenta = [&](double i, double j) {
+      return QColor(domain->grab().toImage().pixel(domain->paramPoint(i, j).toPoint())) == kClosingSeamColour;
+    };
+    // Cell 11's +i neighbour is cell 0, a period away: the seam at i = 12 and i = 0, every row.
+    for (double j : {0.5, 2.5, 4.5}) {
+      QVERIFY2(magenta(12, j), qPrintable(QString("i = 12, j = %1").arg(j)));
+      QVERIFY2(magenta(0, j), qPrintable(QString("i = 0, j = %1").arg(j)));
+    }
+    QVERIFY(!magenta(6, 2.5));  // an inner wire line
+    // Cut the column beside the seam: it no longer closes there.
+    doc->undoStack()->undo();
+    ChebyshevNet cut = test::squareCylinder(12, 5, 10.0);
+    for (int c = 0; c < cut.cellCount(); ++c)
+      if (cut.cell(c).i == 11) cut.setCellLive(c, false);
+    doc->push(new AddNetCommand(doc, NetLayer{"tube, cut", cut, true}));
+    choice->setCurrentIndex(static_cast<int>(doc->nets().size()) - 1);
+    QVERIFY(!magenta(0, 2.5) && !magenta(11, 2.5));
+    doc->undoStack()->undo();
+  }
+
   // §4.2.1 translational surface tool from the Design tools dock: one undo
   // step; §4.2.3 overlaps are highlighted in 3D.
   void translationalSurfaceToolAndOverlapHighlight() {

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "design/net_edits.h"
+#include "fabrication/flat_pattern.h"
 #include "report/flattened_net.h"
 #include "ui/models/selection_model.h"
 
@@ -17,7 +18,8 @@ namespace wm::ui {
 ParamDomainView::ParamDomainView(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   setMinimumSize(160, 120);
   setMouseTracking(false);
-  setToolTip(tr("The net's parameter domain (the flattened net). Drag to select a rectangle of cells."));
+  setToolTip(tr("The net's parameter domain (the flattened net). Drag to select a rectangle of cells. "
+                "A cylinder is drawn cut open: the magenta edges on either side of the cut are the same wires."));
   for (auto signal : {&Document::netsChanged, &Document::documentReset, &Document::settingsChanged})
     connect(doc_, signal, this, [this] { update(); });
   connect(doc_, &Document::netChanged, this, [this] { update(); });
@@ -110,6 +112,16 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
       p.drawLine(r.topLeft(), r.bottomRight());
       p.drawLine(r.topRight(), r.bottomLeft());
     }
+  }
+  // A cylinder is drawn cut open (§3.3, Fig. 7): each cell at its own
+  // (i, j). The sides where it closes on itself are drawn on both edges of
+  // the cut, so the user sees which edges are one wire (the pattern and the
+  // DXF mark the same sides; the selected run is orange, so these are not).
+  if (net.topology() == NetTopology::Cylinder) {
+    p.setPen(QPen(kClosingSeamColour, std::max(2.0, f.scale / 5), Qt::SolidLine, Qt::FlatCap));
+    for (const ClosingSide& c : closingSides(net))
+      for (const std::array<int, 2>& at : {c.from, std::array<int, 2>{c.from[0] + c.partner[0], c.from[1] + c.partner[1]}})
+        p.drawLine(paramPoint(at[0], at[1]), c.direction == 0 ? paramPoint(at[0] + 1, at[1]) : paramPoint(at[0], at[1] + 1));
   }
   auto drawSelection = [&](const ParamRect& s, const QColor& c) {
     const QRectF r(f.x0 + (s.i0 - f.iMin) * f.scale, f.y0 - (s.j1 - f.jMin) * f.scale, s.width() * f.scale, s.height() * f.scale);

@@ -11,7 +11,10 @@
 // selects the rectangle's cells (Ctrl adds them), a click one cell (Ctrl
 // toggles it), Shift+click the boundary edge under the cursor. Selected cells
 // are drawn yellow, the selected edge's boundary run orange, as in 3D.
+// A cylinder's sides where it closes on itself (closingSides) are magenta,
+// on both edges of the cut.
 
+#include <QColor>
 #include <QWidget>
 
 #include <optional>
@@ -23,6 +26,9 @@
 namespace wm::ui {
 
 class NetSelectionModel;
+
+// The colour of a cylinder's closing sides in the view (tests read it).
+inline const QColor kClosingSeamColour{200, 0, 160};
 
 class ParamDomainView : public QWidget {
   Q_OBJECT
