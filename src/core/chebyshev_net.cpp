@@ -1,6 +1,7 @@
 #include "core/chebyshev_net.h"
 
 #include <algorithm>
+#include <climits>
 #include <string>
 #include <unordered_map>
 
@@ -207,6 +208,58 @@ int setsAmong(VertexSets& sets, const std::vector<char>& member) {
 
 }  // namespace
 
+// The pieces of a cylinder's live cells that go round it. Each cell gets an
+// offset in periods, so that its corners lie at (i, j) + offset · period in
+// the unrolled plane; walking from cell to cell over shared vertices carries
+// the offset across the cut. A piece wraps when a walk reaches a cell it has
+// placed already at another offset.
+namespace {
+
+int wrappingPieces(const ChebyshevNet& net) {
+  static const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+  const int lead = net.period()[0] != 0 ? 0 : 1;
+  const int period = net.period()[lead];
+  if (period == 0) return 0;
+  std::vector<std::vector<std::pair<int, int>>> at(net.vertexCount());  // (cell, corner)
+  for (int c = 0; c < net.cellCount(); ++c)
+    if (net.cell(c).live)
+      for (int k = 0; k < 4; ++k) at[net.cell(c).v[k]].push_back({c, k});
+  auto param = [&](int c, int k) {
+    const NetCell& cell = net.cell(c);
+    return lead == 0 ? cell.i + di[k] : cell.j + dj[k];
+  };
+  const int unplaced = INT_MIN;
+  std::vector<int> offset(net.cellCount(), unplaced);
+  std::vector<int> queue;
+  int wrapping = 0;
+  for (int seed = 0; seed < net.cellCount(); ++seed) {
+    if (!net.cell(seed).live || offset[seed] != unplaced) continue;
+    bool wraps = false;
+    offset[seed] = 0;
+    queue.assign(1, seed);
+    while (!queue.empty()) {
+      const int c = queue.back();
+      queue.pop_back();
+      for (int k = 0; k < 4; ++k)
+        for (const auto& [d, m] : at[net.cell(c).v[k]]) {
+          // The shared vertex is corner k of c and corner m of d: their
+          // parameters differ by a whole number of periods.
+          const int o = offset[c] + (param(c, k) - param(d, m)) / period;
+          if (offset[d] == unplaced) {
+            offset[d] = o;
+            queue.push_back(d);
+          } else if (offset[d] != o) {
+            wraps = true;
+          }
+        }
+    }
+    wrapping += wraps;
+  }
+  return wrapping;
+}
+
+}  // namespace
+
 NetShape netShape(const ChebyshevNet& net) {
   NetShape shape;
   const int nv = net.vertexCount();
@@ -231,20 +284,23 @@ NetShape netShape(const ChebyshevNet& net) {
   int liveVertices = 0;
   for (char c : live) liveVertices += c;
   shape.eulerCharacteristic = liveVertices - wires + net.liveCellCount();
+  if (net.topology() == NetTopology::Cylinder) shape.wrappingPieces = wrappingPieces(net);
   return shape;
 }
 
 std::string netShapeText(const ChebyshevNet& net) {
   const NetShape s = netShape(net);
   const bool disk = net.topology() == NetTopology::Disk;
+  const int holes = s.holes();
+  const std::string holeText = std::to_string(holes) + (holes == 1 ? " hole" : " holes");
+  if (!disk && s.pieces == 1 && s.wrappingPieces == 0)  // what a broken closing or a cut across the band leaves
+    return "cylinder cut open (a disk" + (holes > 0 ? " with " + holeText : std::string()) + ")";
   std::string text = disk ? "disk" : "cylinder";
-  if (s.pieces > 1) text += " in " + std::to_string(s.pieces) + " pieces";
-  if (disk) {
-    const int holes = s.holes(NetTopology::Disk);
-    if (holes > 0) text += (s.pieces > 1 ? ", " : " with ") + std::to_string(holes) + (holes == 1 ? " hole" : " holes");
-  } else if (s.boundaryLoops != 2 * s.pieces || s.pieces > 1) {
-    text += ", " + std::to_string(s.boundaryLoops) + (s.boundaryLoops == 1 ? " boundary loop" : " boundary loops");
+  if (s.pieces > 1) {
+    text += " in " + std::to_string(s.pieces) + " pieces";
+    if (!disk) text += " (" + std::to_string(s.wrappingPieces) + " round it)";
   }
+  if (holes > 0) text += (s.pieces > 1 ? ", " : " with ") + holeText;
   return text;
 }
 

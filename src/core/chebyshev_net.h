@@ -138,17 +138,23 @@ inline bool cellsShareCorner(const std::array<int, 4>& a, const std::array<int, 
 }
 
 // The live cells as a surface: what a cut made of the net. A disk net is a
-// part of the plane, so each piece is a disk with holes: holes = pieces − χ.
-// A cylinder net's piece that wraps around has χ = 0 and two rims.
+// part of the plane, so each piece is a disk with holes (χ = 1 − h, 1 + h
+// rims). A cylinder net's piece either wraps round the cylinder, an annulus
+// with holes (χ = −h, 2 + h rims), or does not, a disk cut from it — which
+// χ and the rims cannot tell apart (an annulus is a disk with a hole), so
+// the wrapping is found by walking the piece's cells: it wraps when a cell
+// is reached again a period away from where it was first.
 struct NetShape {
   int pieces = 0;               // connected by wires (cells meeting at a vertex count as one)
+  int wrappingPieces = 0;       // of a cylinder's pieces, those that go round it (0 for a disk)
   int boundaryLoops = 0;        // connected runs of boundary edges
   int eulerCharacteristic = 0;  // χ = V − E + F over live vertices, wire edges, live cells
-  int holes(NetTopology t) const { return t == NetTopology::Disk ? std::max(0, pieces - eulerCharacteristic) : -1; }
+  int holes() const { return std::max(0, pieces - wrappingPieces - eulerCharacteristic); }
 };
 NetShape netShape(const ChebyshevNet& net);
 
-// "disk", "disk with 1 hole", "cylinder, 3 boundary loops", "disk in 2 pieces …":
+// "disk", "disk with 1 hole", "cylinder with 1 hole", "cylinder cut open (a disk)",
+// "disk in 2 pieces …", "cylinder in 2 pieces (1 round it) …":
 // the net's kind as a user reads it (info, the layer list).
 std::string netShapeText(const ChebyshevNet& net);
 

@@ -1,6 +1,8 @@
 // ChebyshevNet: the exact planar rhombic lattice is an oracle for edge
 // lengths, shear and the wire/boundary bookkeeping of §4.2.2.
 
+#include <map>
+
 #include "core/chebyshev_net.h"
 #include "test_support.h"
 
@@ -81,7 +83,7 @@ class TestChebyshevNet : public QObject {
     s = netShape(net);
     QCOMPARE(s.boundaryLoops, 3);
     QCOMPARE(s.eulerCharacteristic, -1);
-    QCOMPARE(s.holes(NetTopology::Disk), 2);
+    QCOMPARE(s.holes(), 2);
     QCOMPARE(netShapeText(net), std::string("disk with 2 holes"));
     for (int j = 0; j < 5; ++j) net.setCellLive(5 * j + 3, false);  // column 3: two pieces, the holes in one
     s = netShape(net);
@@ -152,7 +154,54 @@ class TestChebyshevNet : public QObject {
     QCOMPARE(netShapeText(net), std::string("cylinder"));
     net.setCellLive(0, false);
     QCOMPARE(netShape(net).eulerCharacteristic, 1);
-    QCOMPARE(netShapeText(net), std::string("cylinder, 1 boundary loop"));
+    QCOMPARE(netShape(net).wrappingPieces, 0);
+    QCOMPARE(netShapeText(net), std::string("cylinder cut open (a disk)"));
+  }
+
+  // χ and the rims cannot tell a band with a hole from a strip with two
+  // (an annulus is a disk with a hole): whether a piece goes round the
+  // cylinder is found by walking it, and the text says which it is.
+  void aCylindersPiecesAreToldByWhetherTheyGoRoundIt() {
+    auto tube = [](std::initializer_list<std::pair<int, int>> cut) {
+      ChebyshevNet net = test::squareCylinder(12, 5);
+      for (int c = 0; c < net.cellCount(); ++c)
+        for (const auto& [i, j] : cut)
+          if ((i < 0 || net.cell(c).i == i) && net.cell(c).j == j) net.setCellLive(c, false);
+      return net;
+    };
+    QCOMPARE(netShapeText(tube({})), std::string("cylinder"));
+    QCOMPARE(netShape(tube({})).wrappingPieces, 1);
+    const ChebyshevNet holed = tube({{4, 2}});
+    QCOMPARE(netShape(holed).boundaryLoops, 3);
+    QCOMPARE(netShape(holed).holes(), 1);
+    QCOMPARE(netShapeText(holed), std::string("cylinder with 1 hole"));
+    // A column cut all the way up and one more cell: a strip with a hole, three rims too.
+    ChebyshevNet strip = test::squareCylinder(12, 5);
+    for (int c = 0; c < strip.cellCount(); ++c)
+      if (strip.cell(c).i == 11 || (strip.cell(c).i == 4 && strip.cell(c).j == 2)) strip.setCellLive(c, false);
+    QCOMPARE(netShape(strip).boundaryLoops, 2);
+    QCOMPARE(netShapeText(strip), std::string("cylinder cut open (a disk with 1 hole)"));
+    // Row 2 cut all round: two bands, each round the cylinder.
+    const ChebyshevNet bands = tube({{-1, 2}});
+    QCOMPARE(netShape(bands).pieces, 2);
+    QCOMPARE(netShape(bands).wrappingPieces, 2);
+    QCOMPARE(netShapeText(bands), std::string("cylinder in 2 pieces (2 round it)"));
+    // The seam itself is where the walk carries the offset: a zig-zag net's period (n, n) too.
+    ChebyshevNet diagonal(1.0, NetTopology::Cylinder, {4, 4});
+    std::map<std::pair<int, int>, int> id;
+    auto vertex = [&](int i, int j) {
+      const auto c = diagonal.canonicalParams(i, j);
+      auto [it, made] = id.try_emplace({c[0], c[1]}, -1);
+      if (made) it->second = diagonal.addVertex(Vec3(c[0], c[1], 0), c[0], c[1]);
+      return it->second;
+    };
+    for (int i = 0; i < 4; ++i)  // a band of cells along the diagonal, (i, i) and (i + 1, i)
+      for (int s = 0; s < 2; ++s) {
+        const int ci = i + s, cj = i;
+        diagonal.addCell({vertex(ci, cj), vertex(ci + 1, cj), vertex(ci + 1, cj + 1), vertex(ci, cj + 1)}, ci, cj);
+      }
+    QCOMPARE(netShape(diagonal).wrappingPieces, 1);
+    QCOMPARE(netShapeText(diagonal), std::string("cylinder"));
   }
 
   void canonicalParamsReduceModuloThePeriod() {
