@@ -5,7 +5,10 @@
 // convergence from the ADMM result (tolerances 10× tighter than the default,
 // continuation on λ until they hold), or Ceres from the start, or ADMM's own
 // result: the admissible point of least objective that we know of from that
-// start (feasible, and no self-intersections the start had not). ADMM's row is the default run
+// start (feasible, and no self-intersections the start had not); one
+// outside the reference tolerances compared made exact (madeExact:
+// projected onto the constraints, then Newton's exact steps), so that no
+// candidate gains by using the tolerances' slack. ADMM's row is the default run
 // (`wiremesh-cli optimize` with a large budget: the stopping rule decides).
 //
 // Cases: the Phase II starts of data/recipes (the recipe up to its first
@@ -45,6 +48,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -54,6 +58,7 @@
 #include "core/resident_memory.h"
 #include "document/document.h"
 #include "operations/recipe.h"
+#include "solvers/backend/newton_refinement.h"
 #include "solvers/backend/optimize_net.h"
 #include "solvers/admm/wire_separation.h"
 #include "spatial/self_intersections.h"
@@ -148,6 +153,7 @@ struct Row {
   size_t crossings = 0;
   int newCrossings = 0;  // neither the start's pairs nor inside its overlaps
   Stationarity stationarity;  // the KKT residual (stationarity.h)
+  ChebyshevNet net{1.0};      // the result, for its polish
 };
 
 OptimizeRequest requestFor(const DocumentState& state, const std::string& backend, const SolverOptions& o) {
@@ -211,10 +217,51 @@ TargetTime timeToTarget(const DocumentState& state, const std::string& backend, 
   return t;
 }
 
+// A candidate for the reference that uses the tolerances' slack, made
+// exact: projected onto the constraints (the product's Gauss–Newton polish,
+// edge error 10⁻⁶, shear 0.0005° beyond γmax), then the Newton stage's exact
+// steps from there (no basin hop): the stationary point at exact constraints
+// in the candidate's basin. Why: a penalty method ends with its constraints
+// a little off, within a result's tolerances but using them, and the slack
+// buys objective no exact point has: Ceres' default run on the 15k sphere
+// ends 0.049% off on its edges at 0.000103042, 0.62% below ADMM's exact
+// 0.000103683, and made exact it is 0.000103671. The projection alone would
+// be unfair the other way: it moves the net by the least distance, not to
+// the best exact point (0.000108047 there, +4.2%). Issue 12's reference is
+// "Ceres run to convergence from the ADMM result, then polished". Empty when
+// it does not get there. The steps have no wire contacts, as Ceres has none.
+struct ExactPoint {
+  SolverMetrics m;
+  ChebyshevNet net{1.0};
+};
+std::optional<ExactPoint> madeExact(const DocumentState& state, const ChebyshevNet& net) {
+  DocumentState s = state;
+  s.nets[0].net = net;
+  SolverOptions o;
+  o.maxIterations = 0;
+  o.edgeTolerance = 1e-6;
+  o.shearToleranceDeg = 5e-4;
+  const OptimizeOutcome polished = optimize(s, "admm", o);
+  if (!isFeasible(polished.result.history.back(), o)) return std::nullopt;
+  s.nets[0].net = polished.net;
+  PreparedProblem p = prepareProblem(s, requestFor(s, "admm", SolverOptions{}));
+  std::vector<Vec3> x = p.start;
+  RefinementSettings rs;
+  rs.timeLimitSeconds = 120;
+  refineToStationaryPoint(p.problem, x, SolverOptions{}, rs);
+  ExactPoint e;
+  e.m = measure(p.problem, x, nullptr, effectiveThreads(0));
+  if (!isFeasible(e.m, SolverOptions{})) return std::nullopt;
+  e.net = polished.net;
+  for (int v = 0; v < e.net.vertexCount(); ++v) e.net.setPosition(v, x[v]);
+  return e;
+}
+
 // `start` knows the start's crossings and overlaps (sheets closer than the
 // clearance): the same count of new crossings as ADMM's own guard.
 Row rowOf(const OptimizeOutcome& out, const WireSeparation& start) {
   Row r;
+  r.net = out.net;
   r.seconds = out.result.setupSeconds + out.result.solveSeconds;
   r.iterations = out.result.iterations;
   r.stop = out.result.stopReason;
@@ -354,7 +401,8 @@ int main(int argc, char** argv) {
     cases.push_back(sphere(480));
   }
 
-  std::vector<std::string> targetLines;  // --to-target: one per case
+  std::vector<std::string> targetLines;     // --to-target: one per case
+  std::vector<std::string> referenceLines;  // how each case's reference was made
   std::printf("| case | vertices | backend | s | iterations | stop | edge err %% | shear +° | mean dev / ℓ | max dev / ℓ | objective | unbalanced %% | crossings (start) | new | gap to ref |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases) {
@@ -443,20 +491,58 @@ int main(int argc, char** argv) {
       // nets, the long ADMM run. When no
       // Ceres point is admissible the gap is marked with the best feasible
       // one's as well.
+      // Candidates within the reference tolerances (10× tighter than a
+      // result's) compare as they ended; one that uses more of the slack is
+      // compared made exact (madeExact), and must still be free of new
+      // crossings there. ADMM's own ends exact, and its contacts are kept so.
       const auto feasibleRow = [&](const Row& r) { return isFeasible(r.m, SolverOptions{}); };
       const auto admissible = [&](const Row& r) { return feasibleRow(r) && r.newCrossings == 0; };
-      double refObjective = admmRow.m.objective();
-      double refMaxDeviation = admmRow.m.maxDeviation;
-      double feasibleObjective = feasibleRow(admmRow) ? admmRow.m.objective() : 0;
+      const auto tight = [&](const SolverMetrics& m) { return isFeasible(m, refOptions); };
+      struct Compared {
+        SolverMetrics m;
+        bool exact = false;  // made exact for the comparison
+        int newCrossings = 0;
+      };
+      const auto compared = [&](const Row& r) -> std::optional<Compared> {
+        if (tight(r.m)) return Compared{r.m, false, r.newCrossings};
+        const auto e = madeExact(state, r.net);
+        if (!e) return std::nullopt;
+        return Compared{e->m, true, startOverlaps.newCrossings(findSelfIntersections(e->net))};
+      };
+      const std::optional<Compared> admmCompared = feasibleRow(admmRow) ? compared(admmRow) : std::nullopt;
+      const bool admmAdmissible = admmCompared && admmCompared->newCrossings == 0 && admissible(admmRow);
+      double refObjective = admmCompared ? admmCompared->m.objective() : admmRow.m.objective();
+      double refMaxDeviation = admmCompared ? admmCompared->m.maxDeviation : admmRow.m.maxDeviation;
+      std::string refName = "admm";
+      bool refExact = admmCompared && admmCompared->exact;
+      double refUnpolished = admmRow.m.objective(), refEdgeError = admmRow.m.maxEdgeError;
+      double feasibleObjective = 0;
       for (const Row* r : {&ref, &ceresCold, &longRow}) {
         if (!ceres || (r == &longRow && !longAdmm)) break;
-        if (admissible(*r) && (!admissible(admmRow) || r->m.objective() < refObjective)) {
-          refObjective = r->m.objective();
-          refMaxDeviation = r->m.maxDeviation;
+        if (!feasibleRow(*r)) continue;
+        const std::optional<Compared> k = compared(*r);
+        if (!k) continue;
+        if (admissible(*r) && k->newCrossings == 0 && (!admmAdmissible || k->m.objective() < refObjective)) {
+          refObjective = k->m.objective();
+          refMaxDeviation = k->m.maxDeviation;
+          refName = r == &ref ? "ceres from admm" : r == &ceresCold ? "ceres from the start" : "admm, rule 100× tighter";
+          refExact = k->exact;
+          refUnpolished = r->m.objective();
+          refEdgeError = r->m.maxEdgeError;
         }
-        if (feasibleRow(*r) && (feasibleObjective == 0 || r->m.objective() < feasibleObjective))
-          feasibleObjective = r->m.objective();
+        // A feasible point that crosses itself is no reference, but the gap
+        // to it is shown beside.
+        if ((!admissible(*r) || k->newCrossings > 0) && (feasibleObjective == 0 || k->m.objective() < feasibleObjective))
+          feasibleObjective = k->m.objective();
       }
+      char refLine[400];
+      if (refExact)
+        std::snprintf(refLine, sizeof refLine, "- %s: %s's end made exact, %.6g (it ended at %.6g with edge error %.4f%%)",
+                      c.name.c_str(), refName.c_str(), refObjective, refUnpolished, 100 * refEdgeError);
+      else
+        std::snprintf(refLine, sizeof refLine, "- %s: %s's end, %.6g (edge error %.4f%%)", c.name.c_str(), refName.c_str(),
+                      refObjective, 100 * refEdgeError);
+      referenceLines.push_back(refLine);
       auto print = [&](const char* backend, const Row& r) {
         char feasibleGap[64] = "";
         if (feasibleObjective > 0 && feasibleObjective < refObjective)
@@ -524,6 +610,9 @@ int main(int argc, char** argv) {
       std::printf("| %s | %d | — | failed: %s |\n", c.name.c_str(), start.vertexCount(), e.what());
     }
   }
+  std::printf("\nReferences (the admissible candidate of least objective; one outside the reference tolerances, edge "
+              "0.01%% and shear 0.01°, compared made exact: projected onto the constraints, then Newton's exact steps):\n\n");
+  for (const std::string& l : referenceLines) std::printf("%s\n", l.c_str());
   if (toTarget) {
     // The run goes on after it meets the targets (the Newton stage and the
     // hop look for lower points); this is when a Stop would have kept a
