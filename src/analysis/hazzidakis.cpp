@@ -253,7 +253,7 @@ ParameterDomainCorners parameterDomainCorners(const ChebyshevNet& net) {
   };
   std::unordered_map<std::array<int, 2>, int, PairHash> c;
   long long live = 0;
-  // Corner k of a cell at (i, j): its offset and its sign in ω_uv's telescoping sum.
+  // Corner k of a cell at (i, j): its offset and its sign in γ_uv's telescoping sum.
   static const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1}, sign[4] = {+1, -1, +1, -1};
   for (const NetCell& cell : net.cells()) {
     if (!cell.live) continue;

@@ -97,10 +97,11 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
 std::vector<int> nearestCells(const ChebyshevNet& net, const GuideSurface& guide);
 
 // The corners of the net's parameter domain, counted as Hazzidakis' formula
-// sees them (§3.1). Summed over the live cells, ∫∫ ω_uv du dv telescopes to
-// the lattice vertices: ∫K dA = Σ_v c(v) γ(v), where c(v) is the sum over
-// the live cells at v of +1 (v is the cell's corner 0 or 2) or −1 (corner 1
-// or 3), and γ = π/2 − ω the shear there (Σ c(v) = 0). c(v) = 0 inside and
+// sees them (§3.1). With K dA = γ_uv du dv (Eq. 1), summed over the live
+// cells the integral telescopes to the lattice vertices: ∫K dA = Σ_v c(v) γ(v),
+// where c(v) is the sum over the live cells at v of +1 (v is the cell's
+// corner 0 or 2) or −1 (corner 1 or 3), and γ the shear there (Σ c(v) = 0,
+// so a constant in γ cancels). c(v) = 0 inside and
 // along straight sides, ±1 at a convex or reflex corner, ±2 where two cells
 // touch at a point. So |∫K| ≤ C·γmax within the shear limit and < C·π/2 at
 // all, with C = Σ |c(v)|: an axis-aligned rectangle has C = 4 — the paper's

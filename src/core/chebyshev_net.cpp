@@ -206,15 +206,11 @@ int setsAmong(VertexSets& sets, const std::vector<char>& member) {
   return count;
 }
 
-}  // namespace
-
 // The pieces of a cylinder's live cells that go round it. Each cell gets an
 // offset in periods, so that its corners lie at (i, j) + offset · period in
 // the unrolled plane; walking from cell to cell over shared vertices carries
 // the offset across the cut. A piece wraps when a walk reaches a cell it has
 // placed already at another offset.
-namespace {
-
 int wrappingPieces(const ChebyshevNet& net) {
   static const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
   const int lead = net.period()[0] != 0 ? 0 : 1;
