@@ -507,6 +507,12 @@ class TestNewtonRefinement : public QObject {
     QVERIFY2(isFeasible(m, o), infeasibilityText(m, o).c_str());
     QVERIFY2(m.objective() < 0.995 * exact.objectiveAfter,
              qPrintable(QString("%1 after the hop, %2 at the exact steps' end").arg(m.objective()).arg(exact.objectiveAfter)));
+    // The report tells what the hop gained and what it cost: from the exact
+    // steps' end (here a converged one, so x's own objective) to its own.
+    QVERIFY2(std::abs(hop.exactObjective - exact.objectiveAfter) <= 1e-6 * exact.objectiveAfter,
+             qPrintable(QString("%1 against %2").arg(hop.exactObjective).arg(exact.objectiveAfter)));
+    QCOMPARE(hop.objectiveAfter, hop.hopObjective);
+    QVERIFY(hop.hopSeconds > 0 && hop.hopSeconds <= hop.seconds);
     QVERIFY(newSelfIntersectionPairs(findSelfIntersections(f.net, start), findSelfIntersections(f.net, y)).empty());
     QVERIFY(hop.heldNetVertices.empty());  // no guard refused anything
     // A trial of the continuation the guard refuses is shortened, not held,

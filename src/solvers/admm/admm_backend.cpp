@@ -240,6 +240,8 @@ class AdmmBackend final : public SolverBackend {
       if (r.refinement.stationarityChecks > 0)
         out.details.emplace_back("Newton KKT checks of the window rule", r.refinement.stationarityChecks);
       if (!r.refinement.hopStop.empty()) {
+        out.details.emplace_back("Newton exact steps ended at objective", r.refinement.exactObjective);
+        out.details.emplace_back("basin hop (s)", r.refinement.hopSeconds);
         out.details.emplace_back("basin hop: penalty-continuation steps", r.refinement.continuationSteps);
         if (r.refinement.continuationObjective > 0)
           out.details.emplace_back("basin hop: objective after the continuation", r.refinement.continuationObjective);

@@ -906,11 +906,14 @@ RefinementReport refineToStationaryPoint(const WireMeshProblem& p, std::vector<V
     if (left <= 0) return report;
     hop.timeLimitSeconds = hop.timeLimitSeconds > 0 ? std::min(hop.timeLimitSeconds, left) : left;
   }
+  report.exactObjective = report.accepted ? report.objectiveAfter : report.objectiveBefore;
+  const auto tHop = Clock::now();
   const int offset = report.steps;
   if (s.proceed)
     hop.proceed = [&, offset](int step, SolverStage stage, const std::vector<Vec3>& y) { return s.proceed(offset + step, stage, y); };
   std::vector<Vec3> hopped = x;
   const RefinementReport b = refineFrom(p, hopped, o, hop, crossesItself);
+  report.hopSeconds = std::chrono::duration<double>(Clock::now() - tHop).count();
   report.steps += b.steps;
   report.factorizations += b.factorizations;
   report.stationarityChecks += b.stationarityChecks;

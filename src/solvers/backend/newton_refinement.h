@@ -129,6 +129,9 @@ struct RefinementReport {
   bool hopAccepted = false;   // the basin hop's result was kept
   bool polished = false;      // its end was polished onto the constraints (constraint_polish.h)
   double hopObjective = 0;    // where the hop ended (its start when not kept)
+  // Where the exact steps ended, before the hop (their start when they were
+  // not kept), and the hop's own time: what the hop gained, and for how long.
+  double exactObjective = 0, hopSeconds = 0;
   std::string hopStop;        // how the hop's steps ended, or why it was not kept
   double objectiveBefore = 0, objectiveAfter = 0;
   double seconds = 0, factorSeconds = 0;
