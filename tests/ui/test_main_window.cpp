@@ -1201,6 +1201,10 @@ class TestMainWindow : public QObject {
       QVERIFY2(magenta(0, j), qPrintable(QString("i = 0, j = %1").arg(j)));
     }
     QVERIFY(!magenta(6, 2.5));  // an inner wire line
+    // A block selected up to the seam does not hide it.
+    domain->setSelection(ParamRect{0, 0, 6, 5});
+    QVERIFY(magenta(0, 2.5));
+    domain->setSelection(std::nullopt);
     // Cut the column beside the seam: it no longer closes there.
     doc->undoStack()->undo();
     ChebyshevNet cut = test::squareCylinder(12, 5, 10.0);

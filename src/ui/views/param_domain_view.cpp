@@ -113,16 +113,6 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
       p.drawLine(r.topRight(), r.bottomLeft());
     }
   }
-  // A cylinder is drawn cut open (§3.3, Fig. 7): each cell at its own
-  // (i, j). The sides where it closes on itself are drawn on both edges of
-  // the cut, so the user sees which edges are one wire (the pattern and the
-  // DXF mark the same sides; the selected run is orange, so these are not).
-  if (net.topology() == NetTopology::Cylinder) {
-    p.setPen(QPen(kClosingSeamColour, std::max(2.0, f.scale / 5), Qt::SolidLine, Qt::FlatCap));
-    for (const ClosingSide& c : closingSides(net))
-      for (const std::array<int, 2>& at : {c.from, std::array<int, 2>{c.from[0] + c.partner[0], c.from[1] + c.partner[1]}})
-        p.drawLine(paramPoint(at[0], at[1]), c.direction == 0 ? paramPoint(at[0] + 1, at[1]) : paramPoint(at[0], at[1] + 1));
-  }
   auto drawSelection = [&](const ParamRect& s, const QColor& c) {
     const QRectF r(f.x0 + (s.i0 - f.iMin) * f.scale, f.y0 - (s.j1 - f.jMin) * f.scale, s.width() * f.scale, s.height() * f.scale);
     p.setPen(QPen(c, 2));
@@ -162,6 +152,18 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
       p.setBrush(Qt::NoBrush);
       p.drawRect(dual);
     }
+  }
+  // A cylinder is drawn cut open (§3.3, Fig. 7): each cell at its own
+  // (i, j). The sides where it closes on itself are drawn on both edges of
+  // the cut, so the user sees which edges are one wire (the pattern and the
+  // DXF mark the same sides; the selected run is orange, so these are not).
+  // Over the selection: a selected block often ends at the seam, and at a
+  // pixel or two per cell its outline would hide it.
+  if (net.topology() == NetTopology::Cylinder) {
+    p.setPen(QPen(kClosingSeamColour, std::max(3.0, f.scale / 4), Qt::SolidLine, Qt::FlatCap));
+    for (const ClosingSide& c : closingSides(net))
+      for (const std::array<int, 2>& at : {c.from, std::array<int, 2>{c.from[0] + c.partner[0], c.from[1] + c.partner[1]}})
+        p.drawLine(paramPoint(at[0], at[1]), c.direction == 0 ? paramPoint(at[0] + 1, at[1]) : paramPoint(at[0], at[1] + 1));
   }
   if (dragFrom_) {
     p.setPen(QPen(QColor(0, 120, 215), 1, Qt::DashLine));
