@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -66,6 +67,16 @@ double coordinate(const Reporter& rep, const std::string& where, std::string_vie
 }
 
 std::string lineAt(int line) { return "line " + std::to_string(line); }
+
+// A number a binary file gave, as it reads in a message: a whole number as
+// one, anything else (2.8e20, NaN) as read. A cast of a double beyond long
+// long's range is undefined, and a hostile file supplies such numbers.
+std::string numberText(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9e15) return std::to_string(static_cast<long long>(v));
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 // Text split into lines and whitespace-separated tokens, with line numbers
 // for messages. A NUL byte in a text format is refused: it is a binary file.
@@ -436,14 +447,14 @@ void readPlyBody(Values& in, const std::vector<PlyElement>& elements, bool ascii
         if (n < 0 || n != std::floor(n) || n * static_cast<double>(itemBytes) > static_cast<double>(in.remaining()) + (ascii ? 1 : 0))
           rep.fail({}, (n < 0 || n != std::floor(n) ? what.text() + ": a list length of " + std::to_string(n)
                                                     : "truncated: " + what.text() + " announces a list of " +
-                                                          std::to_string(static_cast<long long>(n)) + " items, more than the " +
+                                                          numberText(n) + " items, more than the " +
                                                           std::to_string(in.remaining()) + " bytes left hold"));
         if (k == iList) corners.clear();
         for (long long m = 0; m < static_cast<long long>(n); ++m) {
           const double v = in.read(q.type, what);
           if (k != iList) continue;
           if (v < 0 || v >= static_cast<double>(soup->vertices.size()) || v != std::floor(v))
-            rep.fail({}, what.text() + " refers to vertex " + std::to_string(static_cast<long long>(v)) + ", the file has " +
+            rep.fail({}, what.text() + " refers to vertex " + numberText(v) + ", the file has " +
                              std::to_string(soup->vertices.size()) + " vertices before it");
           corners.push_back(static_cast<int>(v));
         }

@@ -188,6 +188,18 @@ class TestMeshIo : public QObject {
         << parse << "announces a list of 4000000000 items";
     QTest::newRow("OBJ index past the end") << "p17.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n") << parse
                                            << "line 4: a face refers to vertex 9, the file has 3 vertices";
+    // Found by fuzz_mesh: a binary PLY whose float vertex index is 2.8e20 (or
+    // NaN) was named in the message through a cast to long long, which is
+    // undefined beyond its range (UBSan stopped there).
+    const QByteArray floatIndexHeader("ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                      "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n");
+    const QByteArray threeVertices(36, '\0');
+    QTest::newRow("PLY float index 2.8e20")
+        << "p19.ply" << floatIndexHeader + threeVertices + QByteArray::fromHex("03" "00000000" "3f800000" "6172dc7d") << parse
+        << "refers to vertex 2.8e+20, the file has 3 vertices";
+    QTest::newRow("PLY float index NaN")
+        << "p20.ply" << floatIndexHeader + threeVertices + QByteArray::fromHex("03" "00000000" "3f800000" "7fc00000") << parse
+        << "refers to vertex nan, the file has 3 vertices";
     QTest::newRow("binary data in an OBJ") << "p18.obj" << QByteArray("v 0 0 0\n\x01\x00\x02\n", 11) << parse
                                           << "line 2: binary data (a NUL byte) in a text file";
   }
