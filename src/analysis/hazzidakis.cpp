@@ -8,6 +8,7 @@
 
 #include "analysis/curvature_budget.h"
 #include "core/error.h"
+#include "core/param_index.h"
 #include "spatial/guide_bvh.h"
 
 namespace wm {
@@ -245,20 +246,14 @@ HazzidakisCheck checkHazzidakis(const ChebyshevNet& net, const ParamRect& rect, 
 }
 
 ParameterDomainCorners parameterDomainCorners(const ChebyshevNet& net) {
-  struct PairHash {
-    size_t operator()(const std::array<int, 2>& k) const {
-      return static_cast<size_t>(static_cast<unsigned long long>(static_cast<unsigned>(k[0])) * 73856093ULL ^
-                                 static_cast<unsigned long long>(static_cast<unsigned>(k[1])) * 19349663ULL);
-    }
-  };
-  std::unordered_map<std::array<int, 2>, int, PairHash> c;
+  std::unordered_map<std::uint64_t, int> c;  // c(v) by the lattice vertex's paramKey
   long long live = 0;
-  // Corner k of a cell at (i, j): its offset and its sign in γ_uv's telescoping sum.
-  static const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1}, sign[4] = {+1, -1, +1, -1};
+  // Corner k's sign in γ_uv's telescoping sum: + at corners 0 and 2, − at 1 and 3.
+  static const int sign[4] = {+1, -1, +1, -1};
   for (const NetCell& cell : net.cells()) {
     if (!cell.live) continue;
     ++live;
-    for (int k = 0; k < 4; ++k) c[net.canonicalParams(cell.i + di[k], cell.j + dj[k])] += sign[k];
+    for (int k = 0; k < 4; ++k) c[paramKey(net.canonicalParams(cell.i + kCornerDi[k], cell.j + kCornerDj[k]))] += sign[k];
   }
   ParameterDomainCorners out;
   for (const auto& [v, n] : c) out.corners += std::abs(n);

@@ -212,7 +212,6 @@ int setsAmong(VertexSets& sets, const std::vector<char>& member) {
 // the offset across the cut. A piece wraps when a walk reaches a cell it has
 // placed already at another offset.
 int wrappingPieces(const ChebyshevNet& net) {
-  static const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
   const int lead = net.period()[0] != 0 ? 0 : 1;
   const int period = net.period()[lead];
   if (period == 0) return 0;
@@ -222,7 +221,7 @@ int wrappingPieces(const ChebyshevNet& net) {
       for (int k = 0; k < 4; ++k) at[net.cell(c).v[k]].push_back({c, k});
   auto param = [&](int c, int k) {
     const NetCell& cell = net.cell(c);
-    return lead == 0 ? cell.i + di[k] : cell.j + dj[k];
+    return lead == 0 ? cell.i + kCornerDi[k] : cell.j + kCornerDj[k];
   };
   const int unplaced = INT_MIN;
   std::vector<int> offset(net.cellCount(), unplaced);

@@ -45,6 +45,10 @@ struct NetVertex {
   bool operator==(const NetVertex& o) const { return position == o.position && i == o.i && j == o.j; }
 };
 
+// The parameter offsets of corner k from its cell's (i, j), in the corner
+// order above.
+inline constexpr int kCornerDi[4] = {0, 1, 1, 0}, kCornerDj[4] = {0, 0, 1, 1};
+
 struct NetCell {
   std::array<int, 4> v{};  // corner vertex indices, order as above
   int i = 0, j = 0;        // parameter coordinates of corner v[0]
