@@ -21,12 +21,19 @@ ParamDomainView::ParamDomainView(Document* doc, QWidget* parent) : QWidget(paren
   setToolTip(tr("The net's parameter domain (the flattened net). Drag to select a rectangle of cells. "
                 "A cylinder is drawn cut open: the magenta edges on either side of the cut are the same wires."));
   for (auto signal : {&Document::netsChanged, &Document::documentReset, &Document::settingsChanged})
-    connect(doc_, signal, this, [this] { update(); });
-  connect(doc_, &Document::netChanged, this, [this] { update(); });
+    connect(doc_, signal, this, [this] {
+      seams_.reset();
+      update();
+    });
+  connect(doc_, &Document::netChanged, this, [this] {
+    seams_.reset();
+    update();
+  });
 }
 
 void ParamDomainView::setNet(int index) {
   net_ = index;
+  seams_.reset();
   update();
 }
 
@@ -161,7 +168,10 @@ void ParamDomainView::paintEvent(QPaintEvent*) {
   // pixel or two per cell its outline would hide it.
   if (net.topology() == NetTopology::Cylinder) {
     p.setPen(QPen(kClosingSeamColour, std::max(3.0, f.scale / 4), Qt::SolidLine, Qt::FlatCap));
-    for (const ClosingSide& c : closingSides(net))
+    // Found once per net and edit, not per paint: 7 ms at 42k cells, and a
+    // rubber-band drag repaints at every mouse move.
+    if (!seams_) seams_ = closingSides(net);
+    for (const ClosingSide& c : *seams_)
       for (const std::array<int, 2>& at : {c.from, std::array<int, 2>{c.from[0] + c.partner[0], c.from[1] + c.partner[1]}})
         p.drawLine(paramPoint(at[0], at[1]), c.direction == 0 ? paramPoint(at[0] + 1, at[1]) : paramPoint(at[0], at[1] + 1));
   }

@@ -18,10 +18,12 @@
 #include <QWidget>
 
 #include <optional>
+#include <vector>
 
 #include "analysis/hazzidakis.h"
 #include "design/net_edits.h"
 #include "document/document.h"
+#include "fabrication/flat_pattern.h"
 
 namespace wm::ui {
 
@@ -70,6 +72,7 @@ class ParamDomainView : public QWidget {
   std::optional<QPointF> dragFrom_;
   NetSelectionModel* tools_ = nullptr;
   QPointF dragTo_;
+  std::optional<std::vector<ClosingSide>> seams_;  // the shown cylinder's closingSides, until the net changes
 };
 
 }  // namespace wm::ui
