@@ -462,6 +462,62 @@ class TestNewtonRefinement : public QObject {
     QCOMPARE(QString::fromStdString(window.stop), QString("converged"));
   }
 
+  // Steps the damping has pinned change nothing the tolerances or the
+  // objective can see, and end the stage: three in a row end the exact
+  // steps, and a level of the basin hop's continuation, not the step limit
+  // (nor, on the femur's 33k net, the time limit after 35 s). Pinned here by
+  // a guard that refuses, naming no vertex, every trial that moves a vertex
+  // more than 5·10⁻⁵ℓ from the last one it let through (the stage accepts
+  // every trial the guard lets through), so κ grows until a step is that
+  // short; with the stopping rules on the objective off, only the pinned
+  // rule can end the stage before its 40 steps.
+  void stepsPinnedByTheDampingEndTheStage() {
+    const Fixture f = capFixture();
+    const WireMeshProblem p = problemFor(f, {0.5, 1.0, kPi / 4, {}});
+    const std::vector<Vec3> start = admmToConvergence(p, perturbed(f.net, 0.05 * f.net.edgeLength(), 3)).positions;
+    const double ell = f.net.edgeLength();
+    std::vector<Vec3> last;
+    int letThrough = 0;
+    const CrossingGuard pinning = [&](const std::vector<Vec3>& z) {
+      double move = 0;
+      for (size_t v = 0; v < z.size(); ++v) move = std::max(move, (z[v] - last[v]).norm());
+      GuardVerdict g;
+      g.refused = move > 5e-5 * ell;
+      if (!g.refused) last = z, ++letThrough;
+      return g;
+    };
+    RefinementSettings rs;
+    rs.maxSteps = 40;
+    rs.levelSteps = 40;
+    rs.objectiveTolerance = 0;
+    rs.windowTolerance = 0;
+    std::vector<Vec3> x = start;
+    last = start;
+    const RefinementReport exact = refineToStationaryPoint(p, x, SolverOptions{}, rs, pinning);
+    QCOMPARE(exact.steps, 3);
+    QCOMPARE(letThrough, 3);
+    QVERIFY2(exact.stop.find("pinned") != std::string::npos, exact.stop.c_str());
+    // Unpinned, the same stage takes more than three steps.
+    x = start;
+    QVERIFY(refineToStationaryPoint(p, x, SolverOptions{}, rs).steps > 3);
+
+    // The hop, from a start a little outside the tolerances (so that its
+    // levels go on until the pinned one): its first level takes no step
+    // (κ grows over its attempts), the next three pinned ones, and the one
+    // after would be stuck (the violation not halved), so the hop goes on
+    // to its exact steps.
+    std::vector<Vec3> outside = start;
+    QRandomGenerator rng(5);
+    for (Vec3& v : outside) v += 0.002 * ell * Vec3(rng.generateDouble() - 0.5, rng.generateDouble() - 0.5, rng.generateDouble() - 0.5);
+    const SolverMetrics m = measure(p, outside);
+    QVERIFY2(m.maxEdgeError > 0.002 && m.maxEdgeError < 0.02, qPrintable(QString::number(m.maxEdgeError)));
+    rs.penaltyLevels = 3;
+    x = outside;
+    last = outside;
+    const RefinementReport hop = refineToStationaryPoint(p, x, SolverOptions{}, rs, pinning);
+    QCOMPARE(hop.continuationSteps, 3);
+  }
+
   // §4.2.4's problem has more than one basin on a real guide, and the exact
   // steps end in the one they start in. On the camel of data/meshes/cgal at
   // ℓ = 0.02 (its flank, fairness-dominated) the exact steps from ADMM's

@@ -74,6 +74,18 @@ using Row = ConstraintRow;
 // does not hold.
 constexpr double kExactStepsEdgeError = 0.02, kExactStepsShearDeg = 2;
 
+// A step that moves no vertex more than this × ℓ is pinned: the damping κ
+// has grown where trials were refused (wires would cross, or the merit
+// rose), and what such steps still change is below anything the tolerances
+// or the objective's 0.1% can see. kPinnedSteps of them in a row end a
+// level of the continuation, or the exact steps. On the femur's 33k Cauchy
+// net (its start overlapping itself) the hop's last level and its exact
+// steps moved 10⁻⁵ℓ a step at κ ≈ 10⁴–10⁷ for 35 s, 0.51% outside the edge
+// tolerance throughout, and were cut off by the time limit; the blade's hop
+// ends with ten such steps at 10⁻⁵ℓ, its objective unchanged in 7 digits.
+constexpr double kPinnedMove = 1e-4;
+constexpr int kPinnedSteps = 3;
+
 // The block structure of H + ρJᵀJ on the variables, analysed once: a 3 × 3
 // block per pair of variables that share an edge, a fairness triple or a
 // cell corner, stored as the lower triangle of a 3n × 3n matrix.
@@ -438,7 +450,7 @@ struct NewtonStage {
         rebuildSystem();
       }
       double phi = objective + mu * penaltyAt(y);
-      int flat = 0;
+      int flat = 0, pinned = 0;
       for (int st = 0; st < s.levelSteps && !outOfTime(); ++st) {
         system->clear();
         gradient.setZero();
@@ -514,7 +526,8 @@ struct NewtonStage {
           return false;
         }
         flat = gain <= s.objectiveTolerance ? flat + 1 : 0;
-        if (flat >= 2 || maxMove <= s.stepTolerance * ell) break;
+        pinned = maxMove <= kPinnedMove * ell ? pinned + 1 : 0;
+        if (flat >= 2 || pinned >= kPinnedSteps || maxMove <= s.stepTolerance * ell) break;
       }
       // The multipliers the penalty leaves: λ = 2μc (∇f + 2μc∇c = 0).
       for (int e = 0; e < ne; ++e) tension[e] = 2 * mu * ((y[p.edges[e][0]] - y[p.edges[e][1]]).norm() - ell);
@@ -556,6 +569,7 @@ struct NewtonStage {
 
   // The exact steps: SQP with Levenberg–Marquardt damping, from y.
   void runExactSteps() {
+    int pinnedSteps = 0;
     for (int it = 0; it < s.maxSteps; ++it) {
       if (outOfTime()) {
         report.stop = "time limit";
@@ -788,6 +802,13 @@ struct NewtonStage {
       const bool objectiveFlat = below && windowDecrease(gains) <= s.objectiveTolerance;
       if (objectiveFlat && currentViolation <= 1 && violationStalled(violations)) {
         report.stop = "converged (within the tolerances; the constraints no longer tighten)";
+        break;
+      }
+      // Not gated by the objective or the tolerances: pinned steps change
+      // neither (kPinnedMove); finish() judges, and polishes, the point.
+      pinnedSteps = maxMove <= kPinnedMove * ell ? pinnedSteps + 1 : 0;
+      if (pinnedSteps >= kPinnedSteps) {
+        report.stop = "pinned (three steps in a row moved no vertex more than 10⁻⁴ℓ)";
         break;
       }
     }
