@@ -259,7 +259,10 @@ class CeresBackend final : public SolverBackend {
       for (const Vec3& v : x)
         if (!isFinite(v))
           throw WireMeshError(ErrorKind::Numerical, "ceres: the solve produced NaN or infinite positions; the net is unchanged");
-      if (stop) break;
+      if (stop) {
+        ++stages;  // the stage it stopped in ran: it is counted, and λ is its own
+        break;
+      }
       const SolverMetrics m = measure(p, x, &feet, threads);
       if (m.maxEdgeError <= o.edgeTolerance && m.maxShearViolationDeg <= o.shearToleranceDeg) {
         result.converged = true;

@@ -170,6 +170,13 @@ class TestCeresBackend : public QObject {
     QCOMPARE(QString::fromStdString(res.stopReason), QString("cancelled"));
     QCOMPARE(calls, 3);
     for (const Vec3& x : res.positions) QVERIFY(isFinite(x));
+    // Stopped within the first penalty stage, that stage is reported as run
+    // (a report of "penalty stages 0" after its iterations read as if Ceres
+    // had done nothing).
+    double stages = -1;
+    for (const auto& [name, value] : res.details)
+      if (name == "penalty stages") stages = value;
+    QCOMPARE(stages, 1.0);
   }
 };
 
