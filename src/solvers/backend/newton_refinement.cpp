@@ -80,7 +80,7 @@ constexpr double kExactStepsEdgeError = 0.02, kExactStepsShearDeg = 2;
 // or the objective's 0.1% can see. kPinnedSteps of them in a row end a
 // level of the continuation, or the exact steps. On the femur's 33k Cauchy
 // net (its start overlapping itself) the hop's last level and its exact
-// steps moved 10⁻⁵ℓ a step at κ ≈ 10⁴–10⁷ for 35 s, 0.51% outside the edge
+// steps moved 10⁻⁵ℓ a step at κ ≈ 10⁴–10⁷ for over 30 s, 0.51% outside the edge
 // tolerance throughout, and were cut off by the time limit; the blade's hop
 // ends with ten such steps at 10⁻⁵ℓ, its objective unchanged in 7 digits.
 constexpr double kPinnedMove = 1e-4;
@@ -808,7 +808,7 @@ struct NewtonStage {
       // neither (kPinnedMove); finish() judges, and polishes, the point.
       pinnedSteps = maxMove <= kPinnedMove * ell ? pinnedSteps + 1 : 0;
       if (pinnedSteps >= kPinnedSteps) {
-        report.stop = "pinned (three steps in a row moved no vertex more than 10⁻⁴ℓ)";
+        report.stop = "pinned: three steps in a row moved no vertex more than 10⁻⁴ℓ";
         break;
       }
     }
