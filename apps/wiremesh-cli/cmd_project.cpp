@@ -100,6 +100,7 @@ QJsonObject netInfo(const NetLayer& layer, double shearLimit) {
   o["eulerCharacteristic"] = shape.eulerCharacteristic;
   o["edgeLength"] = layer.net.edgeLength();
   o["vertices"] = layer.net.vertexCount();
+  o["liveVertices"] = layer.net.liveVertexCount();  // of live cells: what the wires and the optimizer use
   o["cells"] = layer.net.cellCount();
   o["liveCells"] = m.liveCells;
   o["wireEdges"] = m.wireEdges;
@@ -193,7 +194,8 @@ int cmdInfo(const std::vector<std::string>& a, std::ostream& out) {
     for (const QJsonValue& v : result["nets"].toArray()) {
       const QJsonObject n = v.toObject();
       out << "net '" << n["name"].toString().toStdString() << "' (" << n["shape"].toString().toStdString()
-          << "): " << n["vertices"].toInt() << " vertices, " << n["liveCells"].toInt() << "/" << n["cells"].toInt()
+          << "): " << netVertexCountText(n["liveVertices"].toInt(), n["vertices"].toInt()) << ", "
+          << n["liveCells"].toInt() << "/" << n["cells"].toInt()
           << " live cells, ℓ = " << fmt(n["edgeLength"].toDouble()) << u << ", max edge error "
           << fmt(100 * n["maxEdgeError"].toDouble(), 3) << "%, max |γ| " << fmt(n["maxAbsShearDeg"].toDouble(), 4)
           << "°, over γmax by " << fmt(n["maxShearViolationDeg"].toDouble(), 3) << "°\n";

@@ -137,6 +137,11 @@ std::vector<char> ChebyshevNet::liveVertexMask() const {
   return mask;
 }
 
+int ChebyshevNet::liveVertexCount() const {
+  const std::vector<char> mask = liveVertexMask();
+  return static_cast<int>(std::count(mask.begin(), mask.end(), 1));
+}
+
 std::array<double, 4> ChebyshevNet::cornerShear(int c) const {
   const auto& v = cells_[c].v;
   const Vec3 p0 = position(v[0]), p1 = position(v[1]), p2 = position(v[2]), p3 = position(v[3]);
@@ -298,5 +303,13 @@ std::string netShapeText(const ChebyshevNet& net) {
   if (holes > 0) text += (s.pieces > 1 ? ", " : " with ") + holeText;
   return text;
 }
+
+std::string netVertexCountText(int liveVertices, int vertices) {
+  std::string text = std::to_string(liveVertices) + " vertices";
+  if (vertices > liveVertices) text += " (and " + std::to_string(vertices - liveVertices) + " outside any live cell)";
+  return text;
+}
+
+std::string netVertexCountText(const ChebyshevNet& net) { return netVertexCountText(net.liveVertexCount(), net.vertexCount()); }
 
 }  // namespace wm

@@ -107,6 +107,8 @@ class ChebyshevNet {
   std::vector<std::vector<int>> vertexNeighbours() const;
   // Whether v is a corner of at least one live cell.
   std::vector<char> liveVertexMask() const;
+  // How many are: the net's vertices as its wires and the optimizer see them.
+  int liveVertexCount() const;
 
   // Signed shear γ at each corner k of cell c (radians): γ_k = π/2 − ∠(e_i, e_j)
   // where e_i, e_j are the cell's +i and +j edge vectors at that corner. So
@@ -161,6 +163,14 @@ NetShape netShape(const ChebyshevNet& net);
 // "disk in 2 pieces …", "cylinder in 2 pieces (1 round it) …":
 // the net's kind as a user reads it (info, the layer list).
 std::string netShapeText(const ChebyshevNet& net);
+
+// "32320 vertices", or "32320 vertices (and 518 outside any live cell)": the
+// vertices of live cells, which the wires, the optimizer and the exports use,
+// and the rest the net still stores (a Cauchy curve's samples beyond where its
+// quadrants stopped, the corners of cut cells) when there are any (info, the
+// layer list, the Properties dock).
+std::string netVertexCountText(int liveVertices, int vertices);
+std::string netVertexCountText(const ChebyshevNet& net);
 
 // An exact planar rhombic lattice with ni × nj cells, edge ℓ and corner angle
 // α between the i and j wires (so every cell has shear π/2 − α), in the plane

@@ -238,6 +238,20 @@ class TestCli : public QObject {
     QVERIFY2(r.out.contains("cut 4 of 4 cells"), qPrintable(r.out));
     r = cli({"info", path("a5.wmd")});  // a hole, not just "disk"
     QVERIFY2(r.out.contains("' (disk with 1 hole): "), qPrintable(r.out));
+    // The vertices counted are those of live cells; the cut's inner vertex
+    // (1, 1) leaves them and joins the Cauchy curves' samples beyond the
+    // net's extent, which the net stores but no wire uses.
+    auto counts = [&](const QString& file) {
+      const QJsonObject net = QJsonDocument::fromJson(cli({"info", file, "--json"}).out.toUtf8()).object()["nets"].toArray()[0].toObject();
+      return std::pair<int, int>(net["liveVertices"].toInt(), net["vertices"].toInt());
+    };
+    const auto [liveBefore, allBefore] = counts(path("a4.wmd"));
+    const auto [liveAfter, allAfter] = counts(path("a5.wmd"));
+    QCOMPARE(allAfter, allBefore);
+    QCOMPARE(liveAfter, liveBefore - 1);
+    QVERIFY(allBefore > liveBefore);  // the curves reach past maxExtent
+    const QString expected = QString("%1 vertices (and %2 outside any live cell), 80/84 live cells").arg(liveAfter).arg(allAfter - liveAfter);
+    QVERIFY2(r.out.contains(expected), qPrintable(r.out + "\nexpected: " + expected));
     r = cli({"apply", "subdivide", "--on", path("a5.wmd"), "--net", "0", "-o", path("a6.wmd")});
     QCOMPARE(r.code, 0);
     const DocumentState s = loadProject(path("a6.wmd"));

@@ -69,6 +69,21 @@ class TestChebyshevNet : public QObject {
     QCOMPARE(net.liveCellCount(), 8);
   }
 
+  // The vertices a net has are those of its live cells (the wires'); a
+  // corner cut away leaves its outer vertex stored but outside them, and
+  // the count says so.
+  void theVerticesCountedAreThoseOfLiveCells() {
+    ChebyshevNet net = makePlanarRhombicNet(3, 3, 1, kPi / 2);
+    QCOMPARE(net.liveVertexCount(), 16);
+    QCOMPARE(netVertexCountText(net), std::string("16 vertices"));
+    net.setCellLive(4, false);  // the centre: its corners stay on live cells
+    QCOMPARE(net.liveVertexCount(), 16);
+    net.setCellLive(0, false);  // a corner cell: vertex (0, 0) is left alone
+    QCOMPARE(net.liveVertexCount(), 15);
+    QCOMPARE(net.vertexCount(), 16);
+    QCOMPARE(netVertexCountText(net), std::string("15 vertices (and 1 outside any live cell)"));
+  }
+
   // What cuts make of a net, counted as a surface: χ = V − E + F, and for
   // a disk net holes = pieces − χ (every piece is planar).
   void theShapeCountsPiecesLoopsAndHoles() {

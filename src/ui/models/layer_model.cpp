@@ -111,8 +111,8 @@ QVariant LayerModel::data(const QModelIndex& idx, int role) const {
       return tr("%1, %2 points%3").arg(curveKindName(c.kind)).arg(c.points.size()).arg(c.closed ? tr(", closed") : "");
     }
     const ChebyshevNet& n = doc_->nets()[row].net;
-    return tr("%1 vertices, %2/%3 live cells, ℓ = %4")
-        .arg(n.vertexCount())
+    return tr("%1, %2/%3 live cells, ℓ = %4")
+        .arg(QString::fromStdString(netVertexCountText(n)))
         .arg(n.liveCellCount())
         .arg(n.cellCount())
         .arg(n.edgeLength());

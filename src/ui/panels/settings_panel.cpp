@@ -120,12 +120,11 @@ void SettingsPanel::refreshNet() {
   }
   const NetLayer& layer = doc_->nets()[index];
   const double ell = layer.net.edgeLength();
-  const std::vector<char> mask = layer.net.liveVertexMask();
-  QString text = tr("%1: ℓ = %2 %3, %4 vertices")
+  QString text = tr("%1: ℓ = %2 %3, %4")
                      .arg(QString::fromStdString(layer.name))
                      .arg(ell, 0, 'g', 4)
                      .arg(unit)
-                     .arg(static_cast<int>(std::count(mask.begin(), mask.end(), 1)));
+                     .arg(QString::fromStdString(netVertexCountText(layer.net)));
   const bool differs = std::abs(ell - s.edgeLength) > 1e-9 * std::max(ell, s.edgeLength);
   if (differs) text += tr("\n(not the ℓ above: the optimizer keeps the net's; new nets get the one above)");
   netInfo_->setText(text);
