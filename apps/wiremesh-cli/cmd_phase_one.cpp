@@ -87,18 +87,22 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
   if (wantsHelp(a)) {
     out << "usage: wiremesh-cli integrate project.wmd -o out.wmd\n"
            "         (--cauchy A B | --zigzag C | --translation A B)   curve indices, from 0\n"
-           "         [--edge-length L] [--angle DEG] [--no-shear-limit] [--max-extent N] [--max-cells N] [--name N]\n\n"
+           "         [--edge-length L] [--angle DEG] [--no-shear-limit] [--max-extent N] [--max-cells N] [--name N]\n"
+           "         [--at \"X Y Z\"]\n\n"
            "Phase I integration (paper 3.3): an interpolating net from two crossing curves\n"
            "(Cauchy) or a diagonal curve with angles (zig-zag; a closed loop gives a\n"
            "cylinder), or planar rhombi (translation surface). Prints the cells made and\n"
            "why each front stopped. Data that could make more than --max-cells cells (default\n"
            "1000000, estimated from the curves and l before integrating) is refused with the\n"
-           "estimate and an l that keeps under it.\n";
+           "estimate and an l that keeps under it.\n"
+           "Two curves that cross more than once (plane sections of a closed guide cross\n"
+           "twice) start the net at the first crossing along curve A, or with --at at the\n"
+           "crossing nearest X Y Z; the output lists every crossing.\n";
     return 0;
   }
   const Args args = parse(a, "integrate",
                           {"-o", "--output", "--cauchy", "--zigzag", "--translation", "--edge-length", "--angle",
-                           "--max-extent", "--max-cells", "--name"},
+                           "--max-extent", "--max-cells", "--name", "--at"},
                           {"--no-shear-limit"});
   if (args.positional.empty()) usage("integrate: expects a project file");
   const std::string outPath = args.get("-o", args.get("--output"));
@@ -131,6 +135,10 @@ int cmdIntegrate(const std::vector<std::string>& a, std::ostream& out) {
     if (args.positional.size() != 2) usage("integrate: --cauchy and --translation take two curve indices");
     fields["method"] = method;
     fields["curves"] = QJsonArray{curveName(args.get(std::string("--") + method)), curveName(args.positional[1])};
+  }
+  if (args.has("--at")) {
+    const auto at = numbers(args, "--at", 3, "integrate");
+    fields["at"] = QJsonArray{at[0], at[1], at[2]};
   }
   const Operation& integrate = *findOperation("integrate");
   const std::vector<OptionField> options = {{"--edge-length", "edgeLength"},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <queue>
 #include <sstream>
 #include <unordered_map>
@@ -186,14 +187,22 @@ void validateOptions(const IntegrationOptions& o) {
   if (o.maxExtent < 1) throw WireMeshError(ErrorKind::Usage, "integration: the maximum extent must be at least 1");
 }
 
-// Closest pair of points between two polylines: where they cross.
-std::pair<PolylinePosition, PolylinePosition> crossing(const GuideCurve& a, const GuideCurve& b, double* gap) {
+// Where two polylines cross: every closest pair of segments within `tolerance`,
+// one per crossing (pairs nearer than `separation` to a closer one are the same
+// crossing), in the order of curve a's arc from its first point.
+struct Crossing {
+  PolylinePosition a, b;
+  Vec3 point;
+  double gap = 0;
+};
+std::vector<Crossing> crossings(const GuideCurve& a, const GuideCurve& b, double tolerance, double separation,
+                                double* closestGap) {
   auto segs = [](const GuideCurve& c) {
     const int m = static_cast<int>(c.points.size());
     return m < 2 ? 0 : (c.closed ? m : m - 1);
   };
   double best = std::numeric_limits<double>::infinity();
-  std::pair<PolylinePosition, PolylinePosition> out;
+  std::vector<Crossing> near;
   for (int s = 0; s < segs(a); ++s) {
     const Vec3 p0 = a.points[s], u = a.points[(s + 1) % a.points.size()] - p0;
     for (int t = 0; t < segs(b); ++t) {
@@ -205,19 +214,31 @@ std::pair<PolylinePosition, PolylinePosition> crossing(const GuideCurve& a, cons
       double sc = den > 1e-300 ? std::clamp((bb * ee - cc * dd) / den, 0.0, 1.0) : 0.0;
       double tc = cc > 0 ? std::clamp((bb * sc + ee) / cc, 0.0, 1.0) : 0.0;
       sc = aa > 0 ? std::clamp((bb * tc - dd) / aa, 0.0, 1.0) : 0.0;
-      const double d = (p0 + sc * u - (q0 + tc * v)).norm();
-      if (d < best) {
-        best = d;
-        out = {{s, sc}, {t, tc}};
-      }
+      const Vec3 pa = p0 + sc * u;
+      const double d = (pa - (q0 + tc * v)).norm();
+      best = std::min(best, d);
+      if (d <= tolerance) near.push_back({{s, sc}, {t, tc}, pa, d});
     }
   }
-  *gap = best;
+  *closestGap = best;
+  std::sort(near.begin(), near.end(), [](const Crossing& x, const Crossing& y) { return x.gap < y.gap; });
+  std::vector<Crossing> out;
+  for (const Crossing& c : near) {
+    bool same = false;
+    for (const Crossing& o : out) same = same || (c.point - o.point).norm() <= separation;
+    if (!same) out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(), [](const Crossing& x, const Crossing& y) {
+    return x.a.segment + x.a.t < y.a.segment + y.a.t;
+  });
   return out;
 }
 
 struct CauchyAxes {
   std::vector<Vec3> aPos, aNeg, bPos, bNeg;  // samples from the crossing, both ways (index 0 = crossing)
+  std::vector<Crossing> crossings;           // every crossing of the two curves
+  int start = 0;                             // the one the net starts at
+  bool chosenByPoint = false;                // by IntegrationOptions::cauchyAt
 };
 
 CauchyAxes sampleCauchyAxes(const GuideCurve& a, const GuideCurve& b, const IntegrationOptions& opt,
@@ -225,12 +246,23 @@ CauchyAxes sampleCauchyAxes(const GuideCurve& a, const GuideCurve& b, const Inte
   if (a.points.size() < 2 || b.points.size() < 2)
     throw WireMeshError(ErrorKind::Usage, "Cauchy data: each curve needs at least two points");
   double gap = 0;
-  const auto [pa, pb] = crossing(a, b, &gap);
   const double scale = std::max({a.length(), b.length(), opt.edgeLength});
-  if (gap > 1e-3 * scale)
+  // Segment pairs next to a crossing come within the tolerance too: those
+  // within a few segments' length of a closer pair are the same crossing.
+  double longest = opt.edgeLength;
+  for (const GuideCurve* c : {&a, &b})
+    for (size_t k = 0; k + 1 < c->points.size(); ++k) longest = std::max(longest, (c->points[k + 1] - c->points[k]).norm());
+  CauchyAxes ax;
+  ax.crossings = crossings(a, b, 1e-3 * scale, 4 * longest, &gap);
+  if (ax.crossings.empty())
     throw WireMeshError(ErrorKind::Usage, "Cauchy data: the two curves do not cross (closest approach " +
                                               std::to_string(gap) + ")");
-  CauchyAxes ax;
+  if (opt.cauchyAt) {
+    ax.chosenByPoint = true;
+    for (int k = 1; k < static_cast<int>(ax.crossings.size()); ++k)
+      if ((ax.crossings[k].point - *opt.cauchyAt).norm() < (ax.crossings[ax.start].point - *opt.cauchyAt).norm()) ax.start = k;
+  }
+  const PolylinePosition pa = ax.crossings[ax.start].a, pb = ax.crossings[ax.start].b;
   const std::vector<double> ell{opt.edgeLength};
   // A closed curve (a great circle, a plane section of a closed guide) gives
   // each direction half the loop, so the two halves of an axis never overlap.
@@ -271,6 +303,20 @@ IntegrationResult growFromCauchy(const GuideQueries* q, const CauchyAxes& ax, co
   std::vector<std::string> notes;
   notes.push_back("Cauchy data: " + std::to_string(ax.aPos.size() + ax.aNeg.size() - 1) + " samples along the i curve, " +
                   std::to_string(ax.bPos.size() + ax.bNeg.size() - 1) + " along the j curve");
+  if (ax.crossings.size() > 1) {
+    auto pointText = [](const Vec3& x) {
+      std::ostringstream t;
+      t << std::setprecision(6) << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+      return t.str();
+    };
+    std::string text = "the curves cross " + std::to_string(ax.crossings.size()) + " times; the net starts at " +
+                       pointText(ax.crossings[ax.start].point) +
+                       (ax.chosenByPoint ? ", the crossing nearest the point given" : ", the first along the i curve") +
+                       "; the others:";
+    for (int k = 0; k < static_cast<int>(ax.crossings.size()); ++k)
+      if (k != ax.start) text += " " + pointText(ax.crossings[k].point);
+    notes.push_back(text + " (start at another: --at X Y Z, the recipe's \"at\", or Start at in the workbench)");
+  }
   return g.finish(notes);
 }
 

@@ -39,6 +39,11 @@ struct IntegrationOptions {
   // before it starts): a mistyped ℓ is refused instead of filling the
   // machine. Raise it (up to kMaxNetCells) when a net this large is meant.
   long long maxCells = 1000000;
+  // Cauchy data whose curves cross more than once (two plane sections of a
+  // closed guide cross twice): the net starts at the crossing nearest this
+  // point; without it, at the first crossing along curve A from its first
+  // point (a rule that rounding cannot flip, as the closest pair could).
+  std::optional<Vec3> cauchyAt;
 };
 
 enum class FrontStop { NoIntersection, ShearLimit, GuideBoundary, ExtentReached, SeamMismatch };

@@ -247,7 +247,9 @@ std::vector<Operation> makeRegistry() {
            .byDefault("1000000")
            .within(1, static_cast<double>(kMaxNetCells)),
        p("angleDeg", T::Number, "the zig-zag’s constant angle (degrees)"),
-       p("anglesDeg", T::Numbers, "the zig-zag’s angle per segment (degrees)")},
+       p("anglesDeg", T::Numbers, "the zig-zag’s angle per segment (degrees)"),
+       p("at", T::Point, "Cauchy: start at the crossing nearest this point, where the curves cross more than once")
+           .byDefault("the first crossing along the first curve")},
       [](const OperationContext& call) {
         IntegrationRequest req;
         const QString method = call.r.string(call.op, call.where, "method", "cauchy");
@@ -267,6 +269,7 @@ std::vector<Operation> makeRegistry() {
         req.options.respectShearLimit = call.r.boolean(call.op, call.where, "respectShearLimit", req.options.respectShearLimit);
         if (call.op.contains("maxExtent")) req.options.maxExtent = call.r.integer(call.op, call.where, "maxExtent");
         if (call.op.contains("maxCells")) req.options.maxCells = call.r.integer(call.op, call.where, "maxCells");
+        if (call.op.contains("at")) req.options.cauchyAt = vec3(call.r, call.op, call.where, "at");
         if (call.op.contains("angleDeg")) req.options.angle = call.r.number(call.op, call.where, "angleDeg") * kPi / 180;
         for (double d : call.r.doubles(call.r.array(call.op, call.where, "anglesDeg", true), call.where + ".anglesDeg"))
           req.options.angles.push_back(d * kPi / 180);

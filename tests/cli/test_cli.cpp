@@ -217,6 +217,26 @@ class TestCli : public QObject {
     QCOMPARE(cli({"curve", path("p0.wmd"), "--plane", "0 0 1e6 0 0 1", "-o", path("x.wmd")}).code, 2);  // misses
   }
 
+  // Two great circles cross at both poles: --at says where the net starts
+  // (its vertex (0, 0) there), and the output lists both crossings.
+  void integrateStartsAtTheCrossingNearestTheGivenPoint() {
+    QCOMPARE(cli({"new", "--example", "sphere", "-o", path("s0.wmd"), "--edge-length", "10"}).code, 0);
+    QCOMPARE(cli({"curve", path("s0.wmd"), "--plane", "0 0 0 0 1 0", "--near", "0 0 100", "-o", path("s1.wmd")}).code, 0);
+    QCOMPARE(cli({"curve", path("s1.wmd"), "--plane", "0 0 0 1 0 0", "--near", "0 0 100", "-o", path("s2.wmd")}).code, 0);
+    for (const double z : {100.0, -100.0}) {
+      const Run r = cli({"integrate", path("s2.wmd"), "--cauchy", "0", "1", "--max-extent", "3", "--at",
+                         QString("5 0 %1").arg(z), "-o", path("s3.wmd")});
+      QCOMPARE(r.code, 0);
+      QVERIFY2(r.out.contains("the curves cross 2 times") && r.out.contains("the crossing nearest the point given"), qPrintable(r.out));
+      const DocumentState s = loadProject(path("s3.wmd"));
+      bool found = false;
+      for (const NetVertex& v : s.nets[0].net.vertices())
+        if (v.i == 0 && v.j == 0) found = std::abs(v.position.z() - z) < 2;
+      QVERIFY2(found, qPrintable(QString("no vertex (0, 0) at z = %1").arg(z)));
+    }
+    QCOMPARE(cli({"integrate", path("s2.wmd"), "--cauchy", "0", "1", "--at", "5 0", "-o", path("x.wmd")}).code, 2);
+  }
+
   // `apply` runs any registry operation — the recipe's — on a project: here a
   // Phase I and II loop (example, settings, curve, integrate, cut, subdivide).
   void applyRunsRegistryOperationsOnAProject() {

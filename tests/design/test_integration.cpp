@@ -216,6 +216,54 @@ class TestIntegration : public QObject {
     QVERIFY(previous < 0.02);
   }
 
+  // Two great circles cross twice (the poles). The net starts at the first
+  // crossing along curve A, whatever rounding makes of the two closest
+  // pairs, or at the one nearest the point given; either way the notes list
+  // both crossings.
+  void curvesThatCrossTwiceStartWhereTheRuleOrThePointSays() {
+    const GuideSurface g = makeExampleGuide("sphere", 64);
+    const GuideQueries q(g);
+    const double R = kExampleSphereRadius;
+    const GuideCurve a = planeSectionNear(g, Vec3::Zero(), Vec3(0, 1, 0), Vec3(0, 0, R));
+    const GuideCurve b = planeSectionNear(g, Vec3::Zero(), Vec3(1, 0, 0), Vec3(0, 0, R));
+    const Vec3 north(0, 0, R), south(0, 0, -R);
+    auto arc = [&](const Vec3& x) {
+      const PolylinePosition p = closestPosition(a, x);
+      return p.segment + p.t;
+    };
+    const Vec3 first = arc(north) < arc(south) ? north : south, second = arc(north) < arc(south) ? south : north;
+    auto origin = [](const IntegrationResult& r) {
+      for (const NetVertex& v : r.net.vertices())
+        if (v.i == 0 && v.j == 0) return v.position;
+      return Vec3(Vec3::Constant(1e300));
+    };
+    auto listsBoth = [](const IntegrationResult& r) {
+      for (const std::string& n : r.notes)
+        if (n.find("the curves cross 2 times") != std::string::npos) return true;
+      return false;
+    };
+    IntegrationOptions o;
+    o.edgeLength = 10;
+    o.maxExtent = 4;
+    const double tolerance = 0.02 * R;  // the poles of a faceted sphere, and the curves' samples
+    const IntegrationResult byRule = integrateCauchy(q, a, b, o);
+    QVERIFY2((origin(byRule) - first).norm() < tolerance, qPrintable(QString::number((origin(byRule) - first).norm())));
+    QVERIFY(listsBoth(byRule));
+    o.cauchyAt = second + Vec3(0.1 * R, 0, 0);
+    const IntegrationResult byPoint = integrateCauchy(q, a, b, o);
+    QVERIFY2((origin(byPoint) - second).norm() < tolerance, qPrintable(QString::number((origin(byPoint) - second).norm())));
+    QVERIFY(listsBoth(byPoint));
+    // Curves that cross once (an arc of curve B's circle over the north
+    // pole) say nothing of it.
+    std::vector<Vec3> picks;
+    for (int k = -3; k <= 6; ++k) picks.push_back(R * Vec3(0, std::sin(0.1 * k), std::cos(0.1 * k)));
+    const GuideCurve quarter = projectPolyline(q, picks, false, 5);
+    o.cauchyAt.reset();
+    const IntegrationResult once = integrateCauchy(q, a, quarter, o);
+    QVERIFY((origin(once) - north).norm() < tolerance);
+    for (const std::string& n : once.notes) QVERIFY2(n.find("cross") == std::string::npos, n.c_str());
+  }
+
   // With |γ| ≤ π/4 at every corner, a quadrant's rectangle [0,u]×[0,v] has
   // area R²(2π − Σα) ≤ R²·γmax = πR²/4 — exactly in the smooth limit. The
   // discrete net's shear along the geodesic axes is O(ℓ) instead of 0, so the

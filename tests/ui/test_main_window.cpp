@@ -17,6 +17,7 @@
 #include <QTimer>
 #include <QPainter>
 #include <QProgressBar>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -1438,6 +1439,41 @@ class TestMainWindow : public QObject {
     doc->push(new SetSettingsCommand(doc, s));
     QVERIFY2(!panel->netInfo()->text().contains("not the ℓ above"), qPrintable(panel->netInfo()->text()));
     doc->reset(original);
+  }
+
+  // Two great circles cross at both poles: Start at picks the crossing the
+  // net starts at (its vertex (0, 0)); a malformed point is refused with a
+  // message and nothing is integrated.
+  void startAtChoosesTheCrossingOfCurvesThatCrossTwice() {
+    w_->action("actionNewExample_sphere")->trigger();
+    Document* doc = w_->document();
+    PhaseOnePanel* panel = w_->phaseOnePanel();
+    panel->setCurveKind(CurveRequest::Kind::PlaneSection);
+    panel->setPointText("0 0 100");
+    for (const char* normal : {"0 1 0", "1 0 0"}) {
+      panel->setVectorText(normal);
+      panel->addCurve();
+      QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 20000);
+    }
+    QTRY_COMPARE(doc->curves().size(), size_t(2));
+    auto* startAt = panel->findChild<QLineEdit*>("cauchyStartAt");
+    QVERIFY(startAt);
+    panel->setMethod(IntegrationMethod::Cauchy);
+    panel->setCurves(0, 1);
+    startAt->setText("5 0");
+    panel->integrate();
+    QVERIFY2(panel->lastMessage().contains("three numbers"), qPrintable(panel->lastMessage()));
+    QCOMPARE(doc->nets().size(), size_t(0));
+    startAt->setText("5 0 -100");
+    panel->integrate();
+    QTRY_VERIFY_WITH_TIMEOUT(!panel->isBusy(), 20000);
+    QTRY_COMPARE(doc->nets().size(), size_t(1));
+    QVERIFY2(panel->lastMessage().contains("the crossing nearest the point given"), qPrintable(panel->lastMessage()));
+    bool atSouthPole = false;
+    for (const NetVertex& v : doc->nets()[0].net.vertices())
+      if (v.i == 0 && v.j == 0) atSouthPole = v.position.z() < -98;
+    QVERIFY(atSouthPole);
+    startAt->clear();
   }
 };
 

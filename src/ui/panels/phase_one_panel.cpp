@@ -110,6 +110,12 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   extent_->setRange(1, 100000);
   extent_->setValue(1000);
   extent_->setToolTip(tr("Maximum number of wavefronts outward from the initial data"));
+  startAt_ = new QLineEdit(intBox);
+  startAt_->setObjectName("cauchyStartAt");
+  startAt_->setPlaceholderText(tr("the first crossing along curve A"));
+  startAt_->setToolTip(tr("Cauchy data whose curves cross more than once (two plane sections of a closed guide "
+                          "cross twice): the net starts at the crossing nearest this point \"x y z\"; empty: at the "
+                          "first crossing along curve A. The result lists every crossing."));
   integrateButton_ = new QPushButton(tr("Integrate"), intBox);
   integrateButton_->setObjectName("integrateButton");
   bindOperation(integrateButton_, "integrate");
@@ -120,6 +126,7 @@ PhaseOnePanel::PhaseOnePanel(Document* doc, VtkView* view, DesignScene* scene, Q
   inf->addRow(tr("Curve B"), curveB_);
   inf->addRow(tr("Zig-zag angle"), angle_);
   inf->addRow(tr("Max. extent"), extent_);
+  inf->addRow(tr("Start at"), startAt_);
   inf->addRow(QString(), integrateButton_);
   inf->addRow(QString(), result_);
   layout->addWidget(intBox);
@@ -246,6 +253,7 @@ void PhaseOnePanel::updateCurveFields() {
   const auto m = static_cast<IntegrationMethod>(method_->currentIndex());
   curveB_->setEnabled(m != IntegrationMethod::ZigZag);
   angle_->setEnabled(m == IntegrationMethod::ZigZag);
+  startAt_->setEnabled(m == IntegrationMethod::Cauchy);
 }
 
 void PhaseOnePanel::pointPicked(double x, double y, double z) {
@@ -323,6 +331,15 @@ void PhaseOnePanel::integrate() {
   req.options = integrationOptionsFrom(doc_->settings());
   req.options.angle = angle_->value() * kPi / 180;
   req.options.maxExtent = extent_->value();
+  if (req.method == IntegrationMethod::Cauchy && !startAt_->text().trimmed().isEmpty()) {
+    try {
+      req.options.cauchyAt = parseVec3(startAt_->text(), "start at");
+    } catch (const std::exception& e) {
+      finish(QString::fromStdString(e.what()));
+      emit failed(lastMessage_);
+      return;
+    }
+  }
   DocumentState snapshot{doc_->state().guide, {}, true, {}, doc_->curves(), doc_->settings(), {}};
   Document* doc = doc_;
   QPointer<PhaseOnePanel> self(this);

@@ -86,6 +86,7 @@ class PhaseOnePanel : public QWidget {
   QComboBox* curveB_;
   QDoubleSpinBox* angle_;
   QSpinBox* extent_;
+  QLineEdit* startAt_;  // Cauchy: the crossing to start at (IntegrationOptions::cauchyAt)
   QPushButton* addCurveButton_;
   QPushButton* integrateButton_;
   QLabel* result_;
