@@ -401,9 +401,9 @@ int main(int argc, char** argv) {
     // A real scan in other units and of genus 2: the femur scaled to a 206 mm
     // diagonal, its Cauchy net at ℓ = 0.5 mm (36,348 vertices), whose start
     // overlaps itself in 509 cell pairs (the sheets of the four quadrants
-    // meet round the bone). The same data through the CLI made a net of
-    // 32,838 vertices whose basin hop was pinned by the crossing guard
-    // (docs/solvers.md, "Pinned steps").
+    // meet round the bone). Started at the curves' other crossing
+    // (`integrate --at "-24 10 0"`) the net has 32,838 vertices and its basin
+    // hop is pinned by the crossing guard (docs/solvers.md, "Pinned steps").
     Case femur = meshNet(meshes, "femur.off", QJsonArray{-12, 10, 0}, 0.5, "femur in mm (genus 2), ℓ = 0.5 mm",
                          QJsonArray{0, 10, 0}, QJsonArray{0, 1, 0}, QJsonArray{0, 0, 1});
     QJsonArray femurOps = femur.recipe["operations"].toArray();

@@ -465,7 +465,7 @@ class TestNewtonRefinement : public QObject {
   // Steps the damping has pinned change nothing the tolerances or the
   // objective can see, and end the stage: three in a row end the exact
   // steps, and a level of the basin hop's continuation, not the step limit
-  // (nor, on the femur's 33k net, the time limit after 35 s). Pinned here by
+  // (nor, on the femur's 33k net, the time limit after 30 s of them). Pinned here by
   // a guard that refuses, naming no vertex, every trial that moves a vertex
   // more than 5·10⁻⁵ℓ from the last one it let through (the stage accepts
   // every trial the guard lets through), so κ grows until a step is that
