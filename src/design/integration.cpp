@@ -305,8 +305,10 @@ IntegrationResult growFromCauchy(const GuideQueries* q, const CauchyAxes& ax, co
                   std::to_string(ax.bPos.size() + ax.bNeg.size() - 1) + " along the j curve");
   if (ax.crossings.size() > 1) {
     auto pointText = [](const Vec3& x) {
+      // Rounding residue (2.2e-16 on a plane section's own plane) printed as 0.
+      auto clean = [&](double c) { return std::abs(c) <= 1e-9 * x.norm() ? 0.0 : c; };
       std::ostringstream t;
-      t << std::setprecision(6) << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+      t << std::setprecision(6) << "(" << clean(x.x()) << ", " << clean(x.y()) << ", " << clean(x.z()) << ")";
       return t.str();
     };
     std::string text = "the curves cross " + std::to_string(ax.crossings.size()) + " times; the net starts at " +
