@@ -196,7 +196,7 @@ struct Crossing {
   double gap = 0;
 };
 std::vector<Crossing> crossings(const GuideCurve& a, const GuideCurve& b, double tolerance, double separation,
-                                double* closestGap) {
+                                Crossing* closest) {
   auto segs = [](const GuideCurve& c) {
     const int m = static_cast<int>(c.points.size());
     return m < 2 ? 0 : (c.closed ? m : m - 1);
@@ -214,13 +214,15 @@ std::vector<Crossing> crossings(const GuideCurve& a, const GuideCurve& b, double
       double sc = den > 1e-300 ? std::clamp((bb * ee - cc * dd) / den, 0.0, 1.0) : 0.0;
       double tc = cc > 0 ? std::clamp((bb * sc + ee) / cc, 0.0, 1.0) : 0.0;
       sc = aa > 0 ? std::clamp((bb * tc - dd) / aa, 0.0, 1.0) : 0.0;
-      const Vec3 pa = p0 + sc * u;
-      const double d = (pa - (q0 + tc * v)).norm();
-      best = std::min(best, d);
+      const Vec3 pa = p0 + sc * u, pb = q0 + tc * v;
+      const double d = (pa - pb).norm();
+      if (d < best) {
+        best = d;
+        *closest = {{s, sc}, {t, tc}, pb, d};  // `point` here: the nearest point of b
+      }
       if (d <= tolerance) near.push_back({{s, sc}, {t, tc}, pa, d});
     }
   }
-  *closestGap = best;
   std::sort(near.begin(), near.end(), [](const Crossing& x, const Crossing& y) { return x.gap < y.gap; });
   std::vector<Crossing> out;
   for (const Crossing& c : near) {
@@ -245,7 +247,6 @@ CauchyAxes sampleCauchyAxes(const GuideCurve& a, const GuideCurve& b, const Inte
                             const GuideQueries* q) {
   if (a.points.size() < 2 || b.points.size() < 2)
     throw WireMeshError(ErrorKind::Usage, "Cauchy data: each curve needs at least two points");
-  double gap = 0;
   const double scale = std::max({a.length(), b.length(), opt.edgeLength});
   // Segment pairs next to a crossing come within the tolerance too: those
   // within a few segments' length of a closer pair are the same crossing.
@@ -253,10 +254,18 @@ CauchyAxes sampleCauchyAxes(const GuideCurve& a, const GuideCurve& b, const Inte
   for (const GuideCurve* c : {&a, &b})
     for (size_t k = 0; k + 1 < c->points.size(); ++k) longest = std::max(longest, (c->points[k + 1] - c->points[k]).norm());
   CauchyAxes ax;
-  ax.crossings = crossings(a, b, 1e-3 * scale, 4 * longest, &gap);
-  if (ax.crossings.empty())
-    throw WireMeshError(ErrorKind::Usage, "Cauchy data: the two curves do not cross (closest approach " +
-                                              std::to_string(gap) + ")");
+  Crossing closest;
+  ax.crossings = crossings(a, b, 1e-3 * scale, 4 * longest, &closest);
+  if (ax.crossings.empty()) {
+    // Where they come nearest, so the user can see which section to move.
+    const Vec3 onA = pointAt(a, closest.a), onB = closest.point;
+    std::ostringstream t;
+    t << std::setprecision(5) << "Cauchy data: the two curves do not cross; they come no nearer than " << closest.gap
+      << " model units, from (" << onA.x() << ", " << onA.y() << ", " << onA.z() << ") on the first to (" << onB.x() << ", "
+      << onB.y() << ", " << onB.z() << ") on the second (two plane sections cross only where both planes' line meets "
+      << "the guide, and only when both sections are components through that point)";
+    throw WireMeshError(ErrorKind::Usage, t.str());
+  }
   if (opt.cauchyAt) {
     ax.chosenByPoint = true;
     for (int k = 1; k < static_cast<int>(ax.crossings.size()); ++k)

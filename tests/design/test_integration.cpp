@@ -484,6 +484,8 @@ class TestIntegration : public QObject {
     b.points = {Vec3(50, 50, 0), Vec3(60, 50, 0)};
     IntegrationOptions o;
     WM_EXPECT_ERROR(integrateCauchy(q, a, b, o), ErrorKind::Usage, "do not cross");
+    // … and says where they come nearest: a's end and b's start, 117.9 apart.
+    WM_EXPECT_ERROR(integrateCauchy(q, a, b, o), ErrorKind::Usage, "no nearer than 117.9 model units, from (10, 0, 99) on the first to (50, 50, 0) on the second");
     o.edgeLength = -1;
     WM_EXPECT_ERROR(integrateCauchy(q, a, a, o), ErrorKind::Usage, "edge length");
     o = IntegrationOptions{};
