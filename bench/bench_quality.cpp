@@ -18,8 +18,9 @@
 // cylinder nets (the vase example, whose start until session 28 had a
 // seam no rhombus closed, sheared to 82° there; with --large the camel's at
 // 88k vertices, and at 22k both directly and by §4.2.5's loop — integrated
-// at 2ℓ, optimized, subdivided — beside the bull's 55k net and the 230k
-// sphere).
+// at 2ℓ, optimized, subdivided — beside the bull's 55k net, the femur
+// scaled to millimetres (genus 2, 36k, its start overlapping itself) and
+// the 230k sphere).
 //
 //   build/release/bin/bench_quality [--meshes DIR] [--large] [--budget N] [--only TEXT] [--reference-budget N]
 //                                   [--ceres-up-to V]   (no Ceres rows above V vertices; default 100000)
