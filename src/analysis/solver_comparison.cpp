@@ -51,7 +51,7 @@ SolverComparison compareBackends(const DocumentState& state, const ComparisonReq
   const PreparedProblem prepared = prepareProblem(state, req.base);
   SolverComparison c;
   c.net = req.base.net;
-  c.vertices = prepared.problem.net->vertexCount();
+  c.vertices = prepared.problem.net->liveVertexCount();  // the net as the backends see it (its live cells)
   c.edgeLength = prepared.problem.net->edgeLength();
   if (state.guide) c.unit = state.guide->unit();
   c.reportEdgeTolerance = req.reportEdgeTolerance;

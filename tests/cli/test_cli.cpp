@@ -389,7 +389,9 @@ class TestCli : public QObject {
   // The comparison report: a table on stdout, and files that exist, decode
   // and hold both backends.
   void compareWritesTheTableDataAndPlots() {
-    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("cmp.wmd")}).code, 0);
+    QCOMPARE(cli({"run", QString(WM_TEST_DATA_DIR) + "/recipes/cap.json", "-o", path("cmp0.wmd")}).code, 0);
+    // A hole cut round (0, 0): its inner vertex stays stored, outside any live cell.
+    QCOMPARE(cli({"apply", "cut", "--on", path("cmp0.wmd"), "--rect", "[0, 0, 2, 2]", "-o", path("cmp.wmd")}).code, 0);
     // Headless, without a login session's runtime directory (CI, ssh): Qt's
     // warning about it says nothing about the user's work and is not shown.
     QProcessEnvironment headless = QProcessEnvironment::systemEnvironment();
@@ -401,6 +403,12 @@ class TestCli : public QObject {
     // The lengths are in the guide's unit (the cap example's: mm), and the
     // report says so: table, data and the distance plot's axis.
     QVERIFY2(r.out.contains("l = 8 mm (deviations and distances in mm)"), qPrintable(r.out));
+    // The net's size as the backends see it: its live cells' vertices, as info counts them.
+    const QJsonObject net =
+        QJsonDocument::fromJson(cli({"info", path("cmp.wmd"), "--json"}).out.toUtf8()).object()["nets"].toArray()[0].toObject();
+    QCOMPARE(net["liveVertices"].toInt(), net["vertices"].toInt() - 1);
+    const QString size = QString(": %1 vertices, l = ").arg(net["liveVertices"].toInt());
+    QVERIFY2(r.out.contains(size), qPrintable(r.out + "\nexpected: " + size));
     const QDir rep(path("rep"));
     for (const char* f : {"summary.txt", "summary.csv", "distances.csv", "history.csv", "comparison.json"})
       QVERIFY2(rep.exists(f), f);
