@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
     row("build NxN sphere net", size, medianSeconds(runs, [&] { sphereGridNet(n); }));
     row("wire edges (dedup over live cells)", size, medianSeconds(runs, [&] { net.wireEdges(); }));
     row("net shape (pieces, boundary loops, χ)", size, medianSeconds(runs, [&] { netShape(net); }));
+    row("live vertex count (info, the layer list)", size, medianSeconds(runs, [&] { return net.liveVertexCount(); }));
     row("constraint metrics (edge error, shear)", size,
         medianSeconds(runs, [&] { computeNetMetrics(net, kPi / 4); }));
     DocumentState s;
